@@ -1,0 +1,10 @@
+# All dependencies are Debian 12 packages (third_party_notes/packages.txt).
+find_package(Threads REQUIRED)      # glslang's exported targets reference Threads::Threads
+find_package(Vulkan 1.3 REQUIRED)
+find_package(glslang REQUIRED CONFIG)
+find_package(glm REQUIRED CONFIG)
+find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(PkgConfig REQUIRED)
+# OpenImageIO's CMake config in Debian 12 names /usr/include/opencv4 even when OpenCV is absent; pkg-config works.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)

@@ -1,0 +1,58 @@
+// Triangle meshes: the CPU form every generator and importer produces, and its device copy. One vertex
+// layout for everything keeps pipelines interchangeable between meshes; unused attributes cost a few bytes.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <vulkan/vulkan_raii.hpp>
+
+#include "texgraph/gpu_memory.hpp"
+
+namespace texgraph {
+
+class Context;
+
+struct Vertex {
+    glm::vec3 position{0.0f};
+    glm::vec3 normal{0.0f, 0.0f, 1.0f};
+    glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f}; // xyz tangent along +u, w handedness (bitangent = w * n x t)
+    glm::vec2 uv0{0.0f};
+    glm::vec2 uv1{0.0f};
+    glm::vec4 color{1.0f};
+};
+
+struct MeshData {
+    std::vector<Vertex> vertices;
+    std::vector<std::uint32_t> indices; // triangle list, counter-clockwise front faces
+};
+
+// A UV sphere centred at the origin: u runs around the +z axis, v from the north pole (0) to the south (1),
+// so an equirectangular image appears upright.
+MeshData makeUvSphere(float radius, int segments, int rings);
+// A square in the z = 0 plane facing +z, from -half to +half. Texture coordinates run from uvMin at the
+// top-left corner (-half, +half) to uvMax at the bottom-right, so v grows downwards like image rows and an
+// image appears upright; values outside [0,1] exercise wrap modes. uv1 spans [0,1] over the same square.
+MeshData makePlane(float half, glm::vec2 uvMin, glm::vec2 uvMax);
+
+// The vertex input description matching Vertex: locations 0..5 = position, normal, tangent, uv0, uv1, color.
+struct VertexLayout {
+    vk::VertexInputBindingDescription binding;
+    std::vector<vk::VertexInputAttributeDescription> attributes;
+};
+VertexLayout vertexLayout();
+
+class GpuMesh {
+public:
+    GpuMesh(const Context& context, const MeshData& mesh);
+    void draw(const vk::raii::CommandBuffer& cmd) const;
+    std::uint32_t indexCount() const { return indexCount_; }
+
+private:
+    GpuBuffer vertices_;
+    GpuBuffer indices_;
+    std::uint32_t indexCount_ = 0;
+};
+
+} // namespace texgraph

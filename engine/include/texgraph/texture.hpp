@@ -1,0 +1,59 @@
+// A sampled texture on the device, made from CPU images. The base format decides the stored channels and the
+// view swizzle (so shaders read what the fixed-function tables assume); the image's colour space decides
+// between *_SRGB and *_UNORM formats, so sRGB colour textures are decoded to linear by the sampler.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include <vulkan/vulkan_raii.hpp>
+
+#include "texgraph/base_format.hpp"
+#include "texgraph/gpu_memory.hpp"
+#include "texgraph/image.hpp"
+
+namespace texgraph {
+
+class Context;
+
+// What to do with an image larger than the device's maximum dimension.
+enum class OversizePolicy {
+    Error,     // throw texgraph::Error naming the sizes
+    Downscale, // halve it (box filter) until it fits, and print a warning on stderr
+};
+
+struct TextureDesc {
+    BaseFormat baseFormat = BaseFormat::Rgba;
+    bool mipmaps = true; // a full chain generated on the CPU (sRGB-aware); false: level 0 only
+    OversizePolicy oversize = OversizePolicy::Error;
+    std::string name;    // for messages, e.g. the file it came from
+};
+
+class Texture {
+public:
+    // A 2D texture from one image.
+    static Texture create2D(const Context& context, const Image& image, const TextureDesc& desc);
+    // A 2D texture whose levels are given (level 0 first); each level must halve the previous one.
+    static Texture create2DFromLevels(const Context& context, std::span<const Image> levels, const TextureDesc& desc);
+    // A cube map from six square faces in Vulkan order +X, -X, +Y, -Y, +Z, -Z.
+    static Texture createCube(const Context& context, std::span<const Image, 6> faces, const TextureDesc& desc);
+
+    const vk::raii::ImageView& view() const { return view_; }
+    vk::Format format() const { return image_.desc.format; }
+    std::uint32_t width() const { return image_.desc.extent.width; }
+    std::uint32_t height() const { return image_.desc.extent.height; }
+    std::uint32_t mipLevels() const { return image_.desc.mipLevels; }
+    bool isCube() const { return image_.desc.cubeCompatible; }
+    BaseFormat baseFormat() const { return baseFormat_; }
+    ColorSpace colorSpace() const { return colorSpace_; }
+
+private:
+    Texture() = default;
+    GpuImage image_;
+    vk::raii::ImageView view_{nullptr};
+    BaseFormat baseFormat_ = BaseFormat::Rgba;
+    ColorSpace colorSpace_ = ColorSpace::Srgb;
+};
+
+} // namespace texgraph

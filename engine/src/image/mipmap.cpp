@@ -1,0 +1,110 @@
+// CPU mip generation: an exact area-weighted box filter, in linear light for sRGB colour.
+#include "texgraph/mipmap.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace texgraph {
+
+namespace {
+
+// One source texel's share of a destination texel along one axis.
+struct Tap {
+    int source;
+    double weight;
+};
+
+// Destination texel d covers source interval [d*s/n, (d+1)*s/n) for source size s and destination size n.
+// Measured in units of 1/n source texels all bounds are integers, so the overlaps (weights) are exact.
+std::vector<std::vector<Tap>> boxTaps(int sourceSize, int destinationSize) {
+    std::vector<std::vector<Tap>> taps(static_cast<std::size_t>(destinationSize));
+    for (int d = 0; d < destinationSize; ++d) {
+        const long begin = static_cast<long>(d) * sourceSize;
+        const long end = begin + sourceSize;
+        for (int s = static_cast<int>(begin / destinationSize); s < sourceSize; ++s) {
+            const long texelBegin = static_cast<long>(s) * destinationSize;
+            const long texelEnd = texelBegin + destinationSize;
+            if (texelBegin >= end) break;
+            const long overlap = std::min(end, texelEnd) - std::max(begin, texelBegin);
+            if (overlap > 0) taps[static_cast<std::size_t>(d)].push_back({s, double(overlap) / sourceSize});
+        }
+    }
+    return taps;
+}
+
+// The alpha channel of a two- or four-channel image; alpha is coverage, so it is never sRGB-decoded.
+int alphaChannel(int channels) {
+    return (channels == 2 || channels == 4) ? channels - 1 : -1;
+}
+
+bool isEncodedColour(const Image& image, int channel) {
+    return image.colorSpace == ColorSpace::Srgb && channel != alphaChannel(image.channels);
+}
+
+// The image's values in linear light, where averaging is physically meaningful.
+std::vector<float> toLinear(const Image& image) {
+    std::vector<float> linear = image.pixels;
+    for (std::size_t i = 0; i < linear.size(); ++i) {
+        const int channel = static_cast<int>(i % static_cast<std::size_t>(image.channels));
+        if (isEncodedColour(image, channel)) linear[i] = srgbToLinear(linear[i]);
+    }
+    return linear;
+}
+
+Image downsample(const Image& source) {
+    Image destination(std::max(1, source.width / 2), std::max(1, source.height / 2), source.channels,
+                      source.colorSpace, source.precision);
+    const std::vector<float> linear = toLinear(source);
+    const auto columnTaps = boxTaps(source.width, destination.width);
+    const auto rowTaps = boxTaps(source.height, destination.height);
+    std::vector<double> sum(static_cast<std::size_t>(source.channels));
+
+    for (int y = 0; y < destination.height; ++y) {
+        for (int x = 0; x < destination.width; ++x) {
+            std::fill(sum.begin(), sum.end(), 0.0);
+            for (const Tap& row : rowTaps[static_cast<std::size_t>(y)]) {
+                for (const Tap& column : columnTaps[static_cast<std::size_t>(x)]) {
+                    const double weight = row.weight * column.weight;
+                    for (int c = 0; c < source.channels; ++c)
+                        sum[static_cast<std::size_t>(c)] +=
+                            weight * linear[source.index(column.source, row.source, c)];
+                }
+            }
+            for (int c = 0; c < source.channels; ++c) {
+                const float mean = static_cast<float>(sum[static_cast<std::size_t>(c)]);
+                destination.at(x, y, c) = isEncodedColour(source, c) ? linearToSrgb(mean) : mean;
+            }
+        }
+    }
+    // Each level is what the GPU would store, and the next level is built from exactly that.
+    quantizeToPrecision(destination);
+    return destination;
+}
+
+} // namespace
+
+int fullMipLevelCount(int width, int height) {
+    if (width < 1 || height < 1)
+        throw std::invalid_argument("fullMipLevelCount: width and height must be >= 1");
+    int levels = 1;
+    for (int size = std::max(width, height); size > 1; size /= 2)
+        ++levels;
+    return levels;
+}
+
+std::vector<Image> generateMipChain(const Image& base) {
+    const bool valid = base.width >= 1 && base.height >= 1 && base.channels >= 1 && base.channels <= 4 &&
+                       base.pixels.size() == static_cast<std::size_t>(base.width) *
+                                                 static_cast<std::size_t>(base.height) *
+                                                 static_cast<std::size_t>(base.channels);
+    if (!valid) throw std::invalid_argument("generateMipChain: the base image is empty or malformed");
+
+    std::vector<Image> chain;
+    chain.reserve(static_cast<std::size_t>(fullMipLevelCount(base.width, base.height)));
+    chain.push_back(base);
+    while (chain.back().width > 1 || chain.back().height > 1)
+        chain.push_back(downsample(chain.back()));
+    return chain;
+}
+
+} // namespace texgraph

@@ -1,0 +1,86 @@
+#include "texgraph/mesh.hpp"
+
+#include <cmath>
+#include <cstddef>
+#include <span>
+
+#include <glm/gtc/constants.hpp>
+
+#include "texgraph/context.hpp"
+
+namespace texgraph {
+
+MeshData makeUvSphere(float radius, int segments, int rings) {
+    MeshData mesh;
+    for (int ring = 0; ring <= rings; ++ring) {
+        const float t = static_cast<float>(ring) / static_cast<float>(rings);
+        const float polar = (t - 0.5f) * glm::pi<float>(); // -pi/2 (south) .. pi/2 (north)
+        const float v = 1.0f - t; // image rows run top to bottom: v = 0 at the north pole
+        for (int segment = 0; segment <= segments; ++segment) {
+            const float u = static_cast<float>(segment) / static_cast<float>(segments);
+            const float azimuth = u * glm::two_pi<float>();
+            const glm::vec3 normal{std::cos(polar) * std::cos(azimuth), std::cos(polar) * std::sin(azimuth),
+                                   std::sin(polar)};
+            Vertex vertex;
+            vertex.position = radius * normal;
+            vertex.normal = normal;
+            // d(position)/du points along increasing azimuth (also at the poles, where it is the limit).
+            // d(position)/dv points south, which is -(n x t): handedness -1.
+            vertex.tangent = glm::vec4(-std::sin(azimuth), std::cos(azimuth), 0.0f, -1.0f);
+            vertex.uv0 = {u, v};
+            vertex.uv1 = {u, v};
+            mesh.vertices.push_back(vertex);
+        }
+    }
+    const auto row = static_cast<std::uint32_t>(segments + 1);
+    for (std::uint32_t ring = 0; ring < static_cast<std::uint32_t>(rings); ++ring)
+        for (std::uint32_t segment = 0; segment < static_cast<std::uint32_t>(segments); ++segment) {
+            const std::uint32_t a = ring * row + segment, b = a + 1, c = a + row, d = c + 1;
+            mesh.indices.insert(mesh.indices.end(), {a, b, d, a, d, c});
+        }
+    return mesh;
+}
+
+MeshData makePlane(float half, glm::vec2 uvMin, glm::vec2 uvMax) {
+    MeshData mesh;
+    const glm::vec2 corners[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    for (const auto& corner : corners) {
+        Vertex vertex;
+        vertex.position = glm::vec3((corner * 2.0f - 1.0f) * half, 0.0f);
+        // v grows downwards, as image rows do, so an image appears upright on the plane.
+        const glm::vec2 along{corner.x, 1.0f - corner.y};
+        vertex.uv0 = glm::mix(uvMin, uvMax, along);
+        vertex.uv1 = along;
+        vertex.tangent = glm::vec4(1.0f, 0.0f, 0.0f, -1.0f); // +u is +x; +v is -y = -(n x t)
+        mesh.vertices.push_back(vertex);
+    }
+    mesh.indices = {0, 1, 2, 0, 2, 3};
+    return mesh;
+}
+
+VertexLayout vertexLayout() {
+    using F = vk::Format;
+    return VertexLayout{
+        .binding = {.binding = 0, .stride = sizeof(Vertex), .inputRate = vk::VertexInputRate::eVertex},
+        .attributes = {{0, 0, F::eR32G32B32Sfloat, offsetof(Vertex, position)},
+                       {1, 0, F::eR32G32B32Sfloat, offsetof(Vertex, normal)},
+                       {2, 0, F::eR32G32B32A32Sfloat, offsetof(Vertex, tangent)},
+                       {3, 0, F::eR32G32Sfloat, offsetof(Vertex, uv0)},
+                       {4, 0, F::eR32G32Sfloat, offsetof(Vertex, uv1)},
+                       {5, 0, F::eR32G32B32A32Sfloat, offsetof(Vertex, color)}}};
+}
+
+GpuMesh::GpuMesh(const Context& context, const MeshData& mesh)
+    : vertices_(GpuBuffer::withData(context, std::as_bytes(std::span(mesh.vertices)),
+                                    vk::BufferUsageFlagBits::eVertexBuffer)),
+      indices_(GpuBuffer::withData(context, std::as_bytes(std::span(mesh.indices)),
+                                   vk::BufferUsageFlagBits::eIndexBuffer)),
+      indexCount_(static_cast<std::uint32_t>(mesh.indices.size())) {}
+
+void GpuMesh::draw(const vk::raii::CommandBuffer& cmd) const {
+    cmd.bindVertexBuffers(0, *vertices_.buffer, vk::DeviceSize{0});
+    cmd.bindIndexBuffer(*indices_.buffer, 0, vk::IndexType::eUint32);
+    cmd.drawIndexed(indexCount_, 1, 0, 0, 0);
+}
+
+} // namespace texgraph

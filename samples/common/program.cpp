@@ -1,0 +1,53 @@
+#include "program.hpp"
+
+#include <iostream>
+
+#include "texgraph/error.hpp"
+
+namespace texgraph::program {
+
+void addEngineOptions(CLI::App& app, EngineOptions& options) {
+    app.add_option("--device", options.deviceName, "Vulkan device to use (substring of its name); default lavapipe");
+    app.add_flag("--validation", options.validation, "Enable the Vulkan validation layer (also TEXGRAPH_VALIDATION=1)");
+    app.add_flag("--no-cache", options.noCache, "Bypass the on-disk shader and pipeline caches");
+    app.add_option("--cache-dir", options.cacheDir, "Cache directory (default $XDG_CACHE_HOME/texgraph)");
+}
+
+std::unique_ptr<Engine> createEngine(const EngineOptions& options) {
+    ContextOptions contextOptions{.deviceName = options.deviceName};
+    if (options.validation) contextOptions.validation = true;
+    Context context(contextOptions);
+    const std::filesystem::path cacheDir =
+        options.cacheDir.empty() ? defaultCacheDirectory() : std::filesystem::path(options.cacheDir);
+    ShaderCompiler shaders({.cacheDir = cacheDir, .useCache = !options.noCache});
+    auto engine = std::unique_ptr<Engine>(new Engine{std::move(context), std::move(shaders), nullptr});
+    // One pipeline cache file per device and driver: the driver would reject another's data anyway.
+    const auto& caps = engine->context.capabilities();
+    std::string tag = caps.deviceName + "-" + caps.driverInfo;
+    for (char& c : tag)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    engine->pipelineCache = std::make_unique<PipelineCache>(
+        engine->context, options.noCache ? std::filesystem::path() : cacheDir / ("pipelines-" + tag + ".bin"));
+    return engine;
+}
+
+int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body) {
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        std::cout << app.help();
+        return 0;
+    } catch (const CLI::ParseError& e) {
+        std::cerr << app.get_name() << ": " << e.what() << "\n\n" << app.help();
+        return 2;
+    }
+    try {
+        body();
+        return 0;
+    } catch (const std::exception& e) {
+        std::cerr << app.get_name() << ": error: " << e.what() << "\n";
+        return 1;
+    }
+}
+
+} // namespace texgraph::program

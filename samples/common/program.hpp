@@ -1,0 +1,39 @@
+// The command-line conventions of every texgraph program: --device, --validation, --no-cache, --cache-dir;
+// exit 0 on success, 2 on a usage error (with the usage text), 1 on any other error (with its message).
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "texgraph/context.hpp"
+#include "texgraph/error.hpp"
+#include "texgraph/pipeline.hpp"
+#include "texgraph/shader_compiler.hpp"
+
+namespace texgraph::program {
+
+struct EngineOptions {
+    std::string deviceName;
+    bool validation = false;
+    bool noCache = false;
+    std::string cacheDir;
+};
+
+void addEngineOptions(CLI::App& app, EngineOptions& options);
+
+// The engine objects a program needs, made from its options.
+struct Engine {
+    Context context;
+    ShaderCompiler shaders;
+    std::unique_ptr<PipelineCache> pipelineCache; // declared last: destroyed (and saved) first
+};
+std::unique_ptr<Engine> createEngine(const EngineOptions& options);
+
+// Parses argv with `app`, then runs `body`; maps the outcome to the exit codes above.
+int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body);
+
+} // namespace texgraph::program

@@ -1,0 +1,37 @@
+include(GoogleTest)
+find_package(GTest REQUIRED CONFIG)
+
+# Tests that need shared/ (real models and environment maps) skip with a message when it is absent.
+set(TEXGRAPH_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)
+
+add_library(texgraph_test_support STATIC
+  support/test_environment.cpp
+  support/image_compare.cpp
+  support/golden.cpp
+  support/quad_render.cpp
+  support/run_program.cpp)
+target_include_directories(texgraph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(texgraph_test_support PUBLIC texgraph::engine GTest::gtest PRIVATE PkgConfig::OIIO
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(texgraph_test_support PUBLIC
+  TEXGRAPH_SHARED_DIR="${TEXGRAPH_SHARED_DIR}"
+  TEXGRAPH_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  TEXGRAPH_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output"
+  TEXGRAPH_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders"
+  TEXGRAPH_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
+  VULKAN_HPP_NO_CONSTRUCTORS)
+
+# CPU-only tests: no Vulkan device needed.
+file(GLOB TEXGRAPH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(texgraph_unit_tests ${TEXGRAPH_UNIT_TESTS})
+target_link_libraries(texgraph_unit_tests PRIVATE texgraph_test_support GTest::gtest_main PkgConfig::OIIO
+                      nlohmann_json::nlohmann_json)
+gtest_discover_tests(texgraph_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+
+# Tests that render on the Vulkan device (lavapipe), with validation on.
+file(GLOB TEXGRAPH_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
+add_executable(texgraph_render_tests ${TEXGRAPH_RENDER_TESTS})
+target_link_libraries(texgraph_render_tests PRIVATE texgraph_test_support PkgConfig::OIIO)
+gtest_discover_tests(texgraph_render_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 300)
+
+add_subdirectory(install_consumer)

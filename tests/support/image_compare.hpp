@@ -1,0 +1,37 @@
+// Image comparison for tests, through OpenImageIO's ImageBufAlgo::compare, and the verdict of a tolerance.
+#pragma once
+
+#include <string>
+
+#include "texgraph/image.hpp"
+
+namespace texgraph::testing {
+
+struct ImageStats {
+    double mean = 0, rms = 0, psnr = 0, max = 0; // errors in value units (1.0 = full scale)
+    int maxX = 0, maxY = 0, maxChannel = 0;      // where the largest error is
+    double fractionAbove = 0;                    // fraction of pixels with a channel above the tolerance
+    bool sizeMismatch = false;
+    std::string describe() const;                // "mean 0.12/255 rms ... psnr ... max 3/255 at (x,y) c"
+};
+
+// A tolerance, in units of 1/255 of full scale. A case passes when no value differs by more than hardFail and
+// at most `fraction` of the pixels have a value differing by more than maxDiff.
+struct Tolerance {
+    double maxDiff = 0;
+    double fraction = 0;
+    double hardFail = 0;
+};
+
+ImageStats compareImages(const Image& actual, const Image& expected, const Tolerance& tolerance);
+
+struct Verdict {
+    bool pass = false;
+    std::string reason;
+};
+Verdict judge(const ImageStats& stats, const Tolerance& tolerance);
+
+// |actual - expected| per channel, scaled so the largest error is visible; alpha set to 1.
+Image differenceImage(const Image& actual, const Image& expected);
+
+} // namespace texgraph::testing

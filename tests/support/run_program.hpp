@@ -1,0 +1,20 @@
+// Runs one of the project's executables as a user would, with extra environment variables, and captures its
+// exit code and combined output.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace texgraph::testing {
+
+struct ProgramResult {
+    int exitCode = -1;
+    std::string output; // stdout and stderr together
+};
+
+// `program` is a file name in the build's bin/ folder; arguments are shell-quoted here.
+ProgramResult runProgram(const std::string& program, const std::vector<std::string>& arguments,
+                         const std::map<std::string, std::string>& environment = {});
+
+} // namespace texgraph::testing
