@@ -1,14 +1,16 @@
 #include "program.hpp"
 
-#include <iostream>
-
 #include "texgraph/error.hpp"
+
+#include <iostream>
 
 namespace texgraph::program {
 
 void addEngineOptions(CLI::App& app, EngineOptions& options) {
-    app.add_option("--device", options.deviceName, "Vulkan device to use (substring of its name); default lavapipe");
-    app.add_flag("--validation", options.validation, "Enable the Vulkan validation layer (also TEXGRAPH_VALIDATION=1)");
+    app.add_option("--device", options.deviceName,
+                   "Vulkan device to use (substring of its name); default lavapipe");
+    app.add_flag("--validation", options.validation,
+                 "Enable the Vulkan validation layer (also TEXGRAPH_VALIDATION=1)");
     app.add_flag("--no-cache", options.noCache, "Bypass the on-disk shader and pipeline caches");
     app.add_option("--cache-dir", options.cacheDir, "Cache directory (default $XDG_CACHE_HOME/texgraph)");
 }
@@ -27,7 +29,8 @@ std::unique_ptr<Engine> createEngine(const EngineOptions& options) {
     for (char& c : tag)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     engine->pipelineCache = std::make_unique<PipelineCache>(
-        engine->context, options.noCache ? std::filesystem::path() : cacheDir / ("pipelines-" + tag + ".bin"));
+        engine->context,
+        options.noCache ? std::filesystem::path() : cacheDir / ("pipelines-" + tag + ".bin"));
     return engine;
 }
 

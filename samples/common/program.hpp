@@ -2,17 +2,16 @@
 // exit 0 on success, 2 on a usage error (with the usage text), 1 on any other error (with its message).
 #pragma once
 
-#include <filesystem>
-#include <functional>
-#include <memory>
-#include <string>
-
-#include <CLI/CLI.hpp>
-
 #include "texgraph/context.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/pipeline.hpp"
 #include "texgraph/shader_compiler.hpp"
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
 
 namespace texgraph::program {
 

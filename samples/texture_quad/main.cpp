@@ -1,13 +1,13 @@
 // texgraph-texture: shows any image file on a quad with a chosen wrap mode and filter, the lecture's
 // "what happens outside the 0-1 range?" made visible: --uv-min -1 --uv-max 2 tiles it three times across.
-#include <iostream>
-
 #include "program.hpp"
 #include "texgraph/image_io.hpp"
 #include "texgraph/mesh.hpp"
 #include "texgraph/render_target.hpp"
 #include "texgraph/sampler_cache.hpp"
 #include "texgraph/textured_renderer.hpp"
+
+#include <iostream>
 
 int main(int argc, char** argv) {
     CLI::App app("Show an image on a quad with a wrap mode and a filter", "texgraph-texture");
@@ -17,14 +17,17 @@ int main(int argc, char** argv) {
     texgraph::program::EngineOptions engineOptions;
     app.add_option("image", input, "Image file (PNG, JPEG, HDR, EXR, TIFF, ...)")->required();
     app.add_option("--out", out, "Output image (.png or .exr)")->capture_default_str();
-    app.add_option("--wrap", wrap, "REPEAT, MIRRORED_REPEAT, CLAMP_TO_EDGE or CLAMP_TO_BORDER")->capture_default_str();
+    app.add_option("--wrap", wrap, "REPEAT, MIRRORED_REPEAT, CLAMP_TO_EDGE or CLAMP_TO_BORDER")
+        ->capture_default_str();
     app.add_option("--filter", filter, "NEAREST or LINEAR")->capture_default_str();
     app.add_option("--color-space", colorSpace, "srgb (colour) or linear (data)")
         ->capture_default_str()
         ->check(CLI::IsMember({"srgb", "linear"}));
     app.add_option("--uv-min", uvMin, "Texture coordinate at the top-left corner")->capture_default_str();
     app.add_option("--uv-max", uvMax, "Texture coordinate at the bottom-right corner")->capture_default_str();
-    app.add_option("--size", size, "Output size in pixels (square)")->capture_default_str()->check(CLI::Range(1u, 8192u));
+    app.add_option("--size", size, "Output size in pixels (square)")
+        ->capture_default_str()
+        ->check(CLI::Range(1u, 8192u));
     texgraph::program::addEngineOptions(app, engineOptions);
 
     return texgraph::program::run(app, argc, argv, [&] {
@@ -33,8 +36,8 @@ int main(int argc, char** argv) {
         if (!wrapMode) throw texgraph::Error("unknown wrap mode \"" + wrap + "\"");
         if (!filterMode) throw texgraph::Error("unknown filter \"" + filter + "\"");
         // Read the input before touching the device: a bad file fails fast and writes nothing.
-        const auto image = texgraph::readImage(
-            input, colorSpace == "srgb" ? texgraph::ColorSpace::Srgb : texgraph::ColorSpace::Linear);
+        const auto image = texgraph::readImage(input, colorSpace == "srgb" ? texgraph::ColorSpace::Srgb
+                                                                           : texgraph::ColorSpace::Linear);
         auto engine = texgraph::program::createEngine(engineOptions);
         const auto& context = engine->context;
         const auto texture = texgraph::Texture::create2D(context, image, {.name = input});
@@ -45,9 +48,14 @@ int main(int argc, char** argv) {
         texgraph::SamplerCache samplers(context);
         texgraph::TexturedRenderer renderer(context, engine->shaders, samplers, engine->pipelineCache.get());
         const texgraph::RenderTarget target(context, {.width = size, .height = size, .depth = false});
-        const texgraph::TexturedDraw draw{.mesh = &quad, .texture = &texture, .sampler = sampler, .lit = false};
-        const texgraph::TexturedScene scene{.camera = {.eye = {0, 0, 5}, .target = {0, 0, 0}, .up = {0, 1, 0},
-                                                       .nearPlane = 1, .farPlane = 10, .orthographicHalfHeight = 1}};
+        const texgraph::TexturedDraw draw{
+            .mesh = &quad, .texture = &texture, .sampler = sampler, .lit = false};
+        const texgraph::TexturedScene scene{.camera = {.eye = {0, 0, 5},
+                                                       .target = {0, 0, 0},
+                                                       .up = {0, 1, 0},
+                                                       .nearPlane = 1,
+                                                       .farPlane = 10,
+                                                       .orthographicHalfHeight = 1}};
         renderer.render(target, scene, std::span(&draw, 1));
         texgraph::writeImage(out, texgraph::readback(context, target));
         std::cout << "texgraph-texture: wrote " << out << "\n";

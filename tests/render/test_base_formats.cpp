@@ -1,12 +1,12 @@
 // Each OpenGL base format, uploaded and sampled on the GPU, yields the (Cs, As) of the fixed-function table:
-//   ALPHA (0,0,0,A) · LUMINANCE (L,L,L,1) · LUMINANCE_ALPHA (L,L,L,A) · INTENSITY (I,I,I,I) · RGB (R,G,B,1) · RGBA.
+//   ALPHA (0,0,0,A) · LUMINANCE (L,L,L,1) · LUMINANCE_ALPHA (L,L,L,A) · INTENSITY (I,I,I,I) · RGB (R,G,B,1) ·
+//   RGBA.
 // The expectations are written out here, not taken from the engine's table, so the two check each other.
-#include <array>
-
-#include <gtest/gtest.h>
-
 #include "gpu_test.hpp"
 #include "quad_render.hpp"
+
+#include <array>
+#include <gtest/gtest.h>
 
 namespace texgraph::testing {
 namespace {
@@ -16,7 +16,8 @@ Image sourceImage(ColorSpace colorSpace) {
     Image image(2, 2, 4, colorSpace, Precision::U8);
     for (int y = 0; y < 2; ++y)
         for (int x = 0; x < 2; ++x)
-            for (int c = 0; c < 4; ++c) image.at(x, y, c) = 0.2f * static_cast<float>(c + 1) + 0.05f * static_cast<float>(x + 2 * y);
+            for (int c = 0; c < 4; ++c)
+                image.at(x, y, c) = 0.2f * static_cast<float>(c + 1) + 0.05f * static_cast<float>(x + 2 * y);
     quantizeToPrecision(image);
     return image;
 }
@@ -24,12 +25,18 @@ Image sourceImage(ColorSpace colorSpace) {
 std::array<float, 4> expectedSample(BaseFormat format, const Image& image, int x, int y) {
     const float r = image.at(x, y, 0), g = image.at(x, y, 1), b = image.at(x, y, 2), a = image.at(x, y, 3);
     switch (format) {
-    case BaseFormat::Alpha: return {0, 0, 0, a};
-    case BaseFormat::Luminance: return {r, r, r, 1};
-    case BaseFormat::LuminanceAlpha: return {r, r, r, a};
-    case BaseFormat::Intensity: return {r, r, r, r};
-    case BaseFormat::Rgb: return {r, g, b, 1};
-    case BaseFormat::Rgba: return {r, g, b, a};
+    case BaseFormat::Alpha:
+        return {0, 0, 0, a};
+    case BaseFormat::Luminance:
+        return {r, r, r, 1};
+    case BaseFormat::LuminanceAlpha:
+        return {r, r, r, a};
+    case BaseFormat::Intensity:
+        return {r, r, r, r};
+    case BaseFormat::Rgb:
+        return {r, g, b, 1};
+    case BaseFormat::Rgba:
+        return {r, g, b, a};
     }
     return {};
 }
@@ -40,9 +47,11 @@ TEST_P(BaseFormats, ShaderSeesFixedFunctionValues) {
     const BaseFormat format = GetParam();
     const Image image = sourceImage(ColorSpace::Linear);
     const Texture texture = Texture::create2D(context(), image, {.baseFormat = format, .mipmaps = false});
-    // A float target keeps the sampled values unquantized; pixel (x, y) is texel (x, y) with nearest sampling.
-    const Image actual = renderTexturedQuad(context(), shaders(), texture, SamplerDesc::nearest(Wrap::ClampToEdge),
-                                            {.size = 2, .format = TargetFormat::Rgba32F});
+    // A float target keeps the sampled values unquantized; pixel (x, y) is texel (x, y) with nearest
+    // sampling.
+    const Image actual =
+        renderTexturedQuad(context(), shaders(), texture, SamplerDesc::nearest(Wrap::ClampToEdge),
+                           {.size = 2, .format = TargetFormat::Rgba32F});
     for (int y = 0; y < 2; ++y)
         for (int x = 0; x < 2; ++x) {
             const auto expected = expectedSample(format, image, x, y);
@@ -53,8 +62,9 @@ TEST_P(BaseFormats, ShaderSeesFixedFunctionValues) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllSix, BaseFormats,
-                         ::testing::Values(BaseFormat::Alpha, BaseFormat::Luminance, BaseFormat::LuminanceAlpha,
-                                           BaseFormat::Intensity, BaseFormat::Rgb, BaseFormat::Rgba),
+                         ::testing::Values(BaseFormat::Alpha, BaseFormat::Luminance,
+                                           BaseFormat::LuminanceAlpha, BaseFormat::Intensity, BaseFormat::Rgb,
+                                           BaseFormat::Rgba),
                          [](const auto& info) { return std::string(baseFormatInfo(info.param).name); });
 
 // sRGB colour textures are decoded by the sampler, but alpha never is, also when a narrow format had to be
@@ -63,12 +73,14 @@ TEST_F(GpuTest, SrgbLuminanceAlphaDecodesLuminanceButNotAlpha) {
     const Image image = sourceImage(ColorSpace::Srgb);
     const Texture texture =
         Texture::create2D(context(), image, {.baseFormat = BaseFormat::LuminanceAlpha, .mipmaps = false});
-    const Image actual = renderTexturedQuad(context(), shaders(), texture, SamplerDesc::nearest(Wrap::ClampToEdge),
-                                            {.size = 2, .format = TargetFormat::Rgba32F});
+    const Image actual =
+        renderTexturedQuad(context(), shaders(), texture, SamplerDesc::nearest(Wrap::ClampToEdge),
+                           {.size = 2, .format = TargetFormat::Rgba32F});
     for (int y = 0; y < 2; ++y)
         for (int x = 0; x < 2; ++x) {
             const float luminance = srgbToLinear(image.at(x, y, 0));
-            for (int c = 0; c < 3; ++c) EXPECT_NEAR(actual.at(x, y, c), luminance, 2e-3);
+            for (int c = 0; c < 3; ++c)
+                EXPECT_NEAR(actual.at(x, y, c), luminance, 2e-3);
             EXPECT_NEAR(actual.at(x, y, 3), image.at(x, y, 3), 1e-6);
         }
 }

@@ -1,11 +1,11 @@
 // The built-in demo scene against its golden (exact tier on the recorded driver), and the pipeline cache
 // surviving a restart.
-#include <gtest/gtest.h>
-
 #include "golden.hpp"
 #include "gpu_test.hpp"
 #include "texgraph/demo_scene.hpp"
 #include "texgraph/pipeline.hpp"
+
+#include <gtest/gtest.h>
 
 namespace texgraph::testing {
 namespace {

@@ -1,9 +1,9 @@
 // Mip chains on the GPU: a 2x2 texture minified to one pixel reads level 1, which must be the 2x2 average,
 // computed in linear light for sRGB textures (black and white average to 50 % linear, 188/255 encoded).
-#include <gtest/gtest.h>
-
 #include "gpu_test.hpp"
 #include "quad_render.hpp"
+
+#include <gtest/gtest.h>
 
 namespace texgraph::testing {
 namespace {
@@ -25,7 +25,8 @@ Image sampleLevelOne(const Context& context, ShaderCompiler& shaders, const Imag
     EXPECT_EQ(texture.mipLevels(), 2u);
     SamplerDesc sampler = SamplerDesc::nearest(Wrap::Repeat);
     sampler.mipMode = MipMode::Nearest;
-    return renderTexturedQuad(context, shaders, texture, sampler, {.size = 1, .format = TargetFormat::Rgba32F});
+    return renderTexturedQuad(context, shaders, texture, sampler,
+                              {.size = 1, .format = TargetFormat::Rgba32F});
 }
 
 TEST_F(GpuTest, LinearMipIsTheAverage) {
@@ -42,9 +43,11 @@ TEST_F(GpuTest, SrgbMipIsAveragedInLinearLight) {
 }
 
 TEST_F(GpuTest, TextureWithoutMipsOnRequest) {
-    const Texture texture = Texture::create2D(context(), blackAndWhite(ColorSpace::Linear), {.mipmaps = false});
+    const Texture texture =
+        Texture::create2D(context(), blackAndWhite(ColorSpace::Linear), {.mipmaps = false});
     EXPECT_EQ(texture.mipLevels(), 1u);
-    const Texture full = Texture::create2D(context(), Image(640, 480, 4, ColorSpace::Srgb, Precision::U8), {});
+    const Texture full =
+        Texture::create2D(context(), Image(640, 480, 4, ColorSpace::Srgb, Precision::U8), {});
     EXPECT_EQ(full.mipLevels(), 10u);
 }
 

@@ -1,11 +1,10 @@
 // The programs as a user meets them: exit codes, error messages that name the file, no partial output.
+#include "run_program.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-
 #include <gtest/gtest.h>
-
-#include "run_program.hpp"
 
 namespace texgraph::testing {
 namespace {
@@ -49,9 +48,11 @@ TEST_F(Programs, CorruptImageNamesTheFileAndTheReason) {
 }
 
 TEST_F(Programs, UnknownDeviceIsAClearError) {
-    const auto result = runProgram("texgraph-demo", {"--device", "no-such-gpu", "--out", (dir_ / "x.png").string()});
+    const auto result =
+        runProgram("texgraph-demo", {"--device", "no-such-gpu", "--out", (dir_ / "x.png").string()});
     EXPECT_EQ(result.exitCode, 1) << result.output;
-    EXPECT_NE(result.output.find("no Vulkan device matches \"no-such-gpu\""), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("no Vulkan device matches \"no-such-gpu\""), std::string::npos)
+        << result.output;
     EXPECT_NE(result.output.find("llvmpipe"), std::string::npos) << "the message lists what is available";
 }
 
@@ -60,7 +61,7 @@ TEST_F(Programs, NoDeviceAtAllIsAClearError) {
                                    {{"VK_DRIVER_FILES", (dir_ / "no-such-icd.json").string()},
                                     {"VK_ICD_FILENAMES", (dir_ / "no-such-icd.json").string()}});
     EXPECT_EQ(result.exitCode, 1) << result.output;
-    EXPECT_NE(result.output.find("Vulkan"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("no Vulkan driver found"), std::string::npos) << result.output;
     EXPECT_FALSE(std::filesystem::exists(dir_ / "x.png"));
 }
 
@@ -76,13 +77,16 @@ TEST_F(Programs, GlslErrorNamesFileAndLine) {
     ASSERT_NE(at, std::string::npos);
     text.replace(at, 7, "textur"); // an undeclared function
     std::ofstream(fragment) << text;
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+    const int line =
+        1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
 
     const auto result = runProgram("texgraph-demo", {"--no-cache", "--out", (dir_ / "x.png").string()},
                                    {{"TEXGRAPH_SHADER_DIR", shaderDir.string()}});
     EXPECT_EQ(result.exitCode, 1) << result.output;
-    EXPECT_NE(result.output.find("textured.frag:" + std::to_string(line)), std::string::npos) << result.output;
-    EXPECT_NE(result.output.find("TEXGRAPH_LIT"), std::string::npos) << "the variant's defines: " << result.output;
+    EXPECT_NE(result.output.find("textured.frag:" + std::to_string(line)), std::string::npos)
+        << result.output;
+    EXPECT_NE(result.output.find("TEXGRAPH_LIT"), std::string::npos)
+        << "the variant's defines: " << result.output;
     EXPECT_FALSE(std::filesystem::exists(dir_ / "x.png"));
 }
 
@@ -90,7 +94,8 @@ TEST_F(Programs, DemoIsDeterministicAcrossThreadCounts) {
     std::vector<std::string> bytes;
     for (const char* threads : {"1", "2"}) {
         const auto out = dir_ / (std::string("demo-") + threads + ".png");
-        const auto result = runProgram("texgraph-demo", {"--out", out.string()}, {{"LP_NUM_THREADS", threads}});
+        const auto result =
+            runProgram("texgraph-demo", {"--out", out.string()}, {{"LP_NUM_THREADS", threads}});
         ASSERT_EQ(result.exitCode, 0) << result.output;
         std::ifstream in(out, std::ios::binary);
         bytes.emplace_back((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

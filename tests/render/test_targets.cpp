@@ -1,21 +1,21 @@
 // Offscreen targets: every colour format clears and reads back the value it should hold; 4x MSAA resolves;
 // cube targets render and read back each face separately.
-#include <gtest/gtest.h>
-
 #include "gpu_test.hpp"
 #include "quad_render.hpp"
-#include <glm/gtc/matrix_transform.hpp>
-
 #include "texgraph/error.hpp"
 #include "texgraph/mesh.hpp"
 #include "texgraph/procedural.hpp"
 #include "texgraph/sampler_cache.hpp"
 #include "texgraph/textured_renderer.hpp"
 
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
 namespace texgraph::testing {
 namespace {
 
-void clearTarget(const Context& context, const RenderTarget& target, std::uint32_t layer, std::array<float, 4> color) {
+void clearTarget(const Context& context, const RenderTarget& target, std::uint32_t layer,
+                 std::array<float, 4> color) {
     context.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
         target.beginRendering(cmd, layer, color);
         target.endRendering(cmd, layer);
@@ -41,7 +41,8 @@ class TargetFormats : public GpuTest, public ::testing::WithParamInterface<Forma
 TEST_P(TargetFormats, ClearReadsBackExactly) {
     const auto param = GetParam();
     for (std::uint32_t samples : {1u, 4u}) {
-        const RenderTarget target(context(), {.width = 8, .height = 4, .format = param.format, .samples = samples});
+        const RenderTarget target(context(),
+                                  {.width = 8, .height = 4, .format = param.format, .samples = samples});
         clearTarget(context(), target, 0, {0.25f, 0.5f, 1.0f, 0.75f});
         const Image image = readback(context(), target);
         EXPECT_EQ(image.width, 8);
@@ -60,11 +61,14 @@ TEST_P(TargetFormats, ClearReadsBackExactly) {
 
 INSTANTIATE_TEST_SUITE_P(
     AllFormats, TargetFormats,
-    ::testing::Values(FormatCase{TargetFormat::Rgba8Unorm, Precision::U8, ColorSpace::Linear, 64.0f / 255, 191.0f / 255, 1e-6f},
-                      // SRGB stores the encoded value: linearToSrgb(0.25) = 0.537 -> 137/255.
-                      FormatCase{TargetFormat::Rgba8Srgb, Precision::U8, ColorSpace::Srgb, 137.0f / 255, 191.0f / 255, 1e-6f},
-                      FormatCase{TargetFormat::Rgba16F, Precision::F16, ColorSpace::Linear, 0.25f, 0.75f, 0.0f},
-                      FormatCase{TargetFormat::Rgba32F, Precision::F32, ColorSpace::Linear, 0.25f, 0.75f, 0.0f}),
+    ::testing::Values(
+        FormatCase{TargetFormat::Rgba8Unorm, Precision::U8, ColorSpace::Linear, 64.0f / 255, 191.0f / 255,
+                   1e-6f},
+        // SRGB stores the encoded value: linearToSrgb(0.25) = 0.537 -> 137/255.
+        FormatCase{TargetFormat::Rgba8Srgb, Precision::U8, ColorSpace::Srgb, 137.0f / 255, 191.0f / 255,
+                   1e-6f},
+        FormatCase{TargetFormat::Rgba16F, Precision::F16, ColorSpace::Linear, 0.25f, 0.75f, 0.0f},
+        FormatCase{TargetFormat::Rgba32F, Precision::F32, ColorSpace::Linear, 0.25f, 0.75f, 0.0f}),
     formatCaseName);
 
 // A white quad edge-on over black: with 4 samples, pixels the edge crosses resolve to fractions of white.
@@ -75,32 +79,46 @@ TEST_F(GpuTest, MsaaResolvesPartialCoverage) {
     SamplerCache samplers(context());
     TexturedRenderer renderer(context(), shaders(), samplers);
     for (std::uint32_t samples : {1u, 4u}) {
-        const RenderTarget target(context(), {.width = 32, .height = 32, .format = TargetFormat::Rgba8Unorm,
-                                              .depth = false, .samples = samples});
+        const RenderTarget target(context(), {.width = 32,
+                                              .height = 32,
+                                              .format = TargetFormat::Rgba8Unorm,
+                                              .depth = false,
+                                              .samples = samples});
         // Rotated 30 degrees so its edges cross pixels at many offsets.
-        const TexturedDraw draw{.mesh = &plane, .texture = &texture, .sampler = SamplerDesc::nearest(),
-                                .model = glm::scale(glm::rotate(glm::mat4(1.0f), 0.5236f, {0, 0, 1}), {0.6f, 0.6f, 1}),
-                                .lit = false};
-        const TexturedScene scene{.camera = {.eye = {0, 0, 5}, .target = {0, 0, 0}, .up = {0, 1, 0},
-                                             .nearPlane = 1, .farPlane = 10, .orthographicHalfHeight = 1}};
+        const TexturedDraw draw{
+            .mesh = &plane,
+            .texture = &texture,
+            .sampler = SamplerDesc::nearest(),
+            .model = glm::scale(glm::rotate(glm::mat4(1.0f), 0.5236f, {0, 0, 1}), {0.6f, 0.6f, 1}),
+            .lit = false};
+        const TexturedScene scene{.camera = {.eye = {0, 0, 5},
+                                             .target = {0, 0, 0},
+                                             .up = {0, 1, 0},
+                                             .nearPlane = 1,
+                                             .farPlane = 10,
+                                             .orthographicHalfHeight = 1}};
         renderer.render(target, scene, std::span(&draw, 1));
         const Image image = readback(context(), target);
         int partial = 0, full = 0;
         for (int y = 0; y < 32; ++y)
             for (int x = 0; x < 32; ++x) {
                 const float v = image.at(x, y, 0);
-                if (v > 0.99f) ++full;
-                else if (v > 0.01f) ++partial;
+                if (v > 0.99f)
+                    ++full;
+                else if (v > 0.01f)
+                    ++partial;
             }
         EXPECT_GT(full, 100) << samples << " samples";
-        if (samples == 1) EXPECT_EQ(partial, 0) << "without MSAA every pixel is in or out";
-        else EXPECT_GT(partial, 20) << "4x MSAA leaves fractional coverage along the edges";
+        if (samples == 1)
+            EXPECT_EQ(partial, 0) << "without MSAA every pixel is in or out";
+        else
+            EXPECT_GT(partial, 20) << "4x MSAA leaves fractional coverage along the edges";
     }
 }
 
 TEST_F(GpuTest, CubeTargetRendersEachFaceSeparately) {
-    const RenderTarget cube(context(), {.width = 16, .height = 16, .format = TargetFormat::Rgba16F, .depth = true,
-                                        .cube = true});
+    const RenderTarget cube(
+        context(), {.width = 16, .height = 16, .format = TargetFormat::Rgba16F, .depth = true, .cube = true});
     EXPECT_EQ(cube.layerCount(), 6u);
     for (std::uint32_t face = 0; face < 6; ++face)
         clearTarget(context(), cube, face, {0.1f * static_cast<float>(face + 1), 0.0f, 1.0f, 1.0f});

@@ -1,14 +1,13 @@
 // Textures and samplers: oversize images, sampler caching and limits, cube maps, GPU timestamps.
-#include <iostream>
-
-#include <gtest/gtest.h>
-
 #include "gpu_test.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/gpu_timer.hpp"
 #include "texgraph/procedural.hpp"
 #include "texgraph/sampler_cache.hpp"
 #include "texgraph/texture.hpp"
+
+#include <gtest/gtest.h>
+#include <iostream>
 
 namespace texgraph::testing {
 namespace {
@@ -71,7 +70,8 @@ TEST_F(GpuTest, SamplerLimitsAreErrors) {
 
 TEST_F(GpuTest, CubeMapFromSixFaces) {
     std::array<Image, 6> faces;
-    for (int i = 0; i < 6; ++i) faces[static_cast<std::size_t>(i)] = makeChecker(32, 4, {1, 0, 0, 1}, {0, 0, 1, 1});
+    for (int i = 0; i < 6; ++i)
+        faces[static_cast<std::size_t>(i)] = makeChecker(32, 4, {1, 0, 0, 1}, {0, 0, 1, 1});
     const Texture cube = Texture::createCube(context(), faces, {});
     EXPECT_TRUE(cube.isCube());
     EXPECT_EQ(cube.mipLevels(), 6u);

@@ -1,9 +1,9 @@
 // The validation counter: deliberate misuse is counted, a leaked object is reported when the device is
 // destroyed, and a whole demo render followed by teardown reports nothing.
-#include <gtest/gtest.h>
-
 #include "gpu_test.hpp"
 #include "texgraph/demo_scene.hpp"
+
+#include <gtest/gtest.h>
 
 namespace texgraph::testing {
 namespace {
@@ -25,7 +25,8 @@ TEST_F(GpuTest, DeliberateMisuseIsCounted) {
     EXPECT_GE(after.errors, before.errors + 1);
     const auto messages = context().validation()->messagesSince(before);
     ASSERT_FALSE(messages.empty());
-    EXPECT_NE(messages.front().find("VUID-VkBufferCreateInfo-size-00912"), std::string::npos) << messages.front();
+    EXPECT_NE(messages.front().find("VUID-VkBufferCreateInfo-size-00912"), std::string::npos)
+        << messages.front();
 }
 
 TEST_F(GpuTest, LeakedObjectIsReportedWhenTheDeviceIsDestroyed) {
@@ -35,8 +36,9 @@ TEST_F(GpuTest, LeakedObjectIsReportedWhenTheDeviceIsDestroyed) {
                                   .usage = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
                                   .sharingMode = VK_SHARING_MODE_EXCLUSIVE};
     VkBuffer leaked = VK_NULL_HANDLE;
-    ASSERT_EQ(context().device().getDispatcher()->vkCreateBuffer(*context().device(), &info, nullptr, &leaked),
-              VK_SUCCESS);
+    ASSERT_EQ(
+        context().device().getDispatcher()->vkCreateBuffer(*context().device(), &info, nullptr, &leaked),
+        VK_SUCCESS);
     const auto before = context().validation()->snapshot();
     context().destroyDevice(); // the buffer was never destroyed
     EXPECT_GE(context().validation()->snapshot().errors, before.errors + 1);

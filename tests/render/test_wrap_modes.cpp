@@ -1,11 +1,11 @@
 // Every wrap mode, sampled by the GPU at texture coordinates far outside [0,1], against the double-precision
 // CPU reference (texgraph/reference_sampling.hpp).
-#include <gtest/gtest.h>
-
 #include "golden.hpp"
 #include "gpu_test.hpp"
 #include "quad_render.hpp"
 #include "texgraph/reference_sampling.hpp"
+
+#include <gtest/gtest.h>
 
 namespace texgraph::testing {
 namespace {
@@ -24,12 +24,14 @@ Image distinctTexels() {
 }
 
 Image referenceQuad(const Image& image, const SamplerDesc& sampler, const QuadRender& quad) {
-    Image expected(static_cast<int>(quad.size), static_cast<int>(quad.size), 4, ColorSpace::Linear, Precision::U8);
+    Image expected(static_cast<int>(quad.size), static_cast<int>(quad.size), 4, ColorSpace::Linear,
+                   Precision::U8);
     for (int y = 0; y < expected.height; ++y)
         for (int x = 0; x < expected.width; ++x) {
             const auto uv = quadPixelUv(quad, x, y);
             const auto value = sampleReference(image, sampler, uv.x, uv.y);
-            for (int c = 0; c < 4; ++c) expected.at(x, y, c) = static_cast<float>(value[static_cast<std::size_t>(c)]);
+            for (int c = 0; c < 4; ++c)
+                expected.at(x, y, c) = static_cast<float>(value[static_cast<std::size_t>(c)]);
         }
     quantizeToPrecision(expected);
     return expected;
@@ -45,28 +47,38 @@ class WrapModes : public GpuTest, public ::testing::WithParamInterface<WrapCase>
 TEST_P(WrapModes, MatchReferenceOutsideUnitSquare) {
     const auto [wrap, filter] = GetParam();
     const Image image = distinctTexels();
-    const Texture texture = Texture::create2D(context(), image, {.mipmaps = false, .name = "distinct texels"});
-    SamplerDesc sampler{.magFilter = filter, .minFilter = filter, .mipMode = MipMode::None,
-                        .wrapU = wrap, .wrapV = wrap, .wrapW = wrap,
+    const Texture texture =
+        Texture::create2D(context(), image, {.mipmaps = false, .name = "distinct texels"});
+    SamplerDesc sampler{.magFilter = filter,
+                        .minFilter = filter,
+                        .mipMode = MipMode::None,
+                        .wrapU = wrap,
+                        .wrapV = wrap,
+                        .wrapW = wrap,
                         .borderColor = {0.2f, 0.4f, 0.6f, 0.8f}}; // not one of Vulkan's built-in borders
     // uv in [-2, 3]: five periods, pixel centres never on a texel edge (8 pixels per texel).
     const QuadRender quad{.uvMin = {-2.0f, -2.0f}, .uvMax = {3.0f, 3.0f}, .size = 160};
     const Image actual = renderTexturedQuad(context(), shaders(), texture, sampler, quad);
     const Image expected = referenceQuad(image, sampler, quad);
-    const std::string name = std::string("wrap-") + std::string(wrapName(wrap)) + "-" + std::string(filterName(filter));
-    // Nearest is exact. Bilinear: lavapipe's 8-bit weights stay within 2/255 of the exact result; 4/255 is the
-    // conformance suite's threshold for linear RGBA8 and keeps the test driver-independent.
+    const std::string name =
+        std::string("wrap-") + std::string(wrapName(wrap)) + "-" + std::string(filterName(filter));
+    // Nearest is exact. Bilinear: lavapipe's 8-bit weights stay within 2/255 of the exact result; 4/255 is
+    // the conformance suite's threshold for linear RGBA8 and keeps the test driver-independent.
     expectWithinBounds(name, actual, expected, filter == Filter::Nearest ? 0.0 : 4.0);
 
-    // Spot check worked out by hand, independent of the reference code: pixel 57 has u = -2 + 57.5/32 = -0.203,
-    // texel index floor(-0.8125) = -1, which REPEAT maps to 3, MIRRORED_REPEAT and CLAMP_TO_EDGE to 0, and
-    // CLAMP_TO_BORDER to the border colour.
+    // Spot check worked out by hand, independent of the reference code: pixel 57 has u = -2 + 57.5/32 =
+    // -0.203, texel index floor(-0.8125) = -1, which REPEAT maps to 3, MIRRORED_REPEAT and CLAMP_TO_EDGE to
+    // 0, and CLAMP_TO_BORDER to the border colour.
     if (filter == Filter::Nearest) {
         const float red = actual.at(57, 20, 0), alpha = actual.at(57, 20, 3);
         switch (wrap) {
-        case Wrap::Repeat: EXPECT_NEAR(red, image.at(3, 0, 0), 0.5f / 255); break;
+        case Wrap::Repeat:
+            EXPECT_NEAR(red, image.at(3, 0, 0), 0.5f / 255);
+            break;
         case Wrap::MirroredRepeat:
-        case Wrap::ClampToEdge: EXPECT_NEAR(red, image.at(0, 0, 0), 0.5f / 255); break;
+        case Wrap::ClampToEdge:
+            EXPECT_NEAR(red, image.at(0, 0, 0), 0.5f / 255);
+            break;
         case Wrap::ClampToBorder:
             EXPECT_NEAR(red, 0.2f, 0.5f / 255);
             EXPECT_NEAR(alpha, 0.8f, 0.5f / 255);

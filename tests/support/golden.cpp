@@ -1,15 +1,14 @@
 #include "golden.hpp"
 
-#include <cstdlib>
-#include <fstream>
-#include <iostream>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
-
 #include "texgraph/atomic_file.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/image_io.hpp"
+
+#include <cstdlib>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <iostream>
+#include <nlohmann/json.hpp>
 
 namespace texgraph::testing {
 namespace {
@@ -25,17 +24,20 @@ nlohmann::json readJson(const std::filesystem::path& file) {
 }
 
 Tolerance toleranceFrom(const nlohmann::json& j) {
-    return {.maxDiff = j.value("max_diff", 0.0), .fraction = j.value("fraction", 0.0), .hardFail = j.value("hard_fail", 0.0)};
+    return {.maxDiff = j.value("max_diff", 0.0),
+            .fraction = j.value("fraction", 0.0),
+            .hardFail = j.value("hard_fail", 0.0)};
 }
 
 // Float images are kept as EXR so that no precision is lost; 8- and 16-bit ones as PNG.
-std::filesystem::path goldenFile(const std::filesystem::path& dir, const std::string& name, const Image& image) {
+std::filesystem::path goldenFile(const std::filesystem::path& dir, const std::string& name,
+                                 const Image& image) {
     const bool isFloat = image.precision == Precision::F16 || image.precision == Precision::F32;
     return dir / (name + (isFloat ? ".exr" : ".png"));
 }
 
-std::string writeFailureImages(const std::filesystem::path& outputDir, const std::string& name, const Image& actual,
-                               const Image* expected) {
+std::string writeFailureImages(const std::filesystem::path& outputDir, const std::string& name,
+                               const Image& actual, const Image* expected) {
     const auto base = outputDir / name;
     const auto extension = goldenFile(outputDir, name, actual).extension().string();
     std::string paths = "\n  actual:     " + (base.string() + "-actual" + extension);
@@ -62,7 +64,8 @@ GoldenStore::GoldenStore(std::filesystem::path goldenDir, std::filesystem::path 
 GoldenCase GoldenStore::caseFor(const std::string& name) const {
     const auto all = readJson(goldenDir_ / "tolerances.json");
     if (!all.contains(name))
-        throw Error((goldenDir_ / "tolerances.json").string() + ": no entry for golden case \"" + name + "\"");
+        throw Error((goldenDir_ / "tolerances.json").string() + ": no entry for golden case \"" + name +
+                    "\"");
     const auto& entry = all.at(name);
     GoldenCase result;
     result.exact = entry.value("tier", "tolerant") == "exact";
@@ -71,13 +74,16 @@ GoldenCase GoldenStore::caseFor(const std::string& name) const {
     return result;
 }
 
-std::string GoldenStore::recordedDriver() const { return readJson(goldenDir_ / "ENVIRONMENT.json").value("driver", ""); }
+std::string GoldenStore::recordedDriver() const {
+    return readJson(goldenDir_ / "ENVIRONMENT.json").value("driver", "");
+}
 
 std::string GoldenStore::recordedGallivmPerf() const {
     return readJson(goldenDir_ / "ENVIRONMENT.json").value("GALLIVM_PERF", "");
 }
 
-GoldenOutcome GoldenStore::check(const std::string& name, const Image& actual, const std::string& driver) const {
+GoldenOutcome GoldenStore::check(const std::string& name, const Image& actual,
+                                 const std::string& driver) const {
     const GoldenCase goldenCase = caseFor(name);
     const auto file = goldenFile(goldenDir_, name, actual);
     GoldenOutcome outcome;
@@ -93,9 +99,11 @@ GoldenOutcome GoldenStore::check(const std::string& name, const Image& actual, c
         return outcome;
     }
     if (!std::filesystem::exists(file)) {
-        outcome.verdict = {false, "no golden " + file.string() + "; create it on purpose with ./texgraph test "
-                                  "--update-golden and look at it"};
-        outcome.report = name + ": " + outcome.verdict.reason + writeFailureImages(outputDir_, name, actual, nullptr);
+        outcome.verdict = {false, "no golden " + file.string() +
+                                      "; create it on purpose with ./texgraph test "
+                                      "--update-golden and look at it"};
+        outcome.report =
+            name + ": " + outcome.verdict.reason + writeFailureImages(outputDir_, name, actual, nullptr);
         return outcome;
     }
     const Image expected = readImage(file, actual.colorSpace);
@@ -103,15 +111,17 @@ GoldenOutcome GoldenStore::check(const std::string& name, const Image& actual, c
     Tolerance tolerance = goldenCase.tolerance;
     if (goldenCase.exact) {
         const bool sameDriver = driver == recordedDriver();
-        tier = sameDriver ? "exact" : "exact tier on another driver (" + driver + " vs recorded " +
-                                          recordedDriver() + "), so its other_driver tolerance";
+        tier = sameDriver ? "exact"
+                          : "exact tier on another driver (" + driver + " vs recorded " + recordedDriver() +
+                                "), so its other_driver tolerance";
         tolerance = sameDriver ? Tolerance{} : goldenCase.otherDriver;
     }
     outcome.stats = compareImages(actual, expected, tolerance);
     outcome.verdict = judge(outcome.stats, tolerance);
     outcome.report = name + " [" + tier + "]: " + outcome.stats.describe();
     if (!outcome.verdict.pass)
-        outcome.report += "\n  FAILED: " + outcome.verdict.reason + writeFailureImages(outputDir_, name, actual, &expected);
+        outcome.report +=
+            "\n  FAILED: " + outcome.verdict.reason + writeFailureImages(outputDir_, name, actual, &expected);
     return outcome;
 }
 
@@ -126,9 +136,11 @@ void expectWithinBounds(const std::string& name, const Image& actual, const Imag
     const Tolerance tolerance{.maxDiff = bound, .fraction = 0.0, .hardFail = bound};
     const auto stats = compareImages(actual, reference, tolerance);
     const auto verdict = judge(stats, tolerance);
-    std::string report = name + " [bounds " + std::to_string(bound) + "/255 vs CPU reference]: " + stats.describe();
+    std::string report =
+        name + " [bounds " + std::to_string(bound) + "/255 vs CPU reference]: " + stats.describe();
     if (!verdict.pass)
-        report += "\n  FAILED: " + verdict.reason + writeFailureImages(TEXGRAPH_TEST_OUTPUT_DIR, name, actual, &reference);
+        report += "\n  FAILED: " + verdict.reason +
+                  writeFailureImages(TEXGRAPH_TEST_OUTPUT_DIR, name, actual, &reference);
     std::cout << report << std::endl;
     EXPECT_TRUE(verdict.pass) << report;
 }

@@ -7,11 +7,11 @@
 // comparison failed.
 #pragma once
 
-#include <filesystem>
-#include <string>
-
 #include "image_compare.hpp"
 #include "texgraph/image.hpp"
+
+#include <filesystem>
+#include <string>
 
 namespace texgraph::testing {
 
@@ -49,8 +49,8 @@ bool updatingGoldens();
 // GoogleTest front end: compares with the repository's goldens and reports through EXPECT.
 void expectMatchesGolden(const std::string& name, const Image& actual, const std::string& driver);
 
-// Bounds tier: every value of `actual` within `bound` (in 1/255 units) of `reference`; prints the statistics and
-// writes actual/expected/difference images on failure.
+// Bounds tier: every value of `actual` within `bound` (in 1/255 units) of `reference`; prints the statistics
+// and writes actual/expected/difference images on failure.
 void expectWithinBounds(const std::string& name, const Image& actual, const Image& reference, double bound);
 
 } // namespace texgraph::testing

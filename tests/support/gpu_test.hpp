@@ -3,12 +3,11 @@
 // the leaked-object reports that destroying the device produces.
 #pragma once
 
-#include <memory>
-
-#include <gtest/gtest.h>
-
 #include "texgraph/context.hpp"
 #include "texgraph/shader_compiler.hpp"
+
+#include <gtest/gtest.h>
+#include <memory>
 
 namespace texgraph::testing {
 

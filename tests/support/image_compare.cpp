@@ -1,11 +1,10 @@
 #include "image_compare.hpp"
 
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 
 namespace texgraph::testing {
 namespace {
@@ -23,15 +22,16 @@ std::string ImageStats::describe() const {
     if (sizeMismatch) return "image sizes differ";
     std::ostringstream text;
     text.precision(4);
-    text << "mean " << mean * 255 << "/255, rms " << rms * 255 << "/255, PSNR " << psnr << " dB, max " << max * 255
-         << "/255 at (" << maxX << "," << maxY << ") channel " << maxChannel << ", " << fractionAbove * 100
-         << "% of pixels above tolerance";
+    text << "mean " << mean * 255 << "/255, rms " << rms * 255 << "/255, PSNR " << psnr << " dB, max "
+         << max * 255 << "/255 at (" << maxX << "," << maxY << ") channel " << maxChannel << ", "
+         << fractionAbove * 100 << "% of pixels above tolerance";
     return text.str();
 }
 
 ImageStats compareImages(const Image& actual, const Image& expected, const Tolerance& tolerance) {
     ImageStats stats;
-    if (actual.width != expected.width || actual.height != expected.height || actual.channels != expected.channels) {
+    if (actual.width != expected.width || actual.height != expected.height ||
+        actual.channels != expected.channels) {
         stats.sizeMismatch = true;
         return stats;
     }
@@ -48,15 +48,16 @@ ImageStats compareImages(const Image& actual, const Image& expected, const Toler
     stats.maxX = result.maxx;
     stats.maxY = result.maxy;
     stats.maxChannel = result.maxc;
-    stats.fractionAbove = static_cast<double>(result.nwarn) / (static_cast<double>(actual.width) * actual.height);
+    stats.fractionAbove =
+        static_cast<double>(result.nwarn) / (static_cast<double>(actual.width) * actual.height);
     return stats;
 }
 
 Verdict judge(const ImageStats& stats, const Tolerance& tolerance) {
     if (stats.sizeMismatch) return {false, "the images differ in size or channel count"};
     if (stats.max * 255.0 > tolerance.hardFail + 1e-4)
-        return {false, "max error " + std::to_string(stats.max * 255.0) + "/255 exceeds the hard-fail bound " +
-                           std::to_string(tolerance.hardFail) + "/255"};
+        return {false, "max error " + std::to_string(stats.max * 255.0) +
+                           "/255 exceeds the hard-fail bound " + std::to_string(tolerance.hardFail) + "/255"};
     if (stats.fractionAbove > tolerance.fraction)
         return {false, std::to_string(stats.fractionAbove * 100) + "% of pixels exceed " +
                            std::to_string(tolerance.maxDiff) + "/255, more than the allowed " +

@@ -1,9 +1,9 @@
 // Image comparison for tests, through OpenImageIO's ImageBufAlgo::compare, and the verdict of a tolerance.
 #pragma once
 
-#include <string>
-
 #include "texgraph/image.hpp"
+
+#include <string>
 
 namespace texgraph::testing {
 
@@ -12,7 +12,7 @@ struct ImageStats {
     int maxX = 0, maxY = 0, maxChannel = 0;      // where the largest error is
     double fractionAbove = 0;                    // fraction of pixels with a channel above the tolerance
     bool sizeMismatch = false;
-    std::string describe() const;                // "mean 0.12/255 rms ... psnr ... max 3/255 at (x,y) c"
+    std::string describe() const; // "mean 0.12/255 rms ... psnr ... max 3/255 at (x,y) c"
 };
 
 // A tolerance, in units of 1/255 of full scale. A case passes when no value differs by more than hardFail and

@@ -11,7 +11,8 @@ Image renderTexturedQuad(const Context& context, ShaderCompiler& shaders, const 
     const GpuMesh plane(context, makePlane(1.0f, quad.uvMin, quad.uvMax));
     SamplerCache samplers(context);
     TexturedRenderer renderer(context, shaders, samplers);
-    const RenderTarget target(context, {.width = quad.size, .height = quad.size, .format = quad.format, .depth = false});
+    const RenderTarget target(
+        context, {.width = quad.size, .height = quad.size, .format = quad.format, .depth = false});
     const TexturedDraw draw{.mesh = &plane, .texture = &texture, .sampler = sampler, .lit = false};
     const TexturedScene scene{.camera = {.eye = {0.0f, 0.0f, 5.0f},
                                          .target = {0.0f, 0.0f, 0.0f},

@@ -3,14 +3,14 @@
 // use it to compare GPU sampling with the CPU reference at known coordinates.
 #pragma once
 
-#include <glm/glm.hpp>
-
 #include "texgraph/context.hpp"
 #include "texgraph/image.hpp"
 #include "texgraph/render_target.hpp"
 #include "texgraph/sampler_desc.hpp"
 #include "texgraph/shader_compiler.hpp"
 #include "texgraph/texture.hpp"
+
+#include <glm/glm.hpp>
 
 namespace texgraph::testing {
 

@@ -3,7 +3,6 @@
 #include <array>
 #include <cstdio>
 #include <stdexcept>
-
 #include <sys/wait.h>
 
 namespace texgraph::testing {
@@ -12,8 +11,10 @@ namespace {
 std::string shellQuote(const std::string& text) {
     std::string quoted = "'";
     for (char c : text) {
-        if (c == '\'') quoted += "'\\''";
-        else quoted += c;
+        if (c == '\'')
+            quoted += "'\\''";
+        else
+            quoted += c;
     }
     return quoted + "'";
 }
@@ -23,15 +24,18 @@ std::string shellQuote(const std::string& text) {
 ProgramResult runProgram(const std::string& program, const std::vector<std::string>& arguments,
                          const std::map<std::string, std::string>& environment) {
     std::string command = "env";
-    for (const auto& [name, value] : environment) command += " " + name + "=" + shellQuote(value);
+    for (const auto& [name, value] : environment)
+        command += " " + name + "=" + shellQuote(value);
     command += " " + shellQuote(std::string(TEXGRAPH_BIN_DIR) + "/" + program);
-    for (const auto& argument : arguments) command += " " + shellQuote(argument);
+    for (const auto& argument : arguments)
+        command += " " + shellQuote(argument);
     command += " 2>&1 </dev/null";
     FILE* pipe = popen(command.c_str(), "r");
     if (!pipe) throw std::runtime_error("cannot run " + command);
     ProgramResult result;
     std::array<char, 4096> buffer;
-    while (const auto n = std::fread(buffer.data(), 1, buffer.size(), pipe)) result.output.append(buffer.data(), n);
+    while (const auto n = std::fread(buffer.data(), 1, buffer.size(), pipe))
+        result.output.append(buffer.data(), n);
     const int status = pclose(pipe);
     result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     return result;

@@ -1,8 +1,8 @@
-#include <cstdlib>
-#include <filesystem>
-
 #include "golden.hpp"
 #include "gpu_test.hpp"
+
+#include <cstdlib>
+#include <filesystem>
 
 namespace texgraph::testing {
 
@@ -11,8 +11,10 @@ void configureRenderTestEnvironment() {
     // The goldens belong to one GALLIVM_PERF setting (it changes lavapipe's sampling bytes): use theirs.
     const GoldenStore store(TEXGRAPH_GOLDEN_DIR, TEXGRAPH_TEST_OUTPUT_DIR);
     const std::string gallivm = store.recordedGallivmPerf();
-    if (gallivm.empty()) unsetenv("GALLIVM_PERF");
-    else setenv("GALLIVM_PERF", gallivm.c_str(), 1);
+    if (gallivm.empty())
+        unsetenv("GALLIVM_PERF");
+    else
+        setenv("GALLIVM_PERF", gallivm.c_str(), 1);
     const auto cache = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / "cache";
     std::filesystem::create_directories(cache);
     setenv("XDG_CACHE_HOME", cache.c_str(), 1);
@@ -34,7 +36,8 @@ void GpuTest::TearDown() {
     context_->destroyDevice();
     if (!allowMessages_) {
         const auto messages = context_->validation()->messagesSince(start_);
-        EXPECT_TRUE(messages.empty()) << messages.size() << " validation message(s), the first: " << messages.front();
+        EXPECT_TRUE(messages.empty())
+            << messages.size() << " validation message(s), the first: " << messages.front();
     }
     context_.reset();
 }

@@ -11,7 +11,8 @@
 namespace texgraph {
 
 // Calls `writeTemporary(temporaryPath)` and renames the result over `destination`. If the writer throws, the
-// temporary is removed and the exception propagates; the destination is untouched. Parent folders are created.
+// temporary is removed and the exception propagates; the destination is untouched. Parent folders are
+// created.
 void replaceFileAtomically(const std::filesystem::path& destination,
                            const std::function<void(const std::filesystem::path& temporary)>& writeTemporary);
 

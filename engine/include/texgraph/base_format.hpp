@@ -1,6 +1,8 @@
 // The six OpenGL base formats. How each feeds a combiner's (Cs, As) is the fixed-function table:
-//   ALPHA (0,0,0,A) · LUMINANCE (L,L,L,1) · LUMINANCE_ALPHA (L,L,L,A) · INTENSITY (I,I,I,I) · RGB (R,G,B,1) · RGBA.
-// On the GPU each is a one- to four-channel format plus an image-view swizzle, so shaders see exactly these values.
+//   ALPHA (0,0,0,A) · LUMINANCE (L,L,L,1) · LUMINANCE_ALPHA (L,L,L,A) · INTENSITY (I,I,I,I) · RGB (R,G,B,1) ·
+//   RGBA.
+// On the GPU each is a one- to four-channel format plus an image-view swizzle, so shaders see exactly these
+// values.
 #pragma once
 
 #include <array>
@@ -16,9 +18,9 @@ enum class SwizzleSource { Channel0, Channel1, Channel2, Channel3, Zero, One };
 
 struct BaseFormatInfo {
     BaseFormat format;
-    std::string_view name;                 // the OpenGL spelling: "ALPHA", "LUMINANCE_ALPHA", ...
-    int storedChannels;                    // channels kept in the Vulkan image
-    std::array<SwizzleSource, 4> swizzle;  // RGBA as the shader sees it
+    std::string_view name;                // the OpenGL spelling: "ALPHA", "LUMINANCE_ALPHA", ...
+    int storedChannels;                   // channels kept in the Vulkan image
+    std::array<SwizzleSource, 4> swizzle; // RGBA as the shader sees it
 };
 
 const BaseFormatInfo& baseFormatInfo(BaseFormat format);

@@ -1,7 +1,10 @@
 // The Vulkan instance, the chosen physical device and its logical device: the object every GPU resource in
-// texgraph is created from. Headless (no surface); lavapipe by default, chosen by its driver ID rather than by
-// enumeration order; `deviceName` picks another. Validation is on when asked or when TEXGRAPH_VALIDATION=1.
+// texgraph is created from. Headless (no surface); lavapipe by default, chosen by its driver ID rather than
+// by enumeration order; `deviceName` picks another. Validation is on when asked or when
+// TEXGRAPH_VALIDATION=1.
 #pragma once
+
+#include "texgraph/validation.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -9,10 +12,7 @@
 #include <optional>
 #include <string>
 #include <vector>
-
 #include <vulkan/vulkan_raii.hpp>
-
-#include "texgraph/validation.hpp"
 
 namespace texgraph {
 
@@ -26,8 +26,8 @@ struct ContextOptions {
 // What the device can do, as far as texgraph needs to know when lowering and loading.
 struct DeviceCapabilities {
     std::string deviceName;
-    std::string driverName;  // e.g. "llvmpipe"
-    std::string driverInfo;  // e.g. "Mesa 22.3.6 (LLVM 15.0.6)"
+    std::string driverName; // e.g. "llvmpipe"
+    std::string driverInfo; // e.g. "Mesa 22.3.6 (LLVM 15.0.6)"
     std::uint32_t apiVersion = 0;
     std::uint32_t maxImageDimension2D = 0;
     std::uint32_t maxImageDimensionCube = 0; // clamped to the 2D limit (lavapipe over-reports)
@@ -69,8 +69,9 @@ public:
     std::uint32_t findMemoryType(std::uint32_t typeBits, vk::MemoryPropertyFlags properties) const;
     bool supportsSampledLinear(vk::Format format) const;
 
-    // Destroys the logical device now (every resource made from it must be gone), keeping the instance and its
-    // validation counter alive, so a caller can check that destroying the device reported no leaked object.
+    // Destroys the logical device now (every resource made from it must be gone), keeping the instance and
+    // its validation counter alive, so a caller can check that destroying the device reported no leaked
+    // object.
     void destroyDevice();
 
 private:

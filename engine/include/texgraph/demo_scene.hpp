@@ -1,11 +1,11 @@
-// The built-in demo scene: procedural textures (checker, bricks, noise) on spheres, a floor and a wall, lit by
-// one directional light, showing REPEAT, MIRRORED_REPEAT and CLAMP_TO_BORDER, and nearest against trilinear
-// anisotropic filtering. It needs no input file. It grows into a contact sheet as techniques land.
+// The built-in demo scene: procedural textures (checker, bricks, noise) on spheres, a floor and a wall, lit
+// by one directional light, showing REPEAT, MIRRORED_REPEAT and CLAMP_TO_BORDER, and nearest against
+// trilinear anisotropic filtering. It needs no input file. It grows into a contact sheet as techniques land.
 #pragma once
 
-#include <cstdint>
-
 #include "texgraph/image.hpp"
+
+#include <cstdint>
 
 namespace texgraph {
 
@@ -24,7 +24,8 @@ struct DemoSceneResult {
     double gpuMilliseconds; // the scene's render pass, from timestamps
 };
 
-DemoSceneResult renderDemoScene(const Context& context, ShaderCompiler& shaders, const DemoSceneOptions& options,
+DemoSceneResult renderDemoScene(const Context& context, ShaderCompiler& shaders,
+                                const DemoSceneOptions& options,
                                 const PipelineCache* pipelineCache = nullptr);
 
 } // namespace texgraph

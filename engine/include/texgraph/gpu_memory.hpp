@@ -5,7 +5,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
-
 #include <vulkan/vulkan_raii.hpp>
 
 namespace texgraph {
@@ -22,7 +21,8 @@ struct GpuBuffer {
     static GpuBuffer create(const Context& context, vk::DeviceSize size, vk::BufferUsageFlags usage,
                             bool hostVisible);
     // A host-visible buffer holding `bytes`.
-    static GpuBuffer withData(const Context& context, std::span<const std::byte> bytes, vk::BufferUsageFlags usage);
+    static GpuBuffer withData(const Context& context, std::span<const std::byte> bytes,
+                              vk::BufferUsageFlags usage);
 };
 
 struct GpuImageDesc {
@@ -46,8 +46,8 @@ struct GpuImage {
 // A view of `image` over the given layers and all mips; `viewType` 2D, 2D_ARRAY or CUBE; `swizzle` for
 // base formats.
 vk::raii::ImageView createImageView(const Context& context, const GpuImage& image, vk::ImageViewType viewType,
-                                    vk::ImageAspectFlags aspect, std::uint32_t baseLayer, std::uint32_t layerCount,
-                                    vk::ComponentMapping swizzle = {});
+                                    vk::ImageAspectFlags aspect, std::uint32_t baseLayer,
+                                    std::uint32_t layerCount, vk::ComponentMapping swizzle = {});
 
 // Records a layout transition of all mips and the given layers (synchronization2, conservative stages: these
 // are whole-pass boundaries, not hot paths).

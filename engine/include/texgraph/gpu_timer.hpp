@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <string>
 #include <vector>
-
 #include <vulkan/vulkan_raii.hpp>
 
 namespace texgraph {

@@ -2,13 +2,12 @@
 // layout for everything keeps pipelines interchangeable between meshes; unused attributes cost a few bytes.
 #pragma once
 
-#include <cstdint>
-#include <vector>
-
-#include <glm/glm.hpp>
-#include <vulkan/vulkan_raii.hpp>
-
 #include "texgraph/gpu_memory.hpp"
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <vector>
+#include <vulkan/vulkan_raii.hpp>
 
 namespace texgraph {
 

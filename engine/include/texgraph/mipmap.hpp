@@ -1,10 +1,10 @@
-// Mip chains generated on the CPU with a box filter. sRGB images are averaged in linear light (decode, average,
-// encode), so a black/white checker's mip is 50 % linear grey (188/255 encoded), not 128/255.
+// Mip chains generated on the CPU with a box filter. sRGB images are averaged in linear light (decode,
+// average, encode), so a black/white checker's mip is 50 % linear grey (188/255 encoded), not 128/255.
 #pragma once
 
-#include <vector>
-
 #include "texgraph/image.hpp"
+
+#include <vector>
 
 namespace texgraph {
 

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <optional>
 #include <vector>
-
 #include <vulkan/vulkan_raii.hpp>
 
 namespace texgraph {
@@ -53,7 +52,8 @@ struct GraphicsPipelineDesc {
     std::vector<std::uint32_t> vertexLocations{0, 1, 2, 3, 4, 5};
 };
 
-// The driver's pipeline cache, loaded from and saved to a file so that a second run skips the backend compile.
+// The driver's pipeline cache, loaded from and saved to a file so that a second run skips the backend
+// compile.
 class PipelineCache {
 public:
     // `file` empty: an in-memory cache only.
@@ -75,7 +75,8 @@ private:
 
 class GraphicsPipeline {
 public:
-    GraphicsPipeline(const Context& context, const GraphicsPipelineDesc& desc, const PipelineCache* cache = nullptr);
+    GraphicsPipeline(const Context& context, const GraphicsPipelineDesc& desc,
+                     const PipelineCache* cache = nullptr);
 
     const vk::raii::Pipeline& pipeline() const { return pipeline_; }
     const vk::raii::PipelineLayout& layout() const { return layout_; }

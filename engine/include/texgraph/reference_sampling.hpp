@@ -2,11 +2,11 @@
 // mip level, written from the specification's formulas. GPU results are tested against it with bounds.
 #pragma once
 
-#include <array>
-#include <optional>
-
 #include "texgraph/image.hpp"
 #include "texgraph/sampler_desc.hpp"
+
+#include <array>
+#include <optional>
 
 namespace texgraph {
 

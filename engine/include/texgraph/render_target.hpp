@@ -1,15 +1,15 @@
 // Offscreen targets that passes render into and that tests and programs read back: a colour attachment
 // (RGBA8 UNORM or SRGB, RGBA16F, RGBA32F), an optional depth attachment, optional 4x MSAA resolved into the
-// single-sample colour image, and cube-map targets (6 layers, one attachment view per face, sampled as a cube).
+// single-sample colour image, and cube-map targets (6 layers, one attachment view per face, sampled as a
+// cube).
 #pragma once
-
-#include <cstdint>
-#include <vector>
-
-#include <vulkan/vulkan_raii.hpp>
 
 #include "texgraph/gpu_memory.hpp"
 #include "texgraph/image.hpp"
+
+#include <cstdint>
+#include <vector>
+#include <vulkan/vulkan_raii.hpp>
 
 namespace texgraph {
 
@@ -41,8 +41,8 @@ public:
     // Starts dynamic rendering into `layer`, clearing colour and depth; the caller records draws and calls
     // endRendering. Layouts are handled here: after endRendering the colour image is ready to be sampled or
     // read back.
-    void beginRendering(const vk::raii::CommandBuffer& cmd, std::uint32_t layer, const std::array<float, 4>& clearColor,
-                        bool clear = true) const;
+    void beginRendering(const vk::raii::CommandBuffer& cmd, std::uint32_t layer,
+                        const std::array<float, 4>& clearColor, bool clear = true) const;
     void endRendering(const vk::raii::CommandBuffer& cmd, std::uint32_t layer) const;
 
     // The resolved colour image as a texture: a 2D view, or a cube view for cube targets.
@@ -51,8 +51,8 @@ public:
 
 private:
     RenderTargetDesc desc_;
-    GpuImage resolved_;      // single-sample colour; what is sampled and read back
-    GpuImage multisampled_;  // MSAA colour, resolved into resolved_ at endRendering (empty for 1 sample)
+    GpuImage resolved_;     // single-sample colour; what is sampled and read back
+    GpuImage multisampled_; // MSAA colour, resolved into resolved_ at endRendering (empty for 1 sample)
     GpuImage depth_;
     std::vector<vk::raii::ImageView> resolvedLayerViews_;
     std::vector<vk::raii::ImageView> multisampledLayerViews_;

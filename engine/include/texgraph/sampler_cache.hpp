@@ -2,12 +2,11 @@
 // sampling settings holds three samplers.
 #pragma once
 
+#include "texgraph/sampler_desc.hpp"
+
 #include <memory>
 #include <unordered_map>
-
 #include <vulkan/vulkan_raii.hpp>
-
-#include "texgraph/sampler_desc.hpp"
 
 namespace texgraph {
 

@@ -1,6 +1,7 @@
 // How a texture is sampled, as plain data (a technique's stages hold one each). Wrap modes are per axis:
 //   REPEAT drops the integer part, MIRRORED_REPEAT mirrors every other repetition, CLAMP_TO_EDGE never reads
-//   outside the image, CLAMP_TO_BORDER returns `borderColor` outside it (any colour: VK_EXT_custom_border_color).
+//   outside the image, CLAMP_TO_BORDER returns `borderColor` outside it (any colour:
+//   VK_EXT_custom_border_color).
 #pragma once
 
 #include <array>
@@ -30,14 +31,14 @@ struct SamplerDesc {
     bool operator==(const SamplerDesc&) const = default;
 
     static SamplerDesc nearest(Wrap wrap = Wrap::Repeat);
-    static SamplerDesc bilinear(Wrap wrap = Wrap::Repeat);   // linear, no mips
-    static SamplerDesc trilinear(Wrap wrap = Wrap::Repeat);  // linear, linear between mips
+    static SamplerDesc bilinear(Wrap wrap = Wrap::Repeat);  // linear, no mips
+    static SamplerDesc trilinear(Wrap wrap = Wrap::Repeat); // linear, linear between mips
 };
 
 std::size_t hashSamplerDesc(const SamplerDesc& desc);
 
-// The names used in JSON and on command lines: "REPEAT", "MIRRORED_REPEAT", "CLAMP_TO_EDGE", "CLAMP_TO_BORDER";
-// "NEAREST", "LINEAR"; mip "NONE", "NEAREST", "LINEAR".
+// The names used in JSON and on command lines: "REPEAT", "MIRRORED_REPEAT", "CLAMP_TO_EDGE",
+// "CLAMP_TO_BORDER"; "NEAREST", "LINEAR"; mip "NONE", "NEAREST", "LINEAR".
 std::string_view wrapName(Wrap wrap);
 std::optional<Wrap> wrapFromName(std::string_view name);
 std::string_view filterName(Filter filter);

@@ -37,13 +37,13 @@ struct CompiledShader {
 };
 
 struct ShaderCompilerOptions {
-    std::filesystem::path shaderDir;                // empty: defaultShaderDirectory()
-    std::optional<std::filesystem::path> cacheDir;  // unset: defaultCacheDirectory()
-    bool useCache = true;                           // false: --no-cache, never read or write the disk cache
+    std::filesystem::path shaderDir;               // empty: defaultShaderDirectory()
+    std::optional<std::filesystem::path> cacheDir; // unset: defaultCacheDirectory()
+    bool useCache = true;                          // false: --no-cache, never read or write the disk cache
 };
 
-// The directory the engine's own shaders are in: $TEXGRAPH_SHADER_DIR if set, else <libdir>/../share/texgraph/
-// shaders next to the installed library, else the source tree's shaders/.
+// The directory the engine's own shaders are in: $TEXGRAPH_SHADER_DIR if set, else
+// <libdir>/../share/texgraph/ shaders next to the installed library, else the source tree's shaders/.
 std::filesystem::path defaultShaderDirectory();
 // $XDG_CACHE_HOME/texgraph, else $HOME/.cache/texgraph.
 std::filesystem::path defaultCacheDirectory();

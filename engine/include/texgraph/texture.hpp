@@ -3,15 +3,14 @@
 // between *_SRGB and *_UNORM formats, so sRGB colour textures are decoded to linear by the sampler.
 #pragma once
 
-#include <cstdint>
-#include <span>
-#include <string>
-
-#include <vulkan/vulkan_raii.hpp>
-
 #include "texgraph/base_format.hpp"
 #include "texgraph/gpu_memory.hpp"
 #include "texgraph/image.hpp"
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vulkan/vulkan_raii.hpp>
 
 namespace texgraph {
 
@@ -27,7 +26,7 @@ struct TextureDesc {
     BaseFormat baseFormat = BaseFormat::Rgba;
     bool mipmaps = true; // a full chain generated on the CPU (sRGB-aware); false: level 0 only
     OversizePolicy oversize = OversizePolicy::Error;
-    std::string name;    // for messages, e.g. the file it came from
+    std::string name; // for messages, e.g. the file it came from
 };
 
 class Texture {
@@ -35,9 +34,11 @@ public:
     // A 2D texture from one image.
     static Texture create2D(const Context& context, const Image& image, const TextureDesc& desc);
     // A 2D texture whose levels are given (level 0 first); each level must halve the previous one.
-    static Texture create2DFromLevels(const Context& context, std::span<const Image> levels, const TextureDesc& desc);
+    static Texture create2DFromLevels(const Context& context, std::span<const Image> levels,
+                                      const TextureDesc& desc);
     // A cube map from six square faces in Vulkan order +X, -X, +Y, -Y, +Z, -Z.
-    static Texture createCube(const Context& context, std::span<const Image, 6> faces, const TextureDesc& desc);
+    static Texture createCube(const Context& context, std::span<const Image, 6> faces,
+                              const TextureDesc& desc);
 
     const vk::raii::ImageView& view() const { return view_; }
     vk::Format format() const { return image_.desc.format; }

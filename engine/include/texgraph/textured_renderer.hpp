@@ -3,20 +3,19 @@
 // graph builds richer passes from the same pieces.
 #pragma once
 
-#include <array>
-#include <map>
-#include <memory>
-#include <span>
-#include <vector>
-
-#include <glm/glm.hpp>
-
 #include "texgraph/camera.hpp"
 #include "texgraph/mesh.hpp"
 #include "texgraph/pipeline.hpp"
 #include "texgraph/render_target.hpp"
 #include "texgraph/sampler_desc.hpp"
 #include "texgraph/texture.hpp"
+
+#include <array>
+#include <glm/glm.hpp>
+#include <map>
+#include <memory>
+#include <span>
+#include <vector>
 
 namespace texgraph {
 
@@ -72,7 +71,8 @@ private:
     ShaderCompiler* shaders_;
     SamplerCache* samplers_;
     const PipelineCache* pipelineCache_;
-    std::map<PipelineKey, std::unique_ptr<GraphicsPipeline>> pipelines_; // built on first use: only what is drawn
+    std::map<PipelineKey, std::unique_ptr<GraphicsPipeline>>
+        pipelines_; // built on first use: only what is drawn
 };
 
 } // namespace texgraph

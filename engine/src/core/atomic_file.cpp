@@ -1,14 +1,13 @@
 #include "texgraph/atomic_file.hpp"
 
+#include "texgraph/error.hpp"
+
 #include <atomic>
 #include <chrono>
 #include <fstream>
 #include <string>
 #include <system_error>
-
 #include <unistd.h>
-
-#include "texgraph/error.hpp"
 
 namespace texgraph {
 namespace {
@@ -16,7 +15,8 @@ namespace {
 std::filesystem::path temporaryNameFor(const std::filesystem::path& destination) {
     static std::atomic<unsigned> counter{0}; // distinguishes threads of one process; the pid, processes
     const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-    auto name = destination.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+    // Hidden (leading dot) so that folder listings and globs do not pick up a half-written file.
+    auto name = "." + destination.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
                 std::to_string(counter.fetch_add(1)) + "-" + std::to_string(stamp);
     // Keep the real extension last: some writers (OpenImageIO) pick the format from it.
     name += destination.extension().string();
@@ -25,8 +25,9 @@ std::filesystem::path temporaryNameFor(const std::filesystem::path& destination)
 
 } // namespace
 
-void replaceFileAtomically(const std::filesystem::path& destination,
-                           const std::function<void(const std::filesystem::path& temporary)>& writeTemporary) {
+void replaceFileAtomically(
+    const std::filesystem::path& destination,
+    const std::function<void(const std::filesystem::path& temporary)>& writeTemporary) {
     std::error_code ec;
     if (!destination.parent_path().empty()) {
         std::filesystem::create_directories(destination.parent_path(), ec);

@@ -31,13 +31,19 @@ std::optional<Enum> valueOf(const std::pair<Enum, std::string_view> (&table)[N],
     return std::nullopt;
 }
 
-void combine(std::size_t& seed, std::size_t value) { seed ^= value + 0x9e3779b97f4a7c15ull + (seed << 6) + (seed >> 2); }
+void combine(std::size_t& seed, std::size_t value) {
+    seed ^= value + 0x9e3779b97f4a7c15ull + (seed << 6) + (seed >> 2);
+}
 
 } // namespace
 
 SamplerDesc SamplerDesc::nearest(Wrap wrap) {
-    return SamplerDesc{.magFilter = Filter::Nearest, .minFilter = Filter::Nearest, .mipMode = MipMode::None,
-                       .wrapU = wrap, .wrapV = wrap, .wrapW = wrap};
+    return SamplerDesc{.magFilter = Filter::Nearest,
+                       .minFilter = Filter::Nearest,
+                       .mipMode = MipMode::None,
+                       .wrapU = wrap,
+                       .wrapV = wrap,
+                       .wrapW = wrap};
 }
 SamplerDesc SamplerDesc::bilinear(Wrap wrap) {
     return SamplerDesc{.mipMode = MipMode::None, .wrapU = wrap, .wrapV = wrap, .wrapW = wrap};
@@ -56,15 +62,28 @@ std::size_t hashSamplerDesc(const SamplerDesc& desc) {
     combine(seed, static_cast<std::size_t>(desc.wrapU));
     combine(seed, static_cast<std::size_t>(desc.wrapV));
     combine(seed, static_cast<std::size_t>(desc.wrapW));
-    for (float value : desc.borderColor) combine(seed, std::hash<float>{}(value));
+    for (float value : desc.borderColor)
+        combine(seed, std::hash<float>{}(value));
     return seed;
 }
 
-std::string_view wrapName(Wrap wrap) { return nameOf(kWrapNames, wrap); }
-std::optional<Wrap> wrapFromName(std::string_view name) { return valueOf(kWrapNames, name); }
-std::string_view filterName(Filter filter) { return nameOf(kFilterNames, filter); }
-std::optional<Filter> filterFromName(std::string_view name) { return valueOf(kFilterNames, name); }
-std::string_view mipModeName(MipMode mode) { return nameOf(kMipModeNames, mode); }
-std::optional<MipMode> mipModeFromName(std::string_view name) { return valueOf(kMipModeNames, name); }
+std::string_view wrapName(Wrap wrap) {
+    return nameOf(kWrapNames, wrap);
+}
+std::optional<Wrap> wrapFromName(std::string_view name) {
+    return valueOf(kWrapNames, name);
+}
+std::string_view filterName(Filter filter) {
+    return nameOf(kFilterNames, filter);
+}
+std::optional<Filter> filterFromName(std::string_view name) {
+    return valueOf(kFilterNames, name);
+}
+std::string_view mipModeName(MipMode mode) {
+    return nameOf(kMipModeNames, mode);
+}
+std::optional<MipMode> mipModeFromName(std::string_view name) {
+    return valueOf(kMipModeNames, name);
+}
 
 } // namespace texgraph

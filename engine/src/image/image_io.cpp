@@ -1,6 +1,7 @@
 // Reading and atomically writing image files through OpenImageIO.
 #include "texgraph/image_io.hpp"
 
+#include "texgraph/atomic_file.hpp"
 #include "texgraph/error.hpp"
 
 #include <OpenImageIO/imageio.h>
@@ -8,8 +9,6 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <random>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -117,17 +116,6 @@ OIIO::ImageSpec fileSpec(const Image& image, OIIO::TypeDesc fileFormat) {
     return spec;
 }
 
-// A sibling of `target`, so that the final rename stays on one file system and is atomic. The real extension
-// is kept so that OpenImageIO picks the right writer.
-std::filesystem::path temporarySibling(const std::filesystem::path& target) {
-    std::random_device entropy;
-    char suffix[32];
-    std::snprintf(suffix, sizeof suffix, "%08x%08x", static_cast<unsigned>(entropy()),
-                  static_cast<unsigned>(entropy()));
-    return target.parent_path() /
-           ("." + target.stem().string() + ".tmp-" + suffix + target.extension().string());
-}
-
 void writeFile(const std::filesystem::path& filePath, const std::filesystem::path& reportedPath,
                const Image& image, bool isPng) {
     const EncodedPixels encoded = encodeForFile(image, isPng);
@@ -202,22 +190,10 @@ void writeImage(const std::filesystem::path& path, const Image& image) {
         throw Error(describe(path, "cannot write image", "unsupported extension (use .png or .exr)"));
     checkWritable(path, image);
 
-    std::error_code ec;
-    if (!path.parent_path().empty()) {
-        std::filesystem::create_directories(path.parent_path(), ec);
-        if (ec) throw Error(describe(path, "cannot create its directory", ec.message()));
-    }
-
-    const std::filesystem::path temporary = temporarySibling(path);
-    try {
+    // A crash or a failed write leaves the previous file (or none), never a truncated one.
+    replaceFileAtomically(path, [&](const std::filesystem::path& temporary) {
         writeFile(temporary, path, image, extension == ".png");
-        std::filesystem::rename(temporary, path, ec);
-        if (ec) throw Error(describe(path, "cannot move the written file into place", ec.message()));
-    } catch (...) {
-        std::error_code ignored; // the original failure is the one worth reporting
-        std::filesystem::remove(temporary, ignored);
-        throw;
-    }
+    });
 }
 
 } // namespace texgraph

@@ -4,7 +4,9 @@
 
 namespace texgraph {
 
-glm::mat4 Camera::view() const { return glm::lookAtRH(eye, target, up); }
+glm::mat4 Camera::view() const {
+    return glm::lookAtRH(eye, target, up);
+}
 
 glm::mat4 Camera::projection(float aspect) const {
     if (orthographicHalfHeight > 0.0f) {

@@ -3,8 +3,8 @@
 
 namespace texgraph {
 
-// Every shader variant the engine can ask for, gathered from each renderer's own list, so that a test compiles
-// each one without a device.
+// Every shader variant the engine can ask for, gathered from each renderer's own list, so that a test
+// compiles each one without a device.
 std::vector<ShaderRequest> declaredShaderVariants() {
     std::vector<ShaderRequest> variants;
     for (auto&& list : {texturedRendererShaderVariants()})

@@ -1,12 +1,11 @@
 #include "texgraph/mesh.hpp"
 
+#include "texgraph/context.hpp"
+
 #include <cmath>
 #include <cstddef>
-#include <span>
-
 #include <glm/gtc/constants.hpp>
-
-#include "texgraph/context.hpp"
+#include <span>
 
 namespace texgraph {
 

@@ -1,7 +1,5 @@
 #include "texgraph/textured_renderer.hpp"
 
-#include <cstring>
-
 #include "render/scene_interface.hpp"
 #include "texgraph/context.hpp"
 #include "texgraph/error.hpp"
@@ -9,14 +7,20 @@
 #include "texgraph/sampler_cache.hpp"
 #include "texgraph/shader_compiler.hpp"
 
+#include <cstring>
+
 namespace texgraph {
 
 namespace {
 
-ShaderRequest vertexRequest() { return {.file = "mesh.vert", .stage = ShaderStage::Vertex}; }
+ShaderRequest vertexRequest() {
+    return {.file = "mesh.vert", .stage = ShaderStage::Vertex};
+}
 
 ShaderRequest fragmentRequest(bool lit) {
-    return {.file = "textured.frag", .stage = ShaderStage::Fragment, .defines = {{"TEXGRAPH_LIT", lit ? "1" : "0"}}};
+    return {.file = "textured.frag",
+            .stage = ShaderStage::Fragment,
+            .defines = {{"TEXGRAPH_LIT", lit ? "1" : "0"}}};
 }
 
 } // namespace
@@ -36,7 +40,8 @@ const GraphicsPipeline& TexturedRenderer::pipelineFor(const PipelineKey& key) {
     const auto vertex = shaders_->compile(vertexRequest());
     const auto fragment = shaders_->compile(fragmentRequest(key.lit));
     GraphicsPipelineDesc desc{
-        .stages = {{vk::ShaderStageFlagBits::eVertex, vertex.spirv}, {vk::ShaderStageFlagBits::eFragment, fragment.spirv}},
+        .stages = {{vk::ShaderStageFlagBits::eVertex, vertex.spirv},
+                   {vk::ShaderStageFlagBits::eFragment, fragment.spirv}},
         .depth = {.test = key.depth, .write = key.depth},
         .colorFormat = key.color,
         .depthFormat = key.depth ? std::optional(kDepthFormat) : std::nullopt,
@@ -58,17 +63,17 @@ const GraphicsPipeline& TexturedRenderer::pipelineFor(const PipelineKey& key) {
 void TexturedRenderer::render(const RenderTarget& target, const TexturedScene& scene,
                               std::span<const TexturedDraw> draws, GpuTimer* timer) {
     const auto& desc = target.desc();
-    const SceneBlock sceneBlock{
-        .viewProjection =
-            scene.camera.viewProjection(static_cast<float>(desc.width) / static_cast<float>(desc.height)),
-        .eyePosition = glm::vec4(scene.camera.eye, 1.0f),
-        .lightDirection = glm::vec4(glm::normalize(scene.light.towardsLight), 0.0f),
-        .lightColor = glm::vec4(scene.light.color, 1.0f),
-        .ambientColor = glm::vec4(scene.light.ambient, 1.0f)};
+    const SceneBlock sceneBlock{.viewProjection = scene.camera.viewProjection(
+                                    static_cast<float>(desc.width) / static_cast<float>(desc.height)),
+                                .eyePosition = glm::vec4(scene.camera.eye, 1.0f),
+                                .lightDirection = glm::vec4(glm::normalize(scene.light.towardsLight), 0.0f),
+                                .lightColor = glm::vec4(scene.light.color, 1.0f),
+                                .ambientColor = glm::vec4(scene.light.ambient, 1.0f)};
     const auto uniforms = GpuBuffer::withData(*context_, std::as_bytes(std::span(&sceneBlock, 1)),
                                               vk::BufferUsageFlagBits::eUniformBuffer);
 
-    // Resolve pipelines and samplers before recording, so that a compile error cannot leave a half-recorded pass.
+    // Resolve pipelines and samplers before recording, so that a compile error cannot leave a half-recorded
+    // pass.
     std::vector<const GraphicsPipeline*> pipelines;
     std::vector<vk::Sampler> samplers;
     for (const auto& draw : draws) {
@@ -88,14 +93,19 @@ void TexturedRenderer::render(const RenderTarget& target, const TexturedScene& s
             const auto& draw = draws[i];
             const auto& pipeline = *pipelines[i];
             pipeline.bind(cmd);
-            const vk::DescriptorBufferInfo uniformInfo{.buffer = *uniforms.buffer, .offset = 0, .range = sizeof(SceneBlock)};
+            const vk::DescriptorBufferInfo uniformInfo{
+                .buffer = *uniforms.buffer, .offset = 0, .range = sizeof(SceneBlock)};
             const vk::DescriptorImageInfo imageInfo{.sampler = samplers[i],
                                                     .imageView = *draw.texture->view(),
                                                     .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal};
             const vk::WriteDescriptorSet writes[] = {
-                {.dstBinding = 0, .descriptorCount = 1, .descriptorType = vk::DescriptorType::eUniformBuffer,
+                {.dstBinding = 0,
+                 .descriptorCount = 1,
+                 .descriptorType = vk::DescriptorType::eUniformBuffer,
                  .pBufferInfo = &uniformInfo},
-                {.dstBinding = 1, .descriptorCount = 1, .descriptorType = vk::DescriptorType::eCombinedImageSampler,
+                {.dstBinding = 1,
+                 .descriptorCount = 1,
+                 .descriptorType = vk::DescriptorType::eCombinedImageSampler,
                  .pImageInfo = &imageInfo}};
             cmd.pushDescriptorSetKHR(vk::PipelineBindPoint::eGraphics, *pipeline.layout(), 0, writes);
             const DrawBlock block{.model = draw.model,

@@ -1,12 +1,12 @@
 #include "texgraph/context.hpp"
 
+#include "texgraph/error.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
-
-#include "texgraph/error.hpp"
 
 namespace texgraph {
 namespace {
@@ -24,8 +24,9 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBit
     auto* counter = static_cast<ValidationCounter*>(user);
     const std::string id = data->pMessageIdName ? data->pMessageIdName : "";
     // The loader reports its own layer handling through the messenger; that is not a validation finding.
-    const bool loaderChatter = id == "Loader Message" || (types == VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT &&
-                                                          severity < VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT);
+    const bool loaderChatter =
+        id == "Loader Message" || (types == VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT &&
+                                   severity < VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT);
     if (loaderChatter) return VK_FALSE;
     std::string message = std::string("[") + id + "] " + (data->pMessage ? data->pMessage : "");
     if (severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) {
@@ -91,6 +92,10 @@ vk::raii::Instance createInstance(const vk::raii::Context& loader, ValidationCou
                                       .ppEnabledExtensionNames = extensions.data()};
     try {
         return vk::raii::Instance(loader, info);
+    } catch (const vk::IncompatibleDriverError&) {
+        // The loader found no driver at all (none installed, or VK_DRIVER_FILES points nowhere).
+        throw Error("no Vulkan driver found: install lavapipe (Debian package mesa-vulkan-drivers) or a GPU "
+                    "driver, and check VK_DRIVER_FILES / VK_ICD_FILENAMES if they are set");
     } catch (const vk::SystemError& e) {
         throw Error(std::string("cannot create a Vulkan instance: ") + e.what());
     }
@@ -117,23 +122,26 @@ std::string describeDevices(const std::vector<vk::raii::PhysicalDevice>& devices
 vk::raii::PhysicalDevice choosePhysicalDevice(const vk::raii::Instance& instance, const std::string& wanted) {
     auto devices = enumerateDevices(instance);
     for (auto& device : devices) {
-        const auto props = device.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceDriverProperties>();
+        const auto props =
+            device.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceDriverProperties>();
         const auto& base = props.get<vk::PhysicalDeviceProperties2>().properties;
         const auto& driver = props.get<vk::PhysicalDeviceDriverProperties>();
-        const bool match = wanted.empty() ? driver.driverID == vk::DriverId::eMesaLlvmpipe
-                                          : lowercase(base.deviceName.data()).find(lowercase(wanted)) !=
-                                                std::string::npos;
+        const bool match =
+            wanted.empty() ? driver.driverID == vk::DriverId::eMesaLlvmpipe
+                           : lowercase(base.deviceName.data()).find(lowercase(wanted)) != std::string::npos;
         if (!match) continue;
         if (base.apiVersion < VK_API_VERSION_1_3)
             throw Error(std::string("Vulkan device \"") + base.deviceName.data() +
-                        "\" supports only Vulkan " + std::to_string(VK_API_VERSION_MAJOR(base.apiVersion)) + "." +
-                        std::to_string(VK_API_VERSION_MINOR(base.apiVersion)) + "; texgraph needs 1.3");
+                        "\" supports only Vulkan " + std::to_string(VK_API_VERSION_MAJOR(base.apiVersion)) +
+                        "." + std::to_string(VK_API_VERSION_MINOR(base.apiVersion)) + "; texgraph needs 1.3");
         return std::move(device);
     }
     if (wanted.empty())
-        throw Error("no lavapipe Vulkan device found (Debian package mesa-vulkan-drivers); devices available: " +
-                    describeDevices(devices) + ". Use --device NAME to pick one.");
-    throw Error("no Vulkan device matches \"" + wanted + "\"; devices available: " + describeDevices(devices));
+        throw Error(
+            "no lavapipe Vulkan device found (Debian package mesa-vulkan-drivers); devices available: " +
+            describeDevices(devices) + ". Use --device NAME to pick one.");
+    throw Error("no Vulkan device matches \"" + wanted +
+                "\"; devices available: " + describeDevices(devices));
 }
 
 std::uint32_t findGraphicsQueueFamily(const vk::raii::PhysicalDevice& device) {
@@ -145,7 +153,8 @@ std::uint32_t findGraphicsQueueFamily(const vk::raii::PhysicalDevice& device) {
 }
 
 DeviceCapabilities readCapabilities(const vk::raii::PhysicalDevice& device, std::uint32_t queueFamily) {
-    const auto props = device.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceDriverProperties>();
+    const auto props =
+        device.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceDriverProperties>();
     const auto& base = props.get<vk::PhysicalDeviceProperties2>().properties;
     const auto& driver = props.get<vk::PhysicalDeviceDriverProperties>();
     const auto features = device.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features,
@@ -163,21 +172,22 @@ DeviceCapabilities readCapabilities(const vk::raii::PhysicalDevice& device, std:
     caps.maxSamplerAnisotropy = core.samplerAnisotropy ? base.limits.maxSamplerAnisotropy : 1.0f;
     caps.timestampPeriodNs = base.limits.timestampPeriod;
     caps.timestamps = device.getQueueFamilyProperties()[queueFamily].timestampValidBits > 0;
-    caps.customBorderColor = hasDeviceExtension(device, VK_EXT_CUSTOM_BORDER_COLOR_EXTENSION_NAME) &&
-                             features.get<vk::PhysicalDeviceCustomBorderColorFeaturesEXT>().customBorderColors &&
-                             features.get<vk::PhysicalDeviceCustomBorderColorFeaturesEXT>()
-                                 .customBorderColorWithoutFormat;
+    caps.customBorderColor =
+        hasDeviceExtension(device, VK_EXT_CUSTOM_BORDER_COLOR_EXTENSION_NAME) &&
+        features.get<vk::PhysicalDeviceCustomBorderColorFeaturesEXT>().customBorderColors &&
+        features.get<vk::PhysicalDeviceCustomBorderColorFeaturesEXT>().customBorderColorWithoutFormat;
     caps.tessellation = core.tessellationShader;
     caps.geometryShader = core.geometryShader;
     caps.shaderOutputLayer = features.get<vk::PhysicalDeviceVulkan12Features>().shaderOutputLayer;
-    caps.msaa4 = static_cast<bool>(base.limits.framebufferColorSampleCounts & base.limits.framebufferDepthSampleCounts &
-                                   vk::SampleCountFlagBits::e4);
+    caps.msaa4 = static_cast<bool>(base.limits.framebufferColorSampleCounts &
+                                   base.limits.framebufferDepthSampleCounts & vk::SampleCountFlagBits::e4);
     return caps;
 }
 
 vk::raii::Device createDevice(const vk::raii::PhysicalDevice& physical, std::uint32_t queueFamily,
                               const DeviceCapabilities& caps) {
-    const auto supported = physical.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan13Features>();
+    const auto supported =
+        physical.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan13Features>();
     if (!supported.get<vk::PhysicalDeviceVulkan13Features>().dynamicRendering ||
         !supported.get<vk::PhysicalDeviceVulkan13Features>().synchronization2)
         throw Error("Vulkan device \"" + caps.deviceName + "\" lacks dynamicRendering or synchronization2");
@@ -224,7 +234,8 @@ std::vector<std::string> listDeviceNames() {
     vk::raii::Context loader;
     auto instance = createInstance(loader, nullptr);
     std::vector<std::string> names;
-    for (const auto& device : enumerateDevices(instance)) names.emplace_back(device.getProperties().deviceName.data());
+    for (const auto& device : enumerateDevices(instance))
+        names.emplace_back(device.getProperties().deviceName.data());
     return names;
 }
 
@@ -232,7 +243,8 @@ Context::Context(const ContextOptions& options) {
     if (options.validation.value_or(validationRequestedByEnvironment()))
         validation_ = std::make_unique<ValidationCounter>();
     instance_ = createInstance(loader_, validation_.get());
-    if (validation_) messenger_ = vk::raii::DebugUtilsMessengerEXT(instance_, messengerInfo(validation_.get()));
+    if (validation_)
+        messenger_ = vk::raii::DebugUtilsMessengerEXT(instance_, messengerInfo(validation_.get()));
     physicalDevice_ = choosePhysicalDevice(instance_, options.deviceName);
     queueFamily_ = findGraphicsQueueFamily(physicalDevice_);
     capabilities_ = readCapabilities(physicalDevice_, queueFamily_);
@@ -253,9 +265,10 @@ void Context::destroyDevice() {
 }
 
 void Context::submitAndWait(const std::function<void(const vk::raii::CommandBuffer&)>& record) const {
-    vk::raii::CommandBuffers buffers(device_, vk::CommandBufferAllocateInfo{.commandPool = *commandPool_,
-                                                                           .level = vk::CommandBufferLevel::ePrimary,
-                                                                           .commandBufferCount = 1});
+    vk::raii::CommandBuffers buffers(device_,
+                                     vk::CommandBufferAllocateInfo{.commandPool = *commandPool_,
+                                                                   .level = vk::CommandBufferLevel::ePrimary,
+                                                                   .commandBufferCount = 1});
     const auto& cmd = buffers.front();
     cmd.begin(vk::CommandBufferBeginInfo{.flags = vk::CommandBufferUsageFlagBits::eOneTimeSubmit});
     record(cmd);
@@ -270,13 +283,15 @@ void Context::submitAndWait(const std::function<void(const vk::raii::CommandBuff
 std::uint32_t Context::findMemoryType(std::uint32_t typeBits, vk::MemoryPropertyFlags properties) const {
     const auto memory = physicalDevice_.getMemoryProperties();
     for (std::uint32_t i = 0; i < memory.memoryTypeCount; ++i)
-        if ((typeBits & (1u << i)) && (memory.memoryTypes[i].propertyFlags & properties) == properties) return i;
+        if ((typeBits & (1u << i)) && (memory.memoryTypes[i].propertyFlags & properties) == properties)
+            return i;
     throw Error("no Vulkan memory type with the required properties");
 }
 
 bool Context::supportsSampledLinear(vk::Format format) const {
     const auto props = physicalDevice_.getFormatProperties(format);
-    const auto needed = vk::FormatFeatureFlagBits::eSampledImage | vk::FormatFeatureFlagBits::eSampledImageFilterLinear |
+    const auto needed = vk::FormatFeatureFlagBits::eSampledImage |
+                        vk::FormatFeatureFlagBits::eSampledImageFilterLinear |
                         vk::FormatFeatureFlagBits::eTransferDst;
     return (props.optimalTilingFeatures & needed) == needed;
 }

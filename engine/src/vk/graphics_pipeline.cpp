@@ -1,8 +1,7 @@
-#include "texgraph/pipeline.hpp"
-
 #include "texgraph/context.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/mesh.hpp"
+#include "texgraph/pipeline.hpp"
 
 namespace texgraph {
 
@@ -10,15 +9,17 @@ GraphicsPipeline::GraphicsPipeline(const Context& context, const GraphicsPipelin
                                    const PipelineCache* cache) {
     const auto& device = context.device();
     if (desc.pushConstantBytes > context.capabilities().maxPushConstantsSize)
-        throw Error("pipeline: " + std::to_string(desc.pushConstantBytes) + " bytes of push constants exceed the "
-                    "device's " + std::to_string(context.capabilities().maxPushConstantsSize));
+        throw Error("pipeline: " + std::to_string(desc.pushConstantBytes) +
+                    " bytes of push constants exceed the "
+                    "device's " +
+                    std::to_string(context.capabilities().maxPushConstantsSize));
     setLayout_ = vk::raii::DescriptorSetLayout(
-        device, vk::DescriptorSetLayoutCreateInfo{.flags = vk::DescriptorSetLayoutCreateFlagBits::ePushDescriptorKHR,
-                                                  .bindingCount = static_cast<std::uint32_t>(desc.bindings.size()),
-                                                  .pBindings = desc.bindings.data()});
-    const vk::PushConstantRange pushRange{.stageFlags = vk::ShaderStageFlagBits::eAllGraphics,
-                                          .offset = 0,
-                                          .size = desc.pushConstantBytes};
+        device,
+        vk::DescriptorSetLayoutCreateInfo{.flags = vk::DescriptorSetLayoutCreateFlagBits::ePushDescriptorKHR,
+                                          .bindingCount = static_cast<std::uint32_t>(desc.bindings.size()),
+                                          .pBindings = desc.bindings.data()});
+    const vk::PushConstantRange pushRange{
+        .stageFlags = vk::ShaderStageFlagBits::eAllGraphics, .offset = 0, .size = desc.pushConstantBytes};
     const vk::DescriptorSetLayout setLayout = *setLayout_;
     layout_ = vk::raii::PipelineLayout(
         device, vk::PipelineLayoutCreateInfo{.setLayoutCount = 1,
@@ -29,16 +30,19 @@ GraphicsPipeline::GraphicsPipeline(const Context& context, const GraphicsPipelin
     std::vector<vk::raii::ShaderModule> modules;
     std::vector<vk::PipelineShaderStageCreateInfo> stages;
     for (const auto& stage : desc.stages) {
-        modules.emplace_back(device, vk::ShaderModuleCreateInfo{.codeSize = stage.spirv.size() * sizeof(std::uint32_t),
-                                                                .pCode = stage.spirv.data()});
-        stages.push_back(vk::PipelineShaderStageCreateInfo{.stage = stage.stage, .module = *modules.back(), .pName = "main"});
+        modules.emplace_back(
+            device, vk::ShaderModuleCreateInfo{.codeSize = stage.spirv.size() * sizeof(std::uint32_t),
+                                               .pCode = stage.spirv.data()});
+        stages.push_back(vk::PipelineShaderStageCreateInfo{
+            .stage = stage.stage, .module = *modules.back(), .pName = "main"});
     }
 
     const auto layout = vertexLayout();
     std::vector<vk::VertexInputAttributeDescription> attributes;
     for (std::uint32_t location : desc.vertexLocations) {
         if (location >= layout.attributes.size())
-            throw Error("pipeline: vertex location " + std::to_string(location) + " is not part of the vertex layout");
+            throw Error("pipeline: vertex location " + std::to_string(location) +
+                        " is not part of the vertex layout");
         attributes.push_back(layout.attributes[location]);
     }
     const vk::PipelineVertexInputStateCreateInfo vertexInput{
@@ -72,16 +76,17 @@ GraphicsPipeline::GraphicsPipeline(const Context& context, const GraphicsPipelin
     const vk::PipelineColorBlendStateCreateInfo colorBlend{.attachmentCount = 1, .pAttachments = &blend};
     const vk::DynamicState dynamicStates[] = {vk::DynamicState::eViewport, vk::DynamicState::eScissor};
     const vk::PipelineDynamicStateCreateInfo dynamic{.dynamicStateCount = 2, .pDynamicStates = dynamicStates};
-    const vk::PipelineRenderingCreateInfo rendering{
-        .colorAttachmentCount = 1,
-        .pColorAttachmentFormats = &desc.colorFormat,
-        .depthAttachmentFormat = desc.depthFormat.value_or(vk::Format::eUndefined)};
+    const vk::PipelineRenderingCreateInfo rendering{.colorAttachmentCount = 1,
+                                                    .pColorAttachmentFormats = &desc.colorFormat,
+                                                    .depthAttachmentFormat =
+                                                        desc.depthFormat.value_or(vk::Format::eUndefined)};
     const vk::GraphicsPipelineCreateInfo info{.pNext = &rendering,
                                               .stageCount = static_cast<std::uint32_t>(stages.size()),
                                               .pStages = stages.data(),
                                               .pVertexInputState = &vertexInput,
                                               .pInputAssemblyState = &inputAssembly,
-                                              .pTessellationState = desc.patchControlPoints ? &tessellation : nullptr,
+                                              .pTessellationState =
+                                                  desc.patchControlPoints ? &tessellation : nullptr,
                                               .pViewportState = &viewport,
                                               .pRasterizationState = &raster,
                                               .pMultisampleState = &multisample,

@@ -1,12 +1,12 @@
-#include <fstream>
-#include <iostream>
-#include <iterator>
-#include <vector>
-
 #include "texgraph/atomic_file.hpp"
 #include "texgraph/context.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/pipeline.hpp"
+
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <vector>
 
 namespace texgraph {
 namespace {
@@ -23,9 +23,9 @@ PipelineCache::PipelineCache(const Context& context, std::filesystem::path file)
     // The driver validates the header (vendor, device, cache UUID) and ignores data from another driver.
     const auto data = file_.empty() ? std::vector<char>{} : readWholeFile(file_);
     try {
-        cache_ = vk::raii::PipelineCache(context.device(),
-                                         vk::PipelineCacheCreateInfo{.initialDataSize = data.size(),
-                                                                     .pInitialData = data.data()});
+        cache_ = vk::raii::PipelineCache(
+            context.device(),
+            vk::PipelineCacheCreateInfo{.initialDataSize = data.size(), .pInitialData = data.data()});
         loadedFromDisk_ = !data.empty();
     } catch (const vk::SystemError&) {
         cache_ = vk::raii::PipelineCache(context.device(), vk::PipelineCacheCreateInfo{});

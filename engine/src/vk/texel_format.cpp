@@ -33,10 +33,13 @@ const TexelFormat kFormats[] = {
 
 int bytesPerChannel(Precision precision) {
     switch (precision) {
-    case Precision::U8: return 1;
+    case Precision::U8:
+        return 1;
     case Precision::U16:
-    case Precision::F16: return 2;
-    case Precision::F32: return 4;
+    case Precision::F16:
+        return 2;
+    case Precision::F32:
+        return 4;
     }
     return 4;
 }
@@ -58,7 +61,9 @@ void storeChannel(std::byte* out, Precision precision, float value) {
         std::memcpy(out, &v, 2);
         break;
     }
-    case Precision::F32: std::memcpy(out, &value, 4); break;
+    case Precision::F32:
+        std::memcpy(out, &value, 4);
+        break;
     }
 }
 
@@ -90,7 +95,9 @@ float loadChannel(const std::byte* in, Precision precision) {
 
 } // namespace
 
-int TexelFormat::bytesPerTexel() const { return channels * bytesPerChannel(precision); }
+int TexelFormat::bytesPerTexel() const {
+    return channels * bytesPerChannel(precision);
+}
 
 std::optional<TexelFormat> texelFormatFor(int channels, Precision precision, ColorSpace colorSpace) {
     const ColorSpace stored = precision == Precision::U8 ? colorSpace : ColorSpace::Linear;
@@ -116,7 +123,8 @@ std::vector<std::byte> packTexels(const Image& image, const TexelFormat& format,
             std::byte* texel = bytes.data() + (static_cast<std::size_t>(y) * image.width + x) * texelBytes;
             for (int c = 0; c < format.channels; ++c) {
                 const int source = sourceChannel[static_cast<std::size_t>(c)];
-                storeChannel(texel + c * channelBytes, format.precision, source == kSourceZero  ? 0.0f
+                storeChannel(texel + c * channelBytes, format.precision,
+                             source == kSourceZero  ? 0.0f
                              : source == kSourceOne ? 1.0f
                                                     : image.at(x, y, source));
             }
@@ -131,7 +139,8 @@ Image unpackTexels(std::span<const std::byte> bytes, int width, int height, cons
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             const std::byte* texel = bytes.data() + (static_cast<std::size_t>(y) * width + x) * texelBytes;
-            for (int c = 0; c < format.channels; ++c) image.at(x, y, c) = loadChannel(texel + c * channelBytes, format.precision);
+            for (int c = 0; c < format.channels; ++c)
+                image.at(x, y, c) = loadChannel(texel + c * channelBytes, format.precision);
         }
     return image;
 }

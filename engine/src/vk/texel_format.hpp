@@ -2,15 +2,14 @@
 // which format stores N channels at a precision, and how texels are packed into and unpacked from bytes.
 #pragma once
 
+#include "texgraph/image.hpp"
+
 #include <array>
 #include <cstddef>
 #include <optional>
 #include <span>
 #include <vector>
-
 #include <vulkan/vulkan.hpp>
-
-#include "texgraph/image.hpp"
 
 namespace texgraph {
 

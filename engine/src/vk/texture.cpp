@@ -1,13 +1,13 @@
 #include "texgraph/texture.hpp"
 
-#include <iostream>
-#include <string>
-#include <vector>
-
 #include "texel_format.hpp"
 #include "texgraph/context.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/mipmap.hpp"
+
+#include <iostream>
+#include <string>
+#include <vector>
 
 namespace texgraph {
 namespace {
@@ -20,16 +20,24 @@ struct StoredLayout {
     vk::ComponentMapping swizzle;
 };
 
-int alphaChannelOf(const Image& image) { return image.channels == 2 || image.channels == 4 ? image.channels - 1 : -1; }
+int alphaChannelOf(const Image& image) {
+    return image.channels == 2 || image.channels == 4 ? image.channels - 1 : -1;
+}
 
 vk::ComponentSwizzle toVk(SwizzleSource source) {
     switch (source) {
-    case SwizzleSource::Channel0: return vk::ComponentSwizzle::eR;
-    case SwizzleSource::Channel1: return vk::ComponentSwizzle::eG;
-    case SwizzleSource::Channel2: return vk::ComponentSwizzle::eB;
-    case SwizzleSource::Channel3: return vk::ComponentSwizzle::eA;
-    case SwizzleSource::Zero: return vk::ComponentSwizzle::eZero;
-    case SwizzleSource::One: return vk::ComponentSwizzle::eOne;
+    case SwizzleSource::Channel0:
+        return vk::ComponentSwizzle::eR;
+    case SwizzleSource::Channel1:
+        return vk::ComponentSwizzle::eG;
+    case SwizzleSource::Channel2:
+        return vk::ComponentSwizzle::eB;
+    case SwizzleSource::Channel3:
+        return vk::ComponentSwizzle::eA;
+    case SwizzleSource::Zero:
+        return vk::ComponentSwizzle::eZero;
+    case SwizzleSource::One:
+        return vk::ComponentSwizzle::eOne;
     }
     return vk::ComponentSwizzle::eIdentity;
 }
@@ -44,12 +52,22 @@ StoredLayout layoutFor(const Context& context, const Image& image, BaseFormat ba
     StoredLayout layout;
     auto swizzle = info.swizzle;
     switch (base) {
-    case BaseFormat::Alpha: layout.sourceChannel = {alpha >= 0 ? alpha : 0, kSourceZero, kSourceZero, kSourceZero}; break;
+    case BaseFormat::Alpha:
+        layout.sourceChannel = {alpha >= 0 ? alpha : 0, kSourceZero, kSourceZero, kSourceZero};
+        break;
     case BaseFormat::Luminance:
-    case BaseFormat::Intensity: layout.sourceChannel = {0, kSourceZero, kSourceZero, kSourceZero}; break;
-    case BaseFormat::LuminanceAlpha: layout.sourceChannel = {0, alphaOrOne, kSourceZero, kSourceZero}; break;
-    case BaseFormat::Rgb: layout.sourceChannel = {0, green, blue, kSourceOne}; break;
-    case BaseFormat::Rgba: layout.sourceChannel = {0, green, blue, alphaOrOne}; break;
+    case BaseFormat::Intensity:
+        layout.sourceChannel = {0, kSourceZero, kSourceZero, kSourceZero};
+        break;
+    case BaseFormat::LuminanceAlpha:
+        layout.sourceChannel = {0, alphaOrOne, kSourceZero, kSourceZero};
+        break;
+    case BaseFormat::Rgb:
+        layout.sourceChannel = {0, green, blue, kSourceOne};
+        break;
+    case BaseFormat::Rgba:
+        layout.sourceChannel = {0, green, blue, alphaOrOne};
+        break;
     }
     // Only luminance and colour are ever sRGB-encoded; alpha and intensity (which feeds alpha) are linear.
     const ColorSpace colorSpace =
@@ -57,20 +75,22 @@ StoredLayout layoutFor(const Context& context, const Image& image, BaseFormat ba
 
     auto format = texelFormatFor(info.storedChannels, image.precision, colorSpace);
     if (!format || !context.supportsSampledLinear(format->format)) {
-        // Narrow formats (R8_SRGB, R8G8_SRGB, ...) are optional: widen to four channels. An _SRGB format decodes
-        // R, G and B but never A, so a second stored channel that holds alpha moves to A.
+        // Narrow formats (R8_SRGB, R8G8_SRGB, ...) are optional: widen to four channels. An _SRGB format
+        // decodes R, G and B but never A, so a second stored channel that holds alpha moves to A.
         if (info.storedChannels == 2) {
-            layout.sourceChannel = {layout.sourceChannel[0], kSourceZero, kSourceZero, layout.sourceChannel[1]};
+            layout.sourceChannel = {layout.sourceChannel[0], kSourceZero, kSourceZero,
+                                    layout.sourceChannel[1]};
             for (auto& s : swizzle)
                 if (s == SwizzleSource::Channel1) s = SwizzleSource::Channel3;
         }
         format = texelFormatFor(4, image.precision, colorSpace);
         if (!format || !context.supportsSampledLinear(format->format))
-            throw Error(name + ": the device cannot sample a " + std::string(info.name) + " texture at this precision");
+            throw Error(name + ": the device cannot sample a " + std::string(info.name) +
+                        " texture at this precision");
     }
     layout.format = *format;
-    layout.swizzle = vk::ComponentMapping{.r = toVk(swizzle[0]), .g = toVk(swizzle[1]), .b = toVk(swizzle[2]),
-                                          .a = toVk(swizzle[3])};
+    layout.swizzle = vk::ComponentMapping{
+        .r = toVk(swizzle[0]), .g = toVk(swizzle[1]), .b = toVk(swizzle[2]), .a = toVk(swizzle[3])};
     return layout;
 }
 
@@ -84,8 +104,8 @@ Image fitToDevice(const Image& image, std::uint32_t limit, const TextureDesc& de
     if (desc.oversize == OversizePolicy::Error) throw Error(what);
     for (auto& level : generateMipChain(image))
         if (static_cast<std::uint32_t>(std::max(level.width, level.height)) <= limit) {
-            std::cerr << "texgraph: warning: " << what << "; downscaled to " << level.width << "x" << level.height
-                      << "\n";
+            std::cerr << "texgraph: warning: " << what << "; downscaled to " << level.width << "x"
+                      << level.height << "\n";
             return level;
         }
     throw Error(what); // unreachable: the 1x1 level always fits
@@ -97,7 +117,8 @@ void checkLevels(std::span<const Image> levels, const std::string& name) {
         if (levels[i].width != std::max(1, levels[i - 1].width / 2) ||
             levels[i].height != std::max(1, levels[i - 1].height / 2) ||
             levels[i].channels != levels[0].channels)
-            throw Error(name + ": mip level " + std::to_string(i) + " does not halve level " + std::to_string(i - 1));
+            throw Error(name + ": mip level " + std::to_string(i) + " does not halve level " +
+                        std::to_string(i - 1));
 }
 
 // Copies every level of every layer from one staging buffer, then leaves the image ready for sampling.
@@ -109,13 +130,14 @@ void upload(const Context& context, const GpuImage& image, const std::vector<std
         for (std::uint32_t level = 0; level < layers[layer].size(); ++level) {
             const Image& source = layers[layer][level];
             const auto bytes = packTexels(source, layout.format, layout.sourceChannel);
-            copies.push_back(vk::BufferImageCopy{
-                .bufferOffset = staging.size(),
-                .imageSubresource = {.aspectMask = vk::ImageAspectFlagBits::eColor,
-                                     .mipLevel = level,
-                                     .baseArrayLayer = layer,
-                                     .layerCount = 1},
-                .imageExtent = {static_cast<std::uint32_t>(source.width), static_cast<std::uint32_t>(source.height), 1}});
+            copies.push_back(
+                vk::BufferImageCopy{.bufferOffset = staging.size(),
+                                    .imageSubresource = {.aspectMask = vk::ImageAspectFlagBits::eColor,
+                                                         .mipLevel = level,
+                                                         .baseArrayLayer = layer,
+                                                         .layerCount = 1},
+                                    .imageExtent = {static_cast<std::uint32_t>(source.width),
+                                                    static_cast<std::uint32_t>(source.height), 1}});
             staging.insert(staging.end(), bytes.begin(), bytes.end());
             staging.resize((staging.size() + 15) & ~std::size_t{15}); // keep offsets texel-aligned
         }
@@ -124,8 +146,8 @@ void upload(const Context& context, const GpuImage& image, const std::vector<std
         transitionImage(cmd, *image.image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eUndefined,
                         vk::ImageLayout::eTransferDstOptimal);
         cmd.copyBufferToImage(*buffer.buffer, *image.image, vk::ImageLayout::eTransferDstOptimal, copies);
-        transitionImage(cmd, *image.image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eTransferDstOptimal,
-                        vk::ImageLayout::eShaderReadOnlyOptimal);
+        transitionImage(cmd, *image.image, vk::ImageAspectFlagBits::eColor,
+                        vk::ImageLayout::eTransferDstOptimal, vk::ImageLayout::eShaderReadOnlyOptimal);
     });
 }
 
@@ -139,7 +161,8 @@ Texture Texture::create2D(const Context& context, const Image& image, const Text
     return create2DFromLevels(context, levels, desc);
 }
 
-Texture Texture::create2DFromLevels(const Context& context, std::span<const Image> levels, const TextureDesc& desc) {
+Texture Texture::create2DFromLevels(const Context& context, std::span<const Image> levels,
+                                    const TextureDesc& desc) {
     const std::string name = desc.name.empty() ? "texture" : desc.name;
     checkLevels(levels, name);
     const auto limit = context.capabilities().maxImageDimension2D;
@@ -149,19 +172,21 @@ Texture Texture::create2DFromLevels(const Context& context, std::span<const Imag
     Texture texture;
     texture.baseFormat_ = desc.baseFormat;
     texture.colorSpace_ = layout.format.colorSpace;
-    texture.image_ = GpuImage::create(
-        context, GpuImageDesc{.format = layout.format.format,
-                              .extent = {static_cast<std::uint32_t>(levels[0].width),
-                                         static_cast<std::uint32_t>(levels[0].height)},
-                              .mipLevels = static_cast<std::uint32_t>(levels.size()),
-                              .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst});
+    texture.image_ =
+        GpuImage::create(context, GpuImageDesc{.format = layout.format.format,
+                                               .extent = {static_cast<std::uint32_t>(levels[0].width),
+                                                          static_cast<std::uint32_t>(levels[0].height)},
+                                               .mipLevels = static_cast<std::uint32_t>(levels.size()),
+                                               .usage = vk::ImageUsageFlagBits::eSampled |
+                                                        vk::ImageUsageFlagBits::eTransferDst});
     upload(context, texture.image_, {std::vector<Image>(levels.begin(), levels.end())}, layout);
-    texture.view_ = createImageView(context, texture.image_, vk::ImageViewType::e2D, vk::ImageAspectFlagBits::eColor,
-                                    0, 1, layout.swizzle);
+    texture.view_ = createImageView(context, texture.image_, vk::ImageViewType::e2D,
+                                    vk::ImageAspectFlagBits::eColor, 0, 1, layout.swizzle);
     return texture;
 }
 
-Texture Texture::createCube(const Context& context, std::span<const Image, 6> faces, const TextureDesc& desc) {
+Texture Texture::createCube(const Context& context, std::span<const Image, 6> faces,
+                            const TextureDesc& desc) {
     const std::string name = desc.name.empty() ? "cube map" : desc.name;
     for (const auto& face : faces)
         if (face.width != face.height || face.width != faces[0].width || face.channels != faces[0].channels)
@@ -177,16 +202,17 @@ Texture Texture::createCube(const Context& context, std::span<const Image, 6> fa
     texture.baseFormat_ = desc.baseFormat;
     texture.colorSpace_ = layout.format.colorSpace;
     const auto size = static_cast<std::uint32_t>(layers[0][0].width);
-    texture.image_ = GpuImage::create(
-        context, GpuImageDesc{.format = layout.format.format,
-                              .extent = {size, size},
-                              .mipLevels = static_cast<std::uint32_t>(layers[0].size()),
-                              .layers = 6,
-                              .usage = vk::ImageUsageFlagBits::eSampled | vk::ImageUsageFlagBits::eTransferDst,
-                              .cubeCompatible = true});
+    texture.image_ =
+        GpuImage::create(context, GpuImageDesc{.format = layout.format.format,
+                                               .extent = {size, size},
+                                               .mipLevels = static_cast<std::uint32_t>(layers[0].size()),
+                                               .layers = 6,
+                                               .usage = vk::ImageUsageFlagBits::eSampled |
+                                                        vk::ImageUsageFlagBits::eTransferDst,
+                                               .cubeCompatible = true});
     upload(context, texture.image_, layers, layout);
-    texture.view_ = createImageView(context, texture.image_, vk::ImageViewType::eCube, vk::ImageAspectFlagBits::eColor,
-                                    0, 6, layout.swizzle);
+    texture.view_ = createImageView(context, texture.image_, vk::ImageViewType::eCube,
+                                    vk::ImageAspectFlagBits::eColor, 0, 6, layout.swizzle);
     return texture;
 }
 

@@ -1,0 +1,7 @@
+# A program outside the texgraph tree, built against an installed texgraph exactly as a user would.
+cmake_minimum_required(VERSION 3.25)
+project(texgraph_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+find_package(texgraph REQUIRED CONFIG)
+add_executable(sphere main.cpp)
+target_link_libraries(sphere PRIVATE texgraph::engine)
