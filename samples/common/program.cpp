@@ -13,6 +13,13 @@ void addEngineOptions(CLI::App& app, EngineOptions& options) {
                  "Enable the Vulkan validation layer (also TEXGRAPH_VALIDATION=1)");
     app.add_flag("--no-cache", options.noCache, "Bypass the on-disk shader and pipeline caches");
     app.add_option("--cache-dir", options.cacheDir, "Cache directory (default $XDG_CACHE_HOME/texgraph)");
+    app.add_flag_callback(
+        "--list-devices",
+        [] {
+            for (const auto& name : listDeviceNames()) std::cout << name << "\n";
+            throw CLI::Success(); // done: nothing else to run
+        },
+        "Print the Vulkan devices available and exit");
 }
 
 std::unique_ptr<Engine> createEngine(const EngineOptions& options) {
@@ -40,9 +47,14 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
     } catch (const CLI::CallForHelp&) {
         std::cout << app.help();
         return 0;
+    } catch (const CLI::Success&) {
+        return 0;
     } catch (const CLI::ParseError& e) {
         std::cerr << app.get_name() << ": " << e.what() << "\n\n" << app.help();
         return 2;
+    } catch (const std::exception& e) { // from an option's callback, e.g. --list-devices without a driver
+        std::cerr << app.get_name() << ": error: " << e.what() << "\n";
+        return 1;
     }
     try {
         body();

@@ -50,12 +50,7 @@ int main(int argc, char** argv) {
         const texgraph::RenderTarget target(context, {.width = size, .height = size, .depth = false});
         const texgraph::TexturedDraw draw{
             .mesh = &quad, .texture = &texture, .sampler = sampler, .lit = false};
-        const texgraph::TexturedScene scene{.camera = {.eye = {0, 0, 5},
-                                                       .target = {0, 0, 0},
-                                                       .up = {0, 1, 0},
-                                                       .nearPlane = 1,
-                                                       .farPlane = 10,
-                                                       .orthographicHalfHeight = 1}};
+        const texgraph::TexturedScene scene{.camera = texgraph::Camera::orthographicOverSquare()};
         renderer.render(target, scene, std::span(&draw, 1));
         texgraph::writeImage(out, texgraph::readback(context, target));
         std::cout << "texgraph-texture: wrote " << out << "\n";

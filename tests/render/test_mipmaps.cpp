@@ -53,3 +53,48 @@ TEST_F(GpuTest, TextureWithoutMipsOnRequest) {
 
 } // namespace
 } // namespace texgraph::testing
+
+namespace texgraph::testing {
+namespace {
+
+// A magnified quad samples level 0, unless the sampler's LOD range or bias says otherwise.
+float sampleMagnified(const Context& context, ShaderCompiler& shaders, const SamplerDesc& sampler) {
+    // Level 0 is black and white (linear average 0.5), level 1 is given as 0.25 grey to tell them apart.
+    Image level0 = blackAndWhite(ColorSpace::Linear);
+    Image level1(1, 1, 4, ColorSpace::Linear, Precision::U8);
+    level1.pixels = {64.0f / 255, 64.0f / 255, 64.0f / 255, 1.0f};
+    const std::vector<Image> levels{level0, level1};
+    const Texture texture = Texture::create2DFromLevels(context, levels, {});
+    // 8x8 pixels over the 2x2 texture: magnification (LOD -2). Pixel (1,1) lies inside texel (0,0), black.
+    const Image image = renderTexturedQuad(context, shaders, texture, sampler, {.size = 8, .format = TargetFormat::Rgba32F});
+    return image.at(1, 1, 0);
+}
+
+TEST_F(GpuTest, MinLodForcesACoarserLevel) {
+    SamplerDesc sampler = SamplerDesc::nearest(Wrap::Repeat);
+    sampler.mipMode = MipMode::Nearest;
+    EXPECT_NEAR(sampleMagnified(context(), shaders(), sampler), 0.0f, 1e-6);
+    sampler.minLod = 1.0f;
+    EXPECT_NEAR(sampleMagnified(context(), shaders(), sampler), 64.0f / 255, 1e-6);
+}
+
+TEST_F(GpuTest, LodBiasSelectsALevel) {
+    SamplerDesc sampler = SamplerDesc::nearest(Wrap::Repeat);
+    sampler.mipMode = MipMode::Nearest;
+    sampler.minFilter = Filter::Nearest;
+    sampler.lodBias = 3.0f; // LOD -2 + 3 = 1: minification, level 1
+    EXPECT_NEAR(sampleMagnified(context(), shaders(), sampler), 64.0f / 255, 1e-6);
+}
+
+TEST_F(GpuTest, MipModeNoneReadsLevelZeroWhenMinified) {
+    // Minified (LOD 1) but MipMode::None: the base level, averaged by nothing.
+    Image level0 = blackAndWhite(ColorSpace::Linear);
+    const Texture texture = Texture::create2D(context(), level0, {});
+    const Image image = renderTexturedQuad(context(), shaders(), texture, SamplerDesc::nearest(Wrap::Repeat),
+                                           {.size = 1, .format = TargetFormat::Rgba32F});
+    const float v = image.at(0, 0, 0);
+    EXPECT_TRUE(v == 0.0f || v == 1.0f) << "a level-0 texel, not the 0.5 average: " << v;
+}
+
+} // namespace
+} // namespace texgraph::testing

@@ -56,6 +56,12 @@ TEST_F(Programs, UnknownDeviceIsAClearError) {
     EXPECT_NE(result.output.find("llvmpipe"), std::string::npos) << "the message lists what is available";
 }
 
+TEST_F(Programs, ListDevicesNamesLavapipe) {
+    const auto result = runProgram("texgraph-demo", {"--list-devices"});
+    EXPECT_EQ(result.exitCode, 0) << result.output;
+    EXPECT_NE(result.output.find("llvmpipe"), std::string::npos) << result.output;
+}
+
 TEST_F(Programs, NoDeviceAtAllIsAClearError) {
     const auto result = runProgram("texgraph-demo", {"--out", (dir_ / "x.png").string()},
                                    {{"VK_DRIVER_FILES", (dir_ / "no-such-icd.json").string()},

@@ -91,12 +91,7 @@ TEST_F(GpuTest, MsaaResolvesPartialCoverage) {
             .sampler = SamplerDesc::nearest(),
             .model = glm::scale(glm::rotate(glm::mat4(1.0f), 0.5236f, {0, 0, 1}), {0.6f, 0.6f, 1}),
             .lit = false};
-        const TexturedScene scene{.camera = {.eye = {0, 0, 5},
-                                             .target = {0, 0, 0},
-                                             .up = {0, 1, 0},
-                                             .nearPlane = 1,
-                                             .farPlane = 10,
-                                             .orthographicHalfHeight = 1}};
+        const TexturedScene scene{.camera = Camera::orthographicOverSquare()};
         renderer.render(target, scene, std::span(&draw, 1));
         const Image image = readback(context(), target);
         int partial = 0, full = 0;

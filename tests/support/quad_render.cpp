@@ -14,12 +14,7 @@ Image renderTexturedQuad(const Context& context, ShaderCompiler& shaders, const 
     const RenderTarget target(
         context, {.width = quad.size, .height = quad.size, .format = quad.format, .depth = false});
     const TexturedDraw draw{.mesh = &plane, .texture = &texture, .sampler = sampler, .lit = false};
-    const TexturedScene scene{.camera = {.eye = {0.0f, 0.0f, 5.0f},
-                                         .target = {0.0f, 0.0f, 0.0f},
-                                         .up = {0.0f, 1.0f, 0.0f},
-                                         .nearPlane = 1.0f,
-                                         .farPlane = 10.0f,
-                                         .orthographicHalfHeight = 1.0f}};
+    const TexturedScene scene{.camera = Camera::orthographicOverSquare()};
     renderer.render(target, scene, std::span(&draw, 1));
     return readback(context, target);
 }

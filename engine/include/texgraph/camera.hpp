@@ -17,6 +17,10 @@ struct Camera {
     // coordinates exactly with it); 0: perspective with fovYDegrees.
     float orthographicHalfHeight = 0.0f;
 
+    // Looks down -z at the square [-1,1]^2 of the z = 0 plane, which exactly fills a square target: pixel
+    // centres map linearly to positions, so tests and image viewers know which texture coordinate each shows.
+    static Camera orthographicOverSquare();
+
     glm::mat4 view() const;
     glm::mat4 projection(float aspect) const;
     glm::mat4 viewProjection(float aspect) const { return projection(aspect) * view(); }

@@ -2,25 +2,26 @@
 
 #include "texgraph/error.hpp"
 
-#include <atomic>
-#include <chrono>
+#include <cstdint>
+#include <cstdio>
 #include <fstream>
+#include <random>
 #include <string>
 #include <system_error>
-#include <unistd.h>
 
 namespace texgraph {
 namespace {
 
 std::filesystem::path temporaryNameFor(const std::filesystem::path& destination) {
-    static std::atomic<unsigned> counter{0}; // distinguishes threads of one process; the pid, processes
-    const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-    // Hidden (leading dot) so that folder listings and globs do not pick up a half-written file.
-    auto name = "." + destination.stem().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                std::to_string(counter.fetch_add(1)) + "-" + std::to_string(stamp);
-    // Keep the real extension last: some writers (OpenImageIO) pick the format from it.
-    name += destination.extension().string();
-    return destination.parent_path() / name;
+    // Random, so that concurrent writers (threads or processes) never share a temporary; no shared state.
+    std::random_device entropy;
+    const std::uint64_t suffix = (static_cast<std::uint64_t>(entropy()) << 32) ^ entropy();
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(suffix));
+    // Hidden (leading dot) so that folder listings and globs do not pick up a half-written file; the real
+    // extension stays last because some writers (OpenImageIO) choose the format from it.
+    return destination.parent_path() /
+           ("." + destination.stem().string() + ".tmp-" + hex + destination.extension().string());
 }
 
 } // namespace

@@ -4,6 +4,15 @@
 
 namespace texgraph {
 
+Camera Camera::orthographicOverSquare() {
+    return Camera{.eye = {0.0f, 0.0f, 5.0f},
+                  .target = {0.0f, 0.0f, 0.0f},
+                  .up = {0.0f, 1.0f, 0.0f},
+                  .nearPlane = 1.0f,
+                  .farPlane = 10.0f,
+                  .orthographicHalfHeight = 1.0f};
+}
+
 glm::mat4 Camera::view() const {
     return glm::lookAtRH(eye, target, up);
 }
