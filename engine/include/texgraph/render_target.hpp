@@ -8,6 +8,7 @@
 #include "texgraph/image.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 #include <vulkan/vulkan_raii.hpp>
 
@@ -32,6 +33,9 @@ inline constexpr vk::Format kDepthFormat = vk::Format::eD32Sfloat;
 class RenderTarget {
 public:
     RenderTarget(const Context& context, const RenderTargetDesc& desc);
+    // A colour target that renders with `depthOwner`'s depth attachment (same size, samples and layers), so
+    // that multi-pass stages written to different colour targets can all test depth EQUAL against one buffer.
+    RenderTarget(const Context& context, const RenderTargetDesc& desc, const RenderTarget& depthOwner);
 
     const RenderTargetDesc& desc() const { return desc_; }
     std::uint32_t layerCount() const { return desc_.cube ? 6u : 1u; }
@@ -43,6 +47,10 @@ public:
     // read back.
     void beginRendering(const vk::raii::CommandBuffer& cmd, std::uint32_t layer,
                         const std::array<float, 4>& clearColor, bool clear = true) const;
+    // The same with colour and depth loaded or cleared independently.
+    void beginRendering(const vk::raii::CommandBuffer& cmd, std::uint32_t layer,
+                        const std::array<float, 4>& clearColor, bool clearColorAttachment,
+                        bool clearDepthAttachment) const;
     void endRendering(const vk::raii::CommandBuffer& cmd, std::uint32_t layer) const;
 
     // The resolved colour image as a texture: a 2D view, or a cube view for cube targets.
@@ -53,10 +61,13 @@ private:
     RenderTargetDesc desc_;
     GpuImage resolved_;     // single-sample colour; what is sampled and read back
     GpuImage multisampled_; // MSAA colour, resolved into resolved_ at endRendering (empty for 1 sample)
-    GpuImage depth_;
+    struct DepthAttachment {
+        GpuImage image;
+        std::vector<vk::raii::ImageView> layerViews;
+    };
+    std::shared_ptr<const DepthAttachment> depth_; // shared by targets made with a depth owner
     std::vector<vk::raii::ImageView> resolvedLayerViews_;
     std::vector<vk::raii::ImageView> multisampledLayerViews_;
-    std::vector<vk::raii::ImageView> depthLayerViews_;
     vk::raii::ImageView sampledView_{nullptr};
 };
 

@@ -73,13 +73,14 @@ RenderTarget::RenderTarget(const Context& context, const RenderTargetDesc& desc)
         multisampledLayerViews_ = layerViews(context, multisampled_, vk::ImageAspectFlagBits::eColor, layers);
     }
     if (desc.depth) {
-        depth_ =
-            GpuImage::create(context, GpuImageDesc{.format = kDepthFormat,
-                                                   .extent = extent,
-                                                   .layers = layers,
-                                                   .samples = sampleCount(),
-                                                   .usage = vk::ImageUsageFlagBits::eDepthStencilAttachment});
-        depthLayerViews_ = layerViews(context, depth_, vk::ImageAspectFlagBits::eDepth, layers);
+        auto depth = std::make_shared<DepthAttachment>();
+        depth->image = GpuImage::create(context, GpuImageDesc{.format = kDepthFormat,
+                                                              .extent = extent,
+                                                              .layers = layers,
+                                                              .samples = sampleCount(),
+                                                              .usage = vk::ImageUsageFlagBits::eDepthStencilAttachment});
+        depth->layerViews = layerViews(context, depth->image, vk::ImageAspectFlagBits::eDepth, layers);
+        depth_ = std::move(depth);
     }
     sampledView_ =
         createImageView(context, resolved_, desc.cube ? vk::ImageViewType::eCube : vk::ImageViewType::e2D,
@@ -101,19 +102,38 @@ RenderTarget::RenderTarget(const Context& context, const RenderTargetDesc& desc)
             transitionImage(cmd, *multisampled_.image, vk::ImageAspectFlagBits::eColor,
                             vk::ImageLayout::eUndefined, vk::ImageLayout::eColorAttachmentOptimal);
         if (desc.depth)
-            transitionImage(cmd, *depth_.image, vk::ImageAspectFlagBits::eDepth, vk::ImageLayout::eUndefined,
+            transitionImage(cmd, *depth_->image.image, vk::ImageAspectFlagBits::eDepth, vk::ImageLayout::eUndefined,
                             vk::ImageLayout::eDepthAttachmentOptimal);
     });
 }
 
+RenderTarget::RenderTarget(const Context& context, const RenderTargetDesc& desc, const RenderTarget& depthOwner)
+    : RenderTarget(context, RenderTargetDesc{desc.width, desc.height, desc.format, false, desc.samples, desc.cube}) {
+    const auto& owner = depthOwner.desc_;
+    if (!depthOwner.depth_ || owner.width != desc.width || owner.height != desc.height ||
+        owner.samples != desc.samples || owner.cube != desc.cube)
+        throw Error("render target: a shared depth attachment needs a depth owner of the same size and samples");
+    desc_.depth = true;
+    depth_ = depthOwner.depth_;
+}
+
 void RenderTarget::beginRendering(const vk::raii::CommandBuffer& cmd, std::uint32_t layer,
                                   const std::array<float, 4>& clearColor, bool clear) const {
+    beginRendering(cmd, layer, clearColor, clear, clear);
+}
+
+void RenderTarget::beginRendering(const vk::raii::CommandBuffer& cmd, std::uint32_t layer,
+                                  const std::array<float, 4>& clearColor, bool clear, bool clearDepth) const {
     if (layer >= layerCount())
         throw Error("render target: layer " + std::to_string(layer) + " does not exist");
     transitionImage(cmd, *resolved_.image, vk::ImageAspectFlagBits::eColor,
                     clear ? vk::ImageLayout::eUndefined : vk::ImageLayout::eShaderReadOnlyOptimal,
                     vk::ImageLayout::eColorAttachmentOptimal, layer, 1);
     const auto load = clear ? vk::AttachmentLoadOp::eClear : vk::AttachmentLoadOp::eLoad;
+    // Depth written by an earlier pass (possibly through another colour target) is read by this one.
+    if (desc_.depth)
+        transitionImage(cmd, *depth_->image.image, vk::ImageAspectFlagBits::eDepth,
+                        vk::ImageLayout::eDepthAttachmentOptimal, vk::ImageLayout::eDepthAttachmentOptimal, layer, 1);
     const bool msaa = desc_.samples > 1;
     const vk::RenderingAttachmentInfo color{
         .imageView = msaa ? *multisampledLayerViews_[layer] : *resolvedLayerViews_[layer],
@@ -125,9 +145,9 @@ void RenderTarget::beginRendering(const vk::raii::CommandBuffer& cmd, std::uint3
         .storeOp = vk::AttachmentStoreOp::eStore,
         .clearValue = vk::ClearValue{.color = vk::ClearColorValue{clearColor}}};
     const vk::RenderingAttachmentInfo depth{
-        .imageView = desc_.depth ? *depthLayerViews_[layer] : vk::ImageView{},
+        .imageView = desc_.depth ? *depth_->layerViews[layer] : vk::ImageView{},
         .imageLayout = vk::ImageLayout::eDepthAttachmentOptimal,
-        .loadOp = load,
+        .loadOp = clearDepth ? vk::AttachmentLoadOp::eClear : vk::AttachmentLoadOp::eLoad,
         .storeOp = vk::AttachmentStoreOp::eStore,
         .clearValue = vk::ClearValue{.depthStencil = vk::ClearDepthStencilValue{1.0f, 0}}};
     cmd.beginRendering(vk::RenderingInfo{.renderArea = {{0, 0}, {desc_.width, desc_.height}},

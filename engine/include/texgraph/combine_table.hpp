@@ -1,0 +1,62 @@
+// The one definition of every combine function, used by all three of its consumers: the GLSL generator (fused
+// multi-texture pass), the framebuffer lowering (blend state for multi-pass) and the double-precision CPU
+// reference. Each TEXTURE_ENV_MODE is defined here too, as the COMBINE setting it equals for each base format
+// (that is how the reference page's table reads), so env modes have no formulas of their own.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <glm/glm.hpp>
+
+#include "texgraph/plan.hpp"
+#include "texgraph/technique.hpp"
+
+namespace texgraph {
+
+// How the framebuffer (multi-pass) form expresses a function when argument `previousArgument` is PREVIOUS
+// with a plain operand: the pass writes argument `outputArgument` and blending computes
+//   output * src (op) framebuffer * dst.
+// Factors are given for the RGB channel; for the alpha channel *_COLOR reads as *_ALPHA.
+struct BlendPattern {
+    int previousArgument;
+    int outputArgument;
+    BlendFactor src;
+    BlendFactor dst;
+    BlendOp op;
+    int weightArgument = -1;   // INTERPOLATE: the argument written to the source alpha, read by SRC_ALPHA
+    int constantArgument = -1; // this argument must be the stage's CONSTANT: it becomes the blend constant
+    int scale = 1;             // the RGB_SCALE / ALPHA_SCALE it realizes
+    bool staysInUnitRange = true; // false: results can leave [0,1], so only a clamping (UNORM) target works
+};
+
+struct CombineFunctionInfo {
+    CombineFunction function;
+    int arguments;           // how many of Arg0..Arg2 it reads
+    bool rgbOnly;            // DOT3: not an alpha function
+    // GLSL over the arguments a0, a1, a2 (vec3 for RGB, float for alpha), before scale and clamp.
+    std::string_view glsl;
+    // The same in double precision: RGB arguments, or alpha in .x of each.
+    glm::dvec3 (*evaluate)(const glm::dvec3& a0, const glm::dvec3& a1, const glm::dvec3& a2);
+    // The framebuffer form, one pattern per way PREVIOUS can appear; none: the function needs an intermediate.
+    std::array<BlendPattern, 3> blendPatterns;
+    int blendPatternCount;
+};
+
+const CombineFunctionInfo& combineFunctionInfo(CombineFunction function);
+
+// The COMBINE setting an env mode equals for a base format; nullopt where the reference page says
+// "undefined" (DECAL on ALPHA or INTENSITY textures).
+std::optional<Combine> envModeAsCombine(EnvMode mode, BaseFormat format);
+
+// The combine a stage actually performs: its COMBINE setting, or its env mode's equivalent. Throws
+// texgraph::Error naming the stage for an undefined combination.
+Combine effectiveCombine(const Stage& stage, int stageIndex);
+
+// Operands, applied to a source's colour (RGB) or alpha; one definition for GLSL and the reference.
+std::string_view operandGlsl(Operand operand, bool alphaChannel); // e.g. "(1.0 - {}.rgb)"
+glm::dvec3 applyOperand(Operand operand, const glm::dvec4& source, bool alphaChannel);
+
+} // namespace texgraph

@@ -1,0 +1,93 @@
+// The physical result of lowering a technique: an ordered list of passes, each with the stages it evaluates,
+// the target it renders into, how it meets what is there (blend and depth state), what it reads, and why it
+// exists. compile() makes it; a renderer runs it. It prints as stable text and as Graphviz.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "texgraph/technique.hpp"
+
+namespace texgraph {
+
+struct DeviceCapabilities;
+
+enum class Form {
+    MultiTexture, // every stage fused into one generated fragment shader
+    MultiPass,    // one pass per stage, combined in the framebuffer by blend state
+    Auto,         // whichever measured faster on this device, among the forms that meet the accuracy asked
+};
+
+// Precision of the accumulation target that multi-pass stages combine in (legacy hardware: RGBA8).
+enum class IntermediatePrecision { Rgba8, Rgba16F, Rgba32F };
+
+enum class BlendOp { Add, Subtract, ReverseSubtract };
+
+struct PassBlend {
+    bool enable = false;
+    BlendFactor srcColor = BlendFactor::One, dstColor = BlendFactor::Zero;
+    BlendOp colorOp = BlendOp::Add;
+    BlendFactor srcAlpha = BlendFactor::One, dstAlpha = BlendFactor::Zero;
+    BlendOp alphaOp = BlendOp::Add;
+    bool usesConstant = false;   // the blend constant is `constantStage`'s TEXTURE_ENV_COLOR
+    int constantStage = -1;
+    bool operator==(const PassBlend&) const = default;
+};
+
+// What a pass's fragment shader computes: a run of stages, what PREVIOUS starts as, and what it writes.
+struct PassProgram {
+    std::string chain;               // "main" or an extra pass's name: whose stages these are
+    std::vector<int> stages;         // indices into that chain's stages
+    enum class Start { Primary, ReadAccumulation } start = Start::Primary; // PREVIOUS before the first stage
+    // Blended multi-pass stage: the shader writes this stage's source term instead of the combined result.
+    bool writesBlendSource = false;
+    bool fusesExtraPasses = false;   // multi-texture: extra passes' chains are evaluated inline
+    bool alphaTest = false;          // the technique's alpha test runs in this pass
+    bool readsAccumulationOnly = false; // the present pass: PREVIOUS is the accumulation, no stages
+    bool operator==(const PassProgram&) const = default;
+};
+
+struct PlanPass {
+    std::string name;
+    enum class Target { Output, Accumulation, Scratch, ExtraPass } target = Target::Output;
+    std::string targetName;          // for ExtraPass targets: the pass name
+    bool clear = false;
+    PassProgram program;
+    PassBlend blend;
+    DepthTest depth;
+    std::vector<std::string> reads;  // intermediate targets sampled by this pass
+    std::string copyScratchTo; // after the pass, the scratch target is copied here: it becomes PREVIOUS
+    std::string why;
+};
+
+struct Plan {
+    std::string technique;
+    Form form = Form::MultiTexture;      // the form the passes are in (never Auto)
+    Form requested = Form::MultiTexture; // what was asked for
+    IntermediatePrecision intermediate = IntermediatePrecision::Rgba16F;
+    std::vector<PlanPass> passes;
+    std::vector<std::string> notes;      // decisions worth reading: splits, fallbacks, the AUTO choice
+
+    std::string text() const; // stable, line-oriented: golden-tested
+    std::string dot() const;  // Graphviz
+};
+
+struct CompileOptions {
+    Form form = Form::MultiTexture;
+    IntermediatePrecision intermediate = IntermediatePrecision::Rgba16F;
+    std::uint32_t maxSamplers = 0; // 0: the device's maxPerStageDescriptorSamplers
+};
+
+// Lowers `technique` into passes for the device. Throws texgraph::Error naming the stage or pass for a
+// technique that cannot be rendered as written. Form::Auto is resolved by the renderer (it measures); here it
+// lowers to MultiTexture with a note.
+Plan compile(const Technique& technique, const CompileOptions& options, const DeviceCapabilities& device);
+
+std::string_view formName(Form form);
+std::optional<Form> formFromName(std::string_view name);
+std::string_view intermediateName(IntermediatePrecision precision);
+std::optional<IntermediatePrecision> intermediateFromName(std::string_view name);
+
+} // namespace texgraph

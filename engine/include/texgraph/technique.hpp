@@ -1,0 +1,162 @@
+// A technique, as plain data: a chain of texture stages (the texture units of fixed-function hardware) with
+// their texture, sampler, coordinate source, texture matrix and combine function, plus the primary colour,
+// alpha test, blending, depth test and the extra passes whose results stages sample. No Vulkan types: a
+// technique is read from JSON, tested on the CPU, and lowered by compile() into passes.
+// The semantics are OpenGL 1.4's (glTexEnv, ARB_texture_env_combine/dot3, glTexGen, glAlphaFunc).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "texgraph/base_format.hpp"
+#include "texgraph/image.hpp"
+#include "texgraph/sampler_desc.hpp"
+
+namespace texgraph {
+
+// ---- Texture coordinates --------------------------------------------------------------------------------
+enum class TexCoordSource { Uv0, Uv1, ObjectLinear, EyeLinear, SphereMap, ReflectionMap, NormalMap };
+enum class Evaluation { PerVertex, PerPixel }; // where texgen runs: interpolated from vertices, or per fragment
+
+struct TexCoordDesc {
+    TexCoordSource source = TexCoordSource::Uv0;
+    Evaluation evaluation = Evaluation::PerPixel;
+    // OBJECT_LINEAR / EYE_LINEAR planes for s, t, r, q (GL defaults: s = x, t = y, r = q = 0).
+    std::array<glm::vec4, 4> planes{glm::vec4(1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0), glm::vec4(0)};
+    // EYE_LINEAR: the modelview matrix in effect when the planes were given; they are used as p * inverse(M).
+    glm::mat4 eyePlaneModelView{1.0f};
+    bool operator==(const TexCoordDesc&) const = default;
+};
+
+// ---- Where a stage's texture comes from ------------------------------------------------------------------
+enum class ProceduralKind { Checker, Bricks, Noise };
+
+struct ProceduralTexture {
+    ProceduralKind kind = ProceduralKind::Checker;
+    int size = 256;
+    int cells = 8;                              // checker cells per side, brick rows, or noise octaves
+    glm::vec4 colorA{1.0f}, colorB{0, 0, 0, 1}; // checker squares, or brick and mortar
+    std::uint32_t seed = 1;                     // noise
+    bool operator==(const ProceduralTexture&) const = default;
+};
+
+struct TextureSource {
+    enum class Kind { File, Procedural, Pass };
+    Kind kind = Kind::Procedural;
+    std::string path;              // File: an image OpenImageIO reads (relative to the JSON file's folder)
+    ProceduralTexture procedural;  // Procedural
+    std::string pass;              // Pass: the extra pass whose result is read at this fragment
+    BaseFormat baseFormat = BaseFormat::Rgba;
+    ColorSpace colorSpace = ColorSpace::Srgb;
+    bool mipmaps = true;
+    bool operator==(const TextureSource&) const = default;
+};
+
+// ---- Combine functions -----------------------------------------------------------------------------------
+enum class EnvMode { Replace, Modulate, Decal, Blend, Add, Combine };
+enum class CombineFunction { Replace, Modulate, Add, AddSigned, Interpolate, Subtract, Dot3Rgb, Dot3Rgba };
+enum class SourceKind { Texture, TextureUnit, Constant, PrimaryColor, Previous };
+enum class Operand { SrcColor, OneMinusSrcColor, SrcAlpha, OneMinusSrcAlpha };
+
+struct CombineSource {
+    SourceKind kind = SourceKind::Texture;
+    int unit = 0; // TextureUnit: TEXTUREn
+    bool operator==(const CombineSource&) const = default;
+};
+
+// One of COMBINE_RGB / COMBINE_ALPHA with its three arguments (ARB_texture_env_combine defaults).
+struct CombineChannel {
+    CombineFunction function = CombineFunction::Modulate;
+    std::array<CombineSource, 3> sources{CombineSource{SourceKind::Texture}, CombineSource{SourceKind::Previous},
+                                         CombineSource{SourceKind::Constant}};
+    std::array<Operand, 3> operands{Operand::SrcColor, Operand::SrcColor, Operand::SrcAlpha};
+    int scale = 1; // 1, 2 or 4
+    bool operator==(const CombineChannel&) const = default;
+};
+
+struct Combine {
+    CombineChannel rgb;
+    CombineChannel alpha{.operands = {Operand::SrcAlpha, Operand::SrcAlpha, Operand::SrcAlpha}};
+    bool operator==(const Combine&) const = default;
+};
+
+struct Stage {
+    TextureSource texture;
+    SamplerDesc sampler;
+    TexCoordDesc texCoord;
+    glm::mat4 textureMatrix{1.0f};
+    EnvMode mode = EnvMode::Modulate;
+    Combine combine;             // used when mode is Combine
+    glm::vec4 constant{0.0f};    // TEXTURE_ENV_COLOR
+    bool operator==(const Stage&) const = default;
+};
+
+// The texture matrix as GL users built it: translate(offset) * rotate(degrees about the centre) * scale.
+glm::mat4 textureMatrixFrom(glm::vec2 offset, glm::vec2 scale, float rotationDegrees);
+
+// ---- Fragment state --------------------------------------------------------------------------------------
+enum class PrimaryColor { VertexColor, Material, LightingPerVertex, LightingPerPixel };
+
+struct Material {
+    glm::vec4 diffuse{1.0f};   // also the colour of PrimaryColor::Material
+    glm::vec3 specular{0.0f};
+    float shininess = 32.0f;
+    bool operator==(const Material&) const = default;
+};
+
+enum class CompareFunction { Never, Less, Equal, LessOrEqual, Greater, NotEqual, GreaterOrEqual, Always };
+
+struct AlphaTest {
+    CompareFunction function = CompareFunction::Always;
+    float reference = 0.0f;
+    bool operator==(const AlphaTest&) const = default;
+};
+
+enum class BlendFactor {
+    Zero, One, SrcColor, OneMinusSrcColor, DstColor, OneMinusDstColor,
+    SrcAlpha, OneMinusSrcAlpha, DstAlpha, OneMinusDstAlpha, ConstantColor, OneMinusConstantColor
+};
+
+// How the technique's final colour meets what is already in the target (not how its passes combine).
+struct Blending {
+    bool enable = false;
+    BlendFactor source = BlendFactor::SrcAlpha;
+    BlendFactor destination = BlendFactor::OneMinusSrcAlpha;
+    bool operator==(const Blending&) const = default;
+};
+
+struct DepthTest {
+    bool test = true;
+    bool write = true;
+    CompareFunction function = CompareFunction::Less;
+    bool operator==(const DepthTest&) const = default;
+};
+
+// ---- Extra passes ----------------------------------------------------------------------------------------
+// A pass that renders its own stage chain over the same geometry into an intermediate target; a stage whose
+// texture is {kind: Pass} reads it at the same fragment. (This is how A*B + C*D gets its C*D.)
+struct ExtraPass {
+    std::string name;
+    std::vector<Stage> stages;
+    PrimaryColor primary = PrimaryColor::Material;
+    bool operator==(const ExtraPass&) const = default;
+};
+
+struct Technique {
+    std::string name;
+    std::vector<Stage> stages;
+    PrimaryColor primary = PrimaryColor::Material;
+    Material material;
+    AlphaTest alphaTest;
+    Blending blending;
+    DepthTest depth;
+    std::vector<ExtraPass> passes;
+    bool operator==(const Technique&) const = default;
+};
+
+} // namespace texgraph
