@@ -9,7 +9,8 @@ add_library(texgraph_test_support STATIC
   support/image_compare.cpp
   support/golden.cpp
   support/quad_render.cpp
-  support/run_program.cpp)
+  support/run_program.cpp
+  support/technique_reference.cpp)
 target_include_directories(texgraph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(texgraph_test_support PUBLIC texgraph::engine GTest::gtest PRIVATE PkgConfig::OIIO
                       nlohmann_json::nlohmann_json)
@@ -19,6 +20,7 @@ target_compile_definitions(texgraph_test_support PUBLIC
   TEXGRAPH_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output"
   TEXGRAPH_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders"
   TEXGRAPH_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
+  TEXGRAPH_TECHNIQUE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples/techniques"
   VULKAN_HPP_NO_CONSTRUCTORS)
 
 # CPU-only tests: no Vulkan device needed.

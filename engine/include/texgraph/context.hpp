@@ -33,6 +33,7 @@ struct DeviceCapabilities {
     std::uint32_t maxImageDimensionCube = 0; // clamped to the 2D limit (lavapipe over-reports)
     std::uint32_t maxPerStageSamplers = 0;
     std::uint32_t maxPushConstantsSize = 0;
+    std::uint32_t maxPushDescriptors = 0;
     float maxSamplerAnisotropy = 1.0f;
     float timestampPeriodNs = 1.0f;
     bool timestamps = false;

@@ -50,6 +50,7 @@ struct GraphicsPipelineDesc {
     // The Vertex attribute locations the vertex shader reads (see vertexLayout()); empty: no vertex input
     // (full-screen passes). Only these are bound, since the validation layer flags unconsumed attributes.
     std::vector<std::uint32_t> vertexLocations{0, 1, 2, 3, 4, 5};
+    bool dynamicBlendConstants = false; // set with vkCmdSetBlendConstants before drawing
 };
 
 // The driver's pipeline cache, loaded from and saved to a file so that a second run skips the backend

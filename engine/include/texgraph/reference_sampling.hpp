@@ -1,12 +1,16 @@
-// The double-precision CPU reference for texture sampling: wrap modes and nearest/bilinear filtering of one
-// mip level, written from the specification's formulas. GPU results are tested against it with bounds.
+// The double-precision CPU reference for texture sampling: wrap modes, nearest/bilinear filtering of one
+// mip level, level selection across a mip chain, and the conversions between a stored texel and the value a
+// shader reads (sRGB decoding, base-format swizzle), written from the specification's formulas. GPU results
+// are tested against it with bounds.
 #pragma once
 
+#include "texgraph/base_format.hpp"
 #include "texgraph/image.hpp"
 #include "texgraph/sampler_desc.hpp"
 
 #include <array>
 #include <optional>
+#include <span>
 
 namespace texgraph {
 
@@ -18,5 +22,35 @@ std::optional<int> wrapTexelIndex(Wrap wrap, long long i, int size);
 // Vulkan specification defines it (texel centres at half-integers), in double precision. Values are the
 // image's stored values (no sRGB decoding); the border colour is returned for border texels.
 std::array<double, 4> sampleReference(const Image& image, const SamplerDesc& sampler, double u, double v);
+
+// Samples a mip chain (`levels`, level 0 first, each half the previous) at (u, v) and level of detail `lod`
+// (before the sampler's bias), as the Vulkan specification selects levels:
+//   lambda = clamp(lod + lodBias, minLod, maxLod); lambda <= 0 magnifies: magFilter on level 0;
+//   otherwise minFilter on level d = min(lambda, last level) chosen by the mip mode:
+//   NONE level 0 · NEAREST ceil(d + 0.5) - 1 (halves round down) · LINEAR floor(d) and the next level,
+//   blended by the fraction of d.
+// MipMode::None ignores minLod and maxLod, as the engine's Vulkan samplers do (they express it as the lod
+// range [0, 0.25]); only the sign of lod + lodBias matters then. Values as stored, as sampleReference.
+// Throws texgraph::Error for an empty chain or minLod > maxLod.
+std::array<double, 4> sampleReferenceMip(std::span<const Image> levels, const SamplerDesc& sampler, double u,
+                                         double v, double lod);
+
+// The isotropic level of detail of a footprint with screen-space derivatives (du/dx, dv/dx) and
+// (du/dy, dv/dy) over a width x height level 0: log2 of the longer of the two texel-space derivative
+// vectors (Vulkan's rho_max; no anisotropy). -infinity when both derivatives are zero.
+double referenceLod(double dudx, double dvdx, double dudy, double dvdy, int width, int height);
+
+// The sRGB decoding of IEC 61966-2-1 in double precision (negative values mirrored, as srgbToLinear does).
+double referenceSrgbToLinear(double encoded);
+
+// What a shader reads from a stored texel: an sRGB texture's R, G and B decoded, alpha never (as Vulkan's
+// _SRGB formats do); a Linear texture unchanged. The engine uploads ALPHA and INTENSITY textures as linear
+// whatever the image's colour space (texture.cpp), so pass ColorSpace::Linear for those.
+std::array<double, 4> decodeForShader(std::array<double, 4> stored, ColorSpace colorSpace);
+
+// The (Cs, As) a shader sees for a texture of `format` uploaded from a four-channel RGBA source texel `rgba`:
+// ALPHA (0,0,0,A) · LUMINANCE (R,R,R,1) · LUMINANCE_ALPHA (R,R,R,A) · INTENSITY (R,R,R,R) · RGB (R,G,B,1) ·
+// RGBA (R,G,B,A). Derived from baseFormatInfo(format).swizzle and the upload's channel assignment.
+std::array<double, 4> applyBaseFormat(BaseFormat format, std::array<double, 4> rgba);
 
 } // namespace texgraph

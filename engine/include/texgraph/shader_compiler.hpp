@@ -28,6 +28,9 @@ struct ShaderRequest {
     std::string file; // relative to the shader directory, e.g. "mesh.vert"
     ShaderStage stage = ShaderStage::Vertex;
     std::vector<ShaderDefine> defines;
+    // Set for generated shaders: the source itself, with `file` as its name in messages (it need not exist;
+    // its folder, relative to the shader directory, is where its relative #includes resolve).
+    std::optional<std::string> generatedSource;
 };
 
 struct CompiledShader {

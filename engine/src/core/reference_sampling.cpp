@@ -1,6 +1,10 @@
 #include "texgraph/reference_sampling.hpp"
 
+#include "texgraph/error.hpp"
+
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace texgraph {
 namespace {
@@ -20,6 +24,44 @@ std::array<double, 4> texel(const Image& image, const SamplerDesc& sampler, long
     for (int c = 0; c < image.channels && c < 4; ++c)
         value[static_cast<std::size_t>(c)] = image.at(*wx, *wy, c);
     return value;
+}
+
+// One level with an explicit filter: magnification and minification differ only in which filter they use.
+std::array<double, 4> sampleLevel(const Image& image, const SamplerDesc& sampler, Filter filter, double u,
+                                  double v) {
+    const double x = u * image.width;
+    const double y = v * image.height;
+    if (filter == Filter::Nearest)
+        return texel(image, sampler, static_cast<long long>(std::floor(x)),
+                     static_cast<long long>(std::floor(y)));
+    const double fx = x - 0.5, fy = y - 0.5;
+    const auto x0 = static_cast<long long>(std::floor(fx)), y0 = static_cast<long long>(std::floor(fy));
+    const double ax = fx - static_cast<double>(x0), ay = fy - static_cast<double>(y0);
+    const auto t00 = texel(image, sampler, x0, y0), t10 = texel(image, sampler, x0 + 1, y0);
+    const auto t01 = texel(image, sampler, x0, y0 + 1), t11 = texel(image, sampler, x0 + 1, y0 + 1);
+    std::array<double, 4> result{};
+    for (std::size_t c = 0; c < 4; ++c)
+        result[c] =
+            (1 - ax) * (1 - ay) * t00[c] + ax * (1 - ay) * t10[c] + (1 - ax) * ay * t01[c] + ax * ay * t11[c];
+    return result;
+}
+
+std::array<double, 4> mix(const std::array<double, 4>& a, const std::array<double, 4>& b, double t) {
+    std::array<double, 4> result{};
+    for (std::size_t c = 0; c < 4; ++c)
+        result[c] = a[c] * (1.0 - t) + b[c] * t;
+    return result;
+}
+
+// lambda of the Vulkan specification: the biased lod clamped to the sampler's range. MipMode::None follows
+// the engine's samplers, which replace the range by [0, 0.25] so that Vulkan never leaves level 0.
+double clampedLod(const SamplerDesc& sampler, double lod) {
+    const bool levelZeroOnly = sampler.mipMode == MipMode::None;
+    const double minLod = levelZeroOnly ? 0.0 : sampler.minLod;
+    const double maxLod = levelZeroOnly ? 0.25 : sampler.maxLod;
+    if (minLod > maxLod)
+        throw Error("sampler minLod " + std::to_string(minLod) + " exceeds maxLod " + std::to_string(maxLod));
+    return std::clamp(lod + static_cast<double>(sampler.lodBias), minLod, maxLod);
 }
 
 } // namespace
@@ -44,21 +86,38 @@ std::optional<int> wrapTexelIndex(Wrap wrap, long long i, int size) {
 }
 
 std::array<double, 4> sampleReference(const Image& image, const SamplerDesc& sampler, double u, double v) {
-    const double x = u * image.width;
-    const double y = v * image.height;
-    if (sampler.magFilter == Filter::Nearest)
-        return texel(image, sampler, static_cast<long long>(std::floor(x)),
-                     static_cast<long long>(std::floor(y)));
-    const double fx = x - 0.5, fy = y - 0.5;
-    const auto x0 = static_cast<long long>(std::floor(fx)), y0 = static_cast<long long>(std::floor(fy));
-    const double ax = fx - static_cast<double>(x0), ay = fy - static_cast<double>(y0);
-    const auto t00 = texel(image, sampler, x0, y0), t10 = texel(image, sampler, x0 + 1, y0);
-    const auto t01 = texel(image, sampler, x0, y0 + 1), t11 = texel(image, sampler, x0 + 1, y0 + 1);
-    std::array<double, 4> result{};
-    for (std::size_t c = 0; c < 4; ++c)
-        result[c] =
-            (1 - ax) * (1 - ay) * t00[c] + ax * (1 - ay) * t10[c] + (1 - ax) * ay * t01[c] + ax * ay * t11[c];
-    return result;
+    return sampleLevel(image, sampler, sampler.magFilter, u, v);
+}
+
+std::array<double, 4> sampleReferenceMip(std::span<const Image> levels, const SamplerDesc& sampler, double u,
+                                         double v, double lod) {
+    if (levels.empty()) throw Error("sampleReferenceMip: the mip chain has no levels");
+    const double lambda = clampedLod(sampler, lod);
+    if (lambda <= 0.0) return sampleLevel(levels[0], sampler, sampler.magFilter, u, v);
+
+    const auto lastLevel = static_cast<double>(levels.size() - 1);
+    const double d = std::min(lambda, lastLevel);
+    const auto level = [&](double index) -> const Image& { return levels[static_cast<std::size_t>(index)]; };
+    switch (sampler.mipMode) {
+    case MipMode::None:
+        return sampleLevel(levels[0], sampler, sampler.minFilter, u, v);
+    case MipMode::Nearest:
+        // Vulkan's preferred rounding: to the nearest level, a half rounding down (lod 0.5 -> level 0).
+        return sampleLevel(level(std::ceil(d + 0.5) - 1.0), sampler, sampler.minFilter, u, v);
+    case MipMode::Linear: {
+        const double lower = std::floor(d);
+        const double upper = std::min(lower + 1.0, lastLevel);
+        return mix(sampleLevel(level(lower), sampler, sampler.minFilter, u, v),
+                   sampleLevel(level(upper), sampler, sampler.minFilter, u, v), d - lower);
+    }
+    }
+    return sampleLevel(levels[0], sampler, sampler.minFilter, u, v);
+}
+
+double referenceLod(double dudx, double dvdx, double dudy, double dvdy, int width, int height) {
+    const double rhoX = std::hypot(dudx * width, dvdx * height);
+    const double rhoY = std::hypot(dudy * width, dvdy * height);
+    return std::log2(std::max(rhoX, rhoY));
 }
 
 } // namespace texgraph

@@ -1,35 +1,21 @@
 #include "texgraph/sampler_desc.hpp"
 
+#include "core/enum_names.hpp"
+
 #include <bit>
 #include <functional>
-#include <utility>
 
 namespace texgraph {
 namespace {
 
 // One table per enumeration: the JSON/CLI spelling of each value.
-constexpr std::pair<Wrap, std::string_view> kWrapNames[] = {{Wrap::Repeat, "REPEAT"},
-                                                            {Wrap::MirroredRepeat, "MIRRORED_REPEAT"},
-                                                            {Wrap::ClampToEdge, "CLAMP_TO_EDGE"},
-                                                            {Wrap::ClampToBorder, "CLAMP_TO_BORDER"}};
-constexpr std::pair<Filter, std::string_view> kFilterNames[] = {{Filter::Nearest, "NEAREST"},
-                                                                {Filter::Linear, "LINEAR"}};
-constexpr std::pair<MipMode, std::string_view> kMipModeNames[] = {
+constexpr EnumName<Wrap> kWrapNames[] = {{Wrap::Repeat, "REPEAT"},
+                                         {Wrap::MirroredRepeat, "MIRRORED_REPEAT"},
+                                         {Wrap::ClampToEdge, "CLAMP_TO_EDGE"},
+                                         {Wrap::ClampToBorder, "CLAMP_TO_BORDER"}};
+constexpr EnumName<Filter> kFilterNames[] = {{Filter::Nearest, "NEAREST"}, {Filter::Linear, "LINEAR"}};
+constexpr EnumName<MipMode> kMipModeNames[] = {
     {MipMode::None, "NONE"}, {MipMode::Nearest, "NEAREST"}, {MipMode::Linear, "LINEAR"}};
-
-template <typename Enum, std::size_t N>
-std::string_view nameOf(const std::pair<Enum, std::string_view> (&table)[N], Enum value) {
-    for (const auto& [entry, name] : table)
-        if (entry == value) return name;
-    return "?";
-}
-
-template <typename Enum, std::size_t N>
-std::optional<Enum> valueOf(const std::pair<Enum, std::string_view> (&table)[N], std::string_view name) {
-    for (const auto& [entry, entryName] : table)
-        if (entryName == name) return entry;
-    return std::nullopt;
-}
 
 void combine(std::size_t& seed, std::size_t value) {
     seed ^= value + 0x9e3779b97f4a7c15ull + (seed << 6) + (seed >> 2);

@@ -212,7 +212,9 @@ Plan compile(const Technique& technique, const CompileOptions& options, const De
     plan.technique = technique.name;
     plan.requested = options.form;
     plan.intermediate = options.intermediate;
-    const auto limit = static_cast<int>(options.maxSamplers ? options.maxSamplers : device.maxPerStageSamplers);
+    // Every pass pushes its descriptors: two uniform blocks, then one sampler per unit.
+    const auto deviceLimit = std::min(device.maxPerStageSamplers, device.maxPushDescriptors - 2);
+    const auto limit = static_cast<int>(options.maxSamplers ? std::min(options.maxSamplers, deviceLimit) : deviceLimit);
     if (limit < 2) throw Error("device sampler limit " + std::to_string(limit) + " is too small");
     if (options.form == Form::Auto)
         plan.notes.push_back("AUTO: lowered as MULTITEXTURE here; the renderer measures both forms to choose");

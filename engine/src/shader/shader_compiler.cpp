@@ -48,7 +48,7 @@ CompiledShader ShaderCompiler::Impl::compile(const ShaderRequest& request) {
     shader::checkDefines(request.defines);
     const fs::path file = shaderDir / request.file;
     const std::string sourceName = shader::sourceNameFor(file, shaderDir);
-    auto text = shader::readWholeFile(file);
+    auto text = request.generatedSource ? request.generatedSource : shader::readWholeFile(file);
     if (!text) throw Error("cannot read shader " + sourceName + " (" + file.string() + ")");
 
     shader::ShaderIncluder includer(shaderDir);

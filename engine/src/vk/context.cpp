@@ -153,8 +153,8 @@ std::uint32_t findGraphicsQueueFamily(const vk::raii::PhysicalDevice& device) {
 }
 
 DeviceCapabilities readCapabilities(const vk::raii::PhysicalDevice& device, std::uint32_t queueFamily) {
-    const auto props =
-        device.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceDriverProperties>();
+    const auto props = device.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceDriverProperties,
+                                             vk::PhysicalDevicePushDescriptorPropertiesKHR>();
     const auto& base = props.get<vk::PhysicalDeviceProperties2>().properties;
     const auto& driver = props.get<vk::PhysicalDeviceDriverProperties>();
     const auto features = device.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features,
@@ -169,6 +169,7 @@ DeviceCapabilities readCapabilities(const vk::raii::PhysicalDevice& device, std:
     caps.maxImageDimensionCube = std::min(base.limits.maxImageDimensionCube, base.limits.maxImageDimension2D);
     caps.maxPerStageSamplers = base.limits.maxPerStageDescriptorSamplers;
     caps.maxPushConstantsSize = base.limits.maxPushConstantsSize;
+    caps.maxPushDescriptors = props.get<vk::PhysicalDevicePushDescriptorPropertiesKHR>().maxPushDescriptors;
     caps.maxSamplerAnisotropy = core.samplerAnisotropy ? base.limits.maxSamplerAnisotropy : 1.0f;
     caps.timestampPeriodNs = base.limits.timestampPeriod;
     caps.timestamps = device.getQueueFamilyProperties()[queueFamily].timestampValidBits > 0;

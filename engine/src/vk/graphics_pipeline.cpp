@@ -74,8 +74,10 @@ GraphicsPipeline::GraphicsPipeline(const Context& context, const GraphicsPipelin
         .colorWriteMask = vk::ColorComponentFlagBits::eR | vk::ColorComponentFlagBits::eG |
                           vk::ColorComponentFlagBits::eB | vk::ColorComponentFlagBits::eA};
     const vk::PipelineColorBlendStateCreateInfo colorBlend{.attachmentCount = 1, .pAttachments = &blend};
-    const vk::DynamicState dynamicStates[] = {vk::DynamicState::eViewport, vk::DynamicState::eScissor};
-    const vk::PipelineDynamicStateCreateInfo dynamic{.dynamicStateCount = 2, .pDynamicStates = dynamicStates};
+    const vk::DynamicState dynamicStates[] = {vk::DynamicState::eViewport, vk::DynamicState::eScissor,
+                                              vk::DynamicState::eBlendConstants};
+    const vk::PipelineDynamicStateCreateInfo dynamic{.dynamicStateCount = desc.dynamicBlendConstants ? 3u : 2u,
+                                                     .pDynamicStates = dynamicStates};
     const vk::PipelineRenderingCreateInfo rendering{.colorAttachmentCount = 1,
                                                     .pColorAttachmentFormats = &desc.colorFormat,
                                                     .depthAttachmentFormat =

@@ -1,0 +1,49 @@
+// The double-precision CPU reference of a technique's per-fragment work: texture-coordinate generation and
+// the texture matrix (glTexGen), the chain of combine stages (glTexEnv, ARB_texture_env_combine/dot3) and
+// the alpha test (glAlphaFunc). Combine functions, operands and env-mode equivalents are evaluated through
+// combine_table.hpp, the same table the GLSL generator and the framebuffer lowering use, so the reference
+// checks the rendering and its own tests check the table. Texture values come from reference_sampling.hpp.
+#pragma once
+
+#include "texgraph/technique.hpp"
+
+#include <glm/glm.hpp>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace texgraph {
+
+// One point of the surface, in the spaces texgen reads. For per-vertex evaluation call referenceTexCoord at
+// each vertex and interpolate the results; for per-pixel evaluation, interpolate the vertex and call it once.
+struct ReferenceVertex {
+    glm::dvec4 objectPosition{0.0, 0.0, 0.0, 1.0};
+    glm::dvec4 eyePosition{0.0, 0.0, 0.0, 1.0};
+    glm::dvec3 eyeNormal{0.0, 0.0, 1.0}; // unit length
+    glm::dvec2 uv0{0.0};
+    glm::dvec2 uv1{0.0};
+};
+
+// The (s, t, r, q) a stage's coordinate source gives at `vertex`, before the texture matrix:
+//   UV0 / UV1 (u, v, 0, 1) · OBJECT_LINEAR plane · object position · EYE_LINEAR (plane · M^-1) · eye
+//   position, M = eyePlaneModelView · SPHERE_MAP (s, t, 0, 1) · REFLECTION_MAP (r, 1) · NORMAL_MAP (n, 1).
+// SPHERE_MAP is NaN in the one direction r = (0, 0, -1) where m = 0 (the page: the whole rim is that
+// direction). Throws texgraph::Error for EYE_LINEAR with a singular eyePlaneModelView.
+glm::dvec4 referenceTexCoord(const TexCoordDesc& texCoord, const ReferenceVertex& vertex);
+
+// The 2D coordinate a texture is sampled at: (M c).xy / (M c).w, the projective division by q.
+glm::dvec2 applyTextureMatrix(const glm::mat4& textureMatrix, glm::dvec4 coord);
+
+// The fragment colour after `stages`, each stage's combine (effectiveCombine) evaluated in double and clamped
+// to [0, 1]. textureValues[i] is stage i's texture as the shader sees it (decoded, base format applied);
+// TEXTUREn reads textureValues[n]. `quantizeBits` (8 for RGBA8) rounds every stage's result to that many
+// bits, modelling a multi-pass render whose framebuffer stores each stage's result. Arguments a function does
+// not read are not evaluated. Throws texgraph::Error naming the stage for an undefined env mode, a texture
+// argument beyond textureValues, a DOT3 alpha function or a scale other than 1, 2 or 4.
+glm::dvec4 referenceCombineChain(const std::vector<Stage>& stages, std::span<const glm::dvec4> textureValues,
+                                 const glm::dvec4& primaryColor, std::optional<int> quantizeBits);
+
+// Whether a fragment of `alpha` passes glAlphaFunc; the reference is clamped to [0, 1] as GL clamps it.
+bool referenceAlphaTest(const AlphaTest& alphaTest, double alpha);
+
+} // namespace texgraph

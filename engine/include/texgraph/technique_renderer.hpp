@@ -1,0 +1,74 @@
+// Runs a plan: loads the textures its technique names (once), generates and compiles the shaders of each pass
+// (once per distinct variant), makes the intermediate targets the plan asks for, and records every pass.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <span>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "texgraph/camera.hpp"
+#include "texgraph/mesh.hpp"
+#include "texgraph/pipeline.hpp"
+#include "texgraph/plan.hpp"
+#include "texgraph/render_target.hpp"
+#include "texgraph/technique.hpp"
+#include "texgraph/texture.hpp"
+
+namespace texgraph {
+
+class Context;
+class GpuTimer;
+class SamplerCache;
+class ShaderCompiler;
+
+struct TechniqueDraw {
+    const GpuMesh* mesh = nullptr;
+    glm::mat4 model{1.0f};
+};
+
+struct TechniqueFrame {
+    Camera camera;
+    DirectionalLight light;
+    std::array<float, 4> clearColor{0.0f, 0.0f, 0.0f, 1.0f};
+    bool clearOutput = true; // false: draw over what the output holds (several techniques in one image)
+};
+
+// The CPU image a stage's texture source stands for (procedural, or a file relative to `baseDir`).
+Image loadTextureSourceImage(const TextureSource& source, const std::filesystem::path& baseDir);
+
+class TechniqueRenderer {
+public:
+    TechniqueRenderer(const Context& context, ShaderCompiler& shaders, SamplerCache& samplers,
+                      const PipelineCache* pipelineCache = nullptr);
+    ~TechniqueRenderer();
+
+    // Renders `technique` as lowered in `plan` into `output`. With a timer, every pass is one scope.
+    void render(const Plan& plan, const Technique& technique, std::span<const TechniqueDraw> draws,
+                const TechniqueFrame& frame, const RenderTarget& output, GpuTimer* timer = nullptr,
+                const std::filesystem::path& baseDir = {});
+
+    // Distinct shader variants (vertex + fragment pairs) this renderer has compiled.
+    std::size_t variantCount() const { return variants_.size(); }
+
+private:
+    struct Variant;
+    struct Intermediates;
+    const Texture& textureFor(const TextureSource& source, const std::filesystem::path& baseDir);
+    const Variant& variantFor(const std::string& key, const std::string& vertex, const std::string& fragment);
+    const GraphicsPipeline& pipelineFor(const Variant& variant, const struct GeneratedPass& generated,
+                                        const PlanPass& pass, const RenderTarget& target);
+
+    const Context* context_;
+    ShaderCompiler* shaders_;
+    SamplerCache* samplers_;
+    const PipelineCache* pipelineCache_;
+    std::map<std::string, std::unique_ptr<Texture>> textures_;
+    std::map<std::string, std::unique_ptr<Variant>> variants_;
+    std::map<std::string, std::unique_ptr<GraphicsPipeline>> pipelines_;
+};
+
+} // namespace texgraph

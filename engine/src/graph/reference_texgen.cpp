@@ -1,0 +1,73 @@
+// glTexGen and the texture matrix in double precision, written from the reference page's formulas.
+#include "texgraph/error.hpp"
+#include "texgraph/reference_technique.hpp"
+
+#include <cmath>
+
+namespace texgraph {
+namespace {
+
+glm::dvec4 linearTexGen(const std::array<glm::vec4, 4>& planes, const glm::dmat4& planeTransform,
+                        const glm::dvec4& position) {
+    glm::dvec4 coord;
+    for (int i = 0; i < 4; ++i)
+        coord[i] = glm::dot(glm::dvec4(planes[static_cast<std::size_t>(i)]) * planeTransform, position);
+    return coord;
+}
+
+// EYE_LINEAR planes are fixed when they are given: a plane p set under modelview M acts as p * M^-1 (a row
+// vector times the inverse), so it measures the vertex in the space the plane was written in.
+glm::dmat4 eyePlaneTransform(const glm::mat4& modelView) {
+    const glm::dmat4 m(modelView);
+    if (glm::determinant(m) == 0.0)
+        throw Error(
+            "EYE_LINEAR texgen: the eye-plane modelview matrix is singular, so the planes are undefined");
+    return glm::inverse(m);
+}
+
+glm::dvec3 eyeDirection(const glm::dvec4& eyePosition) {
+    return glm::normalize(glm::dvec3(eyePosition) / eyePosition.w);
+}
+
+// r = u - 2 n (n . u): the view direction u (eye to vertex) reflected off the normal.
+glm::dvec3 reflection(const ReferenceVertex& vertex) {
+    const glm::dvec3 u = eyeDirection(vertex.eyePosition);
+    const glm::dvec3& n = vertex.eyeNormal;
+    return u - 2.0 * n * glm::dot(n, u);
+}
+
+glm::dvec4 sphereMap(const ReferenceVertex& vertex) {
+    const glm::dvec3 r = reflection(vertex);
+    const double m = 2.0 * std::sqrt(r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0));
+    return {r.x / m + 0.5, r.y / m + 0.5, 0.0, 1.0};
+}
+
+} // namespace
+
+glm::dvec4 referenceTexCoord(const TexCoordDesc& texCoord, const ReferenceVertex& vertex) {
+    switch (texCoord.source) {
+    case TexCoordSource::Uv0:
+        return {vertex.uv0, 0.0, 1.0};
+    case TexCoordSource::Uv1:
+        return {vertex.uv1, 0.0, 1.0};
+    case TexCoordSource::ObjectLinear:
+        return linearTexGen(texCoord.planes, glm::dmat4(1.0), vertex.objectPosition);
+    case TexCoordSource::EyeLinear:
+        return linearTexGen(texCoord.planes, eyePlaneTransform(texCoord.eyePlaneModelView),
+                            vertex.eyePosition);
+    case TexCoordSource::SphereMap:
+        return sphereMap(vertex);
+    case TexCoordSource::ReflectionMap:
+        return {reflection(vertex), 1.0};
+    case TexCoordSource::NormalMap:
+        return {vertex.eyeNormal, 1.0};
+    }
+    throw Error("referenceTexCoord: unknown texture-coordinate source");
+}
+
+glm::dvec2 applyTextureMatrix(const glm::mat4& textureMatrix, glm::dvec4 coord) {
+    const glm::dvec4 transformed = glm::dmat4(textureMatrix) * coord;
+    return glm::dvec2(transformed) / transformed.w;
+}
+
+} // namespace texgraph

@@ -1,0 +1,385 @@
+#include "graph/shader_generator.hpp"
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+
+#include "graph/blend_lowering.hpp"
+#include "graph/technique_interface.hpp"
+#include "texgraph/combine_table.hpp"
+#include "texgraph/error.hpp"
+#include "texgraph/technique_names.hpp"
+
+namespace texgraph {
+namespace {
+
+std::string replaceAll(std::string text, std::string_view from, const std::string& to) {
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+        text.replace(at, from.size(), to);
+    return text;
+}
+
+std::string number(int value) { return std::to_string(value); }
+
+bool isTexgen(TexCoordSource source) { return source != TexCoordSource::Uv0 && source != TexCoordSource::Uv1; }
+
+// Everything one pass's shaders need, gathered before any code is written.
+class PassBuilder {
+public:
+    PassBuilder(const Technique& technique, const Plan& plan, const PlanPass& pass)
+        : technique_(technique), plan_(plan), pass_(pass) {}
+
+    GeneratedPass build();
+
+private:
+    int slotOf(const std::string& chain, int stage);
+    void collectSlots(const std::string& chain, const std::vector<int>& stages, bool inlinePasses);
+    std::string textureValue(int slot);
+    std::string coordinate(int slot);
+    std::string primaryExpression(PrimaryColor primary);
+    std::string sourceValue(const CombineSource& source, const std::string& chain, int stage);
+    std::string argument(const CombineChannel& channel, int index, bool alpha, const std::string& chain, int stage);
+    void emitStage(std::ostringstream& out, const std::string& chain, int stage, bool writesBlendSource);
+    void emitChainFunction(std::ostringstream& out, const std::string& chain);
+    std::string vertexShader() const;
+    std::string fragmentShader();
+
+    const Technique& technique_;
+    const Plan& plan_;
+    const PlanPass& pass_;
+    std::vector<StageSlot> slots_;
+    std::vector<int> unitSlots_;
+    std::vector<std::string> reads_;
+    std::vector<std::string> inlineChains_; // extra passes evaluated as functions, in dependency order
+    std::vector<int> perVertexSlots_;       // texgen evaluated in the vertex shader
+    bool perVertexLighting_ = false;
+};
+
+const ExtraPass& extraPass(const Technique& technique, const std::string& name) {
+    for (const auto& pass : technique.passes)
+        if (pass.name == name) return pass;
+    throw Error("no extra pass \"" + name + "\"");
+}
+
+} // namespace
+
+const std::vector<Stage>& chainStages(const Technique& technique, const std::string& chain) {
+    return chain == "main" ? technique.stages : extraPass(technique, chain).stages;
+}
+
+PrimaryColor chainPrimary(const Technique& technique, const std::string& chain) {
+    return chain == "main" ? technique.primary : extraPass(technique, chain).primary;
+}
+
+namespace {
+
+int PassBuilder::slotOf(const std::string& chain, int stage) {
+    const StageSlot wanted{chain, stage};
+    const auto found = std::find(slots_.begin(), slots_.end(), wanted);
+    if (found != slots_.end()) return static_cast<int>(found - slots_.begin());
+    if (static_cast<int>(slots_.size()) >= kMaxStageSlots)
+        throw Error("technique \"" + technique_.name + "\": more than " + number(kMaxStageSlots) +
+                    " stages in one pass");
+    slots_.push_back(wanted);
+    const int slot = static_cast<int>(slots_.size()) - 1;
+    const auto& stageDesc = chainStages(technique_, chain)[static_cast<std::size_t>(stage)];
+    if (isTexgen(stageDesc.texCoord.source) && stageDesc.texCoord.evaluation == Evaluation::PerVertex)
+        perVertexSlots_.push_back(slot);
+    return slot;
+}
+
+// Registers every stage the pass evaluates, the units they reference and (fused) the extra passes they read.
+void PassBuilder::collectSlots(const std::string& chain, const std::vector<int>& stages, bool inlinePasses) {
+    const auto& chainList = chainStages(technique_, chain);
+    if (chainPrimary(technique_, chain) == PrimaryColor::LightingPerVertex) perVertexLighting_ = true;
+    for (int stage : stages) {
+        const auto& desc = chainList[static_cast<std::size_t>(stage)];
+        if (desc.texture.kind == TextureSource::Kind::Pass && inlinePasses &&
+            std::find(inlineChains_.begin(), inlineChains_.end(), desc.texture.pass) == inlineChains_.end()) {
+            const auto& extra = extraPass(technique_, desc.texture.pass);
+            std::vector<int> all(extra.stages.size());
+            for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+            collectSlots(extra.name, all, true);
+            inlineChains_.push_back(extra.name); // after the chains it reads: functions are defined in order
+        }
+        slotOf(chain, stage);
+        const Combine combine = effectiveCombine(desc, stage);
+        for (const auto* channel : {&combine.rgb, &combine.alpha})
+            for (const auto& source : channel->sources)
+                if (source.kind == SourceKind::TextureUnit) slotOf(chain, source.unit);
+    }
+}
+
+std::string PassBuilder::coordinate(int slot) {
+    const auto& [chain, stage] = slots_[static_cast<std::size_t>(slot)];
+    const auto& texCoord = chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texCoord;
+    const std::string planes = "pass.stages[" + number(slot) + "].planes";
+    if (isTexgen(texCoord.source) && texCoord.evaluation == Evaluation::PerVertex)
+        return "vTexCoord" + number(slot);
+    switch (texCoord.source) {
+    case TexCoordSource::Uv0: return "vec4(vUv0, 0.0, 1.0)";
+    case TexCoordSource::Uv1: return "vec4(vUv1, 0.0, 1.0)";
+    case TexCoordSource::ObjectLinear:
+        return "texgenLinear(" + planes + "[0], " + planes + "[1], " + planes + "[2], " + planes +
+               "[3], vec4(vObjectPosition, 1.0))";
+    case TexCoordSource::EyeLinear:
+        return "texgenLinear(" + planes + "[0], " + planes + "[1], " + planes + "[2], " + planes +
+               "[3], vec4(vEyePosition, 1.0))";
+    case TexCoordSource::SphereMap: return "texgenSphereMap(vEyePosition, vEyeNormal)";
+    case TexCoordSource::ReflectionMap: return "texgenReflectionMap(vEyePosition, vEyeNormal)";
+    case TexCoordSource::NormalMap: return "texgenNormalMap(vEyeNormal)";
+    }
+    return "vec4(0.0)";
+}
+
+std::string PassBuilder::textureValue(int slot) {
+    const auto& [chain, stage] = slots_[static_cast<std::size_t>(slot)];
+    const auto& texture = chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texture;
+    if (texture.kind == TextureSource::Kind::Pass) {
+        if (pass_.program.fusesExtraPasses) return "chain_" + texture.pass + "()";
+        const auto read = std::find(reads_.begin(), reads_.end(), texture.pass);
+        const int index = static_cast<int>(read - reads_.begin());
+        if (read == reads_.end()) reads_.push_back(texture.pass);
+        return "texelFetch(targetRead" + number(index) + ", ivec2(gl_FragCoord.xy), 0)";
+    }
+    int unit = static_cast<int>(std::find(unitSlots_.begin(), unitSlots_.end(), slot) - unitSlots_.begin());
+    if (unit == static_cast<int>(unitSlots_.size())) unitSlots_.push_back(slot);
+    // The texture matrix applies to (s, t, r, q); the divide by q makes it projective.
+    return "sampleUnit(textureUnit" + number(unit) + ", pass.stages[" + number(slot) + "].textureMatrix * " +
+           coordinate(slot) + ")";
+}
+
+std::string PassBuilder::primaryExpression(PrimaryColor primary) {
+    switch (primary) {
+    case PrimaryColor::VertexColor: return "vColor";
+    case PrimaryColor::Material: return "pass.materialDiffuse";
+    case PrimaryColor::LightingPerVertex: return "vLitColor";
+    case PrimaryColor::LightingPerPixel: return "litColor(vWorldPosition, vWorldNormal)";
+    }
+    return "vec4(1.0)";
+}
+
+std::string PassBuilder::sourceValue(const CombineSource& source, const std::string& chain, int stage) {
+    switch (source.kind) {
+    case SourceKind::Texture: return "texel" + number(slotOf(chain, stage));
+    case SourceKind::TextureUnit: return "texel" + number(slotOf(chain, source.unit));
+    case SourceKind::Constant: return "pass.stages[" + number(slotOf(chain, stage)) + "].constant";
+    case SourceKind::PrimaryColor: return "primary";
+    case SourceKind::Previous: return "previous";
+    }
+    return "vec4(0.0)";
+}
+
+std::string PassBuilder::argument(const CombineChannel& channel, int index, bool alpha, const std::string& chain,
+                                  int stage) {
+    const auto i = static_cast<std::size_t>(index);
+    return replaceAll(std::string(operandGlsl(channel.operands[i], alpha)), "{}",
+                      sourceValue(channel.sources[i], chain, stage));
+}
+
+void PassBuilder::emitStage(std::ostringstream& out, const std::string& chain, int stage, bool writesBlendSource) {
+    const auto& desc = chainStages(technique_, chain)[static_cast<std::size_t>(stage)];
+    const Combine combine = effectiveCombine(desc, stage);
+    const auto& rgbInfo = combineFunctionInfo(combine.rgb.function);
+    const auto& alphaInfo = combineFunctionInfo(combine.alpha.function);
+    out << "    { // " << chain << " stage " << stage << ": " << envModeName(desc.mode) << " "
+        << combineFunctionName(combine.rgb.function) << " / " << combineFunctionName(combine.alpha.function) << "\n";
+    for (int a = 0; a < 3; ++a)
+        out << "        vec3 a" << a << " = "
+            << (a < rgbInfo.arguments ? argument(combine.rgb, a, false, chain, stage) : "vec3(0.0)") << ";\n";
+    out << "        vec3 rgb = clamp((" << rgbInfo.glsl << ") * " << combine.rgb.scale << ".0, 0.0, 1.0);\n";
+    out << "        float alpha;\n        {\n";
+    for (int a = 0; a < 3; ++a)
+        out << "            float a" << a << " = "
+            << (a < alphaInfo.arguments ? argument(combine.alpha, a, true, chain, stage) : "0.0") << ";\n";
+    if (combine.rgb.function == CombineFunction::Dot3Rgba) out << "            alpha = rgb.r; // DOT3_RGBA\n";
+    else if (alphaInfo.rgbOnly) throw Error(chain + " stages[" + number(stage) + "]: DOT3 is not an alpha function");
+    else out << "            alpha = clamp((" << alphaInfo.glsl << ") * " << combine.alpha.scale << ".0, 0.0, 1.0);\n";
+    out << "        }\n";
+    if (!writesBlendSource) {
+        out << "        previous = vec4(rgb, alpha);\n    }\n";
+        return;
+    }
+    // A blended multi-pass stage writes the term that blending multiplies; the framebuffer holds PREVIOUS.
+    const auto lowering = lowerStageToBlend(combine, stage, plan_.intermediate == IntermediatePrecision::Rgba8);
+    if (!lowering.stage) throw Error("internal: stage " + number(stage) + " is not blendable: " + lowering.why);
+    const auto& [blend, rgbOut, alphaOut] = *lowering.stage;
+    auto channelValue = [](const BlendOutput& output, const char* whole, const char* argumentPrefix) {
+        switch (output.kind) {
+        case BlendOutput::Kind::WholeResult: return std::string(whole);
+        case BlendOutput::Kind::Argument: return std::string(argumentPrefix) + number(output.argument);
+        case BlendOutput::Kind::Nothing: return std::string("ZERO");
+        }
+        return std::string("ZERO");
+    };
+    std::string rgbValue = channelValue(rgbOut, "rgb", "a");
+    if (rgbValue == "ZERO") rgbValue = "vec3(0.0)";
+    // Alpha arguments live in the inner block: re-evaluate the one the blend needs.
+    std::string alphaValue = "0.0";
+    if (alphaOut.kind == BlendOutput::Kind::WholeResult) alphaValue = "alpha";
+    else if (alphaOut.kind == BlendOutput::Kind::Argument)
+        alphaValue = argument(combine.alpha, alphaOut.argument, true, chain, stage);
+    else if (rgbOut.weightArgument >= 0) alphaValue = "a" + number(rgbOut.weightArgument) + ".r";
+    out << "        blendSource = vec4(" << rgbValue << ", " << alphaValue << ");\n    }\n";
+}
+
+void PassBuilder::emitChainFunction(std::ostringstream& out, const std::string& chain) {
+    const auto& stages = chainStages(technique_, chain);
+    out << "vec4 chain_" << chain << "() {\n    vec4 primary = " << primaryExpression(chainPrimary(technique_, chain))
+        << ";\n    vec4 previous = primary;\n";
+    for (int stage = 0; stage < static_cast<int>(stages.size()); ++stage) {
+        const int slot = slotOf(chain, stage);
+        out << "    vec4 texel" << slot << " = " << textureValue(slot) << ";\n";
+    }
+    for (int stage = 0; stage < static_cast<int>(stages.size()); ++stage) emitStage(out, chain, stage, false);
+    out << "    return previous;\n}\n\n";
+}
+
+std::string compareGlsl(CompareFunction function) {
+    switch (function) {
+    case CompareFunction::Never: return "false";
+    case CompareFunction::Less: return "a < r";
+    case CompareFunction::Equal: return "a == r";
+    case CompareFunction::LessOrEqual: return "a <= r";
+    case CompareFunction::Greater: return "a > r";
+    case CompareFunction::NotEqual: return "a != r";
+    case CompareFunction::GreaterOrEqual: return "a >= r";
+    case CompareFunction::Always: return "true";
+    }
+    return "true";
+}
+
+constexpr const char* kVaryings = R"(layout(location = 0) VARYING vec3 vWorldPosition;
+layout(location = 1) VARYING vec3 vWorldNormal;
+layout(location = 2) VARYING vec3 vEyePosition;
+layout(location = 3) VARYING vec3 vEyeNormal;
+layout(location = 4) VARYING vec3 vObjectPosition;
+layout(location = 5) VARYING vec2 vUv0;
+layout(location = 6) VARYING vec2 vUv1;
+layout(location = 7) VARYING vec4 vColor;
+)";
+
+std::string PassBuilder::vertexShader() const {
+    std::ostringstream out;
+    out << "#version 460\n// Generated: " << pass_.name << " of technique \"" << technique_.name << "\"\n"
+        << "#include \"include/technique_interface.glsl\"\n#include \"include/texgen.glsl\"\n"
+        << "#include \"include/technique_lighting.glsl\"\n\n"
+        << "layout(location = 0) in vec3 inPosition;\nlayout(location = 1) in vec3 inNormal;\n"
+        << "layout(location = 3) in vec2 inUv0;\nlayout(location = 4) in vec2 inUv1;\n"
+        << "layout(location = 5) in vec4 inColor;\n\n"
+        << replaceAll(kVaryings, "VARYING", "out");
+    if (perVertexLighting_) out << "layout(location = 8) out vec4 vLitColor;\n";
+    for (std::size_t i = 0; i < perVertexSlots_.size(); ++i)
+        out << "layout(location = " << 9 + i << ") out vec4 vTexCoord" << perVertexSlots_[i] << ";\n";
+    // Every pass of a technique computes gl_Position with the same expression, and invariant makes the compiler
+    // keep it bit-identical, which depth EQUAL in later passes relies on.
+    out << "invariant gl_Position;\n\nvoid main() {\n"
+        << "    vec4 world = draw.model * vec4(inPosition, 1.0);\n"
+        << "    vWorldPosition = world.xyz;\n"
+        << "    vWorldNormal = transpose(inverse(mat3(draw.model))) * inNormal;\n"
+        << "    vEyePosition = (frame.view * world).xyz;\n"
+        << "    vEyeNormal = mat3(frame.view) * vWorldNormal;\n"
+        << "    vObjectPosition = inPosition;\n    vUv0 = inUv0;\n    vUv1 = inUv1;\n    vColor = inColor;\n";
+    if (perVertexLighting_) out << "    vLitColor = litColor(vWorldPosition, vWorldNormal);\n";
+    for (int slot : perVertexSlots_) {
+        const auto& [chain, stage] = slots_[static_cast<std::size_t>(slot)];
+        const auto& texCoord = chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texCoord;
+        const std::string planes = "pass.stages[" + number(slot) + "].planes";
+        std::string value;
+        switch (texCoord.source) {
+        case TexCoordSource::ObjectLinear:
+            value = "texgenLinear(" + planes + "[0], " + planes + "[1], " + planes + "[2], " + planes +
+                    "[3], vec4(vObjectPosition, 1.0))";
+            break;
+        case TexCoordSource::EyeLinear:
+            value = "texgenLinear(" + planes + "[0], " + planes + "[1], " + planes + "[2], " + planes +
+                    "[3], vec4(vEyePosition, 1.0))";
+            break;
+        case TexCoordSource::SphereMap: value = "texgenSphereMap(vEyePosition, vEyeNormal)"; break;
+        case TexCoordSource::ReflectionMap: value = "texgenReflectionMap(vEyePosition, vEyeNormal)"; break;
+        case TexCoordSource::NormalMap: value = "texgenNormalMap(vEyeNormal)"; break;
+        default: value = "vec4(vUv0, 0.0, 1.0)"; break;
+        }
+        out << "    vTexCoord" << slot << " = " << value << ";\n";
+    }
+    out << "    gl_Position = frame.viewProjection * world;\n}\n";
+    return out.str();
+}
+
+std::string PassBuilder::fragmentShader() {
+    const auto& program = pass_.program;
+    std::ostringstream body;
+    for (const auto& chain : inlineChains_) emitChainFunction(body, chain);
+
+    std::ostringstream main;
+    main << "void main() {\n";
+    if (program.readsAccumulationOnly) {
+        const int index = static_cast<int>(reads_.size());
+        reads_.push_back("accumulation");
+        main << "    vec4 previous = texelFetch(targetRead" << index << ", ivec2(gl_FragCoord.xy), 0);\n";
+    } else {
+        main << "    vec4 primary = " << primaryExpression(chainPrimary(technique_, program.chain)) << ";\n";
+        if (program.start == PassProgram::Start::ReadAccumulation) {
+            const int index = static_cast<int>(reads_.size());
+            reads_.push_back(pass_.reads.empty() ? "accumulation" : pass_.reads.back());
+            main << "    vec4 previous = texelFetch(targetRead" << index << ", ivec2(gl_FragCoord.xy), 0);\n";
+        } else {
+            main << "    vec4 previous = primary;\n";
+        }
+        if (program.writesBlendSource) main << "    vec4 blendSource = vec4(0.0);\n";
+        std::vector<int> textured;
+        for (int stage : program.stages) textured.push_back(slotOf(program.chain, stage));
+        for (std::size_t s = 0; s < slots_.size(); ++s)
+            if (slots_[s].chain == program.chain) {
+                const int slot = static_cast<int>(s);
+                main << "    vec4 texel" << slot << " = " << textureValue(slot) << ";\n";
+            }
+        for (int stage : program.stages) emitStage(main, program.chain, stage, program.writesBlendSource);
+        if (program.writesBlendSource) main << "    previous = blendSource;\n";
+    }
+    if (program.alphaTest && technique_.alphaTest.function != CompareFunction::Always)
+        main << "    {\n        float a = previous.a;\n        float r = pass.alphaTest.x;\n        if (!("
+             << compareGlsl(technique_.alphaTest.function) << ")) discard;\n    }\n";
+    main << "    outColor = previous;\n}\n";
+
+    std::ostringstream out;
+    out << "#version 460\n// Generated: " << pass_.name << " of technique \"" << technique_.name << "\"\n"
+        << "#include \"include/technique_interface.glsl\"\n#include \"include/texgen.glsl\"\n"
+        << "#include \"include/technique_lighting.glsl\"\n\n"
+        << replaceAll(kVaryings, "VARYING", "in");
+    if (perVertexLighting_) out << "layout(location = 8) in vec4 vLitColor;\n";
+    for (std::size_t i = 0; i < perVertexSlots_.size(); ++i)
+        out << "layout(location = " << 9 + i << ") in vec4 vTexCoord" << perVertexSlots_[i] << ";\n";
+    for (std::size_t unit = 0; unit < unitSlots_.size(); ++unit)
+        out << "layout(set = 0, binding = " << kFirstUnitBinding + static_cast<int>(unit)
+            << ") uniform sampler2D textureUnit" << unit << ";\n";
+    for (std::size_t read = 0; read < reads_.size(); ++read)
+        out << "layout(set = 0, binding = " << kFirstUnitBinding + static_cast<int>(unitSlots_.size() + read)
+            << ") uniform sampler2D targetRead" << read << "; // " << reads_[read] << "\n";
+    out << "layout(location = 0) out vec4 outColor;\n\n"
+        << "vec4 sampleUnit(sampler2D unit, vec4 coordinate) {\n    return texture(unit, coordinate.xy / coordinate.w);\n}\n\n"
+        << body.str() << main.str();
+    return out.str();
+}
+
+GeneratedPass PassBuilder::build() {
+    const auto& program = pass_.program;
+    if (!program.readsAccumulationOnly) collectSlots(program.chain, program.stages, program.fusesExtraPasses);
+    // The fragment shader is written first: writing it settles the units and reads, which declarations list.
+    std::string fragment = fragmentShader();
+    GeneratedPass generated{.vertexSource = vertexShader(),
+                            .fragmentSource = std::move(fragment),
+                            .slots = slots_,
+                            .unitSlots = unitSlots_,
+                            .reads = reads_};
+    generated.key = generated.vertexSource + "\n----\n" + generated.fragmentSource;
+    return generated;
+}
+
+} // namespace
+
+GeneratedPass generatePass(const Technique& technique, const Plan& plan, const PlanPass& pass) {
+    return PassBuilder(technique, plan, pass).build();
+}
+
+} // namespace texgraph

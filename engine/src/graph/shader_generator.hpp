@@ -1,0 +1,35 @@
+// Generates the vertex and fragment shader of one plan pass: only the stages, texture units, texgen modes and
+// primary-colour terms that pass uses. Combine functions and operands come from the combine table.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "texgraph/plan.hpp"
+#include "texgraph/technique.hpp"
+
+namespace texgraph {
+
+// A stage whose uniforms (texture matrix, constant, texgen planes) and texture the pass uses.
+struct StageSlot {
+    std::string chain; // "main" or an extra pass's name
+    int stage = 0;
+    bool operator==(const StageSlot&) const = default;
+};
+
+struct GeneratedPass {
+    std::string vertexSource;
+    std::string fragmentSource;
+    std::vector<StageSlot> slots;   // uniform slot i of the pass block
+    std::vector<int> unitSlots;     // sampler binding kFirstUnitBinding + j samples slots[unitSlots[j]]'s texture
+    std::vector<std::string> reads; // binding kFirstUnitBinding + units + j: this target, read at the fragment
+    std::string key;                // what the shaders depend on, in words: equal keys, equal shaders
+};
+
+GeneratedPass generatePass(const Technique& technique, const Plan& plan, const PlanPass& pass);
+
+// The stage list of a chain ("main" or an extra pass).
+const std::vector<Stage>& chainStages(const Technique& technique, const std::string& chain);
+PrimaryColor chainPrimary(const Technique& technique, const std::string& chain);
+
+} // namespace texgraph

@@ -1,0 +1,42 @@
+// C++ mirror of shaders/include/technique_interface.glsl.
+#pragma once
+
+#include <array>
+
+#include <glm/glm.hpp>
+
+namespace texgraph {
+
+inline constexpr int kMaxStageSlots = 32;
+inline constexpr int kFirstUnitBinding = 2;
+
+struct FrameBlock {
+    glm::mat4 viewProjection;
+    glm::mat4 view;
+    glm::vec4 eyePosition;
+    glm::vec4 lightDirection;
+    glm::vec4 lightColor;
+    glm::vec4 ambientColor;
+};
+
+struct StageUniforms {
+    glm::mat4 textureMatrix{1.0f};
+    glm::vec4 constant{0.0f};
+    std::array<glm::vec4, 4> planes{};
+};
+
+struct PassBlock {
+    std::array<StageUniforms, kMaxStageSlots> stages{};
+    glm::vec4 materialDiffuse{1.0f};
+    glm::vec4 materialSpecular{0.0f};
+    glm::vec4 alphaTest{0.0f};
+};
+
+struct TechniqueDrawBlock {
+    glm::mat4 model;
+};
+
+static_assert(sizeof(StageUniforms) == 144);
+static_assert(sizeof(PassBlock) == 144 * kMaxStageSlots + 48);
+
+} // namespace texgraph

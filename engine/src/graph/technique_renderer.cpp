@@ -1,0 +1,326 @@
+#include "texgraph/technique_renderer.hpp"
+
+#include <functional>
+#include <optional>
+
+#include "graph/shader_generator.hpp"
+#include "graph/technique_interface.hpp"
+#include "texgraph/context.hpp"
+#include "texgraph/error.hpp"
+#include "texgraph/gpu_timer.hpp"
+#include "texgraph/sampler_cache.hpp"
+#include "texgraph/shader_compiler.hpp"
+#include "texgraph/technique_json.hpp"
+
+namespace texgraph {
+
+struct TechniqueRenderer::Variant {
+    std::vector<std::uint32_t> vertex;
+    std::vector<std::uint32_t> fragment;
+    std::string key;
+};
+
+namespace {
+
+vk::BlendFactor toVk(BlendFactor factor) {
+    switch (factor) {
+    case BlendFactor::Zero: return vk::BlendFactor::eZero;
+    case BlendFactor::One: return vk::BlendFactor::eOne;
+    case BlendFactor::SrcColor: return vk::BlendFactor::eSrcColor;
+    case BlendFactor::OneMinusSrcColor: return vk::BlendFactor::eOneMinusSrcColor;
+    case BlendFactor::DstColor: return vk::BlendFactor::eDstColor;
+    case BlendFactor::OneMinusDstColor: return vk::BlendFactor::eOneMinusDstColor;
+    case BlendFactor::SrcAlpha: return vk::BlendFactor::eSrcAlpha;
+    case BlendFactor::OneMinusSrcAlpha: return vk::BlendFactor::eOneMinusSrcAlpha;
+    case BlendFactor::DstAlpha: return vk::BlendFactor::eDstAlpha;
+    case BlendFactor::OneMinusDstAlpha: return vk::BlendFactor::eOneMinusDstAlpha;
+    case BlendFactor::ConstantColor: return vk::BlendFactor::eConstantColor;
+    case BlendFactor::OneMinusConstantColor: return vk::BlendFactor::eOneMinusConstantColor;
+    }
+    return vk::BlendFactor::eOne;
+}
+
+vk::BlendOp toVk(BlendOp op) {
+    switch (op) {
+    case BlendOp::Add: return vk::BlendOp::eAdd;
+    case BlendOp::Subtract: return vk::BlendOp::eSubtract;
+    case BlendOp::ReverseSubtract: return vk::BlendOp::eReverseSubtract;
+    }
+    return vk::BlendOp::eAdd;
+}
+
+vk::CompareOp toVk(CompareFunction function) {
+    switch (function) {
+    case CompareFunction::Never: return vk::CompareOp::eNever;
+    case CompareFunction::Less: return vk::CompareOp::eLess;
+    case CompareFunction::Equal: return vk::CompareOp::eEqual;
+    case CompareFunction::LessOrEqual: return vk::CompareOp::eLessOrEqual;
+    case CompareFunction::Greater: return vk::CompareOp::eGreater;
+    case CompareFunction::NotEqual: return vk::CompareOp::eNotEqual;
+    case CompareFunction::GreaterOrEqual: return vk::CompareOp::eGreaterOrEqual;
+    case CompareFunction::Always: return vk::CompareOp::eAlways;
+    }
+    return vk::CompareOp::eLess;
+}
+
+TargetFormat targetFormatFor(IntermediatePrecision precision) {
+    switch (precision) {
+    case IntermediatePrecision::Rgba8: return TargetFormat::Rgba8Unorm;
+    case IntermediatePrecision::Rgba16F: return TargetFormat::Rgba16F;
+    case IntermediatePrecision::Rgba32F: return TargetFormat::Rgba32F;
+    }
+    return TargetFormat::Rgba16F;
+}
+
+std::string textureKey(const TextureSource& source, const std::filesystem::path& baseDir) {
+    // The texture-only part of a technique, serialized: equal sources share one Texture.
+    Technique holder;
+    holder.stages.push_back(Stage{.texture = source});
+    return serializeTechnique(holder) + "|" + baseDir.string();
+}
+
+// Texgen planes as the shader uses them: EYE_LINEAR planes are given under `eyePlaneModelView` and used as
+// p * inverse(M), computed in double (the reference page warns that a poorly conditioned M loses accuracy).
+std::array<glm::vec4, 4> shaderPlanes(const TexCoordDesc& texCoord) {
+    std::array<glm::vec4, 4> planes = texCoord.planes;
+    if (texCoord.source != TexCoordSource::EyeLinear) return planes;
+    const glm::dmat4 inverse = glm::inverse(glm::dmat4(texCoord.eyePlaneModelView));
+    for (auto& plane : planes) plane = glm::vec4(glm::dvec4(plane) * inverse); // row vector times matrix
+    return planes;
+}
+
+struct PassTargets {
+    std::unique_ptr<RenderTarget> accumulation;
+    std::unique_ptr<RenderTarget> scratch;
+    std::map<std::string, std::unique_ptr<RenderTarget>> extra;
+};
+
+void copyWholeImage(const vk::raii::CommandBuffer& cmd, const RenderTarget& from, const RenderTarget& to) {
+    const auto source = *from.colorImage().image, destination = *to.colorImage().image;
+    transitionImage(cmd, source, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eShaderReadOnlyOptimal,
+                    vk::ImageLayout::eTransferSrcOptimal);
+    transitionImage(cmd, destination, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eShaderReadOnlyOptimal,
+                    vk::ImageLayout::eTransferDstOptimal);
+    const vk::ImageSubresourceLayers layers{.aspectMask = vk::ImageAspectFlagBits::eColor, .layerCount = 1};
+    cmd.copyImage(source, vk::ImageLayout::eTransferSrcOptimal, destination, vk::ImageLayout::eTransferDstOptimal,
+                  vk::ImageCopy{.srcSubresource = layers,
+                                .dstSubresource = layers,
+                                .extent = {from.desc().width, from.desc().height, 1}});
+    transitionImage(cmd, source, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eTransferSrcOptimal,
+                    vk::ImageLayout::eShaderReadOnlyOptimal);
+    transitionImage(cmd, destination, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eTransferDstOptimal,
+                    vk::ImageLayout::eShaderReadOnlyOptimal);
+}
+
+} // namespace
+
+TechniqueRenderer::TechniqueRenderer(const Context& context, ShaderCompiler& shaders, SamplerCache& samplers,
+                                     const PipelineCache* pipelineCache)
+    : context_(&context), shaders_(&shaders), samplers_(&samplers), pipelineCache_(pipelineCache) {}
+
+TechniqueRenderer::~TechniqueRenderer() = default;
+
+const Texture& TechniqueRenderer::textureFor(const TextureSource& source, const std::filesystem::path& baseDir) {
+    const std::string key = textureKey(source, baseDir);
+    if (auto found = textures_.find(key); found != textures_.end()) return *found->second;
+    const Image image = loadTextureSourceImage(source, baseDir);
+    auto texture = std::make_unique<Texture>(Texture::create2D(
+        *context_, image,
+        {.baseFormat = source.baseFormat, .mipmaps = source.mipmaps,
+         .name = source.kind == TextureSource::Kind::File ? source.path : "procedural texture"}));
+    return *textures_.emplace(key, std::move(texture)).first->second;
+}
+
+const TechniqueRenderer::Variant& TechniqueRenderer::variantFor(const std::string& key, const std::string& vertex,
+                                                                const std::string& fragment) {
+    if (auto found = variants_.find(key); found != variants_.end()) return *found->second;
+    // The name only labels messages; the on-disk cache is keyed by the source itself.
+    const std::string name = "technique-" + std::to_string(std::hash<std::string>{}(key) % 1000000007u);
+    auto variant = std::make_unique<Variant>();
+    variant->vertex = shaders_->compile({.file = name + ".vert", .stage = ShaderStage::Vertex, .generatedSource = vertex})
+                          .spirv;
+    variant->fragment =
+        shaders_->compile({.file = name + ".frag", .stage = ShaderStage::Fragment, .generatedSource = fragment}).spirv;
+    variant->key = key;
+    return *variants_.emplace(key, std::move(variant)).first->second;
+}
+
+const GraphicsPipeline& TechniqueRenderer::pipelineFor(const Variant& variant, const GeneratedPass& generated,
+                                                       const PlanPass& pass, const RenderTarget& target) {
+    const std::string key = variant.key + "|" + std::to_string(static_cast<int>(target.colorFormat())) + "|" +
+                            std::to_string(target.desc().samples) + "|" + std::to_string(target.desc().depth) + "|" +
+                            std::to_string(pass.blend.enable) + std::to_string(static_cast<int>(pass.blend.srcColor)) +
+                            std::to_string(static_cast<int>(pass.blend.dstColor)) +
+                            std::to_string(static_cast<int>(pass.blend.colorOp)) +
+                            std::to_string(static_cast<int>(pass.blend.srcAlpha)) +
+                            std::to_string(static_cast<int>(pass.blend.dstAlpha)) +
+                            std::to_string(static_cast<int>(pass.blend.alphaOp)) + "|" +
+                            std::to_string(pass.depth.test) + std::to_string(pass.depth.write) +
+                            std::to_string(static_cast<int>(pass.depth.function));
+    if (auto found = pipelines_.find(key); found != pipelines_.end()) return *found->second;
+    std::vector<vk::DescriptorSetLayoutBinding> bindings;
+    const auto allGraphics = vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment;
+    bindings.push_back({.binding = 0, .descriptorType = vk::DescriptorType::eUniformBuffer, .descriptorCount = 1,
+                        .stageFlags = allGraphics});
+    bindings.push_back({.binding = 1, .descriptorType = vk::DescriptorType::eUniformBuffer, .descriptorCount = 1,
+                        .stageFlags = allGraphics});
+    const auto images = static_cast<std::uint32_t>(generated.unitSlots.size() + generated.reads.size());
+    for (std::uint32_t b = kFirstUnitBinding; b < kFirstUnitBinding + images; ++b)
+        bindings.push_back({.binding = b, .descriptorType = vk::DescriptorType::eCombinedImageSampler,
+                            .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eFragment});
+    const GraphicsPipelineDesc desc{
+        .stages = {{vk::ShaderStageFlagBits::eVertex, variant.vertex}, {vk::ShaderStageFlagBits::eFragment, variant.fragment}},
+        .depth = {.test = pass.depth.test, .write = pass.depth.write, .compare = toVk(pass.depth.function)},
+        .blend = {.enable = pass.blend.enable,
+                  .srcColor = toVk(pass.blend.srcColor),
+                  .dstColor = toVk(pass.blend.dstColor),
+                  .colorOp = toVk(pass.blend.colorOp),
+                  .srcAlpha = toVk(pass.blend.srcAlpha),
+                  .dstAlpha = toVk(pass.blend.dstAlpha),
+                  .alphaOp = toVk(pass.blend.alphaOp)},
+        .colorFormat = target.colorFormat(),
+        .depthFormat = target.desc().depth ? std::optional(kDepthFormat) : std::nullopt,
+        .samples = target.sampleCount(),
+        .bindings = bindings,
+        .pushConstantBytes = sizeof(TechniqueDrawBlock),
+        .vertexLocations = {0, 1, 3, 4, 5},
+        .dynamicBlendConstants = pass.blend.usesConstant};
+    auto pipeline = std::make_unique<GraphicsPipeline>(*context_, desc, pipelineCache_);
+    return *pipelines_.emplace(key, std::move(pipeline)).first->second;
+}
+
+void TechniqueRenderer::render(const Plan& plan, const Technique& technique, std::span<const TechniqueDraw> draws,
+                               const TechniqueFrame& frame, const RenderTarget& output, GpuTimer* timer,
+                               const std::filesystem::path& baseDir) {
+    const auto& outDesc = output.desc();
+    // Intermediate targets: same size as the output, one depth buffer shared by every multi-pass target.
+    PassTargets targets;
+    auto intermediate = [&](const RenderTarget* depthOwner) {
+        const RenderTargetDesc desc{.width = outDesc.width,
+                                    .height = outDesc.height,
+                                    .format = targetFormatFor(plan.intermediate),
+                                    .depth = true};
+        return depthOwner ? std::make_unique<RenderTarget>(*context_, desc, *depthOwner)
+                          : std::make_unique<RenderTarget>(*context_, desc);
+    };
+    for (const auto& pass : plan.passes) {
+        const bool needsAccumulation = pass.target != PlanPass::Target::Output ||
+                                       std::find(pass.reads.begin(), pass.reads.end(), "accumulation") != pass.reads.end();
+        if (needsAccumulation && !targets.accumulation) targets.accumulation = intermediate(nullptr);
+        if (pass.target == PlanPass::Target::Scratch && !targets.scratch)
+            targets.scratch = intermediate(targets.accumulation.get());
+        if (pass.target == PlanPass::Target::ExtraPass && !targets.extra.count(pass.targetName))
+            targets.extra[pass.targetName] = intermediate(targets.accumulation.get());
+    }
+    auto targetOf = [&](const PlanPass& pass) -> const RenderTarget& {
+        switch (pass.target) {
+        case PlanPass::Target::Output: return output;
+        case PlanPass::Target::Accumulation: return *targets.accumulation;
+        case PlanPass::Target::Scratch: return *targets.scratch;
+        case PlanPass::Target::ExtraPass: return *targets.extra.at(pass.targetName);
+        }
+        return output;
+    };
+    auto readTarget = [&](const std::string& name) -> const RenderTarget& {
+        if (name == "accumulation") return *targets.accumulation;
+        const auto found = targets.extra.find(name);
+        if (found == targets.extra.end()) throw Error("plan: pass result \"" + name + "\" is read before it is made");
+        return *found->second;
+    };
+
+    // Everything that can fail (files, shaders, pipelines) happens before recording.
+    struct PreparedPass {
+        const PlanPass* pass;
+        GeneratedPass generated;
+        const GraphicsPipeline* pipeline;
+        GpuBuffer uniforms;
+        std::vector<vk::DescriptorImageInfo> images; // units, then reads
+    };
+    const FrameBlock frameBlock{
+        .viewProjection = frame.camera.viewProjection(static_cast<float>(outDesc.width) / static_cast<float>(outDesc.height)),
+        .view = frame.camera.view(),
+        .eyePosition = glm::vec4(frame.camera.eye, 1.0f),
+        .lightDirection = glm::vec4(glm::normalize(frame.light.towardsLight), 0.0f),
+        .lightColor = glm::vec4(frame.light.color, 1.0f),
+        .ambientColor = glm::vec4(frame.light.ambient, 1.0f)};
+    const auto frameUniforms = GpuBuffer::withData(*context_, std::as_bytes(std::span(&frameBlock, 1)),
+                                                   vk::BufferUsageFlagBits::eUniformBuffer);
+    const vk::Sampler readSampler = *samplers_->get(SamplerDesc::nearest(Wrap::ClampToEdge));
+    std::vector<PreparedPass> prepared;
+    for (const auto& pass : plan.passes) {
+        PreparedPass p{.pass = &pass, .generated = generatePass(technique, plan, pass)};
+        const auto& variant = variantFor(p.generated.key, p.generated.vertexSource, p.generated.fragmentSource);
+        p.pipeline = &pipelineFor(variant, p.generated, pass, targetOf(pass));
+        auto block = std::make_unique<PassBlock>();
+        for (std::size_t s = 0; s < p.generated.slots.size(); ++s) {
+            const auto& slot = p.generated.slots[s];
+            const auto& stage = chainStages(technique, slot.chain)[static_cast<std::size_t>(slot.stage)];
+            block->stages[s] = StageUniforms{.textureMatrix = stage.textureMatrix,
+                                             .constant = glm::clamp(stage.constant, 0.0f, 1.0f),
+                                             .planes = shaderPlanes(stage.texCoord)};
+        }
+        block->materialDiffuse = technique.material.diffuse;
+        block->materialSpecular = glm::vec4(technique.material.specular, technique.material.shininess);
+        block->alphaTest = glm::vec4(technique.alphaTest.reference, 0, 0, 0);
+        p.uniforms = GpuBuffer::withData(*context_, std::as_bytes(std::span(block.get(), 1)),
+                                         vk::BufferUsageFlagBits::eUniformBuffer);
+        for (int slot : p.generated.unitSlots) {
+            const auto& stageSlot = p.generated.slots[static_cast<std::size_t>(slot)];
+            const auto& stage = chainStages(technique, stageSlot.chain)[static_cast<std::size_t>(stageSlot.stage)];
+            p.images.push_back({.sampler = *samplers_->get(stage.sampler),
+                                .imageView = *textureFor(stage.texture, baseDir).view(),
+                                .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal});
+        }
+        for (const auto& read : p.generated.reads)
+            p.images.push_back({.sampler = readSampler,
+                                .imageView = *readTarget(read).sampledView(),
+                                .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal});
+        prepared.push_back(std::move(p));
+    }
+
+    context_->submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
+        if (timer) timer->reset(cmd);
+        bool outputCleared = !frame.clearOutput;
+        for (const auto& p : prepared) {
+            const auto& pass = *p.pass;
+            const RenderTarget& target = targetOf(pass);
+            const std::uint32_t scope = timer ? timer->begin(cmd, pass.name) : 0;
+            bool clearColor = pass.clear, clearDepth = pass.clear;
+            if (pass.target == PlanPass::Target::Output) {
+                clearColor = clearDepth = !outputCleared;
+                outputCleared = true;
+            }
+            target.beginRendering(cmd, 0, frame.clearColor, clearColor, clearDepth);
+            p.pipeline->bind(cmd);
+            std::vector<vk::WriteDescriptorSet> writes;
+            const vk::DescriptorBufferInfo frameInfo{.buffer = *frameUniforms.buffer, .range = sizeof(FrameBlock)};
+            const vk::DescriptorBufferInfo passInfo{.buffer = *p.uniforms.buffer, .range = sizeof(PassBlock)};
+            writes.push_back({.dstBinding = 0, .descriptorCount = 1, .descriptorType = vk::DescriptorType::eUniformBuffer,
+                              .pBufferInfo = &frameInfo});
+            writes.push_back({.dstBinding = 1, .descriptorCount = 1, .descriptorType = vk::DescriptorType::eUniformBuffer,
+                              .pBufferInfo = &passInfo});
+            for (std::size_t i = 0; i < p.images.size(); ++i) {
+                const auto binding = static_cast<std::uint32_t>(kFirstUnitBinding + static_cast<int>(i));
+                writes.push_back({.dstBinding = binding, .descriptorCount = 1,
+                                  .descriptorType = vk::DescriptorType::eCombinedImageSampler, .pImageInfo = &p.images[i]});
+            }
+            cmd.pushDescriptorSetKHR(vk::PipelineBindPoint::eGraphics, *p.pipeline->layout(), 0, writes);
+            if (pass.blend.usesConstant) {
+                const auto& stage = chainStages(technique, pass.program.chain)[static_cast<std::size_t>(
+                    pass.blend.constantStage)];
+                const glm::vec4 constant = glm::clamp(stage.constant, 0.0f, 1.0f);
+                cmd.setBlendConstants(std::array<float, 4>{constant.r, constant.g, constant.b, constant.a}.data());
+            }
+            for (const auto& draw : draws) {
+                cmd.pushConstants<TechniqueDrawBlock>(*p.pipeline->layout(), vk::ShaderStageFlagBits::eAllGraphics, 0,
+                                                      TechniqueDrawBlock{draw.model});
+                draw.mesh->draw(cmd);
+            }
+            target.endRendering(cmd, 0);
+            if (!pass.copyScratchTo.empty()) copyWholeImage(cmd, *targets.scratch, readTarget(pass.copyScratchTo));
+            if (timer) timer->end(cmd, scope);
+        }
+    });
+}
+
+} // namespace texgraph

@@ -1,0 +1,160 @@
+#include "graph/technique_validation.hpp"
+
+#include "graph/json_path.hpp"
+#include "texgraph/technique_names.hpp"
+
+#include <algorithm>
+#include <functional>
+
+namespace texgraph {
+namespace {
+
+// Reports against one file; each check gets the path of what it looks at.
+class Checker {
+public:
+    explicit Checker(const std::string& sourceName) : sourceName_(sourceName) {}
+    [[noreturn]] void fail(const std::string& path, std::string_view message) const {
+        throw errorAt(sourceName_, path, message);
+    }
+
+private:
+    const std::string& sourceName_;
+};
+
+std::string passNameList(const std::vector<ExtraPass>& passes) {
+    if (passes.empty()) return "there are no extra passes";
+    std::string list = "extra passes: ";
+    for (std::size_t i = 0; i < passes.size(); ++i)
+        list += (i == 0 ? "" : ", ") + passes[i].name;
+    return list;
+}
+
+bool isDot3(CombineFunction function) {
+    return function == CombineFunction::Dot3Rgb || function == CombineFunction::Dot3Rgba;
+}
+
+void checkChannel(const Checker& checker, const CombineChannel& channel, bool alpha, std::size_t chainStages,
+                  const std::string& path) {
+    if (alpha && isDot3(channel.function))
+        checker.fail(memberPath(path, "function"), std::string(combineFunctionName(channel.function)) +
+                                                       " is an RGB function only; COMBINE_ALPHA has no DOT3");
+    for (std::size_t i = 0; i < channel.sources.size(); ++i) {
+        const CombineSource& source = channel.sources[i];
+        if (source.kind != SourceKind::TextureUnit) continue;
+        if (source.unit < 0 || static_cast<std::size_t>(source.unit) >= chainStages)
+            checker.fail(elementPath(memberPath(path, "sources"), i),
+                         std::string(combineSourceName(source)) + " names stage " +
+                             std::to_string(source.unit) + ", but this chain has " +
+                             std::to_string(chainStages) + (chainStages == 1 ? " stage" : " stages"));
+    }
+    if (alpha)
+        for (std::size_t i = 0; i < channel.operands.size(); ++i)
+            if (channel.operands[i] != Operand::SrcAlpha && channel.operands[i] != Operand::OneMinusSrcAlpha)
+                checker.fail(elementPath(memberPath(path, "operands"), i),
+                             "an alpha operand must be SRC_ALPHA or ONE_MINUS_SRC_ALPHA, got " +
+                                 std::string(operandName(channel.operands[i])));
+    if (channel.scale != 1 && channel.scale != 2 && channel.scale != 4)
+        checker.fail(memberPath(path, "scale"), "must be 1, 2 or 4, got " + std::to_string(channel.scale));
+}
+
+void checkTexture(const Checker& checker, const TextureSource& texture, const std::vector<ExtraPass>& passes,
+                  const std::string& path) {
+    switch (texture.kind) {
+    case TextureSource::Kind::File:
+        if (texture.path.empty()) checker.fail(memberPath(path, "file"), "must name an image file");
+        break;
+    case TextureSource::Kind::Procedural: {
+        const std::string procedural = memberPath(path, "procedural");
+        if (texture.procedural.size < 1)
+            checker.fail(memberPath(procedural, "size"),
+                         "must be at least 1, got " + std::to_string(texture.procedural.size));
+        if (texture.procedural.cells < 1)
+            checker.fail(memberPath(procedural, "cells"),
+                         "must be at least 1, got " + std::to_string(texture.procedural.cells));
+        break;
+    }
+    case TextureSource::Kind::Pass:
+        if (std::none_of(passes.begin(), passes.end(),
+                         [&](const ExtraPass& pass) { return pass.name == texture.pass; }))
+            checker.fail(memberPath(path, "pass"),
+                         "unknown pass \"" + texture.pass + "\" (" + passNameList(passes) + ")");
+        break;
+    }
+}
+
+void checkChain(const Checker& checker, const std::vector<Stage>& stages,
+                const std::vector<ExtraPass>& passes, const std::string& chainPath) {
+    const std::string stagesPath = memberPath(chainPath, "stages");
+    for (std::size_t i = 0; i < stages.size(); ++i) {
+        const Stage& stage = stages[i];
+        const std::string path = elementPath(stagesPath, i);
+        checkTexture(checker, stage.texture, passes, memberPath(path, "texture"));
+        const float anisotropy = stage.sampler.maxAnisotropy;
+        if (!(anisotropy >= 1.0f && anisotropy <= 16.0f))
+            checker.fail(memberPath(memberPath(path, "sampler"), "maxAnisotropy"),
+                         "must be in [1, 16], got " + formatNumber(anisotropy));
+        const std::string combine = memberPath(path, "combine");
+        checkChannel(checker, stage.combine.rgb, false, stages.size(), memberPath(combine, "rgb"));
+        checkChannel(checker, stage.combine.alpha, true, stages.size(), memberPath(combine, "alpha"));
+    }
+}
+
+void checkPassNames(const Checker& checker, const std::vector<ExtraPass>& passes) {
+    for (std::size_t i = 0; i < passes.size(); ++i) {
+        const std::string path = memberPath(elementPath("passes", i), "name");
+        if (passes[i].name.empty()) checker.fail(path, "an extra pass needs a name");
+        for (std::size_t earlier = 0; earlier < i; ++earlier)
+            if (passes[earlier].name == passes[i].name)
+                checker.fail(path, "duplicate pass name \"" + passes[i].name + "\" (also passes[" +
+                                       std::to_string(earlier) + "])");
+    }
+}
+
+// Depth-first search over "pass reads pass"; a pass met again while still on the path closes a cycle,
+// reported as the names along it: "a -> b -> a". Names are known to be unique and to exist by now.
+void checkPassCycles(const Checker& checker, const std::vector<ExtraPass>& passes) {
+    auto indexOf = [&](const std::string& name) {
+        return static_cast<std::size_t>(
+            std::find_if(passes.begin(), passes.end(),
+                         [&](const ExtraPass& pass) { return pass.name == name; }) -
+            passes.begin());
+    };
+    enum class Mark { Unvisited, OnPath, Done };
+    std::vector<Mark> marks(passes.size(), Mark::Unvisited);
+    std::vector<std::size_t> path;
+    std::function<void(std::size_t)> visit = [&](std::size_t pass) {
+        marks[pass] = Mark::OnPath;
+        path.push_back(pass);
+        for (const Stage& stage : passes[pass].stages) {
+            if (stage.texture.kind != TextureSource::Kind::Pass) continue;
+            const std::size_t read = indexOf(stage.texture.pass);
+            if (marks[read] == Mark::OnPath) {
+                std::string cycle;
+                for (auto it = std::find(path.begin(), path.end(), read); it != path.end(); ++it)
+                    cycle += passes[*it].name + " -> ";
+                checker.fail("passes", "cycle between extra passes: " + cycle + passes[read].name);
+            }
+            if (marks[read] == Mark::Unvisited) visit(read);
+        }
+        path.pop_back();
+        marks[pass] = Mark::Done;
+    };
+    for (std::size_t pass = 0; pass < passes.size(); ++pass)
+        if (marks[pass] == Mark::Unvisited) visit(pass);
+}
+
+} // namespace
+
+void validateTechnique(const Technique& technique, const std::string& sourceName) {
+    const Checker checker(sourceName);
+    checkPassNames(checker, technique.passes);
+    checkChain(checker, technique.stages, technique.passes, "");
+    for (std::size_t i = 0; i < technique.passes.size(); ++i)
+        checkChain(checker, technique.passes[i].stages, technique.passes, elementPath("passes", i));
+    checkPassCycles(checker, technique.passes);
+    const float reference = technique.alphaTest.reference;
+    if (!(reference >= 0.0f && reference <= 1.0f))
+        checker.fail("alphaTest.reference", "must be in [0, 1], got " + formatNumber(reference));
+}
+
+} // namespace texgraph

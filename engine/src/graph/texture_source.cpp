@@ -1,0 +1,30 @@
+#include "texgraph/error.hpp"
+#include "texgraph/image_io.hpp"
+#include "texgraph/procedural.hpp"
+#include "texgraph/technique_renderer.hpp"
+
+namespace texgraph {
+
+Image loadTextureSourceImage(const TextureSource& source, const std::filesystem::path& baseDir) {
+    switch (source.kind) {
+    case TextureSource::Kind::File: {
+        const std::filesystem::path path = source.path;
+        return readImage(path.is_absolute() || baseDir.empty() ? path : baseDir / path, source.colorSpace);
+    }
+    case TextureSource::Kind::Procedural: {
+        const auto& p = source.procedural;
+        const Rgba a{p.colorA.r, p.colorA.g, p.colorA.b, p.colorA.a};
+        const Rgba b{p.colorB.r, p.colorB.g, p.colorB.b, p.colorB.a};
+        Image image = p.kind == ProceduralKind::Checker  ? makeChecker(p.size, p.cells, a, b)
+                      : p.kind == ProceduralKind::Bricks ? makeBricks(p.size, p.cells, a, b)
+                                                         : makeNoise(p.size, p.cells, p.seed);
+        // The generators make colour (sRGB) images; as data the same values are read linearly.
+        image.colorSpace = source.colorSpace;
+        return image;
+    }
+    case TextureSource::Kind::Pass: break;
+    }
+    throw Error("a pass result is not an image file");
+}
+
+} // namespace texgraph

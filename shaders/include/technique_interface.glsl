@@ -1,0 +1,36 @@
+// The interface between the technique renderer and the shaders it generates: frame uniforms (binding 0), the
+// per-pass stage uniforms (binding 1), per-draw push constants, and the varyings every technique pass shares.
+// The C++ mirror is engine/src/graph/technique_interface.hpp (vec4/mat4 only, so std140 needs no padding).
+#ifndef TEXGRAPH_TECHNIQUE_INTERFACE_GLSL
+#define TEXGRAPH_TECHNIQUE_INTERFACE_GLSL
+
+#define TEXGRAPH_MAX_STAGE_SLOTS 32
+#define TEXGRAPH_FIRST_UNIT_BINDING 2 // then one binding per texture unit, then the targets a pass reads
+
+layout(set = 0, binding = 0, std140) uniform FrameBlock {
+    mat4 viewProjection;
+    mat4 view;
+    vec4 eyePosition;    // world space
+    vec4 lightDirection; // world space, towards the light
+    vec4 lightColor;
+    vec4 ambientColor;
+} frame;
+
+struct StageUniforms {
+    mat4 textureMatrix;
+    vec4 constant;  // TEXTURE_ENV_COLOR
+    vec4 planes[4]; // texgen planes s, t, r, q (EYE_LINEAR: already in eye space)
+};
+
+layout(set = 0, binding = 1, std140) uniform PassBlock {
+    StageUniforms stages[TEXGRAPH_MAX_STAGE_SLOTS];
+    vec4 materialDiffuse;
+    vec4 materialSpecular; // rgb specular, a shininess
+    vec4 alphaTest;        // x: reference
+} pass;
+
+layout(push_constant, std430) uniform DrawBlock {
+    mat4 model;
+} draw;
+
+#endif
