@@ -1,5 +1,5 @@
 # What every texgraph program shares: engine options (device, validation, caches), exit codes, error printing.
-add_library(texgraph_program STATIC common/program.cpp)
+add_library(texgraph_program STATIC common/program.cpp common/technique_sample.cpp)
 target_include_directories(texgraph_program PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(texgraph_program PUBLIC texgraph::engine CLI11::CLI11)
 

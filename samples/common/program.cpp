@@ -16,7 +16,8 @@ void addEngineOptions(CLI::App& app, EngineOptions& options) {
     app.add_flag_callback(
         "--list-devices",
         [] {
-            for (const auto& name : listDeviceNames()) std::cout << name << "\n";
+            for (const auto& name : listDeviceNames())
+                std::cout << name << "\n";
             throw CLI::Success(); // done: nothing else to run
         },
         "Print the Vulkan devices available and exit");

@@ -66,7 +66,8 @@ float sampleMagnified(const Context& context, ShaderCompiler& shaders, const Sam
     const std::vector<Image> levels{level0, level1};
     const Texture texture = Texture::create2DFromLevels(context, levels, {});
     // 8x8 pixels over the 2x2 texture: magnification (LOD -2). Pixel (1,1) lies inside texel (0,0), black.
-    const Image image = renderTexturedQuad(context, shaders, texture, sampler, {.size = 8, .format = TargetFormat::Rgba32F});
+    const Image image =
+        renderTexturedQuad(context, shaders, texture, sampler, {.size = 8, .format = TargetFormat::Rgba32F});
     return image.at(1, 1, 0);
 }
 

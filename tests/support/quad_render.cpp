@@ -2,6 +2,7 @@
 
 #include "texgraph/mesh.hpp"
 #include "texgraph/sampler_cache.hpp"
+#include "texgraph/technique_renderer.hpp"
 #include "texgraph/textured_renderer.hpp"
 
 namespace texgraph::testing {
@@ -19,9 +20,19 @@ Image renderTexturedQuad(const Context& context, ShaderCompiler& shaders, const 
     return readback(context, target);
 }
 
-glm::dvec2 quadPixelUv(const QuadRender& quad, int x, int y) {
-    const glm::dvec2 t{(x + 0.5) / quad.size, (y + 0.5) / quad.size};
-    return glm::dvec2(quad.uvMin) + t * (glm::dvec2(quad.uvMax) - glm::dvec2(quad.uvMin));
+Image renderTechniqueQuad(const Context& context, ShaderCompiler& shaders, const Technique& technique,
+                          Form form, IntermediatePrecision intermediate, const QuadView& quad) {
+    const Plan plan =
+        compile(technique, {.form = form, .intermediate = intermediate}, context.capabilities());
+    const GpuMesh plane(context, makePlane(1.0f, quad.uvMin, quad.uvMax));
+    SamplerCache samplers(context);
+    TechniqueRenderer renderer(context, shaders, samplers);
+    const RenderTarget target(context,
+                              {.width = quad.size, .height = quad.size, .format = TargetFormat::Rgba32F});
+    const TechniqueDraw draw{.mesh = &plane};
+    renderer.render(plan, technique, std::span(&draw, 1),
+                    {.camera = Camera::orthographicOverSquare(), .clearColor = {0, 0, 0, 1}}, target);
+    return readback(context, target);
 }
 
 } // namespace texgraph::testing

@@ -1,30 +1,33 @@
-// Renders one texture on a quad that exactly fills a square target through an orthographic camera, so that
-// pixel (x, y) shows texture coordinate uvMin + (x + 0.5, y + 0.5) / size * (uvMax - uvMin). Render tests
-// use it to compare GPU sampling with the CPU reference at known coordinates.
+// Renders textures and techniques on the quad of texgraph/reference_quad.hpp on the GPU, so that render tests
+// compare with the CPU reference at known texture coordinates.
 #pragma once
 
 #include "texgraph/context.hpp"
 #include "texgraph/image.hpp"
+#include "texgraph/plan.hpp"
+#include "texgraph/reference_quad.hpp"
 #include "texgraph/render_target.hpp"
 #include "texgraph/sampler_desc.hpp"
 #include "texgraph/shader_compiler.hpp"
+#include "texgraph/technique.hpp"
 #include "texgraph/texture.hpp"
-
-#include <glm/glm.hpp>
 
 namespace texgraph::testing {
 
+// The quad of a textured render and the target format it is read back in.
 struct QuadRender {
     glm::vec2 uvMin{0.0f};
     glm::vec2 uvMax{1.0f};
     std::uint32_t size = 64;
     TargetFormat format = TargetFormat::Rgba8Unorm;
+    operator QuadView() const { return {uvMin, uvMax, size}; }
 };
 
 Image renderTexturedQuad(const Context& context, ShaderCompiler& shaders, const Texture& texture,
                          const SamplerDesc& sampler, const QuadRender& quad);
 
-// The texture coordinate at the centre of pixel (x, y) of such a render.
-glm::dvec2 quadPixelUv(const QuadRender& quad, int x, int y);
+// The technique on the quad in `form` (RGBA32F output, so nothing is quantized there).
+Image renderTechniqueQuad(const Context& context, ShaderCompiler& shaders, const Technique& technique,
+                          Form form, IntermediatePrecision intermediate, const QuadView& quad);
 
 } // namespace texgraph::testing

@@ -4,15 +4,14 @@
 // (that is how the reference page's table reads), so env modes have no formulas of their own.
 #pragma once
 
+#include "texgraph/plan.hpp"
+#include "texgraph/technique.hpp"
+
 #include <array>
+#include <glm/glm.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
-
-#include <glm/glm.hpp>
-
-#include "texgraph/plan.hpp"
-#include "texgraph/technique.hpp"
 
 namespace texgraph {
 
@@ -26,21 +25,22 @@ struct BlendPattern {
     BlendFactor src;
     BlendFactor dst;
     BlendOp op;
-    int weightArgument = -1;   // INTERPOLATE: the argument written to the source alpha, read by SRC_ALPHA
-    int constantArgument = -1; // this argument must be the stage's CONSTANT: it becomes the blend constant
-    int scale = 1;             // the RGB_SCALE / ALPHA_SCALE it realizes
+    int weightArgument = -1;      // INTERPOLATE: the argument written to the source alpha, read by SRC_ALPHA
+    int constantArgument = -1;    // this argument must be the stage's CONSTANT: it becomes the blend constant
+    int scale = 1;                // the RGB_SCALE / ALPHA_SCALE it realizes
     bool staysInUnitRange = true; // false: results can leave [0,1], so only a clamping (UNORM) target works
 };
 
 struct CombineFunctionInfo {
     CombineFunction function;
-    int arguments;           // how many of Arg0..Arg2 it reads
-    bool rgbOnly;            // DOT3: not an alpha function
+    int arguments; // how many of Arg0..Arg2 it reads
+    bool rgbOnly;  // DOT3: not an alpha function
     // GLSL over the arguments a0, a1, a2 (vec3 for RGB, float for alpha), before scale and clamp.
     std::string_view glsl;
     // The same in double precision: RGB arguments, or alpha in .x of each.
     glm::dvec3 (*evaluate)(const glm::dvec3& a0, const glm::dvec3& a1, const glm::dvec3& a2);
-    // The framebuffer form, one pattern per way PREVIOUS can appear; none: the function needs an intermediate.
+    // The framebuffer form, one pattern per way PREVIOUS can appear; none: the function needs an
+    // intermediate.
     std::array<BlendPattern, 3> blendPatterns;
     int blendPatternCount;
 };

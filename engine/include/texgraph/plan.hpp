@@ -3,12 +3,12 @@
 // exists. compile() makes it; a renderer runs it. It prints as stable text and as Graphviz.
 #pragma once
 
+#include "texgraph/technique.hpp"
+
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "texgraph/technique.hpp"
 
 namespace texgraph {
 
@@ -31,20 +31,20 @@ struct PassBlend {
     BlendOp colorOp = BlendOp::Add;
     BlendFactor srcAlpha = BlendFactor::One, dstAlpha = BlendFactor::Zero;
     BlendOp alphaOp = BlendOp::Add;
-    bool usesConstant = false;   // the blend constant is `constantStage`'s TEXTURE_ENV_COLOR
+    bool usesConstant = false; // the blend constant is `constantStage`'s TEXTURE_ENV_COLOR
     int constantStage = -1;
     bool operator==(const PassBlend&) const = default;
 };
 
 // What a pass's fragment shader computes: a run of stages, what PREVIOUS starts as, and what it writes.
 struct PassProgram {
-    std::string chain;               // "main" or an extra pass's name: whose stages these are
-    std::vector<int> stages;         // indices into that chain's stages
+    std::string chain;       // "main" or an extra pass's name: whose stages these are
+    std::vector<int> stages; // indices into that chain's stages
     enum class Start { Primary, ReadAccumulation } start = Start::Primary; // PREVIOUS before the first stage
     // Blended multi-pass stage: the shader writes this stage's source term instead of the combined result.
     bool writesBlendSource = false;
-    bool fusesExtraPasses = false;   // multi-texture: extra passes' chains are evaluated inline
-    bool alphaTest = false;          // the technique's alpha test runs in this pass
+    bool fusesExtraPasses = false;      // multi-texture: extra passes' chains are evaluated inline
+    bool alphaTest = false;             // the technique's alpha test runs in this pass
     bool readsAccumulationOnly = false; // the present pass: PREVIOUS is the accumulation, no stages
     bool operator==(const PassProgram&) const = default;
 };
@@ -52,13 +52,13 @@ struct PassProgram {
 struct PlanPass {
     std::string name;
     enum class Target { Output, Accumulation, Scratch, ExtraPass } target = Target::Output;
-    std::string targetName;          // for ExtraPass targets: the pass name
+    std::string targetName; // for ExtraPass targets: the pass name
     bool clear = false;
     PassProgram program;
     PassBlend blend;
     DepthTest depth;
-    std::vector<std::string> reads;  // intermediate targets sampled by this pass
-    std::string copyScratchTo; // after the pass, the scratch target is copied here: it becomes PREVIOUS
+    std::vector<std::string> reads; // intermediate targets sampled by this pass
+    std::string copyScratchTo;      // after the pass, the scratch target is copied here: it becomes PREVIOUS
     std::string why;
 };
 
@@ -68,7 +68,7 @@ struct Plan {
     Form requested = Form::MultiTexture; // what was asked for
     IntermediatePrecision intermediate = IntermediatePrecision::Rgba16F;
     std::vector<PlanPass> passes;
-    std::vector<std::string> notes;      // decisions worth reading: splits, fallbacks, the AUTO choice
+    std::vector<std::string> notes; // decisions worth reading: splits, fallbacks, the AUTO choice
 
     std::string text() const; // stable, line-oriented: golden-tested
     std::string dot() const;  // Graphviz

@@ -5,23 +5,25 @@
 // The semantics are OpenGL 1.4's (glTexEnv, ARB_texture_env_combine/dot3, glTexGen, glAlphaFunc).
 #pragma once
 
-#include <array>
-#include <cstdint>
-#include <optional>
-#include <string>
-#include <vector>
-
-#include <glm/glm.hpp>
-
 #include "texgraph/base_format.hpp"
 #include "texgraph/image.hpp"
 #include "texgraph/sampler_desc.hpp"
+
+#include <array>
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace texgraph {
 
 // ---- Texture coordinates --------------------------------------------------------------------------------
 enum class TexCoordSource { Uv0, Uv1, ObjectLinear, EyeLinear, SphereMap, ReflectionMap, NormalMap };
-enum class Evaluation { PerVertex, PerPixel }; // where texgen runs: interpolated from vertices, or per fragment
+enum class Evaluation {
+    PerVertex,
+    PerPixel
+}; // where texgen runs: interpolated from vertices, or per fragment
 
 struct TexCoordDesc {
     TexCoordSource source = TexCoordSource::Uv0;
@@ -48,9 +50,9 @@ struct ProceduralTexture {
 struct TextureSource {
     enum class Kind { File, Procedural, Pass };
     Kind kind = Kind::Procedural;
-    std::string path;              // File: an image OpenImageIO reads (relative to the JSON file's folder)
-    ProceduralTexture procedural;  // Procedural
-    std::string pass;              // Pass: the extra pass whose result is read at this fragment
+    std::string path;             // File: an image OpenImageIO reads (relative to the JSON file's folder)
+    ProceduralTexture procedural; // Procedural
+    std::string pass;             // Pass: the extra pass whose result is read at this fragment
     BaseFormat baseFormat = BaseFormat::Rgba;
     ColorSpace colorSpace = ColorSpace::Srgb;
     bool mipmaps = true;
@@ -72,7 +74,8 @@ struct CombineSource {
 // One of COMBINE_RGB / COMBINE_ALPHA with its three arguments (ARB_texture_env_combine defaults).
 struct CombineChannel {
     CombineFunction function = CombineFunction::Modulate;
-    std::array<CombineSource, 3> sources{CombineSource{SourceKind::Texture}, CombineSource{SourceKind::Previous},
+    std::array<CombineSource, 3> sources{CombineSource{SourceKind::Texture},
+                                         CombineSource{SourceKind::Previous},
                                          CombineSource{SourceKind::Constant}};
     std::array<Operand, 3> operands{Operand::SrcColor, Operand::SrcColor, Operand::SrcAlpha};
     int scale = 1; // 1, 2 or 4
@@ -91,8 +94,8 @@ struct Stage {
     TexCoordDesc texCoord;
     glm::mat4 textureMatrix{1.0f};
     EnvMode mode = EnvMode::Modulate;
-    Combine combine;             // used when mode is Combine
-    glm::vec4 constant{0.0f};    // TEXTURE_ENV_COLOR
+    Combine combine;          // used when mode is Combine
+    glm::vec4 constant{0.0f}; // TEXTURE_ENV_COLOR
     bool operator==(const Stage&) const = default;
 };
 
@@ -103,7 +106,7 @@ glm::mat4 textureMatrixFrom(glm::vec2 offset, glm::vec2 scale, float rotationDeg
 enum class PrimaryColor { VertexColor, Material, LightingPerVertex, LightingPerPixel };
 
 struct Material {
-    glm::vec4 diffuse{1.0f};   // also the colour of PrimaryColor::Material
+    glm::vec4 diffuse{1.0f}; // also the colour of PrimaryColor::Material
     glm::vec3 specular{0.0f};
     float shininess = 32.0f;
     bool operator==(const Material&) const = default;
@@ -118,8 +121,18 @@ struct AlphaTest {
 };
 
 enum class BlendFactor {
-    Zero, One, SrcColor, OneMinusSrcColor, DstColor, OneMinusDstColor,
-    SrcAlpha, OneMinusSrcAlpha, DstAlpha, OneMinusDstAlpha, ConstantColor, OneMinusConstantColor
+    Zero,
+    One,
+    SrcColor,
+    OneMinusSrcColor,
+    DstColor,
+    OneMinusDstColor,
+    SrcAlpha,
+    OneMinusSrcAlpha,
+    DstAlpha,
+    OneMinusDstAlpha,
+    ConstantColor,
+    OneMinusConstantColor
 };
 
 // How the technique's final colour meets what is already in the target (not how its passes combine).

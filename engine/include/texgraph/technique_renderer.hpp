@@ -2,14 +2,6 @@
 // (once per distinct variant), makes the intermediate targets the plan asks for, and records every pass.
 #pragma once
 
-#include <filesystem>
-#include <map>
-#include <memory>
-#include <span>
-#include <string>
-
-#include <glm/glm.hpp>
-
 #include "texgraph/camera.hpp"
 #include "texgraph/mesh.hpp"
 #include "texgraph/pipeline.hpp"
@@ -17,6 +9,13 @@
 #include "texgraph/render_target.hpp"
 #include "texgraph/technique.hpp"
 #include "texgraph/texture.hpp"
+
+#include <filesystem>
+#include <glm/glm.hpp>
+#include <map>
+#include <memory>
+#include <span>
+#include <string>
 
 namespace texgraph {
 

@@ -9,11 +9,16 @@ namespace {
 // For the alpha channel, blend factors that read colour read alpha instead.
 BlendFactor forAlpha(BlendFactor factor) {
     switch (factor) {
-    case BlendFactor::SrcColor: return BlendFactor::SrcAlpha;
-    case BlendFactor::OneMinusSrcColor: return BlendFactor::OneMinusSrcAlpha;
-    case BlendFactor::DstColor: return BlendFactor::DstAlpha;
-    case BlendFactor::OneMinusDstColor: return BlendFactor::OneMinusDstAlpha;
-    default: return factor;
+    case BlendFactor::SrcColor:
+        return BlendFactor::SrcAlpha;
+    case BlendFactor::OneMinusSrcColor:
+        return BlendFactor::OneMinusSrcAlpha;
+    case BlendFactor::DstColor:
+        return BlendFactor::DstAlpha;
+    case BlendFactor::OneMinusDstColor:
+        return BlendFactor::OneMinusDstAlpha;
+    default:
+        return factor;
     }
 }
 
@@ -34,7 +39,8 @@ struct ChannelLowering {
 
 ChannelLowering lowerChannel(const CombineChannel& channel, bool alphaChannel, bool clampingTarget) {
     const auto& info = combineFunctionInfo(channel.function);
-    const std::string what = std::string(alphaChannel ? "alpha " : "rgb ") + std::string(combineFunctionName(channel.function));
+    const std::string what =
+        std::string(alphaChannel ? "alpha " : "rgb ") + std::string(combineFunctionName(channel.function));
     int previousReads = 0;
     for (int a = 0; a < info.arguments; ++a)
         if (channel.sources[static_cast<std::size_t>(a)].kind == SourceKind::Previous) ++previousReads;
@@ -42,7 +48,8 @@ ChannelLowering lowerChannel(const CombineChannel& channel, bool alphaChannel, b
         return {.why = "DOT3_RGBA writes its colour result to alpha: blending cannot route colour to alpha"};
     if (previousReads == 0) {
         // The pass computes the whole result and replaces what is there.
-        return {.ok = true, .output = {BlendOutput::Kind::WholeResult},
+        return {.ok = true,
+                .output = {BlendOutput::Kind::WholeResult},
                 .why = what + " does not read PREVIOUS: written whole (ONE, ZERO)"};
     }
     if (previousReads > 1) return {.why = what + " reads PREVIOUS twice: blending sees it once"};
@@ -54,16 +61,17 @@ ChannelLowering lowerChannel(const CombineChannel& channel, bool alphaChannel, b
             channel.sources[static_cast<std::size_t>(pattern.constantArgument)].kind != SourceKind::Constant)
             continue;
         if (!pattern.staysInUnitRange && !clampingTarget)
-            return {.why = what + " can leave [0,1] and a float accumulation target does not clamp after blending"};
+            return {.why = what +
+                           " can leave [0,1] and a float accumulation target does not clamp after blending"};
         ChannelLowering lowering{.ok = true,
                                  .src = alphaChannel ? forAlpha(pattern.src) : pattern.src,
                                  .dst = alphaChannel ? forAlpha(pattern.dst) : pattern.dst,
                                  .op = pattern.op,
                                  .usesConstant = pattern.constantArgument >= 0};
         const bool keepsFramebuffer = pattern.src == BlendFactor::Zero && pattern.dst == BlendFactor::One;
-        lowering.output = keepsFramebuffer
-                              ? BlendOutput{BlendOutput::Kind::Nothing}
-                              : BlendOutput{BlendOutput::Kind::Argument, pattern.outputArgument, pattern.weightArgument};
+        lowering.output = keepsFramebuffer ? BlendOutput{BlendOutput::Kind::Nothing}
+                                           : BlendOutput{BlendOutput::Kind::Argument, pattern.outputArgument,
+                                                         pattern.weightArgument};
         lowering.why = what + " as " + std::string(blendFactorName(lowering.src)) + " * source + " +
                        std::string(blendFactorName(lowering.dst)) + " * framebuffer";
         return lowering;
@@ -82,8 +90,9 @@ BlendLowering lowerStageToBlend(const Combine& combine, int stageIndex, bool cla
     const auto alpha = lowerChannel(combine.alpha, true, clampingTarget);
     if (!alpha.ok) return {std::nullopt, stage + alpha.why};
     if (rgb.output.weightArgument >= 0 && alpha.output.kind != BlendOutput::Kind::Nothing)
-        return {std::nullopt, stage + "the source alpha would have to carry both the colour weight and the alpha "
-                                      "result"};
+        return {std::nullopt, stage +
+                                  "the source alpha would have to carry both the colour weight and the alpha "
+                                  "result"};
     StageBlend result;
     result.rgb = rgb.output;
     result.alpha = alpha.output;

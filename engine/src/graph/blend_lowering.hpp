@@ -2,11 +2,11 @@
 // factors and what must the pass's shader write; if not, why. Reads only the combine table.
 #pragma once
 
-#include <optional>
-#include <string>
-
 #include "texgraph/plan.hpp"
 #include "texgraph/technique.hpp"
+
+#include <optional>
+#include <string>
 
 namespace texgraph {
 

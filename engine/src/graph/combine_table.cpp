@@ -1,8 +1,8 @@
 #include "texgraph/combine_table.hpp"
 
-#include <array>
-
 #include "texgraph/error.hpp"
+
+#include <array>
 
 namespace texgraph {
 namespace {
@@ -15,24 +15,44 @@ constexpr BlendPattern kNoPattern{0, 0, BF::One, BF::Zero, BlendOp::Add};
 // ARB_texture_env_combine and ARB_texture_env_dot3, as written in the reference page, each with the blend
 // state that computes it in the framebuffer where one exists.
 constexpr std::array<CombineFunctionInfo, 8> kCombineFunctions{{
-    {CombineFunction::Replace, 1, false, "a0", [](const V& a0, const V&, const V&) { return a0; },
+    {CombineFunction::Replace,
+     1,
+     false,
+     "a0",
+     [](const V& a0, const V&, const V&) { return a0; },
      // REPLACE(PREVIOUS) leaves the framebuffer as it is.
-     {{{0, 0, BF::Zero, BF::One, BlendOp::Add}, kNoPattern, kNoPattern}}, 1},
-    {CombineFunction::Modulate, 2, false, "a0 * a1",
+     {{{0, 0, BF::Zero, BF::One, BlendOp::Add}, kNoPattern, kNoPattern}},
+     1},
+    {CombineFunction::Modulate,
+     2,
+     false,
+     "a0 * a1",
      [](const V& a0, const V& a1, const V&) { return a0 * a1; },
      {{{1, 0, BF::DstColor, BF::Zero, BlendOp::Add},
        {0, 1, BF::DstColor, BF::Zero, BlendOp::Add},
        // "Modulate 2x": s*d + d*s. Results reach 2, so only a clamping target can hold them.
        {1, 0, BF::DstColor, BF::SrcColor, BlendOp::Add, -1, -1, 2, false}}},
      3},
-    {CombineFunction::Add, 2, false, "a0 + a1", [](const V& a0, const V& a1, const V&) { return a0 + a1; },
+    {CombineFunction::Add,
+     2,
+     false,
+     "a0 + a1",
+     [](const V& a0, const V& a1, const V&) { return a0 + a1; },
      {{{1, 0, BF::One, BF::One, BlendOp::Add, -1, -1, 1, false},
        {0, 1, BF::One, BF::One, BlendOp::Add, -1, -1, 1, false},
        kNoPattern}},
      2},
-    {CombineFunction::AddSigned, 2, false, "a0 + a1 - 0.5",
-     [](const V& a0, const V& a1, const V&) { return a0 + a1 - 0.5; }, {kNoPattern, kNoPattern, kNoPattern}, 0},
-    {CombineFunction::Interpolate, 3, false, "a0 * a2 + a1 * (1.0 - a2)",
+    {CombineFunction::AddSigned,
+     2,
+     false,
+     "a0 + a1 - 0.5",
+     [](const V& a0, const V& a1, const V&) { return a0 + a1 - 0.5; },
+     {kNoPattern, kNoPattern, kNoPattern},
+     0},
+    {CombineFunction::Interpolate,
+     3,
+     false,
+     "a0 * a2 + a1 * (1.0 - a2)",
      [](const V& a0, const V& a1, const V& a2) { return a0 * a2 + a1 * (1.0 - a2); },
      {{// DECAL: a0 * w + PREVIOUS * (1 - w), the weight in the source alpha.
        {1, 0, BF::SrcAlpha, BF::OneMinusSrcAlpha, BlendOp::Add, 2},
@@ -40,18 +60,29 @@ constexpr std::array<CombineFunctionInfo, 8> kCombineFunctions{{
        // BLEND: CONSTANT * s + PREVIOUS * (1 - s), the constant as the blend constant.
        {1, 2, BF::ConstantColor, BF::OneMinusSrcColor, BlendOp::Add, -1, 0}}},
      3},
-    {CombineFunction::Subtract, 2, false, "a0 - a1",
+    {CombineFunction::Subtract,
+     2,
+     false,
+     "a0 - a1",
      [](const V& a0, const V& a1, const V&) { return a0 - a1; },
      {{{1, 0, BF::One, BF::One, BlendOp::Subtract, -1, -1, 1, false},
        {0, 1, BF::One, BF::One, BlendOp::ReverseSubtract, -1, -1, 1, false},
        kNoPattern}},
      2},
-    {CombineFunction::Dot3Rgb, 2, true, "vec3(4.0 * dot(a0 - 0.5, a1 - 0.5))",
+    {CombineFunction::Dot3Rgb,
+     2,
+     true,
+     "vec3(4.0 * dot(a0 - 0.5, a1 - 0.5))",
      [](const V& a0, const V& a1, const V&) { return V(4.0 * glm::dot(a0 - 0.5, a1 - 0.5)); },
-     {kNoPattern, kNoPattern, kNoPattern}, 0},
-    {CombineFunction::Dot3Rgba, 2, true, "vec3(4.0 * dot(a0 - 0.5, a1 - 0.5))",
+     {kNoPattern, kNoPattern, kNoPattern},
+     0},
+    {CombineFunction::Dot3Rgba,
+     2,
+     true,
+     "vec3(4.0 * dot(a0 - 0.5, a1 - 0.5))",
      [](const V& a0, const V& a1, const V&) { return V(4.0 * glm::dot(a0 - 0.5, a1 - 0.5)); },
-     {kNoPattern, kNoPattern, kNoPattern}, 0},
+     {kNoPattern, kNoPattern, kNoPattern},
+     0},
 }};
 
 constexpr CombineSource kTexture{SourceKind::Texture};
@@ -59,8 +90,8 @@ constexpr CombineSource kPrevious{SourceKind::Previous};
 constexpr CombineSource kConstant{SourceKind::Constant};
 
 CombineChannel channel(CombineFunction function, CombineSource a0, CombineSource a1 = kPrevious,
-                       CombineSource a2 = kConstant, Operand o0 = Operand::SrcColor, Operand o1 = Operand::SrcColor,
-                       Operand o2 = Operand::SrcAlpha) {
+                       CombineSource a2 = kConstant, Operand o0 = Operand::SrcColor,
+                       Operand o1 = Operand::SrcColor, Operand o2 = Operand::SrcAlpha) {
     return CombineChannel{.function = function, .sources = {a0, a1, a2}, .operands = {o0, o1, o2}};
 }
 
@@ -71,11 +102,13 @@ CombineChannel alphaChannel(CombineFunction function, CombineSource a0, CombineS
 }
 
 bool hasAlpha(BaseFormat format) {
-    return format == BaseFormat::Rgba || format == BaseFormat::LuminanceAlpha || format == BaseFormat::Alpha ||
-           format == BaseFormat::Intensity;
+    return format == BaseFormat::Rgba || format == BaseFormat::LuminanceAlpha ||
+           format == BaseFormat::Alpha || format == BaseFormat::Intensity;
 }
 
-bool hasColor(BaseFormat format) { return format != BaseFormat::Alpha; }
+bool hasColor(BaseFormat format) {
+    return format != BaseFormat::Alpha;
+}
 
 } // namespace
 
@@ -97,7 +130,8 @@ std::optional<Combine> envModeAsCombine(EnvMode mode, BaseFormat format) {
         return Combine{.rgb = hasColor(format) ? channel(F::Replace, kTexture) : keepPreviousColor,
                        .alpha = hasAlpha(format) ? alphaChannel(F::Replace, kTexture) : keepPreviousAlpha};
     case EnvMode::Modulate:
-        return Combine{.rgb = hasColor(format) ? channel(F::Modulate, kTexture, kPrevious) : keepPreviousColor,
+        return Combine{.rgb =
+                           hasColor(format) ? channel(F::Modulate, kTexture, kPrevious) : keepPreviousColor,
                        .alpha = hasAlpha(format) ? modulateAlpha : keepPreviousAlpha};
     case EnvMode::Decal:
         if (format == BaseFormat::Alpha || format == BaseFormat::Intensity) return std::nullopt;
@@ -116,9 +150,11 @@ std::optional<Combine> envModeAsCombine(EnvMode mode, BaseFormat format) {
     case EnvMode::Add:
         if (!hasColor(format)) return Combine{.rgb = keepPreviousColor, .alpha = modulateAlpha};
         return Combine{.rgb = channel(F::Add, kTexture, kPrevious),
-                       .alpha = format == BaseFormat::Intensity ? alphaChannel(F::Add, kTexture, kPrevious)
-                                                                : (hasAlpha(format) ? modulateAlpha : keepPreviousAlpha)};
-    case EnvMode::Combine: return std::nullopt; // not an env-mode equivalent: the stage's own setting applies
+                       .alpha = format == BaseFormat::Intensity
+                                    ? alphaChannel(F::Add, kTexture, kPrevious)
+                                    : (hasAlpha(format) ? modulateAlpha : keepPreviousAlpha)};
+    case EnvMode::Combine:
+        return std::nullopt; // not an env-mode equivalent: the stage's own setting applies
     }
     return std::nullopt;
 }
@@ -127,8 +163,8 @@ Combine effectiveCombine(const Stage& stage, int stageIndex) {
     if (stage.mode == EnvMode::Combine) return stage.combine;
     const auto combine = envModeAsCombine(stage.mode, stage.texture.baseFormat);
     if (!combine)
-        throw Error("stages[" + std::to_string(stageIndex) + "]: " +
-                    std::string(stage.mode == EnvMode::Decal ? "DECAL" : "this mode") + " on a " +
+        throw Error("stages[" + std::to_string(stageIndex) +
+                    "]: " + std::string(stage.mode == EnvMode::Decal ? "DECAL" : "this mode") + " on a " +
                     std::string(baseFormatInfo(stage.texture.baseFormat).name) +
                     " texture is undefined in OpenGL; use COMBINE to say what is meant");
     return *combine;
@@ -137,20 +173,28 @@ Combine effectiveCombine(const Stage& stage, int stageIndex) {
 std::string_view operandGlsl(Operand operand, bool alphaChannel) {
     // {} stands for the source's vec4 expression.
     switch (operand) {
-    case Operand::SrcColor: return alphaChannel ? "{}.a" : "{}.rgb";
-    case Operand::OneMinusSrcColor: return alphaChannel ? "(1.0 - {}.a)" : "(1.0 - {}.rgb)";
-    case Operand::SrcAlpha: return alphaChannel ? "{}.a" : "vec3({}.a)";
-    case Operand::OneMinusSrcAlpha: return alphaChannel ? "(1.0 - {}.a)" : "vec3(1.0 - {}.a)";
+    case Operand::SrcColor:
+        return alphaChannel ? "{}.a" : "{}.rgb";
+    case Operand::OneMinusSrcColor:
+        return alphaChannel ? "(1.0 - {}.a)" : "(1.0 - {}.rgb)";
+    case Operand::SrcAlpha:
+        return alphaChannel ? "{}.a" : "vec3({}.a)";
+    case Operand::OneMinusSrcAlpha:
+        return alphaChannel ? "(1.0 - {}.a)" : "vec3(1.0 - {}.a)";
     }
     return "{}";
 }
 
 glm::dvec3 applyOperand(Operand operand, const glm::dvec4& source, bool alphaChannel) {
     switch (operand) {
-    case Operand::SrcColor: return alphaChannel ? glm::dvec3(source.a) : glm::dvec3(source);
-    case Operand::OneMinusSrcColor: return alphaChannel ? glm::dvec3(1.0 - source.a) : 1.0 - glm::dvec3(source);
-    case Operand::SrcAlpha: return glm::dvec3(source.a);
-    case Operand::OneMinusSrcAlpha: return glm::dvec3(1.0 - source.a);
+    case Operand::SrcColor:
+        return alphaChannel ? glm::dvec3(source.a) : glm::dvec3(source);
+    case Operand::OneMinusSrcColor:
+        return alphaChannel ? glm::dvec3(1.0 - source.a) : 1.0 - glm::dvec3(source);
+    case Operand::SrcAlpha:
+        return glm::dvec3(source.a);
+    case Operand::OneMinusSrcAlpha:
+        return glm::dvec3(1.0 - source.a);
     }
     return glm::dvec3(0.0);
 }

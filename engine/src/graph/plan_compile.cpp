@@ -6,17 +6,17 @@
 //     combine table has a blend form for it, else computed through a scratch target that reads the
 //     accumulation; extra passes first, into targets of their own; a final pass presents the result with the
 //     technique's alpha test, blending and depth state.
-#include <algorithm>
-#include <functional>
-#include <map>
-#include <set>
-
 #include "graph/blend_lowering.hpp"
 #include "texgraph/combine_table.hpp"
 #include "texgraph/context.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/plan.hpp"
 #include "texgraph/technique_names.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <set>
 
 namespace texgraph {
 namespace {
@@ -33,7 +33,8 @@ void checkChain(const Technique& technique, const std::vector<Stage>& stages, co
         const auto& stage = stages[static_cast<std::size_t>(i)];
         const std::string where = chain + " stages[" + std::to_string(i) + "]";
         if (stage.texture.kind == TextureSource::Kind::Pass && !findPass(technique, stage.texture.pass))
-            throw Error(where + ": reads pass \"" + stage.texture.pass + "\", which the technique does not have");
+            throw Error(where + ": reads pass \"" + stage.texture.pass +
+                        "\", which the technique does not have");
         const Combine combine = effectiveCombine(stage, i);
         for (const auto* channel : {&combine.rgb, &combine.alpha})
             for (const auto& source : channel->sources)
@@ -48,26 +49,29 @@ void checkChain(const Technique& technique, const std::vector<Stage>& stages, co
 std::vector<const ExtraPass*> orderExtraPasses(const Technique& technique) {
     std::vector<const ExtraPass*> order;
     std::map<std::string, int> state; // 1: visiting, 2: done
-    std::function<void(const ExtraPass&, std::vector<std::string>&)> visit = [&](const ExtraPass& pass,
-                                                                                 std::vector<std::string>& path) {
-        if (state[pass.name] == 2) return;
-        path.push_back(pass.name);
-        if (state[pass.name] == 1) {
-            std::string cycle;
-            for (const auto& name : path) cycle += (cycle.empty() ? "" : " -> ") + name;
-            throw Error("passes: cycle " + cycle);
-        }
-        state[pass.name] = 1;
-        for (const auto& stage : pass.stages)
-            if (stage.texture.kind == TextureSource::Kind::Pass) {
-                const auto* read = findPass(technique, stage.texture.pass);
-                if (!read) throw Error("passes[" + pass.name + "]: reads unknown pass \"" + stage.texture.pass + "\"");
-                visit(*read, path);
+    std::function<void(const ExtraPass&, std::vector<std::string>&)> visit =
+        [&](const ExtraPass& pass, std::vector<std::string>& path) {
+            if (state[pass.name] == 2) return;
+            path.push_back(pass.name);
+            if (state[pass.name] == 1) {
+                std::string cycle;
+                for (const auto& name : path)
+                    cycle += (cycle.empty() ? "" : " -> ") + name;
+                throw Error("passes: cycle " + cycle);
             }
-        state[pass.name] = 2;
-        path.pop_back();
-        order.push_back(&pass);
-    };
+            state[pass.name] = 1;
+            for (const auto& stage : pass.stages)
+                if (stage.texture.kind == TextureSource::Kind::Pass) {
+                    const auto* read = findPass(technique, stage.texture.pass);
+                    if (!read)
+                        throw Error("passes[" + pass.name + "]: reads unknown pass \"" + stage.texture.pass +
+                                    "\"");
+                    visit(*read, path);
+                }
+            state[pass.name] = 2;
+            path.pop_back();
+            order.push_back(&pass);
+        };
     for (const auto& pass : technique.passes) {
         std::vector<std::string> path;
         visit(pass, path);
@@ -76,7 +80,8 @@ std::vector<const ExtraPass*> orderExtraPasses(const Technique& technique) {
 }
 
 // Samplers a fused evaluation of `stages` binds: one per texture, extra passes' stages counted inline.
-int fusedSamplerCount(const Technique& technique, const std::vector<Stage>& stages, std::set<std::string>& seen) {
+int fusedSamplerCount(const Technique& technique, const std::vector<Stage>& stages,
+                      std::set<std::string>& seen) {
     int count = 0;
     for (const auto& stage : stages) {
         if (stage.texture.kind != TextureSource::Kind::Pass) {
@@ -108,26 +113,29 @@ void lowerMultiTexture(const Technique& technique, int limit, Plan& plan) {
     const int samplers = fusedSamplerCount(technique, technique.stages, seen);
     const int stageCount = static_cast<int>(technique.stages.size());
     if (samplers <= limit) {
-        PlanPass pass{.name = "fused",
-                      .target = PlanPass::Target::Output,
-                      .clear = false,
-                      .program = {.chain = "main", .fusesExtraPasses = !technique.passes.empty(), .alphaTest = true},
-                      .blend = techniqueBlend(technique),
-                      .depth = technique.depth};
-        for (int i = 0; i < stageCount; ++i) pass.program.stages.push_back(i);
-        pass.why = "all " + std::to_string(stageCount) + " stages in one fragment shader (" + std::to_string(samplers) +
-                   " samplers, device limit " + std::to_string(limit) + ")";
+        PlanPass pass{
+            .name = "fused",
+            .target = PlanPass::Target::Output,
+            .clear = false,
+            .program = {.chain = "main", .fusesExtraPasses = !technique.passes.empty(), .alphaTest = true},
+            .blend = techniqueBlend(technique),
+            .depth = technique.depth};
+        for (int i = 0; i < stageCount; ++i)
+            pass.program.stages.push_back(i);
+        pass.why = "all " + std::to_string(stageCount) + " stages in one fragment shader (" +
+                   std::to_string(samplers) + " samplers, device limit " + std::to_string(limit) + ")";
         plan.passes.push_back(std::move(pass));
         return;
     }
     if (!technique.passes.empty())
-        throw Error("technique \"" + technique.name + "\": more samplers than the device's " + std::to_string(limit) +
-                    " with extra passes inlined; use the MULTIPASS form");
+        throw Error("technique \"" + technique.name + "\": more samplers than the device's " +
+                    std::to_string(limit) + " with extra passes inlined; use the MULTIPASS form");
     // Runs of stages, each run one pass; a later run reads the accumulation as PREVIOUS (one more sampler).
     const int firstRun = limit;
     const int laterRun = std::max(1, limit - 1);
-    plan.notes.push_back(std::to_string(samplers) + " samplers exceed the device limit of " + std::to_string(limit) +
-                         ": split into passes of at most " + std::to_string(limit) + " units");
+    plan.notes.push_back(std::to_string(samplers) + " samplers exceed the device limit of " +
+                         std::to_string(limit) + ": split into passes of at most " + std::to_string(limit) +
+                         " units");
     int next = 0;
     int run = 0;
     while (next < stageCount) {
@@ -136,9 +144,11 @@ void lowerMultiTexture(const Technique& technique, int limit, Plan& plan) {
                       .target = run == 0 ? PlanPass::Target::Accumulation : PlanPass::Target::Scratch,
                       .clear = run == 0,
                       .program = {.chain = "main",
-                                  .start = run == 0 ? PassProgram::Start::Primary : PassProgram::Start::ReadAccumulation},
+                                  .start = run == 0 ? PassProgram::Start::Primary
+                                                    : PassProgram::Start::ReadAccumulation},
                       .depth = run == 0 ? DepthTest{} : laterPassDepth()};
-        for (int i = next; i < std::min(stageCount, next + size); ++i) pass.program.stages.push_back(i);
+        for (int i = next; i < std::min(stageCount, next + size); ++i)
+            pass.program.stages.push_back(i);
         if (run > 0) {
             pass.reads = {"accumulation"};
             pass.copyScratchTo = "accumulation";
@@ -151,15 +161,18 @@ void lowerMultiTexture(const Technique& technique, int limit, Plan& plan) {
     }
 }
 
-bool clamps(IntermediatePrecision precision) { return precision == IntermediatePrecision::Rgba8; }
+bool clamps(IntermediatePrecision precision) {
+    return precision == IntermediatePrecision::Rgba8;
+}
 
-void lowerChainMultiPass(const Technique& technique, const std::string& chain, const std::vector<Stage>& stages,
-                         PlanPass::Target target, const std::string& targetName, IntermediatePrecision precision,
-                         Plan& plan) {
+void lowerChainMultiPass(const Technique& technique, const std::string& chain,
+                         const std::vector<Stage>& stages, PlanPass::Target target,
+                         const std::string& targetName, IntermediatePrecision precision, Plan& plan) {
     const std::string readsName = target == PlanPass::Target::ExtraPass ? targetName : "accumulation";
     for (int i = 0; i < static_cast<int>(stages.size()); ++i) {
         const auto& stage = stages[static_cast<std::size_t>(i)];
-        PlanPass pass{.name = chain + " stage " + std::to_string(i), .target = target, .targetName = targetName};
+        PlanPass pass{
+            .name = chain + " stage " + std::to_string(i), .target = target, .targetName = targetName};
         pass.program = {.chain = chain, .stages = {i}};
         if (stage.texture.kind == TextureSource::Kind::Pass) pass.reads.push_back(stage.texture.pass);
         if (i == 0) {
@@ -180,7 +193,8 @@ void lowerChainMultiPass(const Technique& technique, const std::string& chain, c
             pass.program.start = PassProgram::Start::ReadAccumulation;
             pass.reads.push_back(readsName);
             pass.copyScratchTo = readsName;
-            pass.why = lowering.why + ": computed in a scratch target that reads the " + readsName + " as PREVIOUS";
+            pass.why =
+                lowering.why + ": computed in a scratch target that reads the " + readsName + " as PREVIOUS";
         }
         plan.passes.push_back(std::move(pass));
     }
@@ -188,24 +202,27 @@ void lowerChainMultiPass(const Technique& technique, const std::string& chain, c
 
 void lowerMultiPass(const Technique& technique, IntermediatePrecision precision, Plan& plan) {
     for (const auto* extra : orderExtraPasses(technique))
-        lowerChainMultiPass(technique, extra->name, extra->stages, PlanPass::Target::ExtraPass, extra->name, precision,
-                            plan);
-    lowerChainMultiPass(technique, "main", technique.stages, PlanPass::Target::Accumulation, "", precision, plan);
-    plan.passes.push_back(PlanPass{.name = "present",
-                                   .target = PlanPass::Target::Output,
-                                   .program = {.chain = "main", .alphaTest = true, .readsAccumulationOnly = true},
-                                   .blend = techniqueBlend(technique),
-                                   .depth = technique.depth,
-                                   .reads = {"accumulation"},
-                                   .why = "the accumulated colour into the output, with the technique's alpha test, "
-                                          "blending and depth state"});
+        lowerChainMultiPass(technique, extra->name, extra->stages, PlanPass::Target::ExtraPass, extra->name,
+                            precision, plan);
+    lowerChainMultiPass(technique, "main", technique.stages, PlanPass::Target::Accumulation, "", precision,
+                        plan);
+    plan.passes.push_back(
+        PlanPass{.name = "present",
+                 .target = PlanPass::Target::Output,
+                 .program = {.chain = "main", .alphaTest = true, .readsAccumulationOnly = true},
+                 .blend = techniqueBlend(technique),
+                 .depth = technique.depth,
+                 .reads = {"accumulation"},
+                 .why = "the accumulated colour into the output, with the technique's alpha test, "
+                        "blending and depth state"});
 }
 
 } // namespace
 
 Plan compile(const Technique& technique, const CompileOptions& options, const DeviceCapabilities& device) {
     checkChain(technique, technique.stages, "main");
-    for (const auto& pass : technique.passes) checkChain(technique, pass.stages, "pass \"" + pass.name + "\"");
+    for (const auto& pass : technique.passes)
+        checkChain(technique, pass.stages, "pass \"" + pass.name + "\"");
     orderExtraPasses(technique); // throws on a cycle
 
     Plan plan;
@@ -214,24 +231,29 @@ Plan compile(const Technique& technique, const CompileOptions& options, const De
     plan.intermediate = options.intermediate;
     // Every pass pushes its descriptors: two uniform blocks, then one sampler per unit.
     const auto deviceLimit = std::min(device.maxPerStageSamplers, device.maxPushDescriptors - 2);
-    const auto limit = static_cast<int>(options.maxSamplers ? std::min(options.maxSamplers, deviceLimit) : deviceLimit);
+    const auto limit =
+        static_cast<int>(options.maxSamplers ? std::min(options.maxSamplers, deviceLimit) : deviceLimit);
     if (limit < 2) throw Error("device sampler limit " + std::to_string(limit) + " is too small");
     if (options.form == Form::Auto)
-        plan.notes.push_back("AUTO: lowered as MULTITEXTURE here; the renderer measures both forms to choose");
+        plan.notes.push_back(
+            "AUTO: lowered as MULTITEXTURE here; the renderer measures both forms to choose");
     plan.form = options.form == Form::MultiPass ? Form::MultiPass : Form::MultiTexture;
-    if (plan.form == Form::MultiTexture) lowerMultiTexture(technique, limit, plan);
-    else lowerMultiPass(technique, options.intermediate, plan);
-    const bool usesAccumulation = std::any_of(plan.passes.begin(), plan.passes.end(), [](const PlanPass& pass) {
-        return pass.target == PlanPass::Target::Accumulation;
-    });
+    if (plan.form == Form::MultiTexture)
+        lowerMultiTexture(technique, limit, plan);
+    else
+        lowerMultiPass(technique, options.intermediate, plan);
+    const bool usesAccumulation =
+        std::any_of(plan.passes.begin(), plan.passes.end(),
+                    [](const PlanPass& pass) { return pass.target == PlanPass::Target::Accumulation; });
     if (usesAccumulation && plan.form == Form::MultiTexture)
-        plan.passes.push_back(PlanPass{.name = "present",
-                                       .target = PlanPass::Target::Output,
-                                       .program = {.chain = "main", .alphaTest = true, .readsAccumulationOnly = true},
-                                       .blend = techniqueBlend(technique),
-                                       .depth = technique.depth,
-                                       .reads = {"accumulation"},
-                                       .why = "the split runs' result into the output"});
+        plan.passes.push_back(
+            PlanPass{.name = "present",
+                     .target = PlanPass::Target::Output,
+                     .program = {.chain = "main", .alphaTest = true, .readsAccumulationOnly = true},
+                     .blend = techniqueBlend(technique),
+                     .depth = technique.depth,
+                     .reads = {"accumulation"},
+                     .why = "the split runs' result into the output"});
     return plan;
 }
 

@@ -1,8 +1,8 @@
 // A plan as stable text (one line per fact, so a golden diff shows exactly what changed) and as Graphviz.
-#include <sstream>
-
 #include "texgraph/plan.hpp"
 #include "texgraph/technique_names.hpp"
+
+#include <sstream>
 
 namespace texgraph {
 namespace {
@@ -16,29 +16,37 @@ constexpr std::pair<IntermediatePrecision, std::string_view> kIntermediateNames[
 
 std::string_view opName(BlendOp op) {
     switch (op) {
-    case BlendOp::Add: return "ADD";
-    case BlendOp::Subtract: return "SUBTRACT";
-    case BlendOp::ReverseSubtract: return "REVERSE_SUBTRACT";
+    case BlendOp::Add:
+        return "ADD";
+    case BlendOp::Subtract:
+        return "SUBTRACT";
+    case BlendOp::ReverseSubtract:
+        return "REVERSE_SUBTRACT";
     }
     return "?";
 }
 
 std::string targetText(const PlanPass& pass) {
     switch (pass.target) {
-    case PlanPass::Target::Output: return "output";
-    case PlanPass::Target::Accumulation: return "accumulation";
-    case PlanPass::Target::Scratch: return "scratch";
-    case PlanPass::Target::ExtraPass: return "pass:" + pass.targetName;
+    case PlanPass::Target::Output:
+        return "output";
+    case PlanPass::Target::Accumulation:
+        return "accumulation";
+    case PlanPass::Target::Scratch:
+        return "scratch";
+    case PlanPass::Target::ExtraPass:
+        return "pass:" + pass.targetName;
     }
     return "?";
 }
 
 std::string blendText(const PassBlend& blend) {
     if (!blend.enable) return "off";
-    std::string text = "rgb " + std::string(blendFactorName(blend.srcColor)) + " " + std::string(opName(blend.colorOp)) +
-                       " " + std::string(blendFactorName(blend.dstColor)) + ", alpha " +
-                       std::string(blendFactorName(blend.srcAlpha)) + " " + std::string(opName(blend.alphaOp)) + " " +
-                       std::string(blendFactorName(blend.dstAlpha));
+    std::string text =
+        "rgb " + std::string(blendFactorName(blend.srcColor)) + " " + std::string(opName(blend.colorOp)) +
+        " " + std::string(blendFactorName(blend.dstColor)) + ", alpha " +
+        std::string(blendFactorName(blend.srcAlpha)) + " " + std::string(opName(blend.alphaOp)) + " " +
+        std::string(blendFactorName(blend.dstAlpha));
     if (blend.usesConstant) text += ", constant from stage " + std::to_string(blend.constantStage);
     return text;
 }
@@ -47,7 +55,8 @@ std::string programText(const PassProgram& program) {
     std::string text = program.chain;
     if (program.readsAccumulationOnly) return text + " result";
     text += " stages";
-    for (int stage : program.stages) text += " " + std::to_string(stage);
+    for (int stage : program.stages)
+        text += " " + std::to_string(stage);
     if (program.start == PassProgram::Start::ReadAccumulation) text += ", PREVIOUS from the accumulation";
     if (program.writesBlendSource) text += ", writes the blend source";
     if (program.fusesExtraPasses) text += ", extra passes inline";
@@ -82,18 +91,22 @@ std::string Plan::text() const {
     out << "plan \"" << technique << "\": " << formName(form) << " (requested " << formName(requested)
         << "), intermediate " << intermediateName(intermediate) << ", " << passes.size() << " pass"
         << (passes.size() == 1 ? "" : "es") << "\n";
-    for (const auto& note : notes) out << "note: " << note << "\n";
+    for (const auto& note : notes)
+        out << "note: " << note << "\n";
     for (std::size_t i = 0; i < passes.size(); ++i) {
         const auto& pass = passes[i];
-        out << "pass " << i << " \"" << pass.name << "\" -> " << targetText(pass) << (pass.clear ? " (cleared)" : "")
+        out << "pass " << i << " \"" << pass.name << "\" -> " << targetText(pass)
+            << (pass.clear ? " (cleared)" : "") << "\n";
+        out << "  computes: " << programText(pass.program) << (pass.program.alphaTest ? ", alpha test" : "")
             << "\n";
-        out << "  computes: " << programText(pass.program) << (pass.program.alphaTest ? ", alpha test" : "") << "\n";
         out << "  blend: " << blendText(pass.blend) << "\n";
-        out << "  depth: " << (pass.depth.test ? std::string(compareFunctionName(pass.depth.function)) : "off")
+        out << "  depth: "
+            << (pass.depth.test ? std::string(compareFunctionName(pass.depth.function)) : "off")
             << (pass.depth.write ? ", writes" : ", no writes") << "\n";
         if (!pass.reads.empty()) {
             out << "  reads:";
-            for (const auto& read : pass.reads) out << " " << read;
+            for (const auto& read : pass.reads)
+                out << " " << read;
             out << "\n";
         }
         if (!pass.copyScratchTo.empty()) out << "  then: copy scratch to " << pass.copyScratchTo << "\n";
@@ -108,15 +121,16 @@ std::string Plan::dot() const {
         << intermediateName(intermediate) << ")\";\n  node [shape=box, fontname=\"monospace\"];\n";
     for (std::size_t i = 0; i < passes.size(); ++i) {
         const auto& pass = passes[i];
-        out << "  p" << i << " [label=\"" << pass.name << "\\n" << programText(pass.program) << "\\nblend "
-            << blendText(pass.blend) << "\"];\n";
+        out << "  p" << i << " [label=\"" << pass.name << "\\n"
+            << programText(pass.program) << "\\nblend " << blendText(pass.blend) << "\"];\n";
         const std::string target = targetText(pass);
         out << "  \"" << target << "\" [shape=ellipse];\n  p" << i << " -> \"" << target << "\";\n";
         for (const auto& read : pass.reads)
-            out << "  \"" << (read == "accumulation" ? read : "pass:" + read) << "\" -> p" << i << " [style=dashed];\n";
+            out << "  \"" << (read == "accumulation" ? read : "pass:" + read) << "\" -> p" << i
+                << " [style=dashed];\n";
         if (!pass.copyScratchTo.empty())
-            out << "  \"scratch\" -> \"" << (pass.copyScratchTo == "accumulation" ? pass.copyScratchTo
-                                                                                  : "pass:" + pass.copyScratchTo)
+            out << "  \"scratch\" -> \""
+                << (pass.copyScratchTo == "accumulation" ? pass.copyScratchTo : "pass:" + pass.copyScratchTo)
                 << "\" [label=\"copy\"];\n";
         if (i > 0) out << "  p" << i - 1 << " -> p" << i << " [style=dotted, arrowhead=none];\n";
     }

@@ -1,14 +1,14 @@
 #include "graph/shader_generator.hpp"
 
-#include <algorithm>
-#include <map>
-#include <sstream>
-
 #include "graph/blend_lowering.hpp"
 #include "graph/technique_interface.hpp"
 #include "texgraph/combine_table.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/technique_names.hpp"
+
+#include <algorithm>
+#include <map>
+#include <sstream>
 
 namespace texgraph {
 namespace {
@@ -19,9 +19,13 @@ std::string replaceAll(std::string text, std::string_view from, const std::strin
     return text;
 }
 
-std::string number(int value) { return std::to_string(value); }
+std::string number(int value) {
+    return std::to_string(value);
+}
 
-bool isTexgen(TexCoordSource source) { return source != TexCoordSource::Uv0 && source != TexCoordSource::Uv1; }
+bool isTexgen(TexCoordSource source) {
+    return source != TexCoordSource::Uv0 && source != TexCoordSource::Uv1;
+}
 
 // Everything one pass's shaders need, gathered before any code is written.
 class PassBuilder {
@@ -38,7 +42,8 @@ private:
     std::string coordinate(int slot);
     std::string primaryExpression(PrimaryColor primary);
     std::string sourceValue(const CombineSource& source, const std::string& chain, int stage);
-    std::string argument(const CombineChannel& channel, int index, bool alpha, const std::string& chain, int stage);
+    std::string argument(const CombineChannel& channel, int index, bool alpha, const std::string& chain,
+                         int stage);
     void emitStage(std::ostringstream& out, const std::string& chain, int stage, bool writesBlendSource);
     void emitChainFunction(std::ostringstream& out, const std::string& chain);
     std::string vertexShader() const;
@@ -98,7 +103,8 @@ void PassBuilder::collectSlots(const std::string& chain, const std::vector<int>&
             std::find(inlineChains_.begin(), inlineChains_.end(), desc.texture.pass) == inlineChains_.end()) {
             const auto& extra = extraPass(technique_, desc.texture.pass);
             std::vector<int> all(extra.stages.size());
-            for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+            for (std::size_t i = 0; i < all.size(); ++i)
+                all[i] = static_cast<int>(i);
             collectSlots(extra.name, all, true);
             inlineChains_.push_back(extra.name); // after the chains it reads: functions are defined in order
         }
@@ -117,17 +123,22 @@ std::string PassBuilder::coordinate(int slot) {
     if (isTexgen(texCoord.source) && texCoord.evaluation == Evaluation::PerVertex)
         return "vTexCoord" + number(slot);
     switch (texCoord.source) {
-    case TexCoordSource::Uv0: return "vec4(vUv0, 0.0, 1.0)";
-    case TexCoordSource::Uv1: return "vec4(vUv1, 0.0, 1.0)";
+    case TexCoordSource::Uv0:
+        return "vec4(vUv0, 0.0, 1.0)";
+    case TexCoordSource::Uv1:
+        return "vec4(vUv1, 0.0, 1.0)";
     case TexCoordSource::ObjectLinear:
         return "texgenLinear(" + planes + "[0], " + planes + "[1], " + planes + "[2], " + planes +
                "[3], vec4(vObjectPosition, 1.0))";
     case TexCoordSource::EyeLinear:
         return "texgenLinear(" + planes + "[0], " + planes + "[1], " + planes + "[2], " + planes +
                "[3], vec4(vEyePosition, 1.0))";
-    case TexCoordSource::SphereMap: return "texgenSphereMap(vEyePosition, vEyeNormal)";
-    case TexCoordSource::ReflectionMap: return "texgenReflectionMap(vEyePosition, vEyeNormal)";
-    case TexCoordSource::NormalMap: return "texgenNormalMap(vEyeNormal)";
+    case TexCoordSource::SphereMap:
+        return "texgenSphereMap(vEyePosition, vEyeNormal)";
+    case TexCoordSource::ReflectionMap:
+        return "texgenReflectionMap(vEyePosition, vEyeNormal)";
+    case TexCoordSource::NormalMap:
+        return "texgenNormalMap(vEyeNormal)";
     }
     return "vec4(0.0)";
 }
@@ -151,39 +162,50 @@ std::string PassBuilder::textureValue(int slot) {
 
 std::string PassBuilder::primaryExpression(PrimaryColor primary) {
     switch (primary) {
-    case PrimaryColor::VertexColor: return "vColor";
-    case PrimaryColor::Material: return "pass.materialDiffuse";
-    case PrimaryColor::LightingPerVertex: return "vLitColor";
-    case PrimaryColor::LightingPerPixel: return "litColor(vWorldPosition, vWorldNormal)";
+    case PrimaryColor::VertexColor:
+        return "vColor";
+    case PrimaryColor::Material:
+        return "pass.materialDiffuse";
+    case PrimaryColor::LightingPerVertex:
+        return "vLitColor";
+    case PrimaryColor::LightingPerPixel:
+        return "litColor(vWorldPosition, vWorldNormal)";
     }
     return "vec4(1.0)";
 }
 
 std::string PassBuilder::sourceValue(const CombineSource& source, const std::string& chain, int stage) {
     switch (source.kind) {
-    case SourceKind::Texture: return "texel" + number(slotOf(chain, stage));
-    case SourceKind::TextureUnit: return "texel" + number(slotOf(chain, source.unit));
-    case SourceKind::Constant: return "pass.stages[" + number(slotOf(chain, stage)) + "].constant";
-    case SourceKind::PrimaryColor: return "primary";
-    case SourceKind::Previous: return "previous";
+    case SourceKind::Texture:
+        return "texel" + number(slotOf(chain, stage));
+    case SourceKind::TextureUnit:
+        return "texel" + number(slotOf(chain, source.unit));
+    case SourceKind::Constant:
+        return "pass.stages[" + number(slotOf(chain, stage)) + "].constant";
+    case SourceKind::PrimaryColor:
+        return "primary";
+    case SourceKind::Previous:
+        return "previous";
     }
     return "vec4(0.0)";
 }
 
-std::string PassBuilder::argument(const CombineChannel& channel, int index, bool alpha, const std::string& chain,
-                                  int stage) {
+std::string PassBuilder::argument(const CombineChannel& channel, int index, bool alpha,
+                                  const std::string& chain, int stage) {
     const auto i = static_cast<std::size_t>(index);
     return replaceAll(std::string(operandGlsl(channel.operands[i], alpha)), "{}",
                       sourceValue(channel.sources[i], chain, stage));
 }
 
-void PassBuilder::emitStage(std::ostringstream& out, const std::string& chain, int stage, bool writesBlendSource) {
+void PassBuilder::emitStage(std::ostringstream& out, const std::string& chain, int stage,
+                            bool writesBlendSource) {
     const auto& desc = chainStages(technique_, chain)[static_cast<std::size_t>(stage)];
     const Combine combine = effectiveCombine(desc, stage);
     const auto& rgbInfo = combineFunctionInfo(combine.rgb.function);
     const auto& alphaInfo = combineFunctionInfo(combine.alpha.function);
     out << "    { // " << chain << " stage " << stage << ": " << envModeName(desc.mode) << " "
-        << combineFunctionName(combine.rgb.function) << " / " << combineFunctionName(combine.alpha.function) << "\n";
+        << combineFunctionName(combine.rgb.function) << " / " << combineFunctionName(combine.alpha.function)
+        << "\n";
     for (int a = 0; a < 3; ++a)
         out << "        vec3 a" << a << " = "
             << (a < rgbInfo.arguments ? argument(combine.rgb, a, false, chain, stage) : "vec3(0.0)") << ";\n";
@@ -192,23 +214,32 @@ void PassBuilder::emitStage(std::ostringstream& out, const std::string& chain, i
     for (int a = 0; a < 3; ++a)
         out << "            float a" << a << " = "
             << (a < alphaInfo.arguments ? argument(combine.alpha, a, true, chain, stage) : "0.0") << ";\n";
-    if (combine.rgb.function == CombineFunction::Dot3Rgba) out << "            alpha = rgb.r; // DOT3_RGBA\n";
-    else if (alphaInfo.rgbOnly) throw Error(chain + " stages[" + number(stage) + "]: DOT3 is not an alpha function");
-    else out << "            alpha = clamp((" << alphaInfo.glsl << ") * " << combine.alpha.scale << ".0, 0.0, 1.0);\n";
+    if (combine.rgb.function == CombineFunction::Dot3Rgba)
+        out << "            alpha = rgb.r; // DOT3_RGBA\n";
+    else if (alphaInfo.rgbOnly)
+        throw Error(chain + " stages[" + number(stage) + "]: DOT3 is not an alpha function");
+    else
+        out << "            alpha = clamp((" << alphaInfo.glsl << ") * " << combine.alpha.scale
+            << ".0, 0.0, 1.0);\n";
     out << "        }\n";
     if (!writesBlendSource) {
         out << "        previous = vec4(rgb, alpha);\n    }\n";
         return;
     }
     // A blended multi-pass stage writes the term that blending multiplies; the framebuffer holds PREVIOUS.
-    const auto lowering = lowerStageToBlend(combine, stage, plan_.intermediate == IntermediatePrecision::Rgba8);
-    if (!lowering.stage) throw Error("internal: stage " + number(stage) + " is not blendable: " + lowering.why);
+    const auto lowering =
+        lowerStageToBlend(combine, stage, plan_.intermediate == IntermediatePrecision::Rgba8);
+    if (!lowering.stage)
+        throw Error("internal: stage " + number(stage) + " is not blendable: " + lowering.why);
     const auto& [blend, rgbOut, alphaOut] = *lowering.stage;
     auto channelValue = [](const BlendOutput& output, const char* whole, const char* argumentPrefix) {
         switch (output.kind) {
-        case BlendOutput::Kind::WholeResult: return std::string(whole);
-        case BlendOutput::Kind::Argument: return std::string(argumentPrefix) + number(output.argument);
-        case BlendOutput::Kind::Nothing: return std::string("ZERO");
+        case BlendOutput::Kind::WholeResult:
+            return std::string(whole);
+        case BlendOutput::Kind::Argument:
+            return std::string(argumentPrefix) + number(output.argument);
+        case BlendOutput::Kind::Nothing:
+            return std::string("ZERO");
         }
         return std::string("ZERO");
     };
@@ -216,35 +247,47 @@ void PassBuilder::emitStage(std::ostringstream& out, const std::string& chain, i
     if (rgbValue == "ZERO") rgbValue = "vec3(0.0)";
     // Alpha arguments live in the inner block: re-evaluate the one the blend needs.
     std::string alphaValue = "0.0";
-    if (alphaOut.kind == BlendOutput::Kind::WholeResult) alphaValue = "alpha";
+    if (alphaOut.kind == BlendOutput::Kind::WholeResult)
+        alphaValue = "alpha";
     else if (alphaOut.kind == BlendOutput::Kind::Argument)
         alphaValue = argument(combine.alpha, alphaOut.argument, true, chain, stage);
-    else if (rgbOut.weightArgument >= 0) alphaValue = "a" + number(rgbOut.weightArgument) + ".r";
+    else if (rgbOut.weightArgument >= 0)
+        alphaValue = "a" + number(rgbOut.weightArgument) + ".r";
     out << "        blendSource = vec4(" << rgbValue << ", " << alphaValue << ");\n    }\n";
 }
 
 void PassBuilder::emitChainFunction(std::ostringstream& out, const std::string& chain) {
     const auto& stages = chainStages(technique_, chain);
-    out << "vec4 chain_" << chain << "() {\n    vec4 primary = " << primaryExpression(chainPrimary(technique_, chain))
+    out << "vec4 chain_" << chain
+        << "() {\n    vec4 primary = " << primaryExpression(chainPrimary(technique_, chain))
         << ";\n    vec4 previous = primary;\n";
     for (int stage = 0; stage < static_cast<int>(stages.size()); ++stage) {
         const int slot = slotOf(chain, stage);
         out << "    vec4 texel" << slot << " = " << textureValue(slot) << ";\n";
     }
-    for (int stage = 0; stage < static_cast<int>(stages.size()); ++stage) emitStage(out, chain, stage, false);
+    for (int stage = 0; stage < static_cast<int>(stages.size()); ++stage)
+        emitStage(out, chain, stage, false);
     out << "    return previous;\n}\n\n";
 }
 
 std::string compareGlsl(CompareFunction function) {
     switch (function) {
-    case CompareFunction::Never: return "false";
-    case CompareFunction::Less: return "a < r";
-    case CompareFunction::Equal: return "a == r";
-    case CompareFunction::LessOrEqual: return "a <= r";
-    case CompareFunction::Greater: return "a > r";
-    case CompareFunction::NotEqual: return "a != r";
-    case CompareFunction::GreaterOrEqual: return "a >= r";
-    case CompareFunction::Always: return "true";
+    case CompareFunction::Never:
+        return "false";
+    case CompareFunction::Less:
+        return "a < r";
+    case CompareFunction::Equal:
+        return "a == r";
+    case CompareFunction::LessOrEqual:
+        return "a <= r";
+    case CompareFunction::Greater:
+        return "a > r";
+    case CompareFunction::NotEqual:
+        return "a != r";
+    case CompareFunction::GreaterOrEqual:
+        return "a >= r";
+    case CompareFunction::Always:
+        return "true";
     }
     return "true";
 }
@@ -271,8 +314,8 @@ std::string PassBuilder::vertexShader() const {
     if (perVertexLighting_) out << "layout(location = 8) out vec4 vLitColor;\n";
     for (std::size_t i = 0; i < perVertexSlots_.size(); ++i)
         out << "layout(location = " << 9 + i << ") out vec4 vTexCoord" << perVertexSlots_[i] << ";\n";
-    // Every pass of a technique computes gl_Position with the same expression, and invariant makes the compiler
-    // keep it bit-identical, which depth EQUAL in later passes relies on.
+    // Every pass of a technique computes gl_Position with the same expression, and invariant makes the
+    // compiler keep it bit-identical, which depth EQUAL in later passes relies on.
     out << "invariant gl_Position;\n\nvoid main() {\n"
         << "    vec4 world = draw.model * vec4(inPosition, 1.0);\n"
         << "    vWorldPosition = world.xyz;\n"
@@ -295,10 +338,18 @@ std::string PassBuilder::vertexShader() const {
             value = "texgenLinear(" + planes + "[0], " + planes + "[1], " + planes + "[2], " + planes +
                     "[3], vec4(vEyePosition, 1.0))";
             break;
-        case TexCoordSource::SphereMap: value = "texgenSphereMap(vEyePosition, vEyeNormal)"; break;
-        case TexCoordSource::ReflectionMap: value = "texgenReflectionMap(vEyePosition, vEyeNormal)"; break;
-        case TexCoordSource::NormalMap: value = "texgenNormalMap(vEyeNormal)"; break;
-        default: value = "vec4(vUv0, 0.0, 1.0)"; break;
+        case TexCoordSource::SphereMap:
+            value = "texgenSphereMap(vEyePosition, vEyeNormal)";
+            break;
+        case TexCoordSource::ReflectionMap:
+            value = "texgenReflectionMap(vEyePosition, vEyeNormal)";
+            break;
+        case TexCoordSource::NormalMap:
+            value = "texgenNormalMap(vEyeNormal)";
+            break;
+        default:
+            value = "vec4(vUv0, 0.0, 1.0)";
+            break;
         }
         out << "    vTexCoord" << slot << " = " << value << ";\n";
     }
@@ -309,7 +360,8 @@ std::string PassBuilder::vertexShader() const {
 std::string PassBuilder::fragmentShader() {
     const auto& program = pass_.program;
     std::ostringstream body;
-    for (const auto& chain : inlineChains_) emitChainFunction(body, chain);
+    for (const auto& chain : inlineChains_)
+        emitChainFunction(body, chain);
 
     std::ostringstream main;
     main << "void main() {\n";
@@ -328,13 +380,15 @@ std::string PassBuilder::fragmentShader() {
         }
         if (program.writesBlendSource) main << "    vec4 blendSource = vec4(0.0);\n";
         std::vector<int> textured;
-        for (int stage : program.stages) textured.push_back(slotOf(program.chain, stage));
+        for (int stage : program.stages)
+            textured.push_back(slotOf(program.chain, stage));
         for (std::size_t s = 0; s < slots_.size(); ++s)
             if (slots_[s].chain == program.chain) {
                 const int slot = static_cast<int>(s);
                 main << "    vec4 texel" << slot << " = " << textureValue(slot) << ";\n";
             }
-        for (int stage : program.stages) emitStage(main, program.chain, stage, program.writesBlendSource);
+        for (int stage : program.stages)
+            emitStage(main, program.chain, stage, program.writesBlendSource);
         if (program.writesBlendSource) main << "    previous = blendSource;\n";
     }
     if (program.alphaTest && technique_.alphaTest.function != CompareFunction::Always)
@@ -357,7 +411,8 @@ std::string PassBuilder::fragmentShader() {
         out << "layout(set = 0, binding = " << kFirstUnitBinding + static_cast<int>(unitSlots_.size() + read)
             << ") uniform sampler2D targetRead" << read << "; // " << reads_[read] << "\n";
     out << "layout(location = 0) out vec4 outColor;\n\n"
-        << "vec4 sampleUnit(sampler2D unit, vec4 coordinate) {\n    return texture(unit, coordinate.xy / coordinate.w);\n}\n\n"
+        << "vec4 sampleUnit(sampler2D unit, vec4 coordinate) {\n    return texture(unit, coordinate.xy / "
+           "coordinate.w);\n}\n\n"
         << body.str() << main.str();
     return out.str();
 }

@@ -2,11 +2,11 @@
 // primary-colour terms that pass uses. Combine functions and operands come from the combine table.
 #pragma once
 
-#include <string>
-#include <vector>
-
 #include "texgraph/plan.hpp"
 #include "texgraph/technique.hpp"
+
+#include <string>
+#include <vector>
 
 namespace texgraph {
 
@@ -20,10 +20,11 @@ struct StageSlot {
 struct GeneratedPass {
     std::string vertexSource;
     std::string fragmentSource;
-    std::vector<StageSlot> slots;   // uniform slot i of the pass block
-    std::vector<int> unitSlots;     // sampler binding kFirstUnitBinding + j samples slots[unitSlots[j]]'s texture
-    std::vector<std::string> reads; // binding kFirstUnitBinding + units + j: this target, read at the fragment
-    std::string key;                // what the shaders depend on, in words: equal keys, equal shaders
+    std::vector<StageSlot> slots; // uniform slot i of the pass block
+    std::vector<int> unitSlots; // sampler binding kFirstUnitBinding + j samples slots[unitSlots[j]]'s texture
+    std::vector<std::string>
+        reads;       // binding kFirstUnitBinding + units + j: this target, read at the fragment
+    std::string key; // what the shaders depend on, in words: equal keys, equal shaders
 };
 
 GeneratedPass generatePass(const Technique& technique, const Plan& plan, const PlanPass& pass);

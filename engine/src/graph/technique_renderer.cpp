@@ -1,8 +1,5 @@
 #include "texgraph/technique_renderer.hpp"
 
-#include <functional>
-#include <optional>
-
 #include "graph/shader_generator.hpp"
 #include "graph/technique_interface.hpp"
 #include "texgraph/context.hpp"
@@ -11,6 +8,9 @@
 #include "texgraph/sampler_cache.hpp"
 #include "texgraph/shader_compiler.hpp"
 #include "texgraph/technique_json.hpp"
+
+#include <functional>
+#include <optional>
 
 namespace texgraph {
 
@@ -24,50 +24,76 @@ namespace {
 
 vk::BlendFactor toVk(BlendFactor factor) {
     switch (factor) {
-    case BlendFactor::Zero: return vk::BlendFactor::eZero;
-    case BlendFactor::One: return vk::BlendFactor::eOne;
-    case BlendFactor::SrcColor: return vk::BlendFactor::eSrcColor;
-    case BlendFactor::OneMinusSrcColor: return vk::BlendFactor::eOneMinusSrcColor;
-    case BlendFactor::DstColor: return vk::BlendFactor::eDstColor;
-    case BlendFactor::OneMinusDstColor: return vk::BlendFactor::eOneMinusDstColor;
-    case BlendFactor::SrcAlpha: return vk::BlendFactor::eSrcAlpha;
-    case BlendFactor::OneMinusSrcAlpha: return vk::BlendFactor::eOneMinusSrcAlpha;
-    case BlendFactor::DstAlpha: return vk::BlendFactor::eDstAlpha;
-    case BlendFactor::OneMinusDstAlpha: return vk::BlendFactor::eOneMinusDstAlpha;
-    case BlendFactor::ConstantColor: return vk::BlendFactor::eConstantColor;
-    case BlendFactor::OneMinusConstantColor: return vk::BlendFactor::eOneMinusConstantColor;
+    case BlendFactor::Zero:
+        return vk::BlendFactor::eZero;
+    case BlendFactor::One:
+        return vk::BlendFactor::eOne;
+    case BlendFactor::SrcColor:
+        return vk::BlendFactor::eSrcColor;
+    case BlendFactor::OneMinusSrcColor:
+        return vk::BlendFactor::eOneMinusSrcColor;
+    case BlendFactor::DstColor:
+        return vk::BlendFactor::eDstColor;
+    case BlendFactor::OneMinusDstColor:
+        return vk::BlendFactor::eOneMinusDstColor;
+    case BlendFactor::SrcAlpha:
+        return vk::BlendFactor::eSrcAlpha;
+    case BlendFactor::OneMinusSrcAlpha:
+        return vk::BlendFactor::eOneMinusSrcAlpha;
+    case BlendFactor::DstAlpha:
+        return vk::BlendFactor::eDstAlpha;
+    case BlendFactor::OneMinusDstAlpha:
+        return vk::BlendFactor::eOneMinusDstAlpha;
+    case BlendFactor::ConstantColor:
+        return vk::BlendFactor::eConstantColor;
+    case BlendFactor::OneMinusConstantColor:
+        return vk::BlendFactor::eOneMinusConstantColor;
     }
     return vk::BlendFactor::eOne;
 }
 
 vk::BlendOp toVk(BlendOp op) {
     switch (op) {
-    case BlendOp::Add: return vk::BlendOp::eAdd;
-    case BlendOp::Subtract: return vk::BlendOp::eSubtract;
-    case BlendOp::ReverseSubtract: return vk::BlendOp::eReverseSubtract;
+    case BlendOp::Add:
+        return vk::BlendOp::eAdd;
+    case BlendOp::Subtract:
+        return vk::BlendOp::eSubtract;
+    case BlendOp::ReverseSubtract:
+        return vk::BlendOp::eReverseSubtract;
     }
     return vk::BlendOp::eAdd;
 }
 
 vk::CompareOp toVk(CompareFunction function) {
     switch (function) {
-    case CompareFunction::Never: return vk::CompareOp::eNever;
-    case CompareFunction::Less: return vk::CompareOp::eLess;
-    case CompareFunction::Equal: return vk::CompareOp::eEqual;
-    case CompareFunction::LessOrEqual: return vk::CompareOp::eLessOrEqual;
-    case CompareFunction::Greater: return vk::CompareOp::eGreater;
-    case CompareFunction::NotEqual: return vk::CompareOp::eNotEqual;
-    case CompareFunction::GreaterOrEqual: return vk::CompareOp::eGreaterOrEqual;
-    case CompareFunction::Always: return vk::CompareOp::eAlways;
+    case CompareFunction::Never:
+        return vk::CompareOp::eNever;
+    case CompareFunction::Less:
+        return vk::CompareOp::eLess;
+    case CompareFunction::Equal:
+        return vk::CompareOp::eEqual;
+    case CompareFunction::LessOrEqual:
+        return vk::CompareOp::eLessOrEqual;
+    case CompareFunction::Greater:
+        return vk::CompareOp::eGreater;
+    case CompareFunction::NotEqual:
+        return vk::CompareOp::eNotEqual;
+    case CompareFunction::GreaterOrEqual:
+        return vk::CompareOp::eGreaterOrEqual;
+    case CompareFunction::Always:
+        return vk::CompareOp::eAlways;
     }
     return vk::CompareOp::eLess;
 }
 
 TargetFormat targetFormatFor(IntermediatePrecision precision) {
     switch (precision) {
-    case IntermediatePrecision::Rgba8: return TargetFormat::Rgba8Unorm;
-    case IntermediatePrecision::Rgba16F: return TargetFormat::Rgba16F;
-    case IntermediatePrecision::Rgba32F: return TargetFormat::Rgba32F;
+    case IntermediatePrecision::Rgba8:
+        return TargetFormat::Rgba8Unorm;
+    case IntermediatePrecision::Rgba16F:
+        return TargetFormat::Rgba16F;
+    case IntermediatePrecision::Rgba32F:
+        return TargetFormat::Rgba32F;
     }
     return TargetFormat::Rgba16F;
 }
@@ -85,7 +111,8 @@ std::array<glm::vec4, 4> shaderPlanes(const TexCoordDesc& texCoord) {
     std::array<glm::vec4, 4> planes = texCoord.planes;
     if (texCoord.source != TexCoordSource::EyeLinear) return planes;
     const glm::dmat4 inverse = glm::inverse(glm::dmat4(texCoord.eyePlaneModelView));
-    for (auto& plane : planes) plane = glm::vec4(glm::dvec4(plane) * inverse); // row vector times matrix
+    for (auto& plane : planes)
+        plane = glm::vec4(glm::dvec4(plane) * inverse); // row vector times matrix
     return planes;
 }
 
@@ -99,10 +126,11 @@ void copyWholeImage(const vk::raii::CommandBuffer& cmd, const RenderTarget& from
     const auto source = *from.colorImage().image, destination = *to.colorImage().image;
     transitionImage(cmd, source, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eShaderReadOnlyOptimal,
                     vk::ImageLayout::eTransferSrcOptimal);
-    transitionImage(cmd, destination, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eShaderReadOnlyOptimal,
-                    vk::ImageLayout::eTransferDstOptimal);
+    transitionImage(cmd, destination, vk::ImageAspectFlagBits::eColor,
+                    vk::ImageLayout::eShaderReadOnlyOptimal, vk::ImageLayout::eTransferDstOptimal);
     const vk::ImageSubresourceLayers layers{.aspectMask = vk::ImageAspectFlagBits::eColor, .layerCount = 1};
-    cmd.copyImage(source, vk::ImageLayout::eTransferSrcOptimal, destination, vk::ImageLayout::eTransferDstOptimal,
+    cmd.copyImage(source, vk::ImageLayout::eTransferSrcOptimal, destination,
+                  vk::ImageLayout::eTransferDstOptimal,
                   vk::ImageCopy{.srcSubresource = layers,
                                 .dstSubresource = layers,
                                 .extent = {from.desc().width, from.desc().height, 1}});
@@ -120,56 +148,69 @@ TechniqueRenderer::TechniqueRenderer(const Context& context, ShaderCompiler& sha
 
 TechniqueRenderer::~TechniqueRenderer() = default;
 
-const Texture& TechniqueRenderer::textureFor(const TextureSource& source, const std::filesystem::path& baseDir) {
+const Texture& TechniqueRenderer::textureFor(const TextureSource& source,
+                                             const std::filesystem::path& baseDir) {
     const std::string key = textureKey(source, baseDir);
     if (auto found = textures_.find(key); found != textures_.end()) return *found->second;
     const Image image = loadTextureSourceImage(source, baseDir);
     auto texture = std::make_unique<Texture>(Texture::create2D(
         *context_, image,
-        {.baseFormat = source.baseFormat, .mipmaps = source.mipmaps,
+        {.baseFormat = source.baseFormat,
+         .mipmaps = source.mipmaps,
          .name = source.kind == TextureSource::Kind::File ? source.path : "procedural texture"}));
     return *textures_.emplace(key, std::move(texture)).first->second;
 }
 
-const TechniqueRenderer::Variant& TechniqueRenderer::variantFor(const std::string& key, const std::string& vertex,
+const TechniqueRenderer::Variant& TechniqueRenderer::variantFor(const std::string& key,
+                                                                const std::string& vertex,
                                                                 const std::string& fragment) {
     if (auto found = variants_.find(key); found != variants_.end()) return *found->second;
     // The name only labels messages; the on-disk cache is keyed by the source itself.
     const std::string name = "technique-" + std::to_string(std::hash<std::string>{}(key) % 1000000007u);
     auto variant = std::make_unique<Variant>();
-    variant->vertex = shaders_->compile({.file = name + ".vert", .stage = ShaderStage::Vertex, .generatedSource = vertex})
-                          .spirv;
+    variant->vertex =
+        shaders_->compile({.file = name + ".vert", .stage = ShaderStage::Vertex, .generatedSource = vertex})
+            .spirv;
     variant->fragment =
-        shaders_->compile({.file = name + ".frag", .stage = ShaderStage::Fragment, .generatedSource = fragment}).spirv;
+        shaders_
+            ->compile({.file = name + ".frag", .stage = ShaderStage::Fragment, .generatedSource = fragment})
+            .spirv;
     variant->key = key;
     return *variants_.emplace(key, std::move(variant)).first->second;
 }
 
 const GraphicsPipeline& TechniqueRenderer::pipelineFor(const Variant& variant, const GeneratedPass& generated,
                                                        const PlanPass& pass, const RenderTarget& target) {
-    const std::string key = variant.key + "|" + std::to_string(static_cast<int>(target.colorFormat())) + "|" +
-                            std::to_string(target.desc().samples) + "|" + std::to_string(target.desc().depth) + "|" +
-                            std::to_string(pass.blend.enable) + std::to_string(static_cast<int>(pass.blend.srcColor)) +
-                            std::to_string(static_cast<int>(pass.blend.dstColor)) +
-                            std::to_string(static_cast<int>(pass.blend.colorOp)) +
-                            std::to_string(static_cast<int>(pass.blend.srcAlpha)) +
-                            std::to_string(static_cast<int>(pass.blend.dstAlpha)) +
-                            std::to_string(static_cast<int>(pass.blend.alphaOp)) + "|" +
-                            std::to_string(pass.depth.test) + std::to_string(pass.depth.write) +
-                            std::to_string(static_cast<int>(pass.depth.function));
+    const std::string key =
+        variant.key + "|" + std::to_string(static_cast<int>(target.colorFormat())) + "|" +
+        std::to_string(target.desc().samples) + "|" + std::to_string(target.desc().depth) + "|" +
+        std::to_string(pass.blend.enable) + std::to_string(static_cast<int>(pass.blend.srcColor)) +
+        std::to_string(static_cast<int>(pass.blend.dstColor)) +
+        std::to_string(static_cast<int>(pass.blend.colorOp)) +
+        std::to_string(static_cast<int>(pass.blend.srcAlpha)) +
+        std::to_string(static_cast<int>(pass.blend.dstAlpha)) +
+        std::to_string(static_cast<int>(pass.blend.alphaOp)) + "|" + std::to_string(pass.depth.test) +
+        std::to_string(pass.depth.write) + std::to_string(static_cast<int>(pass.depth.function));
     if (auto found = pipelines_.find(key); found != pipelines_.end()) return *found->second;
     std::vector<vk::DescriptorSetLayoutBinding> bindings;
     const auto allGraphics = vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment;
-    bindings.push_back({.binding = 0, .descriptorType = vk::DescriptorType::eUniformBuffer, .descriptorCount = 1,
+    bindings.push_back({.binding = 0,
+                        .descriptorType = vk::DescriptorType::eUniformBuffer,
+                        .descriptorCount = 1,
                         .stageFlags = allGraphics});
-    bindings.push_back({.binding = 1, .descriptorType = vk::DescriptorType::eUniformBuffer, .descriptorCount = 1,
+    bindings.push_back({.binding = 1,
+                        .descriptorType = vk::DescriptorType::eUniformBuffer,
+                        .descriptorCount = 1,
                         .stageFlags = allGraphics});
     const auto images = static_cast<std::uint32_t>(generated.unitSlots.size() + generated.reads.size());
     for (std::uint32_t b = kFirstUnitBinding; b < kFirstUnitBinding + images; ++b)
-        bindings.push_back({.binding = b, .descriptorType = vk::DescriptorType::eCombinedImageSampler,
-                            .descriptorCount = 1, .stageFlags = vk::ShaderStageFlagBits::eFragment});
+        bindings.push_back({.binding = b,
+                            .descriptorType = vk::DescriptorType::eCombinedImageSampler,
+                            .descriptorCount = 1,
+                            .stageFlags = vk::ShaderStageFlagBits::eFragment});
     const GraphicsPipelineDesc desc{
-        .stages = {{vk::ShaderStageFlagBits::eVertex, variant.vertex}, {vk::ShaderStageFlagBits::eFragment, variant.fragment}},
+        .stages = {{vk::ShaderStageFlagBits::eVertex, variant.vertex},
+                   {vk::ShaderStageFlagBits::eFragment, variant.fragment}},
         .depth = {.test = pass.depth.test, .write = pass.depth.write, .compare = toVk(pass.depth.function)},
         .blend = {.enable = pass.blend.enable,
                   .srcColor = toVk(pass.blend.srcColor),
@@ -189,8 +230,9 @@ const GraphicsPipeline& TechniqueRenderer::pipelineFor(const Variant& variant, c
     return *pipelines_.emplace(key, std::move(pipeline)).first->second;
 }
 
-void TechniqueRenderer::render(const Plan& plan, const Technique& technique, std::span<const TechniqueDraw> draws,
-                               const TechniqueFrame& frame, const RenderTarget& output, GpuTimer* timer,
+void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
+                               std::span<const TechniqueDraw> draws, const TechniqueFrame& frame,
+                               const RenderTarget& output, GpuTimer* timer,
                                const std::filesystem::path& baseDir) {
     const auto& outDesc = output.desc();
     // Intermediate targets: same size as the output, one depth buffer shared by every multi-pass target.
@@ -204,8 +246,9 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique, std
                           : std::make_unique<RenderTarget>(*context_, desc);
     };
     for (const auto& pass : plan.passes) {
-        const bool needsAccumulation = pass.target != PlanPass::Target::Output ||
-                                       std::find(pass.reads.begin(), pass.reads.end(), "accumulation") != pass.reads.end();
+        const bool needsAccumulation =
+            pass.target != PlanPass::Target::Output ||
+            std::find(pass.reads.begin(), pass.reads.end(), "accumulation") != pass.reads.end();
         if (needsAccumulation && !targets.accumulation) targets.accumulation = intermediate(nullptr);
         if (pass.target == PlanPass::Target::Scratch && !targets.scratch)
             targets.scratch = intermediate(targets.accumulation.get());
@@ -214,17 +257,22 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique, std
     }
     auto targetOf = [&](const PlanPass& pass) -> const RenderTarget& {
         switch (pass.target) {
-        case PlanPass::Target::Output: return output;
-        case PlanPass::Target::Accumulation: return *targets.accumulation;
-        case PlanPass::Target::Scratch: return *targets.scratch;
-        case PlanPass::Target::ExtraPass: return *targets.extra.at(pass.targetName);
+        case PlanPass::Target::Output:
+            return output;
+        case PlanPass::Target::Accumulation:
+            return *targets.accumulation;
+        case PlanPass::Target::Scratch:
+            return *targets.scratch;
+        case PlanPass::Target::ExtraPass:
+            return *targets.extra.at(pass.targetName);
         }
         return output;
     };
     auto readTarget = [&](const std::string& name) -> const RenderTarget& {
         if (name == "accumulation") return *targets.accumulation;
         const auto found = targets.extra.find(name);
-        if (found == targets.extra.end()) throw Error("plan: pass result \"" + name + "\" is read before it is made");
+        if (found == targets.extra.end())
+            throw Error("plan: pass result \"" + name + "\" is read before it is made");
         return *found->second;
     };
 
@@ -236,20 +284,21 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique, std
         GpuBuffer uniforms;
         std::vector<vk::DescriptorImageInfo> images; // units, then reads
     };
-    const FrameBlock frameBlock{
-        .viewProjection = frame.camera.viewProjection(static_cast<float>(outDesc.width) / static_cast<float>(outDesc.height)),
-        .view = frame.camera.view(),
-        .eyePosition = glm::vec4(frame.camera.eye, 1.0f),
-        .lightDirection = glm::vec4(glm::normalize(frame.light.towardsLight), 0.0f),
-        .lightColor = glm::vec4(frame.light.color, 1.0f),
-        .ambientColor = glm::vec4(frame.light.ambient, 1.0f)};
+    const FrameBlock frameBlock{.viewProjection = frame.camera.viewProjection(
+                                    static_cast<float>(outDesc.width) / static_cast<float>(outDesc.height)),
+                                .view = frame.camera.view(),
+                                .eyePosition = glm::vec4(frame.camera.eye, 1.0f),
+                                .lightDirection = glm::vec4(glm::normalize(frame.light.towardsLight), 0.0f),
+                                .lightColor = glm::vec4(frame.light.color, 1.0f),
+                                .ambientColor = glm::vec4(frame.light.ambient, 1.0f)};
     const auto frameUniforms = GpuBuffer::withData(*context_, std::as_bytes(std::span(&frameBlock, 1)),
                                                    vk::BufferUsageFlagBits::eUniformBuffer);
     const vk::Sampler readSampler = *samplers_->get(SamplerDesc::nearest(Wrap::ClampToEdge));
     std::vector<PreparedPass> prepared;
     for (const auto& pass : plan.passes) {
         PreparedPass p{.pass = &pass, .generated = generatePass(technique, plan, pass)};
-        const auto& variant = variantFor(p.generated.key, p.generated.vertexSource, p.generated.fragmentSource);
+        const auto& variant =
+            variantFor(p.generated.key, p.generated.vertexSource, p.generated.fragmentSource);
         p.pipeline = &pipelineFor(variant, p.generated, pass, targetOf(pass));
         auto block = std::make_unique<PassBlock>();
         for (std::size_t s = 0; s < p.generated.slots.size(); ++s) {
@@ -266,7 +315,8 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique, std
                                          vk::BufferUsageFlagBits::eUniformBuffer);
         for (int slot : p.generated.unitSlots) {
             const auto& stageSlot = p.generated.slots[static_cast<std::size_t>(slot)];
-            const auto& stage = chainStages(technique, stageSlot.chain)[static_cast<std::size_t>(stageSlot.stage)];
+            const auto& stage =
+                chainStages(technique, stageSlot.chain)[static_cast<std::size_t>(stageSlot.stage)];
             p.images.push_back({.sampler = *samplers_->get(stage.sampler),
                                 .imageView = *textureFor(stage.texture, baseDir).view(),
                                 .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal});
@@ -293,31 +343,41 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique, std
             target.beginRendering(cmd, 0, frame.clearColor, clearColor, clearDepth);
             p.pipeline->bind(cmd);
             std::vector<vk::WriteDescriptorSet> writes;
-            const vk::DescriptorBufferInfo frameInfo{.buffer = *frameUniforms.buffer, .range = sizeof(FrameBlock)};
+            const vk::DescriptorBufferInfo frameInfo{.buffer = *frameUniforms.buffer,
+                                                     .range = sizeof(FrameBlock)};
             const vk::DescriptorBufferInfo passInfo{.buffer = *p.uniforms.buffer, .range = sizeof(PassBlock)};
-            writes.push_back({.dstBinding = 0, .descriptorCount = 1, .descriptorType = vk::DescriptorType::eUniformBuffer,
+            writes.push_back({.dstBinding = 0,
+                              .descriptorCount = 1,
+                              .descriptorType = vk::DescriptorType::eUniformBuffer,
                               .pBufferInfo = &frameInfo});
-            writes.push_back({.dstBinding = 1, .descriptorCount = 1, .descriptorType = vk::DescriptorType::eUniformBuffer,
+            writes.push_back({.dstBinding = 1,
+                              .descriptorCount = 1,
+                              .descriptorType = vk::DescriptorType::eUniformBuffer,
                               .pBufferInfo = &passInfo});
             for (std::size_t i = 0; i < p.images.size(); ++i) {
                 const auto binding = static_cast<std::uint32_t>(kFirstUnitBinding + static_cast<int>(i));
-                writes.push_back({.dstBinding = binding, .descriptorCount = 1,
-                                  .descriptorType = vk::DescriptorType::eCombinedImageSampler, .pImageInfo = &p.images[i]});
+                writes.push_back({.dstBinding = binding,
+                                  .descriptorCount = 1,
+                                  .descriptorType = vk::DescriptorType::eCombinedImageSampler,
+                                  .pImageInfo = &p.images[i]});
             }
             cmd.pushDescriptorSetKHR(vk::PipelineBindPoint::eGraphics, *p.pipeline->layout(), 0, writes);
             if (pass.blend.usesConstant) {
-                const auto& stage = chainStages(technique, pass.program.chain)[static_cast<std::size_t>(
-                    pass.blend.constantStage)];
+                const auto& stage = chainStages(
+                    technique, pass.program.chain)[static_cast<std::size_t>(pass.blend.constantStage)];
                 const glm::vec4 constant = glm::clamp(stage.constant, 0.0f, 1.0f);
-                cmd.setBlendConstants(std::array<float, 4>{constant.r, constant.g, constant.b, constant.a}.data());
+                cmd.setBlendConstants(
+                    std::array<float, 4>{constant.r, constant.g, constant.b, constant.a}.data());
             }
             for (const auto& draw : draws) {
-                cmd.pushConstants<TechniqueDrawBlock>(*p.pipeline->layout(), vk::ShaderStageFlagBits::eAllGraphics, 0,
+                cmd.pushConstants<TechniqueDrawBlock>(*p.pipeline->layout(),
+                                                      vk::ShaderStageFlagBits::eAllGraphics, 0,
                                                       TechniqueDrawBlock{draw.model});
                 draw.mesh->draw(cmd);
             }
             target.endRendering(cmd, 0);
-            if (!pass.copyScratchTo.empty()) copyWholeImage(cmd, *targets.scratch, readTarget(pass.copyScratchTo));
+            if (!pass.copyScratchTo.empty())
+                copyWholeImage(cmd, *targets.scratch, readTarget(pass.copyScratchTo));
             if (timer) timer->end(cmd, scope);
         }
     });

@@ -22,7 +22,8 @@ Image loadTextureSourceImage(const TextureSource& source, const std::filesystem:
         image.colorSpace = source.colorSpace;
         return image;
     }
-    case TextureSource::Kind::Pass: break;
+    case TextureSource::Kind::Pass:
+        break;
     }
     throw Error("a pass result is not an image file");
 }

@@ -1,40 +1,40 @@
-#include "technique_reference.hpp"
-
-#include <map>
+#include "texgraph/reference_quad.hpp"
 
 #include "texgraph/combine_table.hpp"
 #include "texgraph/mipmap.hpp"
-#include "texgraph/plan.hpp"
 #include "texgraph/reference_sampling.hpp"
 #include "texgraph/reference_technique.hpp"
-#include "texgraph/sampler_cache.hpp"
 #include "texgraph/technique_renderer.hpp"
 
-namespace texgraph::testing {
+#include <map>
+
+namespace texgraph {
 namespace {
 
 using Levels = std::vector<Image>;
 
 class ReferenceEvaluator {
 public:
-    ReferenceEvaluator(const Technique& technique, const QuadRender& quad, const ReferenceOptions& options)
+    ReferenceEvaluator(const Technique& technique, const QuadView& quad, const ReferenceOptions& options)
         : technique_(technique), quad_(quad), options_(options) {}
 
     glm::dvec4 chain(const std::vector<Stage>& stages, PrimaryColor primary, int x, int y) {
         std::vector<glm::dvec4> values;
-        for (const auto& stage : stages) values.push_back(textureValue(stage, x, y));
-        const glm::dvec4 primaryColor = primary == PrimaryColor::Material ? glm::dvec4(technique_.material.diffuse)
-                                                                          : glm::dvec4(1.0);
+        for (const auto& stage : stages)
+            values.push_back(textureValue(stage, x, y));
+        const glm::dvec4 primaryColor =
+            primary == PrimaryColor::Material ? glm::dvec4(technique_.material.diffuse) : glm::dvec4(1.0);
         return referenceCombineChain(stages, values, primaryColor, options_.quantizeBits);
     }
 
 private:
     const Levels& levelsFor(const TextureSource& source) {
-        const std::string key = source.path + "|" + std::to_string(static_cast<int>(source.procedural.kind)) + "|" +
-                                std::to_string(source.procedural.size) + "|" + std::to_string(source.procedural.cells) +
-                                "|" + std::to_string(source.procedural.seed) + "|" +
-                                std::to_string(source.procedural.colorA.r) + std::to_string(source.procedural.colorB.r) +
-                                std::to_string(static_cast<int>(source.colorSpace)) + std::to_string(source.mipmaps);
+        const std::string key =
+            source.path + "|" + std::to_string(static_cast<int>(source.procedural.kind)) + "|" +
+            std::to_string(source.procedural.size) + "|" + std::to_string(source.procedural.cells) + "|" +
+            std::to_string(source.procedural.seed) + "|" + std::to_string(source.procedural.colorA.r) +
+            std::to_string(source.procedural.colorB.r) + std::to_string(static_cast<int>(source.colorSpace)) +
+            std::to_string(source.mipmaps);
         auto found = cache_.find(key);
         if (found != cache_.end()) return found->second;
         const Image image = loadTextureSourceImage(source, options_.baseDir);
@@ -52,8 +52,10 @@ private:
         const glm::dvec2 st = applyTextureMatrix(stage.textureMatrix, glm::dvec4(uv, 0.0, 1.0));
         // The footprint of one pixel, through the texture matrix (affine on the quad).
         const glm::dvec2 span = glm::dvec2(quad_.uvMax - quad_.uvMin) / static_cast<double>(quad_.size);
-        const glm::dvec2 dx = applyTextureMatrix(stage.textureMatrix, glm::dvec4(uv + glm::dvec2(span.x, 0), 0, 1)) - st;
-        const glm::dvec2 dy = applyTextureMatrix(stage.textureMatrix, glm::dvec4(uv + glm::dvec2(0, span.y), 0, 1)) - st;
+        const glm::dvec2 dx =
+            applyTextureMatrix(stage.textureMatrix, glm::dvec4(uv + glm::dvec2(span.x, 0), 0, 1)) - st;
+        const glm::dvec2 dy =
+            applyTextureMatrix(stage.textureMatrix, glm::dvec4(uv + glm::dvec2(0, span.y), 0, 1)) - st;
         const double lod = referenceLod(dx.x, dx.y, dy.x, dy.y, levels[0].width, levels[0].height);
         auto stored = sampleReferenceMip(levels, stage.sampler, st.x, st.y, lod);
         // Alpha and intensity textures are stored linear whatever the image says (texture.cpp does the same).
@@ -65,14 +67,20 @@ private:
     }
 
     const Technique& technique_;
-    const QuadRender& quad_;
+    const QuadView& quad_;
     const ReferenceOptions& options_;
     std::map<std::string, Levels> cache_;
 };
 
 } // namespace
 
-Image referenceTechniqueQuad(const Technique& technique, const QuadRender& quad, const ReferenceOptions& options) {
+glm::dvec2 quadPixelUv(const QuadView& quad, int x, int y) {
+    const glm::dvec2 t{(x + 0.5) / quad.size, (y + 0.5) / quad.size};
+    return glm::dvec2(quad.uvMin) + t * (glm::dvec2(quad.uvMax) - glm::dvec2(quad.uvMin));
+}
+
+Image referenceTechniqueQuad(const Technique& technique, const QuadView& quad,
+                             const ReferenceOptions& options) {
     ReferenceEvaluator evaluator(technique, quad, options);
     const int size = static_cast<int>(quad.size);
     Image image(size, size, 4, ColorSpace::Linear, Precision::F32);
@@ -80,22 +88,10 @@ Image referenceTechniqueQuad(const Technique& technique, const QuadRender& quad,
         for (int x = 0; x < size; ++x) {
             glm::dvec4 color = evaluator.chain(technique.stages, technique.primary, x, y);
             if (!referenceAlphaTest(technique.alphaTest, color.a)) color = options.clearColor;
-            for (int c = 0; c < 4; ++c) image.at(x, y, c) = static_cast<float>(color[c]);
+            for (int c = 0; c < 4; ++c)
+                image.at(x, y, c) = static_cast<float>(color[c]);
         }
     return image;
 }
 
-Image renderTechniqueQuad(const Context& context, ShaderCompiler& shaders, const Technique& technique, Form form,
-                          IntermediatePrecision intermediate, const QuadRender& quad) {
-    const Plan plan = compile(technique, {.form = form, .intermediate = intermediate}, context.capabilities());
-    const GpuMesh plane(context, makePlane(1.0f, quad.uvMin, quad.uvMax));
-    SamplerCache samplers(context);
-    TechniqueRenderer renderer(context, shaders, samplers);
-    const RenderTarget target(context, {.width = quad.size, .height = quad.size, .format = TargetFormat::Rgba32F});
-    const TechniqueDraw draw{.mesh = &plane};
-    renderer.render(plan, technique, std::span(&draw, 1),
-                    {.camera = Camera::orthographicOverSquare(), .clearColor = {0, 0, 0, 1}}, target);
-    return readback(context, target);
-}
-
-} // namespace texgraph::testing
+} // namespace texgraph

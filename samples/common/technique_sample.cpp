@@ -1,0 +1,129 @@
+#include "technique_sample.hpp"
+
+#include "texgraph/auto_form.hpp"
+#include "texgraph/image_io.hpp"
+#include "texgraph/render_target.hpp"
+#include "texgraph/sampler_cache.hpp"
+#include "texgraph/technique_renderer.hpp"
+
+#include <iostream>
+
+namespace texgraph::program {
+namespace {
+
+std::pair<std::uint32_t, std::uint32_t> parseSize(const std::string& text) {
+    const auto x = text.find('x');
+    try {
+        if (x != std::string::npos) {
+            const auto w = std::stoul(text.substr(0, x)), h = std::stoul(text.substr(x + 1));
+            if (w >= 1 && h >= 1 && w <= 16384 && h <= 16384)
+                return {static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)};
+        }
+    } catch (const std::exception&) {
+    }
+    throw CLI::ValidationError("--size", "expected WxH, e.g. 512x512, got \"" + text + "\"");
+}
+
+void paste(Image& sheet, const Image& tile, int x0, int y0) {
+    for (int y = 0; y < tile.height; ++y)
+        for (int x = 0; x < tile.width; ++x)
+            for (int c = 0; c < 4; ++c)
+                sheet.at(x0 + x, y0 + y, c) = tile.at(x, y, c);
+}
+
+void stripes(Image& sheet, int x0, int y0, int w, int h) {
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const bool red = ((x + y) / 8) % 2 == 0;
+            sheet.at(x0 + x, y0 + y, 0) = red ? 0.8f : 0.0f;
+            sheet.at(x0 + x, y0 + y, 1) = sheet.at(x0 + x, y0 + y, 2) = 0.0f;
+            sheet.at(x0 + x, y0 + y, 3) = 1.0f;
+        }
+}
+
+} // namespace
+
+void addTechniqueSampleOptions(CLI::App& app, TechniqueSampleOptions& options,
+                               const std::string& defaultOut) {
+    options.out = defaultOut;
+    app.add_option("--out", options.out, "Output image (.png or .exr)")->capture_default_str();
+    app.add_option("--size", options.size, "Image size WxH")
+        ->capture_default_str()
+        ->check([](const std::string& s) {
+            try {
+                parseSize(s);
+                return std::string();
+            } catch (const CLI::ValidationError& e) {
+                return std::string(e.what());
+            }
+        });
+    app.add_option("--form", options.form, "multitexture, multipass or auto")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"multitexture", "multipass", "auto"}));
+    app.add_option("--intermediate", options.intermediate,
+                   "Multi-pass accumulation: rgba8, rgba16f or rgba32f")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"rgba8", "rgba16f", "rgba32f"}));
+    addEngineOptions(app, options.engine);
+}
+
+SheetResult renderSheet(const TechniqueSampleOptions& options, const std::vector<Tile>& tiles, int columns,
+                        const std::filesystem::path& baseDir) {
+    const auto [width, height] = parseSize(options.size);
+    const int rows = (static_cast<int>(tiles.size()) + columns - 1) / columns;
+    const auto tileWidth = static_cast<std::uint32_t>(width / static_cast<std::uint32_t>(columns));
+    const auto tileHeight = static_cast<std::uint32_t>(height / static_cast<std::uint32_t>(rows));
+    const Form form = *formFromName(options.form);
+    const IntermediatePrecision intermediate = *intermediateFromName(options.intermediate);
+
+    auto engine = createEngine(options.engine);
+    const auto& context = engine->context;
+    SamplerCache samplers(context);
+    TechniqueRenderer renderer(context, engine->shaders, samplers, engine->pipelineCache.get());
+    const RenderTarget target(context,
+                              {.width = tileWidth, .height = tileHeight, .format = TargetFormat::Rgba8Srgb});
+    Image sheet(static_cast<int>(width), static_cast<int>(height), 4, ColorSpace::Srgb, Precision::U8);
+    SheetResult result;
+    for (std::size_t i = 0; i < tiles.size(); ++i) {
+        const auto& tile = tiles[i];
+        const int x0 = static_cast<int>(i % static_cast<std::size_t>(columns)) * static_cast<int>(tileWidth);
+        const int y0 = static_cast<int>(i / static_cast<std::size_t>(columns)) * static_cast<int>(tileHeight);
+        const GpuMesh mesh(context, tile.mesh ? *tile.mesh : makePlane(1.0f, tile.uvMin, tile.uvMax));
+        const TechniqueDraw draw{.mesh = &mesh};
+        TechniqueFrame frame{.camera = Camera::orthographicOverSquare(),
+                             .clearColor = {0.12f, 0.12f, 0.14f, 1.0f}};
+        if (tile.mesh) frame.camera = Camera{.eye = {0.0f, -4.0f, 2.0f}, .target = {0.0f, 0.0f, 0.0f}};
+        Form tileForm = form;
+        try {
+            if (form == Form::Auto) {
+                const auto choice = chooseFormByMeasurement(
+                    context, renderer, tile.technique, std::span(&draw, 1), frame, target,
+                    {.intermediate = intermediate,
+                     .cacheFile = engine->shaders.cacheDirectory().empty()
+                                      ? std::filesystem::path()
+                                      : engine->shaders.cacheDirectory() / "auto-forms.json",
+                     .baseDir = baseDir});
+                tileForm = choice.form;
+                std::cout << tile.label << ": AUTO chose " << formName(choice.form) << ": " << choice.why
+                          << "\n";
+            }
+            const Plan plan = compile(tile.technique, {.form = tileForm, .intermediate = intermediate},
+                                      context.capabilities());
+            renderer.render(plan, tile.technique, std::span(&draw, 1), frame, target, nullptr, baseDir);
+            paste(sheet, readback(context, target), x0, y0);
+            result.plans.push_back(plan.text());
+        } catch (const Error& e) {
+            // Only an undefined combination is drawn as marked; anything else is a real error.
+            const std::string message = e.what();
+            if (message.find("undefined") == std::string::npos) throw;
+            stripes(sheet, x0, y0, static_cast<int>(tileWidth), static_cast<int>(tileHeight));
+            result.marked.push_back(tile.label + ": " + message);
+        }
+    }
+    writeImage(options.out, sheet);
+    for (const auto& marked : result.marked)
+        std::cout << "marked, not drawn: " << marked << "\n";
+    return result;
+}
+
+} // namespace texgraph::program

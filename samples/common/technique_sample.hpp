@@ -1,0 +1,45 @@
+// What the technique samples share: --out, --size WxH, --form, --intermediate (on top of the engine options),
+// and a contact sheet that renders one technique per tile and writes one image. A tile that asks for an
+// undefined combination is not drawn: it is filled with red and black stripes and listed on stdout.
+#pragma once
+
+#include "program.hpp"
+#include "texgraph/mesh.hpp"
+#include "texgraph/plan.hpp"
+#include "texgraph/technique.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace texgraph::program {
+
+struct TechniqueSampleOptions {
+    std::string out;
+    std::string size = "512x512";
+    std::string form = "multitexture";
+    std::string intermediate = "rgba16f";
+    EngineOptions engine;
+};
+
+void addTechniqueSampleOptions(CLI::App& app, TechniqueSampleOptions& options, const std::string& defaultOut);
+
+struct Tile {
+    std::string label;
+    Technique technique;
+    glm::vec2 uvMin{0.0f}, uvMax{1.0f}; // the quad's texture coordinates (ignored with a mesh)
+    std::optional<MeshData> mesh;       // instead of the quad, seen by a perspective camera
+};
+
+struct SheetResult {
+    std::vector<std::string> marked; // tiles not drawn, with the reason
+    std::vector<std::string> plans;  // the plan text of each drawn tile
+};
+
+// Renders `tiles` in a grid of `columns` into options.out (each tile is size / columns wide); throws on
+// error.
+SheetResult renderSheet(const TechniqueSampleOptions& options, const std::vector<Tile>& tiles, int columns,
+                        const std::filesystem::path& baseDir = {});
+
+} // namespace texgraph::program
