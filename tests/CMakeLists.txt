@@ -9,7 +9,8 @@ add_library(texgraph_test_support STATIC
   support/image_compare.cpp
   support/golden.cpp
   support/quad_render.cpp
-  support/run_program.cpp)
+  support/run_program.cpp
+  support/technique_check.cpp)
 target_include_directories(texgraph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(texgraph_test_support PUBLIC texgraph::engine GTest::gtest PRIVATE PkgConfig::OIIO
                       nlohmann_json::nlohmann_json)

@@ -460,8 +460,8 @@ TEST(ReferenceTexGen, EyeLinearMeasuresInTheSpaceThePlanesWereGivenIn) {
     ReferenceVertex vertex = vertexSeenFrom({3, 5, 7}, {0, 0, 1});
     vertex.objectPosition = {9, 9, 9, 1}; // must not be read
     expectCoord(referenceTexCoord(texCoord, vertex), {1.0, 1.5, 2.0, 1.0});
-    // With the identity, the default planes give s = xe, t = ye.
-    expectCoord(referenceTexCoord(TexCoordDesc{.source = TexCoordSource::EyeLinear}, vertex), {3, 5, 0, 0});
+    // With the identity, the default planes give s = xe, t = ye; the zero q plane leaves q = 1.
+    expectCoord(referenceTexCoord(TexCoordDesc{.source = TexCoordSource::EyeLinear}, vertex), {3, 5, 0, 1});
 }
 
 TEST(ReferenceTexGen, EyeLinearWithASingularModelViewThrows) {

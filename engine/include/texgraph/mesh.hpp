@@ -34,6 +34,13 @@ MeshData makeUvSphere(float radius, int segments, int rings);
 // top-left corner (-half, +half) to uvMax at the bottom-right, so v grows downwards like image rows and an
 // image appears upright; values outside [0,1] exercise wrap modes. uv1 spans [0,1] over the same square.
 MeshData makePlane(float half, glm::vec2 uvMin, glm::vec2 uvMax);
+// A torus centred at the origin around the +z axis: a tube of `minorRadius` whose centre runs on the circle
+// of `majorRadius` in the z = 0 plane. u runs around the +z axis (as on the sphere, tangent along +u); v runs
+// once around the tube, from its top (v = 0, z = +minorRadius) over the outside (v = 0.25) to the bottom
+// (0.5) and the inside (0.75), so v grows downwards on the outside, like image rows. Seams are duplicated:
+// (majorSegments + 1) x (minorSegments + 1) vertices, 6 x majorSegments x minorSegments indices; uv1 = uv0.
+// Throws texgraph::Error unless 0 < minorRadius < majorRadius and both segment counts are at least 3.
+MeshData makeTorus(float majorRadius, float minorRadius, int majorSegments, int minorSegments);
 
 // The vertex input description matching Vertex: locations 0..5 = position, normal, tangent, uv0, uv1, color.
 struct VertexLayout {

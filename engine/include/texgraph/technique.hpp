@@ -28,7 +28,8 @@ enum class Evaluation {
 struct TexCoordDesc {
     TexCoordSource source = TexCoordSource::Uv0;
     Evaluation evaluation = Evaluation::PerPixel;
-    // OBJECT_LINEAR / EYE_LINEAR planes for s, t, r, q (GL defaults: s = x, t = y, r = q = 0).
+    // OBJECT_LINEAR / EYE_LINEAR planes for s, t, r, q (GL defaults: s = x, t = y, r = q = 0). A zero q plane
+    // means q is not generated: q = 1.
     std::array<glm::vec4, 4> planes{glm::vec4(1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0), glm::vec4(0)};
     // EYE_LINEAR: the modelview matrix in effect when the planes were given; they are used as p * inverse(M).
     glm::mat4 eyePlaneModelView{1.0f};

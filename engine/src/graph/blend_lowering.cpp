@@ -57,6 +57,13 @@ ChannelLowering lowerChannel(const CombineChannel& channel, bool alphaChannel, b
         const auto& pattern = info.blendPatterns[static_cast<std::size_t>(p)];
         if (!isPlainPrevious(channel, pattern.previousArgument, alphaChannel)) continue;
         if (pattern.scale != channel.scale) continue;
+        // A weight goes through the source alpha: the alpha channel cannot also carry its own output there,
+        // and for colour the weight must be one number (an alpha operand).
+        if (pattern.weightArgument >= 0 && alphaChannel) continue;
+        if (pattern.weightArgument >= 0) {
+            const Operand weight = channel.operands[static_cast<std::size_t>(pattern.weightArgument)];
+            if (weight != Operand::SrcAlpha && weight != Operand::OneMinusSrcAlpha) continue;
+        }
         if (pattern.constantArgument >= 0 &&
             channel.sources[static_cast<std::size_t>(pattern.constantArgument)].kind != SourceKind::Constant)
             continue;

@@ -48,14 +48,10 @@ private:
             return glm::dvec4(0.0);
         }
         const auto& levels = levelsFor(stage.texture);
-        const auto uv = quadPixelUv(quad_, x, y);
-        const glm::dvec2 st = applyTextureMatrix(stage.textureMatrix, glm::dvec4(uv, 0.0, 1.0));
-        // The footprint of one pixel, through the texture matrix (affine on the quad).
-        const glm::dvec2 span = glm::dvec2(quad_.uvMax - quad_.uvMin) / static_cast<double>(quad_.size);
-        const glm::dvec2 dx =
-            applyTextureMatrix(stage.textureMatrix, glm::dvec4(uv + glm::dvec2(span.x, 0), 0, 1)) - st;
-        const glm::dvec2 dy =
-            applyTextureMatrix(stage.textureMatrix, glm::dvec4(uv + glm::dvec2(0, span.y), 0, 1)) - st;
+        const glm::dvec2 st = coordinate(stage, x + 0.5, y + 0.5);
+        // The footprint of one pixel: differences to the neighbouring pixel centres, as the GPU takes them.
+        const glm::dvec2 dx = coordinate(stage, x + 1.5, y + 0.5) - st;
+        const glm::dvec2 dy = coordinate(stage, x + 0.5, y + 1.5) - st;
         const double lod = referenceLod(dx.x, dx.y, dy.x, dy.y, levels[0].width, levels[0].height);
         auto stored = sampleReferenceMip(levels, stage.sampler, st.x, st.y, lod);
         // Alpha and intensity textures are stored linear whatever the image says (texture.cpp does the same).
@@ -64,6 +60,41 @@ private:
         stored = decodeForShader(stored, colorData ? stage.texture.colorSpace : ColorSpace::Linear);
         const auto value = applyBaseFormat(stage.texture.baseFormat, stored);
         return {value[0], value[1], value[2], value[3]};
+    }
+
+    // The quad's surface at a point of the image (pixel units): the plane z = 0 from -1 to 1, seen by
+    // Camera::orthographicOverSquare() (eye at z = 5, so eye space is the object moved by -5 along z).
+    ReferenceVertex surfaceAt(double px, double py) const {
+        const double size = static_cast<double>(quad_.size);
+        const glm::dvec2 t{px / size, py / size};
+        const glm::dvec2 position{-1.0 + 2.0 * t.x, 1.0 - 2.0 * t.y};
+        ReferenceVertex vertex;
+        vertex.objectPosition = glm::dvec4(position, 0.0, 1.0);
+        vertex.eyePosition = glm::dvec4(position, -5.0, 1.0);
+        vertex.eyeNormal = glm::dvec3(0.0, 0.0, 1.0);
+        vertex.uv0 = glm::dvec2(quad_.uvMin) + t * (glm::dvec2(quad_.uvMax) - glm::dvec2(quad_.uvMin));
+        vertex.uv1 = t;
+        return vertex;
+    }
+
+    // Per-vertex texgen: the coordinate at the quad's corners, interpolated over its two triangles
+    // (makePlane: corners 0 (-1,-1), 1 (1,-1), 2 (1,1), 3 (-1,1); triangles 0 1 2 and 0 2 3).
+    glm::dvec4 perVertexCoordinate(const TexCoordDesc& texCoord, double px, double py) const {
+        const double size = static_cast<double>(quad_.size);
+        auto corner = [&](double cx, double cy) { return referenceTexCoord(texCoord, surfaceAt(cx * size, (1.0 - cy) * size)); };
+        const glm::dvec4 v0 = corner(0, 0), v1 = corner(1, 0), v2 = corner(1, 1), v3 = corner(0, 1);
+        const double cx = px / size, cy = 1.0 - py / size;
+        if (cx >= cy) return v0 + cx * (v1 - v0) + cy * (v2 - v1);
+        return v0 + cx * (v2 - v3) + cy * (v3 - v0);
+    }
+
+    glm::dvec2 coordinate(const Stage& stage, double px, double py) const {
+        const auto& texCoord = stage.texCoord;
+        const bool generated = texCoord.source != TexCoordSource::Uv0 && texCoord.source != TexCoordSource::Uv1;
+        const glm::dvec4 c = generated && texCoord.evaluation == Evaluation::PerVertex
+                                 ? perVertexCoordinate(texCoord, px, py)
+                                 : referenceTexCoord(texCoord, surfaceAt(px, py));
+        return applyTextureMatrix(stage.textureMatrix, c);
     }
 
     const Technique& technique_;

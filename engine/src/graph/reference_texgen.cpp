@@ -12,6 +12,9 @@ glm::dvec4 linearTexGen(const std::array<glm::vec4, 4>& planes, const glm::dmat4
     glm::dvec4 coord;
     for (int i = 0; i < 4; ++i)
         coord[i] = glm::dot(glm::dvec4(planes[static_cast<std::size_t>(i)]) * planeTransform, position);
+    // A zero q plane means q is not generated and stays 1, as with GL's default of generating s and t only
+    // (shaders/include/texgen.glsl does the same).
+    if (planes[3] == glm::vec4(0.0f)) coord.w = 1.0;
     return coord;
 }
 

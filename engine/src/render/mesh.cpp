@@ -1,11 +1,13 @@
 #include "texgraph/mesh.hpp"
 
 #include "texgraph/context.hpp"
+#include "texgraph/error.hpp"
 
 #include <cmath>
 #include <cstddef>
 #include <glm/gtc/constants.hpp>
 #include <span>
+#include <string>
 
 namespace texgraph {
 
@@ -54,6 +56,42 @@ MeshData makePlane(float half, glm::vec2 uvMin, glm::vec2 uvMax) {
         mesh.vertices.push_back(vertex);
     }
     mesh.indices = {0, 1, 2, 0, 2, 3};
+    return mesh;
+}
+
+MeshData makeTorus(float majorRadius, float minorRadius, int majorSegments, int minorSegments) {
+    if (!(minorRadius > 0.0f && minorRadius < majorRadius) || majorSegments < 3 || minorSegments < 3)
+        throw Error("makeTorus: expected 0 < minorRadius < majorRadius and at least 3 segments each way, got "
+                    "radii " +
+                    std::to_string(majorRadius) + ", " + std::to_string(minorRadius) + " and segments " +
+                    std::to_string(majorSegments) + " x " + std::to_string(minorSegments));
+    MeshData mesh;
+    for (int ring = 0; ring <= minorSegments; ++ring) {
+        const float v = static_cast<float>(ring) / static_cast<float>(minorSegments);
+        const float tube = glm::half_pi<float>() - v * glm::two_pi<float>(); // top, outside, bottom, inside
+        for (int segment = 0; segment <= majorSegments; ++segment) {
+            const float u = static_cast<float>(segment) / static_cast<float>(majorSegments);
+            const float azimuth = u * glm::two_pi<float>();
+            const glm::vec3 outward{std::cos(azimuth), std::sin(azimuth), 0.0f}; // from the axis to the tube
+            const glm::vec3 normal = std::cos(tube) * outward + glm::vec3(0.0f, 0.0f, std::sin(tube));
+            Vertex vertex;
+            vertex.position = majorRadius * outward + minorRadius * normal;
+            vertex.normal = normal;
+            // d(position)/du is along increasing azimuth; d(position)/dv turns down the outside, which is
+            // -(n x t): handedness -1, as on the sphere.
+            vertex.tangent = glm::vec4(-std::sin(azimuth), std::cos(azimuth), 0.0f, -1.0f);
+            vertex.uv0 = {u, v};
+            vertex.uv1 = {u, v};
+            mesh.vertices.push_back(vertex);
+        }
+    }
+    // a -> b is +u (t), a -> c is +v (-(n x t)): (a, d, b) and (a, c, d) turn counter-clockwise about n.
+    const auto row = static_cast<std::uint32_t>(majorSegments + 1);
+    for (std::uint32_t ring = 0; ring < static_cast<std::uint32_t>(minorSegments); ++ring)
+        for (std::uint32_t segment = 0; segment < static_cast<std::uint32_t>(majorSegments); ++segment) {
+            const std::uint32_t a = ring * row + segment, b = a + 1, c = a + row, d = c + 1;
+            mesh.indices.insert(mesh.indices.end(), {a, d, b, a, c, d});
+        }
     return mesh;
 }
 

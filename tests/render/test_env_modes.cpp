@@ -1,0 +1,63 @@
+// Every TEXTURE_ENV_MODE on every base format, rendered in both forms at every intermediate precision and
+// compared pixel by pixel with the double-precision reference; the undefined cells are errors.
+#include <gtest/gtest.h>
+
+#include "gpu_test.hpp"
+#include "technique_check.hpp"
+#include "texgraph/error.hpp"
+#include "texgraph/technique_names.hpp"
+
+namespace texgraph::testing {
+namespace {
+
+// Stage 0 modulates the material colour by a translucent checker, so PREVIOUS differs from pixel to pixel;
+// stage 1 is the mode under test on a texture of the base format under test.
+Technique envModeTechnique(EnvMode mode, BaseFormat format) {
+    Technique technique;
+    technique.name = std::string(envModeName(mode)) + "-" + std::string(baseFormatInfo(format).name);
+    technique.material.diffuse = {0.8f, 0.6f, 0.4f, 0.7f};
+    Stage first;
+    first.texture = checkerSource(8, 2, {0.9f, 0.9f, 0.5f, 0.8f}, {0.3f, 0.8f, 0.6f, 0.4f});
+    first.sampler = SamplerDesc::nearest();
+    first.mode = EnvMode::Modulate;
+    Stage second;
+    second.texture = checkerSource(8, 4, {1.0f, 0.5f, 0.25f, 0.9f}, {0.2f, 0.7f, 0.9f, 0.3f}, format);
+    second.sampler = SamplerDesc::nearest();
+    second.mode = mode;
+    second.constant = {0.3f, 0.6f, 0.9f, 0.5f};
+    technique.stages = {first, second};
+    return technique;
+}
+
+bool undefinedCell(EnvMode mode, BaseFormat format) {
+    return mode == EnvMode::Decal && (format == BaseFormat::Alpha || format == BaseFormat::Intensity);
+}
+
+class EnvModes : public GpuTest, public ::testing::WithParamInterface<EnvMode> {};
+
+TEST_P(EnvModes, EveryBaseFormatMatchesTheReferenceInEveryForm) {
+    const QuadView quad{.size = 16}; // 2 pixels per texel: nearest sampling reads exact texels
+    for (BaseFormat format : {BaseFormat::Alpha, BaseFormat::Luminance, BaseFormat::LuminanceAlpha,
+                              BaseFormat::Intensity, BaseFormat::Rgb, BaseFormat::Rgba}) {
+        const Technique technique = envModeTechnique(GetParam(), format);
+        if (undefinedCell(GetParam(), format)) {
+            try {
+                compile(technique, {}, context().capabilities());
+                ADD_FAILURE() << technique.name << " should be refused";
+            } catch (const Error& e) {
+                EXPECT_NE(std::string(e.what()).find("stages[1]"), std::string::npos) << e.what();
+                EXPECT_NE(std::string(e.what()).find("undefined"), std::string::npos) << e.what();
+            }
+            continue;
+        }
+        expectFormsMatchReference(context(), shaders(), "envmode-" + technique.name, technique, quad);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllModes, EnvModes,
+                         ::testing::Values(EnvMode::Replace, EnvMode::Modulate, EnvMode::Decal, EnvMode::Blend,
+                                           EnvMode::Add),
+                         [](const auto& info) { return std::string(envModeName(info.param)); });
+
+} // namespace
+} // namespace texgraph::testing

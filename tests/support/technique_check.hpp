@@ -1,0 +1,28 @@
+// Renders a technique on the reference quad in every form and intermediate precision and compares each image
+// with the double-precision reference, and the forms with each other.
+#pragma once
+
+#include <string>
+
+#include "quad_render.hpp"
+
+namespace texgraph::testing {
+
+struct FormBounds {
+    double fused = 0.05;       // MULTITEXTURE vs the reference, in 1/255 (float shader arithmetic only)
+    double multipass32 = 0.05; // MULTIPASS through RGBA32F
+    double multipass16 = 0.6;  // through RGBA16F: half-float storage of every stage
+    double multipass8 = 1.01;  // through RGBA8, against the reference quantized per stage (rounding ties)
+    double fraction = 0.0;     // pixels allowed above the bound (texel-edge pixels of nonlinear texgen)
+    double hardFail = -1;      // < 0: the bound itself
+};
+
+// Every form against the reference and MULTITEXTURE against MULTIPASS at each precision (RGBA16F/32F at most
+// 1/255 apart; RGBA8 at most the quantization the reference predicts).
+void expectFormsMatchReference(const Context& context, ShaderCompiler& shaders, const std::string& name,
+                               const Technique& technique, const QuadView& quad, const FormBounds& bounds = {});
+
+// A procedural checker texture source with two colours, linear, nearest-sampled, without mips.
+TextureSource checkerSource(int size, int cells, glm::vec4 a, glm::vec4 b, BaseFormat format = BaseFormat::Rgba);
+
+} // namespace texgraph::testing
