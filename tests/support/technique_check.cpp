@@ -1,5 +1,6 @@
 #include "technique_check.hpp"
 
+#include <algorithm>
 #include <iostream>
 
 #include <gtest/gtest.h>
@@ -35,9 +36,11 @@ void expectFormsMatchReference(const Context& context, ShaderCompiler& shaders, 
         IntermediatePrecision precision;
         double bound;
     };
+    const double tieSteps = std::max(1.0, static_cast<double>(technique.stages.size()) - 1.0) + 0.01;
+    const double multipass8 = bounds.multipass8 >= 0 ? bounds.multipass8 : tieSteps;
     for (const auto& [precision, bound] : {Case{IntermediatePrecision::Rgba32F, bounds.multipass32},
                                            Case{IntermediatePrecision::Rgba16F, bounds.multipass16},
-                                           Case{IntermediatePrecision::Rgba8, bounds.multipass8}}) {
+                                           Case{IntermediatePrecision::Rgba8, multipass8}}) {
         const std::string label = name + "-multipass-" + std::string(intermediateName(precision));
         const Image passes = renderTechniqueQuad(context, shaders, technique, Form::MultiPass, precision, quad);
         if (precision == IntermediatePrecision::Rgba8) {

@@ -12,7 +12,10 @@ struct FormBounds {
     double fused = 0.05;       // MULTITEXTURE vs the reference, in 1/255 (float shader arithmetic only)
     double multipass32 = 0.05; // MULTIPASS through RGBA32F
     double multipass16 = 0.6;  // through RGBA16F: half-float storage of every stage
-    double multipass8 = 1.01;  // through RGBA8, against the reference quantized per stage (rounding ties)
+    // Through RGBA8, against the reference quantized per stage: a value exactly half-way between two 8-bit
+    // steps may round either way on the device, and a later stage carries that step on, so one step per
+    // stored stage after the first (at least 1).
+    double multipass8 = -1;
     double fraction = 0.0;     // pixels allowed above the bound (texel-edge pixels of nonlinear texgen)
     double hardFail = -1;      // < 0: the bound itself
 };
