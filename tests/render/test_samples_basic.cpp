@@ -1,0 +1,138 @@
+// The technique samples (sample_texenv, sample_combine, sample_wrap, sample_abcd) as a user runs them: each
+// writes a non-blank image with validation on and clean, follows the exit-code conventions (0, 2 for usage
+// errors), and prints what it promises (the undefined texenv cells; A*B + C*D's multipass-vs-multitexture
+// difference).
+#include "run_program.hpp"
+#include "texgraph/image_io.hpp"
+
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <regex>
+#include <set>
+
+namespace texgraph::testing {
+namespace {
+
+std::filesystem::path freshDirectory() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string("samples-basic-") + info->test_suite_name() + "-" + info->name();
+    for (char& c : name)
+        if (c == '/') c = '-';
+    const auto dir = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+// Runs a sample with validation on; any validation message in its output fails the test.
+ProgramResult runSample(const std::string& sample, const std::vector<std::string>& arguments) {
+    auto result = runProgram(sample, arguments, {{"TEXGRAPH_VALIDATION", "1"}});
+    EXPECT_EQ(result.output.find("validation error"), std::string::npos) << result.output;
+    EXPECT_EQ(result.output.find("validation warning"), std::string::npos) << result.output;
+    return result;
+}
+
+std::size_t distinctValues(const Image& image, int channel) {
+    std::set<float> values;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x)
+            values.insert(image.at(x, y, channel));
+    return values.size();
+}
+
+// The "max difference ...: N/255" that sample_abcd prints; -1 when absent.
+int printedMaxDifference(const std::string& output) {
+    std::smatch match;
+    static const std::regex pattern("max difference multipass vs multitexture: ([0-9]+)/255");
+    return std::regex_search(output, match, pattern) ? std::stoi(match[1].str()) : -1;
+}
+
+class SampleBasicEach : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SampleBasicEach, WritesAVariedImage) {
+    const auto out = freshDirectory() / (GetParam() + ".png");
+    const auto result = runSample(GetParam(), {"--out", out.string(), "--size", "240x200"});
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    ASSERT_TRUE(std::filesystem::exists(out)) << result.output;
+    const Image image = readImage(out, ColorSpace::Srgb);
+    EXPECT_EQ(image.width, 240);
+    EXPECT_EQ(image.height, 200);
+    EXPECT_GT(distinctValues(image, 0), 16u) << out << " looks blank";
+}
+
+TEST_P(SampleBasicEach, HelpExitsZero) {
+    const auto result = runSample(GetParam(), {"--help"});
+    EXPECT_EQ(result.exitCode, 0) << result.output;
+    EXPECT_NE(result.output.find("Usage"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("--intermediate"), std::string::npos) << result.output;
+}
+
+TEST_P(SampleBasicEach, UnknownFlagExitsTwo) {
+    const auto result = runSample(GetParam(), {"--no-such-flag"});
+    EXPECT_EQ(result.exitCode, 2) << result.output;
+    EXPECT_NE(result.output.find("--no-such-flag"), std::string::npos) << result.output;
+}
+
+TEST_P(SampleBasicEach, BogusFormExitsTwo) {
+    const auto out = freshDirectory() / "x.png";
+    const auto result = runSample(GetParam(), {"--form", "bogus", "--out", out.string()});
+    EXPECT_EQ(result.exitCode, 2) << result.output;
+    EXPECT_NE(result.output.find("bogus"), std::string::npos) << result.output;
+    EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST_P(SampleBasicEach, ZeroSizeExitsTwo) {
+    const auto out = freshDirectory() / "x.png";
+    const auto result = runSample(GetParam(), {"--size", "0x5", "--out", out.string()});
+    EXPECT_EQ(result.exitCode, 2) << result.output;
+    EXPECT_NE(result.output.find("0x5"), std::string::npos) << result.output;
+    EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+INSTANTIATE_TEST_SUITE_P(SampleBasic, SampleBasicEach,
+                         ::testing::Values("sample_texenv", "sample_combine", "sample_wrap", "sample_abcd"),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+
+TEST(SampleBasic, TexenvNamesTheTwoUndefinedCells) {
+    const auto out = freshDirectory() / "texenv.png";
+    const auto result = runSample("sample_texenv", {"--out", out.string(), "--size", "240x200"});
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    EXPECT_NE(result.output.find("marked, not drawn: DECAL x ALPHA"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("marked, not drawn: DECAL x INTENSITY"), std::string::npos) << result.output;
+    for (const char* other : {"DECAL x LUMINANCE", "DECAL x RGB", "BLEND x ALPHA", "REPLACE x INTENSITY"})
+        EXPECT_EQ(result.output.find(std::string("marked, not drawn: ") + other), std::string::npos)
+            << other << " is defined: " << result.output;
+    EXPECT_NE(result.output.find("REPLACE MODULATE DECAL BLEND ADD"), std::string::npos) << "the row legend";
+    EXPECT_NE(result.output.find("ALPHA LUMINANCE LUMINANCE_ALPHA INTENSITY RGB RGBA"), std::string::npos)
+        << "the column legend";
+}
+
+TEST(SampleBasic, AbcdMultipassMatchesMultitextureAtRgba32f) {
+    const auto dir = freshDirectory();
+    // --form is ignored: both forms are always rendered.
+    const auto result = runSample("sample_abcd", {"--out", (dir / "abcd.png").string(), "--size", "240x200",
+                                                  "--intermediate", "rgba32f", "--form", "multitexture"});
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    const int difference = printedMaxDifference(result.output);
+    ASSERT_GE(difference, 0) << "no max difference printed: " << result.output;
+    EXPECT_LE(difference, 1) << result.output;
+    EXPECT_NE(result.output.find("plan \"extra_pass_ab_plus_cd\": multipass"), std::string::npos)
+        << result.output;
+    EXPECT_NE(result.output.find("plan \"extra_pass_ab_plus_cd\": multitexture"), std::string::npos)
+        << result.output;
+    EXPECT_NE(result.output.find("-> pass:cd"), std::string::npos)
+        << "the extra pass's target: " << result.output;
+    EXPECT_NE(result.output.find("why:"), std::string::npos) << result.output;
+}
+
+TEST(SampleBasic, AbcdPrintsTheDifferenceAtRgba8) {
+    const auto dir = freshDirectory();
+    const auto result = runSample("sample_abcd", {"--out", (dir / "abcd.png").string(), "--size", "240x200",
+                                                  "--intermediate", "rgba8"});
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    EXPECT_GE(printedMaxDifference(result.output), 0) << "no max difference printed: " << result.output;
+    EXPECT_NE(result.output.find("intermediate rgba8"), std::string::npos) << result.output;
+}
+
+} // namespace
+} // namespace texgraph::testing

@@ -1,0 +1,147 @@
+// compile() without a device: plans of known techniques against golden text (tests/golden/plans/, changed
+// only with ./texgraph test --update-golden), the Graphviz export, and the errors that name the stage or pass.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "golden.hpp"
+#include "texgraph/atomic_file.hpp"
+#include "texgraph/context.hpp"
+#include "texgraph/error.hpp"
+#include "texgraph/plan.hpp"
+#include "texgraph/technique_json.hpp"
+
+namespace texgraph {
+namespace {
+
+DeviceCapabilities lavapipeLimits() {
+    DeviceCapabilities caps;
+    caps.maxPerStageSamplers = 32;
+    caps.maxPushDescriptors = 32;
+    return caps;
+}
+
+Technique example(const std::string& file) {
+    return readTechniqueFile(std::filesystem::path(TEXGRAPH_TECHNIQUE_EXAMPLES_DIR) / file);
+}
+
+void expectPlanGolden(const std::string& name, const Plan& plan) {
+    const auto file = std::filesystem::path(TEXGRAPH_GOLDEN_DIR) / "plans" / (name + ".txt");
+    const std::string text = plan.text();
+    if (testing::updatingGoldens()) {
+        writeFileAtomically(file, std::as_bytes(std::span(text)));
+        std::cout << name << ": plan golden written to " << file << "\n";
+        return;
+    }
+    std::ifstream in(file);
+    ASSERT_TRUE(in) << "no golden " << file << "; create it on purpose with ./texgraph test --update-golden";
+    std::stringstream expected;
+    expected << in.rdbuf();
+    EXPECT_EQ(text, expected.str()) << "plan of " << name << " changed";
+}
+
+struct PlanCase {
+    const char* file;
+    Form form;
+    IntermediatePrecision intermediate;
+};
+
+class PlanGolden : public ::testing::TestWithParam<PlanCase> {};
+
+TEST_P(PlanGolden, MatchesItsGoldenText) {
+    const auto& [file, form, intermediate] = GetParam();
+    const Plan plan = compile(example(file), {.form = form, .intermediate = intermediate}, lavapipeLimits());
+    const std::string name = std::filesystem::path(file).stem().string() + "-" + std::string(formName(form)) + "-" +
+                             std::string(intermediateName(intermediate));
+    expectPlanGolden(name, plan);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Examples, PlanGolden,
+    ::testing::Values(PlanCase{"extra_pass_ab_plus_cd.json", Form::MultiTexture, IntermediatePrecision::Rgba16F},
+                      PlanCase{"extra_pass_ab_plus_cd.json", Form::MultiPass, IntermediatePrecision::Rgba8},
+                      PlanCase{"extra_pass_ab_plus_cd.json", Form::MultiPass, IntermediatePrecision::Rgba16F},
+                      PlanCase{"light_map_uv1.json", Form::MultiPass, IntermediatePrecision::Rgba8},
+                      PlanCase{"combine_dot3_rgb.json", Form::MultiPass, IntermediatePrecision::Rgba32F}),
+    [](const auto& info) {
+        std::string name = std::filesystem::path(info.param.file).stem().string() + "_" +
+                           std::string(formName(info.param.form)) + "_" +
+                           std::string(intermediateName(info.param.intermediate));
+        return name;
+    });
+
+TEST(Plan, DotExportNamesEveryPassAndTarget) {
+    const Plan plan = compile(example("extra_pass_ab_plus_cd.json"), {.form = Form::MultiPass}, lavapipeLimits());
+    const std::string dot = plan.dot();
+    EXPECT_EQ(dot.rfind("digraph plan {", 0), 0u);
+    for (const auto& pass : plan.passes) EXPECT_NE(dot.find(pass.name), std::string::npos) << pass.name;
+    EXPECT_NE(dot.find("\"pass:cd\""), std::string::npos);
+    EXPECT_NE(dot.find("\"accumulation\""), std::string::npos);
+}
+
+TEST(Plan, MultiPassUsesEqualDepthAfterTheFirstPass) {
+    const Plan plan = compile(example("light_map_uv1.json"), {.form = Form::MultiPass}, lavapipeLimits());
+    ASSERT_GE(plan.passes.size(), 3u);
+    EXPECT_TRUE(plan.passes[0].depth.write);
+    EXPECT_EQ(plan.passes[1].depth.function, CompareFunction::Equal);
+    EXPECT_FALSE(plan.passes[1].depth.write);
+    // MODULATE in the framebuffer is DST_COLOR * source + ZERO.
+    EXPECT_EQ(plan.passes[1].blend.srcColor, BlendFactor::DstColor);
+    EXPECT_EQ(plan.passes[1].blend.dstColor, BlendFactor::Zero);
+}
+
+Technique twoStages() {
+    Technique technique;
+    technique.name = "t";
+    technique.stages.resize(2);
+    return technique;
+}
+
+void expectCompileError(const Technique& technique, const std::string& fragment) {
+    try {
+        compile(technique, {}, lavapipeLimits());
+        ADD_FAILURE() << "expected an error containing " << fragment;
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+}
+
+TEST(PlanErrors, UndefinedCombinationNamesTheStage) {
+    Technique technique = twoStages();
+    technique.stages[1].texture.baseFormat = BaseFormat::Alpha;
+    technique.stages[1].mode = EnvMode::Decal;
+    expectCompileError(technique, "stages[1]");
+}
+
+TEST(PlanErrors, UnitBeyondTheChain) {
+    Technique technique = twoStages();
+    technique.stages[1].mode = EnvMode::Combine;
+    technique.stages[1].combine.rgb.sources[0] = {SourceKind::TextureUnit, 5};
+    expectCompileError(technique, "TEXTURE5");
+}
+
+TEST(PlanErrors, UnknownPassAndCycle) {
+    Technique technique = twoStages();
+    technique.stages[1].texture.kind = TextureSource::Kind::Pass;
+    technique.stages[1].texture.pass = "nowhere";
+    expectCompileError(technique, "\"nowhere\"");
+    technique.stages[1].texture.pass = "a";
+    ExtraPass a{.name = "a", .stages = twoStages().stages};
+    ExtraPass b{.name = "b", .stages = twoStages().stages};
+    a.stages[0].texture.kind = TextureSource::Kind::Pass;
+    a.stages[0].texture.pass = "b";
+    b.stages[0].texture.kind = TextureSource::Kind::Pass;
+    b.stages[0].texture.pass = "a";
+    technique.passes = {a, b};
+    expectCompileError(technique, "cycle");
+}
+
+TEST(PlanErrors, EmptyTechnique) {
+    Technique technique;
+    expectCompileError(technique, "at least one stage");
+}
+
+} // namespace
+} // namespace texgraph
