@@ -145,8 +145,9 @@ TEST_F(SamplesMore, BenchmarkWritesAnEntryPerTechniqueAndForm) {
         EXPECT_GT(entry.at("median_ms").get<double>(), 0.0) << entry.dump();
         EXPECT_GE(entry.at("max_error_255").get<double>(), entry.at("mean_error_255").get<double>());
         EXPECT_EQ(entry.at("frame_ms").size(), 2u);
-        if (entry.at("form") == "multipass" && entry.at("intermediate") == "rgba8")
+        if (entry.at("form") == "multipass" && entry.at("intermediate") == "rgba8") {
             EXPECT_TRUE(entry.contains("max_error_quantized_255")) << entry.dump();
+        }
     }
     for (const char* technique : {"modulate2", "ab_plus_cd", "quake3", "dot3", "chain4"})
         for (const char* form : {"multitexture", "multipass"})

@@ -6,6 +6,7 @@
 #include "texgraph/reference_technique.hpp"
 #include "texgraph/technique_renderer.hpp"
 
+#include <algorithm>
 #include <map>
 
 namespace texgraph {
@@ -34,11 +35,25 @@ private:
             std::to_string(source.procedural.size) + "|" + std::to_string(source.procedural.cells) + "|" +
             std::to_string(source.procedural.seed) + "|" + std::to_string(source.procedural.colorA.r) +
             std::to_string(source.procedural.colorB.r) + std::to_string(static_cast<int>(source.colorSpace)) +
-            std::to_string(source.mipmaps);
+            std::to_string(source.mipmaps) + std::to_string(static_cast<int>(source.baseFormat));
         auto found = cache_.find(key);
         if (found != cache_.end()) return found->second;
         const Image image = loadTextureSourceImage(source, options_.baseDir);
-        return cache_.emplace(key, source.mipmaps ? generateMipChain(image) : Levels{image}).first->second;
+        Levels levels = source.mipmaps ? generateMipChain(image) : Levels{image};
+        // Vulkan decodes sRGB per texel before it filters (and substitutes the border colour after decoding):
+        // decode every stored level once, then filter linear values. Alpha and intensity textures are stored
+        // linear whatever the image says (texture.cpp does the same).
+        const bool colorData =
+            source.baseFormat != BaseFormat::Alpha && source.baseFormat != BaseFormat::Intensity;
+        if (colorData && source.colorSpace == ColorSpace::Srgb)
+            for (auto& level : levels) {
+                for (int y = 0; y < level.height; ++y)
+                    for (int x = 0; x < level.width; ++x)
+                        for (int c = 0; c < std::min(level.channels, 3); ++c)
+                            level.at(x, y, c) = static_cast<float>(referenceSrgbToLinear(level.at(x, y, c)));
+                level.colorSpace = ColorSpace::Linear;
+            }
+        return cache_.emplace(key, std::move(levels)).first->second;
     }
 
     glm::dvec4 textureValue(const Stage& stage, int x, int y) {
@@ -53,12 +68,8 @@ private:
         const glm::dvec2 dx = coordinate(stage, x + 1.5, y + 0.5) - st;
         const glm::dvec2 dy = coordinate(stage, x + 0.5, y + 1.5) - st;
         const double lod = referenceLod(dx.x, dx.y, dy.x, dy.y, levels[0].width, levels[0].height);
-        auto stored = sampleReferenceMip(levels, stage.sampler, st.x, st.y, lod);
-        // Alpha and intensity textures are stored linear whatever the image says (texture.cpp does the same).
-        const bool colorData = stage.texture.baseFormat != BaseFormat::Alpha &&
-                               stage.texture.baseFormat != BaseFormat::Intensity;
-        stored = decodeForShader(stored, colorData ? stage.texture.colorSpace : ColorSpace::Linear);
-        const auto value = applyBaseFormat(stage.texture.baseFormat, stored);
+        const auto linear = sampleReferenceMip(levels, stage.sampler, st.x, st.y, lod);
+        const auto value = applyBaseFormat(stage.texture.baseFormat, linear);
         return {value[0], value[1], value[2], value[3]};
     }
 
@@ -81,7 +92,9 @@ private:
     // (makePlane: corners 0 (-1,-1), 1 (1,-1), 2 (1,1), 3 (-1,1); triangles 0 1 2 and 0 2 3).
     glm::dvec4 perVertexCoordinate(const TexCoordDesc& texCoord, double px, double py) const {
         const double size = static_cast<double>(quad_.size);
-        auto corner = [&](double cx, double cy) { return referenceTexCoord(texCoord, surfaceAt(cx * size, (1.0 - cy) * size)); };
+        auto corner = [&](double cx, double cy) {
+            return referenceTexCoord(texCoord, surfaceAt(cx * size, (1.0 - cy) * size));
+        };
         const glm::dvec4 v0 = corner(0, 0), v1 = corner(1, 0), v2 = corner(1, 1), v3 = corner(0, 1);
         const double cx = px / size, cy = 1.0 - py / size;
         if (cx >= cy) return v0 + cx * (v1 - v0) + cy * (v2 - v1);
@@ -90,7 +103,8 @@ private:
 
     glm::dvec2 coordinate(const Stage& stage, double px, double py) const {
         const auto& texCoord = stage.texCoord;
-        const bool generated = texCoord.source != TexCoordSource::Uv0 && texCoord.source != TexCoordSource::Uv1;
+        const bool generated =
+            texCoord.source != TexCoordSource::Uv0 && texCoord.source != TexCoordSource::Uv1;
         const glm::dvec4 c = generated && texCoord.evaluation == Evaluation::PerVertex
                                  ? perVertexCoordinate(texCoord, px, py)
                                  : referenceTexCoord(texCoord, surfaceAt(px, py));
