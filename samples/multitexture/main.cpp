@@ -8,6 +8,8 @@
 
 #include <iostream>
 
+#include "texgraph/combine_table.hpp"
+
 namespace {
 
 using namespace texgraph;
@@ -68,6 +70,15 @@ int main(int argc, char** argv) {
                         if (stage.texture.kind == TextureSource::Kind::File)
                             stage.texture.path =
                                 std::filesystem::absolute(folder / stage.texture.path).string();
+            // A graph given by the user must be renderable as written: an undefined combination is an error
+            // (exit 1) naming the stage, not a marked tile.
+            for (auto* stages : stageLists(technique))
+                for (std::size_t i = 0; i < stages->size(); ++i)
+                    try {
+                        effectiveCombine((*stages)[i], static_cast<int>(i));
+                    } catch (const Error& e) {
+                        throw Error(graph + ": " + e.what());
+                    }
             tiles.push_back({.label = graph, .technique = technique});
         }
         if (graphs.empty())

@@ -22,7 +22,6 @@ int main(int argc, char** argv) {
     options.size = "1536x512";
     options.intermediate = "rgba8";
     program::addTechniqueSampleOptions(app, options, "out/quake3.png");
-    app.remove_option(app.get_option("--form")); // both forms are drawn
 
     return program::run(app, argc, argv, [&] {
         unsigned width = 0, height = 0;
@@ -31,6 +30,8 @@ int main(int argc, char** argv) {
         const std::uint32_t tile = std::min(width / 3, height); // square tiles: the quad fills each
         const IntermediatePrecision intermediate = *intermediateFromName(options.intermediate);
         const Technique technique = samples::quake3Material();
+        if (options.form != "multitexture")
+            std::cout << "sample_quake3: draws both forms side by side; --form " << options.form << " only names one\n";
 
         auto engine = program::createEngine(options.engine);
         const auto& context = engine->context;
