@@ -9,7 +9,7 @@ function(texgraph_sample name)
   target_link_libraries(${name} PRIVATE texgraph_program)
 endfunction()
 
-texgraph_sample(texgraph-demo demo/main.cpp)
+texgraph_sample(texgraph-demo demo/main.cpp demo/demo_tiles.cpp)
 texgraph_sample(texgraph-texture texture_quad/main.cpp)
 texgraph_sample(sample_texenv texenv/main.cpp)
 texgraph_sample(sample_combine combine/main.cpp)

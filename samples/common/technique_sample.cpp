@@ -67,23 +67,17 @@ void addTechniqueSampleOptions(CLI::App& app, TechniqueSampleOptions& options,
     addEngineOptions(app, options.engine);
 }
 
-SheetResult renderSheet(const TechniqueSampleOptions& options, const std::vector<Tile>& tiles, int columns,
-                        const std::filesystem::path& baseDir) {
-    const auto [width, height] = parseSize(options.size);
+Image renderTiles(Engine& engine, const std::vector<Tile>& tiles, int columns, std::uint32_t width,
+                  std::uint32_t height, Form form, IntermediatePrecision intermediate,
+                  const std::filesystem::path& baseDir, SheetResult& result) {
     const int rows = (static_cast<int>(tiles.size()) + columns - 1) / columns;
     const auto tileWidth = static_cast<std::uint32_t>(width / static_cast<std::uint32_t>(columns));
     const auto tileHeight = static_cast<std::uint32_t>(height / static_cast<std::uint32_t>(rows));
-    const Form form = *formFromName(options.form);
-    const IntermediatePrecision intermediate = *intermediateFromName(options.intermediate);
-
-    auto engine = createEngine(options.engine);
-    const auto& context = engine->context;
+    const auto& context = engine.context;
     SamplerCache samplers(context);
-    TechniqueRenderer renderer(context, engine->shaders, samplers, engine->pipelineCache.get());
-    const RenderTarget target(context,
-                              {.width = tileWidth, .height = tileHeight, .format = TargetFormat::Rgba8Srgb});
+    TechniqueRenderer renderer(context, engine.shaders, samplers, engine.pipelineCache.get());
+    const RenderTarget target(context, {.width = tileWidth, .height = tileHeight, .format = TargetFormat::Rgba8Srgb});
     Image sheet(static_cast<int>(width), static_cast<int>(height), 4, ColorSpace::Srgb, Precision::U8);
-    SheetResult result;
     for (std::size_t i = 0; i < tiles.size(); ++i) {
         const auto& tile = tiles[i];
         const int x0 = static_cast<int>(i % static_cast<std::size_t>(columns)) * static_cast<int>(tileWidth);
@@ -99,9 +93,9 @@ SheetResult renderSheet(const TechniqueSampleOptions& options, const std::vector
                 const auto choice = chooseFormByMeasurement(
                     context, renderer, tile.technique, std::span(&draw, 1), frame, target,
                     {.intermediate = intermediate,
-                     .cacheFile = engine->shaders.cacheDirectory().empty()
+                     .cacheFile = engine.shaders.cacheDirectory().empty()
                                       ? std::filesystem::path()
-                                      : engine->shaders.cacheDirectory() / "auto-forms.json",
+                                      : engine.shaders.cacheDirectory() / "auto-forms.json",
                      .baseDir = baseDir});
                 tileForm = choice.form;
                 std::cout << tile.label << ": AUTO chose " << formName(choice.form) << ": " << choice.why
@@ -120,9 +114,18 @@ SheetResult renderSheet(const TechniqueSampleOptions& options, const std::vector
             result.marked.push_back(tile.label + ": " + message);
         }
     }
+    return sheet;
+}
+
+SheetResult renderSheet(const TechniqueSampleOptions& options, const std::vector<Tile>& tiles, int columns,
+                        const std::filesystem::path& baseDir) {
+    const auto [width, height] = parseSize(options.size);
+    auto engine = createEngine(options.engine);
+    SheetResult result;
+    const Image sheet = renderTiles(*engine, tiles, columns, width, height, *formFromName(options.form),
+                                    *intermediateFromName(options.intermediate), baseDir, result);
     writeImage(options.out, sheet);
-    for (const auto& marked : result.marked)
-        std::cout << "marked, not drawn: " << marked << "\n";
+    for (const auto& marked : result.marked) std::cout << "marked, not drawn: " << marked << "\n";
     return result;
 }
 

@@ -37,6 +37,11 @@ struct SheetResult {
     std::vector<std::string> plans;  // the plan text of each drawn tile
 };
 
+// Renders `tiles` in a grid of `columns` filling a width x height image (sRGB RGBA8) with `engine`.
+Image renderTiles(Engine& engine, const std::vector<Tile>& tiles, int columns, std::uint32_t width,
+                  std::uint32_t height, Form form, IntermediatePrecision intermediate,
+                  const std::filesystem::path& baseDir, SheetResult& result);
+
 // Renders `tiles` in a grid of `columns` into options.out (each tile is size / columns wide); throws on
 // error.
 SheetResult renderSheet(const TechniqueSampleOptions& options, const std::vector<Tile>& tiles, int columns,

@@ -1,34 +1,49 @@
-// texgraph-demo: renders the built-in scene (procedural checker, bricks and noise on spheres, a floor and a
-// wall; several wrap modes and filters) to a PNG, and prints the GPU and wall-clock time it took.
+// texgraph-demo: the contact sheet of everything texgraph draws. On top, the built-in scene (procedural
+// checker, bricks and noise on spheres, a floor and a wall; several wrap modes and filters); below, one tile
+// per technique sample (env modes, combine, wrap, texgen, multi-texture, A*B + C*D, Quake III material).
+// Prints what it drew and the GPU and wall-clock time.
+#include <iostream>
+
+#include "demo_tiles.hpp"
 #include "program.hpp"
+#include "technique_sample.hpp"
 #include "texgraph/demo_scene.hpp"
 #include "texgraph/gpu_timer.hpp"
 #include "texgraph/image_io.hpp"
 
-#include <iostream>
-
 int main(int argc, char** argv) {
-    CLI::App app("Render texgraph's built-in demo scene", "texgraph-demo");
+    CLI::App app("Render texgraph's demo contact sheet", "texgraph-demo");
     std::string out = "out/demo.png";
     std::uint32_t width = 1024, height = 768, samples = 4;
     texgraph::program::EngineOptions engineOptions;
     app.add_option("--out", out, "Output image (.png or .exr)")->capture_default_str();
-    app.add_option("--width", width, "Image width")->capture_default_str()->check(CLI::Range(1u, 16384u));
-    app.add_option("--height", height, "Image height")->capture_default_str()->check(CLI::Range(1u, 16384u));
-    app.add_option("--samples", samples, "MSAA samples (1 or 4)")
+    app.add_option("--width", width, "Image width")->capture_default_str()->check(CLI::Range(64u, 16384u));
+    app.add_option("--height", height, "Image height")->capture_default_str()->check(CLI::Range(64u, 16384u));
+    app.add_option("--samples", samples, "MSAA samples of the scene (1 or 4)")
         ->capture_default_str()
         ->check(CLI::IsMember({1u, 4u}));
     texgraph::program::addEngineOptions(app, engineOptions);
 
     return texgraph::program::run(app, argc, argv, [&] {
-        const texgraph::WallClock clock;
-        auto engine = texgraph::program::createEngine(engineOptions);
-        const auto result = texgraph::renderDemoScene(engine->context, engine->shaders,
-                                                      {.width = width, .height = height, .samples = samples},
-                                                      engine->pipelineCache.get());
-        texgraph::writeImage(out, result.image);
-        std::cout << "texgraph-demo: wrote " << out << " (" << width << "x" << height << ", " << samples
-                  << "x MSAA) on " << engine->context.capabilities().deviceName << ": scene pass "
-                  << result.gpuMilliseconds << " ms GPU, " << clock.elapsedMs() << " ms in all\n";
+        using namespace texgraph;
+        const WallClock clock;
+        auto engine = program::createEngine(engineOptions);
+        // The scene takes three quarters of the height, the technique tiles the strip below.
+        const std::uint32_t sceneHeight = height * 3 / 4, stripHeight = height - sceneHeight;
+        const auto scene = renderDemoScene(engine->context, engine->shaders,
+                                           {.width = width, .height = sceneHeight, .samples = samples},
+                                           engine->pipelineCache.get());
+        const auto tiles = demo::techniqueTiles();
+        program::SheetResult result;
+        const Image strip = program::renderTiles(*engine, tiles, static_cast<int>(tiles.size()), width, stripHeight,
+                                                 Form::MultiTexture, IntermediatePrecision::Rgba16F, {}, result);
+        Image sheet(static_cast<int>(width), static_cast<int>(height), 4, ColorSpace::Srgb, Precision::U8);
+        std::copy(scene.image.pixels.begin(), scene.image.pixels.end(), sheet.pixels.begin());
+        std::copy(strip.pixels.begin(), strip.pixels.end(), sheet.pixels.begin() + static_cast<long>(scene.image.pixels.size()));
+        writeImage(out, sheet);
+        std::cout << "texgraph-demo: wrote " << out << " (" << width << "x" << height << ") on "
+                  << engine->context.capabilities().deviceName << ": scene pass " << scene.gpuMilliseconds
+                  << " ms GPU, " << clock.elapsedMs() << " ms in all; tiles, left to right:\n";
+        for (const auto& tile : tiles) std::cout << "  " << tile.label << "\n";
     });
 }

@@ -58,7 +58,7 @@ TEST_F(GpuTest, AutoMeasuresBothFormsAndRemembersTheChoice) {
     EXPECT_NE(accurate.why.find("more than"), std::string::npos) << accurate.why;
 }
 
-TEST(Programs, UndefinedCombinationInAGraphIsAnErrorNamingTheStage) {
+TEST(GraphPrograms, UndefinedCombinationInAGraphIsAnErrorNamingTheStage) {
     const auto dir = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / "programs-undefined-graph";
     std::filesystem::create_directories(dir);
     const auto graph = dir / "decal-alpha.json";

@@ -1,5 +1,8 @@
 // The programs as a user meets them: exit codes, error messages that name the file, no partial output.
+#include "golden.hpp"
 #include "run_program.hpp"
+#include "texgraph/context.hpp"
+#include "texgraph/image_io.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -108,6 +111,9 @@ TEST_F(Programs, DemoIsDeterministicAcrossThreadCounts) {
     }
     ASSERT_GT(bytes[0].size(), 10000u);
     EXPECT_TRUE(bytes[0] == bytes[1]) << "LP_NUM_THREADS=1 and 2 rendered different bytes";
+    // The whole contact sheet (scene and technique tiles) against its golden.
+    const Image sheet = readImage(dir_ / "demo-1.png", ColorSpace::Srgb);
+    expectMatchesGolden("demo-sheet", sheet, Context(ContextOptions{.validation = false}).capabilities().driverInfo);
 }
 
 } // namespace

@@ -1,0 +1,82 @@
+#include "demo_tiles.hpp"
+
+#include "../quake3/quake3_material.hpp"
+
+namespace texgraph::demo {
+namespace {
+
+TextureSource procedural(ProceduralKind kind, int cells, glm::vec4 a, glm::vec4 b, BaseFormat format = BaseFormat::Rgba) {
+    TextureSource source;
+    source.procedural = {.kind = kind, .size = 128, .cells = cells, .colorA = a, .colorB = b, .seed = 5};
+    source.baseFormat = format;
+    return source;
+}
+
+Stage stage(TextureSource texture, EnvMode mode) {
+    Stage s;
+    s.texture = std::move(texture);
+    s.mode = mode;
+    return s;
+}
+
+Technique named(std::string name, std::vector<Stage> stages) {
+    Technique technique;
+    technique.name = std::move(name);
+    technique.stages = std::move(stages);
+    return technique;
+}
+
+} // namespace
+
+std::vector<program::Tile> techniqueTiles() {
+    const glm::vec4 cream{0.95f, 0.9f, 0.8f, 1.0f}, blue{0.15f, 0.25f, 0.6f, 0.3f};
+    std::vector<program::Tile> tiles;
+    // sample_texenv: BLEND of a luminance-alpha texture towards the constant colour.
+    Stage blend = stage(procedural(ProceduralKind::Noise, 4, {}, {}, BaseFormat::LuminanceAlpha), EnvMode::Blend);
+    blend.constant = {0.1f, 0.7f, 0.4f, 1.0f};
+    tiles.push_back({"texenv: BLEND on LUMINANCE_ALPHA",
+                     named("texenv", {stage(procedural(ProceduralKind::Checker, 4, cream, blue), EnvMode::Replace), blend})});
+    // sample_combine: DOT3_RGB of the bricks as normals against a constant light direction.
+    Stage dot3 = stage(procedural(ProceduralKind::Bricks, 6, {0.5f, 0.5f, 1.0f, 1.0f}, {0.8f, 0.5f, 0.7f, 1.0f}),
+                       EnvMode::Combine);
+    dot3.texture.colorSpace = ColorSpace::Linear;
+    dot3.constant = {0.7f, 0.6f, 0.9f, 1.0f};
+    dot3.combine.rgb = {.function = CombineFunction::Dot3Rgb,
+                        .sources = {CombineSource{SourceKind::Texture}, CombineSource{SourceKind::Constant},
+                                    CombineSource{SourceKind::Constant}}};
+    tiles.push_back({"combine: DOT3_RGB", named("combine", {dot3})});
+    // sample_wrap: MIRRORED_REPEAT over [-1, 2].
+    Stage mirrored = stage(procedural(ProceduralKind::Checker, 3, cream, {0.7f, 0.2f, 0.1f, 1.0f}), EnvMode::Replace);
+    mirrored.sampler = SamplerDesc::nearest(Wrap::MirroredRepeat);
+    mirrored.textureMatrix = textureMatrixFrom({0.1f, 0.0f}, {1.0f, 1.0f}, 15.0f);
+    tiles.push_back({"wrap: MIRRORED_REPEAT", named("wrap", {mirrored}), {-1.0f, -1.0f}, {2.0f, 2.0f}});
+    // sample_texgen: a per-pixel sphere map on a torus.
+    Stage sphere = stage(procedural(ProceduralKind::Checker, 7, cream, {0.1f, 0.3f, 0.7f, 1.0f}), EnvMode::Modulate);
+    sphere.texCoord.source = TexCoordSource::SphereMap;
+    Technique texgen = named("texgen", {sphere});
+    texgen.primary = PrimaryColor::LightingPerPixel;
+    tiles.push_back({"texgen: SPHERE_MAP on a torus", texgen, {}, {}, makeTorus(1.0f, 0.4f, 48, 24)});
+    // sample_multitexture: colour times a light map on UV1.
+    Stage lightMap = stage(procedural(ProceduralKind::Noise, 3, {}, {}, BaseFormat::Luminance), EnvMode::Modulate);
+    lightMap.texCoord.source = TexCoordSource::Uv1;
+    tiles.push_back({"multitexture: colour x light map",
+                     named("lightmap", {stage(procedural(ProceduralKind::Bricks, 8, {0.7f, 0.3f, 0.2f, 1}, cream),
+                                              EnvMode::Replace),
+                                        lightMap})});
+    // sample_abcd: A*B + C*D with C*D in an extra pass.
+    Technique abcd = named("abcd", {stage(procedural(ProceduralKind::Checker, 4, {0.8f, 0.2f, 0.2f, 1}, {0.2f, 0.2f, 0.8f, 1}),
+                                          EnvMode::Replace),
+                                    stage(procedural(ProceduralKind::Noise, 4, {}, {}, BaseFormat::Luminance), EnvMode::Modulate),
+                                    stage(TextureSource{.kind = TextureSource::Kind::Pass, .pass = "cd"}, EnvMode::Add)});
+    abcd.passes.push_back({.name = "cd",
+                           .stages = {stage(procedural(ProceduralKind::Bricks, 8, {0.3f, 0.3f, 0.0f, 1}, {0, 0, 0, 1}),
+                                            EnvMode::Replace),
+                                      stage(procedural(ProceduralKind::Noise, 2, {}, {}, BaseFormat::Luminance),
+                                            EnvMode::Modulate)}});
+    tiles.push_back({"abcd: A*B + C*D", abcd});
+    // sample_quake3: the many-stage material.
+    tiles.push_back({"quake3: base, light map, specular, glow, fog, flash", samples::quake3Material()});
+    return tiles;
+}
+
+} // namespace texgraph::demo
