@@ -1,4 +1,5 @@
 // A plan as stable text (one line per fact, so a golden diff shows exactly what changed) and as Graphviz.
+#include "core/enum_names.hpp"
 #include "texgraph/plan.hpp"
 #include "texgraph/technique_names.hpp"
 
@@ -7,9 +8,9 @@
 namespace texgraph {
 namespace {
 
-constexpr std::pair<Form, std::string_view> kFormNames[] = {
+constexpr EnumName<Form> kFormNames[] = {
     {Form::MultiTexture, "multitexture"}, {Form::MultiPass, "multipass"}, {Form::Auto, "auto"}};
-constexpr std::pair<IntermediatePrecision, std::string_view> kIntermediateNames[] = {
+constexpr EnumName<IntermediatePrecision> kIntermediateNames[] = {
     {IntermediatePrecision::Rgba8, "rgba8"},
     {IntermediatePrecision::Rgba16F, "rgba16f"},
     {IntermediatePrecision::Rgba32F, "rgba32f"}};
@@ -65,25 +66,11 @@ std::string programText(const PassProgram& program) {
 
 } // namespace
 
-std::string_view formName(Form form) {
-    for (const auto& [value, name] : kFormNames)
-        if (value == form) return name;
-    return "?";
-}
-std::optional<Form> formFromName(std::string_view name) {
-    for (const auto& [value, entry] : kFormNames)
-        if (entry == name) return value;
-    return std::nullopt;
-}
-std::string_view intermediateName(IntermediatePrecision precision) {
-    for (const auto& [value, name] : kIntermediateNames)
-        if (value == precision) return name;
-    return "?";
-}
+std::string_view formName(Form form) { return nameOf(kFormNames, form); }
+std::optional<Form> formFromName(std::string_view name) { return valueOf(kFormNames, name); }
+std::string_view intermediateName(IntermediatePrecision precision) { return nameOf(kIntermediateNames, precision); }
 std::optional<IntermediatePrecision> intermediateFromName(std::string_view name) {
-    for (const auto& [value, entry] : kIntermediateNames)
-        if (entry == name) return value;
-    return std::nullopt;
+    return valueOf(kIntermediateNames, name);
 }
 
 std::string Plan::text() const {

@@ -116,31 +116,27 @@ void PassBuilder::collectSlots(const std::string& chain, const std::vector<int>&
     }
 }
 
+// The GLSL of a coordinate source, from the varyings both stages have (the vertex shader sets them from its
+// inputs first), so per-vertex and per-pixel texgen are the same expression evaluated in different stages.
+std::string coordinateExpression(TexCoordSource source, const std::string& planes) {
+    const std::string allPlanes = planes + "[0], " + planes + "[1], " + planes + "[2], " + planes + "[3]";
+    switch (source) {
+    case TexCoordSource::Uv0: return "vec4(vUv0, 0.0, 1.0)";
+    case TexCoordSource::Uv1: return "vec4(vUv1, 0.0, 1.0)";
+    case TexCoordSource::ObjectLinear: return "texgenLinear(" + allPlanes + ", vec4(vObjectPosition, 1.0))";
+    case TexCoordSource::EyeLinear: return "texgenLinear(" + allPlanes + ", vec4(vEyePosition, 1.0))";
+    case TexCoordSource::SphereMap: return "texgenSphereMap(vEyePosition, vEyeNormal)";
+    case TexCoordSource::ReflectionMap: return "texgenReflectionMap(vEyePosition, vEyeNormal)";
+    case TexCoordSource::NormalMap: return "texgenNormalMap(vEyeNormal)";
+    }
+    return "vec4(0.0)";
+}
+
 std::string PassBuilder::coordinate(int slot) {
     const auto& [chain, stage] = slots_[static_cast<std::size_t>(slot)];
     const auto& texCoord = chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texCoord;
-    const std::string planes = "pass.stages[" + number(slot) + "].planes";
-    if (isTexgen(texCoord.source) && texCoord.evaluation == Evaluation::PerVertex)
-        return "vTexCoord" + number(slot);
-    switch (texCoord.source) {
-    case TexCoordSource::Uv0:
-        return "vec4(vUv0, 0.0, 1.0)";
-    case TexCoordSource::Uv1:
-        return "vec4(vUv1, 0.0, 1.0)";
-    case TexCoordSource::ObjectLinear:
-        return "texgenLinear(" + planes + "[0], " + planes + "[1], " + planes + "[2], " + planes +
-               "[3], vec4(vObjectPosition, 1.0))";
-    case TexCoordSource::EyeLinear:
-        return "texgenLinear(" + planes + "[0], " + planes + "[1], " + planes + "[2], " + planes +
-               "[3], vec4(vEyePosition, 1.0))";
-    case TexCoordSource::SphereMap:
-        return "texgenSphereMap(vEyePosition, vEyeNormal)";
-    case TexCoordSource::ReflectionMap:
-        return "texgenReflectionMap(vEyePosition, vEyeNormal)";
-    case TexCoordSource::NormalMap:
-        return "texgenNormalMap(vEyeNormal)";
-    }
-    return "vec4(0.0)";
+    if (isTexgen(texCoord.source) && texCoord.evaluation == Evaluation::PerVertex) return "vTexCoord" + number(slot);
+    return coordinateExpression(texCoord.source, "pass.stages[" + number(slot) + "].planes");
 }
 
 std::string PassBuilder::textureValue(int slot) {
@@ -327,30 +323,7 @@ std::string PassBuilder::vertexShader() const {
     for (int slot : perVertexSlots_) {
         const auto& [chain, stage] = slots_[static_cast<std::size_t>(slot)];
         const auto& texCoord = chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texCoord;
-        const std::string planes = "pass.stages[" + number(slot) + "].planes";
-        std::string value;
-        switch (texCoord.source) {
-        case TexCoordSource::ObjectLinear:
-            value = "texgenLinear(" + planes + "[0], " + planes + "[1], " + planes + "[2], " + planes +
-                    "[3], vec4(vObjectPosition, 1.0))";
-            break;
-        case TexCoordSource::EyeLinear:
-            value = "texgenLinear(" + planes + "[0], " + planes + "[1], " + planes + "[2], " + planes +
-                    "[3], vec4(vEyePosition, 1.0))";
-            break;
-        case TexCoordSource::SphereMap:
-            value = "texgenSphereMap(vEyePosition, vEyeNormal)";
-            break;
-        case TexCoordSource::ReflectionMap:
-            value = "texgenReflectionMap(vEyePosition, vEyeNormal)";
-            break;
-        case TexCoordSource::NormalMap:
-            value = "texgenNormalMap(vEyeNormal)";
-            break;
-        default:
-            value = "vec4(vUv0, 0.0, 1.0)";
-            break;
-        }
+        const std::string value = coordinateExpression(texCoord.source, "pass.stages[" + number(slot) + "].planes");
         out << "    vTexCoord" << slot << " = " << value << ";\n";
     }
     out << "    gl_Position = frame.viewProjection * world;\n}\n";
