@@ -43,7 +43,8 @@ glm::dvec2 applyTextureMatrix(const glm::mat4& textureMatrix, glm::dvec4 coord);
 glm::dvec4 referenceCombineChain(const std::vector<Stage>& stages, std::span<const glm::dvec4> textureValues,
                                  const glm::dvec4& primaryColor, std::optional<int> quantizeBits);
 
-// Whether a fragment of `alpha` passes glAlphaFunc; the reference is clamped to [0, 1] as GL clamps it.
+// Whether a fragment of `alpha` passes glAlphaFunc. Both values are clamped to [0, 1] and compared in 8-bit
+// steps, as GL compares at the framebuffer's fixed-point alpha precision.
 bool referenceAlphaTest(const AlphaTest& alphaTest, double alpha);
 
 } // namespace texgraph

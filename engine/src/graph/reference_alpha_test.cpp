@@ -2,11 +2,17 @@
 #include "texgraph/reference_technique.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace texgraph {
 
-bool referenceAlphaTest(const AlphaTest& alphaTest, double alpha) {
-    const double reference = std::clamp(static_cast<double>(alphaTest.reference), 0.0, 1.0);
+bool referenceAlphaTest(const AlphaTest& alphaTest, double unquantizedAlpha) {
+    // GL compares at the fixed-point precision of the framebuffer's alpha: both values in 8-bit steps, so
+    // that EQUAL means "the same stored alpha" and a stage stored in a half-float intermediate tests the
+    // same.
+    const double reference =
+        std::round(std::clamp(static_cast<double>(alphaTest.reference), 0.0, 1.0) * 255.0);
+    const double alpha = std::round(std::clamp(unquantizedAlpha, 0.0, 1.0) * 255.0);
     switch (alphaTest.function) {
     case CompareFunction::Never:
         return false;

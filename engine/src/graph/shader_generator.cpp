@@ -365,7 +365,10 @@ std::string PassBuilder::fragmentShader() {
         if (program.writesBlendSource) main << "    previous = blendSource;\n";
     }
     if (program.alphaTest && technique_.alphaTest.function != CompareFunction::Always)
-        main << "    {\n        float a = previous.a;\n        float r = pass.alphaTest.x;\n        if (!("
+        // Compared in 8-bit steps, as GL compares at the framebuffer's fixed-point alpha precision (and as
+        // the reference does): EQUAL then means the same stored alpha whatever the intermediate held.
+        main << "    {\n        float a = round(clamp(previous.a, 0.0, 1.0) * 255.0);\n"
+                "        float r = round(clamp(pass.alphaTest.x, 0.0, 1.0) * 255.0);\n        if (!("
              << compareGlsl(technique_.alphaTest.function) << ")) discard;\n    }\n";
     main << "    outColor = previous;\n}\n";
 
