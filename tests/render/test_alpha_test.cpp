@@ -33,3 +33,34 @@ INSTANTIATE_TEST_SUITE_P(AllFunctions, AlphaTests,
 
 } // namespace
 } // namespace texgraph::testing
+
+namespace texgraph::testing {
+namespace {
+
+class PrimaryColors : public GpuTest, public ::testing::WithParamInterface<PrimaryColor> {};
+
+// The primary colour that stage 0 modulates: vertex colour, material, or the material lit per vertex or per
+// pixel (Blinn-Phong under the frame's light), against the reference's own lighting.
+TEST_P(PrimaryColors, MatchTheReference) {
+    Technique technique;
+    technique.name = std::string("primary-") + std::string(primaryColorName(GetParam()));
+    technique.primary = GetParam();
+    technique.material = {
+        .diffuse = {0.8f, 0.6f, 0.4f, 0.9f}, .specular = {0.5f, 0.5f, 0.5f}, .shininess = 8.0f};
+    Stage stage;
+    stage.texture = checkerSource(8, 2, {0.9f, 0.9f, 0.9f, 1.0f}, {0.5f, 0.7f, 0.9f, 1.0f});
+    stage.sampler = SamplerDesc::nearest();
+    stage.mode = EnvMode::Modulate;
+    technique.stages = {stage};
+    FormBounds bounds;
+    bounds.fused = bounds.multipass32 = 0.5; // pow() and normalize() in float on the device
+    expectFormsMatchReference(context(), shaders(), technique.name, technique, {.size = 16}, bounds);
+}
+
+INSTANTIATE_TEST_SUITE_P(All, PrimaryColors,
+                         ::testing::Values(PrimaryColor::VertexColor, PrimaryColor::Material,
+                                           PrimaryColor::LightingPerVertex, PrimaryColor::LightingPerPixel),
+                         [](const auto& info) { return std::string(primaryColorName(info.param)); });
+
+} // namespace
+} // namespace texgraph::testing

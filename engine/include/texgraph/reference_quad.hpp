@@ -6,6 +6,7 @@
 // pixel keeps the clear colour). Tests and benchmarks measure GPU renders against it.
 #pragma once
 
+#include "texgraph/camera.hpp"
 #include "texgraph/image.hpp"
 #include "texgraph/technique.hpp"
 
@@ -28,6 +29,7 @@ struct ReferenceOptions {
     std::optional<int> quantizeBits; // 8: every stage stored in RGBA8, as the multi-pass RGBA8 form does
     glm::dvec4 clearColor{0.0, 0.0, 0.0, 1.0};
     std::filesystem::path baseDir; // for file textures
+    DirectionalLight light;        // for lit primary colours (the renderer's default frame light)
 };
 
 // Linear RGBA32F values, as an RGBA32F target would hold them.

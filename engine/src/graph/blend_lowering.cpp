@@ -37,6 +37,12 @@ struct ChannelLowering {
     std::string why;
 };
 
+ChannelLowering failure(std::string why) {
+    ChannelLowering lowering;
+    lowering.why = std::move(why);
+    return lowering;
+}
+
 ChannelLowering lowerChannel(const CombineChannel& channel, bool alphaChannel, bool clampingTarget) {
     const auto& info = combineFunctionInfo(channel.function);
     const std::string what =
@@ -45,14 +51,14 @@ ChannelLowering lowerChannel(const CombineChannel& channel, bool alphaChannel, b
     for (int a = 0; a < info.arguments; ++a)
         if (channel.sources[static_cast<std::size_t>(a)].kind == SourceKind::Previous) ++previousReads;
     if (channel.function == CombineFunction::Dot3Rgba)
-        return {.why = "DOT3_RGBA writes its colour result to alpha: blending cannot route colour to alpha"};
+        return failure("DOT3_RGBA writes its colour result to alpha: blending cannot route colour to alpha");
     if (previousReads == 0) {
         // The pass computes the whole result and replaces what is there.
-        return {.ok = true,
-                .output = {BlendOutput::Kind::WholeResult},
-                .why = what + " does not read PREVIOUS: written whole (ONE, ZERO)"};
+        ChannelLowering whole = failure(what + " does not read PREVIOUS: written whole (ONE, ZERO)");
+        whole.ok = true; // output defaults to the whole result with factors (ONE, ZERO)
+        return whole;
     }
-    if (previousReads > 1) return {.why = what + " reads PREVIOUS twice: blending sees it once"};
+    if (previousReads > 1) return failure(what + " reads PREVIOUS twice: blending sees it once");
     for (int p = 0; p < info.blendPatternCount; ++p) {
         const auto& pattern = info.blendPatterns[static_cast<std::size_t>(p)];
         if (!isPlainPrevious(channel, pattern.previousArgument, alphaChannel)) continue;
@@ -68,23 +74,26 @@ ChannelLowering lowerChannel(const CombineChannel& channel, bool alphaChannel, b
             channel.sources[static_cast<std::size_t>(pattern.constantArgument)].kind != SourceKind::Constant)
             continue;
         if (!pattern.staysInUnitRange && !clampingTarget)
-            return {.why = what +
-                           " can leave [0,1] and a float accumulation target does not clamp after blending"};
-        ChannelLowering lowering{.ok = true,
-                                 .src = alphaChannel ? forAlpha(pattern.src) : pattern.src,
-                                 .dst = alphaChannel ? forAlpha(pattern.dst) : pattern.dst,
-                                 .op = pattern.op,
-                                 .usesConstant = pattern.constantArgument >= 0};
+            return failure(what +
+                           " can leave [0,1] and a float accumulation target does not clamp after blending");
+        ChannelLowering lowering;
+        lowering.ok = true;
+        lowering.src = alphaChannel ? forAlpha(pattern.src) : pattern.src;
+        lowering.dst = alphaChannel ? forAlpha(pattern.dst) : pattern.dst;
+        lowering.op = pattern.op;
+        lowering.usesConstant = pattern.constantArgument >= 0;
         const bool keepsFramebuffer = pattern.src == BlendFactor::Zero && pattern.dst == BlendFactor::One;
-        lowering.output = keepsFramebuffer ? BlendOutput{BlendOutput::Kind::Nothing}
-                                           : BlendOutput{BlendOutput::Kind::Argument, pattern.outputArgument,
-                                                         pattern.weightArgument};
+        lowering.output.kind = keepsFramebuffer ? BlendOutput::Kind::Nothing : BlendOutput::Kind::Argument;
+        if (!keepsFramebuffer) {
+            lowering.output.argument = pattern.outputArgument;
+            lowering.output.weightArgument = pattern.weightArgument;
+        }
         lowering.why = what + " as " + std::string(blendFactorName(lowering.src)) + " * source + " +
                        std::string(blendFactorName(lowering.dst)) + " * framebuffer";
         return lowering;
     }
-    return {.why = what + " with PREVIOUS as an argument (scale " + std::to_string(channel.scale) +
-                   ") has no blend-state form"};
+    return failure(what + " with PREVIOUS as an argument (scale " + std::to_string(channel.scale) +
+                   ") has no blend-state form");
 }
 
 } // namespace

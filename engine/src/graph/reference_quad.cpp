@@ -7,6 +7,7 @@
 #include "texgraph/technique_renderer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 namespace texgraph {
@@ -23,12 +24,51 @@ public:
         std::vector<glm::dvec4> values;
         for (const auto& stage : stages)
             values.push_back(textureValue(stage, x, y));
-        const glm::dvec4 primaryColor =
-            primary == PrimaryColor::Material ? glm::dvec4(technique_.material.diffuse) : glm::dvec4(1.0);
+        const glm::dvec4 primaryColor = primaryAt(primary, x + 0.5, y + 0.5);
         return referenceCombineChain(stages, values, primaryColor, options_.quantizeBits);
     }
 
 private:
+    // The material under the light (shaders/include/technique_lighting.glsl), in double, at a point of the
+    // quad: world position (X, Y, 0), normal +z, eye at (0, 0, 5).
+    glm::dvec4 litAt(double px, double py) const {
+        const auto surface = surfaceAt(px, py);
+        const glm::dvec3 position(surface.objectPosition);
+        const glm::dvec3 normal(0.0, 0.0, 1.0);
+        const glm::dvec3 toEye = glm::normalize(glm::dvec3(0.0, 0.0, 5.0) - position);
+        const glm::dvec3 toLight = glm::normalize(glm::dvec3(options_.light.towardsLight));
+        const double lambert = std::max(glm::dot(normal, toLight), 0.0);
+        const glm::dvec3 halfway = glm::normalize(toLight + toEye);
+        const double highlight =
+            lambert > 0.0 ? std::pow(std::max(glm::dot(normal, halfway), 0.0), technique_.material.shininess)
+                          : 0.0;
+        const glm::dvec3 light(options_.light.color);
+        const glm::dvec3 diffuse = glm::dvec3(options_.light.ambient) + light * lambert;
+        const glm::dvec3 color = glm::dvec3(technique_.material.diffuse) * diffuse +
+                                 glm::dvec3(technique_.material.specular) * light * highlight;
+        return glm::clamp(glm::dvec4(color, technique_.material.diffuse.a), 0.0, 1.0);
+    }
+
+    glm::dvec4 primaryAt(PrimaryColor primary, double px, double py) const {
+        switch (primary) {
+        case PrimaryColor::VertexColor:
+            return glm::dvec4(1.0); // the generated quad's vertices are white
+        case PrimaryColor::Material:
+            return glm::dvec4(technique_.material.diffuse);
+        case PrimaryColor::LightingPerPixel:
+            return litAt(px, py);
+        case PrimaryColor::LightingPerVertex: {
+            // Gouraud: lit at the corners, interpolated over the two triangles like per-vertex texgen.
+            const double size = static_cast<double>(quad_.size);
+            auto corner = [&](double cx, double cy) { return litAt(cx * size, (1.0 - cy) * size); };
+            const glm::dvec4 v0 = corner(0, 0), v1 = corner(1, 0), v2 = corner(1, 1), v3 = corner(0, 1);
+            const double cx = px / size, cy = 1.0 - py / size;
+            return cx >= cy ? v0 + cx * (v1 - v0) + cy * (v2 - v1) : v0 + cx * (v2 - v3) + cy * (v3 - v0);
+        }
+        }
+        return glm::dvec4(1.0);
+    }
+
     const Levels& levelsFor(const TextureSource& source) {
         const std::string key =
             source.path + "|" + std::to_string(static_cast<int>(source.procedural.kind)) + "|" +

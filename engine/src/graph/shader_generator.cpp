@@ -121,13 +121,20 @@ void PassBuilder::collectSlots(const std::string& chain, const std::vector<int>&
 std::string coordinateExpression(TexCoordSource source, const std::string& planes) {
     const std::string allPlanes = planes + "[0], " + planes + "[1], " + planes + "[2], " + planes + "[3]";
     switch (source) {
-    case TexCoordSource::Uv0: return "vec4(vUv0, 0.0, 1.0)";
-    case TexCoordSource::Uv1: return "vec4(vUv1, 0.0, 1.0)";
-    case TexCoordSource::ObjectLinear: return "texgenLinear(" + allPlanes + ", vec4(vObjectPosition, 1.0))";
-    case TexCoordSource::EyeLinear: return "texgenLinear(" + allPlanes + ", vec4(vEyePosition, 1.0))";
-    case TexCoordSource::SphereMap: return "texgenSphereMap(vEyePosition, vEyeNormal)";
-    case TexCoordSource::ReflectionMap: return "texgenReflectionMap(vEyePosition, vEyeNormal)";
-    case TexCoordSource::NormalMap: return "texgenNormalMap(vEyeNormal)";
+    case TexCoordSource::Uv0:
+        return "vec4(vUv0, 0.0, 1.0)";
+    case TexCoordSource::Uv1:
+        return "vec4(vUv1, 0.0, 1.0)";
+    case TexCoordSource::ObjectLinear:
+        return "texgenLinear(" + allPlanes + ", vec4(vObjectPosition, 1.0))";
+    case TexCoordSource::EyeLinear:
+        return "texgenLinear(" + allPlanes + ", vec4(vEyePosition, 1.0))";
+    case TexCoordSource::SphereMap:
+        return "texgenSphereMap(vEyePosition, vEyeNormal)";
+    case TexCoordSource::ReflectionMap:
+        return "texgenReflectionMap(vEyePosition, vEyeNormal)";
+    case TexCoordSource::NormalMap:
+        return "texgenNormalMap(vEyeNormal)";
     }
     return "vec4(0.0)";
 }
@@ -135,7 +142,8 @@ std::string coordinateExpression(TexCoordSource source, const std::string& plane
 std::string PassBuilder::coordinate(int slot) {
     const auto& [chain, stage] = slots_[static_cast<std::size_t>(slot)];
     const auto& texCoord = chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texCoord;
-    if (isTexgen(texCoord.source) && texCoord.evaluation == Evaluation::PerVertex) return "vTexCoord" + number(slot);
+    if (isTexgen(texCoord.source) && texCoord.evaluation == Evaluation::PerVertex)
+        return "vTexCoord" + number(slot);
     return coordinateExpression(texCoord.source, "pass.stages[" + number(slot) + "].planes");
 }
 
@@ -323,7 +331,8 @@ std::string PassBuilder::vertexShader() const {
     for (int slot : perVertexSlots_) {
         const auto& [chain, stage] = slots_[static_cast<std::size_t>(slot)];
         const auto& texCoord = chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texCoord;
-        const std::string value = coordinateExpression(texCoord.source, "pass.stages[" + number(slot) + "].planes");
+        const std::string value =
+            coordinateExpression(texCoord.source, "pass.stages[" + number(slot) + "].planes");
         out << "    vTexCoord" << slot << " = " << value << ";\n";
     }
     out << "    gl_Position = frame.viewProjection * world;\n}\n";
@@ -402,7 +411,8 @@ GeneratedPass PassBuilder::build() {
                             .fragmentSource = std::move(fragment),
                             .slots = slots_,
                             .unitSlots = unitSlots_,
-                            .reads = reads_};
+                            .reads = reads_,
+                            .key = {}};
     generated.key = generated.vertexSource + "\n----\n" + generated.fragmentSource;
     return generated;
 }
