@@ -64,3 +64,25 @@ INSTANTIATE_TEST_SUITE_P(All, PrimaryColors,
 
 } // namespace
 } // namespace texgraph::testing
+
+namespace texgraph::testing {
+namespace {
+
+// The technique's own blending over what the target holds (the clear colour here), in both forms.
+TEST_F(GpuTest, TechniqueBlendingOverTheTarget) {
+    Technique technique;
+    technique.name = "blended";
+    technique.blending = {
+        .enable = true, .source = BlendFactor::SrcAlpha, .destination = BlendFactor::OneMinusSrcAlpha};
+    Stage stage;
+    stage.texture = checkerSource(8, 2, {0.9f, 0.5f, 0.1f, 0.25f}, {0.1f, 0.6f, 0.9f, 0.75f});
+    stage.sampler = SamplerDesc::nearest();
+    stage.mode = EnvMode::Replace;
+    technique.stages = {stage};
+    expectFormsMatchReference(context(), shaders(), "blending-src-alpha", technique, {.size = 16});
+    technique.blending = {.enable = true, .source = BlendFactor::One, .destination = BlendFactor::One};
+    expectFormsMatchReference(context(), shaders(), "blending-additive", technique, {.size = 16});
+}
+
+} // namespace
+} // namespace texgraph::testing

@@ -157,6 +157,46 @@ private:
     std::map<std::string, Levels> cache_;
 };
 
+// The technique's final blend over what the target holds (here the clear colour), with the same factor for
+// colour and alpha, as the fused and present passes set it; the result lands in a float target unclamped.
+double blendFactor(BlendFactor factor, const glm::dvec4& src, const glm::dvec4& dst, int channel) {
+    const double srcAlpha = src.a, dstAlpha = dst.a;
+    switch (factor) {
+    case BlendFactor::Zero:
+        return 0.0;
+    case BlendFactor::One:
+        return 1.0;
+    case BlendFactor::SrcColor:
+        return src[channel];
+    case BlendFactor::OneMinusSrcColor:
+        return 1.0 - src[channel];
+    case BlendFactor::DstColor:
+        return dst[channel];
+    case BlendFactor::OneMinusDstColor:
+        return 1.0 - dst[channel];
+    case BlendFactor::SrcAlpha:
+        return srcAlpha;
+    case BlendFactor::OneMinusSrcAlpha:
+        return 1.0 - srcAlpha;
+    case BlendFactor::DstAlpha:
+        return dstAlpha;
+    case BlendFactor::OneMinusDstAlpha:
+        return 1.0 - dstAlpha;
+    case BlendFactor::ConstantColor:
+    case BlendFactor::OneMinusConstantColor:
+        return 0.0; // techniques have no blend constant of their own
+    }
+    return 1.0;
+}
+
+glm::dvec4 blendOver(const Blending& blending, const glm::dvec4& src, const glm::dvec4& dst) {
+    glm::dvec4 result;
+    for (int c = 0; c < 4; ++c)
+        result[c] = src[c] * blendFactor(blending.source, src, dst, c) +
+                    dst[c] * blendFactor(blending.destination, src, dst, c);
+    return result;
+}
+
 } // namespace
 
 glm::dvec2 quadPixelUv(const QuadView& quad, int x, int y) {
@@ -172,7 +212,10 @@ Image referenceTechniqueQuad(const Technique& technique, const QuadView& quad,
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
             glm::dvec4 color = evaluator.chain(technique.stages, technique.primary, x, y);
-            if (!referenceAlphaTest(technique.alphaTest, color.a)) color = options.clearColor;
+            if (!referenceAlphaTest(technique.alphaTest, color.a))
+                color = options.clearColor;
+            else if (technique.blending.enable)
+                color = blendOver(technique.blending, color, options.clearColor);
             for (int c = 0; c < 4; ++c)
                 image.at(x, y, c) = static_cast<float>(color[c]);
         }
