@@ -3,6 +3,7 @@
 // light-map idea: a brick colour texture on UV0 (REPLACE) times a value-noise light map on UV1 (LUMINANCE,
 // linear, MODULATE) on two texture units. Several --graph files render as a grid of tiles in one run. A
 // missing or malformed file is an error naming it (exit 1).
+#include "sample_stages.hpp"
 #include "technique_sample.hpp"
 #include "texgraph/technique_json.hpp"
 
@@ -17,21 +18,8 @@ using namespace texgraph;
 Technique lightMapped() {
     Technique technique;
     technique.name = "colour x light map";
-    Stage colour;
-    colour.texture.procedural = {.kind = ProceduralKind::Bricks,
-                                 .size = 256,
-                                 .cells = 8,
-                                 .colorA = {0.75f, 0.32f, 0.2f, 1.0f},
-                                 .colorB = {0.8f, 0.78f, 0.72f, 1.0f}};
-    colour.texture.baseFormat = BaseFormat::Rgb;
-    colour.mode = EnvMode::Replace;
-    Stage lightMap;
-    lightMap.texture.procedural = {.kind = ProceduralKind::Noise, .size = 64, .cells = 2, .seed = 13};
-    lightMap.texture.baseFormat = BaseFormat::Luminance;
-    lightMap.texture.colorSpace = ColorSpace::Linear;
-    lightMap.sampler.wrapU = lightMap.sampler.wrapV = Wrap::ClampToEdge;
-    lightMap.texCoord.source = TexCoordSource::Uv1;
-    lightMap.mode = EnvMode::Modulate;
+    const Stage colour = program::bricksBaseStage({0.75f, 0.32f, 0.2f, 1.0f}, {0.8f, 0.78f, 0.72f, 1.0f});
+    const Stage lightMap = program::noiseLightMapStage();
     technique.stages = {colour, lightMap};
     return technique;
 }

@@ -2,6 +2,7 @@
 // and texgraph-bench-techniques): base texture, light map, specular, emissive glow, fog and a screen flash.
 #pragma once
 
+#include "sample_stages.hpp"
 #include "texgraph/technique.hpp"
 
 namespace texgraph::samples {
@@ -22,22 +23,9 @@ inline Technique quake3Material() {
     Technique technique;
     technique.name = "quake3";
     // 0. Base texture: bricks.
-    Stage base;
-    base.texture.procedural = {.kind = ProceduralKind::Bricks,
-                               .size = 256,
-                               .cells = 8,
-                               .colorA = {0.72f, 0.36f, 0.22f, 1.0f},
-                               .colorB = {0.62f, 0.6f, 0.55f, 1.0f}};
-    base.texture.baseFormat = BaseFormat::Rgb;
-    base.mode = EnvMode::Replace;
+    const Stage base = program::bricksBaseStage({0.72f, 0.36f, 0.22f, 1.0f}, {0.62f, 0.6f, 0.55f, 1.0f});
     // 1. Light map: value noise on UV1, linear luminance, MODULATE.
-    Stage lightMap;
-    lightMap.texture.procedural = {.kind = ProceduralKind::Noise, .size = 64, .cells = 2, .seed = 13};
-    lightMap.texture.baseFormat = BaseFormat::Luminance;
-    lightMap.texture.colorSpace = ColorSpace::Linear;
-    lightMap.sampler.wrapU = lightMap.sampler.wrapV = Wrap::ClampToEdge;
-    lightMap.texCoord.source = TexCoordSource::Uv1;
-    lightMap.mode = EnvMode::Modulate;
+    const Stage lightMap = program::noiseLightMapStage();
     // 2. Specular: a gloss map (bright bricks, dull mortar) times a constant highlight colour, made by
     // COMBINE
     //    MODULATE in an extra pass and ADDed here.
