@@ -11,6 +11,7 @@ add_library(texgraph_test_support STATIC
   support/quad_render.cpp
   support/run_program.cpp
   support/technique_check.cpp)
+target_precompile_headers(texgraph_test_support PRIVATE <vulkan/vulkan_raii.hpp> <gtest/gtest.h>)
 target_include_directories(texgraph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(texgraph_test_support PUBLIC texgraph::engine GTest::gtest PRIVATE PkgConfig::OIIO
                       nlohmann_json::nlohmann_json)
@@ -28,12 +29,15 @@ file(GLOB TEXGRAPH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit
 add_executable(texgraph_unit_tests ${TEXGRAPH_UNIT_TESTS})
 target_link_libraries(texgraph_unit_tests PRIVATE texgraph_test_support GTest::gtest_main PkgConfig::OIIO
                       nlohmann_json::nlohmann_json)
+# The public headers bring in vulkan_raii.hpp: one precompiled header per test program keeps the build short.
+target_precompile_headers(texgraph_unit_tests PRIVATE <vulkan/vulkan_raii.hpp> <gtest/gtest.h>)
 gtest_discover_tests(texgraph_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
 # Tests that render on the Vulkan device (lavapipe), with validation on.
 file(GLOB TEXGRAPH_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
 add_executable(texgraph_render_tests ${TEXGRAPH_RENDER_TESTS})
 target_link_libraries(texgraph_render_tests PRIVATE texgraph_test_support PkgConfig::OIIO)
+target_precompile_headers(texgraph_render_tests PRIVATE <vulkan/vulkan_raii.hpp> <gtest/gtest.h>)
 gtest_discover_tests(texgraph_render_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 300)
 
 add_subdirectory(install_consumer)
