@@ -296,7 +296,11 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
     const vk::Sampler readSampler = *samplers_->get(SamplerDesc::nearest(Wrap::ClampToEdge));
     std::vector<PreparedPass> prepared;
     for (const auto& pass : plan.passes) {
-        PreparedPass p{.pass = &pass, .generated = generatePass(technique, plan, pass)};
+        PreparedPass p{.pass = &pass,
+                       .generated = generatePass(technique, plan, pass),
+                       .pipeline = nullptr,
+                       .uniforms = {},
+                       .images = {}};
         const auto& variant =
             variantFor(p.generated.key, p.generated.vertexSource, p.generated.fragmentSource);
         p.pipeline = &pipelineFor(variant, p.generated, pass, targetOf(pass));
