@@ -59,11 +59,7 @@ private:
             return litAt(px, py);
         case PrimaryColor::LightingPerVertex: {
             // Gouraud: lit at the corners, interpolated over the two triangles like per-vertex texgen.
-            const double size = static_cast<double>(quad_.size);
-            auto corner = [&](double cx, double cy) { return litAt(cx * size, (1.0 - cy) * size); };
-            const glm::dvec4 v0 = corner(0, 0), v1 = corner(1, 0), v2 = corner(1, 1), v3 = corner(0, 1);
-            const double cx = px / size, cy = 1.0 - py / size;
-            return cx >= cy ? v0 + cx * (v1 - v0) + cy * (v2 - v1) : v0 + cx * (v2 - v3) + cy * (v3 - v0);
+            return interpolateFromCorners([&](double x, double y) { return litAt(x, y); }, px, py);
         }
         }
         return glm::dvec4(1.0);
@@ -128,13 +124,13 @@ private:
         return vertex;
     }
 
-    // Per-vertex texgen: the coordinate at the quad's corners, interpolated over its two triangles
-    // (makePlane: corners 0 (-1,-1), 1 (1,-1), 2 (1,1), 3 (-1,1); triangles 0 1 2 and 0 2 3).
-    glm::dvec4 perVertexCoordinate(const TexCoordDesc& texCoord, double px, double py) const {
+    // A per-vertex quantity: `atPixel` evaluated at the quad's corners (in pixel units) and interpolated over
+    // its two triangles (makePlane: corners 0 (-1,-1), 1 (1,-1), 2 (1,1), 3 (-1,1); triangles 0 1 2 and 0 2
+    // 3), as the rasterizer interpolates a vertex output.
+    template <typename AtPixel>
+    glm::dvec4 interpolateFromCorners(const AtPixel& atPixel, double px, double py) const {
         const double size = static_cast<double>(quad_.size);
-        auto corner = [&](double cx, double cy) {
-            return referenceTexCoord(texCoord, surfaceAt(cx * size, (1.0 - cy) * size));
-        };
+        auto corner = [&](double cx, double cy) { return atPixel(cx * size, (1.0 - cy) * size); };
         const glm::dvec4 v0 = corner(0, 0), v1 = corner(1, 0), v2 = corner(1, 1), v3 = corner(0, 1);
         const double cx = px / size, cy = 1.0 - py / size;
         if (cx >= cy) return v0 + cx * (v1 - v0) + cy * (v2 - v1);
@@ -145,9 +141,12 @@ private:
         const auto& texCoord = stage.texCoord;
         const bool generated =
             texCoord.source != TexCoordSource::Uv0 && texCoord.source != TexCoordSource::Uv1;
-        const glm::dvec4 c = generated && texCoord.evaluation == Evaluation::PerVertex
-                                 ? perVertexCoordinate(texCoord, px, py)
-                                 : referenceTexCoord(texCoord, surfaceAt(px, py));
+        const glm::dvec4 c =
+            generated && texCoord.evaluation == Evaluation::PerVertex
+                ? interpolateFromCorners(
+                      [&](double x, double y) { return referenceTexCoord(texCoord, surfaceAt(x, y)); }, px,
+                      py)
+                : referenceTexCoord(texCoord, surfaceAt(px, py));
         return applyTextureMatrix(stage.textureMatrix, c);
     }
 
