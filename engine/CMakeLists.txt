@@ -8,7 +8,9 @@ set_target_properties(texgraph_engine PROPERTIES OUTPUT_NAME texgraph EXPORT_NAM
 target_include_directories(texgraph_engine
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_options(texgraph_engine PRIVATE -Wall -Wextra -Wpedantic)
+# Vulkan and plan structs are built with designated initializers that name only what differs from the
+# members' defaults; GCC's -Wextra would flag every such initializer as missing fields.
+target_compile_options(texgraph_engine PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 target_compile_definitions(texgraph_engine
   PRIVATE TEXGRAPH_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
           TEXGRAPH_VERSION="${PROJECT_VERSION}"

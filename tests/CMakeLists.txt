@@ -8,7 +8,9 @@ add_library(texgraph_test_support STATIC
   support/test_environment.cpp
   support/image_compare.cpp
   support/golden.cpp
+  support/filter_bounds.cpp
   support/quad_render.cpp
+  support/mesh_render.cpp
   support/run_program.cpp
   support/technique_check.cpp)
 target_precompile_headers(texgraph_test_support PRIVATE <vulkan/vulkan_raii.hpp> <gtest/gtest.h>)

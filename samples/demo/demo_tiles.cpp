@@ -5,7 +5,8 @@
 namespace texgraph::demo {
 namespace {
 
-TextureSource procedural(ProceduralKind kind, int cells, glm::vec4 a, glm::vec4 b, BaseFormat format = BaseFormat::Rgba) {
+TextureSource procedural(ProceduralKind kind, int cells, glm::vec4 a, glm::vec4 b,
+                         BaseFormat format = BaseFormat::Rgba) {
     TextureSource source;
     source.procedural = {.kind = kind, .size = 128, .cells = cells, .colorA = a, .colorB = b, .seed = 5};
     source.baseFormat = format;
@@ -32,13 +33,17 @@ std::vector<program::Tile> techniqueTiles() {
     const glm::vec4 cream{0.95f, 0.9f, 0.8f, 1.0f}, blue{0.15f, 0.25f, 0.6f, 0.3f};
     std::vector<program::Tile> tiles;
     // sample_texenv: BLEND of a luminance-alpha texture towards the constant colour.
-    Stage blend = stage(procedural(ProceduralKind::Noise, 4, {}, {}, BaseFormat::LuminanceAlpha), EnvMode::Blend);
+    Stage blend =
+        stage(procedural(ProceduralKind::Noise, 4, {}, {}, BaseFormat::LuminanceAlpha), EnvMode::Blend);
     blend.constant = {0.1f, 0.7f, 0.4f, 1.0f};
-    tiles.push_back({"texenv: BLEND on LUMINANCE_ALPHA",
-                     named("texenv", {stage(procedural(ProceduralKind::Checker, 4, cream, blue), EnvMode::Replace), blend})});
+    tiles.push_back(
+        {"texenv: BLEND on LUMINANCE_ALPHA",
+         named("texenv",
+               {stage(procedural(ProceduralKind::Checker, 4, cream, blue), EnvMode::Replace), blend})});
     // sample_combine: DOT3_RGB of the bricks as normals against a constant light direction.
-    Stage dot3 = stage(procedural(ProceduralKind::Bricks, 6, {0.5f, 0.5f, 1.0f, 1.0f}, {0.8f, 0.5f, 0.7f, 1.0f}),
-                       EnvMode::Combine);
+    Stage dot3 =
+        stage(procedural(ProceduralKind::Bricks, 6, {0.5f, 0.5f, 1.0f, 1.0f}, {0.8f, 0.5f, 0.7f, 1.0f}),
+              EnvMode::Combine);
     dot3.texture.colorSpace = ColorSpace::Linear;
     dot3.constant = {0.7f, 0.6f, 0.9f, 1.0f};
     dot3.combine.rgb = {.function = CombineFunction::Dot3Rgb,
@@ -46,34 +51,58 @@ std::vector<program::Tile> techniqueTiles() {
                                     CombineSource{SourceKind::Constant}}};
     tiles.push_back({"combine: DOT3_RGB", named("combine", {dot3})});
     // sample_wrap: MIRRORED_REPEAT over [-1, 2].
-    Stage mirrored = stage(procedural(ProceduralKind::Checker, 3, cream, {0.7f, 0.2f, 0.1f, 1.0f}), EnvMode::Replace);
+    Stage mirrored =
+        stage(procedural(ProceduralKind::Checker, 3, cream, {0.7f, 0.2f, 0.1f, 1.0f}), EnvMode::Replace);
     mirrored.sampler = SamplerDesc::nearest(Wrap::MirroredRepeat);
     mirrored.textureMatrix = textureMatrixFrom({0.1f, 0.0f}, {1.0f, 1.0f}, 15.0f);
     tiles.push_back({"wrap: MIRRORED_REPEAT", named("wrap", {mirrored}), {-1.0f, -1.0f}, {2.0f, 2.0f}});
     // sample_texgen: a per-pixel sphere map on a torus.
-    Stage sphere = stage(procedural(ProceduralKind::Checker, 7, cream, {0.1f, 0.3f, 0.7f, 1.0f}), EnvMode::Modulate);
+    Stage sphere =
+        stage(procedural(ProceduralKind::Checker, 7, cream, {0.1f, 0.3f, 0.7f, 1.0f}), EnvMode::Modulate);
     sphere.texCoord.source = TexCoordSource::SphereMap;
     Technique texgen = named("texgen", {sphere});
     texgen.primary = PrimaryColor::LightingPerPixel;
     tiles.push_back({"texgen: SPHERE_MAP on a torus", texgen, {}, {}, makeTorus(1.0f, 0.4f, 48, 24)});
     // sample_multitexture: colour times a light map on UV1.
-    Stage lightMap = stage(procedural(ProceduralKind::Noise, 3, {}, {}, BaseFormat::Luminance), EnvMode::Modulate);
+    Stage lightMap =
+        stage(procedural(ProceduralKind::Noise, 3, {}, {}, BaseFormat::Luminance), EnvMode::Modulate);
     lightMap.texCoord.source = TexCoordSource::Uv1;
-    tiles.push_back({"multitexture: colour x light map",
-                     named("lightmap", {stage(procedural(ProceduralKind::Bricks, 8, {0.7f, 0.3f, 0.2f, 1}, cream),
-                                              EnvMode::Replace),
-                                        lightMap})});
+    tiles.push_back(
+        {"multitexture: colour x light map",
+         named("lightmap",
+               {stage(procedural(ProceduralKind::Bricks, 8, {0.7f, 0.3f, 0.2f, 1}, cream), EnvMode::Replace),
+                lightMap})});
     // sample_abcd: A*B + C*D with C*D in an extra pass.
-    Technique abcd = named("abcd", {stage(procedural(ProceduralKind::Checker, 4, {0.8f, 0.2f, 0.2f, 1}, {0.2f, 0.2f, 0.8f, 1}),
-                                          EnvMode::Replace),
-                                    stage(procedural(ProceduralKind::Noise, 4, {}, {}, BaseFormat::Luminance), EnvMode::Modulate),
-                                    stage(TextureSource{.kind = TextureSource::Kind::Pass, .pass = "cd"}, EnvMode::Add)});
-    abcd.passes.push_back({.name = "cd",
-                           .stages = {stage(procedural(ProceduralKind::Bricks, 8, {0.3f, 0.3f, 0.0f, 1}, {0, 0, 0, 1}),
-                                            EnvMode::Replace),
-                                      stage(procedural(ProceduralKind::Noise, 2, {}, {}, BaseFormat::Luminance),
-                                            EnvMode::Modulate)}});
+    Technique abcd =
+        named("abcd",
+              {stage(procedural(ProceduralKind::Checker, 4, {0.8f, 0.2f, 0.2f, 1}, {0.2f, 0.2f, 0.8f, 1}),
+                     EnvMode::Replace),
+               stage(procedural(ProceduralKind::Noise, 4, {}, {}, BaseFormat::Luminance), EnvMode::Modulate),
+               stage(TextureSource{.kind = TextureSource::Kind::Pass, .pass = "cd"}, EnvMode::Add)});
+    abcd.passes.push_back(
+        {.name = "cd",
+         .stages = {
+             stage(procedural(ProceduralKind::Bricks, 8, {0.3f, 0.3f, 0.0f, 1}, {0, 0, 0, 1}),
+                   EnvMode::Replace),
+             stage(procedural(ProceduralKind::Noise, 2, {}, {}, BaseFormat::Luminance), EnvMode::Modulate)}});
     tiles.push_back({"abcd: A*B + C*D", abcd});
+    // sample_multitexture with a cube-map pass: the sky box rendered into a cube map, reflected by a sphere.
+    Stage sky =
+        stage(procedural(ProceduralKind::Checker, 4, cream, {0.3f, 0.35f, 0.4f, 1}), EnvMode::Replace);
+    Stage tint =
+        stage(procedural(ProceduralKind::Checker, 2, {1.0f, 0.45f, 0.25f, 1}, {0.25f, 0.5f, 1.0f, 1}),
+              EnvMode::Modulate);
+    tint.texture.procedural.size = 2;
+    tint.sampler = SamplerDesc::nearest(Wrap::ClampToEdge);
+    tint.texCoord = {
+        .source = TexCoordSource::ObjectLinear,
+        .planes = {glm::vec4(0.5f, 0, 0, 0.5f), glm::vec4(0, 0, 0.5f, 0.5f), glm::vec4(0), glm::vec4(0)}};
+    Stage mirror = stage(TextureSource{.kind = TextureSource::Kind::Pass, .pass = "sky"}, EnvMode::Replace);
+    mirror.texCoord.source = TexCoordSource::ReflectionMap;
+    Technique reflection = named("cube_reflection", {mirror});
+    reflection.passes.push_back(
+        {.name = "sky", .stages = {sky, tint}, .target = PassTarget::CubeMap, .cube = {.size = 128}});
+    tiles.push_back({"cube-map pass: the sky reflected", reflection, {}, {}, makeUvSphere(1.2f, 64, 32)});
     // sample_quake3: the many-stage material.
     tiles.push_back({"quake3: base, light map, specular, glow, fog, flash", samples::quake3Material()});
     return tiles;

@@ -82,6 +82,12 @@ TEST_F(GpuTest, TechniqueBlendingOverTheTarget) {
     expectFormsMatchReference(context(), shaders(), "blending-src-alpha", technique, {.size = 16});
     technique.blending = {.enable = true, .source = BlendFactor::One, .destination = BlendFactor::One};
     expectFormsMatchReference(context(), shaders(), "blending-additive", technique, {.size = 16});
+    // glBlendColor: the technique's own constant, distinct per channel so a swapped channel shows.
+    technique.blending = {.enable = true,
+                          .source = BlendFactor::ConstantColor,
+                          .destination = BlendFactor::OneMinusConstantColor,
+                          .constant = {0.25f, 0.5f, 0.75f, 0.4f}};
+    expectFormsMatchReference(context(), shaders(), "blending-constant", technique, {.size = 16});
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 // Every wrap mode, sampled by the GPU at texture coordinates far outside [0,1], against the double-precision
 // CPU reference (texgraph/reference_sampling.hpp).
+#include "filter_bounds.hpp"
 #include "golden.hpp"
 #include "gpu_test.hpp"
 #include "quad_render.hpp"
@@ -62,9 +63,14 @@ TEST_P(WrapModes, MatchReferenceOutsideUnitSquare) {
     const Image expected = referenceQuad(image, sampler, quad);
     const std::string name =
         std::string("wrap-") + std::string(wrapName(wrap)) + "-" + std::string(filterName(filter));
-    // Nearest is exact. Bilinear: lavapipe's 8-bit weights stay within 2/255 of the exact result; 4/255 is
-    // the conformance suite's threshold for linear RGBA8 and keeps the test driver-independent.
-    expectWithinBounds(name, actual, expected, filter == Filter::Nearest ? 0.0 : 4.0);
+    // Nearest is exact. Bilinear: within the range the device's subTexelPrecisionBits allow, widened by the
+    // conformance suite's 2^-6 threshold for linear RGBA8 (which also covers the target's rounding).
+    if (filter == Filter::Nearest) {
+        expectWithinBounds(name, actual, expected, 0.0);
+    } else {
+        const auto range = referenceQuadRange(std::span(&image, 1), sampler, quad, filterPrecisionOf(context()), 0.0);
+        expectWithinRange(name, actual, range, expected, kLinearRgba8FilterThreshold);
+    }
 
     // Spot check worked out by hand, independent of the reference code: pixel 57 has u = -2 + 57.5/32 =
     // -0.203, texel index floor(-0.8125) = -1, which REPEAT maps to 3, MIRRORED_REPEAT and CLAMP_TO_EDGE to

@@ -36,6 +36,8 @@ std::filesystem::path goldenFile(const std::filesystem::path& dir, const std::st
     return dir / (name + (isFloat ? ".exr" : ".png"));
 }
 
+} // namespace
+
 std::string writeFailureImages(const std::filesystem::path& outputDir, const std::string& name,
                                const Image& actual, const Image* expected) {
     const auto base = outputDir / name;
@@ -50,8 +52,6 @@ std::string writeFailureImages(const std::filesystem::path& outputDir, const std
     }
     return paths;
 }
-
-} // namespace
 
 bool updatingGoldens() {
     const char* value = std::getenv("TEXGRAPH_UPDATE_GOLDEN");

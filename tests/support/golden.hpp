@@ -49,6 +49,11 @@ bool updatingGoldens();
 // GoogleTest front end: compares with the repository's goldens and reports through EXPECT.
 void expectMatchesGolden(const std::string& name, const Image& actual, const std::string& driver);
 
+// Writes `actual` (and, with `expected`, it and their difference) under `outputDir` as <name>-actual,
+// -expected and -diff; returns the lines that name the files, for a failure report.
+std::string writeFailureImages(const std::filesystem::path& outputDir, const std::string& name,
+                               const Image& actual, const Image* expected);
+
 // Bounds tier: every value of `actual` within `bound` (in 1/255 units) of `reference`; prints the statistics
 // and writes actual/expected/difference images on failure.
 void expectWithinBounds(const std::string& name, const Image& actual, const Image& reference, double bound);

@@ -4,6 +4,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace texgraph::testing {
@@ -25,6 +26,7 @@ std::string ImageStats::describe() const {
     text << "mean " << mean * 255 << "/255, rms " << rms * 255 << "/255, PSNR " << psnr << " dB, max "
          << max * 255 << "/255 at (" << maxX << "," << maxY << ") channel " << maxChannel << ", "
          << fractionAbove * 100 << "% of pixels above tolerance";
+    if (masked) text << ", " << compared << " pixels compared, " << skipped << " skipped";
     return text.str();
 }
 
@@ -50,6 +52,53 @@ ImageStats compareImages(const Image& actual, const Image& expected, const Toler
     stats.maxChannel = result.maxc;
     stats.fractionAbove =
         static_cast<double>(result.nwarn) / (static_cast<double>(actual.width) * actual.height);
+    return stats;
+}
+
+ImageStats compareImagesMasked(const Image& actual, const Image& expected, std::span<const std::uint8_t> mask,
+                               const Tolerance& tolerance) {
+    ImageStats stats;
+    stats.masked = true;
+    const auto pixels = static_cast<std::size_t>(actual.width) * static_cast<std::size_t>(actual.height);
+    if (actual.width != expected.width || actual.height != expected.height ||
+        actual.channels != expected.channels || mask.size() != pixels) {
+        stats.sizeMismatch = true;
+        return stats;
+    }
+    // As compareImages: the same epsilon, and mean and RMS over every channel value compared.
+    const double warn = tolerance.maxDiff / 255.0 + 1e-6;
+    double sum = 0.0, squares = 0.0;
+    std::size_t above = 0;
+    for (int y = 0; y < actual.height; ++y)
+        for (int x = 0; x < actual.width; ++x) {
+            if (!mask[static_cast<std::size_t>(y) * static_cast<std::size_t>(actual.width) +
+                      static_cast<std::size_t>(x)]) {
+                ++stats.skipped;
+                continue;
+            }
+            ++stats.compared;
+            bool exceeds = false;
+            for (int c = 0; c < actual.channels; ++c) {
+                double error = std::abs(static_cast<double>(actual.at(x, y, c)) - expected.at(x, y, c));
+                if (std::isnan(error)) error = std::numeric_limits<double>::infinity(); // never a pass
+                sum += error;
+                squares += error * error;
+                exceeds = exceeds || error > warn;
+                if (error > stats.max) {
+                    stats.max = error;
+                    stats.maxX = x;
+                    stats.maxY = y;
+                    stats.maxChannel = c;
+                }
+            }
+            above += exceeds;
+        }
+    const double values = static_cast<double>(stats.compared) * actual.channels;
+    stats.mean = values > 0 ? sum / values : 0.0;
+    stats.rms = values > 0 ? std::sqrt(squares / values) : 0.0;
+    stats.psnr = stats.rms > 0 ? 20.0 * std::log10(1.0 / stats.rms) : std::numeric_limits<double>::infinity();
+    stats.fractionAbove =
+        stats.compared > 0 ? static_cast<double>(above) / static_cast<double>(stats.compared) : 0.0;
     return stats;
 }
 

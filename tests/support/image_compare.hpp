@@ -3,6 +3,9 @@
 
 #include "texgraph/image.hpp"
 
+#include <cstddef>
+#include <cstdint>
+#include <span>
 #include <string>
 
 namespace texgraph::testing {
@@ -12,6 +15,9 @@ struct ImageStats {
     int maxX = 0, maxY = 0, maxChannel = 0;      // where the largest error is
     double fractionAbove = 0;                    // fraction of pixels with a channel above the tolerance
     bool sizeMismatch = false;
+    // Masked comparisons: the pixels compared and those skipped (the others' statistics are of the whole).
+    bool masked = false;
+    std::size_t compared = 0, skipped = 0;
     std::string describe() const; // "mean 0.12/255 rms ... psnr ... max 3/255 at (x,y) c"
 };
 
@@ -24,6 +30,11 @@ struct Tolerance {
 };
 
 ImageStats compareImages(const Image& actual, const Image& expected, const Tolerance& tolerance);
+
+// The same over the pixels where `mask` (one byte per pixel, row-major) is non-zero: every statistic,
+// the fraction above the tolerance included, is of those pixels only.
+ImageStats compareImagesMasked(const Image& actual, const Image& expected, std::span<const std::uint8_t> mask,
+                               const Tolerance& tolerance);
 
 struct Verdict {
     bool pass = false;

@@ -1,10 +1,13 @@
-// Renders a technique on the reference quad in every form and intermediate precision and compares each image
-// with the double-precision reference, and the forms with each other.
+// Renders a technique in every form and intermediate precision and compares each image with the
+// double-precision reference, and the forms with each other: on the reference quad, every pixel; on a mesh
+// seen by a camera, the pixels the mesh reference marks reliable.
 #pragma once
 
-#include <string>
-
+#include "mesh_render.hpp"
 #include "quad_render.hpp"
+
+#include <cstddef>
+#include <string>
 
 namespace texgraph::testing {
 
@@ -16,16 +19,28 @@ struct FormBounds {
     // steps may round either way on the device, and a later stage carries that step on, so one step per
     // stored stage after the first (at least 1).
     double multipass8 = -1;
-    double fraction = 0.0;     // pixels allowed above the bound (texel-edge pixels of nonlinear texgen)
-    double hardFail = -1;      // < 0: the bound itself
+    double fraction = 0.0; // pixels allowed above the bound (texel-edge pixels of nonlinear texgen)
+    double hardFail = -1;  // < 0: the bound itself
 };
 
 // Every form against the reference and MULTITEXTURE against MULTIPASS at each precision (RGBA16F/32F at most
 // 1/255 apart; RGBA8 at most the quantization the reference predicts).
 void expectFormsMatchReference(const Context& context, ShaderCompiler& shaders, const std::string& name,
-                               const Technique& technique, const QuadView& quad, const FormBounds& bounds = {});
+                               const Technique& technique, const QuadView& quad,
+                               const FormBounds& bounds = {});
+
+// The same on `mesh` seen through `view`, over the reference's reliable pixels (covered or not, so the
+// background is checked too); `bounds.fraction` is of the pixels compared. Prints the figures of every
+// comparison and writes <test-output>/mesh-reference/<name>.png (the MULTITEXTURE render, the reference and
+// the mask: white compared and covered, grey compared background, red skipped). So that a view that misses
+// the mesh, or a flat image, cannot pass, the reference must have at least `minimumCovered` reliable covered
+// pixels, and they must not all show one colour.
+void expectFormsMatchReference(const Context& context, ShaderCompiler& shaders, const std::string& name,
+                               const Technique& technique, const MeshData& mesh, const MeshView& view,
+                               const FormBounds& bounds, std::size_t minimumCovered);
 
 // A procedural checker texture source with two colours, linear, nearest-sampled, without mips.
-TextureSource checkerSource(int size, int cells, glm::vec4 a, glm::vec4 b, BaseFormat format = BaseFormat::Rgba);
+TextureSource checkerSource(int size, int cells, glm::vec4 a, glm::vec4 b,
+                            BaseFormat format = BaseFormat::Rgba);
 
 } // namespace texgraph::testing

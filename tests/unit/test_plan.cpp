@@ -64,7 +64,9 @@ INSTANTIATE_TEST_SUITE_P(
                       PlanCase{"extra_pass_ab_plus_cd.json", Form::MultiPass, IntermediatePrecision::Rgba8},
                       PlanCase{"extra_pass_ab_plus_cd.json", Form::MultiPass, IntermediatePrecision::Rgba16F},
                       PlanCase{"light_map_uv1.json", Form::MultiPass, IntermediatePrecision::Rgba8},
-                      PlanCase{"combine_dot3_rgb.json", Form::MultiPass, IntermediatePrecision::Rgba32F}),
+                      PlanCase{"combine_dot3_rgb.json", Form::MultiPass, IntermediatePrecision::Rgba32F},
+                      PlanCase{"extra_pass_cube_map.json", Form::MultiTexture, IntermediatePrecision::Rgba16F},
+                      PlanCase{"extra_pass_cube_map.json", Form::MultiPass, IntermediatePrecision::Rgba8}),
     [](const auto& info) {
         std::string name = std::filesystem::path(info.param.file).stem().string() + "_" +
                            std::string(formName(info.param.form)) + "_" +
@@ -79,6 +81,43 @@ TEST(Plan, DotExportNamesEveryPassAndTarget) {
     for (const auto& pass : plan.passes) EXPECT_NE(dot.find(pass.name), std::string::npos) << pass.name;
     EXPECT_NE(dot.find("\"pass:cd\""), std::string::npos);
     EXPECT_NE(dot.find("\"accumulation\""), std::string::npos);
+}
+
+TEST(Plan, CubeMapPassesRunFirstInBothFormsAndAreSampledNotInlined) {
+    for (Form form : {Form::MultiTexture, Form::MultiPass}) {
+        const Plan plan = compile(example("extra_pass_cube_map.json"), {.form = form}, lavapipeLimits());
+        ASSERT_GE(plan.passes.size(), 2u);
+        EXPECT_EQ(plan.passes[0].target, PlanPass::Target::CubeMap);
+        EXPECT_EQ(plan.passes[0].targetName, "sky");
+        EXPECT_FALSE(plan.passes[0].depth.test); // the box is convex and seen from inside
+        for (std::size_t i = 1; i < plan.passes.size(); ++i)
+            EXPECT_FALSE(plan.passes[i].program.fusesExtraPasses) << i; // a cube map is never inlined
+        EXPECT_EQ(plan.passes[1].reads, std::vector<std::string>{"sky"});
+        const std::string dot = plan.dot();
+        EXPECT_NE(dot.find("\"cube:sky (6 faces)\" -> p1"), std::string::npos) << dot;
+    }
+}
+
+TEST(Plan, PassesNoStageReadsAreNotRenderedAndSaySo) {
+    Technique technique = example("extra_pass_cube_map.json");
+    technique.stages[0].texture = TextureSource{}; // the main chain no longer reads the cube map
+    for (Form form : {Form::MultiTexture, Form::MultiPass}) {
+        const Plan plan = compile(technique, {.form = form}, lavapipeLimits());
+        for (const auto& pass : plan.passes) EXPECT_NE(pass.target, PlanPass::Target::CubeMap);
+        ASSERT_FALSE(plan.notes.empty());
+        EXPECT_NE(plan.notes[0].find("\"sky\" is read by no stage"), std::string::npos) << plan.notes[0];
+    }
+}
+
+TEST(Plan, ASameFragmentPassReadOnlyByACubePassIsInlinedThere) {
+    Technique technique = example("extra_pass_cube_map.json");
+    ExtraPass tint{.name = "tint", .stages = {Stage{.mode = EnvMode::Replace}}};
+    technique.passes.push_back(tint);
+    technique.passes[0].stages[1].texture = TextureSource{.kind = TextureSource::Kind::Pass, .pass = "tint"};
+    const Plan plan = compile(technique, {.form = Form::MultiPass}, lavapipeLimits());
+    ASSERT_EQ(plan.passes[0].target, PlanPass::Target::CubeMap);
+    EXPECT_TRUE(plan.passes[0].program.fusesExtraPasses);
+    for (const auto& pass : plan.passes) EXPECT_NE(pass.target, PlanPass::Target::ExtraPass) << pass.name;
 }
 
 TEST(Plan, MultiPassUsesEqualDepthAfterTheFirstPass) {

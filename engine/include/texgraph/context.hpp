@@ -35,6 +35,10 @@ struct DeviceCapabilities {
     std::uint32_t maxPushConstantsSize = 0;
     std::uint32_t maxPushDescriptors = 0;
     float maxSamplerAnisotropy = 1.0f;
+    // Filtering precision the device guarantees: bilinear weights in steps of 2^-subTexelPrecisionBits of a
+    // texel, the blend between mip levels in steps of 2^-mipmapPrecisionBits (Vulkan's minimum is 4 each).
+    std::uint32_t subTexelPrecisionBits = 4;
+    std::uint32_t mipmapPrecisionBits = 4;
     float timestampPeriodNs = 1.0f;
     bool timestamps = false;
     bool customBorderColor = false;

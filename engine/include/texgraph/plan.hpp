@@ -31,7 +31,9 @@ struct PassBlend {
     BlendOp colorOp = BlendOp::Add;
     BlendFactor srcAlpha = BlendFactor::One, dstAlpha = BlendFactor::Zero;
     BlendOp alphaOp = BlendOp::Add;
-    bool usesConstant = false; // the blend constant is `constantStage`'s TEXTURE_ENV_COLOR
+    // The blend constant: `constantStage`'s TEXTURE_ENV_COLOR, or the technique's blending.constant when
+    // constantStage is -1.
+    bool usesConstant = false;
     int constantStage = -1;
     bool operator==(const PassBlend&) const = default;
 };
@@ -51,13 +53,16 @@ struct PassProgram {
 
 struct PlanPass {
     std::string name;
-    enum class Target { Output, Accumulation, Scratch, ExtraPass } target = Target::Output;
-    std::string targetName; // for ExtraPass targets: the pass name
+    // CubeMap: the pass draws its box six times, once into each face of the cube map named targetName.
+    enum class Target { Output, Accumulation, Scratch, ExtraPass, CubeMap } target = Target::Output;
+    std::string targetName; // for ExtraPass and CubeMap targets: the pass name
     bool clear = false;
     PassProgram program;
     PassBlend blend;
     DepthTest depth;
-    std::vector<std::string> reads; // intermediate targets sampled by this pass
+    // Intermediate targets this pass samples: same-fragment results and the accumulation are read at the
+    // fragment; cube maps are sampled by direction through a texture unit.
+    std::vector<std::string> reads;
     std::string copyScratchTo;      // after the pass, the scratch target is copied here: it becomes PREVIOUS
     std::string why;
 };

@@ -1,18 +1,17 @@
 // The CPU reference image of a technique on a square quad that exactly fills a square target through
 // Camera::orthographicOverSquare(), with uv0 running linearly from uvMin (top-left) to uvMax (bottom-right):
-// pixel (x, y) shows uv = uvMin + (x + 0.5, y + 0.5) / size * (uvMax - uvMin). Everything in double
-// precision: sampling with the LOD the quad's footprint gives, sRGB decoding, the base format, the texture
-// matrix, the combine chain (extra passes evaluated at the same fragment) and the alpha test (a discarded
-// pixel keeps the clear colour). Tests and benchmarks measure GPU renders against it.
+// pixel (x, y) shows uv = uvMin + (x + 0.5, y + 0.5) / size * (uvMax - uvMin). It is the mesh reference
+// (reference_mesh.hpp) of makePlane(1, uvMin, uvMax) under that camera, so everything it evaluates is
+// evaluated as on any mesh; no pixel centre lies near the quad's silhouette, so every pixel is reliable.
+// Tests and benchmarks measure GPU renders against it.
 #pragma once
 
 #include "texgraph/camera.hpp"
 #include "texgraph/image.hpp"
+#include "texgraph/reference_mesh.hpp"
 #include "texgraph/technique.hpp"
 
-#include <filesystem>
 #include <glm/glm.hpp>
-#include <optional>
 
 namespace texgraph {
 
@@ -25,12 +24,8 @@ struct QuadView {
 // The texture coordinate at the centre of pixel (x, y).
 glm::dvec2 quadPixelUv(const QuadView& quad, int x, int y);
 
-struct ReferenceOptions {
-    std::optional<int> quantizeBits; // 8: every stage stored in RGBA8, as the multi-pass RGBA8 form does
-    glm::dvec4 clearColor{0.0, 0.0, 0.0, 1.0};
-    std::filesystem::path baseDir; // for file textures
-    DirectionalLight light;        // for lit primary colours (the renderer's default frame light)
-};
+// The mesh view of the quad: identity model, Camera::orthographicOverSquare(), size x size pixels.
+MeshView quadMeshView(const QuadView& quad);
 
 // Linear RGBA32F values, as an RGBA32F target would hold them.
 Image referenceTechniqueQuad(const Technique& technique, const QuadView& quad,

@@ -35,6 +35,25 @@ std::array<double, 4> sampleReference(const Image& image, const SamplerDesc& sam
 std::array<double, 4> sampleReferenceMip(std::span<const Image> levels, const SamplerDesc& sampler, double u,
                                          double v, double lod);
 
+// How precisely a device filters (VkPhysicalDeviceLimits): bilinear weights come in steps of
+// 2^-subTexelBits of a texel, the blend between two mip levels in steps of 2^-mipmapBits.
+struct FilterPrecision {
+    int subTexelBits = 4;
+    int mipmapBits = 4;
+};
+
+// Every value a conformant device may return for sampleReferenceMip(levels, sampler, u, v, lod), per
+// channel: the texel position anywhere within one weight step of (u, v) in each axis of each level read, the
+// level of detail anywhere within `lodTolerance` of `lod` (implementations approximate the footprint), and
+// the mip blend weight within one step. This is how the Vulkan conformance suite judges filtering; a test
+// adds its colour threshold (about 2^-6 for linear RGBA8) on both sides.
+struct ReferenceRange {
+    std::array<double, 4> low{}, high{};
+};
+ReferenceRange sampleReferenceMipRange(std::span<const Image> levels, const SamplerDesc& sampler, double u,
+                                       double v, double lod, const FilterPrecision& precision,
+                                       double lodTolerance = 0.0);
+
 // The isotropic level of detail of a footprint with screen-space derivatives (du/dx, dv/dx) and
 // (du/dy, dv/dy) over a width x height level 0: log2 of the longer of the two texel-space derivative
 // vectors (Vulkan's rho_max; no anisotropy). -infinity when both derivatives are zero.

@@ -1,10 +1,13 @@
 // The double-precision CPU reference of a technique's per-fragment work: texture-coordinate generation and
-// the texture matrix (glTexGen), the chain of combine stages (glTexEnv, ARB_texture_env_combine/dot3) and
-// the alpha test (glAlphaFunc). Combine functions, operands and env-mode equivalents are evaluated through
-// combine_table.hpp, the same table the GLSL generator and the framebuffer lowering use, so the reference
-// checks the rendering and its own tests check the table. Texture values come from reference_sampling.hpp.
+// the texture matrix (glTexGen), the chain of combine stages (glTexEnv, ARB_texture_env_combine/dot3), the
+// alpha test (glAlphaFunc), the lit primary colour and the final blend. Combine functions, operands and
+// env-mode equivalents are evaluated through combine_table.hpp, the same table the GLSL generator and the
+// framebuffer lowering use, so the reference checks the rendering and its own tests check the table.
+// Texture values come from reference_sampling.hpp; where on a mesh a fragment lies, from
+// reference_raster.hpp.
 #pragma once
 
+#include "texgraph/camera.hpp"
 #include "texgraph/technique.hpp"
 
 #include <glm/glm.hpp>
@@ -43,8 +46,23 @@ glm::dvec2 applyTextureMatrix(const glm::mat4& textureMatrix, glm::dvec4 coord);
 glm::dvec4 referenceCombineChain(const std::vector<Stage>& stages, std::span<const glm::dvec4> textureValues,
                                  const glm::dvec4& primaryColor, std::optional<int> quantizeBits);
 
+// Whether `value` passes `function` against `reference` (glAlphaFunc's and glDepthFunc's comparisons).
+bool referenceCompare(CompareFunction function, double value, double reference);
+
 // Whether a fragment of `alpha` passes glAlphaFunc. Both values are clamped to [0, 1] and compared in 8-bit
 // steps, as GL compares at the framebuffer's fixed-point alpha precision.
 bool referenceAlphaTest(const AlphaTest& alphaTest, double alpha);
+
+// The lit primary colour (shaders/include/technique_lighting.glsl): the material under one directional light
+// plus ambient (Blinn-Phong, no highlight on the unlit side), clamped to [0, 1] as fixed-function lighting
+// was. `worldNormal` need not be unit length: it is normalized here, as the shader normalizes the normal it
+// interpolates. `eye` is the camera's world position.
+glm::dvec4 referenceLitColor(const Material& material, const DirectionalLight& light, const glm::dvec3& eye,
+                             const glm::dvec3& worldPosition, const glm::dvec3& worldNormal);
+
+// The technique's final blend of `source` over `destination` (what the target holds), with the same factors
+// for colour and alpha as the fused and present passes set them; unclamped, as a float target stores it.
+// The constant-colour factors give 0: a technique has no blend constant of its own.
+glm::dvec4 referenceBlend(const Blending& blending, const glm::dvec4& source, const glm::dvec4& destination);
 
 } // namespace texgraph

@@ -141,6 +141,7 @@ struct Blending {
     bool enable = false;
     BlendFactor source = BlendFactor::SrcAlpha;
     BlendFactor destination = BlendFactor::OneMinusSrcAlpha;
+    glm::vec4 constant{0.0f}; // glBlendColor: what CONSTANT_COLOR factors read
     bool operator==(const Blending&) const = default;
 };
 
@@ -152,12 +153,35 @@ struct DepthTest {
 };
 
 // ---- Extra passes ----------------------------------------------------------------------------------------
-// A pass that renders its own stage chain over the same geometry into an intermediate target; a stage whose
-// texture is {kind: Pass} reads it at the same fragment. (This is how A*B + C*D gets its C*D.)
+// Where an extra pass renders, and so how a stage that reads it samples it.
+enum class PassTarget {
+    // Its own stage chain over the same geometry, into an intermediate target; a stage whose texture is
+    // {kind: Pass} reads it at the same fragment. (This is how A*B + C*D gets its C*D.)
+    SameFragment,
+    // Its stage chain on the inside of a box around `cube.center`, rendered from the centre into the six
+    // faces of a cube map with 90-degree frusta (the lecture's "render the world six times"); a stage reading
+    // it samples the cube map by the direction (s, t, r) of its coordinate after the texture matrix (q is
+    // ignored: it only scales the direction), as GL does with REFLECTION_MAP or NORMAL_MAP texgen.
+    CubeMap,
+};
+
+// The box a cube-map pass draws: its faces are at unit distance from the centre, so face f's texture
+// coordinate uv0 (and uv1) is that face's (s, t) in Vulkan's cube-face layout (cube_faces.hpp), the object
+// position is the direction from the centre (each coordinate in [-1, 1]) and the normal points inward.
+inline constexpr std::uint32_t kMaxCubeCaptureSize = 4096; // the JSON reader's bound; the device may allow less
+
+struct CubeCapture {
+    std::uint32_t size = 64; // pixels per face side
+    glm::vec3 center{0.0f};  // world space: where the eye sits for the six faces (lighting, eye-space texgen)
+    bool operator==(const CubeCapture&) const = default;
+};
+
 struct ExtraPass {
     std::string name;
     std::vector<Stage> stages;
     PrimaryColor primary = PrimaryColor::Material;
+    PassTarget target = PassTarget::SameFragment;
+    CubeCapture cube; // CubeMap passes
     bool operator==(const ExtraPass&) const = default;
 };
 

@@ -60,6 +60,11 @@ std::string_view primaryColorName(PrimaryColor primary);
 std::optional<PrimaryColor> primaryColorFromName(std::string_view name);
 std::span<const PrimaryColor> allPrimaryColors();
 
+// "SAME_FRAGMENT", "CUBE_MAP"
+std::string_view passTargetName(PassTarget target);
+std::optional<PassTarget> passTargetFromName(std::string_view name);
+std::span<const PassTarget> allPassTargets();
+
 // "NEVER", "LESS", "EQUAL", "LEQUAL", "GREATER", "NOTEQUAL", "GEQUAL", "ALWAYS"
 std::string_view compareFunctionName(CompareFunction function);
 std::optional<CompareFunction> compareFunctionFromName(std::string_view name);

@@ -68,6 +68,7 @@ private:
     std::map<std::string, std::unique_ptr<Texture>> textures_;
     std::map<std::string, std::unique_ptr<Variant>> variants_;
     std::map<std::string, std::unique_ptr<GraphicsPipeline>> pipelines_;
+    std::unique_ptr<GpuMesh> cubeBox_; // what cube-map passes draw, made on first use
 };
 
 } // namespace texgraph

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
+#include <vector>
 
 namespace texgraph {
 namespace {
@@ -118,6 +120,99 @@ double referenceLod(double dudx, double dvdx, double dudy, double dvdy, int widt
     const double rhoX = std::hypot(dudx * width, dvdx * height);
     const double rhoY = std::hypot(dudy * width, dvdy * height);
     return std::log2(std::max(rhoX, rhoY));
+}
+
+namespace {
+
+void widen(ReferenceRange& range, const std::array<double, 4>& value) {
+    for (std::size_t c = 0; c < 4; ++c) {
+        range.low[c] = std::min(range.low[c], value[c]);
+        range.high[c] = std::max(range.high[c], value[c]);
+    }
+}
+
+ReferenceRange emptyRange() {
+    ReferenceRange range;
+    range.low.fill(std::numeric_limits<double>::infinity());
+    range.high.fill(-std::numeric_limits<double>::infinity());
+    return range;
+}
+
+// Positions along one axis where the filtered value of a level can be extreme within +-delta of `x`: the
+// ends, the centre, and (bilinear is piecewise bilinear between texel centres) every texel-centre crossing.
+std::vector<double> axisCandidates(double x, double delta, int size) {
+    std::vector<double> candidates{x - delta, x, x + delta};
+    for (double k = std::floor((x - delta) * size - 0.5); k <= std::ceil((x + delta) * size - 0.5);
+         k += 1.0) {
+        const double centre = (k + 0.5) / size;
+        if (centre > x - delta && centre < x + delta) candidates.push_back(centre);
+    }
+    return candidates;
+}
+
+// One level filtered with weights one step off in either axis. A bilinear function on a rectangle takes its
+// extremes at corners, so the candidates' grid bounds it.
+ReferenceRange levelRange(const Image& image, const SamplerDesc& sampler, Filter filter, double u, double v,
+                          const FilterPrecision& precision) {
+    const double step = std::ldexp(1.0, -precision.subTexelBits);
+    ReferenceRange range = emptyRange();
+    for (double cu : axisCandidates(u, step / image.width, image.width))
+        for (double cv : axisCandidates(v, step / image.height, image.height))
+            widen(range, sampleLevel(image, sampler, filter, cu, cv));
+    return range;
+}
+
+// The range at one level of detail, the mip blend weight one step off either way.
+ReferenceRange rangeAtLod(std::span<const Image> levels, const SamplerDesc& sampler, double u, double v,
+                          double lambda, const FilterPrecision& precision) {
+    if (lambda <= 0.0) return levelRange(levels[0], sampler, sampler.magFilter, u, v, precision);
+    const auto lastLevel = static_cast<double>(levels.size() - 1);
+    const double d = std::min(lambda, lastLevel);
+    const auto level = [&](double index) -> const Image& { return levels[static_cast<std::size_t>(index)]; };
+    switch (sampler.mipMode) {
+    case MipMode::None:
+        return levelRange(levels[0], sampler, sampler.minFilter, u, v, precision);
+    case MipMode::Nearest:
+        return levelRange(level(std::ceil(d + 0.5) - 1.0), sampler, sampler.minFilter, u, v, precision);
+    case MipMode::Linear:
+        break;
+    }
+    const double lower = std::floor(d);
+    const double upper = std::min(lower + 1.0, lastLevel);
+    const ReferenceRange a = levelRange(level(lower), sampler, sampler.minFilter, u, v, precision);
+    const ReferenceRange b = levelRange(level(upper), sampler, sampler.minFilter, u, v, precision);
+    const double weightStep = std::ldexp(1.0, -precision.mipmapBits);
+    ReferenceRange range = emptyRange();
+    // (1 - w) A + w B is linear in each of A, B and w: its extremes are at the corners of their ranges.
+    for (double w : {std::max(0.0, d - lower - weightStep), std::min(1.0, d - lower + weightStep)})
+        for (const auto* from : {&a.low, &a.high})
+            for (const auto* to : {&b.low, &b.high})
+                widen(range, mix(*from, *to, w));
+    return range;
+}
+
+} // namespace
+
+ReferenceRange sampleReferenceMipRange(std::span<const Image> levels, const SamplerDesc& sampler, double u,
+                                       double v, double lod, const FilterPrecision& precision,
+                                       double lodTolerance) {
+    if (levels.empty()) throw Error("sampleReferenceMipRange: the mip chain has no levels");
+    // The level of detail at both ends of its tolerance, and at every level boundary in between (where
+    // magnification turns into minification, or NEAREST mip selection changes level).
+    std::vector<double> lambdas{clampedLod(sampler, lod - lodTolerance), clampedLod(sampler, lod),
+                                clampedLod(sampler, lod + lodTolerance)};
+    const double low = lambdas.front(), high = lambdas.back();
+    for (double boundary = std::floor(low * 2.0) / 2.0; boundary <= high; boundary += 0.5)
+        if (boundary > low && boundary < high)
+            for (double side : {-1e-9, 1e-9})
+                lambdas.push_back(boundary + side);
+    ReferenceRange range = emptyRange();
+    for (double lambda : lambdas) {
+        const ReferenceRange at = rangeAtLod(levels, sampler, u, v, lambda, precision);
+        widen(range, at.low);
+        widen(range, at.high);
+    }
+    return range;
 }
 
 } // namespace texgraph

@@ -7,6 +7,7 @@
 //     accumulation; extra passes first, into targets of their own; a final pass presents the result with the
 //     technique's alpha test, blending and depth state.
 #include "graph/blend_lowering.hpp"
+#include "graph/json_path.hpp"
 #include "texgraph/combine_table.hpp"
 #include "texgraph/context.hpp"
 #include "texgraph/error.hpp"
@@ -79,12 +80,19 @@ std::vector<const ExtraPass*> orderExtraPasses(const Technique& technique) {
     return order;
 }
 
-// Samplers a fused evaluation of `stages` binds: one per texture, extra passes' stages counted inline.
+bool readsCube(const Technique& technique, const Stage& stage) {
+    if (stage.texture.kind != TextureSource::Kind::Pass) return false;
+    const auto* pass = findPass(technique, stage.texture.pass);
+    return pass && pass->target == PassTarget::CubeMap;
+}
+
+// Samplers a fused evaluation of `stages` binds: one per texture (a cube map is one), same-fragment extra
+// passes' stages counted inline.
 int fusedSamplerCount(const Technique& technique, const std::vector<Stage>& stages,
                       std::set<std::string>& seen) {
     int count = 0;
     for (const auto& stage : stages) {
-        if (stage.texture.kind != TextureSource::Kind::Pass) {
+        if (stage.texture.kind != TextureSource::Kind::Pass || readsCube(technique, stage)) {
             ++count;
             continue;
         }
@@ -94,6 +102,84 @@ int fusedSamplerCount(const Technique& technique, const std::vector<Stage>& stag
     return count;
 }
 
+// The cube maps a fused evaluation of `stages` samples, through the same-fragment passes it inlines.
+void fusedCubeReads(const Technique& technique, const std::vector<Stage>& stages,
+                    std::vector<std::string>& reads) {
+    for (const auto& stage : stages) {
+        if (stage.texture.kind != TextureSource::Kind::Pass) continue;
+        if (std::find(reads.begin(), reads.end(), stage.texture.pass) != reads.end()) continue;
+        if (readsCube(technique, stage))
+            reads.push_back(stage.texture.pass);
+        else
+            fusedCubeReads(technique, findPass(technique, stage.texture.pass)->stages, reads);
+    }
+}
+
+bool inlinesSameFragmentPasses(const Technique& technique, const std::vector<Stage>& stages) {
+    return std::any_of(stages.begin(), stages.end(), [&](const Stage& stage) {
+        return stage.texture.kind == TextureSource::Kind::Pass && !readsCube(technique, stage);
+    });
+}
+
+bool hasSameFragmentPasses(const Technique& technique) {
+    return std::any_of(technique.passes.begin(), technique.passes.end(),
+                       [](const ExtraPass& pass) { return pass.target == PassTarget::SameFragment; });
+}
+
+// A cube-map pass: its chain fused into one shader, drawn once per face. It is never split per stage or
+// inlined into its readers, in either form: its result is sampled by direction, not at the reader's fragment.
+void lowerCubePass(const Technique& technique, const ExtraPass& extra, int limit, Plan& plan) {
+    std::set<std::string> seen;
+    const int samplers = fusedSamplerCount(technique, extra.stages, seen);
+    if (samplers > limit)
+        throw Error("pass \"" + extra.name + "\": " + std::to_string(samplers) +
+                    " samplers in a cube-map pass exceed the device limit of " + std::to_string(limit));
+    PlanPass pass{.name = "cube " + extra.name,
+                  .target = PlanPass::Target::CubeMap,
+                  .targetName = extra.name,
+                  .clear = true,
+                  .program = {.chain = extra.name,
+                              .fusesExtraPasses = inlinesSameFragmentPasses(technique, extra.stages)},
+                  .depth = DepthTest{.test = false, .write = false, .function = CompareFunction::Always}};
+    for (int i = 0; i < static_cast<int>(extra.stages.size()); ++i)
+        pass.program.stages.push_back(i);
+    fusedCubeReads(technique, extra.stages, pass.reads);
+    const auto& c = extra.cube.center;
+    pass.why = "rendered from (" + formatNumber(c.x) + ", " + formatNumber(c.y) + ", " + formatNumber(c.z) +
+               ") into the six faces of a " + std::to_string(extra.cube.size) + "x" +
+               std::to_string(extra.cube.size) + " " + std::string(intermediateName(plan.intermediate)) +
+               " cube map (the intermediate precision) with 90-degree frusta; sampled by direction, so not "
+               "fused into its readers";
+    plan.passes.push_back(std::move(pass));
+}
+
+// Every extra pass the main chain depends on, through any reads.
+std::set<std::string> passesRead(const Technique& technique) {
+    std::set<std::string> read;
+    std::function<void(const std::vector<Stage>&)> visit = [&](const std::vector<Stage>& stages) {
+        for (const auto& stage : stages)
+            if (stage.texture.kind == TextureSource::Kind::Pass && read.insert(stage.texture.pass).second)
+                visit(findPass(technique, stage.texture.pass)->stages);
+    };
+    visit(technique.stages);
+    return read;
+}
+
+void noteUnreadPasses(const Technique& technique, Plan& plan) {
+    const auto read = passesRead(technique);
+    for (const auto& pass : technique.passes)
+        if (!read.count(pass.name))
+            plan.notes.push_back("pass \"" + pass.name +
+                                 "\" is read by no stage the output depends on: not rendered");
+}
+
+void lowerCubePasses(const Technique& technique, int limit, Plan& plan) {
+    const auto read = passesRead(technique);
+    for (const auto* extra : orderExtraPasses(technique))
+        if (extra->target == PassTarget::CubeMap && read.count(extra->name))
+            lowerCubePass(technique, *extra, limit, plan);
+}
+
 DepthTest laterPassDepth() {
     // Positions are computed identically in every pass, so EQUAL passes exactly the fragments of the first.
     return DepthTest{.test = true, .write = false, .function = CompareFunction::Equal};
@@ -101,33 +187,42 @@ DepthTest laterPassDepth() {
 
 PassBlend techniqueBlend(const Technique& technique) {
     if (!technique.blending.enable) return {};
+    const auto constant = [](BlendFactor factor) {
+        return factor == BlendFactor::ConstantColor || factor == BlendFactor::OneMinusConstantColor;
+    };
     return PassBlend{.enable = true,
                      .srcColor = technique.blending.source,
                      .dstColor = technique.blending.destination,
                      .srcAlpha = technique.blending.source,
-                     .dstAlpha = technique.blending.destination};
+                     .dstAlpha = technique.blending.destination,
+                     .usesConstant =
+                         constant(technique.blending.source) || constant(technique.blending.destination),
+                     .constantStage = -1};
 }
 
 void lowerMultiTexture(const Technique& technique, int limit, Plan& plan) {
+    lowerCubePasses(technique, limit, plan);
     std::set<std::string> seen;
     const int samplers = fusedSamplerCount(technique, technique.stages, seen);
     const int stageCount = static_cast<int>(technique.stages.size());
     if (samplers <= limit) {
-        PlanPass pass{
-            .name = "fused",
-            .target = PlanPass::Target::Output,
-            .clear = false,
-            .program = {.chain = "main", .fusesExtraPasses = !technique.passes.empty(), .alphaTest = true},
-            .blend = techniqueBlend(technique),
-            .depth = technique.depth};
+        PlanPass pass{.name = "fused",
+                      .target = PlanPass::Target::Output,
+                      .clear = false,
+                      .program = {.chain = "main",
+                                  .fusesExtraPasses = inlinesSameFragmentPasses(technique, technique.stages),
+                                  .alphaTest = true},
+                      .blend = techniqueBlend(technique),
+                      .depth = technique.depth};
         for (int i = 0; i < stageCount; ++i)
             pass.program.stages.push_back(i);
+        fusedCubeReads(technique, technique.stages, pass.reads);
         pass.why = "all " + std::to_string(stageCount) + " stages in one fragment shader (" +
                    std::to_string(samplers) + " samplers, device limit " + std::to_string(limit) + ")";
         plan.passes.push_back(std::move(pass));
         return;
     }
-    if (!technique.passes.empty())
+    if (hasSameFragmentPasses(technique))
         throw Error("technique \"" + technique.name + "\": more samplers than the device's " +
                     std::to_string(limit) + " with extra passes inlined; use the MULTIPASS form");
     // Runs of stages, each run one pass; a later run reads the accumulation as PREVIOUS (one more sampler).
@@ -147,10 +242,13 @@ void lowerMultiTexture(const Technique& technique, int limit, Plan& plan) {
                                   .start = run == 0 ? PassProgram::Start::Primary
                                                     : PassProgram::Start::ReadAccumulation},
                       .depth = run == 0 ? DepthTest{} : laterPassDepth()};
-        for (int i = next; i < std::min(stageCount, next + size); ++i)
+        for (int i = next; i < std::min(stageCount, next + size); ++i) {
             pass.program.stages.push_back(i);
+            const auto& stage = technique.stages[static_cast<std::size_t>(i)];
+            if (readsCube(technique, stage)) pass.reads.push_back(stage.texture.pass);
+        }
         if (run > 0) {
-            pass.reads = {"accumulation"};
+            pass.reads.push_back("accumulation"); // last: the shader's PREVIOUS comes from the last read
             pass.copyScratchTo = "accumulation";
         }
         pass.why = "stages " + std::to_string(next) + ".." + std::to_string(pass.program.stages.back()) +
@@ -165,8 +263,7 @@ bool clamps(IntermediatePrecision precision) {
     return precision == IntermediatePrecision::Rgba8;
 }
 
-void lowerChainMultiPass(const Technique& technique, const std::string& chain,
-                         const std::vector<Stage>& stages, PlanPass::Target target,
+void lowerChainMultiPass(const std::string& chain, const std::vector<Stage>& stages, PlanPass::Target target,
                          const std::string& targetName, IntermediatePrecision precision, Plan& plan) {
     const std::string readsName = target == PlanPass::Target::ExtraPass ? targetName : "accumulation";
     for (int i = 0; i < static_cast<int>(stages.size()); ++i) {
@@ -200,12 +297,30 @@ void lowerChainMultiPass(const Technique& technique, const std::string& chain,
     }
 }
 
-void lowerMultiPass(const Technique& technique, IntermediatePrecision precision, Plan& plan) {
+// Same-fragment passes whose targets a multi-pass render needs: those the main chain reads, directly or
+// through other same-fragment passes. One read only by cube-map passes is inlined into them instead.
+std::set<std::string> sameFragmentTargetsNeeded(const Technique& technique) {
+    std::set<std::string> needed;
+    std::function<void(const std::vector<Stage>&)> visit = [&](const std::vector<Stage>& stages) {
+        for (const auto& stage : stages)
+            if (stage.texture.kind == TextureSource::Kind::Pass && !readsCube(technique, stage) &&
+                needed.insert(stage.texture.pass).second)
+                visit(findPass(technique, stage.texture.pass)->stages);
+    };
+    visit(technique.stages);
+    return needed;
+}
+
+void lowerMultiPass(const Technique& technique, IntermediatePrecision precision, int limit, Plan& plan) {
+    const auto needed = sameFragmentTargetsNeeded(technique);
+    const auto read = passesRead(technique);
     for (const auto* extra : orderExtraPasses(technique))
-        lowerChainMultiPass(technique, extra->name, extra->stages, PlanPass::Target::ExtraPass, extra->name,
-                            precision, plan);
-    lowerChainMultiPass(technique, "main", technique.stages, PlanPass::Target::Accumulation, "", precision,
-                        plan);
+        if (extra->target == PassTarget::CubeMap) {
+            if (read.count(extra->name)) lowerCubePass(technique, *extra, limit, plan);
+        } else if (needed.count(extra->name))
+            lowerChainMultiPass(extra->name, extra->stages, PlanPass::Target::ExtraPass, extra->name,
+                                precision, plan);
+    lowerChainMultiPass("main", technique.stages, PlanPass::Target::Accumulation, "", precision, plan);
     plan.passes.push_back(
         PlanPass{.name = "present",
                  .target = PlanPass::Target::Output,
@@ -238,10 +353,11 @@ Plan compile(const Technique& technique, const CompileOptions& options, const De
         plan.notes.push_back(
             "AUTO: lowered as MULTITEXTURE here; the renderer measures both forms to choose");
     plan.form = options.form == Form::MultiPass ? Form::MultiPass : Form::MultiTexture;
+    noteUnreadPasses(technique, plan);
     if (plan.form == Form::MultiTexture)
         lowerMultiTexture(technique, limit, plan);
     else
-        lowerMultiPass(technique, options.intermediate, plan);
+        lowerMultiPass(technique, options.intermediate, limit, plan);
     const bool usesAccumulation =
         std::any_of(plan.passes.begin(), plan.passes.end(),
                     [](const PlanPass& pass) { return pass.target == PlanPass::Target::Accumulation; });

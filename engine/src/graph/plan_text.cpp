@@ -37,8 +37,18 @@ std::string targetText(const PlanPass& pass) {
         return "scratch";
     case PlanPass::Target::ExtraPass:
         return "pass:" + pass.targetName;
+    case PlanPass::Target::CubeMap:
+        return "cube:" + pass.targetName + " (6 faces)";
     }
     return "?";
+}
+
+// The Graphviz node of a target a pass reads by name: the node its producing pass draws into.
+std::string readNode(const Plan& plan, const std::string& read) {
+    if (read == "accumulation") return read;
+    for (const auto& pass : plan.passes)
+        if (pass.targetName == read && pass.target == PlanPass::Target::CubeMap) return targetText(pass);
+    return "pass:" + read;
 }
 
 std::string blendText(const PassBlend& blend) {
@@ -48,7 +58,9 @@ std::string blendText(const PassBlend& blend) {
         " " + std::string(blendFactorName(blend.dstColor)) + ", alpha " +
         std::string(blendFactorName(blend.srcAlpha)) + " " + std::string(opName(blend.alphaOp)) + " " +
         std::string(blendFactorName(blend.dstAlpha));
-    if (blend.usesConstant) text += ", constant from stage " + std::to_string(blend.constantStage);
+    if (blend.usesConstant)
+        text += blend.constantStage < 0 ? ", the technique's blend constant"
+                                        : ", constant from stage " + std::to_string(blend.constantStage);
     return text;
 }
 
@@ -113,7 +125,7 @@ std::string Plan::dot() const {
         const std::string target = targetText(pass);
         out << "  \"" << target << "\" [shape=ellipse];\n  p" << i << " -> \"" << target << "\";\n";
         for (const auto& read : pass.reads)
-            out << "  \"" << (read == "accumulation" ? read : "pass:" + read) << "\" -> p" << i
+            out << "  \"" << readNode(*this, read) << "\" -> p" << i
                 << " [style=dashed];\n";
         if (!pass.copyScratchTo.empty())
             out << "  \"scratch\" -> \""

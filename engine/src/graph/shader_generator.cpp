@@ -58,6 +58,7 @@ private:
     std::vector<std::string> inlineChains_; // extra passes evaluated as functions, in dependency order
     std::vector<int> perVertexSlots_;       // texgen evaluated in the vertex shader
     bool perVertexLighting_ = false;
+    bool usesCubeUnits_ = false;
 };
 
 const ExtraPass& extraPass(const Technique& technique, const std::string& name) {
@@ -67,6 +68,11 @@ const ExtraPass& extraPass(const Technique& technique, const std::string& name) 
 }
 
 } // namespace
+
+bool readsCubeMap(const Technique& technique, const TextureSource& texture) {
+    return texture.kind == TextureSource::Kind::Pass &&
+           extraPass(technique, texture.pass).target == PassTarget::CubeMap;
+}
 
 const std::vector<Stage>& chainStages(const Technique& technique, const std::string& chain) {
     return chain == "main" ? technique.stages : extraPass(technique, chain).stages;
@@ -100,6 +106,7 @@ void PassBuilder::collectSlots(const std::string& chain, const std::vector<int>&
     for (int stage : stages) {
         const auto& desc = chainList[static_cast<std::size_t>(stage)];
         if (desc.texture.kind == TextureSource::Kind::Pass && inlinePasses &&
+            !readsCubeMap(technique_, desc.texture) &&
             std::find(inlineChains_.begin(), inlineChains_.end(), desc.texture.pass) == inlineChains_.end()) {
             const auto& extra = extraPass(technique_, desc.texture.pass);
             std::vector<int> all(extra.stages.size());
@@ -150,7 +157,7 @@ std::string PassBuilder::coordinate(int slot) {
 std::string PassBuilder::textureValue(int slot) {
     const auto& [chain, stage] = slots_[static_cast<std::size_t>(slot)];
     const auto& texture = chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texture;
-    if (texture.kind == TextureSource::Kind::Pass) {
+    if (texture.kind == TextureSource::Kind::Pass && !readsCubeMap(technique_, texture)) {
         if (pass_.program.fusesExtraPasses) return "chain_" + texture.pass + "()";
         const auto read = std::find(reads_.begin(), reads_.end(), texture.pass);
         const int index = static_cast<int>(read - reads_.begin());
@@ -159,6 +166,11 @@ std::string PassBuilder::textureValue(int slot) {
     }
     int unit = static_cast<int>(std::find(unitSlots_.begin(), unitSlots_.end(), slot) - unitSlots_.begin());
     if (unit == static_cast<int>(unitSlots_.size())) unitSlots_.push_back(slot);
+    if (texture.kind == TextureSource::Kind::Pass) {
+        usesCubeUnits_ = true;
+        return "sampleCubeUnit(textureUnit" + number(unit) + ", pass.stages[" + number(slot) +
+               "].textureMatrix * " + coordinate(slot) + ")";
+    }
     // The texture matrix applies to (s, t, r, q); the divide by q makes it projective.
     return "sampleUnit(textureUnit" + number(unit) + ", pass.stages[" + number(slot) + "].textureMatrix * " +
            coordinate(slot) + ")";
@@ -389,16 +401,24 @@ std::string PassBuilder::fragmentShader() {
     if (perVertexLighting_) out << "layout(location = 8) in vec4 vLitColor;\n";
     for (std::size_t i = 0; i < perVertexSlots_.size(); ++i)
         out << "layout(location = " << 9 + i << ") in vec4 vTexCoord" << perVertexSlots_[i] << ";\n";
-    for (std::size_t unit = 0; unit < unitSlots_.size(); ++unit)
-        out << "layout(set = 0, binding = " << kFirstUnitBinding + static_cast<int>(unit)
-            << ") uniform sampler2D textureUnit" << unit << ";\n";
+    for (std::size_t unit = 0; unit < unitSlots_.size(); ++unit) {
+        const auto& [chain, stage] = slots_[static_cast<std::size_t>(unitSlots_[unit])];
+        const bool cube =
+            readsCubeMap(technique_, chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texture);
+        out << "layout(set = 0, binding = " << kFirstUnitBinding + static_cast<int>(unit) << ") uniform "
+            << (cube ? "samplerCube" : "sampler2D") << " textureUnit" << unit << ";\n";
+    }
     for (std::size_t read = 0; read < reads_.size(); ++read)
         out << "layout(set = 0, binding = " << kFirstUnitBinding + static_cast<int>(unitSlots_.size() + read)
             << ") uniform sampler2D targetRead" << read << "; // " << reads_[read] << "\n";
     out << "layout(location = 0) out vec4 outColor;\n\n"
         << "vec4 sampleUnit(sampler2D unit, vec4 coordinate) {\n    return texture(unit, coordinate.xy / "
-           "coordinate.w);\n}\n\n"
-        << body.str() << main.str();
+           "coordinate.w);\n}\n\n";
+    if (usesCubeUnits_)
+        // A cube map is indexed by the direction (s, t, r); q only scales it (the GL specification).
+        out << "vec4 sampleCubeUnit(samplerCube unit, vec4 coordinate) {\n    return texture(unit, "
+               "coordinate.xyz);\n}\n\n";
+    out << body.str() << main.str();
     return out.str();
 }
 

@@ -32,5 +32,7 @@ GeneratedPass generatePass(const Technique& technique, const Plan& plan, const P
 // The stage list of a chain ("main" or an extra pass).
 const std::vector<Stage>& chainStages(const Technique& technique, const std::string& chain);
 PrimaryColor chainPrimary(const Technique& technique, const std::string& chain);
+// Whether `texture` is a cube-map pass's result (sampled through a samplerCube unit by direction).
+bool readsCubeMap(const Technique& technique, const TextureSource& texture);
 
 } // namespace texgraph

@@ -287,11 +287,12 @@ AlphaTest readAlphaTest(const JsonNode& node) {
 }
 
 Blending readBlending(const JsonNode& node) {
-    node.expectObject({"enable", "source", "destination"});
+    node.expectObject({"enable", "source", "destination", "constant"});
     Blending blending;
     readMember(node, "enable", blending.enable, readBool);
     readMember(node, "source", blending.source, readBlendFactor);
     readMember(node, "destination", blending.destination, readBlendFactor);
+    readMember(node, "constant", blending.constant, readColor);
     return blending;
 }
 
@@ -304,11 +305,25 @@ DepthTest readDepth(const JsonNode& node) {
     return depth;
 }
 
+CubeCapture readCubeCapture(const JsonNode& node) {
+    node.expectObject({"size", "center"});
+    CubeCapture cube;
+    readMember(node, "size", cube.size, [](const JsonNode& size) {
+        return static_cast<std::uint32_t>(size.integer(1, kMaxCubeCaptureSize));
+    });
+    readMember(node, "center", cube.center, readVector<3>);
+    return cube;
+}
+
 ExtraPass readPass(const JsonNode& node) {
-    node.expectObject({"name", "primary", "stages"});
+    node.expectObject({"name", "primary", "target", "cube", "stages"});
     ExtraPass pass;
     readMember(node, "name", pass.name, [](const JsonNode& name) { return name.string(); });
     readMember(node, "primary", pass.primary, readPrimary);
+    readMember(node, "target", pass.target, [](const JsonNode& target) {
+        return target.enumValue("pass target", allPassTargets(), passTargetName);
+    });
+    readMember(node, "cube", pass.cube, readCubeCapture);
     readMember(node, "stages", pass.stages, readStages);
     return pass;
 }

@@ -93,6 +93,12 @@ constexpr EnumName<PrimaryColor> kPrimaryColorNames[] = {
 };
 constexpr auto kPrimaryColors = valuesOf(kPrimaryColorNames);
 
+constexpr EnumName<PassTarget> kPassTargetNames[] = {
+    {PassTarget::SameFragment, "SAME_FRAGMENT"},
+    {PassTarget::CubeMap, "CUBE_MAP"},
+};
+constexpr auto kPassTargets = valuesOf(kPassTargetNames);
+
 constexpr EnumName<CompareFunction> kCompareFunctionNames[] = {
     {CompareFunction::Never, "NEVER"},           {CompareFunction::Less, "LESS"},
     {CompareFunction::Equal, "EQUAL"},           {CompareFunction::LessOrEqual, "LEQUAL"},
@@ -208,6 +214,16 @@ std::optional<PrimaryColor> primaryColorFromName(std::string_view name) {
 }
 std::span<const PrimaryColor> allPrimaryColors() {
     return kPrimaryColors;
+}
+
+std::string_view passTargetName(PassTarget target) {
+    return nameOf(kPassTargetNames, target);
+}
+std::optional<PassTarget> passTargetFromName(std::string_view name) {
+    return valueOf(kPassTargetNames, name);
+}
+std::span<const PassTarget> allPassTargets() {
+    return kPassTargets;
 }
 
 std::string_view compareFunctionName(CompareFunction function) {

@@ -3,6 +3,7 @@
 #include "graph/shader_generator.hpp"
 #include "graph/technique_interface.hpp"
 #include "texgraph/context.hpp"
+#include "texgraph/cube_faces.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/gpu_timer.hpp"
 #include "texgraph/sampler_cache.hpp"
@@ -10,6 +11,7 @@
 #include "texgraph/technique_json.hpp"
 
 #include <functional>
+#include <glm/gtc/matrix_transform.hpp>
 #include <optional>
 
 namespace texgraph {
@@ -116,6 +118,13 @@ std::array<glm::vec4, 4> shaderPlanes(const TexCoordDesc& texCoord) {
     return planes;
 }
 
+const ExtraPass& cubePass(const Technique& technique, const PlanPass& pass) {
+    for (const auto& extra : technique.passes)
+        if (extra.name == pass.targetName && extra.target == PassTarget::CubeMap) return extra;
+    throw Error("plan: \"" + pass.targetName + "\" is not a cube-map pass of technique \"" + technique.name +
+                "\"");
+}
+
 struct PassTargets {
     std::unique_ptr<RenderTarget> accumulation;
     std::unique_ptr<RenderTarget> scratch;
@@ -190,7 +199,8 @@ const GraphicsPipeline& TechniqueRenderer::pipelineFor(const Variant& variant, c
         std::to_string(static_cast<int>(pass.blend.srcAlpha)) +
         std::to_string(static_cast<int>(pass.blend.dstAlpha)) +
         std::to_string(static_cast<int>(pass.blend.alphaOp)) + "|" + std::to_string(pass.depth.test) +
-        std::to_string(pass.depth.write) + std::to_string(static_cast<int>(pass.depth.function));
+        std::to_string(pass.depth.write) + std::to_string(static_cast<int>(pass.depth.function)) + "|" +
+        std::to_string(pass.target == PlanPass::Target::CubeMap);
     if (auto found = pipelines_.find(key); found != pipelines_.end()) return *found->second;
     std::vector<vk::DescriptorSetLayoutBinding> bindings;
     const auto allGraphics = vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment;
@@ -211,6 +221,8 @@ const GraphicsPipeline& TechniqueRenderer::pipelineFor(const Variant& variant, c
     const GraphicsPipelineDesc desc{
         .stages = {{vk::ShaderStageFlagBits::eVertex, variant.vertex},
                    {vk::ShaderStageFlagBits::eFragment, variant.fragment}},
+        // A cube face's eye space mirrors world space (cube_faces.hpp), which flips front faces.
+        .cull = pass.target == PlanPass::Target::CubeMap ? vk::CullModeFlags{} : vk::CullModeFlagBits::eBack,
         .depth = {.test = pass.depth.test, .write = pass.depth.write, .compare = toVk(pass.depth.function)},
         .blend = {.enable = pass.blend.enable,
                   .srcColor = toVk(pass.blend.srcColor),
@@ -247,13 +259,22 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
     };
     for (const auto& pass : plan.passes) {
         const bool needsAccumulation =
-            pass.target != PlanPass::Target::Output ||
+            (pass.target != PlanPass::Target::Output && pass.target != PlanPass::Target::CubeMap) ||
             std::find(pass.reads.begin(), pass.reads.end(), "accumulation") != pass.reads.end();
         if (needsAccumulation && !targets.accumulation) targets.accumulation = intermediate(nullptr);
         if (pass.target == PlanPass::Target::Scratch && !targets.scratch)
             targets.scratch = intermediate(targets.accumulation.get());
         if (pass.target == PlanPass::Target::ExtraPass && !targets.extra.count(pass.targetName))
             targets.extra[pass.targetName] = intermediate(targets.accumulation.get());
+        if (pass.target == PlanPass::Target::CubeMap && !targets.extra.count(pass.targetName)) {
+            const auto size = cubePass(technique, pass).cube.size;
+            targets.extra[pass.targetName] = std::make_unique<RenderTarget>(
+                *context_, RenderTargetDesc{.width = size,
+                                            .height = size,
+                                            .format = targetFormatFor(plan.intermediate),
+                                            .depth = false,
+                                            .cube = true});
+        }
     }
     auto targetOf = [&](const PlanPass& pass) -> const RenderTarget& {
         switch (pass.target) {
@@ -264,6 +285,7 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
         case PlanPass::Target::Scratch:
             return *targets.scratch;
         case PlanPass::Target::ExtraPass:
+        case PlanPass::Target::CubeMap:
             return *targets.extra.at(pass.targetName);
         }
         return output;
@@ -276,6 +298,11 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
         return *found->second;
     };
 
+    const bool drawsCubes = std::any_of(plan.passes.begin(), plan.passes.end(), [](const PlanPass& pass) {
+        return pass.target == PlanPass::Target::CubeMap;
+    });
+    if (drawsCubes && !cubeBox_) cubeBox_ = std::make_unique<GpuMesh>(*context_, makeCubeCaptureBox());
+
     // Everything that can fail (files, shaders, pipelines) happens before recording.
     struct PreparedPass {
         const PlanPass* pass;
@@ -283,16 +310,22 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
         const GraphicsPipeline* pipeline;
         GpuBuffer uniforms;
         std::vector<vk::DescriptorImageInfo> images; // units, then reads
+        std::vector<GpuBuffer> faceFrames;           // cube-map passes: the frame block of each face
     };
-    const FrameBlock frameBlock{.viewProjection = frame.camera.viewProjection(
-                                    static_cast<float>(outDesc.width) / static_cast<float>(outDesc.height)),
-                                .view = frame.camera.view(),
-                                .eyePosition = glm::vec4(frame.camera.eye, 1.0f),
-                                .lightDirection = glm::vec4(glm::normalize(frame.light.towardsLight), 0.0f),
-                                .lightColor = glm::vec4(frame.light.color, 1.0f),
-                                .ambientColor = glm::vec4(frame.light.ambient, 1.0f)};
-    const auto frameUniforms = GpuBuffer::withData(*context_, std::as_bytes(std::span(&frameBlock, 1)),
-                                                   vk::BufferUsageFlagBits::eUniformBuffer);
+    auto frameBuffer = [&](const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye) {
+        const FrameBlock block{.viewProjection = projection * view,
+                               .view = view,
+                               .eyePosition = glm::vec4(eye, 1.0f),
+                               .lightDirection = glm::vec4(glm::normalize(frame.light.towardsLight), 0.0f),
+                               .lightColor = glm::vec4(frame.light.color, 1.0f),
+                               .ambientColor = glm::vec4(frame.light.ambient, 1.0f)};
+        return GpuBuffer::withData(*context_, std::as_bytes(std::span(&block, 1)),
+                                   vk::BufferUsageFlagBits::eUniformBuffer);
+    };
+    const auto frameUniforms = frameBuffer(
+        frame.camera.view(),
+        frame.camera.projection(static_cast<float>(outDesc.width) / static_cast<float>(outDesc.height)),
+        frame.camera.eye);
     const vk::Sampler readSampler = *samplers_->get(SamplerDesc::nearest(Wrap::ClampToEdge));
     std::vector<PreparedPass> prepared;
     for (const auto& pass : plan.passes) {
@@ -321,9 +354,17 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
             const auto& stageSlot = p.generated.slots[static_cast<std::size_t>(slot)];
             const auto& stage =
                 chainStages(technique, stageSlot.chain)[static_cast<std::size_t>(stageSlot.stage)];
+            const vk::ImageView view = readsCubeMap(technique, stage.texture)
+                                           ? *readTarget(stage.texture.pass).sampledView()
+                                           : *textureFor(stage.texture, baseDir).view();
             p.images.push_back({.sampler = *samplers_->get(stage.sampler),
-                                .imageView = *textureFor(stage.texture, baseDir).view(),
+                                .imageView = view,
                                 .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal});
+        }
+        if (pass.target == PlanPass::Target::CubeMap) {
+            const glm::vec3 center = cubePass(technique, pass).cube.center;
+            for (int face = 0; face < 6; ++face)
+                p.faceFrames.push_back(frameBuffer(cubeFaceView(face, center), cubeFaceProjection(), center));
         }
         for (const auto& read : p.generated.reads)
             p.images.push_back({.sampler = readSampler,
@@ -344,42 +385,60 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
                 clearColor = clearDepth = !outputCleared;
                 outputCleared = true;
             }
-            target.beginRendering(cmd, 0, frame.clearColor, clearColor, clearDepth);
-            p.pipeline->bind(cmd);
-            std::vector<vk::WriteDescriptorSet> writes;
-            const vk::DescriptorBufferInfo frameInfo{.buffer = *frameUniforms.buffer,
-                                                     .range = sizeof(FrameBlock)};
-            const vk::DescriptorBufferInfo passInfo{.buffer = *p.uniforms.buffer, .range = sizeof(PassBlock)};
-            writes.push_back({.dstBinding = 0,
-                              .descriptorCount = 1,
-                              .descriptorType = vk::DescriptorType::eUniformBuffer,
-                              .pBufferInfo = &frameInfo});
-            writes.push_back({.dstBinding = 1,
-                              .descriptorCount = 1,
-                              .descriptorType = vk::DescriptorType::eUniformBuffer,
-                              .pBufferInfo = &passInfo});
-            for (std::size_t i = 0; i < p.images.size(); ++i) {
-                const auto binding = static_cast<std::uint32_t>(kFirstUnitBinding + static_cast<int>(i));
-                writes.push_back({.dstBinding = binding,
+            const bool cube = pass.target == PlanPass::Target::CubeMap;
+            const glm::mat4 boxModel =
+                cube ? glm::translate(glm::mat4(1.0f), cubePass(technique, pass).cube.center)
+                     : glm::mat4(1.0f);
+            for (std::uint32_t layer = 0; layer < target.layerCount(); ++layer) {
+                target.beginRendering(cmd, layer, frame.clearColor, clearColor, clearDepth);
+                p.pipeline->bind(cmd);
+                std::vector<vk::WriteDescriptorSet> writes;
+                const vk::DescriptorBufferInfo frameInfo{.buffer = cube ? *p.faceFrames[layer].buffer
+                                                                        : *frameUniforms.buffer,
+                                                         .range = sizeof(FrameBlock)};
+                const vk::DescriptorBufferInfo passInfo{.buffer = *p.uniforms.buffer,
+                                                        .range = sizeof(PassBlock)};
+                writes.push_back({.dstBinding = 0,
                                   .descriptorCount = 1,
-                                  .descriptorType = vk::DescriptorType::eCombinedImageSampler,
-                                  .pImageInfo = &p.images[i]});
+                                  .descriptorType = vk::DescriptorType::eUniformBuffer,
+                                  .pBufferInfo = &frameInfo});
+                writes.push_back({.dstBinding = 1,
+                                  .descriptorCount = 1,
+                                  .descriptorType = vk::DescriptorType::eUniformBuffer,
+                                  .pBufferInfo = &passInfo});
+                for (std::size_t i = 0; i < p.images.size(); ++i) {
+                    const auto binding = static_cast<std::uint32_t>(kFirstUnitBinding + static_cast<int>(i));
+                    writes.push_back({.dstBinding = binding,
+                                      .descriptorCount = 1,
+                                      .descriptorType = vk::DescriptorType::eCombinedImageSampler,
+                                      .pImageInfo = &p.images[i]});
+                }
+                cmd.pushDescriptorSetKHR(vk::PipelineBindPoint::eGraphics, *p.pipeline->layout(), 0, writes);
+                if (pass.blend.usesConstant) {
+                    const glm::vec4 constant = glm::clamp(
+                        pass.blend.constantStage < 0
+                            ? technique.blending.constant
+                            : chainStages(
+                                  technique,
+                                  pass.program.chain)[static_cast<std::size_t>(pass.blend.constantStage)]
+                                  .constant,
+                        0.0f, 1.0f);
+                    cmd.setBlendConstants(
+                        std::array<float, 4>{constant.r, constant.g, constant.b, constant.a}.data());
+                }
+                auto drawMesh = [&](const GpuMesh& mesh, const glm::mat4& model) {
+                    cmd.pushConstants<TechniqueDrawBlock>(*p.pipeline->layout(),
+                                                          vk::ShaderStageFlagBits::eAllGraphics, 0,
+                                                          TechniqueDrawBlock{model});
+                    mesh.draw(cmd);
+                };
+                if (cube)
+                    drawMesh(*cubeBox_, boxModel);
+                else
+                    for (const auto& draw : draws)
+                        drawMesh(*draw.mesh, draw.model);
+                target.endRendering(cmd, layer);
             }
-            cmd.pushDescriptorSetKHR(vk::PipelineBindPoint::eGraphics, *p.pipeline->layout(), 0, writes);
-            if (pass.blend.usesConstant) {
-                const auto& stage = chainStages(
-                    technique, pass.program.chain)[static_cast<std::size_t>(pass.blend.constantStage)];
-                const glm::vec4 constant = glm::clamp(stage.constant, 0.0f, 1.0f);
-                cmd.setBlendConstants(
-                    std::array<float, 4>{constant.r, constant.g, constant.b, constant.a}.data());
-            }
-            for (const auto& draw : draws) {
-                cmd.pushConstants<TechniqueDrawBlock>(*p.pipeline->layout(),
-                                                      vk::ShaderStageFlagBits::eAllGraphics, 0,
-                                                      TechniqueDrawBlock{draw.model});
-                draw.mesh->draw(cmd);
-            }
-            target.endRendering(cmd, 0);
             if (!pass.copyScratchTo.empty())
                 copyWholeImage(cmd, *targets.scratch, readTarget(pass.copyScratchTo));
             if (timer) timer->end(cmd, scope);

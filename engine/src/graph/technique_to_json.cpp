@@ -120,6 +120,8 @@ Json techniqueToJson(const Technique& technique) {
     for (const ExtraPass& pass : technique.passes)
         passes.push_back(Json{{"name", pass.name},
                               {"primary", name(primaryColorName(pass.primary))},
+                              {"target", name(passTargetName(pass.target))},
+                              {"cube", Json{{"size", pass.cube.size}, {"center", vector(pass.cube.center)}}},
                               {"stages", stages(pass.stages)}});
     const Material& material = technique.material;
     return Json{
@@ -132,7 +134,8 @@ Json techniqueToJson(const Technique& technique) {
                            {"reference", number(technique.alphaTest.reference)}}},
         {"blending", Json{{"enable", technique.blending.enable},
                           {"source", name(blendFactorName(technique.blending.source))},
-                          {"destination", name(blendFactorName(technique.blending.destination))}}},
+                          {"destination", name(blendFactorName(technique.blending.destination))},
+                          {"constant", vector(technique.blending.constant)}}},
         {"depth", Json{{"test", technique.depth.test},
                        {"write", technique.depth.write},
                        {"function", name(compareFunctionName(technique.depth.function))}}},

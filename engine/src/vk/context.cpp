@@ -169,6 +169,8 @@ DeviceCapabilities readCapabilities(const vk::raii::PhysicalDevice& device, std:
     caps.maxImageDimensionCube = std::min(base.limits.maxImageDimensionCube, base.limits.maxImageDimension2D);
     caps.maxPerStageSamplers = base.limits.maxPerStageDescriptorSamplers;
     caps.maxPushConstantsSize = base.limits.maxPushConstantsSize;
+    caps.subTexelPrecisionBits = base.limits.subTexelPrecisionBits;
+    caps.mipmapPrecisionBits = base.limits.mipmapPrecisionBits;
     caps.maxPushDescriptors = props.get<vk::PhysicalDevicePushDescriptorPropertiesKHR>().maxPushDescriptors;
     caps.maxSamplerAnisotropy = core.samplerAnisotropy ? base.limits.maxSamplerAnisotropy : 1.0f;
     caps.timestampPeriodNs = base.limits.timestampPeriod;

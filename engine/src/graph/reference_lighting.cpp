@@ -1,0 +1,27 @@
+// The lit primary colour in double precision, written from shaders/include/lighting.glsl and
+// technique_lighting.glsl.
+#include "texgraph/reference_technique.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace texgraph {
+
+glm::dvec4 referenceLitColor(const Material& material, const DirectionalLight& light, const glm::dvec3& eye,
+                             const glm::dvec3& worldPosition, const glm::dvec3& worldNormal) {
+    const glm::dvec3 normal = glm::normalize(worldNormal);
+    const glm::dvec3 toEye = glm::normalize(eye - worldPosition);
+    const glm::dvec3 toLight = glm::normalize(glm::dvec3(light.towardsLight));
+    const double lambert = std::max(glm::dot(normal, toLight), 0.0);
+    const glm::dvec3 halfway = glm::normalize(toLight + toEye);
+    // No highlight on the unlit side, as the shader: a grazing light would otherwise leak a specular rim.
+    const double highlight =
+        lambert > 0.0 ? std::pow(std::max(glm::dot(normal, halfway), 0.0), material.shininess) : 0.0;
+    const glm::dvec3 lightColor(light.color);
+    const glm::dvec3 diffuse = glm::dvec3(light.ambient) + lightColor * lambert;
+    const glm::dvec3 color =
+        glm::dvec3(material.diffuse) * diffuse + glm::dvec3(material.specular) * lightColor * highlight;
+    return glm::clamp(glm::dvec4(color, material.diffuse.a), 0.0, 1.0);
+}
+
+} // namespace texgraph

@@ -1,0 +1,35 @@
+// Renders techniques on meshes of known geometry on the GPU, so that render tests compare every pixel with
+// the CPU mesh reference (texgraph/reference_mesh.hpp) drawn with the same model matrix and camera.
+#pragma once
+
+#include "texgraph/camera.hpp"
+#include "texgraph/context.hpp"
+#include "texgraph/image.hpp"
+#include "texgraph/mesh.hpp"
+#include "texgraph/plan.hpp"
+#include "texgraph/reference_mesh.hpp"
+#include "texgraph/shader_compiler.hpp"
+#include "texgraph/technique.hpp"
+
+#include <cstdint>
+#include <glm/glm.hpp>
+
+namespace texgraph::testing {
+
+// The technique on `mesh` in `form` into an RGBA32F target with depth (so nothing is quantized there),
+// cleared to opaque black as the reference's default clear colour.
+Image renderTechniqueMesh(const Context& context, ShaderCompiler& shaders, const Technique& technique,
+                          Form form, IntermediatePrecision intermediate, const MeshData& mesh,
+                          const glm::mat4& model, const Camera& camera, std::uint32_t width,
+                          std::uint32_t height);
+
+// The same, with the model matrix, camera and size of a reference's view.
+Image renderTechniqueMesh(const Context& context, ShaderCompiler& shaders, const Technique& technique,
+                          Form form, IntermediatePrecision intermediate, const MeshData& mesh,
+                          const MeshView& view);
+
+// A picture to look at: `render` beside the reference image and its mask (white: compared and covered, grey:
+// compared background, red: skipped), as one sRGB 8-bit image.
+Image referenceSheet(const Image& render, const MeshReference& reference);
+
+} // namespace texgraph::testing
