@@ -50,11 +50,12 @@ void addTechniqueSampleOptions(CLI::App& app, TechniqueSampleOptions& options,
     app.add_option("--size", options.size, "Image size WxH")
         ->capture_default_str()
         ->check([](const std::string& s) {
+            // CLI11 prefixes the option's name to what a check returns: say only what is wrong.
             try {
                 parseSize(s);
                 return std::string();
-            } catch (const CLI::ValidationError& e) {
-                return std::string(e.what());
+            } catch (const CLI::ValidationError&) {
+                return "expected WxH, e.g. 512x512, got \"" + s + "\"";
             }
         });
     app.add_option("--form", options.form, "multitexture, multipass or auto")
