@@ -5,6 +5,11 @@ find_package(glslang REQUIRED CONFIG)
 find_package(glm REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
+# The light-map baker casts its shadow and occlusion rays with Embree 3; its config finds TBB, its tasking
+# system, itself, and provides one imported target, `embree`.
+find_package(embree 3 REQUIRED CONFIG)
+# Debian builds TinyGLTF as a shared library (its implementation is compiled in), target TinyGLTF::TinyGLTF.
+find_package(TinyGLTF REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
 # OpenImageIO's CMake config in Debian 12 names /usr/include/opencv4 even when OpenCV is absent; pkg-config works.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)

@@ -19,6 +19,6 @@ target_compile_definitions(texgraph_engine
 target_link_libraries(texgraph_engine
   PUBLIC Vulkan::Vulkan glm::glm
   PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
-          PkgConfig::OIIO nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS})
+          PkgConfig::OIIO nlohmann_json::nlohmann_json embree TinyGLTF::TinyGLTF Threads::Threads ${CMAKE_DL_LIBS})
 # vulkan_raii.hpp is large; one precompiled header keeps the 2-core build short.
 target_precompile_headers(texgraph_engine PRIVATE <vulkan/vulkan_raii.hpp>)

@@ -1,5 +1,5 @@
 # What every texgraph program shares: engine options (device, validation, caches), exit codes, error printing.
-add_library(texgraph_program STATIC common/program.cpp common/technique_sample.cpp)
+add_library(texgraph_program STATIC common/program.cpp common/technique_sample.cpp common/alpha_forest.cpp)
 target_include_directories(texgraph_program PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(texgraph_program PUBLIC texgraph::engine CLI11::CLI11)
 
@@ -18,5 +18,9 @@ texgraph_sample(sample_abcd abcd/main.cpp)
 texgraph_sample(sample_texgen texgen/main.cpp)
 texgraph_sample(sample_multitexture multitexture/main.cpp)
 texgraph_sample(sample_quake3 quake3/main.cpp)
+texgraph_sample(sample_gloss gloss/main.cpp)
+texgraph_sample(sample_lightmap lightmap/main.cpp)
+texgraph_sample(sample_alphatest alphatest/main.cpp)
 texgraph_sample(texgraph-bench-techniques bench_techniques/main.cpp)
+texgraph_sample(texbake texbake/main.cpp texbake/progress_bar.cpp)
 target_link_libraries(texgraph-bench-techniques PRIVATE nlohmann_json::nlohmann_json)

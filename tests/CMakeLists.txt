@@ -29,8 +29,9 @@ target_compile_definitions(texgraph_test_support PUBLIC
 # CPU-only tests: no Vulkan device needed.
 file(GLOB TEXGRAPH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(texgraph_unit_tests ${TEXGRAPH_UNIT_TESTS})
+# TinyGLTF: the light-map tests reload the glTF files texbake writes with a reader other than the engine's.
 target_link_libraries(texgraph_unit_tests PRIVATE texgraph_test_support GTest::gtest_main PkgConfig::OIIO
-                      nlohmann_json::nlohmann_json)
+                      nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
 # The public headers bring in vulkan_raii.hpp: one precompiled header per test program keeps the build short.
 target_precompile_headers(texgraph_unit_tests PRIVATE <vulkan/vulkan_raii.hpp> <gtest/gtest.h>)
 gtest_discover_tests(texgraph_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)

@@ -43,8 +43,8 @@ void stripes(Image& sheet, int x0, int y0, int w, int h) {
 
 } // namespace
 
-void addTechniqueSampleOptions(CLI::App& app, TechniqueSampleOptions& options,
-                               const std::string& defaultOut) {
+void addTechniqueSampleOptions(CLI::App& app, TechniqueSampleOptions& options, const std::string& defaultOut,
+                               const std::vector<std::string>& extraForms) {
     options.out = defaultOut;
     app.add_option("--out", options.out, "Output image (.png or .exr)")->capture_default_str();
     app.add_option("--size", options.size, "Image size WxH")
@@ -58,9 +58,12 @@ void addTechniqueSampleOptions(CLI::App& app, TechniqueSampleOptions& options,
                 return "expected WxH, e.g. 512x512, got \"" + s + "\"";
             }
         });
-    app.add_option("--form", options.form, "multitexture, multipass or auto")
-        ->capture_default_str()
-        ->check(CLI::IsMember({"multitexture", "multipass", "auto"}));
+    std::vector<std::string> forms{"multitexture", "multipass", "auto"};
+    forms.insert(forms.end(), extraForms.begin(), extraForms.end());
+    std::string formHelp;
+    for (const auto& form : forms)
+        formHelp += (formHelp.empty() ? "" : ", ") + form;
+    app.add_option("--form", options.form, formHelp)->capture_default_str()->check(CLI::IsMember(forms));
     app.add_option("--intermediate", options.intermediate,
                    "Multi-pass accumulation: rgba8, rgba16f or rgba32f")
         ->capture_default_str()

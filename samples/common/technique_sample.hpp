@@ -23,7 +23,9 @@ struct TechniqueSampleOptions {
     EngineOptions engine;
 };
 
-void addTechniqueSampleOptions(CLI::App& app, TechniqueSampleOptions& options, const std::string& defaultOut);
+// `extraForms`: forms a sample offers beyond multitexture, multipass and auto (e.g. sample_lightmap's prelit).
+void addTechniqueSampleOptions(CLI::App& app, TechniqueSampleOptions& options, const std::string& defaultOut,
+                               const std::vector<std::string>& extraForms = {});
 
 struct Tile {
     std::string label;

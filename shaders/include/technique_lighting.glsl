@@ -5,13 +5,18 @@
 
 #include "lighting.glsl"
 
-vec4 litColor(vec3 worldPosition, vec3 worldNormal) {
+// weights.x scales the diffuse term (ambient + Lambert, carrying the material's alpha), weights.y the
+// specular term: (1, 1) is the whole lit colour, (1, 0) and (0, 1) its terms (PrimaryColorInfo). The
+// specular term alone has alpha 1, so that modulating or adding it with GL's ADD env mode (whose alpha is a
+// product) leaves alpha alone.
+vec4 litColor(vec3 worldPosition, vec3 worldNormal, vec2 weights) {
     vec3 normal = normalize(worldNormal);
     vec3 toEye = normalize(frame.eyePosition.xyz - worldPosition);
     LightingTerms terms = blinnPhong(normal, toEye, frame.lightDirection.xyz, frame.lightColor.rgb,
                                      frame.ambientColor.rgb, 1.0, pass.materialSpecular.a);
-    vec3 color = pass.materialDiffuse.rgb * terms.diffuse + pass.materialSpecular.rgb * terms.specular;
-    return clamp(vec4(color, pass.materialDiffuse.a), 0.0, 1.0);
+    vec3 color = weights.x * pass.materialDiffuse.rgb * terms.diffuse +
+                 weights.y * pass.materialSpecular.rgb * terms.specular;
+    return clamp(vec4(color, weights.x > 0.0 ? pass.materialDiffuse.a : 1.0), 0.0, 1.0);
 }
 
 #endif

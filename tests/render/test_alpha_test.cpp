@@ -1,5 +1,6 @@
-// The eight alpha-test functions, and the technique's blending over what the target holds, in both forms
-// against the reference (a discarded fragment leaves the clear colour).
+// The eight alpha-test functions at the reference and one 8-bit step either side of it, a FOLIAGE tree cut
+// out by the alpha test (with plain and coverage-preserving mips), and the technique's blending over what the
+// target holds, in both forms against the reference (a discarded fragment leaves the clear colour).
 #include "gpu_test.hpp"
 #include "technique_check.hpp"
 #include "texgraph/technique_names.hpp"
@@ -24,6 +25,21 @@ TEST_P(AlphaTests, DiscardExactlyWhereTheReferenceDoes) {
     expectFormsMatchReference(context(), shaders(), technique.name, technique, {.size = 16});
 }
 
+// Alphas one 8-bit step below and above the reference (199/255 and 201/255 against 200/255): with the test
+// above, each function is checked below, at and above its reference, where an off-by-one step would show.
+TEST_P(AlphaTests, DiscardOneStepEitherSideOfTheReference) {
+    Technique technique;
+    technique.name = std::string("alpha-step-") + std::string(compareFunctionName(GetParam()));
+    Stage stage;
+    stage.texture =
+        checkerSource(8, 2, {0.9f, 0.5f, 0.1f, 199.0f / 255.0f}, {0.1f, 0.6f, 0.9f, 201.0f / 255.0f});
+    stage.sampler = SamplerDesc::nearest();
+    stage.mode = EnvMode::Replace;
+    technique.stages = {stage};
+    technique.alphaTest = {.function = GetParam(), .reference = 200.0f / 255.0f};
+    expectFormsMatchReference(context(), shaders(), technique.name, technique, {.size = 16});
+}
+
 INSTANTIATE_TEST_SUITE_P(AllFunctions, AlphaTests,
                          ::testing::Values(CompareFunction::Never, CompareFunction::Less,
                                            CompareFunction::Equal, CompareFunction::LessOrEqual,
@@ -36,6 +52,33 @@ INSTANTIATE_TEST_SUITE_P(AllFunctions, AlphaTests,
 
 namespace texgraph::testing {
 namespace {
+
+// The lecture's tree on a quad: a FOLIAGE texture (alpha 1 on the tree, 0 around it) cut out by GREATER 0.5.
+// Nearest sampling at texel centres, so every pixel's alpha is a texel's and the comparison is exact: level 0
+// at 1:1, then a 128-texel tree on 32 pixels (level 2) with plain and with coverage-preserving mips, whose
+// scaled alphas must survive the upload and the test exactly as the reference's chain says.
+TEST_F(GpuTest, TreeCutOutByTheAlphaTestMatchesTheReference) {
+    Technique technique;
+    technique.name = "tree";
+    Stage stage;
+    stage.texture.procedural = {.kind = ProceduralKind::Foliage,
+                                .size = 128,
+                                .cells = 8,
+                                .colorA = {0.25f, 0.55f, 0.2f, 1.0f},
+                                .colorB = {0.4f, 0.26f, 0.13f, 1.0f},
+                                .seed = 3};
+    stage.texture.colorSpace = ColorSpace::Linear; // the alpha is under test, not the device's sRGB decode
+    stage.sampler = SamplerDesc::nearest(Wrap::ClampToEdge);
+    stage.mode = EnvMode::Replace;
+    technique.stages = {stage};
+    technique.alphaTest = {.function = CompareFunction::Greater, .reference = 0.5f};
+    technique.stages[0].sampler.mipMode = MipMode::None;
+    expectFormsMatchReference(context(), shaders(), "tree-level0", technique, {.size = 128});
+    technique.stages[0].sampler.mipMode = MipMode::Nearest;
+    expectFormsMatchReference(context(), shaders(), "tree-plain-mips", technique, {.size = 32});
+    technique.stages[0].texture.mipOptions = {.alpha = MipAlpha::PreserveCoverage, .coverageCutoff = 0.5f};
+    expectFormsMatchReference(context(), shaders(), "tree-coverage-mips", technique, {.size = 32});
+}
 
 class PrimaryColors : public GpuTest, public ::testing::WithParamInterface<PrimaryColor> {};
 

@@ -1,7 +1,7 @@
-// The technique samples (sample_texenv, sample_combine, sample_wrap, sample_abcd) as a user runs them: each
-// writes a non-blank image with validation on and clean, follows the exit-code conventions (0, 2 for usage
-// errors), and prints what it promises (the undefined texenv cells; A*B + C*D's multipass-vs-multitexture
-// difference).
+// The technique samples (sample_texenv, sample_combine, sample_wrap, sample_abcd, sample_alphatest) as a user
+// runs them: each writes a non-blank image with validation on and clean, follows the exit-code conventions (0,
+// 2 for usage errors), and prints what it promises (the undefined texenv cells; A*B + C*D's
+// multipass-vs-multitexture difference; the alpha sample's order difference).
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
 
@@ -90,7 +90,8 @@ TEST_P(SampleBasicEach, ZeroSizeExitsTwo) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SampleBasic, SampleBasicEach,
-                         ::testing::Values("sample_texenv", "sample_combine", "sample_wrap", "sample_abcd"),
+                         ::testing::Values("sample_texenv", "sample_combine", "sample_wrap", "sample_abcd",
+                                           "sample_alphatest"),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
 TEST(SampleBasic, TexenvNamesTheTwoUndefinedCells) {
@@ -132,6 +133,43 @@ TEST(SampleBasic, AbcdPrintsTheDifferenceAtRgba8) {
     ASSERT_EQ(result.exitCode, 0) << result.output;
     EXPECT_GE(printedMaxDifference(result.output), 0) << "no max difference printed: " << result.output;
     EXPECT_NE(result.output.find("intermediate rgba8"), std::string::npos) << result.output;
+}
+
+// "shuffled vs sorted: max difference N/255 over M pixels", as sample_alphatest prints it; {-1, -1} when
+// absent.
+std::pair<int, int> printedOrderDifference(const std::string& output) {
+    std::smatch match;
+    static const std::regex pattern("shuffled vs sorted: max difference ([0-9]+)/255 over ([0-9]+) pixels");
+    if (!std::regex_search(output, match, pattern)) return {-1, -1};
+    return {std::stoi(match[1].str()), std::stoi(match[2].str())};
+}
+
+// The lecture's "what about the order?" as the sample answers it: the alpha test and alpha-to-coverage give
+// the same image in both draw orders, blending does not; and the coverage per mip level it prints.
+TEST(SampleBasic, AlphatestOrderMattersOnlyForBlending) {
+    const auto dir = freshDirectory();
+    for (const auto& [mode, form] : {std::pair{"test", "multipass"}, std::pair{"coverage", "multitexture"},
+                                     std::pair{"blend", "multitexture"}}) {
+        const auto result =
+            runSample("sample_alphatest", {"--out", (dir / (std::string(mode) + ".png")).string(), "--size",
+                                           "384x128", "--mode", mode, "--form", form, "--mips", "coverage"});
+        ASSERT_EQ(result.exitCode, 0) << result.output;
+        const auto [largest, pixels] = printedOrderDifference(result.output);
+        ASSERT_GE(largest, 0) << "no order difference printed: " << result.output;
+        if (std::string(mode) == "blend") {
+            EXPECT_GT(largest, 32) << result.output;
+            EXPECT_GT(pixels, 100) << result.output;
+        } else {
+            EXPECT_EQ(largest, 0) << mode << ": " << result.output;
+            EXPECT_EQ(pixels, 0) << mode << ": " << result.output;
+        }
+        EXPECT_NE(result.output.find("coverage per mip level"), std::string::npos) << result.output;
+        if (std::string(mode) == "coverage")
+            EXPECT_NE(result.output.find("coverage: alpha to coverage"), std::string::npos) << result.output;
+    }
+    const auto bad = runSample("sample_alphatest", {"--mode", "sorted", "--out", (dir / "x.png").string()});
+    EXPECT_EQ(bad.exitCode, 2) << bad.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
 }
 
 } // namespace

@@ -66,7 +66,9 @@ INSTANTIATE_TEST_SUITE_P(
                       PlanCase{"light_map_uv1.json", Form::MultiPass, IntermediatePrecision::Rgba8},
                       PlanCase{"combine_dot3_rgb.json", Form::MultiPass, IntermediatePrecision::Rgba32F},
                       PlanCase{"extra_pass_cube_map.json", Form::MultiTexture, IntermediatePrecision::Rgba16F},
-                      PlanCase{"extra_pass_cube_map.json", Form::MultiPass, IntermediatePrecision::Rgba8}),
+                      PlanCase{"extra_pass_cube_map.json", Form::MultiPass, IntermediatePrecision::Rgba8},
+                      PlanCase{"alpha_to_coverage.json", Form::MultiTexture, IntermediatePrecision::Rgba16F},
+                      PlanCase{"alpha_to_coverage.json", Form::MultiPass, IntermediatePrecision::Rgba8}),
     [](const auto& info) {
         std::string name = std::filesystem::path(info.param.file).stem().string() + "_" +
                            std::string(formName(info.param.form)) + "_" +
@@ -129,6 +131,29 @@ TEST(Plan, MultiPassUsesEqualDepthAfterTheFirstPass) {
     // MODULATE in the framebuffer is DST_COLOR * source + ZERO.
     EXPECT_EQ(plan.passes[1].blend.srcColor, BlendFactor::DstColor);
     EXPECT_EQ(plan.passes[1].blend.dstColor, BlendFactor::Zero);
+}
+
+// Coverage is a property of the multisampled output: only the pass that writes it turns alpha into coverage,
+// in every form and also when the fused form splits into runs.
+TEST(Plan, AlphaToCoverageIsLoweredOntoThePassThatWritesTheOutput) {
+    Technique technique = example("alpha_to_coverage.json");
+    technique.stages.resize(3, technique.stages[0]);
+    for (const auto& [form, maxSamplers] : {std::pair{Form::MultiTexture, 0u}, std::pair{Form::MultiPass, 0u},
+                                            std::pair{Form::MultiTexture, 2u}}) {
+        const Plan plan = compile(technique, {.form = form, .maxSamplers = maxSamplers}, lavapipeLimits());
+        int covering = 0;
+        for (const auto& pass : plan.passes) {
+            EXPECT_EQ(pass.alphaToCoverage, pass.target == PlanPass::Target::Output) << pass.name;
+            covering += pass.alphaToCoverage;
+        }
+        EXPECT_EQ(covering, 1) << plan.text();
+        EXPECT_NE(plan.text().find("coverage: alpha to coverage"), std::string::npos) << plan.text();
+        EXPECT_NE(plan.dot().find("alpha to coverage"), std::string::npos);
+    }
+    technique.alphaTest.alphaToCoverage = false;
+    const Plan off = compile(technique, {.form = Form::MultiPass}, lavapipeLimits());
+    for (const auto& pass : off.passes) EXPECT_FALSE(pass.alphaToCoverage) << pass.name;
+    EXPECT_EQ(off.text().find("alpha to coverage"), std::string::npos) << off.text();
 }
 
 Technique twoStages() {

@@ -165,4 +165,39 @@ TEST(Procedural, InvalidSizesAreRejected) {
     EXPECT_THROW(texgraph::makeChecker(8, 0, white, red), std::invalid_argument);
     EXPECT_THROW(texgraph::makeBricks(8, 0, white, red), std::invalid_argument);
     EXPECT_THROW(texgraph::makeNoise(8, 0, 1u), std::invalid_argument);
+    EXPECT_THROW(texgraph::makeFoliage(0, 8, white, red, 1u), std::invalid_argument);
+    EXPECT_THROW(texgraph::makeFoliage(8, 0, white, red, 1u), std::invalid_argument);
+}
+
+// A tree: opaque leaves and trunk with antialiased edges, a transparent border (so REPEAT shows no seam),
+// the trunk at the foot, leaves in the crown with gaps between them, deterministic per seed.
+TEST(ProceduralFoliage, IsATreeWithAntialiasedAlphaAndATransparentBorder) {
+    constexpr int size = 128;
+    constexpr Rgba leaves{0.2f, 0.6f, 0.2f, 1.0f}, trunk{0.4f, 0.25f, 0.1f, 1.0f};
+    const Image tree = texgraph::makeFoliage(size, 8, leaves, trunk, 3u);
+    expectSrgbRgba8(tree, size);
+    std::size_t opaque = 0, partial = 0, passing = 0;
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const float alpha = tree.at(x, y, 3);
+            opaque += alpha == 1.0f;
+            partial += alpha > 0.0f && alpha < 1.0f;
+            passing += alpha > 0.5f;
+            if (x == 0 || y == 0 || x == size - 1 || y == size - 1) EXPECT_EQ(alpha, 0.0f) << x << "," << y;
+        }
+    const double coverage = static_cast<double>(passing) / (size * size);
+    EXPECT_GT(coverage, 0.15);
+    EXPECT_LT(coverage, 0.35);
+    EXPECT_GT(opaque, 0u);
+    EXPECT_GT(partial, 0u) << "antialiased edges";
+    EXPECT_LT(partial, opaque + passing) << "partial alpha only along the edges";
+    // The trunk's foot, opaque and in the trunk colour.
+    expectPixel(tree, size / 2, size * 9 / 10, trunk);
+    // The crown has leaves and gaps: along its middle row both opaque and transparent texels, in runs.
+    int transitions = 0;
+    for (int x = size / 8; x + 1 < size * 7 / 8; ++x)
+        transitions += tree.at(x, size * 2 / 5, 3) != tree.at(x + 1, size * 2 / 5, 3);
+    EXPECT_GE(transitions, 4) << "leaf clusters with gaps between them";
+    EXPECT_EQ(tree.pixels, texgraph::makeFoliage(size, 8, leaves, trunk, 3u).pixels);
+    EXPECT_NE(tree.pixels, texgraph::makeFoliage(size, 8, leaves, trunk, 4u).pixels);
 }

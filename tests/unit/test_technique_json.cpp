@@ -26,11 +26,13 @@ std::string errorOf(std::string_view json) {
 
 Stage fileStage() {
     Stage stage;
-    stage.texture = TextureSource{.kind = TextureSource::Kind::File,
-                                  .path = "textures/wall.png",
-                                  .baseFormat = BaseFormat::LuminanceAlpha,
-                                  .colorSpace = ColorSpace::Linear,
-                                  .mipmaps = false};
+    stage.texture =
+        TextureSource{.kind = TextureSource::Kind::File,
+                      .path = "textures/wall.png",
+                      .baseFormat = BaseFormat::LuminanceAlpha,
+                      .colorSpace = ColorSpace::Linear,
+                      .mipmaps = false,
+                      .mipOptions = {.alpha = MipAlpha::PreserveCoverage, .coverageCutoff = 0.3f}};
     stage.sampler = SamplerDesc{.magFilter = Filter::Nearest,
                                 .minFilter = Filter::Nearest,
                                 .mipMode = MipMode::Nearest,
@@ -93,7 +95,8 @@ Technique everyFieldNonDefault() {
     technique.material = Material{.diffuse = glm::vec4(0.5f, 0.25f, 0.1f, 0.75f),
                                   .specular = glm::vec3(0.1f, 0.2f, 0.3f),
                                   .shininess = 7.5f};
-    technique.alphaTest = AlphaTest{.function = CompareFunction::GreaterOrEqual, .reference = 0.3f};
+    technique.alphaTest =
+        AlphaTest{.function = CompareFunction::GreaterOrEqual, .reference = 0.3f, .alphaToCoverage = true};
     technique.blending =
         Blending{.enable = true, .source = BlendFactor::One, .destination = BlendFactor::OneMinusDstColor};
     technique.depth = DepthTest{.test = false, .write = false, .function = CompareFunction::Greater};
@@ -116,6 +119,7 @@ void expectNoDefaultField(const Technique& technique) {
     EXPECT_NE(technique.material.shininess, material.shininess);
     EXPECT_NE(technique.alphaTest.function, AlphaTest{}.function);
     EXPECT_NE(technique.alphaTest.reference, AlphaTest{}.reference);
+    EXPECT_NE(technique.alphaTest.alphaToCoverage, AlphaTest{}.alphaToCoverage);
     EXPECT_NE(technique.blending.enable, Blending{}.enable);
     EXPECT_NE(technique.blending.source, Blending{}.source);
     EXPECT_NE(technique.blending.destination, Blending{}.destination);
@@ -130,6 +134,8 @@ void expectNoDefaultField(const Technique& technique) {
     EXPECT_NE(file.texture.baseFormat, stage.texture.baseFormat);
     EXPECT_NE(file.texture.colorSpace, stage.texture.colorSpace);
     EXPECT_NE(file.texture.mipmaps, stage.texture.mipmaps);
+    EXPECT_NE(file.texture.mipOptions.alpha, stage.texture.mipOptions.alpha);
+    EXPECT_NE(file.texture.mipOptions.coverageCutoff, stage.texture.mipOptions.coverageCutoff);
     const SamplerDesc& sampler = file.sampler;
     EXPECT_NE(sampler.magFilter, stage.sampler.magFilter);
     EXPECT_NE(sampler.minFilter, stage.sampler.minFilter);
@@ -245,6 +251,26 @@ TEST(TechniqueJson, ExtraPassExampleIsABPlusCD) {
     EXPECT_EQ(technique.passes[0].stages[1].mode, EnvMode::Modulate);
 }
 
+// The alpha-mapping keys: a FOLIAGE texture, coverage-preserving mips with their cutoff, alpha-to-coverage.
+TEST(TechniqueJson, AlphaMappingKeysReadAndRoundTrip) {
+    const auto examples = std::filesystem::path(TEXGRAPH_TECHNIQUE_EXAMPLES_DIR);
+    const Technique mips = readTechniqueFile(examples / "alpha_test_coverage_mips.json");
+    ASSERT_EQ(mips.stages.size(), 1u);
+    EXPECT_EQ(mips.stages[0].texture.procedural.kind, ProceduralKind::Foliage);
+    EXPECT_EQ(mips.stages[0].texture.mipOptions.alpha, MipAlpha::PreserveCoverage);
+    EXPECT_EQ(mips.stages[0].texture.mipOptions.coverageCutoff, 0.5f);
+    EXPECT_FALSE(mips.alphaTest.alphaToCoverage);
+    const Technique coverage = readTechniqueFile(examples / "alpha_to_coverage.json");
+    EXPECT_TRUE(coverage.alphaTest.alphaToCoverage);
+    EXPECT_EQ(coverage.stages.at(0).texture.mipOptions, MipOptions{}) << "plain mips by default";
+
+    const std::string text = serializeTechnique(mips);
+    EXPECT_NE(text.find("\"mipAlpha\": \"PRESERVE_COVERAGE\""), std::string::npos) << text;
+    EXPECT_NE(text.find("\"kind\": \"FOLIAGE\""), std::string::npos) << text;
+    EXPECT_NE(serializeTechnique(coverage).find("\"alphaToCoverage\": true"), std::string::npos);
+    EXPECT_TRUE(parseTechnique(text, "mips.json") == mips);
+}
+
 TEST(TechniqueJson, MinimalTechniqueTakesEveryDefault) {
     EXPECT_TRUE(parseTechnique(R"({"stages":[{}]})", "minimal.json") == Technique{.stages = {Stage{}}});
     EXPECT_TRUE(parseTechnique("{}", "empty.json") == Technique{});
@@ -300,6 +326,19 @@ TEST(TechniqueJsonErrors, UnknownFunctionListsTheNames) {
         errorOf(R"({"stages":[{},{},{"mode":"COMBINE","combine":{"rgb":{"function":"MODULTE"}}}]})"),
         "wall.json: stages[2].combine.rgb.function: unknown function \"MODULTE\" (expected one of REPLACE, "
         "MODULATE, ADD, ADD_SIGNED, INTERPOLATE, SUBTRACT, DOT3_RGB, DOT3_RGBA)");
+}
+
+TEST(TechniqueJsonErrors, AlphaMappingValuesAreChecked) {
+    EXPECT_EQ(errorOf(R"({"stages":[{"texture":{"mipAlpha":"COVERAGE"}}]})"),
+              "wall.json: stages[0].texture.mipAlpha: unknown mip alpha \"COVERAGE\" (expected one of PLAIN, "
+              "PRESERVE_COVERAGE)");
+    EXPECT_EQ(errorOf(R"({"stages":[{"texture":{"coverageCutoff":1.5}}]})"),
+              "wall.json: stages[0].texture.coverageCutoff: must be in [0, 1], got 1.5");
+    EXPECT_EQ(errorOf(R"({"alphaTest":{"alphaToCoverage":"yes"}})"),
+              "wall.json: alphaTest.alphaToCoverage: expected a boolean, got a string");
+    EXPECT_EQ(errorOf(R"({"stages":[{"texture":{"procedural":{"kind":"TREE"}}}]})"),
+              "wall.json: stages[0].texture.procedural.kind: unknown procedural kind \"TREE\" (expected one "
+              "of CHECKER, BRICKS, NOISE, FOLIAGE)");
 }
 
 TEST(TechniqueJsonErrors, WrongTypeNamesBothTypes) {

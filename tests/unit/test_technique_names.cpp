@@ -57,7 +57,8 @@ TEST(TechniqueNames, Evaluation) {
 TEST(TechniqueNames, ProceduralKind) {
     expectTable<ProceduralKind>({{ProceduralKind::Checker, "CHECKER"},
                                  {ProceduralKind::Bricks, "BRICKS"},
-                                 {ProceduralKind::Noise, "NOISE"}},
+                                 {ProceduralKind::Noise, "NOISE"},
+                                 {ProceduralKind::Foliage, "FOLIAGE"}},
                                 proceduralKindName, proceduralKindFromName, allProceduralKinds);
 }
 
@@ -95,8 +96,17 @@ TEST(TechniqueNames, PrimaryColor) {
     expectTable<PrimaryColor>({{PrimaryColor::VertexColor, "VERTEX_COLOR"},
                                {PrimaryColor::Material, "MATERIAL"},
                                {PrimaryColor::LightingPerVertex, "LIGHTING_PER_VERTEX"},
-                               {PrimaryColor::LightingPerPixel, "LIGHTING_PER_PIXEL"}},
+                               {PrimaryColor::LightingPerPixel, "LIGHTING_PER_PIXEL"},
+                               {PrimaryColor::DiffusePerVertex, "DIFFUSE_PER_VERTEX"},
+                               {PrimaryColor::DiffusePerPixel, "DIFFUSE_PER_PIXEL"},
+                               {PrimaryColor::SpecularPerVertex, "SPECULAR_PER_VERTEX"},
+                               {PrimaryColor::SpecularPerPixel, "SPECULAR_PER_PIXEL"}},
                               primaryColorName, primaryColorFromName, allPrimaryColors);
+}
+
+TEST(TechniqueNames, PassTarget) {
+    expectTable<PassTarget>({{PassTarget::SameFragment, "SAME_FRAGMENT"}, {PassTarget::CubeMap, "CUBE_MAP"}},
+                            passTargetName, passTargetFromName, allPassTargets);
 }
 
 TEST(TechniqueNames, CompareFunction) {

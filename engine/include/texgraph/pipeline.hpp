@@ -45,6 +45,9 @@ struct GraphicsPipelineDesc {
     vk::Format colorFormat = vk::Format::eR8G8B8A8Srgb;
     std::optional<vk::Format> depthFormat = vk::Format::eD32Sfloat;
     vk::SampleCountFlagBits samples = vk::SampleCountFlagBits::e1;
+    // The fragment's alpha also masks the samples it covers (alpha-to-coverage): with 4 samples alpha 0.5
+    // covers 2 of them (the exact mapping is the driver's), so the resolve blends by alpha without sorting.
+    bool alphaToCoverage = false;
     std::vector<vk::DescriptorSetLayoutBinding> bindings; // set 0, pushed per draw
     std::uint32_t pushConstantBytes = 0;                  // vertex + fragment stages
     // The Vertex attribute locations the vertex shader reads (see vertexLayout()); empty: no vertex input

@@ -65,6 +65,9 @@ struct PlanPass {
     std::vector<std::string> reads;
     std::string copyScratchTo;      // after the pass, the scratch target is copied here: it becomes PREVIOUS
     std::string why;
+    // The pass's alpha also masks the output's samples (the technique's alphaTest.alphaToCoverage); set on
+    // the pass that writes the output, since coverage is a property of the multisampled output.
+    bool alphaToCoverage = false;
 };
 
 struct Plan {

@@ -21,4 +21,11 @@ Image makeBricks(int size, int rows, Rgba brick, Rgba mortar);
 // RGBA8 grey-scale with alpha 1.
 Image makeNoise(int size, int octaves, std::uint32_t seed);
 
+// A tree for alpha mapping (the lecture's "what if we only want the interesting part of it? Say, a tree"): a
+// trunk in `trunk` and a leafy crown in `leaves`, shaded and full of gaps between leaf clusters on a
+// `clusters` x `clusters` noise lattice, with alpha 1 on the tree and 0 everywhere else (the border
+// included, so REPEAT shows no seam). Transparent texels keep the leaf colour, so filtering never darkens the
+// crown's edge. Deterministic for a given seed. sRGB RGBA8.
+Image makeFoliage(int size, int clusters, Rgba leaves, Rgba trunk, std::uint32_t seed);
+
 } // namespace texgraph

@@ -56,9 +56,11 @@ bool referenceAlphaTest(const AlphaTest& alphaTest, double alpha);
 // The lit primary colour (shaders/include/technique_lighting.glsl): the material under one directional light
 // plus ambient (Blinn-Phong, no highlight on the unlit side), clamped to [0, 1] as fixed-function lighting
 // was. `worldNormal` need not be unit length: it is normalized here, as the shader normalizes the normal it
-// interpolates. `eye` is the camera's world position.
+// interpolates. `eye` is the camera's world position. `terms` weighs the diffuse and specular terms
+// (primaryColorInfo); the default is the whole lit colour.
 glm::dvec4 referenceLitColor(const Material& material, const DirectionalLight& light, const glm::dvec3& eye,
-                             const glm::dvec3& worldPosition, const glm::dvec3& worldNormal);
+                             const glm::dvec3& worldPosition, const glm::dvec3& worldNormal,
+                             const PrimaryColorInfo& terms = primaryColorInfo(PrimaryColor::LightingPerPixel));
 
 // The technique's final blend of `source` over `destination` (what the target holds), with the same factors
 // for colour and alpha as the fused and present passes set them; unclamped, as a float target stores it.

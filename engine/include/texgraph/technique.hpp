@@ -7,6 +7,7 @@
 
 #include "texgraph/base_format.hpp"
 #include "texgraph/image.hpp"
+#include "texgraph/mipmap.hpp"
 #include "texgraph/sampler_desc.hpp"
 
 #include <array>
@@ -37,14 +38,14 @@ struct TexCoordDesc {
 };
 
 // ---- Where a stage's texture comes from ------------------------------------------------------------------
-enum class ProceduralKind { Checker, Bricks, Noise };
+enum class ProceduralKind { Checker, Bricks, Noise, Foliage };
 
 struct ProceduralTexture {
     ProceduralKind kind = ProceduralKind::Checker;
     int size = 256;
-    int cells = 8;                              // checker cells per side, brick rows, or noise octaves
-    glm::vec4 colorA{1.0f}, colorB{0, 0, 0, 1}; // checker squares, or brick and mortar
-    std::uint32_t seed = 1;                     // noise
+    int cells = 8;                              // checker cells a side, brick rows, octaves, leaf clusters
+    glm::vec4 colorA{1.0f}, colorB{0, 0, 0, 1}; // checker squares, brick and mortar, or leaves and trunk
+    std::uint32_t seed = 1;                     // noise, foliage
     bool operator==(const ProceduralTexture&) const = default;
 };
 
@@ -57,6 +58,7 @@ struct TextureSource {
     BaseFormat baseFormat = BaseFormat::Rgba;
     ColorSpace colorSpace = ColorSpace::Srgb;
     bool mipmaps = true;
+    MipOptions mipOptions; // how the mip levels' alpha is made (plain, or keeping alpha-test coverage)
     bool operator==(const TextureSource&) const = default;
 };
 
@@ -104,7 +106,31 @@ struct Stage {
 glm::mat4 textureMatrixFrom(glm::vec2 offset, glm::vec2 scale, float rotationDegrees);
 
 // ---- Fragment state --------------------------------------------------------------------------------------
-enum class PrimaryColor { VertexColor, Material, LightingPerVertex, LightingPerPixel };
+// The colour a chain starts from. Lighting is the material under the frame's light (Blinn-Phong), in full or
+// one of its two terms: the diffuse term (ambient + Lambert, with the material's alpha) or the specular term
+// alone (with alpha 1, so that GL's ADD env mode, whose alpha is a product, adds colour only, as GL's
+// separate specular colour does). The
+// specular term on its own lets a gloss map scale it before it is added (the lecture's gloss mapping).
+enum class PrimaryColor {
+    VertexColor,
+    Material,
+    LightingPerVertex,
+    LightingPerPixel,
+    DiffusePerVertex,
+    DiffusePerPixel,
+    SpecularPerVertex,
+    SpecularPerPixel,
+};
+
+// What a primary colour is made of, in one table: whether it is lit, where lighting is evaluated, and the
+// weights of the diffuse and specular terms.
+struct PrimaryColorInfo {
+    bool lit = false;
+    bool perVertex = false;
+    double diffuseWeight = 0.0;
+    double specularWeight = 0.0;
+};
+PrimaryColorInfo primaryColorInfo(PrimaryColor primary);
 
 struct Material {
     glm::vec4 diffuse{1.0f}; // also the colour of PrimaryColor::Material
@@ -118,6 +144,10 @@ enum class CompareFunction { Never, Less, Equal, LessOrEqual, Greater, NotEqual,
 struct AlphaTest {
     CompareFunction function = CompareFunction::Always;
     float reference = 0.0f;
+    // GL_SAMPLE_ALPHA_TO_COVERAGE: the pass that writes the output covers a share of each pixel's samples
+    // that grows with alpha (with a 4x MSAA output: 0 to 4 of 4), instead of all or nothing. It needs a
+    // multisampled output to mean anything; it is independent of `function`, which still discards first.
+    bool alphaToCoverage = false;
     bool operator==(const AlphaTest&) const = default;
 };
 

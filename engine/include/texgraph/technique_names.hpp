@@ -29,7 +29,7 @@ std::string_view evaluationName(Evaluation evaluation);
 std::optional<Evaluation> evaluationFromName(std::string_view name);
 std::span<const Evaluation> allEvaluations();
 
-// "CHECKER", "BRICKS", "NOISE"
+// "CHECKER", "BRICKS", "NOISE", "FOLIAGE"
 std::string_view proceduralKindName(ProceduralKind kind);
 std::optional<ProceduralKind> proceduralKindFromName(std::string_view name);
 std::span<const ProceduralKind> allProceduralKinds();
@@ -55,7 +55,8 @@ std::string_view operandName(Operand operand);
 std::optional<Operand> operandFromName(std::string_view name);
 std::span<const Operand> allOperands();
 
-// "VERTEX_COLOR", "MATERIAL", "LIGHTING_PER_VERTEX", "LIGHTING_PER_PIXEL"
+// "VERTEX_COLOR", "MATERIAL", "LIGHTING_PER_VERTEX", "LIGHTING_PER_PIXEL", "DIFFUSE_PER_VERTEX",
+// "DIFFUSE_PER_PIXEL", "SPECULAR_PER_VERTEX", "SPECULAR_PER_PIXEL"
 std::string_view primaryColorName(PrimaryColor primary);
 std::optional<PrimaryColor> primaryColorFromName(std::string_view name);
 std::span<const PrimaryColor> allPrimaryColors();

@@ -6,6 +6,7 @@
 #include "texgraph/base_format.hpp"
 #include "texgraph/gpu_memory.hpp"
 #include "texgraph/image.hpp"
+#include "texgraph/mipmap.hpp"
 
 #include <cstdint>
 #include <span>
@@ -25,6 +26,7 @@ enum class OversizePolicy {
 struct TextureDesc {
     BaseFormat baseFormat = BaseFormat::Rgba;
     bool mipmaps = true; // a full chain generated on the CPU (sRGB-aware); false: level 0 only
+    MipOptions mipOptions; // how the chain's alpha is made (mipmap.hpp)
     OversizePolicy oversize = OversizePolicy::Error;
     std::string name; // for messages, e.g. the file it came from
 };

@@ -332,6 +332,21 @@ void lowerMultiPass(const Technique& technique, IntermediatePrecision precision,
                         "blending and depth state"});
 }
 
+// Alpha-to-coverage belongs to the pass that writes the output: only there are the samples of a
+// multisampled output. In the multi-pass form the intermediates stay single-sample, so each pixel's colour is
+// computed once and the present pass spreads its alpha over the samples, as the fused pass does.
+void lowerAlphaToCoverage(const Technique& technique, Plan& plan) {
+    if (!technique.alphaTest.alphaToCoverage) return;
+    for (auto& pass : plan.passes)
+        if (pass.target == PlanPass::Target::Output && pass.program.alphaTest) pass.alphaToCoverage = true;
+    plan.notes.push_back(
+        "alpha to coverage in the pass that writes the output: with a 4x MSAA output, alpha covers 0 to 4 of "
+        "each pixel's samples; a single-sample output keeps all or none" +
+        std::string(plan.form == Form::MultiPass
+                        ? "; the intermediates are single-sample: colour is computed once per pixel"
+                        : ""));
+}
+
 } // namespace
 
 Plan compile(const Technique& technique, const CompileOptions& options, const DeviceCapabilities& device) {
@@ -370,6 +385,7 @@ Plan compile(const Technique& technique, const CompileOptions& options, const De
                      .depth = technique.depth,
                      .reads = {"accumulation"},
                      .why = "the split runs' result into the output"});
+    lowerAlphaToCoverage(technique, plan);
     return plan;
 }
 

@@ -98,6 +98,7 @@ std::string Plan::text() const {
             << (pass.clear ? " (cleared)" : "") << "\n";
         out << "  computes: " << programText(pass.program) << (pass.program.alphaTest ? ", alpha test" : "")
             << "\n";
+        if (pass.alphaToCoverage) out << "  coverage: alpha to coverage (alpha masks the output's samples)\n";
         out << "  blend: " << blendText(pass.blend) << "\n";
         out << "  depth: "
             << (pass.depth.test ? std::string(compareFunctionName(pass.depth.function)) : "off")
@@ -121,7 +122,8 @@ std::string Plan::dot() const {
     for (std::size_t i = 0; i < passes.size(); ++i) {
         const auto& pass = passes[i];
         out << "  p" << i << " [label=\"" << pass.name << "\\n"
-            << programText(pass.program) << "\\nblend " << blendText(pass.blend) << "\"];\n";
+            << programText(pass.program) << (pass.alphaToCoverage ? ", alpha to coverage" : "") << "\\nblend "
+            << blendText(pass.blend) << "\"];\n";
         const std::string target = targetText(pass);
         out << "  \"" << target << "\" [shape=ellipse];\n  p" << i << " -> \"" << target << "\";\n";
         for (const auto& read : pass.reads)

@@ -105,22 +105,17 @@ glm::dvec4 ReferenceFragmentShader::chain(const std::vector<Stage>& stages, Prim
 }
 
 glm::dvec4 ReferenceFragmentShader::primaryColor(PrimaryColor primary, const FragmentSite& site) const {
+    const PrimaryColorInfo info = primaryColorInfo(primary);
     auto lit = [&](const ShadedVertex& at) {
         return referenceLitColor(technique_.material, shading_.light, shading_.eye, at.worldPosition,
-                                 at.worldNormal);
+                                 at.worldNormal, info);
     };
-    switch (primary) {
-    case PrimaryColor::VertexColor:
-        return interpolate(site, site.centre).color;
-    case PrimaryColor::Material:
-        return glm::dvec4(technique_.material.diffuse);
-    case PrimaryColor::LightingPerVertex: // Gouraud: lit at the vertices, the colours interpolated
+    if (primary == PrimaryColor::VertexColor) return interpolate(site, site.centre).color;
+    if (!info.lit) return glm::dvec4(technique_.material.diffuse);
+    if (info.perVertex) // Gouraud: lit at the vertices, the colours interpolated
         return interpolate(std::array{lit(*site.vertices[0]), lit(*site.vertices[1]), lit(*site.vertices[2])},
                            site.centre);
-    case PrimaryColor::LightingPerPixel:
-        return lit(interpolate(site, site.centre));
-    }
-    return glm::dvec4(1.0);
+    return lit(interpolate(site, site.centre));
 }
 
 glm::dvec4 ReferenceFragmentShader::textureValue(const Stage& stage, const FragmentSite& site) {

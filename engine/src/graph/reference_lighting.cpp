@@ -8,7 +8,8 @@
 namespace texgraph {
 
 glm::dvec4 referenceLitColor(const Material& material, const DirectionalLight& light, const glm::dvec3& eye,
-                             const glm::dvec3& worldPosition, const glm::dvec3& worldNormal) {
+                             const glm::dvec3& worldPosition, const glm::dvec3& worldNormal,
+                             const PrimaryColorInfo& terms) {
     const glm::dvec3 normal = glm::normalize(worldNormal);
     const glm::dvec3 toEye = glm::normalize(eye - worldPosition);
     const glm::dvec3 toLight = glm::normalize(glm::dvec3(light.towardsLight));
@@ -19,9 +20,11 @@ glm::dvec4 referenceLitColor(const Material& material, const DirectionalLight& l
         lambert > 0.0 ? std::pow(std::max(glm::dot(normal, halfway), 0.0), material.shininess) : 0.0;
     const glm::dvec3 lightColor(light.color);
     const glm::dvec3 diffuse = glm::dvec3(light.ambient) + lightColor * lambert;
-    const glm::dvec3 color =
-        glm::dvec3(material.diffuse) * diffuse + glm::dvec3(material.specular) * lightColor * highlight;
-    return glm::clamp(glm::dvec4(color, material.diffuse.a), 0.0, 1.0);
+    const glm::dvec3 color = terms.diffuseWeight * glm::dvec3(material.diffuse) * diffuse +
+                             terms.specularWeight * glm::dvec3(material.specular) * lightColor * highlight;
+    // The specular term alone has alpha 1 (technique_lighting.glsl says why).
+    const double alpha = terms.diffuseWeight > 0.0 ? material.diffuse.a : 1.0;
+    return glm::clamp(glm::dvec4(color, alpha), 0.0, 1.0);
 }
 
 } // namespace texgraph

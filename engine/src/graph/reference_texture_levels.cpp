@@ -11,7 +11,8 @@ namespace texgraph {
 const std::vector<Image>& ReferenceTextureLevels::levelsOf(const TextureSource& source) {
     if (auto found = levels_.find(&source); found != levels_.end()) return found->second;
     const Image image = loadTextureSourceImage(source, baseDir_);
-    std::vector<Image> levels = source.mipmaps ? generateMipChain(image) : std::vector<Image>{image};
+    std::vector<Image> levels =
+        source.mipmaps ? generateMipChain(image, source.mipOptions) : std::vector<Image>{image};
     // Vulkan decodes sRGB per texel before it filters (and substitutes the border colour after decoding):
     // decode every stored level once, then filter linear values. Alpha and intensity textures are stored
     // linear whatever the image says (texture.cpp does the same).

@@ -57,7 +57,9 @@ private:
     std::vector<std::string> reads_;
     std::vector<std::string> inlineChains_; // extra passes evaluated as functions, in dependency order
     std::vector<int> perVertexSlots_;       // texgen evaluated in the vertex shader
-    bool perVertexLighting_ = false;
+    std::vector<PrimaryColor> perVertexLighting_; // lit primaries evaluated in the vertex shader: vLit<i>
+    int litVarying(PrimaryColor primary);
+    std::string perVertexDeclarations(const char* direction) const;
     bool usesCubeUnits_ = false;
 };
 
@@ -102,7 +104,8 @@ int PassBuilder::slotOf(const std::string& chain, int stage) {
 // Registers every stage the pass evaluates, the units they reference and (fused) the extra passes they read.
 void PassBuilder::collectSlots(const std::string& chain, const std::vector<int>& stages, bool inlinePasses) {
     const auto& chainList = chainStages(technique_, chain);
-    if (chainPrimary(technique_, chain) == PrimaryColor::LightingPerVertex) perVertexLighting_ = true;
+    if (const PrimaryColor primary = chainPrimary(technique_, chain); primaryColorInfo(primary).perVertex)
+        litVarying(primary);
     for (int stage : stages) {
         const auto& desc = chainList[static_cast<std::size_t>(stage)];
         if (desc.texture.kind == TextureSource::Kind::Pass && inlinePasses &&
@@ -176,18 +179,38 @@ std::string PassBuilder::textureValue(int slot) {
            coordinate(slot) + ")";
 }
 
+int PassBuilder::litVarying(PrimaryColor primary) {
+    const auto found = std::find(perVertexLighting_.begin(), perVertexLighting_.end(), primary);
+    if (found != perVertexLighting_.end()) return static_cast<int>(found - perVertexLighting_.begin());
+    perVertexLighting_.push_back(primary);
+    return static_cast<int>(perVertexLighting_.size()) - 1;
+}
+
+// litColor's weights for a lit primary: which of the diffuse and specular terms it keeps.
+std::string lightingWeights(PrimaryColor primary) {
+    const PrimaryColorInfo info = primaryColorInfo(primary);
+    return "vec2(" + std::string(info.diffuseWeight > 0.0 ? "1.0" : "0.0") + ", " +
+           (info.specularWeight > 0.0 ? "1.0" : "0.0") + ")";
+}
+
 std::string PassBuilder::primaryExpression(PrimaryColor primary) {
-    switch (primary) {
-    case PrimaryColor::VertexColor:
-        return "vColor";
-    case PrimaryColor::Material:
-        return "pass.materialDiffuse";
-    case PrimaryColor::LightingPerVertex:
-        return "vLitColor";
-    case PrimaryColor::LightingPerPixel:
-        return "litColor(vWorldPosition, vWorldNormal)";
-    }
-    return "vec4(1.0)";
+    const PrimaryColorInfo info = primaryColorInfo(primary);
+    if (primary == PrimaryColor::VertexColor) return "vColor";
+    if (!info.lit) return "pass.materialDiffuse";
+    if (info.perVertex) return "vLit" + number(litVarying(primary));
+    return "litColor(vWorldPosition, vWorldNormal, " + lightingWeights(primary) + ")";
+}
+
+// Per-vertex outputs after the shared varyings: lit colours from location 8, then texgen coordinates.
+std::string PassBuilder::perVertexDeclarations(const char* direction) const {
+    std::ostringstream out;
+    int location = 8;
+    for (std::size_t i = 0; i < perVertexLighting_.size(); ++i)
+        out << "layout(location = " << location++ << ") " << direction << " vec4 vLit" << i << "; // "
+            << primaryColorName(perVertexLighting_[i]) << "\n";
+    for (int slot : perVertexSlots_)
+        out << "layout(location = " << location++ << ") " << direction << " vec4 vTexCoord" << slot << ";\n";
+    return out.str();
 }
 
 std::string PassBuilder::sourceValue(const CombineSource& source, const std::string& chain, int stage) {
@@ -327,9 +350,7 @@ std::string PassBuilder::vertexShader() const {
         << "layout(location = 3) in vec2 inUv0;\nlayout(location = 4) in vec2 inUv1;\n"
         << "layout(location = 5) in vec4 inColor;\n\n"
         << replaceAll(kVaryings, "VARYING", "out");
-    if (perVertexLighting_) out << "layout(location = 8) out vec4 vLitColor;\n";
-    for (std::size_t i = 0; i < perVertexSlots_.size(); ++i)
-        out << "layout(location = " << 9 + i << ") out vec4 vTexCoord" << perVertexSlots_[i] << ";\n";
+    out << perVertexDeclarations("out");
     // Every pass of a technique computes gl_Position with the same expression, and invariant makes the
     // compiler keep it bit-identical, which depth EQUAL in later passes relies on.
     out << "invariant gl_Position;\n\nvoid main() {\n"
@@ -339,7 +360,9 @@ std::string PassBuilder::vertexShader() const {
         << "    vEyePosition = (frame.view * world).xyz;\n"
         << "    vEyeNormal = mat3(frame.view) * vWorldNormal;\n"
         << "    vObjectPosition = inPosition;\n    vUv0 = inUv0;\n    vUv1 = inUv1;\n    vColor = inColor;\n";
-    if (perVertexLighting_) out << "    vLitColor = litColor(vWorldPosition, vWorldNormal);\n";
+    for (std::size_t i = 0; i < perVertexLighting_.size(); ++i)
+        out << "    vLit" << i << " = litColor(vWorldPosition, vWorldNormal, "
+            << lightingWeights(perVertexLighting_[i]) << ");\n";
     for (int slot : perVertexSlots_) {
         const auto& [chain, stage] = slots_[static_cast<std::size_t>(slot)];
         const auto& texCoord = chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texCoord;
@@ -398,9 +421,7 @@ std::string PassBuilder::fragmentShader() {
         << "#include \"include/technique_interface.glsl\"\n#include \"include/texgen.glsl\"\n"
         << "#include \"include/technique_lighting.glsl\"\n\n"
         << replaceAll(kVaryings, "VARYING", "in");
-    if (perVertexLighting_) out << "layout(location = 8) in vec4 vLitColor;\n";
-    for (std::size_t i = 0; i < perVertexSlots_.size(); ++i)
-        out << "layout(location = " << 9 + i << ") in vec4 vTexCoord" << perVertexSlots_[i] << ";\n";
+    out << perVertexDeclarations("in");
     for (std::size_t unit = 0; unit < unitSlots_.size(); ++unit) {
         const auto& [chain, stage] = slots_[static_cast<std::size_t>(unitSlots_[unit])];
         const bool cube =

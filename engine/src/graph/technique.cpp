@@ -8,6 +8,27 @@
 
 namespace texgraph {
 
+PrimaryColorInfo primaryColorInfo(PrimaryColor primary) {
+    switch (primary) {
+    case PrimaryColor::VertexColor:
+    case PrimaryColor::Material:
+        return {};
+    case PrimaryColor::LightingPerVertex:
+        return {.lit = true, .perVertex = true, .diffuseWeight = 1.0, .specularWeight = 1.0};
+    case PrimaryColor::LightingPerPixel:
+        return {.lit = true, .perVertex = false, .diffuseWeight = 1.0, .specularWeight = 1.0};
+    case PrimaryColor::DiffusePerVertex:
+        return {.lit = true, .perVertex = true, .diffuseWeight = 1.0, .specularWeight = 0.0};
+    case PrimaryColor::DiffusePerPixel:
+        return {.lit = true, .perVertex = false, .diffuseWeight = 1.0, .specularWeight = 0.0};
+    case PrimaryColor::SpecularPerVertex:
+        return {.lit = true, .perVertex = true, .diffuseWeight = 0.0, .specularWeight = 1.0};
+    case PrimaryColor::SpecularPerPixel:
+        return {.lit = true, .perVertex = false, .diffuseWeight = 0.0, .specularWeight = 1.0};
+    }
+    return {};
+}
+
 glm::mat4 textureMatrixFrom(glm::vec2 offset, glm::vec2 scale, float rotationDegrees) {
     const glm::vec3 centre(0.5f, 0.5f, 0.0f);
     glm::mat4 matrix = glm::translate(glm::mat4(1.0f), glm::vec3(offset, 0.0f));

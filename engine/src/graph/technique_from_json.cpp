@@ -98,7 +98,8 @@ ProceduralTexture readProcedural(const JsonNode& node) {
 }
 
 TextureSource readTexture(const JsonNode& node) {
-    node.expectObject({"file", "procedural", "pass", "baseFormat", "colorSpace", "mipmaps"});
+    node.expectObject(
+        {"file", "procedural", "pass", "baseFormat", "colorSpace", "mipmaps", "mipAlpha", "coverageCutoff"});
     TextureSource texture;
     int origins = 0;
     if (std::optional<JsonNode> file = node.member("file")) {
@@ -124,6 +125,10 @@ TextureSource readTexture(const JsonNode& node) {
         return space.enumValue("color space", allColorSpaces(), colorSpaceName);
     });
     readMember(node, "mipmaps", texture.mipmaps, readBool);
+    readMember(node, "mipAlpha", texture.mipOptions.alpha, [](const JsonNode& alpha) {
+        return alpha.enumValue("mip alpha", allMipAlphas(), mipAlphaName);
+    });
+    readMember(node, "coverageCutoff", texture.mipOptions.coverageCutoff, readNumber);
     return texture;
 }
 
@@ -279,10 +284,11 @@ Material readMaterial(const JsonNode& node) {
 }
 
 AlphaTest readAlphaTest(const JsonNode& node) {
-    node.expectObject({"function", "reference"});
+    node.expectObject({"function", "reference", "alphaToCoverage"});
     AlphaTest alphaTest;
     readMember(node, "function", alphaTest.function, readCompareFunction);
     readMember(node, "reference", alphaTest.reference, readNumber);
+    readMember(node, "alphaToCoverage", alphaTest.alphaToCoverage, readBool);
     return alphaTest;
 }
 

@@ -27,6 +27,7 @@ constexpr EnumName<ProceduralKind> kProceduralKindNames[] = {
     {ProceduralKind::Checker, "CHECKER"},
     {ProceduralKind::Bricks, "BRICKS"},
     {ProceduralKind::Noise, "NOISE"},
+    {ProceduralKind::Foliage, "FOLIAGE"},
 };
 constexpr auto kProceduralKinds = valuesOf(kProceduralKindNames);
 
@@ -90,6 +91,10 @@ constexpr EnumName<PrimaryColor> kPrimaryColorNames[] = {
     {PrimaryColor::Material, "MATERIAL"},
     {PrimaryColor::LightingPerVertex, "LIGHTING_PER_VERTEX"},
     {PrimaryColor::LightingPerPixel, "LIGHTING_PER_PIXEL"},
+    {PrimaryColor::DiffusePerVertex, "DIFFUSE_PER_VERTEX"},
+    {PrimaryColor::DiffusePerPixel, "DIFFUSE_PER_PIXEL"},
+    {PrimaryColor::SpecularPerVertex, "SPECULAR_PER_VERTEX"},
+    {PrimaryColor::SpecularPerPixel, "SPECULAR_PER_PIXEL"},
 };
 constexpr auto kPrimaryColors = valuesOf(kPrimaryColorNames);
 

@@ -166,6 +166,7 @@ const Texture& TechniqueRenderer::textureFor(const TextureSource& source,
         *context_, image,
         {.baseFormat = source.baseFormat,
          .mipmaps = source.mipmaps,
+         .mipOptions = source.mipOptions,
          .name = source.kind == TextureSource::Kind::File ? source.path : "procedural texture"}));
     return *textures_.emplace(key, std::move(texture)).first->second;
 }
@@ -200,7 +201,7 @@ const GraphicsPipeline& TechniqueRenderer::pipelineFor(const Variant& variant, c
         std::to_string(static_cast<int>(pass.blend.dstAlpha)) +
         std::to_string(static_cast<int>(pass.blend.alphaOp)) + "|" + std::to_string(pass.depth.test) +
         std::to_string(pass.depth.write) + std::to_string(static_cast<int>(pass.depth.function)) + "|" +
-        std::to_string(pass.target == PlanPass::Target::CubeMap);
+        std::to_string(pass.target == PlanPass::Target::CubeMap) + std::to_string(pass.alphaToCoverage);
     if (auto found = pipelines_.find(key); found != pipelines_.end()) return *found->second;
     std::vector<vk::DescriptorSetLayoutBinding> bindings;
     const auto allGraphics = vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment;
@@ -234,6 +235,7 @@ const GraphicsPipeline& TechniqueRenderer::pipelineFor(const Variant& variant, c
         .colorFormat = target.colorFormat(),
         .depthFormat = target.desc().depth ? std::optional(kDepthFormat) : std::nullopt,
         .samples = target.sampleCount(),
+        .alphaToCoverage = pass.alphaToCoverage,
         .bindings = bindings,
         .pushConstantBytes = sizeof(TechniqueDrawBlock),
         .vertexLocations = {0, 1, 3, 4, 5},

@@ -58,6 +58,8 @@ Json texture(const TextureSource& source) {
     json["baseFormat"] = name(baseFormatInfo(source.baseFormat).name);
     json["colorSpace"] = name(colorSpaceName(source.colorSpace));
     json["mipmaps"] = source.mipmaps;
+    json["mipAlpha"] = name(mipAlphaName(source.mipOptions.alpha));
+    json["coverageCutoff"] = number(source.mipOptions.coverageCutoff);
     return json;
 }
 
@@ -131,7 +133,8 @@ Json techniqueToJson(const Technique& technique) {
                           {"specular", vector(material.specular)},
                           {"shininess", number(material.shininess)}}},
         {"alphaTest", Json{{"function", name(compareFunctionName(technique.alphaTest.function))},
-                           {"reference", number(technique.alphaTest.reference)}}},
+                           {"reference", number(technique.alphaTest.reference)},
+                           {"alphaToCoverage", technique.alphaTest.alphaToCoverage}}},
         {"blending", Json{{"enable", technique.blending.enable},
                           {"source", name(blendFactorName(technique.blending.source))},
                           {"destination", name(blendFactorName(technique.blending.destination))},

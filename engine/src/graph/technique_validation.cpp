@@ -59,6 +59,9 @@ void checkChannel(const Checker& checker, const CombineChannel& channel, bool al
 
 void checkTexture(const Checker& checker, const TextureSource& texture, const std::vector<ExtraPass>& passes,
                   const std::string& path) {
+    const float cutoff = texture.mipOptions.coverageCutoff;
+    if (!(cutoff >= 0.0f && cutoff <= 1.0f))
+        checker.fail(memberPath(path, "coverageCutoff"), "must be in [0, 1], got " + formatNumber(cutoff));
     switch (texture.kind) {
     case TextureSource::Kind::File:
         if (texture.path.empty()) checker.fail(memberPath(path, "file"), "must name an image file");

@@ -15,9 +15,10 @@ Image loadTextureSourceImage(const TextureSource& source, const std::filesystem:
         const auto& p = source.procedural;
         const Rgba a{p.colorA.r, p.colorA.g, p.colorA.b, p.colorA.a};
         const Rgba b{p.colorB.r, p.colorB.g, p.colorB.b, p.colorB.a};
-        Image image = p.kind == ProceduralKind::Checker  ? makeChecker(p.size, p.cells, a, b)
-                      : p.kind == ProceduralKind::Bricks ? makeBricks(p.size, p.cells, a, b)
-                                                         : makeNoise(p.size, p.cells, p.seed);
+        Image image = p.kind == ProceduralKind::Checker   ? makeChecker(p.size, p.cells, a, b)
+                      : p.kind == ProceduralKind::Bricks  ? makeBricks(p.size, p.cells, a, b)
+                      : p.kind == ProceduralKind::Foliage ? makeFoliage(p.size, p.cells, a, b, p.seed)
+                                                          : makeNoise(p.size, p.cells, p.seed);
         // The generators make colour (sRGB) images; as data the same values are read linearly.
         image.colorSpace = source.colorSpace;
         return image;

@@ -4,6 +4,7 @@
 #include "texgraph/atomic_file.hpp"
 #include "texgraph/error.hpp"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <algorithm>
 #include <cctype>
@@ -164,6 +165,19 @@ bool readPixels(OIIO::ImageInput& input, Image& image) {
     }
 }
 
+// Reads the whole of an opened input; `path` names it in messages.
+Image readOpened(OIIO::ImageInput& input, const std::filesystem::path& path, ColorSpace colorSpace) {
+    const OIIO::ImageSpec& spec = input.spec();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1)
+        throw Error(describe(path, "cannot read image", "unsupported dimensions or channel count"));
+
+    Image image(spec.width, spec.height, std::min(spec.nchannels, maxChannels), colorSpace,
+                precisionForFileFormat(spec.format));
+    if (!readPixels(input, image)) throw Error(describe(path, "cannot read image", input.geterror()));
+    input.close();
+    return image;
+}
+
 } // namespace
 
 Image readImage(const std::filesystem::path& path, ColorSpace colorSpace) {
@@ -172,16 +186,25 @@ Image readImage(const std::filesystem::path& path, ColorSpace colorSpace) {
     config.attribute("oiio:UnassociatedAlpha", 1);
     auto input = OIIO::ImageInput::open(path.string(), &config);
     if (!input) throw Error(describe(path, "cannot read image", OIIO::geterror()));
+    return readOpened(*input, path, colorSpace);
+}
 
-    const OIIO::ImageSpec& spec = input->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1)
-        throw Error(describe(path, "cannot read image", "unsupported dimensions or channel count"));
-
-    Image image(spec.width, spec.height, std::min(spec.nchannels, maxChannels), colorSpace,
-                precisionForFileFormat(spec.format));
-    if (!readPixels(*input, image)) throw Error(describe(path, "cannot read image", input->geterror()));
-    input->close();
-    return image;
+Image decodeImage(std::span<const std::byte> encoded, const std::string& formatExtension,
+                  const std::string& sourceName, ColorSpace colorSpace) {
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    // The reader reads from memory through a proxy. OpenImageIO 2.4's static open() with a proxy still
+    // looks for a file of that name, so the reader is created for the format and given the proxy first.
+    auto input = OIIO::ImageInput::create(formatExtension.substr(formatExtension.rfind('.') + 1));
+    if (!input || !input->supports("ioproxy"))
+        throw Error(describe(sourceName, "cannot decode image",
+                             "no reader for " + formatExtension + " data in memory"));
+    OIIO::Filesystem::IOMemReader memory(encoded.data(), encoded.size());
+    input->set_ioproxy(&memory);
+    OIIO::ImageSpec spec;
+    if (!input->open("memory" + formatExtension, spec, config))
+        throw Error(describe(sourceName, "cannot decode image", input->geterror()));
+    return readOpened(*input, sourceName, colorSpace);
 }
 
 void writeImage(const std::filesystem::path& path, const Image& image) {

@@ -1,5 +1,8 @@
-// CPU mip generation: an exact area-weighted box filter, in linear light for sRGB colour.
+// CPU mip generation: an exact area-weighted box filter, in linear light for sRGB colour; alpha optionally
+// rescaled per level to keep its alpha-test coverage (mip_coverage.cpp).
 #include "texgraph/mipmap.hpp"
+
+#include "core/enum_names.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -7,6 +10,12 @@
 namespace texgraph {
 
 namespace {
+
+constexpr EnumName<MipAlpha> kMipAlphaNames[] = {
+    {MipAlpha::Plain, "PLAIN"},
+    {MipAlpha::PreserveCoverage, "PRESERVE_COVERAGE"},
+};
+constexpr auto kMipAlphas = valuesOf(kMipAlphaNames);
 
 // One source texel's share of a destination texel along one axis.
 struct Tap {
@@ -83,6 +92,16 @@ Image downsample(const Image& source) {
 
 } // namespace
 
+std::string_view mipAlphaName(MipAlpha alpha) {
+    return nameOf(kMipAlphaNames, alpha);
+}
+std::optional<MipAlpha> mipAlphaFromName(std::string_view name) {
+    return valueOf(kMipAlphaNames, name);
+}
+std::span<const MipAlpha> allMipAlphas() {
+    return kMipAlphas;
+}
+
 int fullMipLevelCount(int width, int height) {
     if (width < 1 || height < 1)
         throw std::invalid_argument("fullMipLevelCount: width and height must be >= 1");
@@ -92,18 +111,29 @@ int fullMipLevelCount(int width, int height) {
     return levels;
 }
 
-std::vector<Image> generateMipChain(const Image& base) {
+std::vector<Image> generateMipChain(const Image& base, const MipOptions& options) {
     const bool valid = base.width >= 1 && base.height >= 1 && base.channels >= 1 && base.channels <= 4 &&
                        base.pixels.size() == static_cast<std::size_t>(base.width) *
                                                  static_cast<std::size_t>(base.height) *
                                                  static_cast<std::size_t>(base.channels);
     if (!valid) throw std::invalid_argument("generateMipChain: the base image is empty or malformed");
 
+    const bool preserve = options.alpha == MipAlpha::PreserveCoverage;
+    if (preserve && alphaChannel(base.channels) < 0)
+        throw std::invalid_argument("generateMipChain: preserving alpha coverage needs an image with alpha");
+    if (preserve && !(options.coverageCutoff >= 0.0f && options.coverageCutoff <= 1.0f))
+        throw std::invalid_argument("generateMipChain: the coverage cutoff must be in [0, 1]");
+
     std::vector<Image> chain;
     chain.reserve(static_cast<std::size_t>(fullMipLevelCount(base.width, base.height)));
     chain.push_back(base);
     while (chain.back().width > 1 || chain.back().height > 1)
         chain.push_back(downsample(chain.back()));
+    if (preserve) {
+        const double target = alphaCoverage(base, options.coverageCutoff);
+        for (std::size_t level = 1; level < chain.size(); ++level)
+            chain[level] = scaleAlphaToCoverage(chain[level], options.coverageCutoff, target);
+    }
     return chain;
 }
 

@@ -147,4 +147,41 @@ Image makeNoise(int size, int octaves, std::uint32_t seed) {
     return image;
 }
 
+// The crown is an ellipse of small leaves: where fine value noise exceeds a threshold that a coarse "clump"
+// noise lowers (denser clusters) and the rim raises (a ragged edge). The trunk flares towards its foot and
+// shows through the gaps. Edges are antialiased over about one texel, as painted foliage is, so that alpha
+// takes every value near the cutoff and filtered levels do not jump between a few coverages.
+Image makeFoliage(int size, int clusters, Rgba leaves, Rgba trunk, std::uint32_t seed) {
+    requirePositive(size, "size");
+    requirePositive(clusters, "clusters");
+    Image image = makeSrgbRgba8(size);
+    const double texel = 1.0 / size;
+    for (int y = 0; y < size; ++y) {
+        const double v = (y + 0.5) * texel;
+        for (int x = 0; x < size; ++x) {
+            const double u = (x + 0.5) * texel;
+            const double du = (u - 0.5) / 0.4, dv = (v - 0.4) / 0.34;
+            const double rim = du * du + dv * dv;
+            const double clump = valueNoise(seed, 0, clusters, u * clusters, v * clusters);
+            const double fine = valueNoise(seed, 1, 8 * clusters, u * 8 * clusters, v * 8 * clusters);
+            const double threshold = 0.66 - 0.35 * clump + 0.15 * rim + 3.0 * std::max(0.0, rim - 0.9);
+            const double leaf = std::clamp(0.5 + (fine - threshold) / 0.2, 0.0, 1.0);
+            const double halfWidth = 0.035 + 0.04 * std::max(0.0, v - 0.55) / 0.4;
+            const double wood = std::clamp(0.5 + (halfWidth - std::abs(u - 0.5)) / texel, 0.0, 1.0) *
+                                std::clamp(0.5 + (0.94 - v) / texel, 0.0, 1.0) * (v > 0.45 ? 1.0 : 0.0);
+            const auto shade = static_cast<float>(0.7 + 0.6 * (fine - 0.5));
+            const Rgba lit{leaves.r * shade, leaves.g * shade, leaves.b * shade, 1.0f};
+            // Leaves in front of the trunk; where neither is, the leaf colour with alpha 0.
+            const auto over = static_cast<float>(wood > 0.0 ? leaf : 1.0);
+            setPixel(image, x, y,
+                     {std::lerp(trunk.r, lit.r, over), std::lerp(trunk.g, lit.g, over),
+                      std::lerp(trunk.b, lit.b, over), static_cast<float>(std::max(leaf, wood))});
+        }
+    }
+    for (float& value : image.pixels)
+        value = std::clamp(value, 0.0f, 1.0f);
+    quantizeToPrecision(image);
+    return image;
+}
+
 } // namespace texgraph

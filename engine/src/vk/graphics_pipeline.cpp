@@ -59,7 +59,8 @@ GraphicsPipeline::GraphicsPipeline(const Context& context, const GraphicsPipelin
                                                           .cullMode = desc.cull,
                                                           .frontFace = vk::FrontFace::eCounterClockwise,
                                                           .lineWidth = 1.0f};
-    const vk::PipelineMultisampleStateCreateInfo multisample{.rasterizationSamples = desc.samples};
+    const vk::PipelineMultisampleStateCreateInfo multisample{.rasterizationSamples = desc.samples,
+                                                             .alphaToCoverageEnable = desc.alphaToCoverage};
     const vk::PipelineDepthStencilStateCreateInfo depthStencil{.depthTestEnable = desc.depth.test,
                                                                .depthWriteEnable = desc.depth.write,
                                                                .depthCompareOp = desc.depth.compare};

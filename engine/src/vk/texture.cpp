@@ -157,7 +157,7 @@ Texture Texture::create2D(const Context& context, const Image& image, const Text
     if (image.empty()) throw Error((desc.name.empty() ? "texture" : desc.name) + ": the image is empty");
     const Image fitted = fitToDevice(image, context.capabilities().maxImageDimension2D, desc);
     if (!desc.mipmaps) return create2DFromLevels(context, std::span(&fitted, 1), desc);
-    const auto levels = generateMipChain(fitted);
+    const auto levels = generateMipChain(fitted, desc.mipOptions);
     return create2DFromLevels(context, levels, desc);
 }
 
@@ -195,7 +195,8 @@ Texture Texture::createCube(const Context& context, std::span<const Image, 6> fa
     std::vector<std::vector<Image>> layers;
     for (const auto& face : faces) {
         const Image fitted = fitToDevice(face, limit, desc);
-        layers.push_back(desc.mipmaps ? generateMipChain(fitted) : std::vector<Image>{fitted});
+        layers.push_back(desc.mipmaps ? generateMipChain(fitted, desc.mipOptions)
+                                      : std::vector<Image>{fitted});
     }
     const auto layout = layoutFor(context, layers[0][0], desc.baseFormat, name);
     Texture texture;

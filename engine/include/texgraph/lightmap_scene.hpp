@@ -1,0 +1,39 @@
+// What the light-map baker works on: triangle meshes already in world space, and the lights. Importers
+// (gltf_mesh_io.hpp) and the built-in scenes produce it; every mesh gets its own charts, and all of one
+// mesh's charts land in one atlas, because a drawn primitive samples one light-map image.
+#pragma once
+
+#include "texgraph/lightmap_lights.hpp"
+#include "texgraph/mesh.hpp"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace texgraph::lightmap {
+
+struct SceneMesh {
+    std::string name;  // for messages: "mesh \"Box\" primitive 0 (node 1)"
+    MeshData geometry; // world space; a vertex normal of zero length means "use the face normal"
+};
+
+struct Scene {
+    std::vector<SceneMesh> meshes;
+    LightSet lights;
+};
+
+// Scenes defined in code, in metres with y up:
+//   plane-point  a 4 x 4 m floor at y = 0 under a point light 2 m above its centre
+//   room         a 8 x 8 m floor, three 3 m walls (open front, no ceiling) and a 1.5 m box near the
+//                middle, lit by a point light, a spot light and a directional light through the open top;
+//                the box shadows the floor
+// Throws texgraph::Error for an unknown name, listing the known ones.
+Scene builtinScene(std::string_view name);
+std::vector<std::string> builtinSceneNames();
+
+// The triangles of an axis-aligned box (24 vertices, outward normals), and of a rectangle spanned from
+// `corner` by `edgeU` and `edgeV`, facing edgeU x edgeV, split into `divisions` x `divisions` quads.
+MeshData makeBox(const glm::vec3& minCorner, const glm::vec3& maxCorner);
+MeshData makeQuad(const glm::vec3& corner, const glm::vec3& edgeU, const glm::vec3& edgeV, int divisions = 1);
+
+} // namespace texgraph::lightmap

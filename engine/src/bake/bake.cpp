@@ -1,0 +1,148 @@
+// The bake as a whole: charts, packing, texel samples, lighting on worker threads, dilation.
+#include "bake/dilation.hpp"
+#include "bake/embree_scene.hpp"
+#include "bake/texel_lighting.hpp"
+#include "bake/texel_raster.hpp"
+#include "texgraph/error.hpp"
+#include "texgraph/lightmap_bake.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+namespace texgraph::lightmap {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+void report(const BakeOptions& options, std::string_view stage, double fraction) {
+    if (options.progress) options.progress(stage, fraction);
+}
+
+std::vector<Atlas> emptyAtlases(int count, int size) {
+    std::vector<Atlas> atlases(static_cast<std::size_t>(count));
+    const std::size_t texels = static_cast<std::size_t>(size) * static_cast<std::size_t>(size);
+    for (Atlas& atlas : atlases) {
+        atlas.irradiance = Image(size, size, 3, ColorSpace::Linear, Precision::F32);
+        atlas.owner.assign(texels, -1);
+        atlas.kind.assign(texels, TexelKind::Empty);
+        atlas.dilationRing.assign(texels, -1);
+    }
+    return atlases;
+}
+
+// Lights every sample on `threads` workers that take chunks of samples in turn; the calling thread reports
+// progress. Each texel's value depends on the texel alone, so the result is the same for any thread count.
+std::vector<glm::dvec3> lightSamples(const std::vector<TexelSample>& samples, const TexelLighting& lighting,
+                                     const BakeOptions& options, BakeStats& stats) {
+    std::vector<glm::dvec3> values(samples.size());
+    constexpr std::size_t chunk = 256;
+    std::atomic<std::size_t> nextChunk{0}, done{0};
+    std::mutex failureMutex;
+    std::exception_ptr failure;
+    std::atomic<bool> failed{false};
+    std::atomic<std::uint64_t> shadowRays{0}, occlusionRays{0};
+    auto work = [&] {
+        RayCounts counts;
+        try {
+            for (std::size_t begin; (begin = nextChunk.fetch_add(chunk)) < samples.size();) {
+                const std::size_t end = std::min(begin + chunk, samples.size());
+                for (std::size_t i = begin; i < end; ++i)
+                    values[i] = lighting.irradiance(samples[i], counts);
+                done += end - begin;
+            }
+        } catch (...) {
+            const std::lock_guard lock(failureMutex);
+            if (!failure) failure = std::current_exception();
+            failed = true;
+            nextChunk = samples.size(); // the others stop at their next chunk
+        }
+        shadowRays += counts.shadow;
+        occlusionRays += counts.occlusion;
+    };
+    const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+    const unsigned count = options.threads > 0 ? static_cast<unsigned>(options.threads) : hardware;
+    std::vector<std::thread> workers;
+    for (unsigned i = 0; i < count; ++i)
+        workers.emplace_back(work);
+    auto joinAll = [&] {
+        for (auto& worker : workers)
+            worker.join();
+    };
+    try {
+        auto lastReport = Clock::now() - std::chrono::seconds(1);
+        while (done.load() < samples.size() && !failed) {
+            if (Clock::now() - lastReport >= std::chrono::milliseconds(100)) {
+                report(options, "baking",
+                       static_cast<double>(done.load()) / static_cast<double>(samples.size()));
+                lastReport = Clock::now();
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        }
+    } catch (...) { // a progress callback that throws stops the workers before the exception leaves
+        nextChunk = samples.size();
+        joinAll();
+        throw;
+    }
+    joinAll();
+    if (failure) std::rethrow_exception(failure);
+    report(options, "baking", 1.0);
+    stats.shadowRays = shadowRays;
+    stats.occlusionRays = occlusionRays;
+    return values;
+}
+
+} // namespace
+
+BakeResult bake(const Scene& scene, const BakeOptions& options) {
+    if (options.threads < 0) throw Error("thread count must not be negative");
+    BakeResult result;
+    const auto chartingStart = Clock::now();
+    std::vector<MeshCharts> charts;
+    for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+        charts.push_back(buildCharts(scene.meshes[m].geometry, static_cast<int>(m), options.charting));
+        result.stats.skippedTriangles += charts.back().skippedTriangles.size();
+        report(options, "charting", static_cast<double>(m + 1) / static_cast<double>(scene.meshes.size()));
+    }
+    result.packed = packCharts(scene.meshes, std::move(charts), options.packing);
+    const int atlasSize = options.packing.atlasSize;
+    for (std::size_t m = 0; m < scene.meshes.size(); ++m)
+        result.meshes.push_back(
+            assignLightmapUvs(scene.meshes[m].geometry, static_cast<int>(m), result.packed, atlasSize));
+    result.atlases = emptyAtlases(result.packed.atlasCount, atlasSize);
+    const std::vector<TexelSample> samples =
+        rasterizeCharts(scene, result.packed, result.atlases, result.stats.fallbackTexels);
+    result.stats.coveredTexels = samples.size();
+    result.stats.chartingSeconds = secondsSince(chartingStart);
+
+    const auto bakingStart = Clock::now();
+    AmbientOcclusion ambient = scene.lights.ambientOcclusion;
+    if (options.aoSamples) ambient.samples = *options.aoSamples;
+    if (ambient.samples < 0) throw Error("ambient occlusion samples must not be negative");
+    const EmbreeDevice device;
+    const EmbreeScene rayScene(device, scene);
+    const TexelLighting lighting(rayScene, scene.lights, ambient);
+    const std::vector<glm::dvec3> values = lightSamples(samples, lighting, options, result.stats);
+    device.check("while tracing");
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        Image& image = result.atlases[static_cast<std::size_t>(samples[i].atlas)].irradiance;
+        for (int c = 0; c < 3; ++c)
+            image.at(samples[i].x, samples[i].y, c) = static_cast<float>(values[i][c]);
+    }
+    result.stats.bakingSeconds = secondsSince(bakingStart);
+
+    const auto dilationStart = Clock::now();
+    result.stats.dilatedTexels = dilateCharts(result.packed, result.atlases);
+    result.stats.dilationSeconds = secondsSince(dilationStart);
+    report(options, "dilating", 1.0);
+    return result;
+}
+
+} // namespace texgraph::lightmap

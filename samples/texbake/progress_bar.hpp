@@ -1,0 +1,23 @@
+// Progress on stderr: a bar redrawn in place when stderr is a terminal; otherwise (a log, a pipe) at most
+// three lines per stage, as it passes 0, 50 and 100 %, so that logs stay short.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace texbake {
+
+class ProgressBar {
+public:
+    ProgressBar();
+    ~ProgressBar(); // ends a bar left mid-line
+    void update(std::string_view stage, double fraction);
+
+private:
+    bool terminal_;
+    std::string stage_;
+    int lastStep_ = -1; // the last percentage (terminal) or half (log) printed for stage_
+    bool open_ = false; // a bar line without its newline yet
+};
+
+} // namespace texbake
