@@ -16,7 +16,8 @@ namespace {
 Image alphaImage(int width, int height, const std::vector<float>& alphas) {
     Image image(width, height, 2, ColorSpace::Linear, Precision::U8);
     for (int i = 0; i < width * height; ++i) {
-        image.pixels[static_cast<std::size_t>(2 * i)] = 128.0f / 255.0f; // an 8-bit value: quantizing keeps it
+        image.pixels[static_cast<std::size_t>(2 * i)] =
+            128.0f / 255.0f; // an 8-bit value: quantizing keeps it
         image.pixels[static_cast<std::size_t>(2 * i + 1)] = alphas[static_cast<std::size_t>(i)];
     }
     return image;
