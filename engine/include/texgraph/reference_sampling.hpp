@@ -18,6 +18,12 @@ namespace texgraph {
 // border colour (CLAMP_TO_BORDER outside the image).
 std::optional<int> wrapTexelIndex(Wrap wrap, long long i, int size);
 
+// The bilinear mix of the four texels around a sample point, (x0, y0) (x0 + 1, y0) (x0, y0 + 1) and
+// (x0 + 1, y0 + 1), at fractions (ax, ay) from the first: shared by 2D and cube-map sampling.
+std::array<double, 4> bilinearBlend(const std::array<double, 4>& t00, const std::array<double, 4>& t10,
+                                    const std::array<double, 4>& t01, const std::array<double, 4>& t11, double ax,
+                                    double ay);
+
 // Samples level 0 of `image` at (u, v) with the sampler's magnification filter and wrap modes, exactly as the
 // Vulkan specification defines it (texel centres at half-integers), in double precision. Values are the
 // image's stored values (no sRGB decoding); the border colour is returned for border texels.

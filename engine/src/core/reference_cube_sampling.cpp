@@ -2,6 +2,7 @@
 
 #include "texgraph/cube_faces.hpp"
 #include "texgraph/error.hpp"
+#include "texgraph/reference_sampling.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -75,11 +76,7 @@ std::array<double, 4> sampleReferenceCube(std::span<const Image, 6> faces, Filte
     const double ax = fx - static_cast<double>(x0), ay = fy - static_cast<double>(y0);
     const auto t00 = cubeTexel(faces, face, x0, y0), t10 = cubeTexel(faces, face, x0 + 1, y0);
     const auto t01 = cubeTexel(faces, face, x0, y0 + 1), t11 = cubeTexel(faces, face, x0 + 1, y0 + 1);
-    std::array<double, 4> result{};
-    for (std::size_t c = 0; c < 4; ++c)
-        result[c] =
-            (1 - ax) * (1 - ay) * t00[c] + ax * (1 - ay) * t10[c] + (1 - ax) * ay * t01[c] + ax * ay * t11[c];
-    return result;
+    return bilinearBlend(t00, t10, t01, t11, ax, ay);
 }
 
 } // namespace texgraph

@@ -41,11 +41,7 @@ std::array<double, 4> sampleLevel(const Image& image, const SamplerDesc& sampler
     const double ax = fx - static_cast<double>(x0), ay = fy - static_cast<double>(y0);
     const auto t00 = texel(image, sampler, x0, y0), t10 = texel(image, sampler, x0 + 1, y0);
     const auto t01 = texel(image, sampler, x0, y0 + 1), t11 = texel(image, sampler, x0 + 1, y0 + 1);
-    std::array<double, 4> result{};
-    for (std::size_t c = 0; c < 4; ++c)
-        result[c] =
-            (1 - ax) * (1 - ay) * t00[c] + ax * (1 - ay) * t10[c] + (1 - ax) * ay * t01[c] + ax * ay * t11[c];
-    return result;
+    return bilinearBlend(t00, t10, t01, t11, ax, ay);
 }
 
 std::array<double, 4> mix(const std::array<double, 4>& a, const std::array<double, 4>& b, double t) {
@@ -85,6 +81,16 @@ std::optional<int> wrapTexelIndex(Wrap wrap, long long i, int size) {
         return static_cast<int>(i);
     }
     return std::nullopt;
+}
+
+std::array<double, 4> bilinearBlend(const std::array<double, 4>& t00, const std::array<double, 4>& t10,
+                                    const std::array<double, 4>& t01, const std::array<double, 4>& t11, double ax,
+                                    double ay) {
+    std::array<double, 4> result{};
+    for (std::size_t c = 0; c < 4; ++c)
+        result[c] =
+            (1 - ax) * (1 - ay) * t00[c] + ax * (1 - ay) * t10[c] + (1 - ax) * ay * t01[c] + ax * ay * t11[c];
+    return result;
 }
 
 std::array<double, 4> sampleReference(const Image& image, const SamplerDesc& sampler, double u, double v) {

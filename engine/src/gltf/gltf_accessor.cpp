@@ -8,25 +8,6 @@
 namespace texgraph {
 namespace {
 
-int componentCount(int type) {
-    switch (type) {
-    case TINYGLTF_TYPE_SCALAR:
-        return 1;
-    case TINYGLTF_TYPE_VEC2:
-        return 2;
-    case TINYGLTF_TYPE_VEC3:
-        return 3;
-    case TINYGLTF_TYPE_VEC4:
-    case TINYGLTF_TYPE_MAT2:
-        return 4;
-    case TINYGLTF_TYPE_MAT3:
-        return 9;
-    case TINYGLTF_TYPE_MAT4:
-        return 16;
-    default:
-        return 0;
-    }
-}
 
 std::string describe(const AccessorView& view) {
     static const char* const names[] = {"", "SCALAR", "VEC2", "VEC3", "VEC4"};
@@ -73,7 +54,7 @@ AccessorView accessorView(const tinygltf::Model& model, int index, const std::st
     if (accessor.sparse.isSparse) throw Error(name + ": sparse accessors are not supported");
     AccessorView view;
     view.componentType = accessor.componentType;
-    view.components = componentCount(accessor.type);
+    view.components = componentsOfType(accessor.type);
     view.normalized = accessor.normalized;
     const std::size_t size = componentSize(accessor.componentType);
     if (size == 0 || view.components == 0) throw Error(name + ": unknown component type or element type");
@@ -165,6 +146,26 @@ std::vector<std::uint32_t> readIndices(const tinygltf::Model& model, int accesso
         indices[i] = index;
     }
     return indices;
+}
+
+int componentsOfType(int type) {
+    switch (type) {
+    case TINYGLTF_TYPE_SCALAR:
+        return 1;
+    case TINYGLTF_TYPE_VEC2:
+        return 2;
+    case TINYGLTF_TYPE_VEC3:
+        return 3;
+    case TINYGLTF_TYPE_VEC4:
+    case TINYGLTF_TYPE_MAT2:
+        return 4;
+    case TINYGLTF_TYPE_MAT3:
+        return 9;
+    case TINYGLTF_TYPE_MAT4:
+        return 16;
+    default:
+        return 0;
+    }
 }
 
 } // namespace texgraph

@@ -37,4 +37,7 @@ std::vector<std::uint32_t> readIndices(const tinygltf::Model& model, int accesso
 
 std::size_t componentSize(int componentType); // 0 for an unknown type
 
+// Components per element of a glTF accessor type: SCALAR 1 ... MAT4 16; 0 for an unknown type.
+int componentsOfType(int type);
+
 } // namespace texgraph

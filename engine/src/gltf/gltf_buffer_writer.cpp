@@ -41,25 +41,6 @@ double component(const unsigned char* at, int componentType) {
 
 } // namespace
 
-int componentsOfType(int type) {
-    switch (type) {
-    case TINYGLTF_TYPE_SCALAR:
-        return 1;
-    case TINYGLTF_TYPE_VEC2:
-        return 2;
-    case TINYGLTF_TYPE_VEC3:
-        return 3;
-    case TINYGLTF_TYPE_VEC4:
-    case TINYGLTF_TYPE_MAT2:
-        return 4;
-    case TINYGLTF_TYPE_MAT3:
-        return 9;
-    case TINYGLTF_TYPE_MAT4:
-        return 16;
-    default:
-        return 0;
-    }
-}
 
 int GltfBufferWriter::add(const unsigned char* elements, std::size_t count, std::size_t elementSize,
                           int componentType, int type, bool normalized, int target, bool withBounds) {

@@ -3,6 +3,8 @@
 // requires (indices stay tightly packed, as glTF requires of them).
 #pragma once
 
+#include "gltf/gltf_accessor.hpp" // componentsOfType
+
 #include <cstddef>
 #include <tiny_gltf.h>
 #include <vector>
@@ -26,6 +28,5 @@ private:
     int buffer_;
 };
 
-int componentsOfType(int type); // SCALAR 1 ... MAT4 16
 
 } // namespace texgraph

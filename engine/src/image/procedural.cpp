@@ -2,6 +2,8 @@
 // sampled with REPEAT shows no seam.
 #include "texgraph/procedural.hpp"
 
+#include "core/mix_bits.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -32,16 +34,6 @@ double distanceToNearestInteger(double position) {
     return std::min(fraction, 1.0 - fraction);
 }
 
-// A well-mixed 32-bit integer hash (the "lowbias32" finalizer): lattice values must look random yet be the
-// same on every run and platform, so only fixed-width integer arithmetic is used.
-std::uint32_t mixBits(std::uint32_t x) {
-    x ^= x >> 16;
-    x *= 0x7feb352du;
-    x ^= x >> 15;
-    x *= 0x846ca68bu;
-    x ^= x >> 16;
-    return x;
-}
 
 float latticeValue(std::uint32_t seed, int octave, int i, int j) {
     constexpr std::uint32_t golden = 0x9e3779b9u; // keeps the all-zero input away from the hash's fixed point

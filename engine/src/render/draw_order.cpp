@@ -1,5 +1,6 @@
 #include "texgraph/draw_order.hpp"
 
+#include "core/mix_bits.hpp"
 #include "texgraph/error.hpp"
 
 #include <algorithm>
@@ -8,15 +9,6 @@
 namespace texgraph {
 namespace {
 
-// The "lowbias32" finalizer, as the procedural textures use it: fixed-width integer arithmetic only.
-std::uint32_t mixBits(std::uint32_t x) {
-    x ^= x >> 16;
-    x *= 0x7feb352du;
-    x ^= x >> 15;
-    x *= 0x846ca68bu;
-    x ^= x >> 16;
-    return x;
-}
 
 } // namespace
 
