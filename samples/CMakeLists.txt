@@ -1,5 +1,6 @@
 # What every texgraph program shares: engine options (device, validation, caches), exit codes, error printing.
-add_library(texgraph_program STATIC common/program.cpp common/technique_sample.cpp common/alpha_forest.cpp)
+add_library(texgraph_program STATIC common/program.cpp common/technique_sample.cpp common/alpha_forest.cpp
+            common/baked_room.cpp)
 target_include_directories(texgraph_program PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(texgraph_program PUBLIC texgraph::engine CLI11::CLI11)
 
@@ -21,6 +22,16 @@ texgraph_sample(sample_quake3 quake3/main.cpp)
 texgraph_sample(sample_gloss gloss/main.cpp)
 texgraph_sample(sample_lightmap lightmap/main.cpp)
 texgraph_sample(sample_alphatest alphatest/main.cpp)
-texgraph_sample(texgraph-bench-techniques bench_techniques/main.cpp)
 texgraph_sample(texbake texbake/main.cpp texbake/progress_bar.cpp)
-target_link_libraries(texgraph-bench-techniques PRIVATE nlohmann_json::nlohmann_json)
+
+# What the benchmark programs share: timing, error statistics and the ledger's shape.
+add_library(texgraph_bench STATIC common/bench_support.cpp)
+target_link_libraries(texgraph_bench PUBLIC texgraph_program nlohmann_json::nlohmann_json)
+function(texgraph_benchmark name)
+  texgraph_sample(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE texgraph_bench)
+endfunction()
+
+texgraph_benchmark(texgraph-bench-techniques bench_techniques/main.cpp)
+texgraph_benchmark(texgraph-bench-lightmap bench_lightmap/main.cpp)
+texgraph_benchmark(texgraph-bench-alpha bench_alpha/main.cpp)

@@ -5,7 +5,7 @@
 // same), `blend` blends them over what is behind (order-dependent: a tree drawn after a nearer one is hidden
 // by the nearer quad's transparent texels, which wrote depth, and edges blend over the wrong colour), and
 // `coverage` turns alpha into a share of the samples of a 4x MSAA pixel (alpha-to-coverage: soft edges
-// without sorting).
+// without sorting), and `sharpened` turns the alpha test's edge into that share (an antialiased alpha test).
 // --mips picks plain or coverage-preserving mip maps: with plain ones the distant trees thin out, because a
 // leaf narrower than a texel of a coarse level averages to an alpha below the cutoff.
 // Three tiles: shuffled | sorted | |shuffled - sorted| x 4. Prints both orders, their difference (the
@@ -69,17 +69,17 @@ int main(int argc, char** argv) {
     options.size = "768x256";
     program::addTechniqueSampleOptions(app, options, "out/alphatest.png");
     std::string mode = "test", mips = "plain";
-    app.add_option("--mode", mode, "How the tree's alpha is used: test, blend or coverage (4x MSAA)")
+    app.add_option("--mode", mode,
+                   "How the tree's alpha is used: test, blend, coverage (4x MSAA) or sharpened (4x MSAA "
+                   "coverage of the test's edge)")
         ->capture_default_str()
-        ->check(CLI::IsMember({"test", "blend", "coverage"}));
+        ->check(CLI::IsMember({"test", "blend", "coverage", "sharpened"}));
     app.add_option("--mips", mips, "Mip maps: plain, or coverage (each level keeps level 0's coverage)")
         ->capture_default_str()
         ->check(CLI::IsMember({"plain", "coverage"}));
 
     return program::run(app, argc, argv, [&] {
-        const auto x = options.size.find('x');
-        const auto width = static_cast<std::uint32_t>(std::stoul(options.size.substr(0, x)));
-        const auto height = static_cast<std::uint32_t>(std::stoul(options.size.substr(x + 1)));
+        const auto [width, height] = program::parseSize(options.size);
         if (width < 3) throw Error("--size: the width must hold three tiles, got " + options.size);
         const auto use = *program::alphaUseFromName(mode);
         const auto mipAlpha = mips == "plain" ? MipAlpha::Plain : MipAlpha::PreserveCoverage;

@@ -1,15 +1,14 @@
 // texgraph-bench-techniques: the speed/accuracy trade of the two forms. For five techniques (2-stage
 // MODULATE, A*B + C*D with an extra pass, the Quake III-style material, a DOT3 combine, a 4-unit chain) and
 // each form x intermediate precision, the GPU frame time (GpuTimer around every pass, summed per frame,
-// median of --frames frames after one warm-up) at --size on an RGBA32F target, and the error against the CPU
-// reference (referenceTechniqueQuad; for MULTIPASS RGBA8 also against the reference quantized to 8 bits per
-// stage) measured on a smaller --error-size render of the same technique. MULTITEXTURE does not depend on the
-// intermediate unless its plan splits, so it is measured once then. Prints a table and the multipass /
-// multitexture time ratios; --json writes the same atomically.
+// median of --frames frames after five warm-up frames) at --size on an RGBA32F target, and the error against
+// the CPU reference (referenceTechniqueQuad; for MULTIPASS RGBA8 also against the reference quantized to 8
+// bits per stage) measured on a smaller --error-size render of the same technique. MULTITEXTURE does not
+// depend on the intermediate unless its plan splits, so it is measured once then. Prints a table and the
+// multipass / multitexture time ratios; --json writes the same atomically.
 #include "../quake3/quake3_material.hpp"
+#include "bench_support.hpp"
 #include "program.hpp"
-#include "texgraph/atomic_file.hpp"
-#include "texgraph/gpu_timer.hpp"
 #include "texgraph/reference_quad.hpp"
 #include "texgraph/sampler_cache.hpp"
 #include "texgraph/technique_renderer.hpp"
@@ -68,28 +67,6 @@ std::vector<Technique> techniques() {
     return {modulate, abcd, samples::quake3Material(), dot3Technique, chain};
 }
 
-std::pair<std::uint32_t, std::uint32_t> parseSize(const std::string& text) {
-    unsigned w = 0, h = 0;
-    char extra = 0;
-    if (std::sscanf(text.c_str(), "%ux%u%c", &w, &h, &extra) != 2 || w < 1 || h < 1 || w > 16384 || h > 16384)
-        throw CLI::ValidationError("--size", "expected WxH, e.g. 1024x1024, got \"" + text + "\"");
-    return {w, h};
-}
-
-struct ErrorStats {
-    double max255 = 0.0, mean255 = 0.0;
-};
-ErrorStats compare(const Image& actual, const Image& expected) {
-    ErrorStats stats;
-    for (std::size_t i = 0; i < actual.pixels.size(); ++i) {
-        const double d = std::abs(static_cast<double>(actual.pixels[i]) - expected.pixels[i]) * 255.0;
-        stats.max255 = std::max(stats.max255, d);
-        stats.mean255 += d;
-    }
-    stats.mean255 /= static_cast<double>(actual.pixels.size());
-    return stats;
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
@@ -101,25 +78,18 @@ int main(int argc, char** argv) {
     program::EngineOptions engineOptions;
     app.add_option("--size", size, "Timed render size WxH")
         ->capture_default_str()
-        ->check([](const std::string& s) {
-            try {
-                parseSize(s);
-                return std::string();
-            } catch (const CLI::ValidationError& e) {
-                return std::string(e.what());
-            }
-        });
+        ->check(program::sizeCheck());
     app.add_option("--error-size", errorSize, "Side of the square render compared with the CPU reference")
         ->capture_default_str()
         ->check(CLI::Range(1u, 4096u));
-    app.add_option("--frames", frames, "Timed frames per measurement (after one warm-up)")
+    app.add_option("--frames", frames, "Timed frames per measurement (after five warm-up frames)")
         ->capture_default_str()
         ->check(CLI::Range(1, 100000));
     app.add_option("--json", json, "Also write the results as JSON to this file");
     program::addEngineOptions(app, engineOptions);
 
     return program::run(app, argc, argv, [&] {
-        const auto [width, height] = parseSize(size);
+        const auto [width, height] = program::parseSize(size);
         auto engine = program::createEngine(engineOptions);
         const auto& context = engine->context;
         SamplerCache samplers(context);
@@ -135,7 +105,8 @@ int main(int argc, char** argv) {
 
         std::cout
             << "texgraph-bench-techniques on " << context.capabilities().deviceName << ": GPU time at "
-            << size << " (RGBA32F target), median of " << frames << " frames after one warm-up; error in "
+            << size << " (RGBA32F target), median of " << frames
+            << " frames after five warm-up frames; error in "
             << "/255 against the CPU reference, measured on a " << errorSize << "x" << errorSize
             << " render of the same technique (q8: against the reference quantized to RGBA8 per stage)\n\n";
         std::cout << std::left << std::setw(12) << "technique" << std::setw(14) << "form" << std::setw(14)
@@ -160,22 +131,18 @@ int main(int argc, char** argv) {
                         });
                     if (!usesIntermediate && intermediate != IntermediatePrecision::Rgba8)
                         continue; // measured
-                    GpuTimer timer(context, static_cast<std::uint32_t>(plan.passes.size()));
-                    std::vector<double> times;
-                    for (int i = 0; i <= frames; ++i) {
-                        renderer.render(plan, technique, std::span(&draw, 1), frame, timed, &timer);
-                        double total = 0.0;
-                        for (const auto& scope : timer.results())
-                            total += scope.milliseconds;
-                        if (i > 0) times.push_back(total); // the warm-up compiles and uploads
-                    }
-                    std::sort(times.begin(), times.end());
-                    const double ms = times[times.size() / 2];
+                    const auto times = program::timeFrames(
+                        context, static_cast<std::uint32_t>(plan.passes.size()), frames,
+                        [&](GpuTimer& timer) {
+                            renderer.render(plan, technique, std::span(&draw, 1), frame, timed, &timer);
+                        });
+                    const double ms = times.medianMs;
                     renderer.render(plan, technique, std::span(&draw, 1), frame, small);
                     const Image actual = readback(context, small);
-                    const ErrorStats error = compare(actual, reference);
+                    const auto error = program::compareImages(actual, reference, 4);
                     const bool q8 = form == Form::MultiPass && intermediate == IntermediatePrecision::Rgba8;
-                    const ErrorStats errorQ8 = q8 ? compare(actual, quantized) : ErrorStats{};
+                    const auto errorQ8 =
+                        q8 ? program::compareImages(actual, quantized, 4) : program::ErrorStats{};
                     const std::string precision =
                         usesIntermediate ? std::string(intermediateName(intermediate)) : "-";
                     std::cout << std::left << std::setw(12) << technique.name << std::setw(14)
@@ -185,15 +152,10 @@ int main(int argc, char** argv) {
                               << error.mean255;
                     if (q8) std::cout << std::setw(10) << errorQ8.max255 << std::setw(10) << errorQ8.mean255;
                     std::cout << "\n";
-                    nlohmann::json entry{
-                        {"technique", technique.name},
-                        {"form", formName(form)},
-                        {"intermediate", usesIntermediate ? nlohmann::json(precision) : nullptr},
-                        {"passes", plan.passes.size()},
-                        {"median_ms", ms},
-                        {"frame_ms", times},
-                        {"max_error_255", error.max255},
-                        {"mean_error_255", error.mean255}};
+                    nlohmann::json entry =
+                        program::ledgerEntry(technique.name, std::string(formName(form)),
+                                             usesIntermediate ? std::optional(precision) : std::nullopt,
+                                             plan.passes.size(), times, error);
                     if (q8) {
                         entry["max_error_quantized_255"] = errorQ8.max255;
                         entry["mean_error_quantized_255"] = errorQ8.mean255;
@@ -228,8 +190,7 @@ int main(int argc, char** argv) {
                                                    "referenceTechniqueQuad on an error_size render"},
                                           {"results", results},
                                           {"ratios", ratios}};
-            const std::string text = document.dump(2) + "\n";
-            writeFileAtomically(json, std::as_bytes(std::span(text)));
+            program::writeLedger(json, document);
             std::cout << "wrote " << json << "\n";
         }
     });

@@ -17,6 +17,7 @@ std::optional<AlphaUse> alphaUseFromName(std::string_view name) {
     if (name == "test") return AlphaUse::Test;
     if (name == "blend") return AlphaUse::Blend;
     if (name == "coverage") return AlphaUse::Coverage;
+    if (name == "sharpened") return AlphaUse::Sharpened;
     return std::nullopt;
 }
 
@@ -38,14 +39,16 @@ Technique treeTechnique(AlphaUse use, MipAlpha mips) {
     stage.sampler = SamplerDesc::trilinear(Wrap::ClampToEdge);
     stage.mode = EnvMode::Replace;
     Technique technique;
-    technique.name = use == AlphaUse::Test    ? "tree_alpha_test"
-                     : use == AlphaUse::Blend ? "tree_blend"
-                                              : "tree_coverage";
+    technique.name = use == AlphaUse::Test       ? "tree_alpha_test"
+                     : use == AlphaUse::Blend    ? "tree_blend"
+                     : use == AlphaUse::Coverage ? "tree_coverage"
+                                                 : "tree_sharpened_coverage";
     technique.stages = {stage};
-    if (use == AlphaUse::Test)
+    if (use == AlphaUse::Test || use == AlphaUse::Sharpened)
         technique.alphaTest = {.function = CompareFunction::Greater, .reference = kTreeCutoff};
     if (use == AlphaUse::Blend) technique.blending = {.enable = true};
-    if (use == AlphaUse::Coverage) technique.alphaTest.alphaToCoverage = true;
+    if (use == AlphaUse::Coverage || use == AlphaUse::Sharpened) technique.alphaTest.alphaToCoverage = true;
+    technique.alphaTest.sharpenCoverage = use == AlphaUse::Sharpened;
     return technique;
 }
 
@@ -72,10 +75,11 @@ Image renderForest(Engine& engine, const Technique& technique, AlphaUse use, con
     const auto& context = engine.context;
     SamplerCache samplers(context);
     TechniqueRenderer renderer(context, engine.shaders, samplers, engine.pipelineCache.get());
-    const RenderTarget target(context, {.width = width,
-                                        .height = height,
-                                        .format = TargetFormat::Rgba8Srgb,
-                                        .samples = use == AlphaUse::Coverage ? 4u : 1u});
+    const RenderTarget target(context,
+                              {.width = width,
+                               .height = height,
+                               .format = TargetFormat::Rgba8Srgb,
+                               .samples = use == AlphaUse::Coverage || use == AlphaUse::Sharpened ? 4u : 1u});
     const GpuMesh quad(context, makePlane(1.0f, glm::vec2(0.0f), glm::vec2(1.0f)));
     std::vector<TechniqueDraw> draws;
     for (const auto& model : forest.models)

@@ -19,8 +19,9 @@ namespace texgraph::program {
 
 // How the tree's alpha is used: discarded by the alpha test (GREATER 0.5), blended over what is behind
 // (SRC_ALPHA, ONE_MINUS_SRC_ALPHA), or turned into a share of a 4x MSAA pixel's samples.
-enum class AlphaUse { Test, Blend, Coverage };
-std::optional<AlphaUse> alphaUseFromName(std::string_view name); // "test", "blend", "coverage"
+// Sharpened: alpha-to-coverage of the alpha test's edge (AlphaTest::sharpenCoverage), an antialiased test.
+enum class AlphaUse { Test, Blend, Coverage, Sharpened };
+std::optional<AlphaUse> alphaUseFromName(std::string_view name); // "test", "blend", "coverage", "sharpened"
 
 inline constexpr float kTreeCutoff = 0.5f;
 
@@ -39,7 +40,7 @@ struct Forest {
 Forest makeForest();
 
 // The forest drawn in `order` (indices into forest.models) into a width x height sRGB image: 4x MSAA with
-// resolve for AlphaUse::Coverage, single-sample otherwise.
+// resolve for AlphaUse::Coverage and Sharpened, single-sample otherwise.
 Image renderForest(Engine& engine, const Technique& technique, AlphaUse use, const Forest& forest,
                    const std::vector<std::size_t>& order, Form form, IntermediatePrecision intermediate,
                    std::uint32_t width, std::uint32_t height);

@@ -66,4 +66,32 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
     }
 }
 
+std::pair<std::uint32_t, std::uint32_t> parseSize(const std::string& text, const std::string& option) {
+    const auto x = text.find('x');
+    try {
+        std::size_t usedW = 0, usedH = 0;
+        if (x != std::string::npos && x > 0 && x + 1 < text.size()) {
+            const auto w = std::stoul(text.substr(0, x), &usedW), h = std::stoul(text.substr(x + 1), &usedH);
+            if (usedW == x && usedH == text.size() - x - 1 && w >= 1 && h >= 1 && w <= 16384 && h <= 16384)
+                return {static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)};
+        }
+    } catch (const std::exception&) {
+    }
+    throw CLI::ValidationError(option, "expected WxH, e.g. 512x512, got \"" + text + "\"");
+}
+
+CLI::Validator sizeCheck() {
+    return CLI::Validator(
+        [](const std::string& s) {
+            // CLI11 prefixes the option's name to what a check returns: say only what is wrong.
+            try {
+                parseSize(s);
+                return std::string();
+            } catch (const CLI::ValidationError&) {
+                return "expected WxH, e.g. 512x512, got \"" + s + "\"";
+            }
+        },
+        "WxH");
+}
+
 } // namespace texgraph::program

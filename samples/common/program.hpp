@@ -12,6 +12,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 
 namespace texgraph::program {
 
@@ -31,6 +32,12 @@ struct Engine {
     std::unique_ptr<PipelineCache> pipelineCache; // declared last: destroyed (and saved) first
 };
 std::unique_ptr<Engine> createEngine(const EngineOptions& options);
+
+// An image size "WxH" (1 to 16384 each); throws CLI::ValidationError naming `option` otherwise.
+std::pair<std::uint32_t, std::uint32_t> parseSize(const std::string& text,
+                                                  const std::string& option = "--size");
+// The same as a CLI11 check, for options that take a size.
+CLI::Validator sizeCheck();
 
 // Parses argv with `app`, then runs `body`; maps the outcome to the exit codes above.
 int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body);

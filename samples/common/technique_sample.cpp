@@ -11,19 +11,6 @@
 namespace texgraph::program {
 namespace {
 
-std::pair<std::uint32_t, std::uint32_t> parseSize(const std::string& text) {
-    const auto x = text.find('x');
-    try {
-        if (x != std::string::npos) {
-            const auto w = std::stoul(text.substr(0, x)), h = std::stoul(text.substr(x + 1));
-            if (w >= 1 && h >= 1 && w <= 16384 && h <= 16384)
-                return {static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)};
-        }
-    } catch (const std::exception&) {
-    }
-    throw CLI::ValidationError("--size", "expected WxH, e.g. 512x512, got \"" + text + "\"");
-}
-
 void paste(Image& sheet, const Image& tile, int x0, int y0) {
     for (int y = 0; y < tile.height; ++y)
         for (int x = 0; x < tile.width; ++x)
@@ -47,17 +34,7 @@ void addTechniqueSampleOptions(CLI::App& app, TechniqueSampleOptions& options, c
                                const std::vector<std::string>& extraForms) {
     options.out = defaultOut;
     app.add_option("--out", options.out, "Output image (.png or .exr)")->capture_default_str();
-    app.add_option("--size", options.size, "Image size WxH")
-        ->capture_default_str()
-        ->check([](const std::string& s) {
-            // CLI11 prefixes the option's name to what a check returns: say only what is wrong.
-            try {
-                parseSize(s);
-                return std::string();
-            } catch (const CLI::ValidationError&) {
-                return "expected WxH, e.g. 512x512, got \"" + s + "\"";
-            }
-        });
+    app.add_option("--size", options.size, "Image size WxH")->capture_default_str()->check(sizeCheck());
     std::vector<std::string> forms{"multitexture", "multipass", "auto"};
     forms.insert(forms.end(), extraForms.begin(), extraForms.end());
     std::string formHelp;
@@ -80,7 +57,8 @@ Image renderTiles(Engine& engine, const std::vector<Tile>& tiles, int columns, s
     const auto& context = engine.context;
     SamplerCache samplers(context);
     TechniqueRenderer renderer(context, engine.shaders, samplers, engine.pipelineCache.get());
-    const RenderTarget target(context, {.width = tileWidth, .height = tileHeight, .format = TargetFormat::Rgba8Srgb});
+    const RenderTarget target(context,
+                              {.width = tileWidth, .height = tileHeight, .format = TargetFormat::Rgba8Srgb});
     Image sheet(static_cast<int>(width), static_cast<int>(height), 4, ColorSpace::Srgb, Precision::U8);
     for (std::size_t i = 0; i < tiles.size(); ++i) {
         const auto& tile = tiles[i];
@@ -90,7 +68,9 @@ Image renderTiles(Engine& engine, const std::vector<Tile>& tiles, int columns, s
         const TechniqueDraw draw{.mesh = &mesh};
         TechniqueFrame frame{.camera = Camera::orthographicOverSquare(),
                              .clearColor = {0.12f, 0.12f, 0.14f, 1.0f}};
-        if (tile.mesh) frame.camera = Camera{.eye = {0.0f, -4.0f, 2.0f}, .target = {0.0f, 0.0f, 0.0f}};
+        if (tile.mesh)
+            frame.camera =
+                tile.camera.value_or(Camera{.eye = {0.0f, -4.0f, 2.0f}, .target = {0.0f, 0.0f, 0.0f}});
         Form tileForm = form;
         try {
             if (form == Form::Auto) {
@@ -129,7 +109,8 @@ SheetResult renderSheet(const TechniqueSampleOptions& options, const std::vector
     const Image sheet = renderTiles(*engine, tiles, columns, width, height, *formFromName(options.form),
                                     *intermediateFromName(options.intermediate), baseDir, result);
     writeImage(options.out, sheet);
-    for (const auto& marked : result.marked) std::cout << "marked, not drawn: " << marked << "\n";
+    for (const auto& marked : result.marked)
+        std::cout << "marked, not drawn: " << marked << "\n";
     return result;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "program.hpp"
+#include "texgraph/camera.hpp"
 #include "texgraph/mesh.hpp"
 #include "texgraph/plan.hpp"
 #include "texgraph/technique.hpp"
@@ -23,7 +24,8 @@ struct TechniqueSampleOptions {
     EngineOptions engine;
 };
 
-// `extraForms`: forms a sample offers beyond multitexture, multipass and auto (e.g. sample_lightmap's prelit).
+// `extraForms`: forms a sample offers beyond multitexture, multipass and auto (e.g. sample_lightmap's
+// prelit).
 void addTechniqueSampleOptions(CLI::App& app, TechniqueSampleOptions& options, const std::string& defaultOut,
                                const std::vector<std::string>& extraForms = {});
 
@@ -32,6 +34,7 @@ struct Tile {
     Technique technique;
     glm::vec2 uvMin{0.0f}, uvMax{1.0f}; // the quad's texture coordinates (ignored with a mesh)
     std::optional<MeshData> mesh;       // instead of the quad, seen by a perspective camera
+    std::optional<Camera> camera;       // for the mesh, instead of the default view from (0, -4, 2)
 };
 
 struct SheetResult {

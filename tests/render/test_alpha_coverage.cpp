@@ -148,6 +148,36 @@ TEST_F(GpuTest, AlphaToCoverageQuantizesAlphaToFourSamples) {
         EXPECT_EQ(k, 4);
 }
 
+// Sharpened at the test's reference, the same gradient is a hard edge in the middle: fwidth of the ramp is
+// its step per pixel, so (alpha - 0.5) / fwidth + 0.5 goes from 0 to 1 across one pixel, where alpha
+// crosses 0.5. Every column further than a pixel and a half from there is covered by all samples or none,
+// exactly as the alpha test keeps or discards it; plain alpha-to-coverage spreads the ramp over 0-4 of 4.
+TEST_F(GpuTest, SharpenedCoverageIsTheAlphaTestAntialiased) {
+    Technique technique = gradient(true);
+    technique.alphaTest.function = CompareFunction::Greater;
+    technique.alphaTest.reference = 0.5f;
+    technique.alphaTest.sharpenCoverage = true;
+    for (const Form form : {Form::MultiTexture, Form::MultiPass}) {
+        const std::string label = "sharpened-" + std::string(formName(form));
+        const Plan plan = compile(technique, {.form = form}, context().capabilities());
+        EXPECT_NE(plan.text().find("coverage sharpened at the alpha test's reference"), std::string::npos)
+            << plan.text();
+        const Image image =
+            renderGradient(context(), shaders(), technique, form, IntermediatePrecision::Rgba32F);
+        writeImage(outputFile("gradient-" + label + ".png"), asViewable(image));
+        const auto samples = coveredSamples(image);
+        int partial = 0;
+        for (int x = 0; x < static_cast<int>(kSize); ++x) {
+            const int k = samples[static_cast<std::size_t>(x)];
+            ASSERT_GE(k, 0) << label << ": column " << x << " is not colour * k/4 in every row";
+            if (k != 0 && k != 4) ++partial;
+            if (std::abs(x + 0.5 - kSize / 2.0) > 1.5)
+                EXPECT_EQ(k, gradientAlpha(x) > 0.5 ? 4 : 0) << label << ": column " << x;
+        }
+        EXPECT_LE(partial, 2) << label;
+    }
+}
+
 // ---- Coverage-preserving mips on the device
 // ----------------------------------------------------------------
 

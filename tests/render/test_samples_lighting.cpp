@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <iostream>
+#include <set>
 
 namespace texgraph::testing {
 namespace {
@@ -72,6 +73,45 @@ TEST(SampleLightmap, ThreeFormsAgreeWhereTheColourIsUsedOnce) {
     }
     const auto badForm = runProgram("sample_lightmap", {"--form", "baked"}, validation);
     EXPECT_EQ(badForm.exitCode, 2) << badForm.output;
+}
+
+// --bake: the room baked by texbake's engine and drawn with its own light map. Multi-texture and
+// multi-pass give the same picture; pre-lighting warns that one colour texture is shared by the room's
+// surfaces, and its picture differs only where one pre-lit texel spans several bricks' texels.
+TEST(SampleLightmap, BakedRoomInEveryForm) {
+    const auto dir = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / "sample-lightmap-bake";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const std::map<std::string, std::string> validation{{"TEXGRAPH_VALIDATION", "1"}};
+    std::vector<Image> images;
+    for (const std::string form : {"multitexture", "multipass", "prelit"}) {
+        const auto out = dir / (form + ".png");
+        const auto result = runProgram(
+            "sample_lightmap",
+            {"--bake", "--texels-per-unit", "4", "--size", "192x128", "--form", form, "--out", out.string()},
+            validation);
+        ASSERT_EQ(result.exitCode, 0) << result.output;
+        EXPECT_EQ(result.output.find("validation"), std::string::npos) << result.output;
+        EXPECT_NE(result.output.find("baked the room at 4 texels/m"), std::string::npos) << result.output;
+        EXPECT_TRUE(std::filesystem::exists(dir / (form + "-bake") / "room_lightmap_4.exr")) << result.output;
+        if (form == "prelit")
+            EXPECT_NE(result.output.find("pre-lighting is less appealing"), std::string::npos)
+                << result.output;
+        images.push_back(readImage(out, ColorSpace::Srgb));
+    }
+    // Lit and shadowed: the floor's values spread over much of the range.
+    std::set<int> levels;
+    for (int y = 0; y < images[0].height; ++y)
+        for (int x = 0; x < images[0].width; ++x)
+            levels.insert(static_cast<int>(images[0].at(x, y, 1) * 255.0f + 0.5f));
+    EXPECT_GT(levels.size(), 60u);
+    const Tolerance sameImage{.maxDiff = 2.0, .fraction = 0.0, .hardFail = 2.0};
+    const auto multipass = compareImages(images[1], images[0], sameImage);
+    std::cout << "sample_lightmap --bake multipass vs multitexture: " << multipass.describe() << "\n";
+    EXPECT_TRUE(judge(multipass, sameImage).pass) << multipass.describe();
+    const auto prelit = compareImages(images[2], images[0], sameImage);
+    std::cout << "sample_lightmap --bake prelit vs multitexture: " << prelit.describe() << "\n";
+    EXPECT_LT(prelit.rms, 12.0 / 255.0) << "the same room, with coarser bricks";
 }
 
 } // namespace

@@ -32,6 +32,20 @@ TEST(PrelightCheck, ATiledColourTextureIsLessAppealingAndSaysHowMuchLarger) {
     EXPECT_NE(check.reason.find("repeats 4.00 x 2.00"), std::string::npos) << check.reason;
 }
 
+// In a light-map atlas a surface has only part of the UV1 square: the pre-lit texture must be larger by the
+// inverse of that part's side to keep the colour's texels, in the direction where it is most squeezed.
+TEST(PrelightCheck, ASurfaceInPartOfAnAtlasNeedsALargerTexture) {
+    MeshData wall = makePlane(1.0f, {0.0f, 0.0f}, {1.0f, 1.0f});
+    for (auto& vertex : wall.vertices)
+        vertex.uv1 = glm::vec2(0.5f, 0.75f) + vertex.uv1 * glm::vec2(0.25f, 0.125f); // 1/4 wide, 1/8 tall
+    const MeshData* surfaces[] = {&wall};
+    const auto check = checkPrelighting(lightMapped(), surfaces, 4096);
+    EXPECT_EQ(check.verdict, PrelightCheck::Verdict::Appealing) << "the colour is still used once";
+    EXPECT_EQ(check.sizeToKeepDetail, 2048u) << "256 texels over 1/8 of the square";
+    const auto refused = checkPrelighting(lightMapped(), surfaces, 1024);
+    EXPECT_EQ(refused.verdict, PrelightCheck::Verdict::Refused) << refused.reason;
+}
+
 TEST(PrelightCheck, ASharedColourTextureNeedsACopyPerSurface) {
     const MeshData a = makePlane(1.0f, {0.0f, 0.0f}, {1.0f, 1.0f}), b = a, c = a;
     const MeshData* surfaces[] = {&a, &b, &c};

@@ -95,8 +95,10 @@ Technique everyFieldNonDefault() {
     technique.material = Material{.diffuse = glm::vec4(0.5f, 0.25f, 0.1f, 0.75f),
                                   .specular = glm::vec3(0.1f, 0.2f, 0.3f),
                                   .shininess = 7.5f};
-    technique.alphaTest =
-        AlphaTest{.function = CompareFunction::GreaterOrEqual, .reference = 0.3f, .alphaToCoverage = true};
+    technique.alphaTest = AlphaTest{.function = CompareFunction::GreaterOrEqual,
+                                    .reference = 0.3f,
+                                    .alphaToCoverage = true,
+                                    .sharpenCoverage = true};
     technique.blending =
         Blending{.enable = true, .source = BlendFactor::One, .destination = BlendFactor::OneMinusDstColor};
     technique.depth = DepthTest{.test = false, .write = false, .function = CompareFunction::Greater};
@@ -120,6 +122,7 @@ void expectNoDefaultField(const Technique& technique) {
     EXPECT_NE(technique.alphaTest.function, AlphaTest{}.function);
     EXPECT_NE(technique.alphaTest.reference, AlphaTest{}.reference);
     EXPECT_NE(technique.alphaTest.alphaToCoverage, AlphaTest{}.alphaToCoverage);
+    EXPECT_NE(technique.alphaTest.sharpenCoverage, AlphaTest{}.sharpenCoverage);
     EXPECT_NE(technique.blending.enable, Blending{}.enable);
     EXPECT_NE(technique.blending.source, Blending{}.source);
     EXPECT_NE(technique.blending.destination, Blending{}.destination);
@@ -457,6 +460,17 @@ TEST(TechniqueJsonErrors, ValuesOutOfRange) {
               "wall.json: stages[0].constant[0]: number out of range: 1e+300");
     EXPECT_EQ(errorOf(R"({"stages":[{"texture":{"procedural":{"size":0}}}]})"),
               "wall.json: stages[0].texture.procedural.size: must be at least 1, got 0");
+}
+
+TEST(TechniqueJsonErrors, SharpenedCoverageNeedsCoverageAndARisingTest) {
+    EXPECT_EQ(errorOf(R"({"alphaTest":{"function":"GREATER","reference":0.5,"sharpenCoverage":true}})"),
+              "wall.json: alphaTest.sharpenCoverage: needs alphaToCoverage: it shapes the coverage");
+    EXPECT_EQ(
+        errorOf(R"({"alphaTest":{"function":"LESS","alphaToCoverage":true,"sharpenCoverage":true}})"),
+        "wall.json: alphaTest.sharpenCoverage: needs function GREATER or GEQUAL: the edge it antialiases "
+        "is where alpha rises past the reference");
+    EXPECT_EQ(errorOf(R"({"alphaTest":{"function":"GEQUAL","alphaToCoverage":true,"sharpenCoverage":true}})"),
+              "no error");
 }
 
 TEST(TechniqueJsonErrors, ColoursVectorsAndMatricesHaveTheirSizes) {

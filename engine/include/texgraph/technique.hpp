@@ -148,6 +148,12 @@ struct AlphaTest {
     // that grows with alpha (with a 4x MSAA output: 0 to 4 of 4), instead of all or nothing. It needs a
     // multisampled output to mean anything; it is independent of `function`, which still discards first.
     bool alphaToCoverage = false;
+    // With alphaToCoverage and a GREATER or GEQUAL test: an antialiased alpha test. Instead of discarding,
+    // the output pass remaps alpha to (alpha - reference) / fwidth(alpha) + 1/2, clamped, so that the share
+    // of a pixel's samples covered is the share of its footprint where alpha passes the reference, and not
+    // alpha itself (which spreads a soft alpha ramp over many partly covered pixels). On a single-sample
+    // output it is the alpha test.
+    bool sharpenCoverage = false;
     bool operator==(const AlphaTest&) const = default;
 };
 
@@ -198,7 +204,8 @@ enum class PassTarget {
 // The box a cube-map pass draws: its faces are at unit distance from the centre, so face f's texture
 // coordinate uv0 (and uv1) is that face's (s, t) in Vulkan's cube-face layout (cube_faces.hpp), the object
 // position is the direction from the centre (each coordinate in [-1, 1]) and the normal points inward.
-inline constexpr std::uint32_t kMaxCubeCaptureSize = 4096; // the JSON reader's bound; the device may allow less
+inline constexpr std::uint32_t kMaxCubeCaptureSize =
+    4096; // the JSON reader's bound; the device may allow less
 
 struct CubeCapture {
     std::uint32_t size = 64; // pixels per face side

@@ -345,6 +345,10 @@ void lowerAlphaToCoverage(const Technique& technique, Plan& plan) {
         std::string(plan.form == Form::MultiPass
                         ? "; the intermediates are single-sample: colour is computed once per pixel"
                         : ""));
+    if (technique.alphaTest.sharpenCoverage)
+        plan.notes.push_back(
+            "coverage sharpened at the alpha test's reference: alpha becomes (alpha - reference) / "
+            "fwidth(alpha) + 0.5, an antialiased alpha test, instead of the discard");
 }
 
 } // namespace

@@ -55,8 +55,8 @@ private:
     std::vector<StageSlot> slots_;
     std::vector<int> unitSlots_;
     std::vector<std::string> reads_;
-    std::vector<std::string> inlineChains_; // extra passes evaluated as functions, in dependency order
-    std::vector<int> perVertexSlots_;       // texgen evaluated in the vertex shader
+    std::vector<std::string> inlineChains_;       // extra passes evaluated as functions, in dependency order
+    std::vector<int> perVertexSlots_;             // texgen evaluated in the vertex shader
     std::vector<PrimaryColor> perVertexLighting_; // lit primaries evaluated in the vertex shader: vLit<i>
     int litVarying(PrimaryColor primary);
     std::string perVertexDeclarations(const char* direction) const;
@@ -408,7 +408,13 @@ std::string PassBuilder::fragmentShader() {
             emitStage(main, program.chain, stage, program.writesBlendSource);
         if (program.writesBlendSource) main << "    previous = blendSource;\n";
     }
-    if (program.alphaTest && technique_.alphaTest.function != CompareFunction::Always)
+    if (program.alphaTest && pass_.alphaToCoverage && technique_.alphaTest.sharpenCoverage)
+        // The antialiased alpha test: alpha's distance past the reference in pixels (fwidth is its change
+        // across one), so the samples covered are the share of the pixel beyond the edge.
+        main << "    previous.a = clamp((previous.a - pass.alphaTest.x) / max(fwidth(previous.a), 1.0 / "
+                "1024.0) + "
+                "0.5, 0.0, 1.0);\n";
+    else if (program.alphaTest && technique_.alphaTest.function != CompareFunction::Always)
         // Compared in 8-bit steps, as GL compares at the framebuffer's fixed-point alpha precision (and as
         // the reference does): EQUAL then means the same stored alpha whatever the intermediate held.
         main << "    {\n        float a = round(clamp(previous.a, 0.0, 1.0) * 255.0);\n"

@@ -284,11 +284,12 @@ Material readMaterial(const JsonNode& node) {
 }
 
 AlphaTest readAlphaTest(const JsonNode& node) {
-    node.expectObject({"function", "reference", "alphaToCoverage"});
+    node.expectObject({"function", "reference", "alphaToCoverage", "sharpenCoverage"});
     AlphaTest alphaTest;
     readMember(node, "function", alphaTest.function, readCompareFunction);
     readMember(node, "reference", alphaTest.reference, readNumber);
     readMember(node, "alphaToCoverage", alphaTest.alphaToCoverage, readBool);
+    readMember(node, "sharpenCoverage", alphaTest.sharpenCoverage, readBool);
     return alphaTest;
 }
 

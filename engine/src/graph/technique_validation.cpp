@@ -158,6 +158,16 @@ void validateTechnique(const Technique& technique, const std::string& sourceName
     const float reference = technique.alphaTest.reference;
     if (!(reference >= 0.0f && reference <= 1.0f))
         checker.fail("alphaTest.reference", "must be in [0, 1], got " + formatNumber(reference));
+    if (technique.alphaTest.sharpenCoverage) {
+        if (!technique.alphaTest.alphaToCoverage)
+            checker.fail("alphaTest.sharpenCoverage", "needs alphaToCoverage: it shapes the coverage");
+        const CompareFunction function = technique.alphaTest.function;
+        if (function != CompareFunction::Greater && function != CompareFunction::GreaterOrEqual)
+            checker.fail(
+                "alphaTest.sharpenCoverage",
+                "needs function GREATER or GEQUAL: the edge it antialiases is where alpha rises past the "
+                "reference");
+    }
 }
 
 } // namespace texgraph

@@ -41,6 +41,34 @@ glm::dvec2 repeatsOver(const MeshData& surface, const glm::mat4& textureMatrix) 
     return surface.vertices.empty() ? glm::dvec2(0.0) : high - low;
 }
 
+// The most colour texels one UV1 unit spans on `surface`, in any direction: per triangle, the largest
+// singular value of the linear map from UV1 to UV0 (after the texture matrix). A pre-lit texture of side
+// S keeps the colour's detail where S >= colorSize x that. Triangles without UV1 area are left out.
+double colorTexelsPerUv1(const MeshData& surface, const glm::mat4& textureMatrix) {
+    auto colorCoordinate = [&](const Vertex& vertex) {
+        const glm::dvec4 c = glm::dmat4(textureMatrix) * glm::dvec4(glm::dvec2(vertex.uv0), 0.0, 1.0);
+        return glm::dvec2(c) / c.w;
+    };
+    double largest = 0.0;
+    for (std::size_t i = 0; i + 2 < surface.indices.size(); i += 3) {
+        const Vertex& a = surface.vertices.at(surface.indices[i]);
+        const Vertex& b = surface.vertices.at(surface.indices[i + 1]);
+        const Vertex& c = surface.vertices.at(surface.indices[i + 2]);
+        const glm::dmat2 light(glm::dvec2(b.uv1) - glm::dvec2(a.uv1), glm::dvec2(c.uv1) - glm::dvec2(a.uv1));
+        if (std::abs(glm::determinant(light)) < 1e-12) continue;
+        const glm::dvec2 ca = colorCoordinate(a);
+        const glm::dmat2 color(colorCoordinate(b) - ca, colorCoordinate(c) - ca);
+        const glm::dmat2 j = color * glm::inverse(light);
+        // Largest eigenvalue of J^T J, in closed form for 2 x 2.
+        const glm::dmat2 m = glm::transpose(j) * j;
+        const double halfTrace = 0.5 * (m[0][0] + m[1][1]);
+        const double det = glm::determinant(m);
+        const double eigen = halfTrace + std::sqrt(std::max(0.0, halfTrace * halfTrace - det));
+        if (std::isfinite(eigen)) largest = std::max(largest, std::sqrt(eigen));
+    }
+    return largest;
+}
+
 // Texels no triangle covered take the average of their covered 8-neighbours, ring after ring, so a chart's
 // colour extends past its edge.
 void dilate(Image& image, std::vector<std::uint8_t>& covered, int rings) {
@@ -90,7 +118,13 @@ PrelightCheck checkPrelighting(const Technique& technique, std::span<const MeshD
                               ? technique.stages[0].texture.procedural.size
                               : 1024;
     const double repeats = std::max(check.colorRepeats.x, check.colorRepeats.y);
-    check.sizeToKeepDetail = static_cast<std::uint32_t>(std::ceil(colorSize * std::max(1.0, repeats)));
+    // Over a surface whose UV1 fills the square, that is the colour's size times its repeats; over a
+    // light-map atlas, where each surface has a part of the square, more.
+    double density = 0.0;
+    for (const MeshData* surface : surfaces)
+        density = std::max(density, colorTexelsPerUv1(*surface, technique.stages[0].textureMatrix));
+    check.sizeToKeepDetail = static_cast<std::uint32_t>(
+        std::ceil(std::max(static_cast<double>(colorSize), colorSize * density) - 1e-6));
     std::vector<std::string> reasons;
     if (repeats > 1.0 + 1e-6)
         reasons.push_back(
@@ -160,7 +194,12 @@ Technique prelitTechnique(const Technique& lightMapped, const std::filesystem::p
                      .baseFormat = BaseFormat::Rgb,
                      .colorSpace = ColorSpace::Linear,
                      .mipmaps = true};
+    // The colour's filtering, for the colour's detail it now carries; the light map's wrap modes, because
+    // the texture lies over UV1 as the light map does (an atlas must not wrap onto its opposite edge).
     stage.sampler = lightMapped.stages[0].sampler;
+    stage.sampler.wrapU = lightMapped.stages[1].sampler.wrapU;
+    stage.sampler.wrapV = lightMapped.stages[1].sampler.wrapV;
+    stage.sampler.wrapW = lightMapped.stages[1].sampler.wrapW;
     stage.mode = EnvMode::Replace;
     technique.stages = {stage};
     return technique;

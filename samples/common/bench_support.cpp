@@ -1,0 +1,102 @@
+#include "bench_support.hpp"
+
+#include "texgraph/atomic_file.hpp"
+#include "texgraph/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace texgraph::program {
+namespace {
+
+double median(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+} // namespace
+
+FrameTimes timeFrames(const Context& context, std::uint32_t maxScopes, int frames,
+                      const std::function<void(GpuTimer&)>& render) {
+    if (frames < 1) throw Error("timeFrames: at least one timed frame is needed");
+    GpuTimer timer(context, maxScopes);
+    FrameTimes times;
+    for (int i = 0; i < kWarmupFrames + frames; ++i) {
+        render(timer);
+        double total = 0.0;
+        for (const auto& scope : timer.results())
+            total += scope.milliseconds;
+        if (i >= kWarmupFrames) times.frameMs.push_back(total);
+    }
+    times.medianMs = median(times.frameMs);
+    return times;
+}
+
+FrameTimes timeWallClock(int runs, const std::function<void()>& run) {
+    if (runs < 1) throw Error("timeWallClock: at least one timed run is needed");
+    FrameTimes times;
+    for (int i = 0; i <= runs; ++i) {
+        const WallClock clock;
+        run();
+        if (i > 0) times.frameMs.push_back(clock.elapsedMs());
+    }
+    times.medianMs = median(times.frameMs);
+    return times;
+}
+
+ErrorStats compareImages(const Image& actual, const Image& expected, int channels,
+                         std::span<const std::uint8_t> mask, double scale) {
+    if (actual.width != expected.width || actual.height != expected.height)
+        throw Error("compareImages: the images differ in size");
+    if (channels < 1 || channels > actual.channels || channels > expected.channels)
+        throw Error("compareImages: the images have fewer than " + std::to_string(channels) + " channels");
+    const std::size_t pixels =
+        static_cast<std::size_t>(actual.width) * static_cast<std::size_t>(actual.height);
+    if (!mask.empty() && mask.size() != pixels)
+        throw Error("compareImages: the mask is not one byte per pixel");
+    ErrorStats stats;
+    double sum = 0.0, sumSquares = 0.0;
+    for (std::size_t p = 0; p < pixels; ++p) {
+        if (!mask.empty() && mask[p] == 0) continue;
+        ++stats.compared;
+        for (int c = 0; c < channels; ++c) {
+            const double a =
+                actual.pixels[p * static_cast<std::size_t>(actual.channels) + static_cast<std::size_t>(c)];
+            const double e =
+                expected
+                    .pixels[p * static_cast<std::size_t>(expected.channels) + static_cast<std::size_t>(c)];
+            const double d = std::abs(a - e) * scale * 255.0;
+            stats.max255 = std::max(stats.max255, std::isfinite(d) ? d : HUGE_VAL);
+            sum += d;
+            sumSquares += d * d;
+        }
+    }
+    const double count = static_cast<double>(stats.compared) * channels;
+    if (count > 0) {
+        stats.mean255 = sum / count;
+        stats.rms255 = std::sqrt(sumSquares / count);
+    }
+    return stats;
+}
+
+nlohmann::json ledgerEntry(const std::string& technique, const std::string& form,
+                           const std::optional<std::string>& intermediate, std::size_t passes,
+                           const FrameTimes& times, const ErrorStats& error) {
+    return {{"technique", technique},
+            {"form", form},
+            {"intermediate", intermediate ? nlohmann::json(*intermediate) : nlohmann::json(nullptr)},
+            {"passes", passes},
+            {"median_ms", times.medianMs},
+            {"frame_ms", times.frameMs},
+            {"max_error_255", error.max255},
+            {"mean_error_255", error.mean255},
+            {"rms_error_255", error.rms255}};
+}
+
+void writeLedger(const std::string& path, const nlohmann::json& document) {
+    const std::string text = document.dump(2) + "\n";
+    writeFileAtomically(path, std::as_bytes(std::span(text)));
+}
+
+} // namespace texgraph::program
