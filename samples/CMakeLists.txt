@@ -22,6 +22,7 @@ texgraph_sample(sample_quake3 quake3/main.cpp)
 texgraph_sample(sample_gloss gloss/main.cpp)
 texgraph_sample(sample_lightmap lightmap/main.cpp)
 texgraph_sample(sample_alphatest alphatest/main.cpp)
+texgraph_sample(sample_bump bump/main.cpp)
 texgraph_sample(texbake texbake/main.cpp texbake/progress_bar.cpp)
 
 # What the benchmark programs share: timing, error statistics and the ledger's shape.
@@ -35,3 +36,4 @@ endfunction()
 texgraph_benchmark(texgraph-bench-techniques bench_techniques/main.cpp)
 texgraph_benchmark(texgraph-bench-lightmap bench_lightmap/main.cpp)
 texgraph_benchmark(texgraph-bench-alpha bench_alpha/main.cpp)
+texgraph_benchmark(texgraph-bench-bump bench_bump/main.cpp)

@@ -1,5 +1,6 @@
 #include "demo_tiles.hpp"
 
+#include "../bump/bump_material.hpp"
 #include "../gloss/gloss_material.hpp"
 #include "../quake3/quake3_material.hpp"
 #include "alpha_forest.hpp"
@@ -106,13 +107,22 @@ std::vector<program::Tile> techniqueTiles() {
         {.name = "sky", .stages = {sky, tint}, .target = PassTarget::CubeMap, .cube = {.size = 128}});
     tiles.push_back({"cube-map pass: the sky reflected", reflection, {}, {}, makeUvSphere(1.2f, 64, 32)});
     // sample_gloss: the worn tile floor, its highlight broken up by the gloss map.
-    tiles.push_back({"gloss: worn tiles", samples::glossTechnique(samples::wornTiles(), true), {}, {},
+    tiles.push_back({"gloss: worn tiles",
+                     samples::glossTechnique(samples::wornTiles(), true),
+                     {},
+                     {},
                      samples::tiltedSquare(samples::glintNormal())});
     // sample_quake3: the many-stage material.
     tiles.push_back({"quake3: base, light map, specular, glow, fog, flash", samples::quake3Material()});
     // sample_alphatest: a tree on a quad, cut out by the alpha test, its mips keeping the tree's coverage.
     tiles.push_back({"alphatest: a tree cut out by GREATER 0.5",
                      program::treeTechnique(program::AlphaUse::Test, MipAlpha::PreserveCoverage)});
+    // sample_bump: bricks on a torus, bumped by a precomputed slope map.
+    tiles.push_back({"bump: precomputed slopes on a torus",
+                     samples::bumpedBricks(BumpVariant::Precomputed, BumpStorage::Rg16F, 0.03f),
+                     {},
+                     {},
+                     makeTorus(1.2f, 0.5f, 96, 48)});
     return tiles;
 }
 

@@ -1,4 +1,4 @@
-// The technique samples (sample_texenv, sample_combine, sample_wrap, sample_abcd, sample_alphatest) as a user
+// The technique samples (sample_texenv, sample_combine, sample_wrap, sample_abcd, sample_alphatest, sample_bump) as a user
 // runs them: each writes a non-blank image with validation on and clean, follows the exit-code conventions (0,
 // 2 for usage errors), and prints what it promises (the undefined texenv cells; A*B + C*D's
 // multipass-vs-multitexture difference; the alpha sample's order difference).
@@ -91,7 +91,7 @@ TEST_P(SampleBasicEach, ZeroSizeExitsTwo) {
 
 INSTANTIATE_TEST_SUITE_P(SampleBasic, SampleBasicEach,
                          ::testing::Values("sample_texenv", "sample_combine", "sample_wrap", "sample_abcd",
-                                           "sample_alphatest"),
+                                           "sample_alphatest", "sample_bump"),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
 TEST(SampleBasic, TexenvNamesTheTwoUndefinedCells) {

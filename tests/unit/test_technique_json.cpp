@@ -91,7 +91,13 @@ Stage passStage(const std::string& pass) {
 Technique everyFieldNonDefault() {
     Technique technique;
     technique.name = "everything \"quoted\"";
-    technique.primary = PrimaryColor::LightingPerVertex;
+    technique.primary = PrimaryColor::LightingPerPixel; // per pixel: the technique bumps
+    technique.bump = {.variant = BumpVariant::NormalMap,
+                      .height = {.kind = TextureSource::Kind::File, .path = "height.exr", .colorSpace = ColorSpace::Linear},
+                      .sampler = SamplerDesc::nearest(Wrap::MirroredRepeat),
+                      .scale = 0.125f,
+                      .storage = BumpStorage::Rg8,
+                      .normalMapUvLength = 3.5f};
     technique.material = Material{.diffuse = glm::vec4(0.5f, 0.25f, 0.1f, 0.75f),
                                   .specular = glm::vec3(0.1f, 0.2f, 0.3f),
                                   .shininess = 7.5f};
@@ -123,6 +129,13 @@ void expectNoDefaultField(const Technique& technique) {
     EXPECT_NE(technique.alphaTest.reference, AlphaTest{}.reference);
     EXPECT_NE(technique.alphaTest.alphaToCoverage, AlphaTest{}.alphaToCoverage);
     EXPECT_NE(technique.alphaTest.sharpenCoverage, AlphaTest{}.sharpenCoverage);
+    const BumpMapping bump;
+    EXPECT_NE(technique.bump.variant, bump.variant);
+    EXPECT_NE(technique.bump.height, bump.height);
+    EXPECT_NE(technique.bump.sampler, bump.sampler);
+    EXPECT_NE(technique.bump.scale, bump.scale);
+    EXPECT_NE(technique.bump.storage, bump.storage);
+    EXPECT_NE(technique.bump.normalMapUvLength, bump.normalMapUvLength);
     EXPECT_NE(technique.blending.enable, Blending{}.enable);
     EXPECT_NE(technique.blending.source, Blending{}.source);
     EXPECT_NE(technique.blending.destination, Blending{}.destination);
@@ -341,7 +354,7 @@ TEST(TechniqueJsonErrors, AlphaMappingValuesAreChecked) {
               "wall.json: alphaTest.alphaToCoverage: expected a boolean, got a string");
     EXPECT_EQ(errorOf(R"({"stages":[{"texture":{"procedural":{"kind":"TREE"}}}]})"),
               "wall.json: stages[0].texture.procedural.kind: unknown procedural kind \"TREE\" (expected one "
-              "of CHECKER, BRICKS, NOISE, FOLIAGE)");
+              "of CHECKER, BRICKS, NOISE, FOLIAGE, SINE_BUMPS)");
 }
 
 TEST(TechniqueJsonErrors, WrongTypeNamesBothTypes) {
@@ -470,6 +483,21 @@ TEST(TechniqueJsonErrors, SharpenedCoverageNeedsCoverageAndARisingTest) {
         "wall.json: alphaTest.sharpenCoverage: needs function GREATER or GEQUAL: the edge it antialiases "
         "is where alpha rises past the reference");
     EXPECT_EQ(errorOf(R"({"alphaTest":{"function":"GEQUAL","alphaToCoverage":true,"sharpenCoverage":true}})"),
+              "no error");
+}
+
+TEST(TechniqueJsonErrors, BumpMappingNeedsPerPixelLightingAndSoundNumbers) {
+    EXPECT_EQ(errorOf(R"({"primary":"LIGHTING_PER_VERTEX","bump":{"variant":"PRECOMPUTED"}})"),
+              "wall.json: primary: LIGHTING_PER_VERTEX lights at the vertices, where a bump map has no effect: use "
+              "a per-pixel primary with bump mapping");
+    EXPECT_EQ(errorOf(R"({"bump":{"variant":"BLINN"}})"),
+              "wall.json: bump.variant: unknown bump variant \"BLINN\" (expected one of NONE, PRECOMPUTED, "
+              "FORWARD_DIFFERENCE, CENTRAL_DIFFERENCE, NORMAL_MAP)");
+    EXPECT_EQ(errorOf(R"({"bump":{"variant":"NORMAL_MAP","normalMapUvLength":0}})"),
+              "wall.json: bump.normalMapUvLength: must be a positive number, got 0");
+    EXPECT_EQ(errorOf(R"({"bump":{"variant":"NORMAL_MAP","storage":"RG4"}})"),
+              "wall.json: bump.storage: unknown bump storage \"RG4\" (expected one of RG8, RG16F, RG32F)");
+    EXPECT_EQ(errorOf(R"({"primary":"SURFACE_NORMAL","bump":{"variant":"CENTRAL_DIFFERENCE","scale":0.5}})"),
               "no error");
 }
 

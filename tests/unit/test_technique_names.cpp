@@ -58,7 +58,8 @@ TEST(TechniqueNames, ProceduralKind) {
     expectTable<ProceduralKind>({{ProceduralKind::Checker, "CHECKER"},
                                  {ProceduralKind::Bricks, "BRICKS"},
                                  {ProceduralKind::Noise, "NOISE"},
-                                 {ProceduralKind::Foliage, "FOLIAGE"}},
+                                 {ProceduralKind::Foliage, "FOLIAGE"},
+                                 {ProceduralKind::SineBumps, "SINE_BUMPS"}},
                                 proceduralKindName, proceduralKindFromName, allProceduralKinds);
 }
 
@@ -100,13 +101,28 @@ TEST(TechniqueNames, PrimaryColor) {
                                {PrimaryColor::DiffusePerVertex, "DIFFUSE_PER_VERTEX"},
                                {PrimaryColor::DiffusePerPixel, "DIFFUSE_PER_PIXEL"},
                                {PrimaryColor::SpecularPerVertex, "SPECULAR_PER_VERTEX"},
-                               {PrimaryColor::SpecularPerPixel, "SPECULAR_PER_PIXEL"}},
+                               {PrimaryColor::SpecularPerPixel, "SPECULAR_PER_PIXEL"},
+                               {PrimaryColor::SurfaceNormal, "SURFACE_NORMAL"}},
                               primaryColorName, primaryColorFromName, allPrimaryColors);
 }
 
 TEST(TechniqueNames, PassTarget) {
     expectTable<PassTarget>({{PassTarget::SameFragment, "SAME_FRAGMENT"}, {PassTarget::CubeMap, "CUBE_MAP"}},
                             passTargetName, passTargetFromName, allPassTargets);
+}
+
+TEST(TechniqueNames, BumpVariant) {
+    expectTable<BumpVariant>({{BumpVariant::None, "NONE"},
+                              {BumpVariant::Precomputed, "PRECOMPUTED"},
+                              {BumpVariant::ForwardDifference, "FORWARD_DIFFERENCE"},
+                              {BumpVariant::CentralDifference, "CENTRAL_DIFFERENCE"},
+                              {BumpVariant::NormalMap, "NORMAL_MAP"}},
+                             bumpVariantName, bumpVariantFromName, allBumpVariants);
+}
+
+TEST(TechniqueNames, BumpStorage) {
+    expectTable<BumpStorage>({{BumpStorage::Rg8, "RG8"}, {BumpStorage::Rg16F, "RG16F"}, {BumpStorage::Rg32F, "RG32F"}},
+                             bumpStorageName, bumpStorageFromName, allBumpStorages);
 }
 
 TEST(TechniqueNames, CompareFunction) {

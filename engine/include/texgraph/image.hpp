@@ -13,8 +13,9 @@ namespace texgraph {
 // Colour textures are sRGB; data textures (normals, heights, masks, light maps in linear units) are Linear.
 enum class ColorSpace { Srgb, Linear };
 
-// The storage precision of an image's values.
-enum class Precision { U8, U16, F16, F32 };
+// The storage precision of an image's values. S8 is signed normalized 8-bit ([-1, 1] in 255 steps, 0 exact):
+// for signed data such as slopes and normal-map components, never for colour.
+enum class Precision { U8, U16, F16, F32, S8 };
 
 struct Image {
     int width = 0;

@@ -20,6 +20,10 @@ struct Vertex {
     glm::vec2 uv0{0.0f};
     glm::vec2 uv1{0.0f};
     glm::vec4 color{1.0f};
+    // The surface's derivatives by uv0 (the lecture's Ou and Ov), in object units per unit of u and v: what
+    // bump mapping's geometry terms are made of. Zero where unknown (bump mapping then leaves the normal).
+    glm::vec3 dPdu{0.0f};
+    glm::vec3 dPdv{0.0f};
 };
 
 struct MeshData {
@@ -42,7 +46,16 @@ MeshData makePlane(float half, glm::vec2 uvMin, glm::vec2 uvMax);
 // Throws texgraph::Error unless 0 < minorRadius < majorRadius and both segment counts are at least 3.
 MeshData makeTorus(float majorRadius, float minorRadius, int majorSegments, int minorSegments);
 
-// The vertex input description matching Vertex: locations 0..5 = position, normal, tangent, uv0, uv1, color.
+// Sets dPdu and dPdv of every vertex from its triangles: per triangle the derivatives that map its uv0
+// edges onto its position edges, averaged over the triangles at the vertex weighted by their area. A
+// triangle whose uv0 has no area (all three the same, or in a line) contributes nothing; a vertex of such
+// triangles only keeps zero. Unless `keepTangents`, also sets each tangent from them: dPdu made orthogonal
+// to the normal, w = +1 or -1 as dPdv lies on the side of n x t or the other (glTF's handedness); a vertex
+// without derivatives keeps its tangent.
+void computeSurfaceDerivatives(MeshData& mesh, bool keepTangents = true);
+
+// The vertex input description matching Vertex: locations 0..7 = position, normal, tangent, uv0, uv1, color,
+// dPdu, dPdv.
 struct VertexLayout {
     vk::VertexInputBindingDescription binding;
     std::vector<vk::VertexInputAttributeDescription> attributes;

@@ -38,12 +38,12 @@ struct TexCoordDesc {
 };
 
 // ---- Where a stage's texture comes from ------------------------------------------------------------------
-enum class ProceduralKind { Checker, Bricks, Noise, Foliage };
+enum class ProceduralKind { Checker, Bricks, Noise, Foliage, SineBumps };
 
 struct ProceduralTexture {
     ProceduralKind kind = ProceduralKind::Checker;
     int size = 256;
-    int cells = 8;                              // checker cells a side, brick rows, octaves, leaf clusters
+    int cells = 8; // checker cells a side, brick rows, octaves, leaf clusters, sine periods
     glm::vec4 colorA{1.0f}, colorB{0, 0, 0, 1}; // checker squares, brick and mortar, or leaves and trunk
     std::uint32_t seed = 1;                     // noise, foliage
     bool operator==(const ProceduralTexture&) const = default;
@@ -120,6 +120,9 @@ enum class PrimaryColor {
     DiffusePerPixel,
     SpecularPerVertex,
     SpecularPerPixel,
+    // The shading normal, bumped where the technique bumps, as the colour 0.5 n + 0.5 (alpha 1): for looking
+    // at normals and for measuring them.
+    SurfaceNormal,
 };
 
 // What a primary colour is made of, in one table: whether it is lit, where lighting is evaluated, and the
@@ -222,6 +225,33 @@ struct ExtraPass {
     bool operator==(const ExtraPass&) const = default;
 };
 
+// ---- Bump mapping (the lecture's "Bump Mapping", after Blinn) ---------------------------------------------
+// A height B(u, v) = scale x height over the surface O(u, v): with Ou, Ov its derivatives (per vertex, Vertex::dPdu
+// and dPdv) and n the unit normal, the shading normal is N' = normalize(n + (Bu (n x Ov) - Bv (n x Ou)) /
+// |Ou x Ov|), the derivative of O + B n to first order in B. The variants differ in where Bu and Bv come from.
+enum class BumpVariant {
+    None,
+    Precomputed,       // a two-channel map of (Bu, Bv), made on the CPU (exactly, for SINE_BUMPS)
+    ForwardDifference, // (B(u + du) - B(u)) / du from the height map, du one texel
+    CentralDifference, // (B(u + du) - B(u - du)) / 2du
+    NormalMap,         // a tangent-space normal map derived from B for a surface with normalMapUvLength
+};
+// The precision of what the variant samples: (Bu, Bv) or the normal's (x, y) as RG8 SNORM (scaled to the
+// map's largest value), RG16F or RG32F; the finite-difference variants' height as R8 UNORM, R16F or R32F.
+enum class BumpStorage { Rg8, Rg16F, Rg32F };
+
+struct BumpMapping {
+    BumpVariant variant = BumpVariant::None;
+    TextureSource height; // the height in its first channel, read linearly on UV0
+    SamplerDesc sampler = SamplerDesc::bilinear();
+    float scale = 1.0f; // world units of B per unit of height
+    BumpStorage storage = BumpStorage::Rg16F;
+    // NormalMap: the world length of one unit of u and of v that the map's slopes are made for. A surface
+    // stretched otherwise (a sphere towards its poles) gets tilted normals: the variant's known limit.
+    float normalMapUvLength = 1.0f;
+    bool operator==(const BumpMapping&) const = default;
+};
+
 struct Technique {
     std::string name;
     std::vector<Stage> stages;
@@ -231,6 +261,7 @@ struct Technique {
     Blending blending;
     DepthTest depth;
     std::vector<ExtraPass> passes;
+    BumpMapping bump; // the shading normal of every per-pixel lit (and SURFACE_NORMAL) primary colour
     bool operator==(const Technique&) const = default;
 };
 

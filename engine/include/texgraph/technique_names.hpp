@@ -61,6 +61,16 @@ std::string_view primaryColorName(PrimaryColor primary);
 std::optional<PrimaryColor> primaryColorFromName(std::string_view name);
 std::span<const PrimaryColor> allPrimaryColors();
 
+// "NONE", "PRECOMPUTED", "FORWARD_DIFFERENCE", "CENTRAL_DIFFERENCE", "NORMAL_MAP"
+std::string_view bumpVariantName(BumpVariant variant);
+std::optional<BumpVariant> bumpVariantFromName(std::string_view name);
+std::span<const BumpVariant> allBumpVariants();
+
+// "RG8", "RG16F", "RG32F"
+std::string_view bumpStorageName(BumpStorage storage);
+std::optional<BumpStorage> bumpStorageFromName(std::string_view name);
+std::span<const BumpStorage> allBumpStorages();
+
 // "SAME_FRAGMENT", "CUBE_MAP"
 std::string_view passTargetName(PassTarget target);
 std::optional<PassTarget> passTargetFromName(std::string_view name);

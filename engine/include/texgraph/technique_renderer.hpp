@@ -56,7 +56,12 @@ public:
 private:
     struct Variant;
     struct Intermediates;
+    struct BumpTexture {
+        Texture texture;
+        float range = 1.0f;
+    };
     const Texture& textureFor(const TextureSource& source, const std::filesystem::path& baseDir);
+    const BumpTexture& bumpTextureFor(const BumpMapping& bump, const std::filesystem::path& baseDir);
     const Variant& variantFor(const std::string& key, const std::string& vertex, const std::string& fragment);
     const GraphicsPipeline& pipelineFor(const Variant& variant, const struct GeneratedPass& generated,
                                         const PlanPass& pass, const RenderTarget& target);
@@ -66,6 +71,7 @@ private:
     SamplerCache* samplers_;
     const PipelineCache* pipelineCache_;
     std::map<std::string, std::unique_ptr<Texture>> textures_;
+    std::map<std::string, std::unique_ptr<BumpTexture>> bumpTextures_;
     std::map<std::string, std::unique_ptr<Variant>> variants_;
     std::map<std::string, std::unique_ptr<GraphicsPipeline>> pipelines_;
     std::unique_ptr<GpuMesh> cubeBox_; // what cube-map passes draw, made on first use

@@ -107,6 +107,8 @@ lightmap::SceneMesh worldMesh(const GltfDocument::Impl& impl, const GltfInstance
     if (instance.mirrored) // keep triangles counter-clockwise about their front side in world space
         for (std::size_t t = 0; t + 2 < mesh.geometry.indices.size(); t += 3)
             std::swap(mesh.geometry.indices[t + 1], mesh.geometry.indices[t + 2]);
+    // The surface's derivatives by uv0 and a tangent frame from them (glTF files often carry no TANGENT).
+    if (!uv0.empty()) computeSurfaceDerivatives(mesh.geometry, false);
     return mesh;
 }
 

@@ -111,6 +111,14 @@ glm::dvec4 ReferenceFragmentShader::primaryColor(PrimaryColor primary, const Fra
                                  at.worldNormal, info);
     };
     if (primary == PrimaryColor::VertexColor) return interpolate(site, site.centre).color;
+    if (primary == PrimaryColor::SurfaceNormal) {
+        if (technique_.bump.variant != BumpVariant::None)
+            throw Error("reference: bump mapping is not modelled here; bump tests compare the SURFACE_NORMAL "
+                        "image with the analytic normal of the bumped surface");
+        const glm::dvec3 normal = interpolate(site, site.centre).worldNormal;
+        const double length = glm::length(normal);
+        return glm::dvec4(length > 0.0 ? 0.5 * normal / length + 0.5 : glm::dvec3(0.5, 0.5, 1.0), 1.0);
+    }
     if (!info.lit) return glm::dvec4(technique_.material.diffuse);
     if (info.perVertex) // Gouraud: lit at the vertices, the colours interpolated
         return interpolate(std::array{lit(*site.vertices[0]), lit(*site.vertices[1]), lit(*site.vertices[2])},

@@ -61,6 +61,10 @@ private:
     int litVarying(PrimaryColor primary);
     std::string perVertexDeclarations(const char* direction) const;
     bool usesCubeUnits_ = false;
+    bool usesShadingNormal_ = false; // a primary colour of this pass reads shadingNormal()
+    // Whether this pass samples the technique's bump map: it bumps, and a primary needs the normal.
+    bool bumps() const { return usesShadingNormal_ && technique_.bump.variant != BumpVariant::None; }
+    std::string shadingNormalFunctions() const;
 };
 
 const ExtraPass& extraPass(const Technique& technique, const std::string& name) {
@@ -196,15 +200,86 @@ std::string lightingWeights(PrimaryColor primary) {
 std::string PassBuilder::primaryExpression(PrimaryColor primary) {
     const PrimaryColorInfo info = primaryColorInfo(primary);
     if (primary == PrimaryColor::VertexColor) return "vColor";
+    if (primary == PrimaryColor::SurfaceNormal) {
+        usesShadingNormal_ = true;
+        return "vec4(0.5 * shadingNormal() + 0.5, 1.0)";
+    }
     if (!info.lit) return "pass.materialDiffuse";
     if (info.perVertex) return "vLit" + number(litVarying(primary));
-    return "litColor(vWorldPosition, vWorldNormal, " + lightingWeights(primary) + ")";
+    if (technique_.bump.variant == BumpVariant::None)
+        return "litColor(vWorldPosition, vWorldNormal, " + lightingWeights(primary) + ")";
+    usesShadingNormal_ = true;
+    return "litColor(vWorldPosition, shadingNormal(), " + lightingWeights(primary) + ")";
+}
+
+// The shading normal: the interpolated vertex normal (the face's own where it has no length), perturbed by
+// the bump variant. Every step has a fallback, so no input (a NaN height, zero tangents, degenerate uv)
+// makes a NaN normal.
+std::string PassBuilder::shadingNormalFunctions() const {
+    std::ostringstream out;
+    out << R"(vec3 safeNormalize(vec3 v, vec3 fallback) {
+    float lengthSquared = dot(v, v);
+    return lengthSquared > 1e-30 && lengthSquared < 1e30 ? v * inversesqrt(lengthSquared) : fallback;
+}
+
+// The triangle's own normal, on the viewer's side.
+vec3 faceNormal() {
+    vec3 n = safeNormalize(cross(dFdx(vWorldPosition), dFdy(vWorldPosition)), vec3(0.0, 0.0, 1.0));
+    return dot(n, frame.eyePosition.xyz - vWorldPosition) < 0.0 ? -n : n;
+}
+
+)";
+    const BumpVariant variant = technique_.bump.variant;
+    out << "vec3 shadingNormal() {\n    vec3 n = safeNormalize(vWorldNormal, faceNormal());\n";
+    if (!bumps()) {
+        out << "    return n;\n}\n\n";
+        return out.str();
+    }
+    out << "    // " << bumpVariantName(variant) << " (" << bumpStorageName(technique_.bump.storage) << ")\n";
+    switch (variant) {
+    case BumpVariant::Precomputed:
+        out << "    vec2 slope = texture(bumpMap, vUv0).ra * pass.bump.x;\n";
+        break;
+    case BumpVariant::ForwardDifference:
+        out << "    vec2 d = 1.0 / vec2(textureSize(bumpMap, 0));\n"
+               "    float h = texture(bumpMap, vUv0).r;\n"
+               "    vec2 slope = pass.bump.x * vec2(texture(bumpMap, vUv0 + vec2(d.x, 0.0)).r - h,\n"
+               "                                    texture(bumpMap, vUv0 + vec2(0.0, d.y)).r - h) / d;\n";
+        break;
+    case BumpVariant::CentralDifference:
+        out << "    vec2 d = 1.0 / vec2(textureSize(bumpMap, 0));\n"
+               "    vec2 slope = pass.bump.x *\n"
+               "        vec2(texture(bumpMap, vUv0 + vec2(d.x, 0.0)).r - texture(bumpMap, vUv0 - vec2(d.x, "
+               "0.0)).r,\n"
+               "             texture(bumpMap, vUv0 + vec2(0.0, d.y)).r - texture(bumpMap, vUv0 - vec2(0.0, "
+               "d.y)).r) /\n"
+               "        (2.0 * d);\n";
+        break;
+    case BumpVariant::NormalMap:
+        out << "    vec2 xy = texture(bumpMap, vUv0).ra * pass.bump.x;\n"
+               "    if (!(abs(xy.x) <= 1.0 && abs(xy.y) <= 1.0)) xy = vec2(0.0); // NaN or out of range\n"
+               "    float z = sqrt(max(0.0, 1.0 - dot(xy, xy)));\n"
+               "    vec3 t = safeNormalize(vBumpU, vec3(0.0)), b = safeNormalize(vBumpV, vec3(0.0));\n"
+               "    return safeNormalize(xy.x * t + xy.y * b + z * n, n);\n}\n\n";
+        return out.str();
+    case BumpVariant::None:
+        break;
+    }
+    out << "    if (!(abs(slope.x) < 1e30 && abs(slope.y) < 1e30)) slope = vec2(0.0); // NaN or infinite\n"
+           "    return safeNormalize(n + slope.x * vBumpU - slope.y * vBumpV, n);\n}\n\n";
+    return out.str();
 }
 
 // Per-vertex outputs after the shared varyings: lit colours from location 8, then texgen coordinates.
 std::string PassBuilder::perVertexDeclarations(const char* direction) const {
     std::ostringstream out;
     int location = 8;
+    if (bumps()) {
+        // Precomputed and differences: s (n x Ov) / |Ou x Ov| and s (n x Ou) / |Ou x Ov| (s: the uv
+        // orientation, so mirrored uv bump outwards too); NormalMap: Ou and Ov, the tangent frame.
+        out << "layout(location = " << location++ << ") " << direction << " vec3 vBumpU;\n";
+        out << "layout(location = " << location++ << ") " << direction << " vec3 vBumpV;\n";
+    }
     for (std::size_t i = 0; i < perVertexLighting_.size(); ++i)
         out << "layout(location = " << location++ << ") " << direction << " vec4 vLit" << i << "; // "
             << primaryColorName(perVertexLighting_[i]) << "\n";
@@ -348,7 +423,9 @@ std::string PassBuilder::vertexShader() const {
         << "#include \"include/technique_lighting.glsl\"\n\n"
         << "layout(location = 0) in vec3 inPosition;\nlayout(location = 1) in vec3 inNormal;\n"
         << "layout(location = 3) in vec2 inUv0;\nlayout(location = 4) in vec2 inUv1;\n"
-        << "layout(location = 5) in vec4 inColor;\n\n"
+        << "layout(location = 5) in vec4 inColor;\n"
+        << (bumps() ? "layout(location = 6) in vec3 inDpDu;\nlayout(location = 7) in vec3 inDpDv;\n" : "")
+        << "\n"
         << replaceAll(kVaryings, "VARYING", "out");
     out << perVertexDeclarations("out");
     // Every pass of a technique computes gl_Position with the same expression, and invariant makes the
@@ -369,6 +446,25 @@ std::string PassBuilder::vertexShader() const {
         const std::string value =
             coordinateExpression(texCoord.source, "pass.stages[" + number(slot) + "].planes");
         out << "    vTexCoord" << slot << " = " << value << ";\n";
+    }
+    if (bumps()) {
+        out << "    vec3 worldDu = mat3(draw.model) * inDpDu, worldDv = mat3(draw.model) * inDpDv;\n";
+        if (technique_.bump.variant == BumpVariant::NormalMap)
+            out << "    vBumpU = worldDu;\n    vBumpV = worldDv;\n";
+        else
+            out << "    float nn = dot(vWorldNormal, vWorldNormal);\n"
+                   "    vec3 n = nn > 1e-30 ? vWorldNormal * inversesqrt(nn) : vec3(0.0);\n"
+                   "    vec3 area = cross(worldDu, worldDv);\n"
+                   "    float a2 = dot(area, area), lu = dot(worldDu, worldDu), lv = dot(worldDv, worldDv);\n"
+                   "    // No geometry terms where the parameterization is singular: derivatives 1e4 times "
+                   "apart\n"
+                   "    // (a sphere's pole, where 1/|Ou| grows without bound) or nearly parallel.\n"
+                   "    bool sound = a2 > 1e-30 && a2 < 1e30 && a2 > 1e-8 * lu * lv && min(lu, lv) > 1e-8 * "
+                   "max(lu, lv);\n"
+                   "    float inverseArea = sound ? inversesqrt(a2) : 0.0;\n"
+                   "    if (dot(area, n) < 0.0) inverseArea = -inverseArea;\n"
+                   "    vBumpU = cross(n, worldDv) * inverseArea;\n    vBumpV = cross(n, worldDu) * "
+                   "inverseArea;\n";
     }
     out << "    gl_Position = frame.viewProjection * world;\n}\n";
     return out.str();
@@ -438,6 +534,10 @@ std::string PassBuilder::fragmentShader() {
     for (std::size_t read = 0; read < reads_.size(); ++read)
         out << "layout(set = 0, binding = " << kFirstUnitBinding + static_cast<int>(unitSlots_.size() + read)
             << ") uniform sampler2D targetRead" << read << "; // " << reads_[read] << "\n";
+    if (bumps())
+        out << "layout(set = 0, binding = "
+            << kFirstUnitBinding + static_cast<int>(unitSlots_.size() + reads_.size())
+            << ") uniform sampler2D bumpMap;\n";
     out << "layout(location = 0) out vec4 outColor;\n\n"
         << "vec4 sampleUnit(sampler2D unit, vec4 coordinate) {\n    return texture(unit, coordinate.xy / "
            "coordinate.w);\n}\n\n";
@@ -445,6 +545,7 @@ std::string PassBuilder::fragmentShader() {
         // A cube map is indexed by the direction (s, t, r); q only scales it (the GL specification).
         out << "vec4 sampleCubeUnit(samplerCube unit, vec4 coordinate) {\n    return texture(unit, "
                "coordinate.xyz);\n}\n\n";
+    if (usesShadingNormal_) out << shadingNormalFunctions();
     out << body.str() << main.str();
     return out.str();
 }
@@ -459,6 +560,7 @@ GeneratedPass PassBuilder::build() {
                             .slots = slots_,
                             .unitSlots = unitSlots_,
                             .reads = reads_,
+                            .readsBumpMap = bumps(),
                             .key = {}};
     generated.key = generated.vertexSource + "\n----\n" + generated.fragmentSource;
     return generated;

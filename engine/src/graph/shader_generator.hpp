@@ -24,6 +24,7 @@ struct GeneratedPass {
     std::vector<int> unitSlots; // sampler binding kFirstUnitBinding + j samples slots[unitSlots[j]]'s texture
     std::vector<std::string>
         reads;       // binding kFirstUnitBinding + units + j: this target, read at the fragment
+    bool readsBumpMap = false; // binding kFirstUnitBinding + units + reads: the technique's bump map
     std::string key; // what the shaders depend on, in words: equal keys, equal shaders
 };
 

@@ -25,6 +25,8 @@ PrimaryColorInfo primaryColorInfo(PrimaryColor primary) {
         return {.lit = true, .perVertex = true, .diffuseWeight = 0.0, .specularWeight = 1.0};
     case PrimaryColor::SpecularPerPixel:
         return {.lit = true, .perVertex = false, .diffuseWeight = 0.0, .specularWeight = 1.0};
+    case PrimaryColor::SurfaceNormal:
+        return {};
     }
     return {};
 }

@@ -322,6 +322,22 @@ CubeCapture readCubeCapture(const JsonNode& node) {
     return cube;
 }
 
+BumpMapping readBump(const JsonNode& node) {
+    node.expectObject({"variant", "height", "sampler", "scale", "storage", "normalMapUvLength"});
+    BumpMapping bump;
+    readMember(node, "variant", bump.variant, [](const JsonNode& variant) {
+        return variant.enumValue("bump variant", allBumpVariants(), bumpVariantName);
+    });
+    readMember(node, "height", bump.height, readTexture);
+    readMember(node, "sampler", bump.sampler, readSampler);
+    readMember(node, "scale", bump.scale, readNumber);
+    readMember(node, "storage", bump.storage, [](const JsonNode& storage) {
+        return storage.enumValue("bump storage", allBumpStorages(), bumpStorageName);
+    });
+    readMember(node, "normalMapUvLength", bump.normalMapUvLength, readNumber);
+    return bump;
+}
+
 ExtraPass readPass(const JsonNode& node) {
     node.expectObject({"name", "primary", "target", "cube", "stages"});
     ExtraPass pass;
@@ -339,7 +355,7 @@ ExtraPass readPass(const JsonNode& node) {
 
 Technique techniqueFromJson(const JsonNode& document) {
     document.expectObject(
-        {"name", "primary", "material", "alphaTest", "blending", "depth", "stages", "passes"});
+        {"name", "primary", "material", "alphaTest", "blending", "depth", "stages", "passes", "bump"});
     Technique technique;
     readMember(document, "name", technique.name, [](const JsonNode& name) { return name.string(); });
     readMember(document, "primary", technique.primary, readPrimary);
@@ -348,6 +364,7 @@ Technique techniqueFromJson(const JsonNode& document) {
     readMember(document, "blending", technique.blending, readBlending);
     readMember(document, "depth", technique.depth, readDepth);
     readMember(document, "stages", technique.stages, readStages);
+    readMember(document, "bump", technique.bump, readBump);
     if (std::optional<JsonNode> passes = document.member("passes"))
         for (const JsonNode& pass :
              passes->elements(0, std::numeric_limits<std::size_t>::max(), "an array of passes"))

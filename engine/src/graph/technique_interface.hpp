@@ -29,6 +29,7 @@ struct PassBlock {
     glm::vec4 materialDiffuse{1.0f};
     glm::vec4 materialSpecular{0.0f};
     glm::vec4 alphaTest{0.0f};
+    glm::vec4 bump{0.0f}; // x: the bump map's range (BumpMap::range)
 };
 
 struct TechniqueDrawBlock {
@@ -36,6 +37,6 @@ struct TechniqueDrawBlock {
 };
 
 static_assert(sizeof(StageUniforms) == 144);
-static_assert(sizeof(PassBlock) == 144 * kMaxStageSlots + 48);
+static_assert(sizeof(PassBlock) == 144 * kMaxStageSlots + 64);
 
 } // namespace texgraph

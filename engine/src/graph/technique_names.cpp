@@ -28,6 +28,7 @@ constexpr EnumName<ProceduralKind> kProceduralKindNames[] = {
     {ProceduralKind::Bricks, "BRICKS"},
     {ProceduralKind::Noise, "NOISE"},
     {ProceduralKind::Foliage, "FOLIAGE"},
+    {ProceduralKind::SineBumps, "SINE_BUMPS"},
 };
 constexpr auto kProceduralKinds = valuesOf(kProceduralKindNames);
 
@@ -95,8 +96,25 @@ constexpr EnumName<PrimaryColor> kPrimaryColorNames[] = {
     {PrimaryColor::DiffusePerPixel, "DIFFUSE_PER_PIXEL"},
     {PrimaryColor::SpecularPerVertex, "SPECULAR_PER_VERTEX"},
     {PrimaryColor::SpecularPerPixel, "SPECULAR_PER_PIXEL"},
+    {PrimaryColor::SurfaceNormal, "SURFACE_NORMAL"},
 };
 constexpr auto kPrimaryColors = valuesOf(kPrimaryColorNames);
+
+constexpr EnumName<BumpVariant> kBumpVariantNames[] = {
+    {BumpVariant::None, "NONE"},
+    {BumpVariant::Precomputed, "PRECOMPUTED"},
+    {BumpVariant::ForwardDifference, "FORWARD_DIFFERENCE"},
+    {BumpVariant::CentralDifference, "CENTRAL_DIFFERENCE"},
+    {BumpVariant::NormalMap, "NORMAL_MAP"},
+};
+constexpr auto kBumpVariants = valuesOf(kBumpVariantNames);
+
+constexpr EnumName<BumpStorage> kBumpStorageNames[] = {
+    {BumpStorage::Rg8, "RG8"},
+    {BumpStorage::Rg16F, "RG16F"},
+    {BumpStorage::Rg32F, "RG32F"},
+};
+constexpr auto kBumpStorages = valuesOf(kBumpStorageNames);
 
 constexpr EnumName<PassTarget> kPassTargetNames[] = {
     {PassTarget::SameFragment, "SAME_FRAGMENT"},
@@ -259,6 +277,26 @@ std::optional<ColorSpace> colorSpaceFromName(std::string_view name) {
 }
 std::span<const ColorSpace> allColorSpaces() {
     return kColorSpaces;
+}
+
+std::string_view bumpVariantName(BumpVariant variant) {
+    return nameOf(kBumpVariantNames, variant);
+}
+std::optional<BumpVariant> bumpVariantFromName(std::string_view name) {
+    return valueOf(kBumpVariantNames, name);
+}
+std::span<const BumpVariant> allBumpVariants() {
+    return kBumpVariants;
+}
+
+std::string_view bumpStorageName(BumpStorage storage) {
+    return nameOf(kBumpStorageNames, storage);
+}
+std::optional<BumpStorage> bumpStorageFromName(std::string_view name) {
+    return valueOf(kBumpStorageNames, name);
+}
+std::span<const BumpStorage> allBumpStorages() {
+    return kBumpStorages;
 }
 
 } // namespace texgraph

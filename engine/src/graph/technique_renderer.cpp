@@ -2,6 +2,7 @@
 
 #include "graph/shader_generator.hpp"
 #include "graph/technique_interface.hpp"
+#include "texgraph/bump.hpp"
 #include "texgraph/context.hpp"
 #include "texgraph/cube_faces.hpp"
 #include "texgraph/error.hpp"
@@ -9,6 +10,7 @@
 #include "texgraph/sampler_cache.hpp"
 #include "texgraph/shader_compiler.hpp"
 #include "texgraph/technique_json.hpp"
+#include "texgraph/technique_names.hpp"
 
 #include <functional>
 #include <glm/gtc/matrix_transform.hpp>
@@ -171,6 +173,25 @@ const Texture& TechniqueRenderer::textureFor(const TextureSource& source,
     return *textures_.emplace(key, std::move(texture)).first->second;
 }
 
+const TechniqueRenderer::BumpTexture&
+TechniqueRenderer::bumpTextureFor(const BumpMapping& bump, const std::filesystem::path& baseDir) {
+    // Keyed by everything the map depends on: the height and how it is turned into the variant's map.
+    const std::string key =
+        "bump|" + textureKey(bump.height, baseDir) + "|" + std::string(bumpVariantName(bump.variant)) + "|" +
+        std::string(bumpStorageName(bump.storage)) + "|" + std::to_string(bump.scale) + "|" +
+        std::to_string(bump.normalMapUvLength) + "|" + std::to_string(hashSamplerDesc(bump.sampler));
+    if (auto found = bumpTextures_.find(key); found != bumpTextures_.end()) return *found->second;
+    const BumpMap map = makeBumpMap(bump, loadTextureSourceImage(bump.height, baseDir));
+    auto texture = std::make_unique<BumpTexture>(BumpTexture{
+        .texture = Texture::create2D(
+            *context_, map.image,
+            {.baseFormat = map.baseFormat,
+             .mipmaps = bump.height.mipmaps,
+             .name = bump.height.kind == TextureSource::Kind::File ? bump.height.path : "bump map"}),
+        .range = map.range});
+    return *bumpTextures_.emplace(key, std::move(texture)).first->second;
+}
+
 const TechniqueRenderer::Variant& TechniqueRenderer::variantFor(const std::string& key,
                                                                 const std::string& vertex,
                                                                 const std::string& fragment) {
@@ -213,7 +234,8 @@ const GraphicsPipeline& TechniqueRenderer::pipelineFor(const Variant& variant, c
                         .descriptorType = vk::DescriptorType::eUniformBuffer,
                         .descriptorCount = 1,
                         .stageFlags = allGraphics});
-    const auto images = static_cast<std::uint32_t>(generated.unitSlots.size() + generated.reads.size());
+    const auto images = static_cast<std::uint32_t>(generated.unitSlots.size() + generated.reads.size() +
+                                                   (generated.readsBumpMap ? 1 : 0));
     for (std::uint32_t b = kFirstUnitBinding; b < kFirstUnitBinding + images; ++b)
         bindings.push_back({.binding = b,
                             .descriptorType = vk::DescriptorType::eCombinedImageSampler,
@@ -238,7 +260,8 @@ const GraphicsPipeline& TechniqueRenderer::pipelineFor(const Variant& variant, c
         .alphaToCoverage = pass.alphaToCoverage,
         .bindings = bindings,
         .pushConstantBytes = sizeof(TechniqueDrawBlock),
-        .vertexLocations = {0, 1, 3, 4, 5},
+        .vertexLocations = generated.readsBumpMap ? std::vector<std::uint32_t>{0, 1, 3, 4, 5, 6, 7}
+                                                  : std::vector<std::uint32_t>{0, 1, 3, 4, 5},
         .dynamicBlendConstants = pass.blend.usesConstant};
     auto pipeline = std::make_unique<GraphicsPipeline>(*context_, desc, pipelineCache_);
     return *pipelines_.emplace(key, std::move(pipeline)).first->second;
@@ -350,6 +373,9 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
         block->materialDiffuse = technique.material.diffuse;
         block->materialSpecular = glm::vec4(technique.material.specular, technique.material.shininess);
         block->alphaTest = glm::vec4(technique.alphaTest.reference, 0, 0, 0);
+        const BumpTexture* bump =
+            p.generated.readsBumpMap ? &bumpTextureFor(technique.bump, baseDir) : nullptr;
+        if (bump) block->bump = glm::vec4(bump->range, 0, 0, 0);
         p.uniforms = GpuBuffer::withData(*context_, std::as_bytes(std::span(block.get(), 1)),
                                          vk::BufferUsageFlagBits::eUniformBuffer);
         for (int slot : p.generated.unitSlots) {
@@ -371,6 +397,10 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
         for (const auto& read : p.generated.reads)
             p.images.push_back({.sampler = readSampler,
                                 .imageView = *readTarget(read).sampledView(),
+                                .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal});
+        if (bump)
+            p.images.push_back({.sampler = *samplers_->get(technique.bump.sampler),
+                                .imageView = *bump->texture.view(),
                                 .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal});
         prepared.push_back(std::move(p));
     }

@@ -145,6 +145,12 @@ Json techniqueToJson(const Technique& technique) {
                        {"function", name(compareFunctionName(technique.depth.function))}}},
         {"stages", stages(technique.stages)},
         {"passes", passes},
+        {"bump", Json{{"variant", name(bumpVariantName(technique.bump.variant))},
+                      {"height", texture(technique.bump.height)},
+                      {"sampler", sampler(technique.bump.sampler)},
+                      {"scale", number(technique.bump.scale)},
+                      {"storage", name(bumpStorageName(technique.bump.storage))},
+                      {"normalMapUvLength", number(technique.bump.normalMapUvLength)}}},
     };
 }
 

@@ -4,6 +4,7 @@
 #include "texgraph/technique_names.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 
 namespace texgraph {
@@ -146,6 +147,28 @@ void checkPassCycles(const Checker& checker, const std::vector<ExtraPass>& passe
         if (marks[pass] == Mark::Unvisited) visit(pass);
 }
 
+// Bump mapping perturbs the normal per pixel: per-vertex lighting would evaluate the unperturbed one.
+void checkBump(const Checker& checker, const Technique& technique) {
+    const BumpMapping& bump = technique.bump;
+    if (bump.variant == BumpVariant::None) return;
+    if (bump.height.kind == TextureSource::Kind::Pass)
+        checker.fail("bump.height", "must be a file or a procedural texture, not a pass");
+    if (!std::isfinite(bump.scale)) checker.fail("bump.scale", "must be a finite number");
+    if (!(bump.normalMapUvLength > 0.0f) || !std::isfinite(bump.normalMapUvLength))
+        checker.fail("bump.normalMapUvLength",
+                     "must be a positive number, got " + formatNumber(bump.normalMapUvLength));
+    auto checkPrimary = [&](PrimaryColor primary, const std::string& path) {
+        const PrimaryColorInfo info = primaryColorInfo(primary);
+        if (info.lit && info.perVertex)
+            checker.fail(path, std::string(primaryColorName(primary)) +
+                                   " lights at the vertices, where a bump map has no effect: use a per-pixel "
+                                   "primary with bump mapping");
+    };
+    checkPrimary(technique.primary, "primary");
+    for (std::size_t i = 0; i < technique.passes.size(); ++i)
+        checkPrimary(technique.passes[i].primary, elementPath("passes", i) + ".primary");
+}
+
 } // namespace
 
 void validateTechnique(const Technique& technique, const std::string& sourceName) {
@@ -158,6 +181,7 @@ void validateTechnique(const Technique& technique, const std::string& sourceName
     const float reference = technique.alphaTest.reference;
     if (!(reference >= 0.0f && reference <= 1.0f))
         checker.fail("alphaTest.reference", "must be in [0, 1], got " + formatNumber(reference));
+    checkBump(checker, technique);
     if (technique.alphaTest.sharpenCoverage) {
         if (!technique.alphaTest.alphaToCoverage)
             checker.fail("alphaTest.sharpenCoverage", "needs alphaToCoverage: it shapes the coverage");

@@ -1,3 +1,4 @@
+#include "texgraph/bump.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/image_io.hpp"
 #include "texgraph/procedural.hpp"
@@ -15,6 +16,7 @@ Image loadTextureSourceImage(const TextureSource& source, const std::filesystem:
         const auto& p = source.procedural;
         const Rgba a{p.colorA.r, p.colorA.g, p.colorA.b, p.colorA.a};
         const Rgba b{p.colorB.r, p.colorB.g, p.colorB.b, p.colorB.a};
+        if (p.kind == ProceduralKind::SineBumps) return makeSineBumps(p.size, p.cells); // a height: linear data
         Image image = p.kind == ProceduralKind::Checker   ? makeChecker(p.size, p.cells, a, b)
                       : p.kind == ProceduralKind::Bricks  ? makeBricks(p.size, p.cells, a, b)
                       : p.kind == ProceduralKind::Foliage ? makeFoliage(p.size, p.cells, a, b, p.seed)

@@ -72,6 +72,11 @@ void quantizeToPrecision(Image& image) {
         break;
     case Precision::F32:
         break;
+    case Precision::S8:
+        // SNORM: value = code / 127, codes -127..127 (Vulkan maps -128 to -1 too).
+        for (float& v : image.pixels)
+            v = std::isnan(v) ? 0.0f : std::round(std::clamp(v, -1.0f, 1.0f) * 127.0f) / 127.0f;
+        break;
     }
 }
 

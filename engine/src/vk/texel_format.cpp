@@ -29,11 +29,15 @@ const TexelFormat kFormats[] = {
     {vk::Format::eR32Sfloat, 1, Precision::F32, ColorSpace::Linear},
     {vk::Format::eR32G32Sfloat, 2, Precision::F32, ColorSpace::Linear},
     {vk::Format::eR32G32B32A32Sfloat, 4, Precision::F32, ColorSpace::Linear},
+    {vk::Format::eR8Snorm, 1, Precision::S8, ColorSpace::Linear},
+    {vk::Format::eR8G8Snorm, 2, Precision::S8, ColorSpace::Linear},
+    {vk::Format::eR8G8B8A8Snorm, 4, Precision::S8, ColorSpace::Linear},
 };
 
 int bytesPerChannel(Precision precision) {
     switch (precision) {
     case Precision::U8:
+    case Precision::S8:
         return 1;
     case Precision::U16:
     case Precision::F16:
@@ -64,6 +68,12 @@ void storeChannel(std::byte* out, Precision precision, float value) {
     case Precision::F32:
         std::memcpy(out, &value, 4);
         break;
+    case Precision::S8: {
+        const float clamped = std::isnan(value) ? 0.0f : std::clamp(value, -1.0f, 1.0f);
+        const auto v = static_cast<std::int8_t>(std::lround(clamped * 127.0f));
+        std::memcpy(out, &v, 1);
+        break;
+    }
     }
 }
 
@@ -88,6 +98,11 @@ float loadChannel(const std::byte* in, Precision precision) {
         float v;
         std::memcpy(&v, in, 4);
         return v;
+    }
+    case Precision::S8: {
+        std::int8_t v;
+        std::memcpy(&v, in, 1);
+        return std::max(-1.0f, static_cast<float>(v) / 127.0f);
     }
     }
     return 0.0f;

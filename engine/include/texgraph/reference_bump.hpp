@@ -1,0 +1,49 @@
+// The double-precision reference for bump mapping: the engine's plane, UV sphere and torus in closed form
+// (the same parameterization as makePlane, makeUvSphere and makeTorus), the exact normal of such a surface
+// displaced along its normal by a height, and the comparison of a SURFACE_NORMAL render with it in degrees.
+#pragma once
+
+#include "texgraph/image.hpp"
+#include "texgraph/mesh.hpp"
+#include "texgraph/reference_raster.hpp"
+
+#include <cstddef>
+#include <functional>
+#include <glm/glm.hpp>
+#include <string_view>
+
+namespace texgraph {
+
+enum class AnalyticSurface { Plane, Sphere, Torus };
+
+struct SurfaceShape {
+    AnalyticSurface kind = AnalyticSurface::Plane;
+    double size = 1.0;  // the plane's half side, the sphere's radius, the torus's major radius
+    double minor = 0.0; // the torus's tube radius
+    int segments = 64;  // the mesh's subdivisions (the torus's tube gets half)
+};
+
+std::string_view analyticSurfaceName(AnalyticSurface kind); // "plane", "sphere", "torus"
+
+glm::dvec3 surfacePoint(const SurfaceShape& shape, double u, double v);
+glm::dvec3 surfaceNormal(const SurfaceShape& shape, double u, double v); // unit, outward
+MeshData surfaceMesh(const SurfaceShape& shape);                         // with analytic dPdu and dPdv
+
+// The unit normal, on the outward side, of O(u, v) + height(u, v) n(u, v): the displaced surface itself,
+// from central differences in double precision (step 1e-6), without bump mapping's small-B approximation.
+glm::dvec3 displacedNormal(const SurfaceShape& shape, const std::function<double(double, double)>& height,
+                           double u, double v);
+
+struct NormalError {
+    double maxDegrees = 0.0, meanDegrees = 0.0, rmsDegrees = 0.0;
+    std::size_t compared = 0;
+    std::size_t nonFinite = 0; // rendered pixels with a NaN or infinite value (there should be none)
+};
+
+// Compares `rendered`, a SURFACE_NORMAL render (0.5 n + 0.5, linear float) of `mesh` seen by `view`, with
+// `expected(u, v)` at every reliable pixel that the mesh covers (u, v: the nearest fragment's interpolated
+// uv0), as the angle between the decoded normal and the expected one.
+NormalError compareNormals(const Image& rendered, const MeshData& mesh, const MeshView& view,
+                           const std::function<glm::dvec3(double u, double v)>& expected);
+
+} // namespace texgraph

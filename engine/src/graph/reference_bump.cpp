@@ -1,0 +1,130 @@
+#include "texgraph/reference_bump.hpp"
+
+#include "texgraph/error.hpp"
+
+#include <cmath>
+#include <glm/gtc/constants.hpp>
+#include <limits>
+
+namespace texgraph {
+
+std::string_view analyticSurfaceName(AnalyticSurface kind) {
+    switch (kind) {
+    case AnalyticSurface::Plane:
+        return "plane";
+    case AnalyticSurface::Sphere:
+        return "sphere";
+    case AnalyticSurface::Torus:
+        return "torus";
+    }
+    return "?";
+}
+
+glm::dvec3 surfacePoint(const SurfaceShape& shape, double u, double v) {
+    const double azimuth = glm::two_pi<double>() * u;
+    switch (shape.kind) {
+    case AnalyticSurface::Plane:
+        return {(2.0 * u - 1.0) * shape.size, (1.0 - 2.0 * v) * shape.size, 0.0};
+    case AnalyticSurface::Sphere: {
+        const double polar = glm::pi<double>() * (0.5 - v);
+        return shape.size * glm::dvec3(std::cos(polar) * std::cos(azimuth),
+                                       std::cos(polar) * std::sin(azimuth), std::sin(polar));
+    }
+    case AnalyticSurface::Torus: {
+        const double tube = glm::half_pi<double>() - glm::two_pi<double>() * v;
+        const glm::dvec3 outward(std::cos(azimuth), std::sin(azimuth), 0.0);
+        return shape.size * outward +
+               shape.minor * (std::cos(tube) * outward + glm::dvec3(0, 0, std::sin(tube)));
+    }
+    }
+    return glm::dvec3(0.0);
+}
+
+glm::dvec3 surfaceNormal(const SurfaceShape& shape, double u, double v) {
+    const double azimuth = glm::two_pi<double>() * u;
+    switch (shape.kind) {
+    case AnalyticSurface::Plane:
+        return {0.0, 0.0, 1.0};
+    case AnalyticSurface::Sphere:
+        return surfacePoint(shape, u, v) / shape.size;
+    case AnalyticSurface::Torus: {
+        const double tube = glm::half_pi<double>() - glm::two_pi<double>() * v;
+        const glm::dvec3 outward(std::cos(azimuth), std::sin(azimuth), 0.0);
+        return std::cos(tube) * outward + glm::dvec3(0, 0, std::sin(tube));
+    }
+    }
+    return {0.0, 0.0, 1.0};
+}
+
+MeshData surfaceMesh(const SurfaceShape& shape) {
+    switch (shape.kind) {
+    case AnalyticSurface::Plane:
+        return makePlane(static_cast<float>(shape.size), glm::vec2(0.0f), glm::vec2(1.0f));
+    case AnalyticSurface::Sphere:
+        return makeUvSphere(static_cast<float>(shape.size), shape.segments, shape.segments / 2);
+    case AnalyticSurface::Torus:
+        return makeTorus(static_cast<float>(shape.size), static_cast<float>(shape.minor), shape.segments,
+                         shape.segments / 2);
+    }
+    throw Error("surfaceMesh: unknown surface");
+}
+
+glm::dvec3 displacedNormal(const SurfaceShape& shape, const std::function<double(double, double)>& height,
+                           double u, double v) {
+    auto displaced = [&](double s, double t) {
+        return surfacePoint(shape, s, t) + height(s, t) * surfaceNormal(shape, s, t);
+    };
+    constexpr double h = 1e-6;
+    const glm::dvec3 du = (displaced(u + h, v) - displaced(u - h, v)) / (2.0 * h);
+    const glm::dvec3 dv = (displaced(u, v + h) - displaced(u, v - h)) / (2.0 * h);
+    const glm::dvec3 n = glm::cross(du, dv);
+    const glm::dvec3 base = surfaceNormal(shape, u, v);
+    const double length = glm::length(n);
+    if (!(length > 0.0)) return base;
+    return glm::dot(n, base) < 0.0 ? -n / length : n / length;
+}
+
+NormalError compareNormals(const Image& rendered, const MeshData& mesh, const MeshView& view,
+                           const std::function<glm::dvec3(double u, double v)>& expected) {
+    if (rendered.width != static_cast<int>(view.width) || rendered.height != static_cast<int>(view.height))
+        throw Error("compareNormals: the render is not the view's size");
+    const RasterCoverage coverage = rasterizeReference(mesh, view);
+    NormalError error;
+    double sum = 0.0, sumSquares = 0.0;
+    for (int y = 0; y < rendered.height; ++y)
+        for (int x = 0; x < rendered.width; ++x) {
+            const auto fragments = coverage.at(x, y);
+            if (fragments.empty() || !coverage.isReliable(x, y)) continue;
+            const RasterFragment* nearest = &fragments.front();
+            for (const auto& fragment : fragments)
+                if (fragment.depth < nearest->depth) nearest = &fragment;
+            glm::dvec2 uv(0.0);
+            for (int corner = 0; corner < 3; ++corner)
+                uv += nearest->barycentric[corner] *
+                      glm::dvec2(mesh.vertices[mesh.indices[3 * nearest->triangle +
+                                                            static_cast<std::uint32_t>(corner)]]
+                                     .uv0);
+            const glm::dvec3 decoded =
+                2.0 * glm::dvec3(rendered.at(x, y, 0), rendered.at(x, y, 1), rendered.at(x, y, 2)) - 1.0;
+            if (!std::isfinite(decoded.x) || !std::isfinite(decoded.y) || !std::isfinite(decoded.z)) {
+                ++error.nonFinite;
+                continue;
+            }
+            const glm::dvec3 want = expected(uv.x, uv.y);
+            const double length = glm::length(decoded);
+            const double cosine =
+                length > 0.0 ? glm::clamp(glm::dot(decoded / length, want), -1.0, 1.0) : -1.0;
+            const double degrees = glm::degrees(std::acos(cosine));
+            error.maxDegrees = std::max(error.maxDegrees, degrees);
+            sum += degrees;
+            sumSquares += degrees * degrees;
+            ++error.compared;
+        }
+    if (error.compared > 0) {
+        error.meanDegrees = sum / static_cast<double>(error.compared);
+        error.rmsDegrees = std::sqrt(sumSquares / static_cast<double>(error.compared));
+    }
+    return error;
+}
+
+} // namespace texgraph

@@ -1,0 +1,89 @@
+// sample_bump and texgraph-bench-bump as a user runs them, with validation on: every variant and height
+// draws in both forms, a bad variant is a usage error, and the benchmark's ledger has an entry per
+// surface x variant x storage with finite figures that say what the variants are known to do.
+#include "image_compare.hpp"
+#include "run_program.hpp"
+#include "texgraph/image_io.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <map>
+#include <nlohmann/json.hpp>
+
+namespace texgraph::testing {
+namespace {
+
+const std::map<std::string, std::string> kValidation{{"TEXGRAPH_VALIDATION", "1"}};
+
+std::filesystem::path freshDirectory(const std::string& name) {
+    const auto dir = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+TEST(SampleBump, EveryVariantDrawsTheSameInBothForms) {
+    const auto dir = freshDirectory("sample-bump");
+    // Each variant in both forms, the height formats shared out among them (every run is a second of CI).
+    const std::pair<std::string, std::string> cases[] = {
+        {"precomputed", "rg8"}, {"forward", "rg16f"}, {"central", "rg32f"}, {"normalmap", "rg8"}};
+    for (const auto& [variant, format] : cases) {
+        std::vector<Image> images;
+        for (const std::string form : {"multitexture", "multipass"}) {
+            const auto out = dir / (variant + "-" + format + "-" + form + ".png");
+            const auto result = runProgram("sample_bump",
+                                           {"--variant", variant, "--height-format", format, "--form", form,
+                                            "--size", "180x120", "--out", out.string()},
+                                           kValidation);
+            ASSERT_EQ(result.exitCode, 0) << result.output;
+            EXPECT_EQ(result.output.find("validation"), std::string::npos) << result.output;
+            images.push_back(readImage(out, ColorSpace::Srgb));
+        }
+        const Tolerance sameImage{.maxDiff = 1.0, .fraction = 0.0, .hardFail = 1.0};
+        const auto stats = compareImages(images[1], images[0], sameImage);
+        EXPECT_TRUE(judge(stats, sameImage).pass) << variant << " " << format << ": " << stats.describe();
+    }
+    const auto bad = runProgram("sample_bump", {"--variant", "blinn"}, kValidation);
+    EXPECT_EQ(bad.exitCode, 2) << bad.output;
+}
+
+TEST(BenchBump, LedgerHasEverySurfaceVariantAndStorage) {
+    const auto dir = freshDirectory("bench-bump");
+    const auto json = dir / "ledger.json";
+    const auto result =
+        runProgram("texgraph-bench-bump",
+                   {"--size", "64x64", "--error-size", "128x128", "--frames", "2", "--json", json.string()},
+                   kValidation);
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    EXPECT_EQ(result.output.find("validation"), std::string::npos) << result.output;
+    std::cout << result.output;
+    std::ifstream in(json);
+    const auto ledger = nlohmann::json::parse(in);
+    std::map<std::string, double> rms; // "surface variant storage"
+    for (const auto& entry : ledger.at("results")) {
+        for (const char* key : {"median_ms", "max_error_degrees", "mean_error_degrees", "rms_error_degrees"})
+            EXPECT_TRUE(std::isfinite(entry.at(key).get<double>())) << key << " in " << entry.dump();
+        EXPECT_EQ(entry.at("non_finite_pixels").get<int>(), 0) << entry.dump();
+        EXPECT_GT(entry.at("pixels_compared").get<int>(), 1000) << entry.dump();
+        const std::string storage =
+            entry.at("storage").is_null() ? "-" : entry.at("storage").get<std::string>();
+        rms[entry.at("technique").get<std::string>() + " " + entry.at("variant").get<std::string>() + " " +
+            storage] = entry.at("rms_error_degrees").get<double>();
+    }
+    EXPECT_EQ(rms.size(), 3u * 13u) << "3 surfaces x (no bump + 4 variants x 3 storages)";
+    for (const char* surface : {"bump_plane", "bump_sphere", "bump_torus"}) {
+        const std::string s = surface;
+        // Bumps that matter (several degrees), which every variant mostly recovers.
+        EXPECT_GT(rms[s + " NONE -"], 5.0) << s;
+        EXPECT_LT(rms[s + " PRECOMPUTED RG16F"], 0.2 * rms[s + " NONE -"]) << s;
+        EXPECT_LT(rms[s + " CENTRAL_DIFFERENCE RG32F"], rms[s + " FORWARD_DIFFERENCE RG32F"]) << s;
+    }
+    // A normal map is made for one uv length: exact on the plane, off where the sphere and torus stretch.
+    EXPECT_LT(rms["bump_plane NORMAL_MAP RG32F"], 0.05 * rms["bump_plane NONE -"]);
+    EXPECT_GT(rms["bump_torus NORMAL_MAP RG32F"], 5.0 * rms["bump_torus PRECOMPUTED RG32F"]);
+}
+
+} // namespace
+} // namespace texgraph::testing
