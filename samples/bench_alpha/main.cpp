@@ -61,19 +61,14 @@ int main(int argc, char** argv) {
         "Alpha test, blending and alpha-to-coverage, with plain or coverage-preserving mip maps: time "
         "and error",
         "texgraph-bench-alpha");
-    std::string size = "768x512", json;
-    int frames = 20;
-    program::EngineOptions engineOptions;
+    std::string size = "768x512";
+    program::BenchOptions bench;
     app.add_option("--size", size, "Render size WxH")->capture_default_str()->check(program::sizeCheck());
-    app.add_option("--frames", frames, "Timed frames per measurement (after five warm-up frames)")
-        ->capture_default_str()
-        ->check(CLI::Range(1, 100000));
-    app.add_option("--json", json, "Also write the ledger as JSON to this file");
-    program::addEngineOptions(app, engineOptions);
+    program::addBenchOptions(app, bench);
 
     return program::run(app, argc, argv, [&] {
         const auto [width, height] = program::parseSize(size);
-        auto engine = program::createEngine(engineOptions);
+        auto engine = program::createEngine(bench.engine);
         const auto& context = engine->context;
         SamplerCache samplers(context);
         TechniqueRenderer renderer(context, engine->shaders, samplers, engine->pipelineCache.get());
@@ -106,7 +101,7 @@ int main(int argc, char** argv) {
         std::printf("texgraph-bench-alpha on %s at %s: GPU time median of %d frames after five warm-up "
                     "frames; error in "
                     "1/255 against the 4x4-supersampled alpha test on the full-resolution texture\n\n",
-                    context.capabilities().deviceName.c_str(), size.c_str(), frames);
+                    context.capabilities().deviceName.c_str(), size.c_str(), bench.frames);
         std::printf("%-10s %-8s %-10s %10s %9s %9s %9s\n", "alpha", "samples", "mips", "ms", "max", "mean",
                     "rms");
         nlohmann::json results = nlohmann::json::array();
@@ -127,8 +122,9 @@ int main(int argc, char** argv) {
                                                 .format = TargetFormat::Rgba16F,
                                                 .samples = setting.samples});
             std::size_t passes = 0;
-            const auto times = program::timeFrames(
-                context, 1, frames, [&](GpuTimer& timer) { passes = renderOnce(technique, target, &timer); });
+            const auto times = program::timeFrames(context, 1, bench.frames, [&](GpuTimer& timer) {
+                passes = renderOnce(technique, target, &timer);
+            });
             const auto error = program::compareImages(readback(context, target), reference, 3);
             const char* mips = setting.mips == MipAlpha::Plain ? "plain" : "coverage";
             std::printf("%-10s %-8u %-10s %10.3f %9.2f %9.3f %9.3f\n", useName(setting.use), setting.samples,
@@ -152,16 +148,16 @@ int main(int argc, char** argv) {
         for (std::size_t level = 0; level < plain.size(); ++level)
             std::printf("  level %zu: %5.1f%% | %5.1f%%\n", level, 100.0 * plain[level],
                         100.0 * preserving[level]);
-        if (!json.empty()) {
+        if (!bench.json.empty()) {
             program::writeLedger(
-                json, {{"device", context.capabilities().deviceName},
-                       {"size", size},
-                       {"frames", frames},
-                       {"note", "error: /255 of linear RGBA16F values against the 4x4-supersampled "
-                                "alpha test without mip maps; time: GPU median"},
-                       {"coverage_per_level", {{"plain", plain}, {"preserving", preserving}}},
-                       {"results", results}});
-            std::printf("wrote %s\n", json.c_str());
+                bench.json, {{"device", context.capabilities().deviceName},
+                             {"size", size},
+                             {"frames", bench.frames},
+                             {"note", "error: /255 of linear RGBA16F values against the 4x4-supersampled "
+                                      "alpha test without mip maps; time: GPU median"},
+                             {"coverage_per_level", {{"plain", plain}, {"preserving", preserving}}},
+                             {"results", results}});
+            std::printf("wrote %s\n", bench.json.c_str());
         }
     });
 }

@@ -33,29 +33,24 @@ struct Surface {
 int main(int argc, char** argv) {
     CLI::App app("Bump-mapping variants and height precisions: time and angular error",
                  "texgraph-bench-bump");
-    std::string size = "512x512", errorSize = "256x256", json;
-    int frames = 20;
+    std::string size = "512x512", errorSize = "256x256";
     float scale = 0.03f;
-    program::EngineOptions engineOptions;
+    program::BenchOptions bench;
     app.add_option("--size", size, "Timed render size WxH")
         ->capture_default_str()
         ->check(program::sizeCheck());
     app.add_option("--error-size", errorSize, "Normal render compared with the displaced surface, WxH")
         ->capture_default_str()
         ->check(program::sizeCheck());
-    app.add_option("--frames", frames, "Timed frames per measurement (after five warm-up frames)")
-        ->capture_default_str()
-        ->check(CLI::Range(1, 100000));
     app.add_option("--scale", scale, "Height in world units (the sphere's radius is 1)")
         ->capture_default_str()
         ->check(CLI::Range(0.0f, 10.0f));
-    app.add_option("--json", json, "Also write the ledger as JSON to this file");
-    program::addEngineOptions(app, engineOptions);
+    program::addBenchOptions(app, bench);
 
     return program::run(app, argc, argv, [&] {
         const auto [width, height] = program::parseSize(size);
         const auto [errorWidth, errorHeight] = program::parseSize(errorSize, "--error-size");
-        auto engine = program::createEngine(engineOptions);
+        auto engine = program::createEngine(bench.engine);
         const auto& context = engine->context;
         SamplerCache samplers(context);
         TechniqueRenderer renderer(context, engine->shaders, samplers, engine->pipelineCache.get());
@@ -73,7 +68,7 @@ int main(int argc, char** argv) {
         std::printf(
             "texgraph-bench-bump on %s: GPU time at %s (RGBA8 sRGB target, lit bricks), median of %d frames; "
             "angle to the displaced surface's normal at %s, degrees; height %g x SINE_BUMPS (%d periods)\n\n",
-            context.capabilities().deviceName.c_str(), size.c_str(), frames, errorSize.c_str(), scale,
+            context.capabilities().deviceName.c_str(), size.c_str(), bench.frames, errorSize.c_str(), scale,
             kCells);
         std::printf("%-8s %-20s %-7s %9s %9s %9s %9s\n", "surface", "variant", "storage", "ms", "max", "mean",
                     "rms");
@@ -89,7 +84,7 @@ int main(int argc, char** argv) {
                 const Technique lit =
                     samples::bumpedBricks(variant, storage, scale, kCells, surface.uvLength);
                 const Plan plan = compile(lit, {.form = Form::MultiTexture}, context.capabilities());
-                const auto times = program::timeFrames(context, 1, frames, [&](GpuTimer& timer) {
+                const auto times = program::timeFrames(context, 1, bench.frames, [&](GpuTimer& timer) {
                     renderer.render(plan, lit, std::span(&draw, 1), frame, timed, &timer);
                 });
                 const Technique normals = samples::normalsOf(lit);
@@ -127,17 +122,17 @@ int main(int argc, char** argv) {
                 for (const BumpStorage storage : {BumpStorage::Rg8, BumpStorage::Rg16F, BumpStorage::Rg32F})
                     run(variant, storage);
         }
-        if (!json.empty()) {
+        if (!bench.json.empty()) {
             program::writeLedger(
-                json, {{"device", context.capabilities().deviceName},
-                       {"size", size},
-                       {"error_size", errorSize},
-                       {"frames", frames},
-                       {"height_scale", scale},
-                       {"note", "time: GPU median, lit textured render; error: degrees between the "
-                                "SURFACE_NORMAL render and the displaced surface's exact normal"},
-                       {"results", results}});
-            std::printf("wrote %s\n", json.c_str());
+                bench.json, {{"device", context.capabilities().deviceName},
+                             {"size", size},
+                             {"error_size", errorSize},
+                             {"frames", bench.frames},
+                             {"height_scale", scale},
+                             {"note", "time: GPU median, lit textured render; error: degrees between the "
+                                      "SURFACE_NORMAL render and the displaced surface's exact normal"},
+                             {"results", results}});
+            std::printf("wrote %s\n", bench.json.c_str());
         }
     });
 }

@@ -82,10 +82,9 @@ void printRow(const std::string& what, const std::string& setting, double ms, co
 int main(int argc, char** argv) {
     CLI::App app("Light-map resolution and application forms: time and error", "texgraph-bench-lightmap");
     std::vector<double> resolutions{2, 4, 8, 16, 32};
-    std::string floorSize = "512x512", roomSize = "768x512", errorSize = "384x256", json;
+    std::string floorSize = "512x512", roomSize = "768x512", errorSize = "384x256";
     double formsResolution = 16;
-    int frames = 20;
-    program::EngineOptions engineOptions;
+    program::BenchOptions bench;
     app.add_option("--resolutions", resolutions, "Light-map texels per metre to measure")
         ->delimiter(',')
         ->capture_default_str()
@@ -102,11 +101,7 @@ int main(int argc, char** argv) {
     app.add_option("--error-size", errorSize, "Room render compared with the CPU reference, WxH")
         ->capture_default_str()
         ->check(program::sizeCheck());
-    app.add_option("--frames", frames, "Timed frames per measurement (after five warm-up frames)")
-        ->capture_default_str()
-        ->check(CLI::Range(1, 100000));
-    app.add_option("--json", json, "Also write the ledger as JSON to this file");
-    program::addEngineOptions(app, engineOptions);
+    program::addBenchOptions(app, bench);
 
     return program::run(app, argc, argv, [&] {
         const auto [floorWidth, floorHeight] = program::parseSize(floorSize, "--floor-size");
@@ -114,7 +109,7 @@ int main(int argc, char** argv) {
             throw CLI::ValidationError("--floor-size", "must be square, got " + floorSize);
         const auto [roomWidth, roomHeight] = program::parseSize(roomSize, "--room-size");
         const auto [errorWidth, errorHeight] = program::parseSize(errorSize, "--error-size");
-        auto engine = program::createEngine(engineOptions);
+        auto engine = program::createEngine(bench.engine);
         const auto& context = engine->context;
         SamplerCache samplers(context);
         TechniqueRenderer renderer(context, engine->shaders, samplers, engine->pipelineCache.get());
@@ -124,7 +119,7 @@ int main(int argc, char** argv) {
         std::printf(
             "texgraph-bench-lightmap on %s: GPU time median of %d frames after five warm-up frames; error in "
             "1/255 (max, mean, RMS)\n\n",
-            context.capabilities().deviceName.c_str(), frames);
+            context.capabilities().deviceName.c_str(), bench.frames);
         std::printf("%-22s %-18s %10s %9s %9s %9s\n", "measure", "setting", "ms", "max", "mean", "rms");
 
         // ---- Resolution: the floor's light map against per-pixel lighting ----
@@ -154,7 +149,7 @@ int main(int argc, char** argv) {
             const TechniqueFrame frame{.camera = kFloorCamera};
             const Plan plan = compile(floorOnly, {.form = Form::MultiTexture}, context.capabilities());
             const auto times = program::timeFrames(
-                context, static_cast<std::uint32_t>(plan.passes.size()), frames, [&](GpuTimer& timer) {
+                context, static_cast<std::uint32_t>(plan.passes.size()), bench.frames, [&](GpuTimer& timer) {
                     renderer.render(plan, floorOnly, std::span(&draw, 1), frame, floorTarget, &timer);
                 });
             Image rendered = readback(context, floorTarget);
@@ -191,7 +186,7 @@ int main(int argc, char** argv) {
             const Plan plan =
                 compile(technique, {.form = form, .intermediate = intermediate}, context.capabilities());
             const auto times = program::timeFrames(
-                context, static_cast<std::uint32_t>(plan.passes.size()), frames, [&](GpuTimer& timer) {
+                context, static_cast<std::uint32_t>(plan.passes.size()), bench.frames, [&](GpuTimer& timer) {
                     renderer.render(plan, technique, std::span(&draw, 1), frame, timed, &timer);
                 });
             renderer.render(plan, technique, std::span(&draw, 1), frame, small);
@@ -250,19 +245,20 @@ int main(int argc, char** argv) {
         }
         std::cout << "\npre-lighting the room: " << (check.reason.empty() ? "appealing" : check.reason)
                   << "; the colour's detail needs " << check.sizeToKeepDetail << " texels a side\n";
-        if (!json.empty()) {
+        if (!bench.json.empty()) {
             program::writeLedger(
-                json, {{"device", context.capabilities().deviceName},
-                       {"floor_size", floorSize},
-                       {"room_size", roomSize},
-                       {"error_size", errorSize},
-                       {"frames", frames},
-                       {"note",
-                        "lightmap_resolution: error against per-pixel lighting of the floor, in 1/255 of its "
-                        "brightest irradiance; lightmap_form: error against the CPU mesh reference, RGBA32F "
-                        "targets; time: GPU median, per-pixel CPU lighting by wall clock"},
-                       {"results", results}});
-            std::cout << "wrote " << json << "\n";
+                bench.json,
+                {{"device", context.capabilities().deviceName},
+                 {"floor_size", floorSize},
+                 {"room_size", roomSize},
+                 {"error_size", errorSize},
+                 {"frames", bench.frames},
+                 {"note",
+                  "lightmap_resolution: error against per-pixel lighting of the floor, in 1/255 of its "
+                  "brightest irradiance; lightmap_form: error against the CPU mesh reference, RGBA32F "
+                  "targets; time: GPU median, per-pixel CPU lighting by wall clock"},
+                 {"results", results}});
+            std::cout << "wrote " << bench.json << "\n";
         }
     });
 }

@@ -72,25 +72,20 @@ std::vector<Technique> techniques() {
 int main(int argc, char** argv) {
     CLI::App app("Frame time and error of sample techniques in both forms and every intermediate",
                  "texgraph-bench-techniques");
-    std::string size = "1024x1024", json;
+    std::string size = "1024x1024";
     std::uint32_t errorSize = 256;
-    int frames = 20;
-    program::EngineOptions engineOptions;
+    program::BenchOptions bench;
     app.add_option("--size", size, "Timed render size WxH")
         ->capture_default_str()
         ->check(program::sizeCheck());
     app.add_option("--error-size", errorSize, "Side of the square render compared with the CPU reference")
         ->capture_default_str()
         ->check(CLI::Range(1u, 4096u));
-    app.add_option("--frames", frames, "Timed frames per measurement (after five warm-up frames)")
-        ->capture_default_str()
-        ->check(CLI::Range(1, 100000));
-    app.add_option("--json", json, "Also write the results as JSON to this file");
-    program::addEngineOptions(app, engineOptions);
+    program::addBenchOptions(app, bench);
 
     return program::run(app, argc, argv, [&] {
         const auto [width, height] = program::parseSize(size);
-        auto engine = program::createEngine(engineOptions);
+        auto engine = program::createEngine(bench.engine);
         const auto& context = engine->context;
         SamplerCache samplers(context);
         TechniqueRenderer renderer(context, engine->shaders, samplers, engine->pipelineCache.get());
@@ -105,7 +100,7 @@ int main(int argc, char** argv) {
 
         std::cout
             << "texgraph-bench-techniques on " << context.capabilities().deviceName << ": GPU time at "
-            << size << " (RGBA32F target), median of " << frames
+            << size << " (RGBA32F target), median of " << bench.frames
             << " frames after five warm-up frames; error in "
             << "/255 against the CPU reference, measured on a " << errorSize << "x" << errorSize
             << " render of the same technique (q8: against the reference quantized to RGBA8 per stage)\n\n";
@@ -132,7 +127,7 @@ int main(int argc, char** argv) {
                     if (!usesIntermediate && intermediate != IntermediatePrecision::Rgba8)
                         continue; // measured
                     const auto times = program::timeFrames(
-                        context, static_cast<std::uint32_t>(plan.passes.size()), frames,
+                        context, static_cast<std::uint32_t>(plan.passes.size()), bench.frames,
                         [&](GpuTimer& timer) {
                             renderer.render(plan, technique, std::span(&draw, 1), frame, timed, &timer);
                         });
@@ -181,17 +176,17 @@ int main(int argc, char** argv) {
             std::cout << "  " << std::left << std::setw(12) << ratio["technique"].get<std::string>()
                       << std::setw(9) << ratio["intermediate"].get<std::string>() << std::right
                       << std::setprecision(2) << ratio["multipass_over_multitexture"].get<double>() << "x\n";
-        if (!json.empty()) {
+        if (!bench.json.empty()) {
             const nlohmann::json document{{"device", context.capabilities().deviceName},
                                           {"size", size},
                                           {"error_size", errorSize},
-                                          {"frames", frames},
+                                          {"frames", bench.frames},
                                           {"note", "time: GPU, RGBA32F target at size; error: /255 against "
                                                    "referenceTechniqueQuad on an error_size render"},
                                           {"results", results},
                                           {"ratios", ratios}};
-            program::writeLedger(json, document);
-            std::cout << "wrote " << json << "\n";
+            program::writeLedger(bench.json, document);
+            std::cout << "wrote " << bench.json << "\n";
         }
     });
 }

@@ -17,6 +17,14 @@ double median(std::vector<double> values) {
 
 } // namespace
 
+void addBenchOptions(CLI::App& app, BenchOptions& options) {
+    app.add_option("--frames", options.frames, "Timed frames per measurement (after five warm-up frames)")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 100000));
+    app.add_option("--json", options.json, "Also write the ledger as JSON to this file");
+    addEngineOptions(app, options.engine);
+}
+
 FrameTimes timeFrames(const Context& context, std::uint32_t maxScopes, int frames,
                       const std::function<void(GpuTimer&)>& render) {
     if (frames < 1) throw Error("timeFrames: at least one timed frame is needed");

@@ -3,6 +3,7 @@
 // against a reference image, one ledger entry per setting, and the atomic write of the document.
 #pragma once
 
+#include "program.hpp"
 #include "texgraph/gpu_timer.hpp"
 #include "texgraph/image.hpp"
 
@@ -19,6 +20,14 @@ class Context;
 }
 
 namespace texgraph::program {
+
+// What every benchmark program takes besides its own knobs: --frames, --json and the engine options.
+struct BenchOptions {
+    int frames = 20;
+    std::string json; // empty: no ledger file
+    EngineOptions engine;
+};
+void addBenchOptions(CLI::App& app, BenchOptions& options);
 
 struct FrameTimes {
     double medianMs = 0.0;
