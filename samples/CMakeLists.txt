@@ -23,6 +23,7 @@ texgraph_sample(sample_gloss gloss/main.cpp)
 texgraph_sample(sample_lightmap lightmap/main.cpp)
 texgraph_sample(sample_alphatest alphatest/main.cpp)
 texgraph_sample(sample_bump bump/main.cpp)
+texgraph_sample(sample_displacement displacement/main.cpp)
 texgraph_sample(texbake texbake/main.cpp texbake/progress_bar.cpp)
 
 # What the benchmark programs share: timing, error statistics and the ledger's shape.

@@ -6,6 +6,7 @@
 #include "gpu_test.hpp"
 #include "mesh_render.hpp"
 #include "texgraph/bump.hpp"
+#include "texgraph/displacement.hpp"
 #include "texgraph/image_io.hpp"
 #include "texgraph/reference_bump.hpp"
 #include "texgraph/technique_names.hpp"
@@ -227,6 +228,40 @@ TEST_F(GpuTest, LitBumpedSurfaceIsTheSameInBothForms) {
     for (std::size_t i = 0; i < fused.pixels.size(); ++i)
         changed = std::max(changed, std::abs(static_cast<double>(fused.pixels[i]) - unbumped.pixels[i]));
     EXPECT_GT(changed * 255.0, 20.0) << "the bumps change the lighting";
+}
+
+// Displacement's CPU form draws like any mesh: the displaced torus, lit and textured, in both forms against
+// the CPU mesh reference of the same mesh (bilinear without mips, which the reference models per pixel).
+TEST_F(GpuTest, DisplacedTorusMatchesTheMeshReferenceInBothForms) {
+    const MeshData displaced = displaceMesh(
+        surfaceMesh({.kind = AnalyticSurface::Torus, .size = 1.0, .minor = 0.4, .segments = 48}),
+        [](double u, double v) { return sineBumpsHeight(kCells, u, v); }, {.level = 4, .scale = 0.08f});
+    Technique lit{.name = "displaced", .primary = PrimaryColor::LightingPerPixel};
+    lit.material = {.diffuse = {0.8f, 0.7f, 0.6f, 1.0f}, .specular = {0.4f, 0.4f, 0.4f}, .shininess = 24.0f};
+    Stage bricks;
+    bricks.texture.procedural = {.kind = ProceduralKind::Bricks, .size = 128, .cells = 8};
+    bricks.texture.mipmaps = false;
+    bricks.sampler = SamplerDesc::bilinear(Wrap::Repeat);
+    bricks.mode = EnvMode::Modulate;
+    lit.stages = {bricks};
+    const MeshView view = viewOf(kTorus, 128);
+    const MeshReference reference = referenceTechniqueMesh(lit, displaced, view);
+    for (const Form form : {Form::MultiTexture, Form::MultiPass}) {
+        const Image image = renderTechniqueMesh(context(), shaders(), lit, form,
+                                                IntermediatePrecision::Rgba32F, displaced, view);
+        save(image, std::string("torus-displaced-") + std::string(formName(form)));
+        double largest = 0.0;
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x)
+                if (reference.isReliable(x, y))
+                    for (int c = 0; c < 3; ++c)
+                        largest = std::max(largest, std::abs(static_cast<double>(image.at(x, y, c)) -
+                                                             reference.image.at(x, y, c)));
+        std::cout << "displaced torus " << formName(form) << ": max " << largest * 255.0 << "/255 over "
+                  << reference.reliableCoveredCount() << " covered pixels\n";
+        EXPECT_GT(reference.reliableCoveredCount(), 3000u);
+        EXPECT_LT(largest * 255.0, 2.6) << "the bilinear bound of the mesh tests";
+    }
 }
 
 // ---- Extremes: no NaN anywhere, and the stated fallback ----

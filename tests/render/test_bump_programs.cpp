@@ -1,6 +1,6 @@
-// sample_bump and texgraph-bench-bump as a user runs them, with validation on: every variant and height
-// draws in both forms, a bad variant is a usage error, and the benchmark's ledger has an entry per
-// surface x variant x storage with finite figures that say what the variants are known to do.
+// sample_bump, sample_displacement and texgraph-bench-bump as a user runs them, with validation on: every
+// variant and height draws in both forms, a bad variant is a usage error, and the benchmark's ledger has an
+// entry per surface x variant x storage with finite figures that say what the variants are known to do.
 #include "image_compare.hpp"
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
 
 namespace texgraph::testing {
 namespace {
@@ -49,6 +50,25 @@ TEST(SampleBump, EveryVariantDrawsTheSameInBothForms) {
     EXPECT_EQ(bad.exitCode, 2) << bad.output;
 }
 
+// The height is in [0, 1] and moves the surface outwards only: the displaced torus covers every pixel the
+// bump-mapped one does, and more along its outline (the bumps bump mapping cannot show).
+TEST(SampleDisplacement, TheDisplacedSilhouetteContainsTheBumpedOne) {
+    const auto dir = freshDirectory("sample-displacement");
+    const auto out = dir / "displacement.png";
+    const auto result = runProgram("sample_displacement",
+                                   {"--level", "4", "--size", "384x128", "--out", out.string()}, kValidation);
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    EXPECT_EQ(result.output.find("validation"), std::string::npos) << result.output;
+    std::smatch match;
+    ASSERT_TRUE(std::regex_search(
+        result.output, match,
+        std::regex(R"(silhouettes: ([0-9]+) pixels covered only by the displaced torus, ([0-9]+) only)")))
+        << result.output;
+    EXPECT_GT(std::stoi(match[1].str()), 100) << result.output;
+    EXPECT_EQ(std::stoi(match[2].str()), 0) << result.output;
+    EXPECT_TRUE(std::filesystem::exists(out));
+}
+
 TEST(BenchBump, LedgerHasEverySurfaceVariantAndStorage) {
     const auto dir = freshDirectory("bench-bump");
     const auto json = dir / "ledger.json";
@@ -62,8 +82,15 @@ TEST(BenchBump, LedgerHasEverySurfaceVariantAndStorage) {
     std::ifstream in(json);
     const auto ledger = nlohmann::json::parse(in);
     std::map<std::string, double> rms; // "surface variant storage"
+    std::vector<double> displacementError;
     for (const auto& entry : ledger.at("results")) {
-        for (const char* key : {"median_ms", "max_error_degrees", "mean_error_degrees", "rms_error_degrees"})
+        EXPECT_TRUE(std::isfinite(entry.at("median_ms").get<double>())) << entry.dump();
+        if (entry.at("technique") == "displacement_torus") {
+            EXPECT_TRUE(std::isfinite(entry.at("vertex_max_error").get<double>())) << entry.dump();
+            displacementError.push_back(entry.at("centroid_rms_error").get<double>());
+            continue;
+        }
+        for (const char* key : {"max_error_degrees", "mean_error_degrees", "rms_error_degrees"})
             EXPECT_TRUE(std::isfinite(entry.at(key).get<double>())) << key << " in " << entry.dump();
         EXPECT_EQ(entry.at("non_finite_pixels").get<int>(), 0) << entry.dump();
         EXPECT_GT(entry.at("pixels_compared").get<int>(), 1000) << entry.dump();
@@ -72,6 +99,11 @@ TEST(BenchBump, LedgerHasEverySurfaceVariantAndStorage) {
         rms[entry.at("technique").get<std::string>() + " " + entry.at("variant").get<std::string>() + " " +
             storage] = entry.at("rms_error_degrees").get<double>();
     }
+    // Displacement per level: the flat triangles come closer to the displaced surface, down to the base
+    // mesh's own chord error.
+    ASSERT_EQ(displacementError.size(), 4u) << "levels 1, 2, 4, 8";
+    for (std::size_t i = 1; i < displacementError.size(); ++i)
+        EXPECT_LE(displacementError[i], displacementError[i - 1] * 1.001) << "level " << (1 << i);
     EXPECT_EQ(rms.size(), 3u * 13u) << "3 surfaces x (no bump + 4 variants x 3 storages)";
     for (const char* surface : {"bump_plane", "bump_sphere", "bump_torus"}) {
         const std::string s = surface;

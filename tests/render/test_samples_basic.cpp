@@ -91,7 +91,7 @@ TEST_P(SampleBasicEach, ZeroSizeExitsTwo) {
 
 INSTANTIATE_TEST_SUITE_P(SampleBasic, SampleBasicEach,
                          ::testing::Values("sample_texenv", "sample_combine", "sample_wrap", "sample_abcd",
-                                           "sample_alphatest", "sample_bump"),
+                                           "sample_alphatest", "sample_bump", "sample_displacement"),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
 TEST(SampleBasic, TexenvNamesTheTwoUndefinedCells) {

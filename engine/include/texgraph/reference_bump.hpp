@@ -34,6 +34,17 @@ MeshData surfaceMesh(const SurfaceShape& shape);                         // with
 glm::dvec3 displacedNormal(const SurfaceShape& shape, const std::function<double(double, double)>& height,
                            double u, double v);
 
+// How far a displaced mesh (displaceMesh of surfaceMesh(shape)) lies from the exact displaced surface
+// O(u, v) + scaledHeight(u, v) n(u, v): at its vertices (which should lie on it) and at the centroids of its
+// triangles (flat triangles against the curved surface at the centroid's uv).
+struct GeometricError {
+    double vertexMax = 0.0;
+    double centroidMax = 0.0, centroidRms = 0.0;
+    std::size_t triangles = 0;
+};
+GeometricError displacedSurfaceError(const MeshData& displaced, const SurfaceShape& shape,
+                                     const std::function<double(double, double)>& scaledHeight);
+
 struct NormalError {
     double maxDegrees = 0.0, meanDegrees = 0.0, rmsDegrees = 0.0;
     std::size_t compared = 0;

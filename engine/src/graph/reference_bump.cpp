@@ -84,6 +84,33 @@ glm::dvec3 displacedNormal(const SurfaceShape& shape, const std::function<double
     return glm::dot(n, base) < 0.0 ? -n / length : n / length;
 }
 
+GeometricError displacedSurfaceError(const MeshData& displaced, const SurfaceShape& shape,
+                                     const std::function<double(double, double)>& scaledHeight) {
+    auto exact = [&](const glm::dvec2& uv) {
+        return surfacePoint(shape, uv.x, uv.y) + scaledHeight(uv.x, uv.y) * surfaceNormal(shape, uv.x, uv.y);
+    };
+    GeometricError error;
+    for (const auto& vertex : displaced.vertices)
+        error.vertexMax =
+            std::max(error.vertexMax, glm::length(glm::dvec3(vertex.position) - exact(vertex.uv0)));
+    double sumSquares = 0.0;
+    for (std::size_t t = 0; t + 2 < displaced.indices.size(); t += 3) {
+        glm::dvec3 centroid(0.0);
+        glm::dvec2 uv(0.0);
+        for (int k = 0; k < 3; ++k) {
+            const Vertex& v = displaced.vertices.at(displaced.indices[t + static_cast<std::size_t>(k)]);
+            centroid += glm::dvec3(v.position) / 3.0;
+            uv += glm::dvec2(v.uv0) / 3.0;
+        }
+        const double distance = glm::length(centroid - exact(uv));
+        error.centroidMax = std::max(error.centroidMax, distance);
+        sumSquares += distance * distance;
+        ++error.triangles;
+    }
+    if (error.triangles > 0) error.centroidRms = std::sqrt(sumSquares / static_cast<double>(error.triangles));
+    return error;
+}
+
 NormalError compareNormals(const Image& rendered, const MeshData& mesh, const MeshView& view,
                            const std::function<glm::dvec3(double u, double v)>& expected) {
     if (rendered.width != static_cast<int>(view.width) || rendered.height != static_cast<int>(view.height))
