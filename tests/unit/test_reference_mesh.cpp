@@ -472,5 +472,24 @@ TEST(ReferenceCompare, DepthAndAlphaShareTheComparison) {
     EXPECT_TRUE(referenceCompare(CompareFunction::NotEqual, 0.25, 0.5));
 }
 
+TEST(ReferenceMesh, BumpMappingIsAnErrorNotASilentlyFlatReference) {
+    Technique bumped{.name = "bumped", .primary = PrimaryColor::LightingPerPixel};
+    Stage stage;
+    stage.mode = EnvMode::Modulate;
+    bumped.stages = {stage};
+    bumped.bump.variant = BumpVariant::Precomputed;
+    bumped.bump.height.procedural = {.kind = ProceduralKind::SineBumps, .size = 16, .cells = 2};
+    const MeshView view{.camera = Camera::orthographicOverSquare(), .width = 8, .height = 8};
+    const MeshData plane = makePlane(1.0f, glm::vec2(0.0f), glm::vec2(1.0f));
+    try {
+        referenceTechniqueMesh(bumped, plane, view);
+        ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("reference_bump.hpp"), std::string::npos) << e.what();
+    }
+    bumped.bump.variant = BumpVariant::None;
+    EXPECT_NO_THROW(referenceTechniqueMesh(bumped, plane, view));
+}
+
 } // namespace
 } // namespace texgraph

@@ -111,10 +111,13 @@ glm::dvec4 ReferenceFragmentShader::primaryColor(PrimaryColor primary, const Fra
                                  at.worldNormal, info);
     };
     if (primary == PrimaryColor::VertexColor) return interpolate(site, site.centre).color;
+    // Bump mapping changes the normal of every per-pixel primary; rather than a silently unbumped reference,
+    // an error (bump tests compare SURFACE_NORMAL renders with reference_bump.hpp instead).
+    if (technique_.bump.variant != BumpVariant::None &&
+        (primary == PrimaryColor::SurfaceNormal || (info.lit && !info.perVertex)))
+        throw Error("reference: bump mapping is not modelled here; bump tests compare the SURFACE_NORMAL "
+                    "image with the analytic normal of the bumped surface (reference_bump.hpp)");
     if (primary == PrimaryColor::SurfaceNormal) {
-        if (technique_.bump.variant != BumpVariant::None)
-            throw Error("reference: bump mapping is not modelled here; bump tests compare the SURFACE_NORMAL "
-                        "image with the analytic normal of the bumped surface");
         const glm::dvec3 normal = interpolate(site, site.centre).worldNormal;
         const double length = glm::length(normal);
         return glm::dvec4(length > 0.0 ? 0.5 * normal / length + 0.5 : glm::dvec3(0.5, 0.5, 1.0), 1.0);
