@@ -3,14 +3,12 @@
 // with the height scale x SINE_BUMPS: for no bump and each variant x storage, the GPU time of the lit,
 // textured render at --size (median of --frames frames) and the angle between the SURFACE_NORMAL render at
 // --error-size and the exact normal of the displaced surface O + B n (max, mean, RMS in degrees). The error
-// includes what bump mapping itself leaves out (B times the normal's own change, zero on the plane). Then
-// displacement's CPU form on the torus per tessellation level: time and distance to the displaced surface.
-// --json writes the ledger.
+// includes what bump mapping itself leaves out (B times the normal's own change, zero on the plane).
+// Displacement has its own benchmark (texgraph-bench-displacement). --json writes the ledger.
 #include "../bump/bump_material.hpp"
 #include "bench_support.hpp"
 #include "program.hpp"
 #include "texgraph/bump.hpp"
-#include "texgraph/displacement.hpp"
 #include "texgraph/reference_bump.hpp"
 #include "texgraph/sampler_cache.hpp"
 #include "texgraph/technique_names.hpp"
@@ -125,43 +123,6 @@ int main(int argc, char** argv) {
                     run(variant, storage);
         }
 
-        // Displacement, CPU form, on the torus: the same height moves the vertices of a pre-tessellated mesh.
-        // Error: distance to the exact displaced surface (vertices, and the flat triangles at their
-        // centroids); time: the tessellation on the CPU and the draw on the GPU.
-        std::printf("\n%-8s %-20s %9s %9s %10s %12s %12s\n", "surface", "displacement", "triangles", "cpu ms",
-                    "gpu ms", "vertex max", "centroid rms");
-        const Surface& torus = surfaces[2];
-        const HeightFunction sineHeight = [](double u, double v) { return sineBumpsHeight(kCells, u, v); };
-        for (const int level : {1, 2, 4, 8}) {
-            MeshData displaced;
-            const auto tessellation = program::timeWallClock(1, [&] {
-                displaced =
-                    displaceMesh(surfaceMesh(torus.shape), sineHeight, {.level = level, .scale = scale});
-            });
-            const GpuMesh gpuMesh(context, displaced);
-            const TechniqueDraw draw{.mesh = &gpuMesh};
-            const Technique lit = samples::bumpedBricks(BumpVariant::None, BumpStorage::Rg16F, scale, kCells);
-            const Plan plan = compile(lit, {.form = Form::MultiTexture}, context.capabilities());
-            const auto times = program::timeFrames(context, 1, bench.frames, [&](GpuTimer& timer) {
-                renderer.render(plan, lit, std::span(&draw, 1), {.camera = torus.camera}, timed, &timer);
-            });
-            const GeometricError error = displacedSurfaceError(
-                displaced, torus.shape, [&](double u, double v) { return scale * sineHeight(u, v); });
-            std::printf("%-8s %-20s %9zu %9.2f %10.3f %12.5f %12.5f\n", "torus",
-                        ("cpu level " + std::to_string(level)).c_str(), displaced.indices.size() / 3,
-                        tessellation.medianMs, times.medianMs, error.vertexMax, error.centroidRms);
-            nlohmann::json entry = program::ledgerEntry("displacement_torus", "cpu", std::nullopt,
-                                                        plan.passes.size(), times, {});
-            for (const char* key : {"max_error_255", "mean_error_255", "rms_error_255"})
-                entry.erase(key);
-            entry["knob"] = "tessellation_level";
-            entry["level"] = level;
-            entry["triangles"] = displaced.indices.size() / 3;
-            entry["tessellation_ms"] = tessellation.medianMs;
-            entry["vertex_max_error"] = error.vertexMax;
-            entry["centroid_rms_error"] = error.centroidRms;
-            results.push_back(entry);
-        }
         if (!bench.json.empty()) {
             program::writeLedger(
                 bench.json, {{"device", context.capabilities().deviceName},

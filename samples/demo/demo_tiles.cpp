@@ -4,7 +4,6 @@
 #include "../gloss/gloss_material.hpp"
 #include "../quake3/quake3_material.hpp"
 #include "alpha_forest.hpp"
-#include "texgraph/displacement.hpp"
 
 namespace texgraph::demo {
 namespace {
@@ -124,12 +123,18 @@ std::vector<program::Tile> techniqueTiles() {
                      {},
                      {},
                      makeTorus(1.2f, 0.5f, 96, 48)});
-    // sample_displacement: the same bricks and height, the torus displaced on the CPU (level 4).
+    // sample_displacement: the same bricks and height, the torus cut and displaced by the tessellation
+    // shaders (level 4).
     Technique displacedBricks = samples::bumpedBricks(BumpVariant::None, BumpStorage::Rg16F, 0.08f, 8);
-    tiles.push_back({"displacement: the torus tessellated and displaced", displacedBricks, {}, {},
-                     displaceMesh(makeTorus(1.2f, 0.5f, 48, 24),
-                                  heightFunctionOf(displacedBricks.bump.height, displacedBricks.bump.sampler),
-                                  {.level = 4, .scale = 0.08f})});
+    displacedBricks.displacement = {.tessellationLevel = 4,
+                                    .height = displacedBricks.bump.height,
+                                    .sampler = displacedBricks.bump.sampler,
+                                    .scale = 0.08f};
+    tiles.push_back({"displacement: the torus tessellated and displaced",
+                     displacedBricks,
+                     {},
+                     {},
+                     makeTorus(1.2f, 0.5f, 48, 24)});
     return tiles;
 }
 

@@ -1,9 +1,11 @@
 // sample_displacement: the lecture's displacement mapping ("actually go and modify the surface geometry, and
 // re-calculate the normals") against bump mapping on the same torus and the same height: left, bump mapping
-// (a precomputed slope map: lighting only); middle, the CPU form of displacement (--level N: every triangle
-// pre-tessellated into N x N, moved along its normal, normals recomputed); right, their silhouettes: white
-// where both cover the pixel, red where only the displaced torus does (the bumps the outline gains), blue
-// where only the bump-mapped one does. The tessellation-shader form is not built yet.
+// (a precomputed slope map: lighting only); middle, displacement at --level N, by the tessellation shaders
+// (--displacement tessellation: the technique's own displacement, every triangle cut on the GPU) or on the
+// CPU (--displacement cpu: displaceMesh pre-tessellates the mesh); either way each new vertex moves along
+// its normal and its normal is recomputed; right, their silhouettes: white where both cover the pixel, red
+// where only the displaced torus does (the bumps the outline gains), blue where only the bump-mapped one
+// does.
 #include "../bump/bump_material.hpp"
 #include "technique_sample.hpp"
 #include "texgraph/displacement.hpp"
@@ -31,12 +33,13 @@ int main(int argc, char** argv) {
     program::TechniqueSampleOptions options;
     options.size = "768x256";
     program::addTechniqueSampleOptions(app, options, "out/displacement.png");
-    std::string form = "cpu";
+    std::string form = "tessellation";
     int level = 8;
     float scale = 0.08f;
-    app.add_option("--displacement", form, "How the mesh is displaced: cpu (pre-tessellation)")
+    app.add_option("--displacement", form,
+                   "How the mesh is displaced: tessellation (shaders) or cpu (pre-tessellation)")
         ->capture_default_str()
-        ->check(CLI::IsMember({"cpu"}));
+        ->check(CLI::IsMember({"tessellation", "cpu"}));
     app.add_option("--level", level, "Tessellation level: each triangle becomes level x level")
         ->capture_default_str()
         ->check(CLI::Range(1, 64));
@@ -52,10 +55,20 @@ int main(int argc, char** argv) {
             samples::bumpedBricks(BumpVariant::Precomputed, BumpStorage::Rg16F, scale, 8);
         Technique flat = bumped;
         flat.bump.variant = BumpVariant::None; // the displaced geometry carries the bumps itself
-        const HeightFunction sine = heightFunctionOf(bumped.bump.height, bumped.bump.sampler);
-        const MeshData displaced = displaceMesh(torus, sine, {.level = level, .scale = scale});
-        std::cout << "displaced " << torus.indices.size() / 3 << " triangles into "
-                  << displaced.indices.size() / 3 << " at level " << level << "\n";
+        MeshData displaced = torus;
+        if (form == "tessellation") {
+            flat.displacement = {.tessellationLevel = level,
+                                 .height = bumped.bump.height,
+                                 .sampler = bumped.bump.sampler,
+                                 .scale = scale};
+        } else {
+            const HeightFunction sine = heightFunctionOf(bumped.bump.height, bumped.bump.sampler);
+            displaced = displaceMesh(torus, sine, {.level = level, .scale = scale});
+        }
+        std::cout << "displaced " << torus.indices.size() / 3 << " triangles at level " << level << " by "
+                  << (form == "tessellation" ? "the tessellation shaders" : "the CPU: ")
+                  << (form == "cpu" ? std::to_string(displaced.indices.size() / 3) + " triangles drawn" : "")
+                  << "\n";
 
         auto engine = program::createEngine(options.engine);
         program::SheetResult result;

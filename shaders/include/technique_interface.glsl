@@ -28,6 +28,7 @@ layout(set = 0, binding = 1, std140) uniform PassBlock {
     vec4 materialSpecular; // rgb specular, a shininess
     vec4 alphaTest;        // x: reference
     vec4 bump;             // x: the bump map's range
+    vec4 displacement;     // x: scale, y: tessellation level
 } pass;
 
 layout(push_constant, std430) uniform DrawBlock {

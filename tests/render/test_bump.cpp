@@ -4,6 +4,7 @@
 // sign, the forms agreeing on a lit bumped surface, and the extremes (zero normals, zero or parallel
 // tangents, degenerate uv, a NaN height, a height too large for the small-B assumption).
 #include "gpu_test.hpp"
+#include "image_compare.hpp"
 #include "mesh_render.hpp"
 #include "texgraph/bump.hpp"
 #include "texgraph/displacement.hpp"
@@ -80,12 +81,7 @@ Measured measure(const Context& context, ShaderCompiler& shaders, const SurfaceS
 }
 
 void save(const Image& image, const std::string& name) {
-    const auto dir = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / "bump";
-    std::filesystem::create_directories(dir);
-    Image viewable(image.width, image.height, 4, ColorSpace::Srgb, Precision::U8);
-    for (std::size_t i = 0; i < image.pixels.size(); ++i)
-        viewable.pixels[i] = std::clamp(image.pixels[i], 0.0f, 1.0f);
-    writeImage((dir / (name + ".png")).string(), viewable);
+    saveForViewing(image, "bump", name);
 }
 
 const SurfaceShape kPlane{.kind = AnalyticSurface::Plane, .size = 1.0};

@@ -1,6 +1,7 @@
-// sample_bump, sample_displacement and texgraph-bench-bump as a user runs them, with validation on: every
-// variant and height draws in both forms, a bad variant is a usage error, and the benchmark's ledger has an
-// entry per surface x variant x storage with finite figures that say what the variants are known to do.
+// sample_bump, sample_displacement, texgraph-bench-bump and texgraph-bench-displacement as a user runs them,
+// with validation on: every variant and height draws in both forms, a bad variant is a usage error, and the
+// benchmark's ledger has an entry per surface x variant x storage with finite figures that say what the
+// variants are known to do.
 #include "image_compare.hpp"
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
@@ -51,22 +52,62 @@ TEST(SampleBump, EveryVariantDrawsTheSameInBothForms) {
 }
 
 // The height is in [0, 1] and moves the surface outwards only: the displaced torus covers every pixel the
-// bump-mapped one does, and more along its outline (the bumps bump mapping cannot show).
+// bump-mapped one does, and more along its outline (the bumps bump mapping cannot show), in both forms.
 TEST(SampleDisplacement, TheDisplacedSilhouetteContainsTheBumpedOne) {
     const auto dir = freshDirectory("sample-displacement");
-    const auto out = dir / "displacement.png";
-    const auto result = runProgram("sample_displacement",
-                                   {"--level", "4", "--size", "384x128", "--out", out.string()}, kValidation);
+    std::map<std::string, int> gained;
+    for (const std::string form : {"tessellation", "cpu"}) {
+        const auto out = dir / (form + ".png");
+        const auto result =
+            runProgram("sample_displacement",
+                       {"--displacement", form, "--level", "4", "--size", "384x128", "--out", out.string()},
+                       kValidation);
+        ASSERT_EQ(result.exitCode, 0) << result.output;
+        EXPECT_EQ(result.output.find("validation"), std::string::npos) << result.output;
+        std::smatch match;
+        ASSERT_TRUE(std::regex_search(
+            result.output, match,
+            std::regex(R"(silhouettes: ([0-9]+) pixels covered only by the displaced torus, ([0-9]+) only)")))
+            << result.output;
+        gained[form] = std::stoi(match[1].str());
+        EXPECT_GT(gained[form], 100) << result.output;
+        EXPECT_EQ(std::stoi(match[2].str()), 0) << result.output;
+        EXPECT_TRUE(std::filesystem::exists(out));
+    }
+    EXPECT_NEAR(gained["tessellation"], gained["cpu"], 0.05 * gained["cpu"]) << "the same surface";
+}
+
+// Both forms at every level, with finite figures that say what they are known to do: the drawn surface comes
+// closer to the exact one with the level, down to the base mesh's floor, the same in both forms.
+TEST(BenchDisplacement, LedgerHasBothFormsAtEveryLevel) {
+    const auto dir = freshDirectory("bench-displacement");
+    const auto json = dir / "ledger.json";
+    const auto result = runProgram("texgraph-bench-displacement",
+                                   {"--size", "64x64", "--error-size", "128x128", "--frames", "2", "--levels",
+                                    "1", "2", "4", "8", "--json", json.string()},
+                                   kValidation);
     ASSERT_EQ(result.exitCode, 0) << result.output;
     EXPECT_EQ(result.output.find("validation"), std::string::npos) << result.output;
-    std::smatch match;
-    ASSERT_TRUE(std::regex_search(
-        result.output, match,
-        std::regex(R"(silhouettes: ([0-9]+) pixels covered only by the displaced torus, ([0-9]+) only)")))
-        << result.output;
-    EXPECT_GT(std::stoi(match[1].str()), 100) << result.output;
-    EXPECT_EQ(std::stoi(match[2].str()), 0) << result.output;
-    EXPECT_TRUE(std::filesystem::exists(out));
+    std::cout << result.output;
+    std::ifstream in(json);
+    const auto ledger = nlohmann::json::parse(in);
+    std::map<std::string, std::vector<double>> rms; // per form, in level order
+    for (const auto& entry : ledger.at("results")) {
+        EXPECT_TRUE(std::isfinite(entry.at("median_ms").get<double>())) << entry.dump();
+        EXPECT_EQ(entry.at("non_finite_pixels").get<int>(), 0) << entry.dump();
+        EXPECT_GT(entry.at("pixels_compared").get<int>(), 1000) << entry.dump();
+        rms[entry.at("form").get<std::string>()].push_back(entry.at("rms_distance").get<double>());
+    }
+    const double floor = ledger.at("floor_rms_distance").get<double>();
+    for (const char* form : {"tessellation", "cpu"}) {
+        ASSERT_EQ(rms[form].size(), 4u) << form;
+        for (std::size_t i = 1; i < 4; ++i)
+            EXPECT_LE(rms[form][i], rms[form][i - 1] * 1.01) << form << " " << i;
+        EXPECT_GT(rms[form][0], 1.2 * rms[form][3]) << form << ": level 1 misses the bumps";
+        EXPECT_LT(rms[form][3], 1.3 * floor + 1e-4) << form;
+    }
+    for (std::size_t i = 0; i < 4; ++i)
+        EXPECT_NEAR(rms["tessellation"][i], rms["cpu"][i], 0.1 * rms["cpu"][i]) << "level " << (1 << i);
 }
 
 TEST(BenchBump, LedgerHasEverySurfaceVariantAndStorage) {
@@ -82,14 +123,8 @@ TEST(BenchBump, LedgerHasEverySurfaceVariantAndStorage) {
     std::ifstream in(json);
     const auto ledger = nlohmann::json::parse(in);
     std::map<std::string, double> rms; // "surface variant storage"
-    std::vector<double> displacementError;
     for (const auto& entry : ledger.at("results")) {
         EXPECT_TRUE(std::isfinite(entry.at("median_ms").get<double>())) << entry.dump();
-        if (entry.at("technique") == "displacement_torus") {
-            EXPECT_TRUE(std::isfinite(entry.at("vertex_max_error").get<double>())) << entry.dump();
-            displacementError.push_back(entry.at("centroid_rms_error").get<double>());
-            continue;
-        }
         for (const char* key : {"max_error_degrees", "mean_error_degrees", "rms_error_degrees"})
             EXPECT_TRUE(std::isfinite(entry.at(key).get<double>())) << key << " in " << entry.dump();
         EXPECT_EQ(entry.at("non_finite_pixels").get<int>(), 0) << entry.dump();
@@ -99,11 +134,6 @@ TEST(BenchBump, LedgerHasEverySurfaceVariantAndStorage) {
         rms[entry.at("technique").get<std::string>() + " " + entry.at("variant").get<std::string>() + " " +
             storage] = entry.at("rms_error_degrees").get<double>();
     }
-    // Displacement per level: the flat triangles come closer to the displaced surface, down to the base
-    // mesh's own chord error.
-    ASSERT_EQ(displacementError.size(), 4u) << "levels 1, 2, 4, 8";
-    for (std::size_t i = 1; i < displacementError.size(); ++i)
-        EXPECT_LE(displacementError[i], displacementError[i - 1] * 1.001) << "level " << (1 << i);
     EXPECT_EQ(rms.size(), 3u * 13u) << "3 surfaces x (no bump + 4 variants x 3 storages)";
     for (const char* surface : {"bump_plane", "bump_sphere", "bump_torus"}) {
         const std::string s = surface;

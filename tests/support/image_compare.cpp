@@ -1,9 +1,12 @@
 #include "image_compare.hpp"
 
+#include "texgraph/image_io.hpp"
+
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 
@@ -129,6 +132,15 @@ Image differenceImage(const Image& actual, const Image& expected) {
             diff.at(x, y, 3) = 1.0f;
         }
     return diff;
+}
+
+void saveForViewing(const Image& image, const std::string& folder, const std::string& name) {
+    const auto dir = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / folder;
+    std::filesystem::create_directories(dir);
+    Image viewable(image.width, image.height, image.channels, ColorSpace::Srgb, Precision::U8);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i)
+        viewable.pixels[i] = std::clamp(image.pixels[i], 0.0f, 1.0f);
+    writeImage((dir / (name + ".png")).string(), viewable);
 }
 
 } // namespace texgraph::testing

@@ -45,4 +45,8 @@ Verdict judge(const ImageStats& stats, const Tolerance& tolerance);
 // |actual - expected| per channel, scaled so the largest error is visible; alpha set to 1.
 Image differenceImage(const Image& actual, const Image& expected);
 
+// Writes a render (linear float values) to <test output>/<folder>/<name>.png, clamped to [0, 1] and stored as
+// 8-bit values unchanged, for looking at: normals and masks read as they are.
+void saveForViewing(const Image& image, const std::string& folder, const std::string& name);
+
 } // namespace texgraph::testing

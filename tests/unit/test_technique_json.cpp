@@ -92,12 +92,21 @@ Technique everyFieldNonDefault() {
     Technique technique;
     technique.name = "everything \"quoted\"";
     technique.primary = PrimaryColor::LightingPerPixel; // per pixel: the technique bumps
-    technique.bump = {.variant = BumpVariant::NormalMap,
-                      .height = {.kind = TextureSource::Kind::File, .path = "height.exr", .colorSpace = ColorSpace::Linear},
-                      .sampler = SamplerDesc::nearest(Wrap::MirroredRepeat),
-                      .scale = 0.125f,
-                      .storage = BumpStorage::Rg8,
-                      .normalMapUvLength = 3.5f};
+    technique.bump = {
+        .variant = BumpVariant::NormalMap,
+        .height = {.kind = TextureSource::Kind::File, .path = "height.exr", .colorSpace = ColorSpace::Linear},
+        .sampler = SamplerDesc::nearest(Wrap::MirroredRepeat),
+        .scale = 0.125f,
+        .storage = BumpStorage::Rg8,
+        .normalMapUvLength = 3.5f,
+        .normalMap = {
+            .kind = TextureSource::Kind::File, .path = "normals.png", .colorSpace = ColorSpace::Linear}};
+    technique.displacement = {.tessellationLevel = 12,
+                              .height = {.kind = TextureSource::Kind::File,
+                                         .path = "displace.exr",
+                                         .colorSpace = ColorSpace::Linear},
+                              .sampler = SamplerDesc::nearest(Wrap::ClampToEdge),
+                              .scale = 0.0625f};
     technique.material = Material{.diffuse = glm::vec4(0.5f, 0.25f, 0.1f, 0.75f),
                                   .specular = glm::vec3(0.1f, 0.2f, 0.3f),
                                   .shininess = 7.5f};
@@ -136,6 +145,12 @@ void expectNoDefaultField(const Technique& technique) {
     EXPECT_NE(technique.bump.scale, bump.scale);
     EXPECT_NE(technique.bump.storage, bump.storage);
     EXPECT_NE(technique.bump.normalMapUvLength, bump.normalMapUvLength);
+    EXPECT_NE(technique.bump.normalMap, bump.normalMap);
+    const DisplacementMapping displacement;
+    EXPECT_NE(technique.displacement.tessellationLevel, displacement.tessellationLevel);
+    EXPECT_NE(technique.displacement.height, displacement.height);
+    EXPECT_NE(technique.displacement.sampler, displacement.sampler);
+    EXPECT_NE(technique.displacement.scale, displacement.scale);
     EXPECT_NE(technique.blending.enable, Blending{}.enable);
     EXPECT_NE(technique.blending.source, Blending{}.source);
     EXPECT_NE(technique.blending.destination, Blending{}.destination);
@@ -487,12 +502,20 @@ TEST(TechniqueJsonErrors, SharpenedCoverageNeedsCoverageAndARisingTest) {
 }
 
 TEST(TechniqueJsonErrors, BumpMappingNeedsPerPixelLightingAndSoundNumbers) {
-    EXPECT_EQ(errorOf(R"({"primary":"LIGHTING_PER_VERTEX","bump":{"variant":"PRECOMPUTED"}})"),
-              "wall.json: primary: LIGHTING_PER_VERTEX lights at the vertices, where a bump map has no effect: use "
-              "a per-pixel primary with bump mapping");
+    EXPECT_EQ(
+        errorOf(R"({"primary":"LIGHTING_PER_VERTEX","bump":{"variant":"PRECOMPUTED"}})"),
+        "wall.json: primary: LIGHTING_PER_VERTEX lights at the vertices, where a bump map has no effect: use "
+        "a per-pixel primary with bump mapping");
+    EXPECT_EQ(errorOf(R"({"displacement":{"tessellationLevel":65}})"),
+              "wall.json: displacement.tessellationLevel: must be in [0, 64], got 65");
+    EXPECT_EQ(errorOf(R"({"displacement":{"tessellationLevel":4,"height":{"pass":"p"}}})"),
+              "wall.json: displacement.height: must be a file or a procedural texture, not a pass");
+    EXPECT_EQ(errorOf(R"({"displacement":{"level":4}})"), "wall.json: displacement: unknown key \"level\"");
+    EXPECT_EQ(errorOf(R"({"bump":{"variant":"SUPPLIED_NORMAL_MAP","normalMap":{"pass":"p"}}})"),
+              "wall.json: bump.normalMap: must be a file or a procedural texture, not a pass");
     EXPECT_EQ(errorOf(R"({"bump":{"variant":"BLINN"}})"),
               "wall.json: bump.variant: unknown bump variant \"BLINN\" (expected one of NONE, PRECOMPUTED, "
-              "FORWARD_DIFFERENCE, CENTRAL_DIFFERENCE, NORMAL_MAP)");
+              "FORWARD_DIFFERENCE, CENTRAL_DIFFERENCE, NORMAL_MAP, SUPPLIED_NORMAL_MAP)");
     EXPECT_EQ(errorOf(R"({"bump":{"variant":"NORMAL_MAP","normalMapUvLength":0}})"),
               "wall.json: bump.normalMapUvLength: must be a positive number, got 0");
     EXPECT_EQ(errorOf(R"({"bump":{"variant":"NORMAL_MAP","storage":"RG4"}})"),

@@ -102,7 +102,8 @@ TEST(TechniqueNames, PrimaryColor) {
                                {PrimaryColor::DiffusePerPixel, "DIFFUSE_PER_PIXEL"},
                                {PrimaryColor::SpecularPerVertex, "SPECULAR_PER_VERTEX"},
                                {PrimaryColor::SpecularPerPixel, "SPECULAR_PER_PIXEL"},
-                               {PrimaryColor::SurfaceNormal, "SURFACE_NORMAL"}},
+                               {PrimaryColor::SurfaceNormal, "SURFACE_NORMAL"},
+                               {PrimaryColor::SurfacePosition, "SURFACE_POSITION"}},
                               primaryColorName, primaryColorFromName, allPrimaryColors);
 }
 
@@ -116,13 +117,15 @@ TEST(TechniqueNames, BumpVariant) {
                               {BumpVariant::Precomputed, "PRECOMPUTED"},
                               {BumpVariant::ForwardDifference, "FORWARD_DIFFERENCE"},
                               {BumpVariant::CentralDifference, "CENTRAL_DIFFERENCE"},
-                              {BumpVariant::NormalMap, "NORMAL_MAP"}},
+                              {BumpVariant::NormalMap, "NORMAL_MAP"},
+                              {BumpVariant::SuppliedNormalMap, "SUPPLIED_NORMAL_MAP"}},
                              bumpVariantName, bumpVariantFromName, allBumpVariants);
 }
 
 TEST(TechniqueNames, BumpStorage) {
-    expectTable<BumpStorage>({{BumpStorage::Rg8, "RG8"}, {BumpStorage::Rg16F, "RG16F"}, {BumpStorage::Rg32F, "RG32F"}},
-                             bumpStorageName, bumpStorageFromName, allBumpStorages);
+    expectTable<BumpStorage>(
+        {{BumpStorage::Rg8, "RG8"}, {BumpStorage::Rg16F, "RG16F"}, {BumpStorage::Rg32F, "RG32F"}},
+        bumpStorageName, bumpStorageFromName, allBumpStorages);
 }
 
 TEST(TechniqueNames, CompareFunction) {

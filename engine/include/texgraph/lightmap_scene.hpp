@@ -6,6 +6,7 @@
 #include "texgraph/lightmap_lights.hpp"
 #include "texgraph/mesh.hpp"
 
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,6 +16,11 @@ namespace texgraph::lightmap {
 struct SceneMesh {
     std::string name;  // for messages: "mesh \"Box\" primitive 0 (node 1)"
     MeshData geometry; // world space; a vertex normal of zero length means "use the face normal"
+    // The material's texture files where the document has them as external images (else empty): the base
+    // colour, and the tangent-space normal map in glTF's convention with its scale.
+    std::filesystem::path baseColorTexture;
+    std::filesystem::path normalTexture;
+    float normalScale = 1.0f;
 };
 
 struct Scene {

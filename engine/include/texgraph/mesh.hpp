@@ -65,7 +65,8 @@ VertexLayout vertexLayout();
 class GpuMesh {
 public:
     GpuMesh(const Context& context, const MeshData& mesh);
-    void draw(const vk::raii::CommandBuffer& cmd) const;
+    // All triangles in one draw, or, with trianglesPerDraw > 0, in draws of at most that many.
+    void draw(const vk::raii::CommandBuffer& cmd, std::uint32_t trianglesPerDraw = 0) const;
     std::uint32_t indexCount() const { return indexCount_; }
 
 private:

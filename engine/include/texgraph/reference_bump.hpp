@@ -45,6 +45,25 @@ struct GeometricError {
 GeometricError displacedSurfaceError(const MeshData& displaced, const SurfaceShape& shape,
                                      const std::function<double(double, double)>& scaledHeight);
 
+// How far the surface in a SURFACE_POSITION render (world position per pixel, float target) lies from the
+// exact displaced surface O(u, v) + scaledHeight(u, v) n(u, v): at every pixel that both the render and
+// `proxy` cover reliably, the distance to the nearest exact point, searched from the uv of `proxy` (a
+// mesh near the displaced surface) at that pixel. Measures the tessellated surface the GPU drew, in the
+// model's units: the render's world positions are taken back through view.model (colours are clamped to
+// [0, 1], so a model matrix that puts the mesh inside the unit cube keeps them).
+struct SurfaceDistance {
+    double max = 0.0, mean = 0.0, rms = 0.0;
+    std::size_t compared = 0;
+    std::size_t nonFinite = 0;
+};
+// The same picture as `view` with the model scaled and moved so that the cube [-halfExtent, halfExtent]^3
+// of model space lands in the unit cube, where a SURFACE_POSITION render keeps its positions unclamped.
+MeshView unitCubeView(const MeshView& view, float halfExtent);
+
+SurfaceDistance renderedSurfaceDistance(const Image& rendered, const MeshData& proxy, const MeshView& view,
+                                        const SurfaceShape& shape,
+                                        const std::function<double(double, double)>& scaledHeight);
+
 struct NormalError {
     double maxDegrees = 0.0, meanDegrees = 0.0, rmsDegrees = 0.0;
     std::size_t compared = 0;

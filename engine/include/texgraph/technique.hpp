@@ -123,6 +123,9 @@ enum class PrimaryColor {
     // The shading normal, bumped where the technique bumps, as the colour 0.5 n + 0.5 (alpha 1): for looking
     // at normals and for measuring them.
     SurfaceNormal,
+    // The world-space position of the surface as (x, y, z, 1): for measuring geometry (the displaced
+    // surface) in a float target. Clamped to [0, 1] like every colour: place the model inside the unit cube.
+    SurfacePosition,
 };
 
 // What a primary colour is made of, in one table: whether it is lit, where lighting is evaluated, and the
@@ -226,15 +229,20 @@ struct ExtraPass {
 };
 
 // ---- Bump mapping (the lecture's "Bump Mapping", after Blinn) ---------------------------------------------
-// A height B(u, v) = scale x height over the surface O(u, v): with Ou, Ov its derivatives (per vertex, Vertex::dPdu
-// and dPdv) and n the unit normal, the shading normal is N' = normalize(n + (Bu (n x Ov) - Bv (n x Ou)) /
-// |Ou x Ov|), the derivative of O + B n to first order in B. The variants differ in where Bu and Bv come from.
+// A height B(u, v) = scale x height over the surface O(u, v): with Ou, Ov its derivatives (per vertex,
+// Vertex::dPdu and dPdv) and n the unit normal, the shading normal is N' = normalize(n + (Bu (n x Ov) - Bv (n
+// x Ou)) / |Ou x Ov|), the derivative of O + B n to first order in B. The variants differ in where Bu and Bv
+// come from.
 enum class BumpVariant {
     None,
     Precomputed,       // a two-channel map of (Bu, Bv), made on the CPU (exactly, for SINE_BUMPS)
     ForwardDifference, // (B(u + du) - B(u)) / du from the height map, du one texel
     CentralDifference, // (B(u + du) - B(u - du)) / 2du
     NormalMap,         // a tangent-space normal map derived from B for a surface with normalMapUvLength
+    // A tangent-space normal map supplied as an image (normalMap), in glTF's convention: RGB = 0.5 n + 0.5,
+    // +x along u, +y up the image (towards smaller v), +z out of the surface. Converted once on the CPU to
+    // the NormalMap variant's (x along Ou, y along Ov) and drawn by the same shader code.
+    SuppliedNormalMap,
 };
 // The precision of what the variant samples: (Bu, Bv) or the normal's (x, y) as RG8 SNORM (scaled to the
 // map's largest value), RG16F or RG32F; the finite-difference variants' height as R8 UNORM, R16F or R32F.
@@ -249,7 +257,23 @@ struct BumpMapping {
     // NormalMap: the world length of one unit of u and of v that the map's slopes are made for. A surface
     // stretched otherwise (a sphere towards its poles) gets tilted normals: the variant's known limit.
     float normalMapUvLength = 1.0f;
+    TextureSource normalMap; // SuppliedNormalMap: the image (linear), a file or procedural
     bool operator==(const BumpMapping&) const = default;
+};
+
+// ---- Displacement mapping by tessellation (the lecture's "Displacement Mapping")
+// ---------------------------- With a level, every pass that draws the technique's meshes sends their
+// triangles through the tessellator: each becomes level x level triangles (the same level on every edge, so
+// neighbours meet without cracks), every new vertex moves along its normal by scale x height(uv0), and its
+// normal is recomputed from the height's slopes and the mesh's dPdu, dPdv. Draws are split so that none makes
+// more tessellated vertices than a device keeps (lavapipe drops patches past about 65,536). The CPU form is
+// displaceMesh.
+struct DisplacementMapping {
+    int tessellationLevel = 0; // 0: no displacement; 1 to 64
+    TextureSource height;      // the height in its first channel, read as stored values on UV0, level 0
+    SamplerDesc sampler = SamplerDesc::bilinear();
+    float scale = 1.0f; // world units per unit of height
+    bool operator==(const DisplacementMapping&) const = default;
 };
 
 struct Technique {
@@ -262,6 +286,7 @@ struct Technique {
     DepthTest depth;
     std::vector<ExtraPass> passes;
     BumpMapping bump; // the shading normal of every per-pixel lit (and SURFACE_NORMAL) primary colour
+    DisplacementMapping displacement;
     bool operator==(const Technique&) const = default;
 };
 

@@ -36,6 +36,14 @@ struct TechniqueFrame {
     bool clearOutput = true; // false: draw over what the output holds (several techniques in one image)
 };
 
+// The vertices the tessellator makes of one triangle patch at `level` on every edge and inside.
+std::uint32_t tessellatedVerticesPerPatch(int level);
+
+// How many triangle patches one tessellated draw may hold at `level` so that it makes at most 65,536
+// vertices: lavapipe drops the patches past that silently (measured: at level 16, 302 patches draw whole
+// and 303 lose some; at 32, 80 and 81; at 64, 20 and 21).
+std::uint32_t tessellatedPatchesPerDraw(int level);
+
 // The CPU image a stage's texture source stands for (procedural, or a file relative to `baseDir`).
 Image loadTextureSourceImage(const TextureSource& source, const std::filesystem::path& baseDir);
 
@@ -50,6 +58,10 @@ public:
                 const TechniqueFrame& frame, const RenderTarget& output, GpuTimer* timer = nullptr,
                 const std::filesystem::path& baseDir = {});
 
+    // Patches per tessellated draw: 0 (the default) splits as tessellatedPatchesPerDraw says; a larger
+    // number splits less, which only shows what the split prevents.
+    void setTessellatedPatchesPerDraw(std::uint32_t patches) { tessellatedPatchesPerDraw_ = patches; }
+
     // Distinct shader variants (vertex + fragment pairs) this renderer has compiled.
     std::size_t variantCount() const { return variants_.size(); }
 
@@ -62,7 +74,7 @@ private:
     };
     const Texture& textureFor(const TextureSource& source, const std::filesystem::path& baseDir);
     const BumpTexture& bumpTextureFor(const BumpMapping& bump, const std::filesystem::path& baseDir);
-    const Variant& variantFor(const std::string& key, const std::string& vertex, const std::string& fragment);
+    const Variant& variantFor(const struct GeneratedPass& generated);
     const GraphicsPipeline& pipelineFor(const Variant& variant, const struct GeneratedPass& generated,
                                         const PlanPass& pass, const RenderTarget& target);
 
@@ -70,6 +82,7 @@ private:
     ShaderCompiler* shaders_;
     SamplerCache* samplers_;
     const PipelineCache* pipelineCache_;
+    std::uint32_t tessellatedPatchesPerDraw_ = 0;
     std::map<std::string, std::unique_ptr<Texture>> textures_;
     std::map<std::string, std::unique_ptr<BumpTexture>> bumpTextures_;
     std::map<std::string, std::unique_ptr<Variant>> variants_;

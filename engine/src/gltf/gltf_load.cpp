@@ -43,6 +43,21 @@ int attribute(const tinygltf::Primitive& primitive, const std::string& name) {
     return found == primitive.attributes.end() ? -1 : found->second;
 }
 
+std::filesystem::path resolveUri(const std::filesystem::path& document, const std::string& uri) {
+    return document.parent_path() / percentDecoded(uri);
+}
+
+// The image file a material's texture reads, where it is one (an embedded image is not): empty otherwise.
+std::filesystem::path textureFile(const GltfDocument::Impl& impl, int textureIndex) {
+    const auto& model = impl.model;
+    if (textureIndex < 0 || textureIndex >= static_cast<int>(model.textures.size())) return {};
+    const int source = model.textures[static_cast<std::size_t>(textureIndex)].source;
+    if (source < 0 || source >= static_cast<int>(model.images.size())) return {};
+    const std::string& uri = model.images[static_cast<std::size_t>(source)].uri;
+    if (uri.empty() || isDataUri(uri)) return {};
+    return resolveUri(impl.path, uri);
+}
+
 lightmap::SceneMesh worldMesh(const GltfDocument::Impl& impl, const GltfInstance& instance) {
     const tinygltf::Primitive& primitive = impl.model.meshes[static_cast<std::size_t>(instance.mesh)]
                                                .primitives[static_cast<std::size_t>(instance.primitive)];
@@ -109,11 +124,13 @@ lightmap::SceneMesh worldMesh(const GltfDocument::Impl& impl, const GltfInstance
             std::swap(mesh.geometry.indices[t + 1], mesh.geometry.indices[t + 2]);
     // The surface's derivatives by uv0 and a tangent frame from them (glTF files often carry no TANGENT).
     if (!uv0.empty()) computeSurfaceDerivatives(mesh.geometry, false);
+    if (primitive.material >= 0 && primitive.material < static_cast<int>(impl.model.materials.size())) {
+        const auto& material = impl.model.materials[static_cast<std::size_t>(primitive.material)];
+        mesh.baseColorTexture = textureFile(impl, material.pbrMetallicRoughness.baseColorTexture.index);
+        mesh.normalTexture = textureFile(impl, material.normalTexture.index);
+        mesh.normalScale = static_cast<float>(material.normalTexture.scale);
+    }
     return mesh;
-}
-
-std::filesystem::path resolveUri(const std::filesystem::path& document, const std::string& uri) {
-    return document.parent_path() / percentDecoded(uri);
 }
 
 } // namespace

@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <glm/gtc/constants.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <limits>
+#include <optional>
 
 namespace texgraph {
 
@@ -111,26 +113,114 @@ GeometricError displacedSurfaceError(const MeshData& displaced, const SurfaceSha
     return error;
 }
 
-NormalError compareNormals(const Image& rendered, const MeshData& mesh, const MeshView& view,
-                           const std::function<glm::dvec3(double u, double v)>& expected) {
+namespace {
+
+// The interpolated uv0 of the nearest fragment at a pixel, where the reference raster is sure of it.
+std::optional<glm::dvec2> nearestUv(const RasterCoverage& coverage, const MeshData& mesh, int x, int y) {
+    const auto fragments = coverage.at(x, y);
+    if (fragments.empty() || !coverage.isReliable(x, y)) return std::nullopt;
+    const RasterFragment* nearest = &fragments.front();
+    for (const auto& fragment : fragments)
+        if (fragment.depth < nearest->depth) nearest = &fragment;
+    glm::dvec2 uv(0.0);
+    for (int corner = 0; corner < 3; ++corner)
+        uv +=
+            nearest->barycentric[corner] *
+            glm::dvec2(
+                mesh.vertices[mesh.indices[3 * nearest->triangle + static_cast<std::uint32_t>(corner)]].uv0);
+    return uv;
+}
+
+// The largest, the mean and the RMS of a series of errors.
+struct ErrorSeries {
+    double max = 0.0, sum = 0.0, sumSquares = 0.0;
+    std::size_t count = 0;
+    void add(double error) {
+        max = std::max(max, error);
+        sum += error;
+        sumSquares += error * error;
+        ++count;
+    }
+    double mean() const { return count > 0 ? sum / static_cast<double>(count) : 0.0; }
+    double rms() const { return count > 0 ? std::sqrt(sumSquares / static_cast<double>(count)) : 0.0; }
+};
+
+void checkViewSize(const Image& rendered, const MeshView& view, const char* what) {
     if (rendered.width != static_cast<int>(view.width) || rendered.height != static_cast<int>(view.height))
-        throw Error("compareNormals: the render is not the view's size");
-    const RasterCoverage coverage = rasterizeReference(mesh, view);
-    NormalError error;
-    double sum = 0.0, sumSquares = 0.0;
+        throw Error(std::string(what) + ": the render is not the view's size");
+}
+
+} // namespace
+
+MeshView unitCubeView(const MeshView& view, float halfExtent) {
+    const glm::mat4 toCube =
+        glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(0.5f)), glm::vec3(0.5f / halfExtent));
+    MeshView moved = view;
+    moved.model = toCube * view.model;
+    moved.camera.eye = glm::vec3(toCube * glm::vec4(view.camera.eye, 1.0f));
+    moved.camera.target = glm::vec3(toCube * glm::vec4(view.camera.target, 1.0f));
+    moved.camera.nearPlane = view.camera.nearPlane * 0.5f / halfExtent;
+    moved.camera.farPlane = view.camera.farPlane * 0.5f / halfExtent;
+    moved.camera.orthographicHalfHeight = view.camera.orthographicHalfHeight * 0.5f / halfExtent;
+    return moved;
+}
+
+SurfaceDistance renderedSurfaceDistance(const Image& rendered, const MeshData& proxy, const MeshView& view,
+                                        const SurfaceShape& shape,
+                                        const std::function<double(double, double)>& scaledHeight) {
+    checkViewSize(rendered, view, "renderedSurfaceDistance");
+    auto exact = [&](const glm::dvec2& uv) {
+        return surfacePoint(shape, uv.x, uv.y) + scaledHeight(uv.x, uv.y) * surfaceNormal(shape, uv.x, uv.y);
+    };
+    const RasterCoverage coverage = rasterizeReference(proxy, view);
+    const glm::dmat4 worldToModel = glm::inverse(glm::dmat4(view.model));
+    SurfaceDistance distance;
+    ErrorSeries series;
     for (int y = 0; y < rendered.height; ++y)
         for (int x = 0; x < rendered.width; ++x) {
-            const auto fragments = coverage.at(x, y);
-            if (fragments.empty() || !coverage.isReliable(x, y)) continue;
-            const RasterFragment* nearest = &fragments.front();
-            for (const auto& fragment : fragments)
-                if (fragment.depth < nearest->depth) nearest = &fragment;
-            glm::dvec2 uv(0.0);
-            for (int corner = 0; corner < 3; ++corner)
-                uv += nearest->barycentric[corner] *
-                      glm::dvec2(mesh.vertices[mesh.indices[3 * nearest->triangle +
-                                                            static_cast<std::uint32_t>(corner)]]
-                                     .uv0);
+            const auto start = nearestUv(coverage, proxy, x, y);
+            if (!start || rendered.at(x, y, 3) < 0.5f) continue;
+            const glm::dvec3 world(rendered.at(x, y, 0), rendered.at(x, y, 1), rendered.at(x, y, 2));
+            if (!std::isfinite(world.x) || !std::isfinite(world.y) || !std::isfinite(world.z)) {
+                ++distance.nonFinite;
+                continue;
+            }
+            const glm::dvec3 p = glm::dvec3(worldToModel * glm::dvec4(world, 1.0));
+            // Gauss-Newton on |S(u, v) - p|^2 from the proxy's uv: the nearest point of the exact surface.
+            glm::dvec2 uv = *start;
+            for (int iteration = 0; iteration < 12; ++iteration) {
+                constexpr double h = 1e-6;
+                const glm::dvec3 residual = p - exact(uv);
+                const glm::dvec3 su = (exact(uv + glm::dvec2(h, 0)) - exact(uv - glm::dvec2(h, 0))) / (2 * h);
+                const glm::dvec3 sv = (exact(uv + glm::dvec2(0, h)) - exact(uv - glm::dvec2(0, h))) / (2 * h);
+                const double a = glm::dot(su, su), b = glm::dot(su, sv), c = glm::dot(sv, sv);
+                const double determinant = a * c - b * b;
+                if (!(std::abs(determinant) > 1e-30)) break;
+                const double ru = glm::dot(su, residual), rv = glm::dot(sv, residual);
+                const glm::dvec2 step((c * ru - b * rv) / determinant, (a * rv - b * ru) / determinant);
+                uv += glm::clamp(step, glm::dvec2(-0.05), glm::dvec2(0.05)); // stay near the proxy's answer
+                if (glm::length(step) < 1e-12) break;
+            }
+            series.add(glm::length(p - exact(uv)));
+        }
+    distance.max = series.max;
+    distance.mean = series.mean();
+    distance.rms = series.rms();
+    distance.compared = series.count;
+    return distance;
+}
+
+NormalError compareNormals(const Image& rendered, const MeshData& mesh, const MeshView& view,
+                           const std::function<glm::dvec3(double u, double v)>& expected) {
+    checkViewSize(rendered, view, "compareNormals");
+    const RasterCoverage coverage = rasterizeReference(mesh, view);
+    NormalError error;
+    ErrorSeries series;
+    for (int y = 0; y < rendered.height; ++y)
+        for (int x = 0; x < rendered.width; ++x) {
+            const auto found = nearestUv(coverage, mesh, x, y);
+            if (!found) continue;
+            const glm::dvec2 uv = *found;
             const glm::dvec3 decoded =
                 2.0 * glm::dvec3(rendered.at(x, y, 0), rendered.at(x, y, 1), rendered.at(x, y, 2)) - 1.0;
             if (!std::isfinite(decoded.x) || !std::isfinite(decoded.y) || !std::isfinite(decoded.z)) {
@@ -141,16 +231,12 @@ NormalError compareNormals(const Image& rendered, const MeshData& mesh, const Me
             const double length = glm::length(decoded);
             const double cosine =
                 length > 0.0 ? glm::clamp(glm::dot(decoded / length, want), -1.0, 1.0) : -1.0;
-            const double degrees = glm::degrees(std::acos(cosine));
-            error.maxDegrees = std::max(error.maxDegrees, degrees);
-            sum += degrees;
-            sumSquares += degrees * degrees;
-            ++error.compared;
+            series.add(glm::degrees(std::acos(cosine)));
         }
-    if (error.compared > 0) {
-        error.meanDegrees = sum / static_cast<double>(error.compared);
-        error.rmsDegrees = std::sqrt(sumSquares / static_cast<double>(error.compared));
-    }
+    error.maxDegrees = series.max;
+    error.meanDegrees = series.mean();
+    error.rmsDegrees = series.rms();
+    error.compared = series.count;
     return error;
 }
 

@@ -122,6 +122,8 @@ glm::dvec4 ReferenceFragmentShader::primaryColor(PrimaryColor primary, const Fra
         const double length = glm::length(normal);
         return glm::dvec4(length > 0.0 ? 0.5 * normal / length + 0.5 : glm::dvec3(0.5, 0.5, 1.0), 1.0);
     }
+    if (primary == PrimaryColor::SurfacePosition)
+        return glm::dvec4(interpolate(site, site.centre).worldPosition, 1.0);
     if (!info.lit) return glm::dvec4(technique_.material.diffuse);
     if (info.perVertex) // Gouraud: lit at the vertices, the colours interpolated
         return interpolate(std::array{lit(*site.vertices[0]), lit(*site.vertices[1]), lit(*site.vertices[2])},

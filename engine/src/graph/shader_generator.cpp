@@ -65,6 +65,19 @@ private:
     // Whether this pass samples the technique's bump map: it bumps, and a primary needs the normal.
     bool bumps() const { return usesShadingNormal_ && technique_.bump.variant != BumpVariant::None; }
     std::string shadingNormalFunctions() const;
+    // Whether this pass draws the technique's meshes through the tessellator (displacement mapping). Every
+    // pass that draws them does, the present pass included: its depth test and coverage must be those of the
+    // displaced surface. Cube-map passes draw their own box.
+    bool tessellates() const {
+        return technique_.displacement.tessellationLevel > 0 && pass_.target != PlanPass::Target::CubeMap;
+    }
+    std::string vertexBody() const;
+    std::string tessellatedInputs() const;
+    std::string tessControlShader() const;
+    std::string tessEvaluationShader() const;
+    int displacementBinding() const {
+        return kFirstUnitBinding + static_cast<int>(unitSlots_.size() + reads_.size()) + (bumps() ? 1 : 0);
+    }
 };
 
 const ExtraPass& extraPass(const Technique& technique, const std::string& name) {
@@ -204,6 +217,7 @@ std::string PassBuilder::primaryExpression(PrimaryColor primary) {
         usesShadingNormal_ = true;
         return "vec4(0.5 * shadingNormal() + 0.5, 1.0)";
     }
+    if (primary == PrimaryColor::SurfacePosition) return "vec4(vWorldPosition, 1.0)";
     if (!info.lit) return "pass.materialDiffuse";
     if (info.perVertex) return "vLit" + number(litVarying(primary));
     if (technique_.bump.variant == BumpVariant::None)
@@ -256,6 +270,7 @@ vec3 faceNormal() {
                "        (2.0 * d);\n";
         break;
     case BumpVariant::NormalMap:
+    case BumpVariant::SuppliedNormalMap:
         out << "    vec2 xy = texture(bumpMap, vUv0).ra * pass.bump.x;\n"
                "    if (!(abs(xy.x) <= 1.0 && abs(xy.y) <= 1.0)) xy = vec2(0.0); // NaN or out of range\n"
                "    float z = sqrt(max(0.0, 1.0 - dot(xy, xy)));\n"
@@ -406,6 +421,31 @@ std::string compareGlsl(CompareFunction function) {
     return "true";
 }
 
+// The vertex shader's includes, and the evaluation shader's, which ends with the vertex shader's work.
+constexpr const char* kVertexStageIncludes =
+    "#include \"include/technique_interface.glsl\"\n#include \"include/texgen.glsl\"\n"
+    "#include \"include/technique_lighting.glsl\"\n#include \"include/bump_terms.glsl\"\n\n";
+
+// What the vertex shader hands the tessellator per control point (the mesh's vertices): the vertex inputs,
+// in location order. The control shader passes them on, the evaluation shader interpolates them.
+struct ControlPointAttribute {
+    const char* type;
+    const char* name;
+};
+constexpr ControlPointAttribute kControlPointAttributes[] = {
+    {"vec3", "Position"}, {"vec3", "Normal"}, {"vec2", "Uv0"}, {"vec2", "Uv1"},
+    {"vec4", "Color"},    {"vec3", "DpDu"},   {"vec3", "DpDv"}};
+
+// The declarations of every control-point attribute as `prefix`Name (arrays where `array`).
+std::string controlPointDeclarations(const char* direction, const char* prefix, bool array) {
+    std::ostringstream out;
+    int location = 0;
+    for (const auto& attribute : kControlPointAttributes)
+        out << "layout(location = " << location++ << ") " << direction << " " << attribute.type << " "
+            << prefix << attribute.name << (array ? "[]" : "") << ";\n";
+    return out.str();
+}
+
 constexpr const char* kVaryings = R"(layout(location = 0) VARYING vec3 vWorldPosition;
 layout(location = 1) VARYING vec3 vWorldNormal;
 layout(location = 2) VARYING vec3 vEyePosition;
@@ -419,18 +459,36 @@ layout(location = 7) VARYING vec4 vColor;
 std::string PassBuilder::vertexShader() const {
     std::ostringstream out;
     out << "#version 460\n// Generated: " << pass_.name << " of technique \"" << technique_.name << "\"\n"
-        << "#include \"include/technique_interface.glsl\"\n#include \"include/texgen.glsl\"\n"
-        << "#include \"include/technique_lighting.glsl\"\n\n"
+        << kVertexStageIncludes
         << "layout(location = 0) in vec3 inPosition;\nlayout(location = 1) in vec3 inNormal;\n"
         << "layout(location = 3) in vec2 inUv0;\nlayout(location = 4) in vec2 inUv1;\n"
         << "layout(location = 5) in vec4 inColor;\n"
-        << (bumps() ? "layout(location = 6) in vec3 inDpDu;\nlayout(location = 7) in vec3 inDpDv;\n" : "")
-        << "\n"
-        << replaceAll(kVaryings, "VARYING", "out");
+        << (bumps() || tessellates()
+                ? "layout(location = 6) in vec3 inDpDu;\nlayout(location = 7) in vec3 inDpDv;\n"
+                : "")
+        << "\n";
+    if (tessellates()) {
+        // The mesh's own vertices are the patches' control points; the evaluation shader does the rest.
+        out << controlPointDeclarations("out", "cp", false) << "\nvoid main() {\n";
+        for (const auto& attribute : kControlPointAttributes)
+            out << "    cp" << attribute.name << " = in" << attribute.name << ";\n";
+        out << "}\n";
+        return out.str();
+    }
+    out << replaceAll(kVaryings, "VARYING", "out");
     out << perVertexDeclarations("out");
+    out << vertexBody();
+    return out.str();
+}
+
+// The work of a vertex on the inputs inPosition .. inDpDv, ending with gl_Position: the vertex shader's
+// main, or, when the pass tessellates, the end of the evaluation shader's.
+std::string PassBuilder::vertexBody() const {
+    std::ostringstream out;
     // Every pass of a technique computes gl_Position with the same expression, and invariant makes the
     // compiler keep it bit-identical, which depth EQUAL in later passes relies on.
     out << "invariant gl_Position;\n\nvoid main() {\n"
+        << (tessellates() ? tessellatedInputs() : "")
         << "    vec4 world = draw.model * vec4(inPosition, 1.0);\n"
         << "    vWorldPosition = world.xyz;\n"
         << "    vWorldNormal = transpose(inverse(mat3(draw.model))) * inNormal;\n"
@@ -449,24 +507,72 @@ std::string PassBuilder::vertexShader() const {
     }
     if (bumps()) {
         out << "    vec3 worldDu = mat3(draw.model) * inDpDu, worldDv = mat3(draw.model) * inDpDv;\n";
-        if (technique_.bump.variant == BumpVariant::NormalMap)
+        if (technique_.bump.variant == BumpVariant::NormalMap ||
+            technique_.bump.variant == BumpVariant::SuppliedNormalMap)
             out << "    vBumpU = worldDu;\n    vBumpV = worldDv;\n";
         else
             out << "    float nn = dot(vWorldNormal, vWorldNormal);\n"
                    "    vec3 n = nn > 1e-30 ? vWorldNormal * inversesqrt(nn) : vec3(0.0);\n"
-                   "    vec3 area = cross(worldDu, worldDv);\n"
-                   "    float a2 = dot(area, area), lu = dot(worldDu, worldDu), lv = dot(worldDv, worldDv);\n"
-                   "    // No geometry terms where the parameterization is singular: derivatives 1e4 times "
-                   "apart\n"
-                   "    // (a sphere's pole, where 1/|Ou| grows without bound) or nearly parallel.\n"
-                   "    bool sound = a2 > 1e-30 && a2 < 1e30 && a2 > 1e-8 * lu * lv && min(lu, lv) > 1e-8 * "
-                   "max(lu, lv);\n"
-                   "    float inverseArea = sound ? inversesqrt(a2) : 0.0;\n"
-                   "    if (dot(area, n) < 0.0) inverseArea = -inverseArea;\n"
-                   "    vBumpU = cross(n, worldDv) * inverseArea;\n    vBumpV = cross(n, worldDu) * "
-                   "inverseArea;\n";
+                   "    bumpGeometryTerms(n, worldDu, worldDv, vBumpU, vBumpV);\n";
     }
     out << "    gl_Position = frame.viewProjection * world;\n}\n";
+    return out.str();
+}
+
+// Uniform levels on every edge and inside: a shared edge gets the same level from both triangles, so the
+// tessellated surface has no cracks.
+std::string PassBuilder::tessControlShader() const {
+    std::ostringstream out;
+    out << "#version 460\n// Generated: " << pass_.name << " of technique \"" << technique_.name << "\"\n"
+        << "#include \"include/technique_interface.glsl\"\n\nlayout(vertices = 3) out;\n";
+    out << controlPointDeclarations("in", "cp", true) << controlPointDeclarations("out", "tc", true)
+        << "\nvoid main() {\n";
+    for (const auto& attribute : kControlPointAttributes)
+        out << "    tc" << attribute.name << "[gl_InvocationID] = cp" << attribute.name
+            << "[gl_InvocationID];\n";
+    out << "    if (gl_InvocationID == 0) {\n        float level = pass.displacement.y;\n"
+           "        gl_TessLevelOuter[0] = level;\n        gl_TessLevelOuter[1] = level;\n"
+           "        gl_TessLevelOuter[2] = level;\n        gl_TessLevelInner[0] = level;\n    }\n}\n";
+    return out.str();
+}
+
+// Inputs for vertexBody(): the control points interpolated at gl_TessCoord, then moved along the normal by
+// scale x height, with the normal recomputed from the height's slopes (the bump-mapping formula, now for
+// geometry that really moved).
+std::string PassBuilder::tessellatedInputs() const {
+    std::ostringstream out;
+    out << "    vec3 w = gl_TessCoord;\n";
+    for (const auto& attribute : kControlPointAttributes)
+        out << "    " << attribute.type << " in" << attribute.name << " = w.x * tc" << attribute.name
+            << "[0] + w.y * tc" << attribute.name << "[1] + w.z * tc" << attribute.name << "[2];\n";
+    out << R"(    float scale = pass.displacement.x;
+    vec3 baseNormal = inNormal;
+    float nn = dot(baseNormal, baseNormal);
+    if (nn > 1e-30 && nn < 1e30) {
+        vec3 n = baseNormal * inversesqrt(nn);
+        float height = textureLod(displacementMap, inUv0, 0.0).r;
+        if (abs(height) < 1e30) inPosition += scale * height * n; // NaN: the point stays
+        vec2 d = 1.0 / vec2(textureSize(displacementMap, 0));
+        vec2 slope = vec2(textureLod(displacementMap, inUv0 + vec2(d.x, 0.0), 0.0).r -
+                              textureLod(displacementMap, inUv0 - vec2(d.x, 0.0), 0.0).r,
+                          textureLod(displacementMap, inUv0 + vec2(0.0, d.y), 0.0).r -
+                              textureLod(displacementMap, inUv0 - vec2(0.0, d.y), 0.0).r) / (2.0 * d);
+        if (!(abs(slope.x) < 1e30 && abs(slope.y) < 1e30)) slope = vec2(0.0);
+        vec3 termU, termV;
+        bumpGeometryTerms(n, inDpDu, inDpDv, termU, termV);
+        inNormal = n + scale * (slope.x * termU - slope.y * termV);
+    }
+)";
+    return out.str();
+}
+
+std::string PassBuilder::tessEvaluationShader() const {
+    std::ostringstream out;
+    out << "#version 460\n// Generated: " << pass_.name << " of technique \"" << technique_.name << "\"\n"
+        << kVertexStageIncludes << "layout(triangles, equal_spacing, cw) in;\n";
+    out << controlPointDeclarations("in", "tc", true);
+    out << "layout(set = 0, binding = " << displacementBinding() << ") uniform sampler2D displacementMap;\n\n"
+        << replaceAll(kVaryings, "VARYING", "out") << perVertexDeclarations("out") << vertexBody();
     return out.str();
 }
 
@@ -561,8 +667,12 @@ GeneratedPass PassBuilder::build() {
                             .unitSlots = unitSlots_,
                             .reads = reads_,
                             .readsBumpMap = bumps(),
+                            .tessControlSource = tessellates() ? tessControlShader() : std::string(),
+                            .tessEvaluationSource = tessellates() ? tessEvaluationShader() : std::string(),
+                            .readsDisplacementMap = tessellates(),
                             .key = {}};
-    generated.key = generated.vertexSource + "\n----\n" + generated.fragmentSource;
+    generated.key = generated.vertexSource + "\n----\n" + generated.tessControlSource + "\n----\n" +
+                    generated.tessEvaluationSource + "\n----\n" + generated.fragmentSource;
     return generated;
 }
 

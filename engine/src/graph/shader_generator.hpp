@@ -23,8 +23,12 @@ struct GeneratedPass {
     std::vector<StageSlot> slots; // uniform slot i of the pass block
     std::vector<int> unitSlots; // sampler binding kFirstUnitBinding + j samples slots[unitSlots[j]]'s texture
     std::vector<std::string>
-        reads;       // binding kFirstUnitBinding + units + j: this target, read at the fragment
+        reads;                 // binding kFirstUnitBinding + units + j: this target, read at the fragment
     bool readsBumpMap = false; // binding kFirstUnitBinding + units + reads: the technique's bump map
+    // Displacement by tessellation: both sources non-empty, and the height at the binding after the bump map.
+    std::string tessControlSource;
+    std::string tessEvaluationSource;
+    bool readsDisplacementMap = false;
     std::string key; // what the shaders depend on, in words: equal keys, equal shaders
 };
 

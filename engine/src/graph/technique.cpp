@@ -26,6 +26,7 @@ PrimaryColorInfo primaryColorInfo(PrimaryColor primary) {
     case PrimaryColor::SpecularPerPixel:
         return {.lit = true, .perVertex = false, .diffuseWeight = 0.0, .specularWeight = 1.0};
     case PrimaryColor::SurfaceNormal:
+    case PrimaryColor::SurfacePosition:
         return {};
     }
     return {};

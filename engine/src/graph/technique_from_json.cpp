@@ -323,7 +323,7 @@ CubeCapture readCubeCapture(const JsonNode& node) {
 }
 
 BumpMapping readBump(const JsonNode& node) {
-    node.expectObject({"variant", "height", "sampler", "scale", "storage", "normalMapUvLength"});
+    node.expectObject({"variant", "height", "sampler", "scale", "storage", "normalMapUvLength", "normalMap"});
     BumpMapping bump;
     readMember(node, "variant", bump.variant, [](const JsonNode& variant) {
         return variant.enumValue("bump variant", allBumpVariants(), bumpVariantName);
@@ -335,7 +335,18 @@ BumpMapping readBump(const JsonNode& node) {
         return storage.enumValue("bump storage", allBumpStorages(), bumpStorageName);
     });
     readMember(node, "normalMapUvLength", bump.normalMapUvLength, readNumber);
+    readMember(node, "normalMap", bump.normalMap, readTexture);
     return bump;
+}
+
+DisplacementMapping readDisplacement(const JsonNode& node) {
+    node.expectObject({"tessellationLevel", "height", "sampler", "scale"});
+    DisplacementMapping displacement;
+    readMember(node, "tessellationLevel", displacement.tessellationLevel, readInt);
+    readMember(node, "height", displacement.height, readTexture);
+    readMember(node, "sampler", displacement.sampler, readSampler);
+    readMember(node, "scale", displacement.scale, readNumber);
+    return displacement;
 }
 
 ExtraPass readPass(const JsonNode& node) {
@@ -354,8 +365,8 @@ ExtraPass readPass(const JsonNode& node) {
 } // namespace
 
 Technique techniqueFromJson(const JsonNode& document) {
-    document.expectObject(
-        {"name", "primary", "material", "alphaTest", "blending", "depth", "stages", "passes", "bump"});
+    document.expectObject({"name", "primary", "material", "alphaTest", "blending", "depth", "stages",
+                           "passes", "bump", "displacement"});
     Technique technique;
     readMember(document, "name", technique.name, [](const JsonNode& name) { return name.string(); });
     readMember(document, "primary", technique.primary, readPrimary);
@@ -365,6 +376,7 @@ Technique techniqueFromJson(const JsonNode& document) {
     readMember(document, "depth", technique.depth, readDepth);
     readMember(document, "stages", technique.stages, readStages);
     readMember(document, "bump", technique.bump, readBump);
+    readMember(document, "displacement", technique.displacement, readDisplacement);
     if (std::optional<JsonNode> passes = document.member("passes"))
         for (const JsonNode& pass :
              passes->elements(0, std::numeric_limits<std::size_t>::max(), "an array of passes"))

@@ -29,7 +29,8 @@ struct PassBlock {
     glm::vec4 materialDiffuse{1.0f};
     glm::vec4 materialSpecular{0.0f};
     glm::vec4 alphaTest{0.0f};
-    glm::vec4 bump{0.0f}; // x: the bump map's range (BumpMap::range)
+    glm::vec4 bump{0.0f};         // x: the bump map's range (BumpMap::range)
+    glm::vec4 displacement{0.0f}; // x: scale, y: tessellation level
 };
 
 struct TechniqueDrawBlock {
@@ -37,6 +38,6 @@ struct TechniqueDrawBlock {
 };
 
 static_assert(sizeof(StageUniforms) == 144);
-static_assert(sizeof(PassBlock) == 144 * kMaxStageSlots + 64);
+static_assert(sizeof(PassBlock) == 144 * kMaxStageSlots + 80);
 
 } // namespace texgraph

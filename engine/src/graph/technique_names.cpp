@@ -24,10 +24,8 @@ constexpr EnumName<Evaluation> kEvaluationNames[] = {
 constexpr auto kEvaluations = valuesOf(kEvaluationNames);
 
 constexpr EnumName<ProceduralKind> kProceduralKindNames[] = {
-    {ProceduralKind::Checker, "CHECKER"},
-    {ProceduralKind::Bricks, "BRICKS"},
-    {ProceduralKind::Noise, "NOISE"},
-    {ProceduralKind::Foliage, "FOLIAGE"},
+    {ProceduralKind::Checker, "CHECKER"},      {ProceduralKind::Bricks, "BRICKS"},
+    {ProceduralKind::Noise, "NOISE"},          {ProceduralKind::Foliage, "FOLIAGE"},
     {ProceduralKind::SineBumps, "SINE_BUMPS"},
 };
 constexpr auto kProceduralKinds = valuesOf(kProceduralKindNames);
@@ -97,6 +95,7 @@ constexpr EnumName<PrimaryColor> kPrimaryColorNames[] = {
     {PrimaryColor::SpecularPerVertex, "SPECULAR_PER_VERTEX"},
     {PrimaryColor::SpecularPerPixel, "SPECULAR_PER_PIXEL"},
     {PrimaryColor::SurfaceNormal, "SURFACE_NORMAL"},
+    {PrimaryColor::SurfacePosition, "SURFACE_POSITION"},
 };
 constexpr auto kPrimaryColors = valuesOf(kPrimaryColorNames);
 
@@ -106,6 +105,7 @@ constexpr EnumName<BumpVariant> kBumpVariantNames[] = {
     {BumpVariant::ForwardDifference, "FORWARD_DIFFERENCE"},
     {BumpVariant::CentralDifference, "CENTRAL_DIFFERENCE"},
     {BumpVariant::NormalMap, "NORMAL_MAP"},
+    {BumpVariant::SuppliedNormalMap, "SUPPLIED_NORMAL_MAP"},
 };
 constexpr auto kBumpVariants = valuesOf(kBumpVariantNames);
 

@@ -12,6 +12,7 @@
 #include "texgraph/technique_json.hpp"
 #include "texgraph/technique_names.hpp"
 
+#include <algorithm>
 #include <functional>
 #include <glm/gtc/matrix_transform.hpp>
 #include <optional>
@@ -20,6 +21,8 @@ namespace texgraph {
 
 struct TechniqueRenderer::Variant {
     std::vector<std::uint32_t> vertex;
+    std::vector<std::uint32_t> tessControl; // both empty unless the pass tessellates
+    std::vector<std::uint32_t> tessEvaluation;
     std::vector<std::uint32_t> fragment;
     std::string key;
 };
@@ -173,39 +176,56 @@ const Texture& TechniqueRenderer::textureFor(const TextureSource& source,
     return *textures_.emplace(key, std::move(texture)).first->second;
 }
 
+std::uint32_t tessellatedVerticesPerPatch(int level) {
+    // The tessellator cuts a triangle into concentric rings whose sides have L, L - 2, L - 4, ... segments; a
+    // ring of side n has 3n points, and an even level ends in one centre point. Not the (L + 1)(L + 2) / 2
+    // points of a barycentric grid: level 16 makes 217, not 153.
+    const auto l = static_cast<std::uint32_t>(std::clamp(level, 1, 64));
+    const std::uint32_t half = (l + 1) / 2;
+    return l % 2 == 0 ? 3 * half * (half + 1) + 1 : 3 * half * half;
+}
+
+std::uint32_t tessellatedPatchesPerDraw(int level) {
+    return std::max(1u, 65536u / tessellatedVerticesPerPatch(level));
+}
+
 const TechniqueRenderer::BumpTexture&
 TechniqueRenderer::bumpTextureFor(const BumpMapping& bump, const std::filesystem::path& baseDir) {
     // Keyed by everything the map depends on: the height and how it is turned into the variant's map.
+    const TextureSource& source =
+        bump.variant == BumpVariant::SuppliedNormalMap ? bump.normalMap : bump.height;
     const std::string key =
-        "bump|" + textureKey(bump.height, baseDir) + "|" + std::string(bumpVariantName(bump.variant)) + "|" +
+        "bump|" + textureKey(source, baseDir) + "|" + std::string(bumpVariantName(bump.variant)) + "|" +
         std::string(bumpStorageName(bump.storage)) + "|" + std::to_string(bump.scale) + "|" +
         std::to_string(bump.normalMapUvLength) + "|" + std::to_string(hashSamplerDesc(bump.sampler));
     if (auto found = bumpTextures_.find(key); found != bumpTextures_.end()) return *found->second;
-    const BumpMap map = makeBumpMap(bump, loadTextureSourceImage(bump.height, baseDir));
+    const BumpMap map = makeBumpMap(bump, loadTextureSourceImage(source, baseDir));
     auto texture = std::make_unique<BumpTexture>(BumpTexture{
-        .texture = Texture::create2D(
-            *context_, map.image,
-            {.baseFormat = map.baseFormat,
-             .mipmaps = bump.height.mipmaps,
-             .name = bump.height.kind == TextureSource::Kind::File ? bump.height.path : "bump map"}),
+        .texture =
+            Texture::create2D(*context_, map.image,
+                              {.baseFormat = map.baseFormat,
+                               .mipmaps = source.mipmaps,
+                               .name = source.kind == TextureSource::Kind::File ? source.path : "bump map"}),
         .range = map.range});
     return *bumpTextures_.emplace(key, std::move(texture)).first->second;
 }
 
-const TechniqueRenderer::Variant& TechniqueRenderer::variantFor(const std::string& key,
-                                                                const std::string& vertex,
-                                                                const std::string& fragment) {
+const TechniqueRenderer::Variant& TechniqueRenderer::variantFor(const GeneratedPass& generated) {
+    const std::string& key = generated.key;
     if (auto found = variants_.find(key); found != variants_.end()) return *found->second;
     // The name only labels messages; the on-disk cache is keyed by the source itself.
     const std::string name = "technique-" + std::to_string(std::hash<std::string>{}(key) % 1000000007u);
     auto variant = std::make_unique<Variant>();
-    variant->vertex =
-        shaders_->compile({.file = name + ".vert", .stage = ShaderStage::Vertex, .generatedSource = vertex})
-            .spirv;
-    variant->fragment =
-        shaders_
-            ->compile({.file = name + ".frag", .stage = ShaderStage::Fragment, .generatedSource = fragment})
-            .spirv;
+    auto compile = [&](const char* extension, ShaderStage stage, const std::string& source) {
+        return shaders_->compile({.file = name + extension, .stage = stage, .generatedSource = source}).spirv;
+    };
+    variant->vertex = compile(".vert", ShaderStage::Vertex, generated.vertexSource);
+    if (!generated.tessEvaluationSource.empty()) {
+        variant->tessControl = compile(".tesc", ShaderStage::TessControl, generated.tessControlSource);
+        variant->tessEvaluation =
+            compile(".tese", ShaderStage::TessEvaluation, generated.tessEvaluationSource);
+    }
+    variant->fragment = compile(".frag", ShaderStage::Fragment, generated.fragmentSource);
     variant->key = key;
     return *variants_.emplace(key, std::move(variant)).first->second;
 }
@@ -225,7 +245,8 @@ const GraphicsPipeline& TechniqueRenderer::pipelineFor(const Variant& variant, c
         std::to_string(pass.target == PlanPass::Target::CubeMap) + std::to_string(pass.alphaToCoverage);
     if (auto found = pipelines_.find(key); found != pipelines_.end()) return *found->second;
     std::vector<vk::DescriptorSetLayoutBinding> bindings;
-    const auto allGraphics = vk::ShaderStageFlagBits::eVertex | vk::ShaderStageFlagBits::eFragment;
+    // Every graphics stage: with tessellation the evaluation shader reads the frame and pass blocks.
+    const auto allGraphics = vk::ShaderStageFlagBits::eAllGraphics;
     bindings.push_back({.binding = 0,
                         .descriptorType = vk::DescriptorType::eUniformBuffer,
                         .descriptorCount = 1,
@@ -235,15 +256,24 @@ const GraphicsPipeline& TechniqueRenderer::pipelineFor(const Variant& variant, c
                         .descriptorCount = 1,
                         .stageFlags = allGraphics});
     const auto images = static_cast<std::uint32_t>(generated.unitSlots.size() + generated.reads.size() +
-                                                   (generated.readsBumpMap ? 1 : 0));
+                                                   (generated.readsBumpMap ? 1 : 0) +
+                                                   (generated.readsDisplacementMap ? 1 : 0));
     for (std::uint32_t b = kFirstUnitBinding; b < kFirstUnitBinding + images; ++b)
         bindings.push_back({.binding = b,
                             .descriptorType = vk::DescriptorType::eCombinedImageSampler,
                             .descriptorCount = 1,
-                            .stageFlags = vk::ShaderStageFlagBits::eFragment});
+                            .stageFlags = allGraphics}); // the evaluation shader reads the height
+    const bool tessellates = !variant.tessEvaluation.empty();
+    std::vector<ShaderStageCode> stages{{vk::ShaderStageFlagBits::eVertex, variant.vertex}};
+    if (tessellates) {
+        stages.push_back({vk::ShaderStageFlagBits::eTessellationControl, variant.tessControl});
+        stages.push_back({vk::ShaderStageFlagBits::eTessellationEvaluation, variant.tessEvaluation});
+    }
+    stages.push_back({vk::ShaderStageFlagBits::eFragment, variant.fragment});
     const GraphicsPipelineDesc desc{
-        .stages = {{vk::ShaderStageFlagBits::eVertex, variant.vertex},
-                   {vk::ShaderStageFlagBits::eFragment, variant.fragment}},
+        .stages = stages,
+        .topology = tessellates ? vk::PrimitiveTopology::ePatchList : vk::PrimitiveTopology::eTriangleList,
+        .patchControlPoints = tessellates ? 3u : 0u,
         // A cube face's eye space mirrors world space (cube_faces.hpp), which flips front faces.
         .cull = pass.target == PlanPass::Target::CubeMap ? vk::CullModeFlags{} : vk::CullModeFlagBits::eBack,
         .depth = {.test = pass.depth.test, .write = pass.depth.write, .compare = toVk(pass.depth.function)},
@@ -260,8 +290,9 @@ const GraphicsPipeline& TechniqueRenderer::pipelineFor(const Variant& variant, c
         .alphaToCoverage = pass.alphaToCoverage,
         .bindings = bindings,
         .pushConstantBytes = sizeof(TechniqueDrawBlock),
-        .vertexLocations = generated.readsBumpMap ? std::vector<std::uint32_t>{0, 1, 3, 4, 5, 6, 7}
-                                                  : std::vector<std::uint32_t>{0, 1, 3, 4, 5},
+        .vertexLocations = generated.readsBumpMap || tessellates
+                               ? std::vector<std::uint32_t>{0, 1, 3, 4, 5, 6, 7}
+                               : std::vector<std::uint32_t>{0, 1, 3, 4, 5},
         .dynamicBlendConstants = pass.blend.usesConstant};
     auto pipeline = std::make_unique<GraphicsPipeline>(*context_, desc, pipelineCache_);
     return *pipelines_.emplace(key, std::move(pipeline)).first->second;
@@ -359,8 +390,7 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
                        .pipeline = nullptr,
                        .uniforms = {},
                        .images = {}};
-        const auto& variant =
-            variantFor(p.generated.key, p.generated.vertexSource, p.generated.fragmentSource);
+        const auto& variant = variantFor(p.generated);
         p.pipeline = &pipelineFor(variant, p.generated, pass, targetOf(pass));
         auto block = std::make_unique<PassBlock>();
         for (std::size_t s = 0; s < p.generated.slots.size(); ++s) {
@@ -376,6 +406,15 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
         const BumpTexture* bump =
             p.generated.readsBumpMap ? &bumpTextureFor(technique.bump, baseDir) : nullptr;
         if (bump) block->bump = glm::vec4(bump->range, 0, 0, 0);
+        if (p.generated.readsDisplacementMap) {
+            if (!context_->capabilities().tessellation)
+                throw Error("technique \"" + technique.name +
+                            "\": displacement by tessellation, which the device " +
+                            context_->capabilities().deviceName + " does not have");
+            block->displacement =
+                glm::vec4(technique.displacement.scale,
+                          static_cast<float>(technique.displacement.tessellationLevel), 0, 0);
+        }
         p.uniforms = GpuBuffer::withData(*context_, std::as_bytes(std::span(block.get(), 1)),
                                          vk::BufferUsageFlagBits::eUniformBuffer);
         for (int slot : p.generated.unitSlots) {
@@ -402,6 +441,14 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
             p.images.push_back({.sampler = *samplers_->get(technique.bump.sampler),
                                 .imageView = *bump->texture.view(),
                                 .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal});
+        if (p.generated.readsDisplacementMap) {
+            TextureSource height = technique.displacement.height;
+            height.baseFormat = BaseFormat::Luminance; // the height in the first channel, as stored
+            height.mipmaps = false;                    // the evaluation shader reads level 0
+            p.images.push_back({.sampler = *samplers_->get(technique.displacement.sampler),
+                                .imageView = *textureFor(height, baseDir).view(),
+                                .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal});
+        }
         prepared.push_back(std::move(p));
     }
 
@@ -458,11 +505,18 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
                     cmd.setBlendConstants(
                         std::array<float, 4>{constant.r, constant.g, constant.b, constant.a}.data());
                 }
+                // Tessellated draws are split so that none makes more than 65,536 vertices: lavapipe drops
+                // patches past about that, silently.
+                const std::uint32_t patchesPerDraw =
+                    !p.generated.readsDisplacementMap ? 0
+                    : tessellatedPatchesPerDraw_ > 0
+                        ? tessellatedPatchesPerDraw_
+                        : tessellatedPatchesPerDraw(technique.displacement.tessellationLevel);
                 auto drawMesh = [&](const GpuMesh& mesh, const glm::mat4& model) {
                     cmd.pushConstants<TechniqueDrawBlock>(*p.pipeline->layout(),
                                                           vk::ShaderStageFlagBits::eAllGraphics, 0,
                                                           TechniqueDrawBlock{model});
-                    mesh.draw(cmd);
+                    mesh.draw(cmd, patchesPerDraw);
                 };
                 if (cube)
                     drawMesh(*cubeBox_, boxModel);

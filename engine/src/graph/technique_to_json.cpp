@@ -150,7 +150,12 @@ Json techniqueToJson(const Technique& technique) {
                       {"sampler", sampler(technique.bump.sampler)},
                       {"scale", number(technique.bump.scale)},
                       {"storage", name(bumpStorageName(technique.bump.storage))},
-                      {"normalMapUvLength", number(technique.bump.normalMapUvLength)}}},
+                      {"normalMapUvLength", number(technique.bump.normalMapUvLength)},
+                      {"normalMap", texture(technique.bump.normalMap)}}},
+        {"displacement", Json{{"tessellationLevel", technique.displacement.tessellationLevel},
+                              {"height", texture(technique.displacement.height)},
+                              {"sampler", sampler(technique.displacement.sampler)},
+                              {"scale", number(technique.displacement.scale)}}},
     };
 }
 

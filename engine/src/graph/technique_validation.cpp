@@ -153,6 +153,8 @@ void checkBump(const Checker& checker, const Technique& technique) {
     if (bump.variant == BumpVariant::None) return;
     if (bump.height.kind == TextureSource::Kind::Pass)
         checker.fail("bump.height", "must be a file or a procedural texture, not a pass");
+    if (bump.variant == BumpVariant::SuppliedNormalMap && bump.normalMap.kind == TextureSource::Kind::Pass)
+        checker.fail("bump.normalMap", "must be a file or a procedural texture, not a pass");
     if (!std::isfinite(bump.scale)) checker.fail("bump.scale", "must be a finite number");
     if (!(bump.normalMapUvLength > 0.0f) || !std::isfinite(bump.normalMapUvLength))
         checker.fail("bump.normalMapUvLength",
@@ -182,6 +184,13 @@ void validateTechnique(const Technique& technique, const std::string& sourceName
     if (!(reference >= 0.0f && reference <= 1.0f))
         checker.fail("alphaTest.reference", "must be in [0, 1], got " + formatNumber(reference));
     checkBump(checker, technique);
+    const DisplacementMapping& displacement = technique.displacement;
+    if (displacement.tessellationLevel < 0 || displacement.tessellationLevel > 64)
+        checker.fail("displacement.tessellationLevel",
+                     "must be in [0, 64], got " + std::to_string(displacement.tessellationLevel));
+    if (displacement.tessellationLevel > 0 && displacement.height.kind == TextureSource::Kind::Pass)
+        checker.fail("displacement.height", "must be a file or a procedural texture, not a pass");
+    if (!std::isfinite(displacement.scale)) checker.fail("displacement.scale", "must be a finite number");
     if (technique.alphaTest.sharpenCoverage) {
         if (!technique.alphaTest.alphaToCoverage)
             checker.fail("alphaTest.sharpenCoverage", "needs alphaToCoverage: it shapes the coverage");

@@ -179,10 +179,12 @@ GpuMesh::GpuMesh(const Context& context, const MeshData& mesh)
                                    vk::BufferUsageFlagBits::eIndexBuffer)),
       indexCount_(static_cast<std::uint32_t>(mesh.indices.size())) {}
 
-void GpuMesh::draw(const vk::raii::CommandBuffer& cmd) const {
+void GpuMesh::draw(const vk::raii::CommandBuffer& cmd, std::uint32_t trianglesPerDraw) const {
     cmd.bindVertexBuffers(0, *vertices_.buffer, vk::DeviceSize{0});
     cmd.bindIndexBuffer(*indices_.buffer, 0, vk::IndexType::eUint32);
-    cmd.drawIndexed(indexCount_, 1, 0, 0, 0);
+    const std::uint32_t step = trianglesPerDraw > 0 ? 3 * trianglesPerDraw : indexCount_;
+    for (std::uint32_t first = 0; first < indexCount_; first += step)
+        cmd.drawIndexed(std::min(step, indexCount_ - first), 1, first, 0, 0);
 }
 
 } // namespace texgraph
