@@ -28,8 +28,8 @@ struct CubeFaceCoordinate {
     int face = 0;
     double s = 0.5, t = 0.5;
 };
-// The face a direction selects and its face coordinate. Ties between equal magnitudes go to x, then y, then
-// z. The zero direction selects +X at its centre.
+// The face a direction selects and its face coordinate. Ties between equal magnitudes go to z, then y, then
+// x, as in Vulkan's face-selection table. The zero direction selects +X at its centre.
 CubeFaceCoordinate cubeFaceCoordinate(const glm::dvec3& direction);
 
 // The eye space a face is rendered in: x along the face's s, y against its t (the render target's rows grow

@@ -25,11 +25,12 @@ glm::dvec3 cubeFacePoint(int face, double s, double t) {
 
 CubeFaceCoordinate cubeFaceCoordinate(const glm::dvec3& direction) {
     const glm::dvec3 magnitude = glm::abs(direction);
+    // The Vulkan specification's order, which lavapipe follows (measured): z wins ties, then y, then x.
     int axis = 0;
-    if (magnitude.y > magnitude.x && magnitude.y >= magnitude.z)
-        axis = 1;
-    else if (magnitude.z > magnitude.x && magnitude.z > magnitude.y)
+    if (magnitude.z >= magnitude.x && magnitude.z >= magnitude.y)
         axis = 2;
+    else if (magnitude.y >= magnitude.x)
+        axis = 1;
     if (magnitude[axis] == 0.0) return {};
     const int face = 2 * axis + (direction[axis] < 0.0 ? 1 : 0);
     const auto& axes = cubeFaceAxes()[static_cast<std::size_t>(face)];
