@@ -124,7 +124,8 @@ TEST_P(MeshTexGen, SphereMatchesTheReference) {
                              glm::vec4(0.0f), glm::vec4(0.0f)};
     stage.texCoord.eyePlaneModelView = sphereView().camera.view();
     // Reflection and normal vectors lie in [-1, 1]: map them onto the texture once.
-    if (source == TexCoordSource::ReflectionMap || source == TexCoordSource::NormalMap)
+    if (source == TexCoordSource::ReflectionMap || source == TexCoordSource::NormalMap ||
+        source == TexCoordSource::EnvironmentCube)
         stage.textureMatrix = textureMatrixFrom({0.25f, 0.25f}, {0.5f, 0.5f}, 0.0f);
     const std::string name =
         std::string(texCoordSourceName(source)) + "-" + std::string(evaluationName(evaluation));
@@ -134,8 +135,13 @@ TEST_P(MeshTexGen, SphereMatchesTheReference) {
 
 std::vector<TexGenCase> texGenCases() {
     std::vector<TexGenCase> cases;
-    for (auto source : {TexCoordSource::ObjectLinear, TexCoordSource::EyeLinear, TexCoordSource::SphereMap,
-                        TexCoordSource::ReflectionMap, TexCoordSource::NormalMap})
+    // The ENV_ sources: a reflective sphere's R covers every direction but a cone behind it, so each
+    // environment map's indexing is compared with environment_map.hpp's across its whole image.
+    for (auto source :
+         {TexCoordSource::ObjectLinear, TexCoordSource::EyeLinear, TexCoordSource::SphereMap,
+          TexCoordSource::ReflectionMap, TexCoordSource::NormalMap, TexCoordSource::EnvironmentCube,
+          TexCoordSource::EnvironmentSphere, TexCoordSource::EnvironmentLatLong,
+          TexCoordSource::EnvironmentParaboloidFront, TexCoordSource::EnvironmentParaboloidBack})
         for (auto evaluation : {Evaluation::PerVertex, Evaluation::PerPixel})
             cases.push_back({source, evaluation});
     return cases;

@@ -45,7 +45,12 @@ TEST(TechniqueNames, TexCoordSource) {
                                  {TexCoordSource::EyeLinear, "EYE_LINEAR"},
                                  {TexCoordSource::SphereMap, "SPHERE_MAP"},
                                  {TexCoordSource::ReflectionMap, "REFLECTION_MAP"},
-                                 {TexCoordSource::NormalMap, "NORMAL_MAP"}},
+                                 {TexCoordSource::NormalMap, "NORMAL_MAP"},
+                                 {TexCoordSource::EnvironmentCube, "ENV_CUBE"},
+                                 {TexCoordSource::EnvironmentSphere, "ENV_SPHERE"},
+                                 {TexCoordSource::EnvironmentLatLong, "ENV_LAT_LONG"},
+                                 {TexCoordSource::EnvironmentParaboloidFront, "ENV_PARABOLOID_FRONT"},
+                                 {TexCoordSource::EnvironmentParaboloidBack, "ENV_PARABOLOID_BACK"}},
                                 texCoordSourceName, texCoordSourceFromName, allTexCoordSources);
 }
 

@@ -47,6 +47,12 @@ struct EnvironmentCoordinate {
 // at (1, 1/2); lat/long's poles (Rx = Ry = 0) land at s = 1/2.
 EnvironmentCoordinate environmentCoordinate(EnvironmentMapKind kind, const glm::dvec3& direction);
 
+// One paraboloid's coordinate whatever the side of `direction` (the two-map form, where each map is a texture
+// unit of its own): layer 0 the front (+z) map, 1 the back one. Directions that face the other map land
+// outside the disc (radius 1 in (2s - 1, 1 - 2t)), at most at radius 2, so that a clamped lookup reads the
+// transparent corner; (0, 0, -1) for the front map lands at (1.5, 1/2).
+glm::dvec2 paraboloidCoordinate(int layer, const glm::dvec3& direction);
+
 // The unit direction a coordinate of `layer` stands for, or nothing where the image holds no direction
 // (outside the sphere map's and the paraboloids' discs). Coordinates outside [0, 1] continue the formulas (a
 // cube face's plane, lat/long's rows past the poles clamp).
@@ -91,7 +97,9 @@ using Radiance = std::function<glm::dvec3(const glm::dvec3& direction)>;
 glm::dvec3 proceduralEnvironment(const glm::dvec3& direction);
 
 // Every layer texel is the mean of radiance over samples x samples points of the texel (directions from
-// environmentDirection); texels without a direction are black with alpha 0, the others have alpha 1.
+// environmentDirection), alpha 1; texels outside a disc image take the colour of the rim point in their
+// direction from the centre, with alpha 0 (so filtering across the rim blends colours, and alpha marks the
+// disc).
 EnvironmentImages makeEnvironmentImages(EnvironmentMapKind kind, int size, const Radiance& radiance,
                                         int samples = 2);
 

@@ -25,6 +25,7 @@ struct ReferenceVertex {
     glm::dvec3 eyeNormal{0.0, 0.0, 1.0}; // unit length
     glm::dvec2 uv0{0.0};
     glm::dvec2 uv1{0.0};
+    glm::dmat3 eyeToWorld{1.0}; // the view's rotation undone: the ENV_ sources index in world space
 };
 
 // The (s, t, r, q) a stage's coordinate source gives at `vertex`, before the texture matrix:
@@ -58,9 +59,10 @@ bool referenceAlphaTest(const AlphaTest& alphaTest, double alpha);
 // was. `worldNormal` need not be unit length: it is normalized here, as the shader normalizes the normal it
 // interpolates. `eye` is the camera's world position. `terms` weighs the diffuse and specular terms
 // (primaryColorInfo); the default is the whole lit colour.
-glm::dvec4 referenceLitColor(const Material& material, const DirectionalLight& light, const glm::dvec3& eye,
-                             const glm::dvec3& worldPosition, const glm::dvec3& worldNormal,
-                             const PrimaryColorInfo& terms = primaryColorInfo(PrimaryColor::LightingPerPixel));
+glm::dvec4
+referenceLitColor(const Material& material, const DirectionalLight& light, const glm::dvec3& eye,
+                  const glm::dvec3& worldPosition, const glm::dvec3& worldNormal,
+                  const PrimaryColorInfo& terms = primaryColorInfo(PrimaryColor::LightingPerPixel));
 
 // The technique's final blend of `source` over `destination` (what the target holds), with the same factors
 // for colour and alpha as the fused and present passes set them; unclamped, as a float target stores it.

@@ -20,7 +20,25 @@
 namespace texgraph {
 
 // ---- Texture coordinates --------------------------------------------------------------------------------
-enum class TexCoordSource { Uv0, Uv1, ObjectLinear, EyeLinear, SphereMap, ReflectionMap, NormalMap };
+// UV0 .. NORMAL_MAP are GL's (the reflection and normal in eye space). The ENV_ sources index an environment
+// map in world space, with R = 2 (N . V) N - V (V towards the eye) and environment_map.hpp's formulas:
+// ENV_CUBE gives (R, 1) for a cube map; ENV_SPHERE, ENV_LAT_LONG give (s, t, 0, 1); ENV_PARABOLOID_FRONT and
+// _BACK give one paraboloid's (s, t, 0, 1) whatever the side of R (outside its disc where R faces the other
+// map).
+enum class TexCoordSource {
+    Uv0,
+    Uv1,
+    ObjectLinear,
+    EyeLinear,
+    SphereMap,
+    ReflectionMap,
+    NormalMap,
+    EnvironmentCube,
+    EnvironmentSphere,
+    EnvironmentLatLong,
+    EnvironmentParaboloidFront,
+    EnvironmentParaboloidBack,
+};
 enum class Evaluation {
     PerVertex,
     PerPixel

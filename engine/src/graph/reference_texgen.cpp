@@ -1,4 +1,5 @@
 // glTexGen and the texture matrix in double precision, written from the reference page's formulas.
+#include "texgraph/environment_map.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/reference_technique.hpp"
 
@@ -64,6 +65,18 @@ glm::dvec4 referenceTexCoord(const TexCoordDesc& texCoord, const ReferenceVertex
         return {reflection(vertex), 1.0};
     case TexCoordSource::NormalMap:
         return {vertex.eyeNormal, 1.0};
+    case TexCoordSource::EnvironmentCube:
+        return {glm::normalize(vertex.eyeToWorld * reflection(vertex)), 1.0};
+    case TexCoordSource::EnvironmentSphere:
+        return {environmentCoordinate(EnvironmentMapKind::Sphere, vertex.eyeToWorld * reflection(vertex)).st,
+                0.0, 1.0};
+    case TexCoordSource::EnvironmentLatLong:
+        return {environmentCoordinate(EnvironmentMapKind::LatLong, vertex.eyeToWorld * reflection(vertex)).st,
+                0.0, 1.0};
+    case TexCoordSource::EnvironmentParaboloidFront:
+        return {paraboloidCoordinate(0, vertex.eyeToWorld * reflection(vertex)), 0.0, 1.0};
+    case TexCoordSource::EnvironmentParaboloidBack:
+        return {paraboloidCoordinate(1, vertex.eyeToWorld * reflection(vertex)), 0.0, 1.0};
     }
     throw Error("referenceTexCoord: unknown texture-coordinate source");
 }

@@ -162,6 +162,16 @@ std::string coordinateExpression(TexCoordSource source, const std::string& plane
         return "texgenReflectionMap(vEyePosition, vEyeNormal)";
     case TexCoordSource::NormalMap:
         return "texgenNormalMap(vEyeNormal)";
+    case TexCoordSource::EnvironmentCube:
+        return "environmentCube(environmentReflection(vEyePosition, vEyeNormal))";
+    case TexCoordSource::EnvironmentSphere:
+        return "environmentSphere(environmentReflection(vEyePosition, vEyeNormal))";
+    case TexCoordSource::EnvironmentLatLong:
+        return "environmentLatLong(environmentReflection(vEyePosition, vEyeNormal))";
+    case TexCoordSource::EnvironmentParaboloidFront:
+        return "environmentParaboloid(environmentReflection(vEyePosition, vEyeNormal), 0)";
+    case TexCoordSource::EnvironmentParaboloidBack:
+        return "environmentParaboloid(environmentReflection(vEyePosition, vEyeNormal), 1)";
     }
     return "vec4(0.0)";
 }
@@ -424,7 +434,8 @@ std::string compareGlsl(CompareFunction function) {
 // The vertex shader's includes, and the evaluation shader's, which ends with the vertex shader's work.
 constexpr const char* kVertexStageIncludes =
     "#include \"include/technique_interface.glsl\"\n#include \"include/texgen.glsl\"\n"
-    "#include \"include/technique_lighting.glsl\"\n#include \"include/bump_terms.glsl\"\n\n";
+    "#include \"include/technique_lighting.glsl\"\n#include \"include/bump_terms.glsl\"\n"
+    "#include \"include/environment.glsl\"\n\n";
 
 // What the vertex shader hands the tessellator per control point (the mesh's vertices): the vertex inputs,
 // in location order. The control shader passes them on, the evaluation shader interpolates them.
@@ -627,7 +638,7 @@ std::string PassBuilder::fragmentShader() {
     std::ostringstream out;
     out << "#version 460\n// Generated: " << pass_.name << " of technique \"" << technique_.name << "\"\n"
         << "#include \"include/technique_interface.glsl\"\n#include \"include/texgen.glsl\"\n"
-        << "#include \"include/technique_lighting.glsl\"\n\n"
+        << "#include \"include/technique_lighting.glsl\"\n#include \"include/environment.glsl\"\n\n"
         << replaceAll(kVaryings, "VARYING", "in");
     out << perVertexDeclarations("in");
     for (std::size_t unit = 0; unit < unitSlots_.size(); ++unit) {

@@ -14,6 +14,11 @@ constexpr EnumName<TexCoordSource> kTexCoordSourceNames[] = {
     {TexCoordSource::SphereMap, "SPHERE_MAP"},
     {TexCoordSource::ReflectionMap, "REFLECTION_MAP"},
     {TexCoordSource::NormalMap, "NORMAL_MAP"},
+    {TexCoordSource::EnvironmentCube, "ENV_CUBE"},
+    {TexCoordSource::EnvironmentSphere, "ENV_SPHERE"},
+    {TexCoordSource::EnvironmentLatLong, "ENV_LAT_LONG"},
+    {TexCoordSource::EnvironmentParaboloidFront, "ENV_PARABOLOID_FRONT"},
+    {TexCoordSource::EnvironmentParaboloidBack, "ENV_PARABOLOID_BACK"},
 };
 constexpr auto kTexCoordSources = valuesOf(kTexCoordSourceNames);
 

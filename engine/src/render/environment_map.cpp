@@ -85,12 +85,21 @@ EnvironmentCoordinate environmentCoordinate(EnvironmentMapKind kind, const glm::
         // atan2(0, 0) is 0: the poles land in the middle column, finite.
         return {0, {0.5 * (1.0 + std::atan2(r.y, r.x) / glm::pi<double>()), 0.5 * (1.0 - r.z)}};
     case EnvironmentMapKind::DualParaboloid: {
-        const int layer = r.z >= 0.0 ? 0 : 1;
-        const double scale = 1.0 / (1.0 + std::abs(r.z)); // in [1/2, 1]: never singular
-        return {layer, discCoordinate(glm::dvec2(r.x, r.y) * scale)};
+        const int layer = r.z >= 0.0 ? 0 : 1; // on its own side 1 + |Rz| is in [1, 2]: never singular
+        return {layer, paraboloidCoordinate(layer, r)};
     }
     }
     return {};
+}
+
+glm::dvec2 paraboloidCoordinate(int layer, const glm::dvec3& direction) {
+    const glm::dvec3 r = unitDirection(direction);
+    const double towards = layer == 0 ? r.z : -r.z;
+    glm::dvec2 point = glm::dvec2(r.x, r.y) / std::max(1.0 + towards, 1e-6);
+    const double length = glm::length(point);
+    if (length > 2.0) point *= 2.0 / length;
+    if (!(length > 0.0) && towards < 0.0) point = {2.0, 0.0}; // (0, 0, -1): every rim direction at once
+    return discCoordinate(point);
 }
 
 std::optional<glm::dvec3> environmentDirection(EnvironmentMapKind kind, int layer, const glm::dvec2& st) {
@@ -238,7 +247,18 @@ EnvironmentImages makeEnvironmentImages(EnvironmentMapKind kind, int size, const
                             ++count;
                         }
                     }
-                const glm::dvec3 value = count > 0 ? sum / static_cast<double>(count) : glm::dvec3(0.0);
+                // Outside a disc: the colour of the rim point on the way out, with alpha 0, so that filtering
+                // across the rim blends real colours and only alpha says where the disc ends.
+                glm::dvec3 value = count > 0 ? sum / static_cast<double>(count) : glm::dvec3(0.0);
+                if (count == 0) {
+                    const glm::dvec2 centre((x + 0.5) / extent.x - 0.5, (y + 0.5) / extent.y - 0.5);
+                    const double radius = glm::length(centre);
+                    const glm::dvec2 rim = radius > 0.0
+                                               ? glm::dvec2(0.5) + centre * (0.5 / radius) * (1.0 - 1e-9)
+                                               : glm::dvec2(0.5);
+                    if (const auto direction = environmentDirection(kind, layer, rim))
+                        value = radiance(*direction);
+                }
                 for (int c = 0; c < 3; ++c)
                     image.at(x, y, c) = static_cast<float>(value[c]);
                 image.at(x, y, 3) = count > 0 ? 1.0f : 0.0f;

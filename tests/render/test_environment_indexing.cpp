@@ -1,0 +1,189 @@
+// A mirror sphere reflecting a closed-form environment through each 2D environment map (sphere, lat/long, and
+// the two paraboloids as two texture units), per pixel and per vertex: every pixel is compared with the
+// exact radiance in its reflected direction, worked out on the CPU from the same view. The maps are made by
+// makeEnvironmentImages and read bilinearly, so the error is the representation's own plus filtering.
+#include "gpu_test.hpp"
+#include "image_compare.hpp"
+#include "mesh_render.hpp"
+#include "texgraph/environment_map.hpp"
+#include "texgraph/image_io.hpp"
+#include "texgraph/reference_raster.hpp"
+
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <iostream>
+
+namespace texgraph::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The closed-form environment within [0, 1], so that a colour target keeps it: the sun saturates.
+glm::dvec3 environment(const glm::dvec3& direction) {
+    return glm::clamp(proceduralEnvironment(direction), 0.0, 1.0);
+}
+
+const MeshView kView{
+    .camera = {.eye = {0.4f, -3.4f, 1.2f}, .target = {0.0f, 0.0f, 0.0f}, .fovYDegrees = 40.0f},
+    .width = 160,
+    .height = 160};
+
+Stage environmentStage(const fs::path& file, TexCoordSource source, Evaluation evaluation, EnvMode mode) {
+    Stage stage;
+    stage.texture = {.kind = TextureSource::Kind::File,
+                     .path = file.string(),
+                     .colorSpace = ColorSpace::Linear,
+                     .mipmaps = false};
+    stage.sampler = SamplerDesc::bilinear(Wrap::ClampToEdge);
+    if (source == TexCoordSource::EnvironmentLatLong) stage.sampler.wrapU = Wrap::Repeat; // around the seam
+    stage.texCoord.source = source;
+    stage.texCoord.evaluation = evaluation;
+    stage.mode = mode;
+    return stage;
+}
+
+// The technique that shows `kind`'s map of the environment on a mirror: one unit, or for the paraboloids the
+// back map replaced by the front one where the front map's alpha (its disc) says.
+Technique mirror(EnvironmentMapKind kind, int size, Evaluation evaluation) {
+    const EnvironmentImages map = makeEnvironmentImages(kind, size, environment);
+    const fs::path dir = fs::path(TEXGRAPH_TEST_OUTPUT_DIR) / "environment-indexing";
+    fs::create_directories(dir);
+    std::vector<fs::path> files;
+    for (std::size_t layer = 0; layer < map.layers.size(); ++layer) {
+        files.push_back(dir / (std::string(environmentMapKindName(kind)) + "-" + std::to_string(size) + "-" +
+                               std::to_string(layer) + ".exr"));
+        writeImage(files.back().string(), map.layers[layer]);
+    }
+    Technique technique{.name = std::string(environmentMapKindName(kind)) + " mirror"};
+    switch (kind) {
+    case EnvironmentMapKind::Sphere:
+        technique.stages = {
+            environmentStage(files[0], TexCoordSource::EnvironmentSphere, evaluation, EnvMode::Replace)};
+        break;
+    case EnvironmentMapKind::LatLong:
+        technique.stages = {
+            environmentStage(files[0], TexCoordSource::EnvironmentLatLong, evaluation, EnvMode::Replace)};
+        break;
+    case EnvironmentMapKind::DualParaboloid:
+        // The back map as RGB (alpha 1: the result is opaque), the front one as RGBA: DECAL lays it over the
+        // back map by its alpha, 1 on its disc and 0 beyond.
+        technique.stages = {environmentStage(files[1], TexCoordSource::EnvironmentParaboloidBack, evaluation,
+                                             EnvMode::Replace),
+                            environmentStage(files[0], TexCoordSource::EnvironmentParaboloidFront, evaluation,
+                                             EnvMode::Decal)};
+        technique.stages[0].texture.baseFormat = BaseFormat::Rgb;
+        break;
+    case EnvironmentMapKind::Cube:
+        throw std::logic_error("cube maps are sampled from cube-map passes");
+    }
+    return technique;
+}
+
+struct MirrorError {
+    double rms = 0.0, max = 0.0; // in 1/255, over the sphere's reliable pixels
+    std::size_t compared = 0;
+    double spread = 0.0; // how much the image varies: the RMS of the expected values about their mean
+};
+
+// The exact radiance at each pixel: the reflected direction at the nearest fragment, from the mesh and view.
+MirrorError compareWithExact(const Image& rendered, const MeshData& mesh, const MeshView& view) {
+    const RasterCoverage coverage = rasterizeReference(mesh, view);
+    const glm::dmat4 model(view.model);
+    const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(model)));
+    double sumSquares = 0.0, max = 0.0;
+    glm::dvec3 sum(0.0), sumOfSquares(0.0);
+    std::size_t compared = 0;
+    for (int y = 0; y < rendered.height; ++y)
+        for (int x = 0; x < rendered.width; ++x) {
+            const auto fragments = coverage.at(x, y);
+            if (fragments.empty() || !coverage.isReliable(x, y)) continue;
+            const RasterFragment* nearest = &fragments.front();
+            for (const auto& fragment : fragments)
+                if (fragment.depth < nearest->depth) nearest = &fragment;
+            glm::dvec3 position(0.0), normal(0.0);
+            for (int corner = 0; corner < 3; ++corner) {
+                const Vertex& v =
+                    mesh.vertices[mesh.indices[3 * nearest->triangle + static_cast<std::uint32_t>(corner)]];
+                position += nearest->barycentric[corner] *
+                            glm::dvec3(model * glm::dvec4(glm::dvec3(v.position), 1.0));
+                normal += nearest->barycentric[corner] * (normalMatrix * glm::dvec3(v.normal));
+            }
+            normal = glm::normalize(normal);
+            const glm::dvec3 towardsEye = glm::normalize(glm::dvec3(view.camera.eye) - position);
+            const glm::dvec3 reflected = 2.0 * glm::dot(normal, towardsEye) * normal - towardsEye;
+            const glm::dvec3 expected = environment(reflected);
+            const glm::dvec3 got(rendered.at(x, y, 0), rendered.at(x, y, 1), rendered.at(x, y, 2));
+            const glm::dvec3 error = (got - expected) * 255.0;
+            sumSquares += glm::dot(error, error) / 3.0;
+            max = std::max({max, std::abs(error.x), std::abs(error.y), std::abs(error.z)});
+            sum += expected;
+            sumOfSquares += expected * expected;
+            ++compared;
+        }
+    MirrorError result{.compared = compared};
+    if (compared == 0) return result;
+    const double n = static_cast<double>(compared);
+    result.rms = std::sqrt(sumSquares / n);
+    result.max = max;
+    const glm::dvec3 mean = sum / n, variance = sumOfSquares / n - mean * mean;
+    result.spread = std::sqrt((variance.x + variance.y + variance.z) / 3.0) * 255.0;
+    return result;
+}
+
+TEST_F(GpuTest, EachEnvironmentMapReflectsTheExactEnvironmentPerPixel) {
+    const MeshData sphere = makeUvSphere(1.0f, 96, 48);
+    for (const EnvironmentMapKind kind :
+         {EnvironmentMapKind::Sphere, EnvironmentMapKind::LatLong, EnvironmentMapKind::DualParaboloid}) {
+        double previous = 1e9;
+        for (const int size : {64, 128, 256}) {
+            const Technique technique = mirror(kind, size, Evaluation::PerPixel);
+            for (const Form form : {Form::MultiTexture, Form::MultiPass}) {
+                const Image image = renderTechniqueMesh(context(), shaders(), technique, form,
+                                                        IntermediatePrecision::Rgba32F, sphere, kView);
+                const MirrorError error = compareWithExact(image, sphere, kView);
+                const std::string name = std::string(environmentMapKindName(kind)) + "-" +
+                                         std::to_string(size) + "-" + std::string(formName(form));
+                saveForViewing(image, "environment-indexing", name);
+                std::cout << name << ": RMS " << error.rms << "/255, max " << error.max << "/255 over "
+                          << error.compared << " pixels (the image's own spread " << error.spread
+                          << "/255)\n";
+                EXPECT_GT(error.compared, 10000u);
+                EXPECT_GT(error.spread, 30.0) << "a varied picture, not a flat one";
+                if (size == 256) EXPECT_LT(error.rms, 0.2 * error.spread) << name;
+                if (form == Form::MultiTexture) {
+                    EXPECT_LT(error.rms, previous) << name << ": finer maps come closer";
+                    previous = error.rms;
+                }
+            }
+        }
+    }
+}
+
+// Coordinates made only at the vertices and interpolated: the lecture's question of what goes wrong.
+// Lat/long's s jumps from 1 to 0 across the seam and the paraboloids switch maps inside a triangle, so
+// triangles that straddle them interpolate across the whole map, and near lat/long's poles s swings from
+// vertex to vertex: per vertex is further from the exact reflection than per pixel in every map (measured on
+// a 48 x 24 sphere at 128: sphere map 21.6 against 17.4/255 RMS, lat/long 18.4 against 12.6, paraboloids 23.0
+// against 21.6).
+TEST_F(GpuTest, PerVertexEnvironmentCoordinatesBreakAcrossSeams) {
+    const MeshData sphere = makeUvSphere(1.0f, 48, 24);
+    for (const EnvironmentMapKind kind :
+         {EnvironmentMapKind::Sphere, EnvironmentMapKind::LatLong, EnvironmentMapKind::DualParaboloid}) {
+        MirrorError error[2];
+        for (const Evaluation evaluation : {Evaluation::PerPixel, Evaluation::PerVertex}) {
+            const Image image =
+                renderTechniqueMesh(context(), shaders(), mirror(kind, 128, evaluation), Form::MultiTexture,
+                                    IntermediatePrecision::Rgba32F, sphere, kView);
+            saveForViewing(image, "environment-indexing",
+                           std::string(environmentMapKindName(kind)) + "-" +
+                               (evaluation == Evaluation::PerVertex ? "per-vertex" : "per-pixel"));
+            error[evaluation == Evaluation::PerVertex] = compareWithExact(image, sphere, kView);
+        }
+        std::cout << environmentMapKindName(kind) << ": per pixel RMS " << error[0].rms << "/255, per vertex "
+                  << error[1].rms << "/255\n";
+        EXPECT_GT(error[1].rms, error[0].rms) << environmentMapKindName(kind);
+    }
+}
+
+} // namespace
+} // namespace texgraph::testing
