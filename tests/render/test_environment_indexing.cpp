@@ -159,6 +159,40 @@ TEST_F(GpuTest, EachEnvironmentMapReflectsTheExactEnvironmentPerPixel) {
     }
 }
 
+// A cube map made by the renderer from an environment source (the closed-form environment at three sizes) and
+// indexed by ENV_CUBE: Vulkan's seamless cube sampling against the exact radiance, in both forms.
+TEST_F(GpuTest, AnEnvironmentCubeMapReflectsTheExactEnvironment) {
+    const MeshData sphere = makeUvSphere(1.0f, 96, 48);
+    double previous = 1e9;
+    for (const int size : {32, 64, 128}) {
+        Stage stage;
+        stage.texture = {.kind = TextureSource::Kind::Environment,
+                         .environment = {.map = EnvironmentMapKind::Cube, .size = size},
+                         .colorSpace = ColorSpace::Linear,
+                         .mipmaps = false};
+        stage.sampler = SamplerDesc::bilinear(Wrap::ClampToEdge);
+        stage.texCoord.source = TexCoordSource::EnvironmentCube;
+        stage.texCoord.evaluation = Evaluation::PerPixel;
+        stage.mode = EnvMode::Replace;
+        const Technique technique{.name = "cube mirror", .stages = {stage}};
+        for (const Form form : {Form::MultiTexture, Form::MultiPass}) {
+            const Image image = renderTechniqueMesh(context(), shaders(), technique, form,
+                                                    IntermediatePrecision::Rgba32F, sphere, kView);
+            const MirrorError error = compareWithExact(image, sphere, kView);
+            const std::string name = "CUBE-" + std::to_string(size) + "-" + std::string(formName(form));
+            saveForViewing(image, "environment-indexing", name);
+            std::cout << name << ": RMS " << error.rms << "/255, max " << error.max << "/255 over "
+                      << error.compared << " pixels\n";
+            EXPECT_GT(error.spread, 30.0);
+            if (form == Form::MultiTexture) {
+                EXPECT_LT(error.rms, previous) << name;
+                previous = error.rms;
+            }
+        }
+    }
+    EXPECT_LT(previous, 10.0) << "at 128 texels per face (lat/long at 128 wide rows: 12.5)";
+}
+
 // Coordinates made only at the vertices and interpolated: the lecture's question of what goes wrong.
 // Lat/long's s jumps from 1 to 0 across the seam and the paraboloids switch maps inside a triangle, so
 // triangles that straddle them interpolate across the whole map, and near lat/long's poles s swings from

@@ -117,7 +117,15 @@ Technique everyFieldNonDefault() {
     technique.blending =
         Blending{.enable = true, .source = BlendFactor::One, .destination = BlendFactor::OneMinusDstColor};
     technique.depth = DepthTest{.test = false, .write = false, .function = CompareFunction::Greater};
-    technique.stages = {fileStage(), proceduralStage(), passStage("reads p1")};
+    Stage environment;
+    environment.texture = {.kind = TextureSource::Kind::Environment,
+                           .path = "venice.hdr",
+                           .environment = {.map = EnvironmentMapKind::DualParaboloid,
+                                           .layer = 1,
+                                           .from = EnvironmentOrigin::Equirectangular,
+                                           .size = 64},
+                           .colorSpace = ColorSpace::Linear};
+    technique.stages = {fileStage(), proceduralStage(), passStage("reads p1"), environment};
     technique.passes = {
         ExtraPass{.name = "p1", .stages = {proceduralStage()}, .primary = PrimaryColor::VertexColor},
         ExtraPass{
@@ -506,6 +514,17 @@ TEST(TechniqueJsonErrors, BumpMappingNeedsPerPixelLightingAndSoundNumbers) {
         errorOf(R"({"primary":"LIGHTING_PER_VERTEX","bump":{"variant":"PRECOMPUTED"}})"),
         "wall.json: primary: LIGHTING_PER_VERTEX lights at the vertices, where a bump map has no effect: use "
         "a per-pixel primary with bump mapping");
+    EXPECT_EQ(
+        errorOf(R"({"stages":[{"texture":{"environment":{"map":"DUAL_PARABOLOID","layer":2}}}]})"),
+        "wall.json: stages[0].texture.environment.layer: must be in [0, 1] for a DUAL_PARABOLOID map, got 2");
+    EXPECT_EQ(errorOf(R"({"stages":[{"texture":{"environment":{"from":"CUBE_FACES"}}}]})"),
+              "wall.json: stages[0].texture.environment.path: must name the folder to make the map from");
+    EXPECT_EQ(errorOf(R"({"stages":[{"texture":{"environment":{"size":0}}}]})"),
+              "wall.json: stages[0].texture.environment.size: must be in [1, 4096], got 0");
+    EXPECT_EQ(
+        errorOf(R"({"stages":[{"texture":{"environment":{"map":"MIRROR"}}}]})"),
+        "wall.json: stages[0].texture.environment.map: unknown environment map \"MIRROR\" (expected one of "
+        "CUBE, SPHERE, LAT_LONG, DUAL_PARABOLOID)");
     EXPECT_EQ(errorOf(R"({"displacement":{"tessellationLevel":65}})"),
               "wall.json: displacement.tessellationLevel: must be in [0, 64], got 65");
     EXPECT_EQ(errorOf(R"({"displacement":{"tessellationLevel":4,"height":{"pass":"p"}}})"),
@@ -542,8 +561,8 @@ TEST(TechniqueJsonErrors, ColoursVectorsAndMatricesHaveTheirSizes) {
 
 TEST(TechniqueJsonErrors, TextureHasOneOrigin) {
     EXPECT_EQ(errorOf(R"({"stages":[{"texture":{"file":"a.png","pass":"p"}}],"passes":[{"name":"p"}]})"),
-              "wall.json: stages[0].texture: a texture has one of \"file\", \"procedural\" or \"pass\", not "
-              "several");
+              "wall.json: stages[0].texture: a texture has one of \"file\", \"procedural\", \"pass\" or "
+              "\"environment\", not several");
     EXPECT_EQ(errorOf(R"({"stages":[{"texture":{"file":""}}]})"),
               "wall.json: stages[0].texture.file: must name an image file");
 }

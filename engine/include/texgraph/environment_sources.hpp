@@ -11,8 +11,24 @@
 #include "texgraph/environment_map.hpp"
 
 #include <filesystem>
+#include <optional>
+#include <string_view>
 
 namespace texgraph {
+
+// Where an environment map's contents come from: the closed-form environment (proceduralEnvironment), six
+// face images in a folder, a horizontal cross, or an equirectangular image.
+enum class EnvironmentOrigin { Procedural, CubeFaces, CubeCross, Equirectangular };
+std::string_view environmentOriginName(EnvironmentOrigin origin); // "PROCEDURAL", "CUBE_FACES", ...
+std::optional<EnvironmentOrigin> environmentOriginFromName(std::string_view name);
+inline constexpr EnvironmentOrigin kEnvironmentOrigins[] = {
+    EnvironmentOrigin::Procedural, EnvironmentOrigin::CubeFaces, EnvironmentOrigin::CubeCross,
+    EnvironmentOrigin::Equirectangular};
+
+// The map of `kind` at `size` made from `origin` (`path`: the folder or file; unused for PROCEDURAL). Cube
+// files at their own size become `kind` by resampling.
+EnvironmentImages makeEnvironment(EnvironmentMapKind kind, int size, EnvironmentOrigin origin,
+                                  const std::filesystem::path& path);
 
 // The file direction a map direction is stored under, and back (a quarter turn about x).
 glm::dvec3 fileDirectionOfMap(const glm::dvec3& map);

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "texgraph/base_format.hpp"
+#include "texgraph/environment_sources.hpp"
 #include "texgraph/image.hpp"
 #include "texgraph/mipmap.hpp"
 #include "texgraph/sampler_desc.hpp"
@@ -67,12 +68,24 @@ struct ProceduralTexture {
     bool operator==(const ProceduralTexture&) const = default;
 };
 
+// An environment map as a texture: the representation `map` at `size` texels per side (lat/long 2 size wide)
+// made from `from` (the source's `path` for files); a paraboloid stage reads one `layer` (0 front, 1 back).
+// Linear float texels; a CUBE map is sampled as a cube (ENV_CUBE), the others as 2D images.
+struct EnvironmentSource {
+    EnvironmentMapKind map = EnvironmentMapKind::Cube;
+    int layer = 0;
+    EnvironmentOrigin from = EnvironmentOrigin::Procedural;
+    int size = 128;
+    bool operator==(const EnvironmentSource&) const = default;
+};
+
 struct TextureSource {
-    enum class Kind { File, Procedural, Pass };
+    enum class Kind { File, Procedural, Pass, Environment };
     Kind kind = Kind::Procedural;
-    std::string path;             // File: an image OpenImageIO reads (relative to the JSON file's folder)
-    ProceduralTexture procedural; // Procedural
-    std::string pass;             // Pass: the extra pass whose result is read at this fragment
+    std::string path;              // File: an image OpenImageIO reads (relative to the JSON file's folder)
+    ProceduralTexture procedural;  // Procedural
+    std::string pass;              // Pass: the extra pass whose result is read at this fragment
+    EnvironmentSource environment; // Environment (its files: `path`)
     BaseFormat baseFormat = BaseFormat::Rgba;
     ColorSpace colorSpace = ColorSpace::Srgb;
     bool mipmaps = true;

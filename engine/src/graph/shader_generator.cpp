@@ -93,6 +93,12 @@ bool readsCubeMap(const Technique& technique, const TextureSource& texture) {
            extraPass(technique, texture.pass).target == PassTarget::CubeMap;
 }
 
+// Whether a stage samples a cube: a cube-map pass's result or an environment cube map.
+bool samplesCube(const Technique& technique, const TextureSource& texture) {
+    return readsCubeMap(technique, texture) || (texture.kind == TextureSource::Kind::Environment &&
+                                                texture.environment.map == EnvironmentMapKind::Cube);
+}
+
 const std::vector<Stage>& chainStages(const Technique& technique, const std::string& chain) {
     return chain == "main" ? technique.stages : extraPass(technique, chain).stages;
 }
@@ -196,7 +202,7 @@ std::string PassBuilder::textureValue(int slot) {
     }
     int unit = static_cast<int>(std::find(unitSlots_.begin(), unitSlots_.end(), slot) - unitSlots_.begin());
     if (unit == static_cast<int>(unitSlots_.size())) unitSlots_.push_back(slot);
-    if (texture.kind == TextureSource::Kind::Pass) {
+    if (samplesCube(technique_, texture)) {
         usesCubeUnits_ = true;
         return "sampleCubeUnit(textureUnit" + number(unit) + ", pass.stages[" + number(slot) +
                "].textureMatrix * " + coordinate(slot) + ")";
@@ -644,7 +650,7 @@ std::string PassBuilder::fragmentShader() {
     for (std::size_t unit = 0; unit < unitSlots_.size(); ++unit) {
         const auto& [chain, stage] = slots_[static_cast<std::size_t>(unitSlots_[unit])];
         const bool cube =
-            readsCubeMap(technique_, chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texture);
+            samplesCube(technique_, chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texture);
         out << "layout(set = 0, binding = " << kFirstUnitBinding + static_cast<int>(unit) << ") uniform "
             << (cube ? "samplerCube" : "sampler2D") << " textureUnit" << unit << ";\n";
     }

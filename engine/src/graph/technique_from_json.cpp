@@ -97,9 +97,26 @@ ProceduralTexture readProcedural(const JsonNode& node) {
     return procedural;
 }
 
+EnvironmentSource readEnvironment(const JsonNode& node, std::string& path) {
+    node.expectObject({"map", "layer", "from", "path", "size"});
+    EnvironmentSource environment;
+    readMember(node, "map", environment.map, [](const JsonNode& map) {
+        return map.enumValue<EnvironmentMapKind>("environment map", kEnvironmentMapKinds,
+                                                 environmentMapKindName);
+    });
+    readMember(node, "layer", environment.layer, readInt);
+    readMember(node, "from", environment.from, [](const JsonNode& from) {
+        return from.enumValue<EnvironmentOrigin>("environment origin", kEnvironmentOrigins,
+                                                 environmentOriginName);
+    });
+    readMember(node, "size", environment.size, readInt);
+    if (std::optional<JsonNode> file = node.member("path")) path = file->string();
+    return environment;
+}
+
 TextureSource readTexture(const JsonNode& node) {
-    node.expectObject(
-        {"file", "procedural", "pass", "baseFormat", "colorSpace", "mipmaps", "mipAlpha", "coverageCutoff"});
+    node.expectObject({"file", "procedural", "pass", "environment", "baseFormat", "colorSpace", "mipmaps",
+                       "mipAlpha", "coverageCutoff"});
     TextureSource texture;
     int origins = 0;
     if (std::optional<JsonNode> file = node.member("file")) {
@@ -117,7 +134,14 @@ TextureSource readTexture(const JsonNode& node) {
         texture.pass = pass->string();
         ++origins;
     }
-    if (origins > 1) node.fail("a texture has one of \"file\", \"procedural\" or \"pass\", not several");
+    if (std::optional<JsonNode> environment = node.member("environment")) {
+        texture.kind = TextureSource::Kind::Environment;
+        texture.environment = readEnvironment(*environment, texture.path);
+        texture.colorSpace = ColorSpace::Linear; // radiance, never display-encoded
+        ++origins;
+    }
+    if (origins > 1)
+        node.fail("a texture has one of \"file\", \"procedural\", \"pass\" or \"environment\", not several");
     readMember(node, "baseFormat", texture.baseFormat, [](const JsonNode& format) {
         return format.enumValue<BaseFormat>("base format", kBaseFormats, baseFormatName);
     });

@@ -54,6 +54,15 @@ Json texture(const TextureSource& source) {
     case TextureSource::Kind::Pass:
         json["pass"] = source.pass;
         break;
+    case TextureSource::Kind::Environment: {
+        const EnvironmentSource& environment = source.environment;
+        json["environment"] = Json{{"map", name(environmentMapKindName(environment.map))},
+                                   {"layer", environment.layer},
+                                   {"from", name(environmentOriginName(environment.from))},
+                                   {"path", source.path},
+                                   {"size", environment.size}};
+        break;
+    }
     }
     json["baseFormat"] = name(baseFormatInfo(source.baseFormat).name);
     json["colorSpace"] = name(colorSpaceName(source.colorSpace));

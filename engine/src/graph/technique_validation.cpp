@@ -77,6 +77,24 @@ void checkTexture(const Checker& checker, const TextureSource& texture, const st
                          "must be at least 1, got " + std::to_string(texture.procedural.cells));
         break;
     }
+    case TextureSource::Kind::Environment: {
+        const std::string environment = memberPath(path, "environment");
+        const EnvironmentSource& source = texture.environment;
+        if (source.size < 1 || source.size > 4096)
+            checker.fail(memberPath(environment, "size"),
+                         "must be in [1, 4096], got " + std::to_string(source.size));
+        if (source.layer < 0 || source.layer >= environmentLayerCount(source.map))
+            checker.fail(memberPath(environment, "layer"),
+                         "must be in [0, " + std::to_string(environmentLayerCount(source.map) - 1) +
+                             "] for a " + std::string(environmentMapKindName(source.map)) + " map, got " +
+                             std::to_string(source.layer));
+        if (source.from != EnvironmentOrigin::Procedural && texture.path.empty())
+            checker.fail(memberPath(environment, "path"),
+                         "must name the " +
+                             std::string(source.from == EnvironmentOrigin::CubeFaces ? "folder" : "file") +
+                             " to make the map from");
+        break;
+    }
     case TextureSource::Kind::Pass:
         if (std::none_of(passes.begin(), passes.end(),
                          [&](const ExtraPass& pass) { return pass.name == texture.pass; }))

@@ -1,4 +1,5 @@
 #include "texgraph/bump.hpp"
+#include "texgraph/environment_sources.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/image_io.hpp"
 #include "texgraph/procedural.hpp"
@@ -16,7 +17,8 @@ Image loadTextureSourceImage(const TextureSource& source, const std::filesystem:
         const auto& p = source.procedural;
         const Rgba a{p.colorA.r, p.colorA.g, p.colorA.b, p.colorA.a};
         const Rgba b{p.colorB.r, p.colorB.g, p.colorB.b, p.colorB.a};
-        if (p.kind == ProceduralKind::SineBumps) return makeSineBumps(p.size, p.cells); // a height: linear data
+        if (p.kind == ProceduralKind::SineBumps)
+            return makeSineBumps(p.size, p.cells); // a height: linear data
         Image image = p.kind == ProceduralKind::Checker   ? makeChecker(p.size, p.cells, a, b)
                       : p.kind == ProceduralKind::Bricks  ? makeBricks(p.size, p.cells, a, b)
                       : p.kind == ProceduralKind::Foliage ? makeFoliage(p.size, p.cells, a, b, p.seed)
@@ -24,6 +26,16 @@ Image loadTextureSourceImage(const TextureSource& source, const std::filesystem:
         // The generators make colour (sRGB) images; as data the same values are read linearly.
         image.colorSpace = source.colorSpace;
         return image;
+    }
+    case TextureSource::Kind::Environment: {
+        const auto& environment = source.environment;
+        if (environment.map == EnvironmentMapKind::Cube)
+            throw Error("an environment cube map is six faces, not one image");
+        const std::filesystem::path path = source.path;
+        const EnvironmentImages map =
+            makeEnvironment(environment.map, environment.size, environment.from,
+                            path.is_absolute() || baseDir.empty() ? path : baseDir / path);
+        return map.layers.at(static_cast<std::size_t>(environment.layer));
     }
     case TextureSource::Kind::Pass:
         break;

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <glm/gtc/constants.hpp>
 #include <memory>
+#include <optional>
+#include <string_view>
 
 namespace texgraph {
 namespace {
@@ -51,7 +53,44 @@ EnvironmentImages intoMapFrame(const EnvironmentImages& fileCube) {
         [&](const glm::dvec3& map) { return file(fileDirectionOfMap(map)); }, 1);
 }
 
+constexpr std::array<std::pair<EnvironmentOrigin, std::string_view>, 4> kOriginNames{{
+    {EnvironmentOrigin::Procedural, "PROCEDURAL"},
+    {EnvironmentOrigin::CubeFaces, "CUBE_FACES"},
+    {EnvironmentOrigin::CubeCross, "CUBE_CROSS"},
+    {EnvironmentOrigin::Equirectangular, "EQUIRECTANGULAR"},
+}};
+
 } // namespace
+
+std::string_view environmentOriginName(EnvironmentOrigin origin) {
+    for (const auto& [value, name] : kOriginNames)
+        if (value == origin) return name;
+    return "?";
+}
+
+std::optional<EnvironmentOrigin> environmentOriginFromName(std::string_view name) {
+    for (const auto& [value, text] : kOriginNames)
+        if (text == name) return value;
+    return std::nullopt;
+}
+
+EnvironmentImages makeEnvironment(EnvironmentMapKind kind, int size, EnvironmentOrigin origin,
+                                  const std::filesystem::path& path) {
+    switch (origin) {
+    case EnvironmentOrigin::Procedural:
+        return makeEnvironmentImages(kind, size, proceduralEnvironment);
+    case EnvironmentOrigin::Equirectangular:
+        return makeEnvironmentImages(kind, size, equirectangularRadiance(path));
+    case EnvironmentOrigin::CubeFaces:
+    case EnvironmentOrigin::CubeCross: {
+        EnvironmentImages cube =
+            origin == EnvironmentOrigin::CubeFaces ? loadCubeFaces(path) : loadCubeCross(path);
+        if (kind == EnvironmentMapKind::Cube && cube.layers.front().width == size) return cube;
+        return convertEnvironment(cube, kind, size);
+    }
+    }
+    throw Error("makeEnvironment: unknown origin");
+}
 
 glm::dvec3 fileDirectionOfMap(const glm::dvec3& map) {
     return {map.x, map.z, -map.y};
