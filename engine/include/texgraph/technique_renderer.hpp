@@ -44,8 +44,12 @@ std::uint32_t tessellatedVerticesPerPatch(int level);
 // and 303 lose some; at 32, 80 and 81; at 64, 20 and 21).
 std::uint32_t tessellatedPatchesPerDraw(int level);
 
-// The CPU image a stage's texture source stands for (procedural, or a file relative to `baseDir`).
+// The CPU image a stage's texture source stands for (procedural, a file relative to `baseDir`, or one layer
+// of a 2D environment map).
 Image loadTextureSourceImage(const TextureSource& source, const std::filesystem::path& baseDir);
+
+// Every layer of an environment texture source, made as it says (its files relative to `baseDir`).
+EnvironmentImages environmentImagesOf(const TextureSource& source, const std::filesystem::path& baseDir);
 
 class TechniqueRenderer {
 public:

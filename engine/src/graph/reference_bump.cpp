@@ -9,6 +9,23 @@
 #include <optional>
 
 namespace texgraph {
+namespace {
+
+// The largest, the mean and the RMS of a series of errors.
+struct ErrorSeries {
+    double max = 0.0, sum = 0.0, sumSquares = 0.0;
+    std::size_t count = 0;
+    void add(double error) {
+        max = std::max(max, error);
+        sum += error;
+        sumSquares += error * error;
+        ++count;
+    }
+    double mean() const { return count > 0 ? sum / static_cast<double>(count) : 0.0; }
+    double rms() const { return count > 0 ? std::sqrt(sumSquares / static_cast<double>(count)) : 0.0; }
+};
+
+} // namespace
 
 std::string_view analyticSurfaceName(AnalyticSurface kind) {
     switch (kind) {
@@ -95,7 +112,7 @@ GeometricError displacedSurfaceError(const MeshData& displaced, const SurfaceSha
     for (const auto& vertex : displaced.vertices)
         error.vertexMax =
             std::max(error.vertexMax, glm::length(glm::dvec3(vertex.position) - exact(vertex.uv0)));
-    double sumSquares = 0.0;
+    ErrorSeries centroids;
     for (std::size_t t = 0; t + 2 < displaced.indices.size(); t += 3) {
         glm::dvec3 centroid(0.0);
         glm::dvec2 uv(0.0);
@@ -104,12 +121,11 @@ GeometricError displacedSurfaceError(const MeshData& displaced, const SurfaceSha
             centroid += glm::dvec3(v.position) / 3.0;
             uv += glm::dvec2(v.uv0) / 3.0;
         }
-        const double distance = glm::length(centroid - exact(uv));
-        error.centroidMax = std::max(error.centroidMax, distance);
-        sumSquares += distance * distance;
-        ++error.triangles;
+        centroids.add(glm::length(centroid - exact(uv)));
     }
-    if (error.triangles > 0) error.centroidRms = std::sqrt(sumSquares / static_cast<double>(error.triangles));
+    error.centroidMax = centroids.max;
+    error.centroidRms = centroids.rms();
+    error.triangles = centroids.count;
     return error;
 }
 
@@ -130,20 +146,6 @@ std::optional<glm::dvec2> nearestUv(const RasterCoverage& coverage, const MeshDa
                 mesh.vertices[mesh.indices[3 * nearest->triangle + static_cast<std::uint32_t>(corner)]].uv0);
     return uv;
 }
-
-// The largest, the mean and the RMS of a series of errors.
-struct ErrorSeries {
-    double max = 0.0, sum = 0.0, sumSquares = 0.0;
-    std::size_t count = 0;
-    void add(double error) {
-        max = std::max(max, error);
-        sum += error;
-        sumSquares += error * error;
-        ++count;
-    }
-    double mean() const { return count > 0 ? sum / static_cast<double>(count) : 0.0; }
-    double rms() const { return count > 0 ? std::sqrt(sumSquares / static_cast<double>(count)) : 0.0; }
-};
 
 void checkViewSize(const Image& rendered, const MeshView& view, const char* what) {
     if (rendered.width != static_cast<int>(view.width) || rendered.height != static_cast<int>(view.height))

@@ -168,10 +168,7 @@ const Texture& TechniqueRenderer::textureFor(const TextureSource& source,
     if (auto found = textures_.find(key); found != textures_.end()) return *found->second;
     if (source.kind == TextureSource::Kind::Environment &&
         source.environment.map == EnvironmentMapKind::Cube) {
-        const std::filesystem::path path = source.path;
-        const EnvironmentImages cube =
-            makeEnvironment(EnvironmentMapKind::Cube, source.environment.size, source.environment.from,
-                            path.is_absolute() || baseDir.empty() ? path : baseDir / path);
+        const EnvironmentImages cube = environmentImagesOf(source, baseDir);
         auto texture = std::make_unique<Texture>(Texture::createCube(
             *context_, std::span<const Image, 6>(cube.layers.data(), 6),
             {.baseFormat = source.baseFormat, .mipmaps = source.mipmaps, .name = "environment cube map"}));

@@ -6,12 +6,27 @@
 #include "texgraph/technique_renderer.hpp"
 
 namespace texgraph {
+namespace {
+
+// A file path as written in a technique: relative to the technique file's folder unless absolute.
+std::filesystem::path resolved(const std::string& path, const std::filesystem::path& baseDir) {
+    const std::filesystem::path file = path;
+    return file.is_absolute() || baseDir.empty() ? file : baseDir / file;
+}
+
+} // namespace
+
+EnvironmentImages environmentImagesOf(const TextureSource& source, const std::filesystem::path& baseDir) {
+    if (source.kind != TextureSource::Kind::Environment) throw Error("the texture is not an environment map");
+    const EnvironmentSource& environment = source.environment;
+    return makeEnvironment(environment.map, environment.size, environment.from,
+                           resolved(source.path, baseDir));
+}
 
 Image loadTextureSourceImage(const TextureSource& source, const std::filesystem::path& baseDir) {
     switch (source.kind) {
     case TextureSource::Kind::File: {
-        const std::filesystem::path path = source.path;
-        return readImage(path.is_absolute() || baseDir.empty() ? path : baseDir / path, source.colorSpace);
+        return readImage(resolved(source.path, baseDir), source.colorSpace);
     }
     case TextureSource::Kind::Procedural: {
         const auto& p = source.procedural;
@@ -27,16 +42,11 @@ Image loadTextureSourceImage(const TextureSource& source, const std::filesystem:
         image.colorSpace = source.colorSpace;
         return image;
     }
-    case TextureSource::Kind::Environment: {
-        const auto& environment = source.environment;
-        if (environment.map == EnvironmentMapKind::Cube)
+    case TextureSource::Kind::Environment:
+        if (source.environment.map == EnvironmentMapKind::Cube)
             throw Error("an environment cube map is six faces, not one image");
-        const std::filesystem::path path = source.path;
-        const EnvironmentImages map =
-            makeEnvironment(environment.map, environment.size, environment.from,
-                            path.is_absolute() || baseDir.empty() ? path : baseDir / path);
-        return map.layers.at(static_cast<std::size_t>(environment.layer));
-    }
+        return environmentImagesOf(source, baseDir)
+            .layers.at(static_cast<std::size_t>(source.environment.layer));
     case TextureSource::Kind::Pass:
         break;
     }

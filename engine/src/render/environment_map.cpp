@@ -2,6 +2,7 @@
 
 #include "texgraph/cube_faces.hpp"
 #include "texgraph/error.hpp"
+#include "texgraph/reference_sampling.hpp"
 
 #include <algorithm>
 #include <array>
@@ -270,19 +271,12 @@ EnvironmentImages makeEnvironmentImages(EnvironmentMapKind kind, int size, const
 
 glm::dvec3 sampleEnvironment(const EnvironmentImages& map, const glm::dvec3& direction) {
     const EnvironmentCoordinate at = environmentCoordinate(map.kind, direction);
-    const Image& image = map.layers.at(static_cast<std::size_t>(at.layer));
     // Lat/long wraps around in s; everything else clamps to the edge.
-    const double x = at.st.x * image.width - 0.5, y = at.st.y * image.height - 0.5;
-    const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
-    const double fx = x - x0, fy = y - y0;
-    auto texel = [&](int tx, int ty) {
-        tx = map.kind == EnvironmentMapKind::LatLong ? ((tx % image.width) + image.width) % image.width
-                                                     : std::clamp(tx, 0, image.width - 1);
-        ty = std::clamp(ty, 0, image.height - 1);
-        return glm::dvec3(image.at(tx, ty, 0), image.at(tx, ty, 1), image.at(tx, ty, 2));
-    };
-    return glm::mix(glm::mix(texel(x0, y0), texel(x0 + 1, y0), fx),
-                    glm::mix(texel(x0, y0 + 1), texel(x0 + 1, y0 + 1), fx), fy);
+    SamplerDesc sampler = SamplerDesc::bilinear(Wrap::ClampToEdge);
+    if (map.kind == EnvironmentMapKind::LatLong) sampler.wrapU = Wrap::Repeat;
+    const auto value =
+        sampleReference(map.layers.at(static_cast<std::size_t>(at.layer)), sampler, at.st.x, at.st.y);
+    return {value[0], value[1], value[2]};
 }
 
 } // namespace texgraph

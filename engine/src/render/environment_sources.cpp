@@ -2,6 +2,7 @@
 
 #include "texgraph/error.hpp"
 #include "texgraph/image_io.hpp"
+#include "texgraph/reference_sampling.hpp"
 
 #include <algorithm>
 #include <array>
@@ -153,17 +154,10 @@ Radiance equirectangularRadiance(const std::filesystem::path& file) {
         // File convention: column = azimuth about +y, growing from -z through +x; row = the angle from +y.
         const double u = 0.5 + std::atan2(d.x, -d.z) / glm::two_pi<double>();
         const double v = std::acos(std::clamp(d.y, -1.0, 1.0)) / glm::pi<double>();
-        const double x = u * image->width - 0.5,
-                     y = std::clamp(v * image->height - 0.5, 0.0, image->height - 1.0);
-        const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
-        const double fx = x - x0, fy = y - y0;
-        auto texel = [&](int tx, int ty) {
-            tx = ((tx % image->width) + image->width) % image->width;
-            ty = std::min(ty, image->height - 1);
-            return glm::dvec3(image->at(tx, ty, 0), image->at(tx, ty, 1), image->at(tx, ty, 2));
-        };
-        return glm::mix(glm::mix(texel(x0, y0), texel(x0 + 1, y0), fx),
-                        glm::mix(texel(x0, y0 + 1), texel(x0 + 1, y0 + 1), fx), fy);
+        SamplerDesc sampler = SamplerDesc::bilinear(Wrap::ClampToEdge);
+        sampler.wrapU = Wrap::Repeat;
+        const auto value = sampleReference(*image, sampler, u, v);
+        return glm::dvec3(value[0], value[1], value[2]);
     };
 }
 
