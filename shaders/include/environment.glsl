@@ -1,56 +1,13 @@
-// Environment-map indexing in world space, the shader side of environment_map.hpp (whose double-precision
-// formulas the tests hold these to): R = 2 (N . V) N - V, and where R lands in a sphere, lat/long or
-// paraboloid map. Every input gives a finite coordinate, as there.
+// Environment-map indexing of a technique's surface in world space: R = 2 (N . V) N - V, turned back from eye
+// space, and where it lands in each map (environment_lookup.glsl).
 #ifndef TEXGRAPH_ENVIRONMENT_GLSL
 #define TEXGRAPH_ENVIRONMENT_GLSL
+
+#include "environment_lookup.glsl"
 
 // The reflected view ray in world space: texgen's eye-space reflection turned back by the view's rotation.
 vec3 environmentReflection(vec3 eyePosition, vec3 eyeNormal) {
     return transpose(mat3(frame.view)) * texgenReflection(eyePosition, eyeNormal);
-}
-
-// Unit length; +z for a zero, infinite or NaN direction (every comparison with NaN fails).
-vec3 environmentDirection(vec3 r) {
-    float lengthSquared = dot(r, r);
-    return lengthSquared > 1e-30 && lengthSquared < 1e30 ? r * inversesqrt(lengthSquared) : vec3(0.0, 0.0, 1.0);
-}
-
-// A disc image's point (x along s, y up the image) as a texture coordinate.
-vec4 environmentDiscCoordinate(vec2 point) {
-    return vec4(0.5 * (point.x + 1.0), 0.5 * (1.0 - point.y), 0.0, 1.0);
-}
-
-vec4 environmentCube(vec3 r) {
-    return vec4(environmentDirection(r), 1.0);
-}
-
-// The mirror ball seen from +z: m = 2 |R + (0, 0, 1)|; at m = 0 (R = (0, 0, -1)) the whole rim is the answer.
-vec4 environmentSphere(vec3 r) {
-    r = environmentDirection(r);
-    float m = 2.0 * sqrt(r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0));
-    if (!(m > 1e-20)) return vec4(1.0, 0.5, 0.0, 1.0);
-    vec2 point = 2.0 * r.xy / m;
-    float radius = length(point);
-    return environmentDiscCoordinate(radius > 1.0 ? point / radius : point);
-}
-
-// The lecture's 1976 form, top row the +z pole; GLSL's atan(y, x) is undefined at the poles: s = 1/2 there.
-vec4 environmentLatLong(vec3 r) {
-    r = environmentDirection(r);
-    float azimuth = (r.x == 0.0 && r.y == 0.0) ? 0.0 : atan(r.y, r.x);
-    return vec4(0.5 * (1.0 + azimuth / 3.14159265358979), 0.5 * (1.0 - r.z), 0.0, 1.0);
-}
-
-// One paraboloid's coordinate whatever the side of R (layer 0 front, 1 back); directions that face the other
-// map land outside the disc, at most at radius 2.
-vec4 environmentParaboloid(vec3 r, int layer) {
-    r = environmentDirection(r);
-    float towards = layer == 0 ? r.z : -r.z;
-    vec2 point = r.xy / max(1.0 + towards, 1e-6);
-    float radius = length(point);
-    if (radius > 2.0) point *= 2.0 / radius;
-    if (!(radius > 0.0) && towards < 0.0) point = vec2(2.0, 0.0);
-    return environmentDiscCoordinate(point);
 }
 
 #endif

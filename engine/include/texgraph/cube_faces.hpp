@@ -39,6 +39,9 @@ glm::mat4 cubeFaceView(int face, const glm::vec3& center);
 // A 90-degree frustum whose clip w is the distance along the face's axis and whose depth is constant (0.5):
 // the box a cube pass draws is convex and seen from inside, so nothing needs a depth test.
 glm::mat4 cubeFaceProjection();
+// The same frustum with depth from `nearPlane` (0) to `farPlane` (1), for faces that see a scene, where what
+// is nearer must hide what is behind it.
+glm::mat4 cubeFaceProjection(float nearPlane, float farPlane);
 
 // The inside of the unit box, 4 vertices per face: position on the box, inward normal, uv0 = uv1 = that
 // face's (s, t), white vertex colour, tangent along s.

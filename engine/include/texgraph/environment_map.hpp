@@ -107,4 +107,12 @@ EnvironmentImages makeEnvironmentImages(EnvironmentMapKind kind, int size, const
 // edges; cube faces without seam filtering): what a map of this kind and size returns for a direction.
 glm::dvec3 sampleEnvironment(const EnvironmentImages& map, const glm::dvec3& direction);
 
+// The difference between two maps of one kind and size, weighted by each texel's solid angle (so that every
+// direction counts once, whatever the representation): RMS and largest over the colour channels, over the
+// texels that hold a direction.
+struct EnvironmentDifference {
+    double rms = 0.0, max = 0.0;
+};
+EnvironmentDifference compareEnvironments(const EnvironmentImages& a, const EnvironmentImages& b);
+
 } // namespace texgraph

@@ -17,16 +17,17 @@
 namespace texgraph {
 
 // Where an environment map's contents come from: the closed-form environment (proceduralEnvironment), six
-// face images in a folder, a horizontal cross, or an equirectangular image.
-enum class EnvironmentOrigin { Procedural, CubeFaces, CubeCross, Equirectangular };
+// face images in a folder, a horizontal cross, an equirectangular image, or the scene around the object,
+// rendered on the device (environment_capture.hpp) and handed to the renderer with the frame.
+enum class EnvironmentOrigin { Procedural, CubeFaces, CubeCross, Equirectangular, Scene };
 std::string_view environmentOriginName(EnvironmentOrigin origin); // "PROCEDURAL", "CUBE_FACES", ...
 std::optional<EnvironmentOrigin> environmentOriginFromName(std::string_view name);
 inline constexpr EnvironmentOrigin kEnvironmentOrigins[] = {
     EnvironmentOrigin::Procedural, EnvironmentOrigin::CubeFaces, EnvironmentOrigin::CubeCross,
-    EnvironmentOrigin::Equirectangular};
+    EnvironmentOrigin::Equirectangular, EnvironmentOrigin::Scene};
 
 // The map of `kind` at `size` made from `origin` (`path`: the folder or file; unused for PROCEDURAL). Cube
-// files at their own size become `kind` by resampling.
+// files at their own size become `kind` by resampling. SCENE maps are rendered, not made here: an error.
 EnvironmentImages makeEnvironment(EnvironmentMapKind kind, int size, EnvironmentOrigin origin,
                                   const std::filesystem::path& path);
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "texgraph/camera.hpp"
+#include "texgraph/gpu_environment.hpp"
 #include "texgraph/mesh.hpp"
 #include "texgraph/pipeline.hpp"
 #include "texgraph/plan.hpp"
@@ -29,11 +30,24 @@ struct TechniqueDraw {
     glm::mat4 model{1.0f};
 };
 
+// One face of a cube map seen from `center` (cube_faces.hpp's 90-degree frustum), in place of the camera.
+struct CubeFaceCamera {
+    int face = 0; // Vulkan layer order +X, -X, +Y, -Y, +Z, -Z
+    glm::vec3 center{0.0f};
+    float nearPlane = 0.01f, farPlane = 1000.0f;
+};
+
 struct TechniqueFrame {
     Camera camera;
     DirectionalLight light;
     std::array<float, 4> clearColor{0.0f, 0.0f, 0.0f, 1.0f};
     bool clearOutput = true; // false: draw over what the output holds (several techniques in one image)
+    // Set: the technique is drawn into this face of a cube output (a scene being captured), as seen from its
+    // centre. Face views mirror the world, so these draws are not culled.
+    std::optional<CubeFaceCamera> cubeFace;
+    // What stages whose environment comes from SCENE sample: a map rendered from the scene (captured, and
+    // converted where the stage reads another kind). Its kind must be the stage's.
+    std::optional<EnvironmentView> sceneEnvironment;
 };
 
 // The vertices the tessellator makes of one triangle patch at `level` on every edge and inside.
@@ -80,7 +94,7 @@ private:
     const BumpTexture& bumpTextureFor(const BumpMapping& bump, const std::filesystem::path& baseDir);
     const Variant& variantFor(const struct GeneratedPass& generated);
     const GraphicsPipeline& pipelineFor(const Variant& variant, const struct GeneratedPass& generated,
-                                        const PlanPass& pass, const RenderTarget& target);
+                                        const PlanPass& pass, const RenderTarget& target, bool mirrored);
 
     const Context* context_;
     ShaderCompiler* shaders_;

@@ -154,6 +154,28 @@ void copyWholeImage(const vk::raii::CommandBuffer& cmd, const RenderTarget& from
                     vk::ImageLayout::eShaderReadOnlyOptimal);
 }
 
+bool readsSceneEnvironment(const TextureSource& source) {
+    return source.kind == TextureSource::Kind::Environment &&
+           source.environment.from == EnvironmentOrigin::Scene;
+}
+
+// The frame's scene environment for a stage that reads it, checked against what the stage asks for.
+vk::ImageView sceneEnvironmentView(const Technique& technique, const TextureSource& source,
+                                   const TechniqueFrame& frame) {
+    const EnvironmentSource& wanted = source.environment;
+    const std::string what = "technique \"" + technique.name + "\": a stage reads the scene's " +
+                             std::string(environmentMapKindName(wanted.map)) + " environment map";
+    if (!frame.sceneEnvironment) throw Error(what + ", and the frame supplies none");
+    const EnvironmentView& supplied = *frame.sceneEnvironment;
+    if (supplied.kind != wanted.map)
+        throw Error(what + ", and the frame supplies a " +
+                    std::string(environmentMapKindName(supplied.kind)) + " map");
+    const std::size_t layer =
+        wanted.map == EnvironmentMapKind::Cube ? 0 : static_cast<std::size_t>(wanted.layer);
+    if (layer >= supplied.layers.size()) throw Error(what + ", and the frame's map lacks that layer");
+    return supplied.layers[layer];
+}
+
 } // namespace
 
 TechniqueRenderer::TechniqueRenderer(const Context& context, ShaderCompiler& shaders, SamplerCache& samplers,
@@ -239,7 +261,8 @@ const TechniqueRenderer::Variant& TechniqueRenderer::variantFor(const GeneratedP
 }
 
 const GraphicsPipeline& TechniqueRenderer::pipelineFor(const Variant& variant, const GeneratedPass& generated,
-                                                       const PlanPass& pass, const RenderTarget& target) {
+                                                       const PlanPass& pass, const RenderTarget& target,
+                                                       bool mirrored) {
     const std::string key =
         variant.key + "|" + std::to_string(static_cast<int>(target.colorFormat())) + "|" +
         std::to_string(target.desc().samples) + "|" + std::to_string(target.desc().depth) + "|" +
@@ -250,7 +273,7 @@ const GraphicsPipeline& TechniqueRenderer::pipelineFor(const Variant& variant, c
         std::to_string(static_cast<int>(pass.blend.dstAlpha)) +
         std::to_string(static_cast<int>(pass.blend.alphaOp)) + "|" + std::to_string(pass.depth.test) +
         std::to_string(pass.depth.write) + std::to_string(static_cast<int>(pass.depth.function)) + "|" +
-        std::to_string(pass.target == PlanPass::Target::CubeMap) + std::to_string(pass.alphaToCoverage);
+        std::to_string(mirrored) + std::to_string(pass.alphaToCoverage);
     if (auto found = pipelines_.find(key); found != pipelines_.end()) return *found->second;
     std::vector<vk::DescriptorSetLayoutBinding> bindings;
     // Every graphics stage: with tessellation the evaluation shader reads the frame and pass blocks.
@@ -283,7 +306,7 @@ const GraphicsPipeline& TechniqueRenderer::pipelineFor(const Variant& variant, c
         .topology = tessellates ? vk::PrimitiveTopology::ePatchList : vk::PrimitiveTopology::eTriangleList,
         .patchControlPoints = tessellates ? 3u : 0u,
         // A cube face's eye space mirrors world space (cube_faces.hpp), which flips front faces.
-        .cull = pass.target == PlanPass::Target::CubeMap ? vk::CullModeFlags{} : vk::CullModeFlagBits::eBack,
+        .cull = mirrored ? vk::CullModeFlags{} : vk::CullModeFlagBits::eBack,
         .depth = {.test = pass.depth.test, .write = pass.depth.write, .compare = toVk(pass.depth.function)},
         .blend = {.enable = pass.blend.enable,
                   .srcColor = toVk(pass.blend.srcColor),
@@ -386,10 +409,17 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
         return GpuBuffer::withData(*context_, std::as_bytes(std::span(&block, 1)),
                                    vk::BufferUsageFlagBits::eUniformBuffer);
     };
-    const auto frameUniforms = frameBuffer(
-        frame.camera.view(),
-        frame.camera.projection(static_cast<float>(outDesc.width) / static_cast<float>(outDesc.height)),
-        frame.camera.eye);
+    if (frame.cubeFace && (!output.desc().cube || frame.cubeFace->face < 0 || frame.cubeFace->face > 5))
+        throw Error("technique \"" + technique.name +
+                    "\": a cube-face frame needs a cube output and a face 0 to 5");
+    const auto frameUniforms =
+        frame.cubeFace ? frameBuffer(cubeFaceView(frame.cubeFace->face, frame.cubeFace->center),
+                                     cubeFaceProjection(frame.cubeFace->nearPlane, frame.cubeFace->farPlane),
+                                     frame.cubeFace->center)
+                       : frameBuffer(frame.camera.view(),
+                                     frame.camera.projection(static_cast<float>(outDesc.width) /
+                                                             static_cast<float>(outDesc.height)),
+                                     frame.camera.eye);
     const vk::Sampler readSampler = *samplers_->get(SamplerDesc::nearest(Wrap::ClampToEdge));
     std::vector<PreparedPass> prepared;
     for (const auto& pass : plan.passes) {
@@ -399,7 +429,8 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
                        .uniforms = {},
                        .images = {}};
         const auto& variant = variantFor(p.generated);
-        p.pipeline = &pipelineFor(variant, p.generated, pass, targetOf(pass));
+        p.pipeline = &pipelineFor(variant, p.generated, pass, targetOf(pass),
+                                  pass.target == PlanPass::Target::CubeMap || frame.cubeFace.has_value());
         auto block = std::make_unique<PassBlock>();
         for (std::size_t s = 0; s < p.generated.slots.size(); ++s) {
             const auto& slot = p.generated.slots[s];
@@ -429,9 +460,10 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
             const auto& stageSlot = p.generated.slots[static_cast<std::size_t>(slot)];
             const auto& stage =
                 chainStages(technique, stageSlot.chain)[static_cast<std::size_t>(stageSlot.stage)];
-            const vk::ImageView view = readsCubeMap(technique, stage.texture)
-                                           ? *readTarget(stage.texture.pass).sampledView()
-                                           : *textureFor(stage.texture, baseDir).view();
+            const vk::ImageView view =
+                readsCubeMap(technique, stage.texture) ? *readTarget(stage.texture.pass).sampledView()
+                : readsSceneEnvironment(stage.texture) ? sceneEnvironmentView(technique, stage.texture, frame)
+                                                       : *textureFor(stage.texture, baseDir).view();
             p.images.push_back({.sampler = *samplers_->get(stage.sampler),
                                 .imageView = view,
                                 .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal});
@@ -476,7 +508,12 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
             const glm::mat4 boxModel =
                 cube ? glm::translate(glm::mat4(1.0f), cubePass(technique, pass).cube.center)
                      : glm::mat4(1.0f);
-            for (std::uint32_t layer = 0; layer < target.layerCount(); ++layer) {
+            // A cube-map pass draws all six faces; the output of a cube-face frame only its face.
+            const bool outputFace = frame.cubeFace && &target == &output;
+            const std::uint32_t firstLayer =
+                outputFace ? static_cast<std::uint32_t>(frame.cubeFace->face) : 0u;
+            const std::uint32_t endLayer = cube ? target.layerCount() : firstLayer + 1;
+            for (std::uint32_t layer = firstLayer; layer < endLayer; ++layer) {
                 target.beginRendering(cmd, layer, frame.clearColor, clearColor, clearDepth);
                 p.pipeline->bind(cmd);
                 std::vector<vk::WriteDescriptorSet> writes;

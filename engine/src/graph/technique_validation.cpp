@@ -88,7 +88,8 @@ void checkTexture(const Checker& checker, const TextureSource& texture, const st
                          "must be in [0, " + std::to_string(environmentLayerCount(source.map) - 1) +
                              "] for a " + std::string(environmentMapKindName(source.map)) + " map, got " +
                              std::to_string(source.layer));
-        if (source.from != EnvironmentOrigin::Procedural && texture.path.empty())
+        if (source.from != EnvironmentOrigin::Procedural && source.from != EnvironmentOrigin::Scene &&
+            texture.path.empty())
             checker.fail(memberPath(environment, "path"),
                          "must name the " +
                              std::string(source.from == EnvironmentOrigin::CubeFaces ? "folder" : "file") +

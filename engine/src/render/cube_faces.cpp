@@ -1,6 +1,7 @@
 #include "texgraph/cube_faces.hpp"
 
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace texgraph {
 
@@ -59,6 +60,11 @@ glm::mat4 cubeFaceProjection() {
     projection[2][2] = -0.5f; // z_clip = w / 2: depth 0.5
     projection[2][3] = -1.0f; // w_clip = -z_eye, the distance along the face's axis
     return projection;
+}
+
+glm::mat4 cubeFaceProjection(float nearPlane, float farPlane) {
+    // Right-handed, depth 0 to 1 (Vulkan's): the same x, y and w as above.
+    return glm::perspectiveRH_ZO(glm::radians(90.0f), 1.0f, nearPlane, farPlane);
 }
 
 MeshData makeCubeCaptureBox() {

@@ -279,4 +279,31 @@ glm::dvec3 sampleEnvironment(const EnvironmentImages& map, const glm::dvec3& dir
     return {value[0], value[1], value[2]};
 }
 
+EnvironmentDifference compareEnvironments(const EnvironmentImages& a, const EnvironmentImages& b) {
+    if (a.kind != b.kind || a.layers.size() != b.layers.size())
+        throw Error("compareEnvironments: the maps are of different kinds");
+    EnvironmentDifference difference;
+    double weightedSquares = 0.0, weights = 0.0;
+    for (std::size_t layer = 0; layer < a.layers.size(); ++layer) {
+        const Image& x = a.layers[layer];
+        const Image& y = b.layers[layer];
+        if (x.width != y.width || x.height != y.height || x.channels < 3 || y.channels < 3)
+            throw Error("compareEnvironments: layer " + std::to_string(layer) + " differs in size");
+        for (int row = 0; row < x.height; ++row)
+            for (int column = 0; column < x.width; ++column) {
+                const glm::dvec2 st((column + 0.5) / x.width, (row + 0.5) / x.height);
+                const double weight = texelSolidAngle(a.kind, static_cast<int>(layer), st, x.width, x.height);
+                if (!(weight > 0.0)) continue; // outside a disc: no direction
+                for (int c = 0; c < 3; ++c) {
+                    const double d = static_cast<double>(x.at(column, row, c)) - y.at(column, row, c);
+                    weightedSquares += weight * d * d / 3.0;
+                    difference.max = std::max(difference.max, std::abs(d));
+                }
+                weights += weight;
+            }
+    }
+    difference.rms = weights > 0.0 ? std::sqrt(weightedSquares / weights) : 0.0;
+    return difference;
+}
+
 } // namespace texgraph

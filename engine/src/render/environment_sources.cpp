@@ -54,11 +54,12 @@ EnvironmentImages intoMapFrame(const EnvironmentImages& fileCube) {
         [&](const glm::dvec3& map) { return file(fileDirectionOfMap(map)); }, 1);
 }
 
-constexpr std::array<std::pair<EnvironmentOrigin, std::string_view>, 4> kOriginNames{{
+constexpr std::array<std::pair<EnvironmentOrigin, std::string_view>, 5> kOriginNames{{
     {EnvironmentOrigin::Procedural, "PROCEDURAL"},
     {EnvironmentOrigin::CubeFaces, "CUBE_FACES"},
     {EnvironmentOrigin::CubeCross, "CUBE_CROSS"},
     {EnvironmentOrigin::Equirectangular, "EQUIRECTANGULAR"},
+    {EnvironmentOrigin::Scene, "SCENE"},
 }};
 
 } // namespace
@@ -89,6 +90,8 @@ EnvironmentImages makeEnvironment(EnvironmentMapKind kind, int size, Environment
         if (kind == EnvironmentMapKind::Cube && cube.layers.front().width == size) return cube;
         return convertEnvironment(cube, kind, size);
     }
+    case EnvironmentOrigin::Scene:
+        throw Error("a SCENE environment map is rendered from the scene by the device; it has no CPU form");
     }
     throw Error("makeEnvironment: unknown origin");
 }
