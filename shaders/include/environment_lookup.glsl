@@ -49,4 +49,19 @@ vec4 environmentParaboloid(vec3 r, int layer) {
     return environmentDiscCoordinate(point);
 }
 
+// The screen-space step of a lat/long coordinate `st` to give textureGrad in place of the implicit one. Across
+// the seam s jumps by a whole turn between neighbouring pixels, and towards the poles its step grows without
+// bound as the rows' circles shrink; either way the implicit level is the coarsest (a blurred line down the
+// seam, a blurred disc at each pole). Here s's step is taken the short way round and is no larger than the
+// angle the pixel's step covers on the sphere, as a share of the full turn (the step in s that angle makes
+// on the equator): the level the pixel's footprint asks for. t's step is as it is.
+vec2 latLongGradients(vec2 st, vec2 step) {
+    step.x -= round(step.x);
+    float z = 1.0 - 2.0 * st.y;
+    float angle = sqrt(step.x * step.x * 4.0 * 3.14159265358979 * 3.14159265358979 * max(0.0, 1.0 - z * z) +
+                       4.0 * step.y * step.y / max(1e-6, 1.0 - z * z));
+    float limit = angle / (2.0 * 3.14159265358979);
+    return vec2(clamp(step.x, -limit, limit), step.y);
+}
+
 #endif

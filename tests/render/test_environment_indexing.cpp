@@ -10,6 +10,7 @@
 #include "texgraph/reference_environment.hpp"
 
 #include <filesystem>
+#include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
 #include <iostream>
 
@@ -28,13 +29,15 @@ const MeshView kView{
     .width = 160,
     .height = 160};
 
-Stage environmentStage(const fs::path& file, TexCoordSource source, Evaluation evaluation, EnvMode mode) {
+Stage environmentStage(const fs::path& file, TexCoordSource source, Evaluation evaluation, EnvMode mode,
+                       bool mipmaps = false) {
     Stage stage;
     stage.texture = {.kind = TextureSource::Kind::File,
                      .path = file.string(),
                      .colorSpace = ColorSpace::Linear,
-                     .mipmaps = false};
-    stage.sampler = SamplerDesc::bilinear(Wrap::ClampToEdge);
+                     .mipmaps = mipmaps};
+    stage.sampler =
+        mipmaps ? SamplerDesc::trilinear(Wrap::ClampToEdge) : SamplerDesc::bilinear(Wrap::ClampToEdge);
     if (source == TexCoordSource::EnvironmentLatLong) stage.sampler.wrapU = Wrap::Repeat; // around the seam
     stage.texCoord.source = source;
     stage.texCoord.evaluation = evaluation;
@@ -44,7 +47,7 @@ Stage environmentStage(const fs::path& file, TexCoordSource source, Evaluation e
 
 // The technique that shows `kind`'s map of the environment on a mirror: one unit, or for the paraboloids the
 // back map replaced by the front one where the front map's alpha (its disc) says.
-Technique mirror(EnvironmentMapKind kind, int size, Evaluation evaluation) {
+Technique mirror(EnvironmentMapKind kind, int size, Evaluation evaluation, bool mipmaps = false) {
     const EnvironmentImages map = makeEnvironmentImages(kind, size, environment);
     const fs::path dir = fs::path(TEXGRAPH_TEST_OUTPUT_DIR) / "environment-indexing";
     fs::create_directories(dir);
@@ -61,8 +64,8 @@ Technique mirror(EnvironmentMapKind kind, int size, Evaluation evaluation) {
             environmentStage(files[0], TexCoordSource::EnvironmentSphere, evaluation, EnvMode::Replace)};
         break;
     case EnvironmentMapKind::LatLong:
-        technique.stages = {
-            environmentStage(files[0], TexCoordSource::EnvironmentLatLong, evaluation, EnvMode::Replace)};
+        technique.stages = {environmentStage(files[0], TexCoordSource::EnvironmentLatLong, evaluation,
+                                             EnvMode::Replace, mipmaps)};
         break;
     case EnvironmentMapKind::DualParaboloid:
         // The back map as RGB (alpha 1: the result is opaque), the front one as RGBA: DECAL lays it over the
@@ -79,8 +82,9 @@ Technique mirror(EnvironmentMapKind kind, int size, Evaluation evaluation) {
     return technique;
 }
 
-MirrorError compareWithExact(const Image& rendered, const MeshData& mesh, const MeshView& view) {
-    return compareMirrorWithExact(rendered, mesh, view, environment);
+MirrorError compareWithExact(const Image& rendered, const MeshData& mesh, const MeshView& view,
+                             const std::function<bool(const glm::dvec3&)>& only = {}) {
+    return compareMirrorWithExact(rendered, mesh, view, environment, only);
 }
 
 TEST_F(GpuTest, EachEnvironmentMapReflectsTheExactEnvironmentPerPixel) {
@@ -170,6 +174,52 @@ TEST_F(GpuTest, PerVertexEnvironmentCoordinatesBreakAcrossSeams) {
                   << error[1].rms << "/255\n";
         EXPECT_GT(error[1].rms, error[0].rms) << environmentMapKindName(kind);
     }
+}
+
+// Lat/long with mip levels, per pixel. Across the seam s jumps from 1 to 0, and towards the poles a pixel's
+// step in s grows without bound; a level picked from those derivatives is the coarsest, a blurred line down
+// the seam and a blurred disc at each pole. The engine supplies the gradients instead (s's step the short way
+// round, and no larger than the pixel's angle as a share of the full turn): along the seam and near the poles
+// the mirror is as close to the exact reflection as anywhere else.
+TEST_F(GpuTest, LatLongMipLevelsStayRightAcrossTheSeamAndAtThePoles) {
+    const MeshData sphere = makeUvSphere(1.0f, 96, 48);
+    // The camera at -x: the middle of the sphere reflects -x, where the seam is, and its top the +z pole.
+    const MeshView view{
+        .camera = {.eye = {-3.4f, 0.3f, 1.0f}, .target = {0.0f, 0.0f, 0.0f}, .fovYDegrees = 40.0f},
+        .width = 160,
+        .height = 160};
+    const Technique technique = mirror(EnvironmentMapKind::LatLong, 256, Evaluation::PerPixel, true);
+    const Image image = renderTechniqueMesh(context(), shaders(), technique, Form::MultiTexture,
+                                            IntermediatePrecision::Rgba32F, sphere, view);
+    saveForViewing(image, "environment-indexing", "LAT_LONG-mipmapped-seam");
+    // The seam is also one of the environment's dark meridians (every 30 degrees), so it is compared with
+    // the strips along its neighbours at +-150 degrees, of the same width, and the poles with the rest.
+    auto nearMeridian = [](double degrees) {
+        return [degrees](const glm::dvec3& r) {
+            const glm::dvec3 d = glm::normalize(r);
+            const double azimuth = std::atan2(d.y, d.x), meridian = glm::radians(degrees);
+            const double apart = std::abs(std::remainder(azimuth - meridian, 2.0 * glm::pi<double>()));
+            return apart < 0.03 && std::abs(d.z) < 0.9;
+        };
+    };
+    const MirrorError seam = compareWithExact(image, sphere, view, nearMeridian(180.0));
+    const MirrorError left = compareWithExact(image, sphere, view, nearMeridian(150.0));
+    const MirrorError right = compareWithExact(image, sphere, view, nearMeridian(-150.0));
+    const MirrorError poles = compareWithExact(
+        image, sphere, view, [](const glm::dvec3& r) { return std::abs(glm::normalize(r).z) > 0.97; });
+    const MirrorError elsewhere = compareWithExact(
+        image, sphere, view, [](const glm::dvec3& r) { return std::abs(glm::normalize(r).z) <= 0.97; });
+    const double neighbours = std::max(left.rms, right.rms);
+    std::cout << "trilinear lat/long at 256: along the seam RMS " << seam.rms << "/255 (" << seam.compared
+              << " pixels), along the meridians at +-150 degrees " << left.rms << " and " << right.rms
+              << "/255; near the poles " << poles.rms << "/255 (" << poles.compared << "), elsewhere "
+              << elsewhere.rms << "/255\n";
+    EXPECT_GT(seam.compared, 40u);
+    EXPECT_GT(std::min(left.compared, right.compared), 40u);
+    EXPECT_GT(poles.compared, 40u);
+    // With the implicit level the seam measured 63.5/255 and the poles 33.0/255.
+    EXPECT_LT(seam.rms, 1.25 * neighbours);
+    EXPECT_LT(poles.rms, 1.25 * elsewhere.rms);
 }
 
 } // namespace

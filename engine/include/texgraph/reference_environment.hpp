@@ -9,6 +9,7 @@
 #include "texgraph/reference_raster.hpp"
 
 #include <cstddef>
+#include <functional>
 
 namespace texgraph {
 
@@ -18,8 +19,10 @@ struct MirrorError {
     double spread = 0.0; // how much the expected image varies: the RMS of its values about their mean
 };
 
-// `rendered` (linear colour, RGB compared) against the radiance a mirror `mesh` reflects under `view`.
+// `rendered` (linear colour, RGB compared) against the radiance a mirror `mesh` reflects under `view`; with
+// `only`, over the pixels whose reflected direction it accepts (a seam, a pole).
 MirrorError compareMirrorWithExact(const Image& rendered, const MeshData& mesh, const MeshView& view,
-                                   const Radiance& radiance);
+                                   const Radiance& radiance,
+                                   const std::function<bool(const glm::dvec3&)>& only = {});
 
 } // namespace texgraph

@@ -7,7 +7,8 @@ namespace texgraph {
 
 // The exact radiance at each pixel: the reflected direction at the nearest fragment, from the mesh and view.
 MirrorError compareMirrorWithExact(const Image& rendered, const MeshData& mesh, const MeshView& view,
-                                   const Radiance& radiance) {
+                                   const Radiance& radiance,
+                                   const std::function<bool(const glm::dvec3&)>& only) {
     const RasterCoverage coverage = rasterizeReference(mesh, view);
     const glm::dmat4 model(view.model);
     const glm::dmat3 normalMatrix = glm::transpose(glm::inverse(glm::dmat3(model)));
@@ -32,6 +33,7 @@ MirrorError compareMirrorWithExact(const Image& rendered, const MeshData& mesh, 
             normal = glm::normalize(normal);
             const glm::dvec3 towardsEye = glm::normalize(glm::dvec3(view.camera.eye) - position);
             const glm::dvec3 reflected = 2.0 * glm::dot(normal, towardsEye) * normal - towardsEye;
+            if (only && !only(reflected)) continue;
             const glm::dvec3 expected = radiance(reflected);
             const glm::dvec3 got(rendered.at(x, y, 0), rendered.at(x, y, 1), rendered.at(x, y, 2));
             const glm::dvec3 error = (got - expected) * 255.0;

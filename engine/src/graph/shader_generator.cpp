@@ -207,6 +207,11 @@ std::string PassBuilder::textureValue(int slot) {
         return "sampleCubeUnit(textureUnit" + number(unit) + ", pass.stages[" + number(slot) +
                "].textureMatrix * " + coordinate(slot) + ")";
     }
+    // Lat/long maps are sampled with gradients of their own (environment_lookup.glsl).
+    if (chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texCoord.source ==
+        TexCoordSource::EnvironmentLatLong)
+        return "sampleLatLongUnit(textureUnit" + number(unit) + ", pass.stages[" + number(slot) +
+               "].textureMatrix * " + coordinate(slot) + ")";
     // The texture matrix applies to (s, t, r, q); the divide by q makes it projective.
     return "sampleUnit(textureUnit" + number(unit) + ", pass.stages[" + number(slot) + "].textureMatrix * " +
            coordinate(slot) + ")";
@@ -663,7 +668,10 @@ std::string PassBuilder::fragmentShader() {
             << ") uniform sampler2D bumpMap;\n";
     out << "layout(location = 0) out vec4 outColor;\n\n"
         << "vec4 sampleUnit(sampler2D unit, vec4 coordinate) {\n    return texture(unit, coordinate.xy / "
-           "coordinate.w);\n}\n\n";
+           "coordinate.w);\n}\n\n"
+        << "vec4 sampleLatLongUnit(sampler2D unit, vec4 coordinate) {\n    vec2 st = coordinate.xy / "
+           "coordinate.w;\n    return textureGrad(unit, st, latLongGradients(st, dFdx(st)), "
+           "latLongGradients(st, dFdy(st)));\n}\n\n";
     if (usesCubeUnits_)
         // A cube map is indexed by the direction (s, t, r); q only scales it (the GL specification).
         out << "vec4 sampleCubeUnit(samplerCube unit, vec4 coordinate) {\n    return texture(unit, "
