@@ -24,6 +24,7 @@ texgraph_sample(sample_lightmap lightmap/main.cpp)
 texgraph_sample(sample_alphatest alphatest/main.cpp)
 texgraph_sample(sample_bump bump/main.cpp)
 texgraph_sample(sample_displacement displacement/main.cpp)
+texgraph_sample(sample_envmap envmap/main.cpp)
 texgraph_sample(texbake texbake/main.cpp texbake/progress_bar.cpp)
 
 # What the benchmark programs share: timing, error statistics and the ledger's shape.
@@ -39,3 +40,4 @@ texgraph_benchmark(texgraph-bench-lightmap bench_lightmap/main.cpp)
 texgraph_benchmark(texgraph-bench-alpha bench_alpha/main.cpp)
 texgraph_benchmark(texgraph-bench-bump bench_bump/main.cpp)
 texgraph_benchmark(texgraph-bench-displacement bench_displacement/main.cpp)
+texgraph_benchmark(texgraph-bench-envmap bench_envmap/main.cpp)

@@ -4,6 +4,7 @@
 #include "../gloss/gloss_material.hpp"
 #include "../quake3/quake3_material.hpp"
 #include "alpha_forest.hpp"
+#include "texgraph/environment_technique.hpp"
 
 namespace texgraph::demo {
 namespace {
@@ -135,6 +136,13 @@ std::vector<program::Tile> techniqueTiles() {
                      {},
                      {},
                      makeTorus(1.2f, 0.5f, 48, 24)});
+    // sample_envmap: the closed-form sky reflected by a mirror torus through each representation.
+    for (const EnvironmentMapKind kind : kEnvironmentMapKinds)
+        tiles.push_back({"envmap: " + std::string(environmentMapKindName(kind)) + " mirror",
+                         reflectiveTechnique("envmap", {.map = kind, .size = 64}),
+                         {},
+                         {},
+                         makeTorus(1.2f, 0.5f, 64, 32)});
     return tiles;
 }
 

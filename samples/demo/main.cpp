@@ -1,15 +1,16 @@
 // texgraph-demo: the contact sheet of everything texgraph draws. On top, the built-in scene (procedural
 // checker, bricks and noise on spheres, a floor and a wall; several wrap modes and filters); below, one tile
-// per technique sample (env modes, combine, wrap, texgen, multi-texture, A*B + C*D, Quake III material).
+// per technique sample in two rows (env modes, combine, wrap, texgen, multi-texture, A*B + C*D, Quake III
+// material, gloss, alpha test, bump, displacement, the four environment maps).
 // Prints what it drew and the GPU and wall-clock time.
-#include <iostream>
-
 #include "demo_tiles.hpp"
 #include "program.hpp"
 #include "technique_sample.hpp"
 #include "texgraph/demo_scene.hpp"
 #include "texgraph/gpu_timer.hpp"
 #include "texgraph/image_io.hpp"
+
+#include <iostream>
 
 int main(int argc, char** argv) {
     CLI::App app("Render texgraph's demo contact sheet", "texgraph-demo");
@@ -35,15 +36,20 @@ int main(int argc, char** argv) {
                                            engine->pipelineCache.get());
         const auto tiles = demo::techniqueTiles();
         program::SheetResult result;
-        const Image strip = program::renderTiles(*engine, tiles, static_cast<int>(tiles.size()), width, stripHeight,
-                                                 Form::MultiTexture, IntermediatePrecision::Rgba16F, {}, result);
+        // Two rows of tiles.
+        const int columns = static_cast<int>((tiles.size() + 1) / 2);
+        const Image strip =
+            program::renderTiles(*engine, tiles, columns, width, stripHeight, Form::MultiTexture,
+                                 IntermediatePrecision::Rgba16F, {}, result);
         Image sheet(static_cast<int>(width), static_cast<int>(height), 4, ColorSpace::Srgb, Precision::U8);
         std::copy(scene.image.pixels.begin(), scene.image.pixels.end(), sheet.pixels.begin());
-        std::copy(strip.pixels.begin(), strip.pixels.end(), sheet.pixels.begin() + static_cast<long>(scene.image.pixels.size()));
+        std::copy(strip.pixels.begin(), strip.pixels.end(),
+                  sheet.pixels.begin() + static_cast<long>(scene.image.pixels.size()));
         writeImage(out, sheet);
         std::cout << "texgraph-demo: wrote " << out << " (" << width << "x" << height << ") on "
                   << engine->context.capabilities().deviceName << ": scene pass " << scene.gpuMilliseconds
                   << " ms GPU, " << clock.elapsedMs() << " ms in all; tiles, left to right:\n";
-        for (const auto& tile : tiles) std::cout << "  " << tile.label << "\n";
+        for (const auto& tile : tiles)
+            std::cout << "  " << tile.label << "\n";
     });
 }

@@ -38,14 +38,16 @@ vec4 environmentLatLong(vec3 r) {
 }
 
 // One paraboloid's coordinate whatever the side of R (layer 0 front, 1 back); directions that face the other
-// map land outside the disc, at most at radius 2.
+// map land outside the disc, towards the image's corners.
 vec4 environmentParaboloid(vec3 r, int layer) {
     r = environmentDirection(r);
     float towards = layer == 0 ? r.z : -r.z;
     vec2 point = r.xy / max(1.0 + towards, 1e-6);
     float radius = length(point);
-    if (radius > 2.0) point *= 2.0 / radius;
-    if (!(radius > 0.0) && towards < 0.0) point = vec2(2.0, 0.0);
+    // Past the rim the point slides to the image's corner in its quadrant (environment_map.cpp says why).
+    vec2 corner = vec2(point.x < 0.0 ? -1.0 : 1.0, point.y < 0.0 ? -1.0 : 1.0);
+    if (!(radius > 0.0) && towards < 0.0) return environmentDiscCoordinate(corner);
+    if (radius > 1.0) point = mix(point / radius, corner, min(1.0, (radius - 1.0) / 0.25));
     return environmentDiscCoordinate(point);
 }
 

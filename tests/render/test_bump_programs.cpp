@@ -19,15 +19,8 @@ namespace {
 
 const std::map<std::string, std::string> kValidation{{"TEXGRAPH_VALIDATION", "1"}};
 
-std::filesystem::path freshDirectory(const std::string& name) {
-    const auto dir = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / name;
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
-
 TEST(SampleBump, EveryVariantDrawsTheSameInBothForms) {
-    const auto dir = freshDirectory("sample-bump");
+    const auto dir = freshOutputDirectory("sample-bump");
     // Each variant in both forms, the height formats shared out among them (every run is a second of CI).
     const std::pair<std::string, std::string> cases[] = {
         {"precomputed", "rg8"}, {"forward", "rg16f"}, {"central", "rg32f"}, {"normalmap", "rg8"}};
@@ -54,7 +47,7 @@ TEST(SampleBump, EveryVariantDrawsTheSameInBothForms) {
 // The height is in [0, 1] and moves the surface outwards only: the displaced torus covers every pixel the
 // bump-mapped one does, and more along its outline (the bumps bump mapping cannot show), in both forms.
 TEST(SampleDisplacement, TheDisplacedSilhouetteContainsTheBumpedOne) {
-    const auto dir = freshDirectory("sample-displacement");
+    const auto dir = freshOutputDirectory("sample-displacement");
     std::map<std::string, int> gained;
     for (const std::string form : {"tessellation", "cpu"}) {
         const auto out = dir / (form + ".png");
@@ -80,7 +73,7 @@ TEST(SampleDisplacement, TheDisplacedSilhouetteContainsTheBumpedOne) {
 // Both forms at every level, with finite figures that say what they are known to do: the drawn surface comes
 // closer to the exact one with the level, down to the base mesh's floor, the same in both forms.
 TEST(BenchDisplacement, LedgerHasBothFormsAtEveryLevel) {
-    const auto dir = freshDirectory("bench-displacement");
+    const auto dir = freshOutputDirectory("bench-displacement");
     const auto json = dir / "ledger.json";
     const auto result = runProgram("texgraph-bench-displacement",
                                    {"--size", "64x64", "--error-size", "128x128", "--frames", "2", "--levels",
@@ -111,7 +104,7 @@ TEST(BenchDisplacement, LedgerHasBothFormsAtEveryLevel) {
 }
 
 TEST(BenchBump, LedgerHasEverySurfaceVariantAndStorage) {
-    const auto dir = freshDirectory("bench-bump");
+    const auto dir = freshOutputDirectory("bench-bump");
     const auto json = dir / "ledger.json";
     const auto result =
         runProgram("texgraph-bench-bump",

@@ -154,8 +154,8 @@ TEST_F(GpuTest, AnEnvironmentCubeMapReflectsTheExactEnvironment) {
 // Lat/long's s jumps from 1 to 0 across the seam and the paraboloids switch maps inside a triangle, so
 // triangles that straddle them interpolate across the whole map, and near lat/long's poles s swings from
 // vertex to vertex: per vertex is further from the exact reflection than per pixel in every map (measured on
-// a 48 x 24 sphere at 128: sphere map 21.6 against 17.4/255 RMS, lat/long 18.4 against 12.6, paraboloids 23.0
-// against 21.6).
+// a 48 x 24 sphere at 128: sphere map 21.6 against 17.4/255 RMS, lat/long 18.4 against 12.6, paraboloids 25.9
+// against 14.8).
 TEST_F(GpuTest, PerVertexEnvironmentCoordinatesBreakAcrossSeams) {
     const MeshData sphere = makeUvSphere(1.0f, 48, 24);
     for (const EnvironmentMapKind kind :

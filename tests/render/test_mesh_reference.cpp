@@ -6,6 +6,7 @@
 #include "gpu_test.hpp"
 #include "image_compare.hpp"
 #include "technique_check.hpp"
+#include "texgraph/environment_technique.hpp"
 #include "texgraph/technique_names.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -151,6 +152,46 @@ INSTANTIATE_TEST_SUITE_P(AllModes, MeshTexGen, ::testing::ValuesIn(texGenCases()
     return std::string(texCoordSourceName(info.param.source)) + "_" +
            std::string(evaluationName(info.param.evaluation));
 });
+
+// A partially reflective object (the lecture's "Partially Reflective Objects", reflectiveTechnique): the
+// environment in the reflected direction and the surface's own colour, mixed by a reflectivity. One
+// description: a multi-texture INTERPOLATE whose weight is the constant's alpha, which multi-pass lowers to a
+// framebuffer blend (the surface pass writes 1 - reflectivity as its alpha and blends over the environment
+// pass). The environment's sun is brighter than 1: texels enter the stages clamped, so both forms saturate
+// alike.
+class PartialReflection : public GpuTest, public ::testing::WithParamInterface<float> {};
+
+TEST_P(PartialReflection, MixesColourAndEnvironmentByTheReflectivity) {
+    const float reflectivity = GetParam();
+    Technique technique =
+        reflectiveTechnique("partial-reflection", {.map = EnvironmentMapKind::LatLong,
+                                                   .size = 32,
+                                                   .reflectivity = reflectivity,
+                                                   .surface = checkerStage(kCells).texture});
+    // Nearest lookups, which the reference reproduces exactly.
+    for (Stage& stage : technique.stages) {
+        const Wrap wrapU = stage.sampler.wrapU;
+        stage.sampler = SamplerDesc::nearest(Wrap::ClampToEdge);
+        stage.sampler.wrapU = wrapU;
+    }
+    ASSERT_EQ(technique.stages.size(), reflectivity < 1.0f ? 2u : 1u);
+    const Plan multipass = compile(technique, {.form = Form::MultiPass}, context().capabilities());
+    const bool blended =
+        std::any_of(multipass.passes.begin(), multipass.passes.end(), [](const PlanPass& pass) {
+            return pass.blend.enable && pass.blend.srcColor == BlendFactor::OneMinusSrcAlpha &&
+                   pass.blend.dstColor == BlendFactor::SrcAlpha;
+        });
+    if (reflectivity < 1.0f)
+        EXPECT_TRUE(blended) << "the environment stage is a blended pass:\n" << multipass.text();
+    const std::string name = "partial-reflection-" + std::to_string(static_cast<int>(reflectivity * 100));
+    FormBounds bounds = nearestBounds();
+    bounds.hardFail = 255.0; // nearest lookups of the environment's texels flip at texel edges
+    expectFormsMatchReference(context(), shaders(), name, technique, sphere(), sphereView(), bounds,
+                              kSphereMinimum);
+}
+
+INSTANTIATE_TEST_SUITE_P(Reflectivities, PartialReflection, ::testing::Values(0.0f, 0.3f, 0.7f, 1.0f),
+                         [](const auto& info) { return std::to_string(static_cast<int>(info.param * 100)); });
 
 // The lit material modulating a bilinear checker. Bilinear weights come in steps of 2^-subTexelPrecisionBits
 // of a texel, so the filtered value may be off by the texel contrast times one step in each axis; the

@@ -41,4 +41,11 @@ ProgramResult runProgram(const std::string& program, const std::vector<std::stri
     return result;
 }
 
+std::filesystem::path freshOutputDirectory(const std::string& name) {
+    const auto dir = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
 } // namespace texgraph::testing

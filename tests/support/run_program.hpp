@@ -2,6 +2,7 @@
 // exit code and combined output.
 #pragma once
 
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -16,5 +17,8 @@ struct ProgramResult {
 // `program` is a file name in the build's bin/ folder; arguments are shell-quoted here.
 ProgramResult runProgram(const std::string& program, const std::vector<std::string>& arguments,
                          const std::map<std::string, std::string>& environment = {});
+
+// An empty folder `name` under the test output folder, for a program's outputs.
+std::filesystem::path freshOutputDirectory(const std::string& name);
 
 } // namespace texgraph::testing

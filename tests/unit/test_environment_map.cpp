@@ -3,6 +3,7 @@
 // poles and seam, the paraboloids' rim, zero and NaN directions), its sampling uniformity in numbers, and a
 // map made from the closed-form environment converging to it as the resolution grows.
 #include "texgraph/environment_map.hpp"
+#include "texgraph/reference_sampling.hpp"
 
 #include <cmath>
 #include <glm/gtc/constants.hpp>
@@ -219,6 +220,65 @@ TEST(EnvironmentMap, MapsConvergeToTheClosedFormEnvironment) {
             previous = rms;
         }
     }
+}
+
+} // namespace
+} // namespace texgraph
+
+namespace texgraph {
+namespace {
+
+// The lat/long sampling gradient: the seam's jump is taken the short way round, the equator keeps its step,
+// and towards a pole s's step is limited to the angle it covers.
+TEST(LatLongGradient, WrapsAtTheSeamAndShrinksTowardsThePoles) {
+    const glm::dvec2 acrossSeam = latLongGradient({0.995, 0.5}, {-0.99, 0.001});
+    EXPECT_NEAR(acrossSeam.x, 0.01, 1e-12);
+    EXPECT_EQ(acrossSeam.y, 0.001);
+    const glm::dvec2 equator = latLongGradient({0.3, 0.5}, {0.002, 0.001});
+    EXPECT_EQ(equator, glm::dvec2(0.002, 0.001));
+    // Near the +z pole (t = 1e-4, a ring of radius 0.02) a step of 0.3 in s covers about 0.04 radians.
+    const glm::dvec2 nearPole = latLongGradient({0.3, 1e-4}, {0.3, 0.0});
+    const double ring = std::sqrt(1.0 - std::pow(1.0 - 2e-4, 2.0));
+    EXPECT_NEAR(nearPole.x, 0.3 * ring, 1e-9);
+    for (const double t : {0.0, 1.0}) {
+        const glm::dvec2 atPole = latLongGradient({0.5, t}, {0.4, 0.0});
+        EXPECT_TRUE(std::isfinite(atPole.x) && std::isfinite(atPole.y));
+        EXPECT_LE(std::abs(atPole.x), 0.4);
+    }
+}
+
+} // namespace
+} // namespace texgraph
+
+namespace texgraph {
+namespace {
+
+// Looked up from the other side, a paraboloid map must be transparent (alpha 0), so that DECAL shows the
+// other map: straight out along an axis too, where the inscribed disc touches the image's edge (a clamped
+// lookup there read the rim's opaque texels, a visible line down the reflection).
+TEST(EnvironmentMapExtremes, ParaboloidsAreTransparentFromTheOtherSide) {
+    const EnvironmentImages map =
+        makeEnvironmentImages(EnvironmentMapKind::DualParaboloid, 64, proceduralEnvironment);
+    const SamplerDesc clamped = SamplerDesc::bilinear(Wrap::ClampToEdge);
+    int checked = 0;
+    for (int layer = 0; layer < 2; ++layer)
+        for (const double z : {-0.1, -0.3, -0.7, -0.999, -1.0})
+            for (int step = 0; step < 72; ++step) {
+                const double azimuth = glm::radians(5.0 * step), ring = std::sqrt(1.0 - z * z);
+                const glm::dvec3 facingAway(ring * std::cos(azimuth), ring * std::sin(azimuth),
+                                            layer == 0 ? z : -z);
+                const glm::dvec2 st = paraboloidCoordinate(layer, facingAway);
+                ASSERT_TRUE(std::isfinite(st.x) && std::isfinite(st.y));
+                const auto value =
+                    sampleReference(map.layers[static_cast<std::size_t>(layer)], clamped, st.x, st.y);
+                EXPECT_EQ(value[3], 0.0) << "layer " << layer << " z " << z << " azimuth " << 5 * step;
+                ++checked;
+            }
+    EXPECT_EQ(checked, 720);
+    // And continuous at the rim: 1e-7 past it, still at the rim.
+    const glm::dvec2 justPast = paraboloidCoordinate(0, {1.0, 0.0, -1e-7});
+    EXPECT_NEAR(justPast.x, 1.0, 1e-6);
+    EXPECT_NEAR(justPast.y, 0.5, 1e-6);
 }
 
 } // namespace

@@ -577,3 +577,21 @@ TEST(TechniqueJsonErrors, UnreadableFileNamesThePath) {
             << error.what();
     }
 }
+
+namespace texgraph {
+namespace {
+
+// A stage that reads the map rendered from the scene: SCENE needs no path, and reads back as written.
+TEST(TechniqueJson, SceneEnvironmentsReadWithoutAPath) {
+    const Technique technique = parseTechnique(
+        R"({"name": "mirror", "stages": [{"texture": {"environment": {"map": "SPHERE", "from": "SCENE"}},
+                                          "texCoord": {"source": "ENV_SPHERE"}}]})",
+        "scene.json");
+    const EnvironmentSource& source = technique.stages.at(0).texture.environment;
+    EXPECT_EQ(source.from, EnvironmentOrigin::Scene);
+    EXPECT_EQ(source.map, EnvironmentMapKind::Sphere);
+    EXPECT_TRUE(parseTechnique(serializeTechnique(technique), "again.json") == technique);
+}
+
+} // namespace
+} // namespace texgraph

@@ -49,8 +49,9 @@ EnvironmentCoordinate environmentCoordinate(EnvironmentMapKind kind, const glm::
 
 // One paraboloid's coordinate whatever the side of `direction` (the two-map form, where each map is a texture
 // unit of its own): layer 0 the front (+z) map, 1 the back one. Directions that face the other map land
-// outside the disc (radius 1 in (2s - 1, 1 - 2t)), at most at radius 2, so that a clamped lookup reads the
-// transparent corner; (0, 0, -1) for the front map lands at (1.5, 1/2).
+// outside the disc (radius 1 in (2s - 1, 1 - 2t)): past the rim the point slides towards the image's corner
+// in its quadrant, reached at radius 1.25, so that a lookup reads transparent texels (the disc is inscribed:
+// straight out along an axis there are none); (0, 0, -1) for the front map lands on the corner (1, 0).
 glm::dvec2 paraboloidCoordinate(int layer, const glm::dvec3& direction);
 
 // The unit direction a coordinate of `layer` stands for, or nothing where the image holds no direction
@@ -78,6 +79,12 @@ struct SamplingUniformity {
     std::size_t texels = 0;
 };
 SamplingUniformity samplingUniformity(EnvironmentMapKind kind, int size);
+
+// The screen-space step of a lat/long coordinate `st` that sampling uses in place of the plain difference
+// (shaders/include/environment_lookup.glsl's latLongGradients is the same): s's step taken the short way
+// round the seam, and no larger than the angle the step covers on the sphere as a share of the full turn,
+// so that neither the seam's jump nor the poles' shrinking rows pick the coarsest mip level.
+glm::dvec2 latLongGradient(const glm::dvec2& st, glm::dvec2 step);
 
 // The image size of one layer for a nominal size: lat/long is 2 size x size, the others size x size.
 glm::ivec2 environmentLayerSize(EnvironmentMapKind kind, int size);

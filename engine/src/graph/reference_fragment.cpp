@@ -1,6 +1,7 @@
 #include "graph/reference_fragment.hpp"
 
 #include "texgraph/cube_faces.hpp"
+#include "texgraph/environment_map.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/reference_cube_sampling.hpp"
 #include "texgraph/reference_sampling.hpp"
@@ -134,6 +135,11 @@ glm::dvec4 ReferenceFragmentShader::primaryColor(PrimaryColor primary, const Fra
 }
 
 glm::dvec4 ReferenceFragmentShader::textureValue(const Stage& stage, const FragmentSite& site) {
+    // Texel values enter the stages clamped to [0, 1], as the generated shaders take them.
+    return glm::clamp(sampledValue(stage, site), 0.0, 1.0);
+}
+
+glm::dvec4 ReferenceFragmentShader::sampledValue(const Stage& stage, const FragmentSite& site) {
     if (stage.texture.kind == TextureSource::Kind::Pass) {
         for (const auto& pass : technique_.passes) {
             if (pass.name != stage.texture.pass) continue;
@@ -153,8 +159,12 @@ glm::dvec4 ReferenceFragmentShader::textureValue(const Stage& stage, const Fragm
     auto projected = [](const glm::dvec4& c) { return glm::dvec2(c) / c.w; };
     const glm::dvec2 st = projected(coordinate(stage, site, site.centre));
     // The footprint of one pixel: differences to the neighbouring pixel centres, as the device takes them.
-    const glm::dvec2 dx = projected(coordinate(stage, site, site.right)) - st;
-    const glm::dvec2 dy = projected(coordinate(stage, site, site.below)) - st;
+    glm::dvec2 dx = projected(coordinate(stage, site, site.right)) - st;
+    glm::dvec2 dy = projected(coordinate(stage, site, site.below)) - st;
+    if (stage.texCoord.source == TexCoordSource::EnvironmentLatLong) { // the shaders' own gradients
+        dx = latLongGradient(st, dx);
+        dy = latLongGradient(st, dy);
+    }
     const double lod = referenceLod(dx.x, dx.y, dy.x, dy.y, levels[0].width, levels[0].height);
     const auto linear = sampleReferenceMip(levels, stage.sampler, st.x, st.y, lod);
     const auto value = applyBaseFormat(stage.texture.baseFormat, linear);

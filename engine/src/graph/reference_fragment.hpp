@@ -63,6 +63,7 @@ private:
     glm::dvec4 chain(const std::vector<Stage>& stages, PrimaryColor primary, const FragmentSite& site);
     glm::dvec4 primaryColor(PrimaryColor primary, const FragmentSite& site) const;
     glm::dvec4 textureValue(const Stage& stage, const FragmentSite& site);
+    glm::dvec4 sampledValue(const Stage& stage, const FragmentSite& site); // before the clamp
     glm::dvec4 coordinate(const Stage& stage, const FragmentSite& site, const glm::dvec3& weights) const;
     const std::array<Image, 6>& cubeFaces(const ExtraPass& pass);
 

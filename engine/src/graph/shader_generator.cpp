@@ -39,6 +39,7 @@ private:
     int slotOf(const std::string& chain, int stage);
     void collectSlots(const std::string& chain, const std::vector<int>& stages, bool inlinePasses);
     std::string textureValue(int slot);
+    std::string texelValue(int slot); // textureValue clamped to [0, 1]
     std::string coordinate(int slot);
     std::string primaryExpression(PrimaryColor primary);
     std::string sourceValue(const CombineSource& source, const std::string& chain, int stage);
@@ -188,6 +189,13 @@ std::string PassBuilder::coordinate(int slot) {
     if (isTexgen(texCoord.source) && texCoord.evaluation == Evaluation::PerVertex)
         return "vTexCoord" + number(slot);
     return coordinateExpression(texCoord.source, "pass.stages[" + number(slot) + "].planes");
+}
+
+// Texel values enter the stages clamped to [0, 1], as a fixed-point texture unit holds them: float textures
+// (HDR environment maps) saturate, and every form computes the same (a blended pass's source would otherwise
+// carry values that the fused shader's clamped result does not).
+std::string PassBuilder::texelValue(int slot) {
+    return "clamp(" + textureValue(slot) + ", 0.0, 1.0)";
 }
 
 std::string PassBuilder::textureValue(int slot) {
@@ -413,7 +421,7 @@ void PassBuilder::emitChainFunction(std::ostringstream& out, const std::string& 
         << ";\n    vec4 previous = primary;\n";
     for (int stage = 0; stage < static_cast<int>(stages.size()); ++stage) {
         const int slot = slotOf(chain, stage);
-        out << "    vec4 texel" << slot << " = " << textureValue(slot) << ";\n";
+        out << "    vec4 texel" << slot << " = " << texelValue(slot) << ";\n";
     }
     for (int stage = 0; stage < static_cast<int>(stages.size()); ++stage)
         emitStage(out, chain, stage, false);
@@ -626,7 +634,7 @@ std::string PassBuilder::fragmentShader() {
         for (std::size_t s = 0; s < slots_.size(); ++s)
             if (slots_[s].chain == program.chain) {
                 const int slot = static_cast<int>(s);
-                main << "    vec4 texel" << slot << " = " << textureValue(slot) << ";\n";
+                main << "    vec4 texel" << slot << " = " << texelValue(slot) << ";\n";
             }
         for (int stage : program.stages)
             emitStage(main, program.chain, stage, program.writesBlendSource);

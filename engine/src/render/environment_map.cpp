@@ -98,8 +98,11 @@ glm::dvec2 paraboloidCoordinate(int layer, const glm::dvec3& direction) {
     const double towards = layer == 0 ? r.z : -r.z;
     glm::dvec2 point = glm::dvec2(r.x, r.y) / std::max(1.0 + towards, 1e-6);
     const double length = glm::length(point);
-    if (length > 2.0) point *= 2.0 / length;
-    if (!(length > 0.0) && towards < 0.0) point = {2.0, 0.0}; // (0, 0, -1): every rim direction at once
+    // Past the rim the point slides from the rim to the image's corner in its quadrant: the disc is
+    // inscribed in the image, so straight out along an axis there is no transparent texel, only the edge.
+    const glm::dvec2 corner(point.x < 0.0 ? -1.0 : 1.0, point.y < 0.0 ? -1.0 : 1.0);
+    if (!(length > 0.0) && towards < 0.0) return discCoordinate(corner); // (0, 0, -1) seen from the front
+    if (length > 1.0) point = glm::mix(point / length, corner, std::min(1.0, (length - 1.0) / 0.25));
     return discCoordinate(point);
 }
 
@@ -277,6 +280,17 @@ glm::dvec3 sampleEnvironment(const EnvironmentImages& map, const glm::dvec3& dir
     const auto value =
         sampleReference(map.layers.at(static_cast<std::size_t>(at.layer)), sampler, at.st.x, at.st.y);
     return {value[0], value[1], value[2]};
+}
+
+glm::dvec2 latLongGradient(const glm::dvec2& st, glm::dvec2 step) {
+    step.x -= std::round(step.x);
+    // The angle on the unit sphere: azimuth 2 pi s on a ring of radius sqrt(1 - z^2), and z = 1 - 2t.
+    const double z = 1.0 - 2.0 * st.y, ring = std::max(0.0, 1.0 - z * z);
+    const double turn = 2.0 * glm::pi<double>();
+    const double angle =
+        std::sqrt(step.x * step.x * turn * turn * ring + 4.0 * step.y * step.y / std::max(1e-6, ring));
+    const double limit = angle / turn;
+    return {std::clamp(step.x, -limit, limit), step.y};
 }
 
 EnvironmentDifference compareEnvironments(const EnvironmentImages& a, const EnvironmentImages& b) {
