@@ -33,23 +33,18 @@ struct Surface {
 int main(int argc, char** argv) {
     CLI::App app("Bump-mapping variants and height precisions: time and angular error",
                  "texgraph-bench-bump");
-    std::string size = "512x512", errorSize = "256x256";
+    program::RenderSizes sizes;
     float scale = 0.03f;
     program::BenchOptions bench;
-    app.add_option("--size", size, "Timed render size WxH")
-        ->capture_default_str()
-        ->check(program::sizeCheck());
-    app.add_option("--error-size", errorSize, "Normal render compared with the displaced surface, WxH")
-        ->capture_default_str()
-        ->check(program::sizeCheck());
+    program::addRenderSizeOptions(app, sizes, "Normal render compared with the displaced surface");
     app.add_option("--scale", scale, "Height in world units (the sphere's radius is 1)")
         ->capture_default_str()
         ->check(CLI::Range(0.0f, 10.0f));
     program::addBenchOptions(app, bench);
 
     return program::run(app, argc, argv, [&] {
-        const auto [width, height] = program::parseSize(size);
-        const auto [errorWidth, errorHeight] = program::parseSize(errorSize, "--error-size");
+        const auto [width, height] = program::parseSize(sizes.size);
+        const auto [errorWidth, errorHeight] = program::parseSize(sizes.errorSize, "--error-size");
         auto engine = program::createEngine(bench.engine);
         const auto& context = engine->context;
         SamplerCache samplers(context);
@@ -68,8 +63,8 @@ int main(int argc, char** argv) {
         std::printf(
             "texgraph-bench-bump on %s: GPU time at %s (RGBA8 sRGB target, lit bricks), median of %d frames; "
             "angle to the displaced surface's normal at %s, degrees; height %g x SINE_BUMPS (%d periods)\n\n",
-            context.capabilities().deviceName.c_str(), size.c_str(), bench.frames, errorSize.c_str(), scale,
-            kCells);
+            context.capabilities().deviceName.c_str(), sizes.size.c_str(), bench.frames,
+            sizes.errorSize.c_str(), scale, kCells);
         std::printf("%-8s %-20s %-7s %9s %9s %9s %9s\n", "surface", "variant", "storage", "ms", "max", "mean",
                     "rms");
         nlohmann::json results = nlohmann::json::array();
@@ -126,8 +121,8 @@ int main(int argc, char** argv) {
         if (!bench.json.empty()) {
             program::writeLedger(
                 bench.json, {{"device", context.capabilities().deviceName},
-                             {"size", size},
-                             {"error_size", errorSize},
+                             {"size", sizes.size},
+                             {"error_size", sizes.errorSize},
                              {"frames", bench.frames},
                              {"height_scale", scale},
                              {"note", "time: GPU median, lit textured render; error: degrees between the "

@@ -34,18 +34,13 @@ Technique positionsOf(Technique technique) {
 int main(int argc, char** argv) {
     CLI::App app("Displacement mapping by tessellation shaders and on the CPU: time and geometric error",
                  "texgraph-bench-displacement");
-    std::string size = "512x512", errorSize = "256x256";
+    program::RenderSizes sizes;
     float scale = 0.06f;
     int segments = 24;
     std::uint32_t patchesPerDraw = 0;
     std::vector<int> levels{1, 2, 4, 8, 16, 32};
     program::BenchOptions bench;
-    app.add_option("--size", size, "Timed render size WxH")
-        ->capture_default_str()
-        ->check(program::sizeCheck());
-    app.add_option("--error-size", errorSize, "Position render compared with the exact surface, WxH")
-        ->capture_default_str()
-        ->check(program::sizeCheck());
+    program::addRenderSizeOptions(app, sizes, "Position render compared with the exact surface");
     app.add_option("--scale", scale, "Height in world units (the tube's radius is 0.4)")
         ->capture_default_str()
         ->check(CLI::Range(0.0f, 0.3f));
@@ -61,8 +56,8 @@ int main(int argc, char** argv) {
     program::addBenchOptions(app, bench);
 
     return program::run(app, argc, argv, [&] {
-        const auto [width, height] = program::parseSize(size);
-        const auto [errorWidth, errorHeight] = program::parseSize(errorSize, "--error-size");
+        const auto [width, height] = program::parseSize(sizes.size);
+        const auto [errorWidth, errorHeight] = program::parseSize(sizes.errorSize, "--error-size");
         auto engine = program::createEngine(bench.engine);
         const auto& context = engine->context;
         if (!context.capabilities().tessellation)
@@ -115,8 +110,9 @@ int main(int argc, char** argv) {
             "surface to the exact one at %s, torus units (major radius 1)\n"
             "undisplaced: %.3f ms; distance to the displaced surface rms %.5f; base mesh to the "
             "undisplaced torus (the floor) max %.5f rms %.5f\n\n",
-            context.capabilities().deviceName.c_str(), base.indices.size() / 3, scale, kCells, size.c_str(),
-            bench.frames, errorSize.c_str(), baseTimes.medianMs, floor.rms, baseFloor.max, baseFloor.rms);
+            context.capabilities().deviceName.c_str(), base.indices.size() / 3, scale, kCells,
+            sizes.size.c_str(), bench.frames, sizes.errorSize.c_str(), baseTimes.medianMs, floor.rms,
+            baseFloor.max, baseFloor.rms);
         std::printf("%-13s %5s %10s %10s %10s %10s %10s %10s\n", "form", "level", "triangles", "cpu ms",
                     "gpu ms", "max", "mean", "rms");
         nlohmann::json results = nlohmann::json::array();
@@ -163,8 +159,8 @@ int main(int argc, char** argv) {
         if (!bench.json.empty()) {
             program::writeLedger(bench.json,
                                  {{"device", context.capabilities().deviceName},
-                                  {"size", size},
-                                  {"error_size", errorSize},
+                                  {"size", sizes.size},
+                                  {"error_size", sizes.errorSize},
                                   {"frames", bench.frames},
                                   {"height_scale", scale},
                                   {"base_triangles", base.indices.size() / 3},

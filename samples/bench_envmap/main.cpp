@@ -30,23 +30,18 @@ glm::dvec3 clampedEnvironment(const glm::dvec3& direction) {
 int main(int argc, char** argv) {
     CLI::App app("Environment maps: time, error and sampling uniformity per representation and size",
                  "texgraph-bench-envmap");
-    std::string size = "512x512", errorSize = "256x256";
-    std::vector<int> sizes{32, 64, 128, 256};
+    program::RenderSizes sizes;
+    std::vector<int> mapSizes{32, 64, 128, 256};
     program::BenchOptions bench;
-    app.add_option("--size", size, "Timed render size WxH")
-        ->capture_default_str()
-        ->check(program::sizeCheck());
-    app.add_option("--error-size", errorSize, "Render compared with the exact reflection, WxH")
-        ->capture_default_str()
-        ->check(program::sizeCheck());
-    app.add_option("--sizes", sizes, "Map sizes (texels per side; lat/long is twice as wide)")
+    program::addRenderSizeOptions(app, sizes, "Render compared with the exact reflection");
+    app.add_option("--sizes", mapSizes, "Map sizes (texels per side; lat/long is twice as wide)")
         ->capture_default_str()
         ->check(CLI::Range(4, 2048));
     program::addBenchOptions(app, bench);
 
     return program::run(app, argc, argv, [&] {
-        const auto [width, height] = program::parseSize(size);
-        const auto [errorWidth, errorHeight] = program::parseSize(errorSize, "--error-size");
+        const auto [width, height] = program::parseSize(sizes.size);
+        const auto [errorWidth, errorHeight] = program::parseSize(sizes.errorSize, "--error-size");
         auto engine = program::createEngine(bench.engine);
         const auto& context = engine->context;
         SamplerCache samplers(context);
@@ -65,13 +60,13 @@ int main(int argc, char** argv) {
         std::printf("texgraph-bench-envmap on %s: a mirror sphere (%zu triangles) reflecting the closed-form "
                     "environment; GPU time at %s (RGBA8 sRGB), median of %d frames; error against the exact "
                     "reflection at %s, in 1/255\n\n",
-                    context.capabilities().deviceName.c_str(), sphere.indices.size() / 3, size.c_str(),
-                    bench.frames, errorSize.c_str());
+                    context.capabilities().deviceName.c_str(), sphere.indices.size() / 3, sizes.size.c_str(),
+                    bench.frames, sizes.errorSize.c_str());
         std::printf("%-16s %5s %-10s %9s %9s %10s %10s %9s %9s %10s\n", "map", "size", "eval", "gpu ms",
                     "rms", "max", "cpu make", "convert", "uniform", "anisotropy");
         nlohmann::json results = nlohmann::json::array();
         for (const EnvironmentMapKind kind : kEnvironmentMapKinds)
-            for (const int mapSize : sizes) {
+            for (const int mapSize : mapSizes) {
                 const SamplingUniformity uniformity = samplingUniformity(kind, mapSize);
                 const program::FrameTimes making = program::timeWallClock(
                     1, [&] { (void)makeEnvironmentImages(kind, mapSize, clampedEnvironment); });
@@ -133,7 +128,7 @@ int main(int argc, char** argv) {
                                      .baseDir = {}};
         std::printf("\n%-16s %5s %12s\n", "scene capture", "size", "wall ms");
         nlohmann::json captures = nlohmann::json::array();
-        for (const int mapSize : sizes) {
+        for (const int mapSize : mapSizes) {
             const GpuEnvironment cube(context, EnvironmentMapKind::Cube, mapSize);
             const program::FrameTimes capture = program::timeWallClock(5, [&] {
                 captureEnvironment(renderer, std::span(&roomObject, 1), nullptr, {}, glm::vec3(0.0f), cube);
@@ -144,8 +139,8 @@ int main(int argc, char** argv) {
         if (!bench.json.empty()) {
             program::writeLedger(bench.json,
                                  {{"device", context.capabilities().deviceName},
-                                  {"size", size},
-                                  {"error_size", errorSize},
+                                  {"size", sizes.size},
+                                  {"error_size", sizes.errorSize},
                                   {"frames", bench.frames},
                                   {"note", "time: GPU median of the mirror render; error: against the exact "
                                            "reflection of the clamped closed-form environment, 1/255"},

@@ -25,6 +25,13 @@ void addBenchOptions(CLI::App& app, BenchOptions& options) {
     addEngineOptions(app, options.engine);
 }
 
+void addRenderSizeOptions(CLI::App& app, RenderSizes& sizes, const std::string& errorRender) {
+    app.add_option("--size", sizes.size, "Timed render size WxH")->capture_default_str()->check(sizeCheck());
+    app.add_option("--error-size", sizes.errorSize, errorRender + ", WxH")
+        ->capture_default_str()
+        ->check(sizeCheck());
+}
+
 FrameTimes timeFrames(const Context& context, std::uint32_t maxScopes, int frames,
                       const std::function<void(GpuTimer&)>& render) {
     if (frames < 1) throw Error("timeFrames: at least one timed frame is needed");

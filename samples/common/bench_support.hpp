@@ -29,6 +29,14 @@ struct BenchOptions {
 };
 void addBenchOptions(CLI::App& app, BenchOptions& options);
 
+// The timed render's size and the (smaller) render measured for error: --size and --error-size, WxH.
+struct RenderSizes {
+    std::string size = "512x512";
+    std::string errorSize = "256x256";
+};
+// `errorRender` says what the error render is compared with, for --help.
+void addRenderSizeOptions(CLI::App& app, RenderSizes& sizes, const std::string& errorRender);
+
 struct FrameTimes {
     double medianMs = 0.0;
     std::vector<double> frameMs; // every timed frame, in order
