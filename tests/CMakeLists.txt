@@ -37,7 +37,9 @@ target_precompile_headers(texgraph_unit_tests PRIVATE <vulkan/vulkan_raii.hpp> <
 gtest_discover_tests(texgraph_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
 # Tests that render on the Vulkan device (lavapipe), with validation on.
-file(GLOB TEXGRAPH_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
+# The extreme-input suite runs on the device too.
+file(GLOB TEXGRAPH_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/extremes/*.cpp)
 add_executable(texgraph_render_tests ${TEXGRAPH_RENDER_TESTS})
 target_link_libraries(texgraph_render_tests PRIVATE texgraph_test_support PkgConfig::OIIO)
 target_precompile_headers(texgraph_render_tests PRIVATE <vulkan/vulkan_raii.hpp> <gtest/gtest.h>)
