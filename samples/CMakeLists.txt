@@ -1,6 +1,6 @@
 # What every texgraph program shares: engine options (device, validation, caches), exit codes, error printing.
 add_library(texgraph_program STATIC common/program.cpp common/technique_sample.cpp common/alpha_forest.cpp
-            common/baked_room.cpp)
+            common/baked_room.cpp common/progress_bar.cpp)
 target_include_directories(texgraph_program PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(texgraph_program PUBLIC texgraph::engine CLI11::CLI11)
 
@@ -25,7 +25,7 @@ texgraph_sample(sample_alphatest alphatest/main.cpp)
 texgraph_sample(sample_bump bump/main.cpp)
 texgraph_sample(sample_displacement displacement/main.cpp)
 texgraph_sample(sample_envmap envmap/main.cpp)
-texgraph_sample(texbake texbake/main.cpp texbake/progress_bar.cpp)
+texgraph_sample(texbake texbake/main.cpp)
 
 # What the benchmark programs share: timing, error statistics and the ledger's shape.
 add_library(texgraph_bench STATIC common/bench_support.cpp)
@@ -41,3 +41,7 @@ texgraph_benchmark(texgraph-bench-alpha bench_alpha/main.cpp)
 texgraph_benchmark(texgraph-bench-bump bench_bump/main.cpp)
 texgraph_benchmark(texgraph-bench-displacement bench_displacement/main.cpp)
 texgraph_benchmark(texgraph-bench-envmap bench_envmap/main.cpp)
+
+# texbench runs the benchmarks above as child processes and gathers their ledgers.
+texgraph_sample(texbench texbench/main.cpp texbench/ledger.cpp texbench/plot.cpp texbench/child_process.cpp)
+target_link_libraries(texbench PRIVATE nlohmann_json::nlohmann_json)

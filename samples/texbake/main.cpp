@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
             options.aoSamples.value_or(scene.lights.ambientOcclusion.samples) == 0)
             std::cerr << "texbake: warning: no lights and no ambient occlusion: the light map is black\n";
 
-        texbake::ProgressBar bar;
+        texgraph::program::ProgressBar bar("texbake");
         options.progress = [&bar](std::string_view stage, double fraction) { bar.update(stage, fraction); };
         const lm::BakeResult result = lm::bake(scene, options);
         const auto written = lm::writeBakeOutputs(out, stem, result, *document);

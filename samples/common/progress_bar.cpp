@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <unistd.h>
+#include <utility>
 
-namespace texbake {
+namespace texgraph::program {
 
-ProgressBar::ProgressBar() : terminal_(isatty(STDERR_FILENO) == 1) {}
+ProgressBar::ProgressBar(std::string program)
+    : program_(std::move(program)), terminal_(isatty(STDERR_FILENO) == 1) {}
 
 ProgressBar::~ProgressBar() {
     if (open_) std::fputc('\n', stderr);
@@ -24,7 +26,7 @@ void ProgressBar::update(std::string_view stage, double fraction) {
         const int half = static_cast<int>(fraction * 2.0); // 0, 1 or 2: 0 %, 50 %, 100 %
         if (half == lastStep_) return;
         lastStep_ = half;
-        std::fprintf(stderr, "texbake: %s %3d%%\n", stage_.c_str(), half * 50);
+        std::fprintf(stderr, "%s: %s %3d%%\n", program_.c_str(), stage_.c_str(), half * 50);
         return;
     }
     const int percent = static_cast<int>(fraction * 100.0);
@@ -40,4 +42,4 @@ void ProgressBar::update(std::string_view stage, double fraction) {
     std::fflush(stderr);
 }
 
-} // namespace texbake
+} // namespace texgraph::program

@@ -5,19 +5,20 @@
 #include <string>
 #include <string_view>
 
-namespace texbake {
+namespace texgraph::program {
 
 class ProgressBar {
 public:
-    ProgressBar();
-    ~ProgressBar(); // ends a bar left mid-line
+    explicit ProgressBar(std::string program); // the name its lines start with
+    ~ProgressBar();                            // ends a bar left mid-line
     void update(std::string_view stage, double fraction);
 
 private:
+    std::string program_;
     bool terminal_;
     std::string stage_;
     int lastStep_ = -1; // the last percentage (terminal) or half (log) printed for stage_
     bool open_ = false; // a bar line without its newline yet
 };
 
-} // namespace texbake
+} // namespace texgraph::program

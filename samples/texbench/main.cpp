@@ -1,0 +1,108 @@
+// texbench: the speed/accuracy ledger. Runs every benchmark program (each in a child process, with its
+// output in DIR/logs/), gathers their entries into one table of technique, setting, GPU time and error, marks
+// each technique's Pareto front and default setting, and writes DIR/ledger.json, DIR/ledger.csv and
+// DIR/ledger.png (error against time, log axes, by gnuplot). --quick measures small renders and few frames,
+// for a smoke test; --only TECHNIQUE runs the benchmarks whose name contains it.
+#include "child_process.hpp"
+#include "ledger.hpp"
+#include "plot.hpp"
+#include "program.hpp"
+#include "progress_bar.hpp"
+#include "texgraph/atomic_file.hpp"
+#include "texgraph/error.hpp"
+
+#include <fstream>
+#include <iostream>
+#include <unistd.h>
+
+namespace {
+
+struct Benchmark {
+    std::string name; // the program, next to texbench
+    std::vector<std::string> full, quick;
+};
+
+// Every benchmark with the arguments of a full run and of a quick one.
+const std::vector<Benchmark> kBenchmarks{
+    {"texgraph-bench-techniques", {}, {"--frames", "3", "--size", "64x64", "--error-size", "32"}},
+    {"texgraph-bench-alpha", {}, {"--frames", "3", "--size", "96x64"}},
+    {"texgraph-bench-lightmap",
+     {},
+     {"--frames", "3", "--resolutions", "2,16", "--floor-size", "64x64", "--forms-resolution", "4",
+      "--room-size", "96x64", "--error-size", "96x64"}},
+    {"texgraph-bench-bump", {}, {"--frames", "3", "--size", "64x64", "--error-size", "96x96"}},
+    {"texgraph-bench-displacement",
+     {},
+     {"--frames", "3", "--size", "64x64", "--error-size", "96x96", "--levels", "1", "4", "8"}},
+    {"texgraph-bench-envmap",
+     {},
+     {"--frames", "3", "--size", "64x64", "--error-size", "96x96", "--sizes", "32", "128"}},
+};
+
+std::filesystem::path ownFolder() {
+    return std::filesystem::read_symlink("/proc/self/exe").parent_path();
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app("Run every benchmark and write the speed/accuracy ledger", "texbench");
+    std::string out, only;
+    bool quick = false;
+    app.add_option("--out", out, "Folder for ledger.json, ledger.csv, ledger.png and the logs")->required();
+    app.add_flag("--quick", quick, "Small renders and few frames: checks the ledger, not the machine");
+    app.add_option("--only", only, "Run only the benchmarks whose name contains this");
+
+    return texgraph::program::run(app, argc, argv, [&] {
+        namespace fs = std::filesystem;
+        const fs::path folder(out), logs = fs::path(out) / "logs";
+        std::vector<const Benchmark*> chosen;
+        for (const Benchmark& benchmark : kBenchmarks)
+            if (benchmark.name.find(only) != std::string::npos) chosen.push_back(&benchmark);
+        if (chosen.empty()) throw texgraph::Error("--only " + only + ": no benchmark is called that");
+        fs::create_directories(logs);
+
+        std::vector<texbench::LedgerRow> rows;
+        texgraph::program::ProgressBar bar("texbench");
+        for (std::size_t i = 0; i < chosen.size(); ++i) {
+            const Benchmark& benchmark = *chosen[i];
+            bar.update("benchmarks", static_cast<double>(i) / static_cast<double>(chosen.size()));
+            const fs::path part = logs / (benchmark.name + ".json"), log = logs / (benchmark.name + ".log");
+            std::vector<std::string> arguments = quick ? benchmark.quick : benchmark.full;
+            arguments.insert(arguments.end(), {"--json", part.string()});
+            const int status = texbench::runChild(ownFolder() / benchmark.name, arguments, {}, log);
+            if (status != 0)
+                throw texgraph::Error(benchmark.name + " failed (exit " + std::to_string(status) + "), see " +
+                                      log.string());
+            std::ifstream in(part);
+            const auto document = nlohmann::json::parse(in, nullptr, false);
+            if (document.is_discarded()) throw texgraph::Error(part.string() + ": not JSON");
+            auto found = texbench::rowsOf(benchmark.name, document);
+            rows.insert(rows.end(), found.begin(), found.end());
+        }
+        bar.update("benchmarks", 1.0);
+        texbench::markFrontsAndDefaults(rows);
+
+        char host[256] = {};
+        gethostname(host, sizeof host - 1);
+        const nlohmann::json machine{{"host", host},
+                                     {"cores", sysconf(_SC_NPROCESSORS_ONLN)},
+                                     {"quick", quick},
+                                     {"note", "GPU time: median of timed frames after warm-up; error: RMS"}};
+        const std::string json = texbench::ledgerJson(rows, machine).dump(2) + "\n",
+                          csv = texbench::ledgerCsv(rows);
+        texgraph::writeFileAtomically(folder / "ledger.json",
+                                      std::as_bytes(std::span(json.data(), json.size())));
+        texgraph::writeFileAtomically(folder / "ledger.csv",
+                                      std::as_bytes(std::span(csv.data(), csv.size())));
+        texbench::plotLedger(rows, folder / "ledger.png", logs,
+                             "texgraph ledger: RMS error against GPU time" +
+                                 std::string(quick ? " (quick)" : ""));
+        std::size_t front = 0;
+        for (const auto& row : rows)
+            front += row.pareto;
+        std::cout << "texbench: " << rows.size() << " settings from " << chosen.size() << " benchmarks, "
+                  << front << " on a Pareto front; wrote " << (folder / "ledger.json").string()
+                  << ", ledger.csv, ledger.png\n";
+    });
+}

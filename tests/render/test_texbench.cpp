@@ -1,0 +1,62 @@
+// texbench --quick as a user runs it, with validation on in every benchmark it starts: the ledger holds
+// every benchmark's techniques with finite times and errors, each technique has a Pareto front, the CSV has
+// a line per row, and the plot is a real image. Never a time: the machines are noisy.
+#include "run_program.hpp"
+#include "texgraph/image_io.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+namespace texgraph::testing {
+namespace {
+
+TEST(Texbench, QuickLedgerIsCompleteAndFinite) {
+    const auto dir = freshOutputDirectory("texbench");
+    const auto result =
+        runProgram("texbench", {"--quick", "--out", dir.string()}, {{"TEXGRAPH_VALIDATION", "1"}});
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    std::ifstream in(dir / "ledger.json");
+    const auto ledger = nlohmann::json::parse(in);
+    const auto& rows = ledger.at("rows");
+    std::set<std::string> benchmarks, techniques, withFront, withDefault;
+    for (const auto& row : rows) {
+        for (const char* key : {"median_ms", "rms_error", "max_error", "spread_ms"})
+            ASSERT_TRUE(row.at(key).is_number() && std::isfinite(row.at(key).get<double>()))
+                << key << " " << row;
+        EXPECT_GE(row.at("median_ms").get<double>(), 0.0);
+        EXPECT_GE(row.at("rms_error").get<double>(), 0.0);
+        benchmarks.insert(row.at("benchmark").get<std::string>());
+        techniques.insert(row.at("technique").get<std::string>());
+        if (row.at("pareto").get<bool>()) withFront.insert(row.at("technique").get<std::string>());
+        if (row.at("default").get<bool>()) withDefault.insert(row.at("technique").get<std::string>());
+    }
+    EXPECT_EQ(benchmarks.size(), 6u) << "every benchmark program contributes";
+    EXPECT_EQ(withFront, techniques) << "every technique has a Pareto front";
+    for (const char* technique : {"environment_mirror", "displacement_torus", "bump_sphere", "alpha_test"})
+        EXPECT_TRUE(withDefault.count(technique)) << technique << ": its default setting is marked";
+
+    std::ifstream csv(dir / "ledger.csv");
+    std::string line;
+    std::size_t lines = 0;
+    while (std::getline(csv, line))
+        ++lines;
+    EXPECT_EQ(lines, rows.size() + 1) << "a header and a line per row";
+    const Image plot = readImage(dir / "ledger.png", ColorSpace::Srgb);
+    EXPECT_GT(plot.width, 800);
+    EXPECT_GT(plot.height, 600);
+
+    const auto unknown =
+        runProgram("texbench", {"--quick", "--only", "teapot", "--out", (dir / "none").string()});
+    EXPECT_EQ(unknown.exitCode, 1) << unknown.output;
+    EXPECT_NE(unknown.output.find("teapot"), std::string::npos) << unknown.output;
+    EXPECT_FALSE(std::filesystem::exists(dir / "none")) << "nothing written";
+    EXPECT_EQ(runProgram("texbench", {"--quick"}).exitCode, 2) << "--out is required";
+}
+
+} // namespace
+} // namespace texgraph::testing
