@@ -55,6 +55,7 @@ const std::map<std::string, std::vector<std::string>> kDefaults{
     {"alpha_sharpened", {"mips=plain"}},
     {"lightmap_resolution", {"form=multitexture", "texels_per_unit=16.0"}},
     {"lightmap_form", {"form=multitexture"}},
+    {"large_coordinates", {"wrap=REPEAT", "offset=100000.0", "rebased=false"}},
 };
 
 // Keys whose values are measurements, whatever the benchmark calls them.
@@ -134,14 +135,16 @@ void markFrontsAndDefaults(std::vector<LedgerRow>& rows) {
             const bool better = other.medianMs < row.medianMs || other.error < row.error;
             return &other != &row && sameTechnique && noWorse && better;
         });
+        // A setting the environment chose (lavapipe's other sampling path) is never the default.
+        const std::string padded = " " + row.setting + " ";
+        const auto has = [&](const std::string& part) {
+            return padded.find(" " + part + " ") != std::string::npos;
+        };
         const auto defaults = kDefaults.find(row.technique);
-        if (defaults != kDefaults.end())
-            row.isDefault =
-                std::all_of(defaults->second.begin(), defaults->second.end(), [&](const std::string& part) {
-                    return (" " + row.setting + " ").find(" " + part + " ") != std::string::npos;
-                });
-        else
-            row.isDefault = (" " + row.setting + " ").find(" form=multitexture ") != std::string::npos;
+        row.isDefault =
+            padded.find(" gallivm=") == std::string::npos &&
+            (defaults != kDefaults.end() ? std::all_of(defaults->second.begin(), defaults->second.end(), has)
+                                         : has("form=multitexture"));
     }
 }
 

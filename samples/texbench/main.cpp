@@ -13,6 +13,7 @@
 
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <unistd.h>
 
 namespace {
@@ -20,6 +21,9 @@ namespace {
 struct Benchmark {
     std::string name; // the program, next to texbench
     std::vector<std::string> full, quick;
+    // A knob only the environment sets (lavapipe's float sampling path), and the tag its rows' settings get.
+    std::map<std::string, std::string> environment = {};
+    std::string tag = {};
 };
 
 // Every benchmark with the arguments of a full run and of a quick one.
@@ -37,6 +41,15 @@ const std::vector<Benchmark> kBenchmarks{
     {"texgraph-bench-envmap",
      {},
      {"--frames", "3", "--size", "64x64", "--error-size", "96x96", "--sizes", "32", "128"}},
+    {"texgraph-bench-coordinates",
+     {},
+     {"--frames", "3", "--size", "64x64", "--offsets", "0", "4096", "100000"}},
+    // The combine functions again on lavapipe's float (SoA) sampling path, in a child process of their own.
+    {"texgraph-bench-techniques",
+     {},
+     {"--frames", "3", "--size", "64x64", "--error-size", "32"},
+     {{"GALLIVM_PERF", "no_aos_sampling"}},
+     "gallivm=no_aos_sampling"},
 };
 
 std::filesystem::path ownFolder() {
@@ -67,17 +80,21 @@ int main(int argc, char** argv) {
         for (std::size_t i = 0; i < chosen.size(); ++i) {
             const Benchmark& benchmark = *chosen[i];
             bar.update("benchmarks", static_cast<double>(i) / static_cast<double>(chosen.size()));
-            const fs::path part = logs / (benchmark.name + ".json"), log = logs / (benchmark.name + ".log");
+            const std::string label = benchmark.name + (benchmark.tag.empty() ? "" : "-" + benchmark.tag);
+            const fs::path part = logs / (label + ".json"), log = logs / (label + ".log");
             std::vector<std::string> arguments = quick ? benchmark.quick : benchmark.full;
             arguments.insert(arguments.end(), {"--json", part.string()});
-            const int status = texbench::runChild(ownFolder() / benchmark.name, arguments, {}, log);
+            const int status =
+                texbench::runChild(ownFolder() / benchmark.name, arguments, benchmark.environment, log);
             if (status != 0)
                 throw texgraph::Error(benchmark.name + " failed (exit " + std::to_string(status) + "), see " +
                                       log.string());
             std::ifstream in(part);
             const auto document = nlohmann::json::parse(in, nullptr, false);
             if (document.is_discarded()) throw texgraph::Error(part.string() + ": not JSON");
-            auto found = texbench::rowsOf(benchmark.name, document);
+            auto found = texbench::rowsOf(label, document);
+            for (auto& row : found)
+                if (!benchmark.tag.empty()) row.setting += " " + benchmark.tag;
             rows.insert(rows.end(), found.begin(), found.end());
         }
         bar.update("benchmarks", 1.0);

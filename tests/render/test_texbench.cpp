@@ -34,10 +34,20 @@ TEST(Texbench, QuickLedgerIsCompleteAndFinite) {
         techniques.insert(row.at("technique").get<std::string>());
         if (row.at("pareto").get<bool>()) withFront.insert(row.at("technique").get<std::string>());
         if (row.at("default").get<bool>()) withDefault.insert(row.at("technique").get<std::string>());
+        // The precision rescue in the ledger: rebased, the far square is the near one; plainly, it is not.
+        const std::string setting = row.at("setting").get<std::string>();
+        if (row.at("technique") == "large_coordinates" &&
+            setting.find("offset=100000.0") != std::string::npos)
+            EXPECT_TRUE(setting.find("rebased=true") != std::string::npos
+                            ? row.at("max_error").get<double>() <= 1.0
+                            : row.at("max_error").get<double>() > 20.0)
+                << setting;
     }
-    EXPECT_EQ(benchmarks.size(), 6u) << "every benchmark program contributes";
+    EXPECT_EQ(benchmarks.size(), 8u) << "every benchmark program contributes, the combiners twice";
+    EXPECT_TRUE(benchmarks.count("texgraph-bench-techniques-gallivm=no_aos_sampling")) << "the sampling path";
     EXPECT_EQ(withFront, techniques) << "every technique has a Pareto front";
-    for (const char* technique : {"environment_mirror", "displacement_torus", "bump_sphere", "alpha_test"})
+    for (const char* technique :
+         {"environment_mirror", "displacement_torus", "bump_sphere", "alpha_test", "large_coordinates"})
         EXPECT_TRUE(withDefault.count(technique)) << technique << ": its default setting is marked";
 
     std::ifstream csv(dir / "ledger.csv");
