@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <sstream>
@@ -181,6 +182,26 @@ std::string ledgerCsv(const std::vector<LedgerRow>& rows) {
             << row.maxError << "," << quoted(row.errorUnit) << "," << (row.pareto ? 1 : 0) << ","
             << (row.isDefault ? 1 : 0) << "\n";
     return csv.str();
+}
+
+std::string ledgerMarkdown(const std::vector<LedgerRow>& rows) {
+    std::map<std::string, std::vector<const LedgerRow*>> byTechnique;
+    for (const LedgerRow& row : rows)
+        if (row.pareto || row.isDefault) byTechnique[row.technique].push_back(&row);
+    std::ostringstream md;
+    md << "| technique | setting | GPU ms | RMS error | |\n|---|---|---|---|---|\n";
+    for (auto& [technique, entries] : byTechnique) {
+        std::sort(entries.begin(), entries.end(),
+                  [](const LedgerRow* a, const LedgerRow* b) { return a->medianMs < b->medianMs; });
+        for (const LedgerRow* row : entries) {
+            char numbers[96];
+            std::snprintf(numbers, sizeof numbers, "%.3f | %.4g %s", row->medianMs, row->error,
+                          row->errorUnit.c_str());
+            md << "| " << technique << " | " << row->setting << " | " << numbers << " | "
+               << (row->isDefault ? (row->pareto ? "default, front" : "default") : "front") << " |\n";
+        }
+    }
+    return md.str();
 }
 
 } // namespace texbench

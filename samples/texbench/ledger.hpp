@@ -32,5 +32,7 @@ void markFrontsAndDefaults(std::vector<LedgerRow>& rows);
 
 nlohmann::json ledgerJson(const std::vector<LedgerRow>& rows, const nlohmann::json& machine);
 std::string ledgerCsv(const std::vector<LedgerRow>& rows);
+// A Markdown table for people: per technique, its default setting and its Pareto front, fastest first.
+std::string ledgerMarkdown(const std::vector<LedgerRow>& rows);
 
 } // namespace texbench

@@ -1,7 +1,8 @@
 // texbench: the speed/accuracy ledger. Runs every benchmark program (each in a child process, with its
 // output in DIR/logs/), gathers their entries into one table of technique, setting, GPU time and error, marks
 // each technique's Pareto front and default setting, and writes DIR/ledger.json, DIR/ledger.csv and
-// DIR/ledger.png (error against time, log axes, by gnuplot). --quick measures small renders and few frames,
+// DIR/ledger.png (error against time, log axes, by gnuplot), and the fronts and defaults as a table in
+// DIR/ledger.md. --quick measures small renders and few frames,
 // for a smoke test; --only TECHNIQUE runs the benchmarks whose name contains it.
 #include "child_process.hpp"
 #include "ledger.hpp"
@@ -106,12 +107,12 @@ int main(int argc, char** argv) {
                                      {"cores", sysconf(_SC_NPROCESSORS_ONLN)},
                                      {"quick", quick},
                                      {"note", "GPU time: median of timed frames after warm-up; error: RMS"}};
-        const std::string json = texbench::ledgerJson(rows, machine).dump(2) + "\n",
-                          csv = texbench::ledgerCsv(rows);
-        texgraph::writeFileAtomically(folder / "ledger.json",
-                                      std::as_bytes(std::span(json.data(), json.size())));
-        texgraph::writeFileAtomically(folder / "ledger.csv",
-                                      std::as_bytes(std::span(csv.data(), csv.size())));
+        auto write = [&](const char* name, const std::string& text) {
+            texgraph::writeFileAtomically(folder / name, std::as_bytes(std::span(text.data(), text.size())));
+        };
+        write("ledger.json", texbench::ledgerJson(rows, machine).dump(2) + "\n");
+        write("ledger.csv", texbench::ledgerCsv(rows));
+        write("ledger.md", texbench::ledgerMarkdown(rows));
         texbench::plotLedger(rows, folder / "ledger.png", logs,
                              "texgraph ledger: RMS error against GPU time" +
                                  std::string(quick ? " (quick)" : ""));
@@ -120,6 +121,6 @@ int main(int argc, char** argv) {
             front += row.pareto;
         std::cout << "texbench: " << rows.size() << " settings from " << chosen.size() << " benchmarks, "
                   << front << " on a Pareto front; wrote " << (folder / "ledger.json").string()
-                  << ", ledger.csv, ledger.png\n";
+                  << ", ledger.csv, ledger.md, ledger.png\n";
     });
 }

@@ -56,6 +56,10 @@ TEST(Texbench, QuickLedgerIsCompleteAndFinite) {
     while (std::getline(csv, line))
         ++lines;
     EXPECT_EQ(lines, rows.size() + 1) << "a header and a line per row";
+    std::ifstream markdown(dir / "ledger.md");
+    const std::string table((std::istreambuf_iterator<char>(markdown)), std::istreambuf_iterator<char>());
+    for (const std::string& technique : techniques)
+        EXPECT_NE(table.find("| " + technique + " |"), std::string::npos) << technique << " in ledger.md";
     const Image plot = readImage(dir / "ledger.png", ColorSpace::Srgb);
     EXPECT_GT(plot.width, 800);
     EXPECT_GT(plot.height, 600);
