@@ -36,8 +36,6 @@ const std::set<std::string> kMeasurements{"technique",
                                           "triangles",
                                           "bake_seconds",
                                           "preprocess_ms",
-                                          "atlas_size",
-                                          "prelit_size",
                                           "passes",
                                           "knob",
                                           "note"};
