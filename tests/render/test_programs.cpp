@@ -101,7 +101,8 @@ TEST_F(Programs, GlslErrorNamesFileAndLine) {
 
 TEST_F(Programs, DemoIsDeterministicAcrossThreadCounts) {
     std::vector<std::string> bytes;
-    for (const char* threads : {"1", "2"}) {
+    // 8 threads on a 2-core machine: more rasterizer threads than cores, still the same bytes.
+    for (const char* threads : {"1", "2", "8"}) {
         const auto out = dir_ / (std::string("demo-") + threads + ".png");
         const auto result =
             runProgram("texgraph-demo", {"--out", out.string()}, {{"LP_NUM_THREADS", threads}});
@@ -111,9 +112,11 @@ TEST_F(Programs, DemoIsDeterministicAcrossThreadCounts) {
     }
     ASSERT_GT(bytes[0].size(), 10000u);
     EXPECT_TRUE(bytes[0] == bytes[1]) << "LP_NUM_THREADS=1 and 2 rendered different bytes";
+    EXPECT_TRUE(bytes[0] == bytes[2]) << "LP_NUM_THREADS=1 and 8 rendered different bytes";
     // The whole contact sheet (scene and technique tiles) against its golden.
     const Image sheet = readImage(dir_ / "demo-1.png", ColorSpace::Srgb);
-    expectMatchesGolden("demo-sheet", sheet, Context(ContextOptions{.validation = false}).capabilities().driverInfo);
+    expectMatchesGolden("demo-sheet", sheet,
+                        Context(ContextOptions{.validation = false}).capabilities().driverInfo);
 }
 
 } // namespace
