@@ -2,6 +2,7 @@
 // direction round trip, its extremes (the sphere map's singular direction, cube edges and corners, lat/long's
 // poles and seam, the paraboloids' rim, zero and NaN directions), its sampling uniformity in numbers, and a
 // map made from the closed-form environment converging to it as the resolution grows.
+#include "random_directions.hpp"
 #include "texgraph/environment_map.hpp"
 #include "texgraph/reference_sampling.hpp"
 
@@ -10,7 +11,6 @@
 #include <gtest/gtest.h>
 #include <iostream>
 #include <limits>
-#include <random>
 
 namespace texgraph {
 namespace {
@@ -21,14 +21,7 @@ double degreesBetween(const glm::dvec3& a, const glm::dvec3& b) {
 }
 
 std::vector<glm::dvec3> directions(int count) {
-    std::mt19937 random(7);
-    std::normal_distribution<double> normal;
-    std::vector<glm::dvec3> result;
-    while (static_cast<int>(result.size()) < count) {
-        const glm::dvec3 d(normal(random), normal(random), normal(random));
-        if (glm::length(d) > 1e-3) result.push_back(glm::normalize(d));
-    }
-    return result;
+    return testing::randomUnitDirections(count, 7);
 }
 
 bool finite(const EnvironmentCoordinate& c) {

@@ -3,6 +3,7 @@
 // made of them load to the same map, seamless across cube edges (a face turned the wrong way is not); an
 // equirectangular HDR loads with its sky up. File tests skip where ../shared is absent.
 #include "image_compare.hpp"
+#include "random_directions.hpp"
 #include "texgraph/environment_sources.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/image_io.hpp"
@@ -11,7 +12,6 @@
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <iostream>
-#include <random>
 
 namespace texgraph {
 namespace {
@@ -21,14 +21,7 @@ namespace fs = std::filesystem;
 const fs::path kEnvmaps = fs::path(TEXGRAPH_SHARED_DIR) / "assets" / "envmaps";
 
 std::vector<glm::dvec3> directions(int count, unsigned seed = 11) {
-    std::mt19937 random(seed);
-    std::normal_distribution<double> normal;
-    std::vector<glm::dvec3> result;
-    while (static_cast<int>(result.size()) < count) {
-        const glm::dvec3 d(normal(random), normal(random), normal(random));
-        if (glm::length(d) > 1e-3) result.push_back(glm::normalize(d));
-    }
-    return result;
+    return testing::randomUnitDirections(count, seed);
 }
 
 // RMS over the three channels of the difference of two radiance functions over `sample`.
