@@ -42,6 +42,7 @@ texgraph_benchmark(texgraph-bench-bump bench_bump/main.cpp)
 texgraph_benchmark(texgraph-bench-displacement bench_displacement/main.cpp)
 texgraph_benchmark(texgraph-bench-envmap bench_envmap/main.cpp)
 texgraph_benchmark(texgraph-bench-coordinates bench_coordinates/main.cpp)
+texgraph_benchmark(texgraph-bench-filtering bench_filtering/main.cpp)
 
 # texbench runs the benchmarks above as child processes and gathers their ledgers.
 texgraph_sample(texbench texbench/main.cpp texbench/ledger.cpp texbench/plot.cpp texbench/child_process.cpp)

@@ -15,8 +15,8 @@ add_library(texgraph_test_support STATIC
   support/technique_check.cpp)
 target_precompile_headers(texgraph_test_support PRIVATE <vulkan/vulkan_raii.hpp> <gtest/gtest.h>)
 target_include_directories(texgraph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(texgraph_test_support PUBLIC texgraph::engine GTest::gtest PRIVATE PkgConfig::OIIO
-                      nlohmann_json::nlohmann_json)
+target_link_libraries(texgraph_test_support PUBLIC texgraph::engine GTest::gtest nlohmann_json::nlohmann_json
+                      PRIVATE PkgConfig::OIIO)
 target_compile_definitions(texgraph_test_support PUBLIC
   TEXGRAPH_SHARED_DIR="${TEXGRAPH_SHARED_DIR}"
   TEXGRAPH_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"

@@ -38,22 +38,6 @@ const char* useName(program::AlphaUse use) {
     return "?";
 }
 
-// The mean of each factor x factor block.
-Image boxDownsample(const Image& image, int factor) {
-    Image small(image.width / factor, image.height / factor, image.channels, image.colorSpace,
-                Precision::F32);
-    for (int y = 0; y < small.height; ++y)
-        for (int x = 0; x < small.width; ++x)
-            for (int c = 0; c < image.channels; ++c) {
-                double sum = 0.0;
-                for (int j = 0; j < factor; ++j)
-                    for (int i = 0; i < factor; ++i)
-                        sum += image.at(x * factor + i, y * factor + j, c);
-                small.at(x, y, c) = static_cast<float>(sum / (factor * factor));
-            }
-    return small;
-}
-
 } // namespace
 
 int main(int argc, char** argv) {
@@ -96,7 +80,7 @@ int main(int argc, char** argv) {
                                            .height = height * kSupersample,
                                            .format = TargetFormat::Rgba16F});
         renderOnce(truth, large, nullptr);
-        const Image reference = boxDownsample(readback(context, large), kSupersample);
+        const Image reference = program::boxDownsample(readback(context, large), kSupersample);
 
         std::printf("texgraph-bench-alpha on %s at %s: GPU time median of %d frames after five warm-up "
                     "frames; error in "

@@ -38,13 +38,19 @@ FrameTimes timeFrames(const Context& context, std::uint32_t maxScopes, int frame
     GpuTimer timer(context, maxScopes);
     FrameTimes times;
     for (int i = 0; i < kWarmupFrames + frames; ++i) {
+        const WallClock clock;
         render(timer);
         double total = 0.0;
         for (const auto& scope : timer.results())
             total += scope.milliseconds;
-        if (i >= kWarmupFrames) times.frameMs.push_back(total);
+        const double wall = clock.elapsedMs();
+        if (i >= kWarmupFrames) {
+            times.frameMs.push_back(total);
+            times.wallMs.push_back(wall);
+        }
     }
     times.medianMs = median(times.frameMs);
+    times.wallMedianMs = median(times.wallMs);
     return times;
 }
 
@@ -57,6 +63,8 @@ FrameTimes timeWallClock(int runs, const std::function<void()>& run) {
         if (i > 0) times.frameMs.push_back(clock.elapsedMs());
     }
     times.medianMs = median(times.frameMs);
+    times.wallMs = times.frameMs;
+    times.wallMedianMs = times.medianMs;
     return times;
 }
 
@@ -95,6 +103,21 @@ ErrorStats compareImages(const Image& actual, const Image& expected, int channel
     return stats;
 }
 
+Image boxDownsample(const Image& image, int factor) {
+    Image small(image.width / factor, image.height / factor, image.channels, image.colorSpace,
+                Precision::F32);
+    for (int y = 0; y < small.height; ++y)
+        for (int x = 0; x < small.width; ++x)
+            for (int c = 0; c < image.channels; ++c) {
+                double sum = 0.0;
+                for (int j = 0; j < factor; ++j)
+                    for (int i = 0; i < factor; ++i)
+                        sum += image.at(x * factor + i, y * factor + j, c);
+                small.at(x, y, c) = static_cast<float>(sum / (factor * factor));
+            }
+    return small;
+}
+
 nlohmann::json ledgerEntry(const std::string& technique, const std::string& form,
                            const std::optional<std::string>& intermediate, std::size_t passes,
                            const FrameTimes& times, const ErrorStats& error) {
@@ -104,6 +127,8 @@ nlohmann::json ledgerEntry(const std::string& technique, const std::string& form
             {"passes", passes},
             {"median_ms", times.medianMs},
             {"frame_ms", times.frameMs},
+            {"wall_median_ms", times.wallMedianMs},
+            {"wall_ms", times.wallMs},
             {"max_error_255", error.max255},
             {"mean_error_255", error.mean255},
             {"rms_error_255", error.rms255}};

@@ -40,6 +40,10 @@ void addRenderSizeOptions(CLI::App& app, RenderSizes& sizes, const std::string& 
 struct FrameTimes {
     double medianMs = 0.0;
     std::vector<double> frameMs; // every timed frame, in order
+    // The same frames on the host's clock, from submission to the results read back: what a program waits
+    // for, the GPU time plus recording, submission and synchronization.
+    double wallMedianMs = 0.0;
+    std::vector<double> wallMs;
 };
 
 // Calls `render` kWarmupFrames + frames times with a timer of `maxScopes` scopes; a frame's time is the sum
@@ -49,7 +53,7 @@ inline constexpr int kWarmupFrames = 5;
 FrameTimes timeFrames(const Context& context, std::uint32_t maxScopes, int frames,
                       const std::function<void(GpuTimer&)>& render);
 
-// The same for work timed on the host (wall clock around `run`).
+// The same for work timed on the host (wall clock around `run`; both clocks are the host's).
 FrameTimes timeWallClock(int runs, const std::function<void()>& run);
 
 struct ErrorStats {
@@ -62,6 +66,10 @@ struct ErrorStats {
 // exposure, for values that are not in [0, 1]).
 ErrorStats compareImages(const Image& actual, const Image& expected, int channels,
                          std::span<const std::uint8_t> mask = {}, double scale = 1.0);
+
+// The mean of each factor x factor block: a render at `factor` times the size, averaged down, is the
+// supersampled reference of settings that have no closed-form one.
+Image boxDownsample(const Image& image, int factor);
 
 // One ledger entry: what was measured and its time and error. `intermediate` is null where the plan has
 // none; callers add the knob's own keys.

@@ -1,6 +1,7 @@
 #include "technique_sample.hpp"
 
 #include "texgraph/auto_form.hpp"
+#include "texgraph/coordinate_rebase.hpp"
 #include "texgraph/image_io.hpp"
 #include "texgraph/render_target.hpp"
 #include "texgraph/sampler_cache.hpp"
@@ -45,12 +46,14 @@ void addTechniqueSampleOptions(CLI::App& app, TechniqueSampleOptions& options, c
                    "Multi-pass accumulation: rgba8, rgba16f or rgba32f")
         ->capture_default_str()
         ->check(CLI::IsMember({"rgba8", "rgba16f", "rgba32f"}));
+    app.add_flag("!--no-rebase", options.rebase,
+                 "Draw texture coordinates as given, without moving them next to the origin first");
     addEngineOptions(app, options.engine);
 }
 
 Image renderTiles(Engine& engine, const std::vector<Tile>& tiles, int columns, std::uint32_t width,
                   std::uint32_t height, Form form, IntermediatePrecision intermediate,
-                  const std::filesystem::path& baseDir, SheetResult& result) {
+                  const std::filesystem::path& baseDir, SheetResult& result, bool rebase) {
     const int rows = (static_cast<int>(tiles.size()) + columns - 1) / columns;
     const auto tileWidth = static_cast<std::uint32_t>(width / static_cast<std::uint32_t>(columns));
     const auto tileHeight = static_cast<std::uint32_t>(height / static_cast<std::uint32_t>(rows));
@@ -61,10 +64,18 @@ Image renderTiles(Engine& engine, const std::vector<Tile>& tiles, int columns, s
                               {.width = tileWidth, .height = tileHeight, .format = TargetFormat::Rgba8Srgb});
     Image sheet(static_cast<int>(width), static_cast<int>(height), 4, ColorSpace::Srgb, Precision::U8);
     for (std::size_t i = 0; i < tiles.size(); ++i) {
-        const auto& tile = tiles[i];
+        const auto& original = tiles[i];
+        const MeshData tileMesh =
+            original.mesh ? *original.mesh : makePlane(1.0f, original.uvMin, original.uvMax);
+        // Far from the origin a float keeps few bits of a coordinate's fraction: move the coordinates next
+        // to it in double first, by shifts the samplers' wrap modes do not see.
+        const RebasedDraw rebased = rebase ? rebaseCoordinates(original.technique, tileMesh)
+                                           : RebasedDraw{original.technique, tileMesh, {}};
+        Tile tile = original;
+        tile.technique = rebased.technique;
         const int x0 = static_cast<int>(i % static_cast<std::size_t>(columns)) * static_cast<int>(tileWidth);
         const int y0 = static_cast<int>(i / static_cast<std::size_t>(columns)) * static_cast<int>(tileHeight);
-        const GpuMesh mesh(context, tile.mesh ? *tile.mesh : makePlane(1.0f, tile.uvMin, tile.uvMax));
+        const GpuMesh mesh(context, rebased.mesh);
         const TechniqueDraw draw{.mesh = &mesh};
         TechniqueFrame frame{.camera = Camera::orthographicOverSquare(),
                              .clearColor = {0.12f, 0.12f, 0.14f, 1.0f}};
@@ -106,8 +117,9 @@ SheetResult renderSheet(const TechniqueSampleOptions& options, const std::vector
     const auto [width, height] = parseSize(options.size);
     auto engine = createEngine(options.engine);
     SheetResult result;
-    const Image sheet = renderTiles(*engine, tiles, columns, width, height, *formFromName(options.form),
-                                    *intermediateFromName(options.intermediate), baseDir, result);
+    const Image sheet =
+        renderTiles(*engine, tiles, columns, width, height, *formFromName(options.form),
+                    *intermediateFromName(options.intermediate), baseDir, result, options.rebase);
     writeImage(options.out, sheet);
     for (const auto& marked : result.marked)
         std::cout << "marked, not drawn: " << marked << "\n";

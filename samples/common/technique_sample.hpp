@@ -21,6 +21,7 @@ struct TechniqueSampleOptions {
     std::string size = "512x512";
     std::string form = "multitexture";
     std::string intermediate = "rgba16f";
+    bool rebase = true; // --no-rebase: draw texture coordinates as given, however far from the origin
     EngineOptions engine;
 };
 
@@ -42,10 +43,12 @@ struct SheetResult {
     std::vector<std::string> plans;  // the plan text of each drawn tile
 };
 
-// Renders `tiles` in a grid of `columns` filling a width x height image (sRGB RGBA8) with `engine`.
+// Renders `tiles` in a grid of `columns` filling a width x height image (sRGB RGBA8) with `engine`. With
+// `rebase`, each tile's coordinates are rebased first (texgraph/coordinate_rebase.hpp): a no-op near the
+// origin, and far from it the image the same coordinates give near the origin.
 Image renderTiles(Engine& engine, const std::vector<Tile>& tiles, int columns, std::uint32_t width,
                   std::uint32_t height, Form form, IntermediatePrecision intermediate,
-                  const std::filesystem::path& baseDir, SheetResult& result);
+                  const std::filesystem::path& baseDir, SheetResult& result, bool rebase = true);
 
 // Renders `tiles` in a grid of `columns` into options.out (each tile is size / columns wide); throws on
 // error.

@@ -17,6 +17,7 @@ namespace {
 const std::set<std::string> kMeasurements{"technique",
                                           "median_ms",
                                           "frame_ms",
+                                          "wall_ms",
                                           "max_error_255",
                                           "mean_error_255",
                                           "rms_error_255",
@@ -55,6 +56,7 @@ const std::map<std::string, std::vector<std::string>> kDefaults{
     {"lightmap_resolution", {"form=multitexture", "texels_per_unit=16.0"}},
     {"lightmap_form", {"form=multitexture"}},
     {"large_coordinates", {"wrap=REPEAT", "offset=100000.0", "rebased=false"}},
+    {"filtering_ground", {"filter=trilinear", "mips=linear", "anisotropy=1.0", "msaa_samples=1"}},
 };
 
 // Keys whose values are measurements, whatever the benchmark calls them.
@@ -83,7 +85,32 @@ bool finite(const nlohmann::json& value) {
     return value.is_number() && std::isfinite(value.get<double>());
 }
 
+double spreadOf(const nlohmann::json& frames) {
+    const auto values = frames.get<std::vector<double>>();
+    const auto [low, high] = std::minmax_element(values.begin(), values.end());
+    return *high - *low;
+}
+
 } // namespace
+
+namespace {
+
+// Blank where the unit is not 1/255, "inf" for an exact match.
+std::string psnrText(const LedgerRow& row) {
+    const double psnr = row.psnrDb();
+    if (std::isnan(psnr)) return "";
+    if (!std::isfinite(psnr)) return "inf";
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f", psnr);
+    return text;
+}
+
+} // namespace
+
+double LedgerRow::psnrDb() const {
+    if (errorUnit != "1/255") return std::nan("");
+    return error > 0.0 ? 20.0 * std::log10(255.0 / error) : HUGE_VAL;
+}
 
 std::vector<LedgerRow> rowsOf(const std::string& benchmark, const nlohmann::json& document) {
     if (!document.contains("results") || !document["results"].is_array())
@@ -104,10 +131,13 @@ std::vector<LedgerRow> rowsOf(const std::string& benchmark, const nlohmann::json
             throw texgraph::Error(where + ": no finite median_ms");
         row.medianMs = entry["median_ms"].get<double>();
         if (entry.contains("frame_ms") && entry["frame_ms"].is_array() && !entry["frame_ms"].empty()) {
-            const auto frames = entry["frame_ms"].get<std::vector<double>>();
-            const auto [low, high] = std::minmax_element(frames.begin(), frames.end());
-            row.spreadMs = *high - *low;
-            row.frames = static_cast<int>(frames.size());
+            row.spreadMs = spreadOf(entry["frame_ms"]);
+            row.frames = static_cast<int>(entry["frame_ms"].size());
+        }
+        if (finite(entry.value("wall_median_ms", nlohmann::json()))) {
+            row.wallMedianMs = entry["wall_median_ms"].get<double>();
+            if (entry.contains("wall_ms") && entry["wall_ms"].is_array() && !entry["wall_ms"].empty())
+                row.wallSpreadMs = spreadOf(entry["wall_ms"]);
         }
         bool found = false;
         for (const ErrorKey& key : kErrorKeys)
@@ -150,17 +180,22 @@ void markFrontsAndDefaults(std::vector<LedgerRow>& rows) {
 nlohmann::json ledgerJson(const std::vector<LedgerRow>& rows, const nlohmann::json& machine) {
     nlohmann::json out = nlohmann::json::array();
     for (const LedgerRow& row : rows)
-        out.push_back({{"benchmark", row.benchmark},
-                       {"technique", row.technique},
-                       {"setting", row.setting},
-                       {"median_ms", row.medianMs},
-                       {"spread_ms", row.spreadMs},
-                       {"frames", row.frames},
-                       {"rms_error", row.error},
-                       {"max_error", row.maxError},
-                       {"error_unit", row.errorUnit},
-                       {"pareto", row.pareto},
-                       {"default", row.isDefault}});
+        out.push_back(
+            {{"benchmark", row.benchmark},
+             {"technique", row.technique},
+             {"setting", row.setting},
+             {"median_ms", row.medianMs},
+             {"spread_ms", row.spreadMs},
+             {"frames", row.frames},
+             {"wall_median_ms", row.wallMedianMs},
+             {"wall_spread_ms", row.wallSpreadMs},
+             {"rms_error", row.error},
+             {"max_error", row.maxError},
+             {"error_unit", row.errorUnit},
+             // JSON has no infinity: an exact match has no finite PSNR.
+             {"psnr_db", std::isfinite(row.psnrDb()) ? nlohmann::json(row.psnrDb()) : nlohmann::json()},
+             {"pareto", row.pareto},
+             {"default", row.isDefault}});
     return {{"machine", machine}, {"rows", out}};
 }
 
@@ -172,13 +207,13 @@ std::string ledgerCsv(const std::vector<LedgerRow>& rows) {
         return out + "\"";
     };
     std::ostringstream csv;
-    csv << "benchmark,technique,setting,median_ms,spread_ms,frames,rms_error,max_error,error_unit,pareto,"
-           "default\n";
+    csv << "benchmark,technique,setting,median_ms,spread_ms,frames,wall_median_ms,wall_spread_ms,rms_error,"
+           "max_error,error_unit,psnr_db,pareto,default\n";
     for (const LedgerRow& row : rows)
         csv << quoted(row.benchmark) << "," << quoted(row.technique) << "," << quoted(row.setting) << ","
-            << row.medianMs << "," << row.spreadMs << "," << row.frames << "," << row.error << ","
-            << row.maxError << "," << quoted(row.errorUnit) << "," << (row.pareto ? 1 : 0) << ","
-            << (row.isDefault ? 1 : 0) << "\n";
+            << row.medianMs << "," << row.spreadMs << "," << row.frames << "," << row.wallMedianMs << ","
+            << row.wallSpreadMs << "," << row.error << "," << row.maxError << "," << quoted(row.errorUnit)
+            << "," << psnrText(row) << "," << (row.pareto ? 1 : 0) << "," << (row.isDefault ? 1 : 0) << "\n";
     return csv.str();
 }
 
@@ -187,14 +222,15 @@ std::string ledgerMarkdown(const std::vector<LedgerRow>& rows) {
     for (const LedgerRow& row : rows)
         if (row.pareto || row.isDefault) byTechnique[row.technique].push_back(&row);
     std::ostringstream md;
-    md << "| technique | setting | GPU ms | RMS error | |\n|---|---|---|---|---|\n";
+    md << "| technique | setting | GPU ms | wall ms | RMS error | PSNR dB | "
+          "|\n|---|---|---|---|---|---|---|\n";
     for (auto& [technique, entries] : byTechnique) {
         std::sort(entries.begin(), entries.end(),
                   [](const LedgerRow* a, const LedgerRow* b) { return a->medianMs < b->medianMs; });
         for (const LedgerRow* row : entries) {
-            char numbers[96];
-            std::snprintf(numbers, sizeof numbers, "%.3f | %.4g %s", row->medianMs, row->error,
-                          row->errorUnit.c_str());
+            char numbers[128];
+            std::snprintf(numbers, sizeof numbers, "%.3f | %.3f | %.4g %s | %s", row->medianMs,
+                          row->wallMedianMs, row->error, row->errorUnit.c_str(), psnrText(*row).c_str());
             md << "| " << technique << " | " << row->setting << " | " << numbers << " | "
                << (row->isDefault ? (row->pareto ? "default, front" : "default") : "front") << " |\n";
         }

@@ -16,9 +16,13 @@ struct LedgerRow {
     double medianMs = 0.0;
     double spreadMs = 0.0; // the range of the timed frames
     int frames = 0;
+    double wallMedianMs = 0.0; // the same frames on the host's clock (0 where a benchmark has none)
+    double wallSpreadMs = 0.0;
     double error = 0.0; // RMS, in errorUnit
     double maxError = 0.0;
     std::string errorUnit; // "1/255", "degrees", "torus units"
+    // For errors in 1/255: 20 log10(255 / RMS) in dB, infinite for an exact match.
+    double psnrDb() const;
     bool pareto = false;
     bool isDefault = false;
 };

@@ -45,6 +45,7 @@ const std::vector<Benchmark> kBenchmarks{
     {"texgraph-bench-coordinates",
      {},
      {"--frames", "3", "--size", "64x64", "--offsets", "0", "4096", "100000"}},
+    {"texgraph-bench-filtering", {}, {"--frames", "3", "--size", "96x48", "--error-size", "64x32"}},
     // The combine functions again on lavapipe's float (SoA) sampling path, in a child process of their own.
     {"texgraph-bench-techniques",
      {},

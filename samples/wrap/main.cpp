@@ -43,14 +43,19 @@ int main(int argc, char** argv) {
     CLI::App app("The four wrap modes over texture coordinates in [-1, 2]", "sample_wrap");
     program::TechniqueSampleOptions options;
     program::addTechniqueSampleOptions(app, options, "out/wrap.png");
+    double uvOffset = 0.0;
+    app.add_option("--uv-offset", uvOffset,
+                   "Added to every texture coordinate: far from 0 the coordinates are rebased unless "
+                   "--no-rebase")
+        ->capture_default_str();
 
     return program::run(app, argc, argv, [&] {
         std::vector<program::Tile> tiles;
         for (const Wrap wrap : {Wrap::Repeat, Wrap::MirroredRepeat, Wrap::ClampToEdge, Wrap::ClampToBorder})
             tiles.push_back({.label = std::string(wrapName(wrap)),
                              .technique = wrapTechnique(wrap),
-                             .uvMin = glm::vec2(-1.0f),
-                             .uvMax = glm::vec2(2.0f)});
+                             .uvMin = glm::vec2(static_cast<float>(uvOffset - 1.0)),
+                             .uvMax = glm::vec2(static_cast<float>(uvOffset + 2.0))});
 
         std::cout
             << "sample_wrap: uv from -1 (top left) to 2 (bottom right); filter NEAREST, no mipmaps;"

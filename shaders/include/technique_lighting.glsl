@@ -10,8 +10,12 @@
 // specular term alone has alpha 1, so that modulating or adding it with GL's ADD env mode (whose alpha is a
 // product) leaves alpha alone.
 vec4 litColor(vec3 worldPosition, vec3 worldNormal, vec2 weights) {
-    vec3 normal = normalize(worldNormal);
     vec3 toEye = normalize(frame.eyePosition.xyz - worldPosition);
+    // A normal without a usable length (a mesh without normals) faces the viewer rather than lighting as NaN:
+    // per vertex there is no face to take one from; per pixel the caller passes shadingNormal(), which falls
+    // back to the triangle's own.
+    float lengthSquared = dot(worldNormal, worldNormal);
+    vec3 normal = lengthSquared > 1e-30 && lengthSquared < 1e30 ? worldNormal * inversesqrt(lengthSquared) : toEye;
     LightingTerms terms = blinnPhong(normal, toEye, frame.lightDirection.xyz, frame.lightColor.rgb,
                                      frame.ambientColor.rgb, 1.0, pass.materialSpecular.a);
     vec3 color = weights.x * pass.materialDiffuse.rgb * terms.diffuse +

@@ -9,10 +9,19 @@ vec4 texgenLinear(vec4 s, vec4 t, vec4 r, vec4 q, vec4 position) {
     return vec4(dot(s, position), dot(t, position), dot(r, position), qValue);
 }
 
+// The unit eye-space normal. A normal without a usable length (zero, denormal or overflowing when squared:
+// a mesh without normals, a degenerate average) faces the viewer instead of turning into NaN, in both
+// evaluations (a vertex has no face to take a normal from). The reference's texCoordAt has the same rule.
+vec3 texgenNormal(vec3 eyePosition, vec3 eyeNormal) {
+    float lengthSquared = dot(eyeNormal, eyeNormal);
+    return lengthSquared > 1e-30 && lengthSquared < 1e30 ? eyeNormal * inversesqrt(lengthSquared)
+                                                         : -normalize(eyePosition);
+}
+
 // The eye-space reflection of the view direction: u - 2 n (n . u), u from the eye to the point.
 vec3 texgenReflection(vec3 eyePosition, vec3 eyeNormal) {
     vec3 u = normalize(eyePosition);
-    vec3 n = normalize(eyeNormal);
+    vec3 n = texgenNormal(eyePosition, eyeNormal);
     return u - 2.0 * n * dot(n, u);
 }
 
@@ -27,8 +36,8 @@ vec4 texgenReflectionMap(vec3 eyePosition, vec3 eyeNormal) {
     return vec4(texgenReflection(eyePosition, eyeNormal), 1.0);
 }
 
-vec4 texgenNormalMap(vec3 eyeNormal) {
-    return vec4(normalize(eyeNormal), 1.0);
+vec4 texgenNormalMap(vec3 eyePosition, vec3 eyeNormal) {
+    return vec4(texgenNormal(eyePosition, eyeNormal), 1.0);
 }
 
 #endif

@@ -47,11 +47,6 @@ Image renderAt(const Context& context, ShaderCompiler& shaders, Wrap wrap, Offse
                                Camera::orthographicOverSquare(), 256, 256);
 }
 
-std::size_t nonFinite(const Image& image) {
-    return static_cast<std::size_t>(
-        std::count_if(image.pixels.begin(), image.pixels.end(), [](float v) { return !std::isfinite(v); }));
-}
-
 TEST_F(GpuTest, LargeCoordinatesRenderAsSmallOnesOnceRebased) {
     for (const Wrap wrap : {Wrap::Repeat, Wrap::MirroredRepeat})
         for (const OffsetIn where : {OffsetIn::MeshUvs, OffsetIn::TextureMatrix}) {
@@ -65,7 +60,7 @@ TEST_F(GpuTest, LargeCoordinatesRenderAsSmallOnesOnceRebased) {
                 double errors[2] = {0.0, 0.0};
                 for (const bool rebase : {false, true}) {
                     const Image image = renderAt(context(), shaders(), wrap, where, offset, rebase);
-                    EXPECT_EQ(nonFinite(image), 0u) << name;
+                    EXPECT_EQ(countNonFinite(image), 0u) << name;
                     errors[rebase] = compareImages(image, expected, {}).max * 255.0;
                 }
                 std::cout << name << ": max error " << errors[0] << "/255 plain, " << errors[1]

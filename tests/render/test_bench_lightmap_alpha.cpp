@@ -13,26 +13,6 @@
 namespace texgraph::testing {
 namespace {
 
-const std::map<std::string, std::string> kValidation{{"TEXGRAPH_VALIDATION", "1"}};
-
-nlohmann::json runBenchmark(const std::string& program, std::vector<std::string> arguments) {
-    const auto dir = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / program;
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    const auto json = dir / "ledger.json";
-    arguments.insert(arguments.end(), {"--frames", "2", "--json", json.string()});
-    const auto result = runProgram(program, arguments, kValidation);
-    EXPECT_EQ(result.exitCode, 0) << result.output;
-    EXPECT_EQ(result.output.find("validation"), std::string::npos) << result.output;
-    std::cout << result.output;
-    if (!std::filesystem::exists(json)) {
-        ADD_FAILURE() << program << " wrote no ledger";
-        return {};
-    }
-    std::ifstream in(json);
-    return nlohmann::json::parse(in);
-}
-
 void expectFiniteEntry(const nlohmann::json& entry) {
     for (const char* key : {"median_ms", "max_error_255", "mean_error_255", "rms_error_255"}) {
         ASSERT_TRUE(entry.at(key).is_number()) << key << " in " << entry.dump();

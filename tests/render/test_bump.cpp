@@ -6,6 +6,7 @@
 #include "gpu_test.hpp"
 #include "image_compare.hpp"
 #include "mesh_render.hpp"
+#include "technique_check.hpp"
 #include "texgraph/bump.hpp"
 #include "texgraph/displacement.hpp"
 #include "texgraph/image_io.hpp"
@@ -23,19 +24,9 @@ namespace {
 
 constexpr int kCells = 4;
 
-// One stage that passes the primary colour through (COMBINE REPLACE of PRIMARY_COLOR).
-Stage primaryOnly() {
-    Stage stage;
-    stage.mode = EnvMode::Combine;
-    stage.combine.rgb.function = CombineFunction::Replace;
-    stage.combine.rgb.sources[0] = {SourceKind::PrimaryColor};
-    stage.combine.alpha.function = CombineFunction::Replace;
-    stage.combine.alpha.sources[0] = {SourceKind::PrimaryColor};
-    return stage;
-}
-
 Technique normalsTechnique() {
-    return Technique{.name = "normals", .stages = {primaryOnly()}, .primary = PrimaryColor::SurfaceNormal};
+    return Technique{
+        .name = "normals", .stages = {primaryColorStage()}, .primary = PrimaryColor::SurfaceNormal};
 }
 
 Technique bumpedNormals(BumpVariant variant, BumpStorage storage, float scale, float uvLength) {
@@ -269,13 +260,6 @@ double largestChange(const Image& a, const Image& b) {
     return largest;
 }
 
-std::size_t nonFinite(const Image& image) {
-    std::size_t count = 0;
-    for (const float v : image.pixels)
-        count += std::isfinite(v) ? 0 : 1;
-    return count;
-}
-
 TEST_F(GpuTest, BumpExtremesGiveNoNaNAndFallBackToTheGeometricNormal) {
     const Technique bumped = bumpedNormals(BumpVariant::Precomputed, BumpStorage::Rg16F, 0.05f, 2.0f);
     const Technique plain = normalsTechnique();
@@ -292,9 +276,9 @@ TEST_F(GpuTest, BumpExtremesGiveNoNaNAndFallBackToTheGeometricNormal) {
     for (auto& vertex : noNormals.vertices)
         vertex.normal = glm::vec3(0.0f);
     const Image faceNormal = render(plain, noNormals);
-    EXPECT_EQ(nonFinite(faceNormal), 0u);
+    EXPECT_EQ(countNonFinite(faceNormal), 0u);
     EXPECT_LT(largestChange(faceNormal, unbumpedPlane), 1e-6) << "the face normal of the plane is its normal";
-    EXPECT_EQ(nonFinite(render(bumped, noNormals)), 0u);
+    EXPECT_EQ(countNonFinite(render(bumped, noNormals)), 0u);
 
     // Zero tangents and parallel tangents: no geometry terms, so no perturbation: the unbumped normal.
     for (const bool parallel : {false, true}) {
@@ -304,7 +288,7 @@ TEST_F(GpuTest, BumpExtremesGiveNoNaNAndFallBackToTheGeometricNormal) {
             vertex.dPdv = parallel ? glm::vec3(-4.0f, 0.0f, 0.0f) : glm::vec3(0.0f);
         }
         const Image image = render(bumped, tangents);
-        EXPECT_EQ(nonFinite(image), 0u) << parallel;
+        EXPECT_EQ(countNonFinite(image), 0u) << parallel;
         EXPECT_LT(largestChange(image, unbumpedPlane), 1e-6)
             << (parallel ? "parallel" : "zero") << " tangents";
     }
@@ -318,7 +302,7 @@ TEST_F(GpuTest, BumpExtremesGiveNoNaNAndFallBackToTheGeometricNormal) {
     for (const auto& vertex : samePoint.vertices)
         EXPECT_EQ(vertex.dPdu, glm::vec3(0.0f));
     const Image degenerate = render(bumped, samePoint);
-    EXPECT_EQ(nonFinite(degenerate), 0u);
+    EXPECT_EQ(countNonFinite(degenerate), 0u);
     EXPECT_LT(largestChange(degenerate, unbumpedPlane), 1e-6);
 
     // NaN in the height map: those texels are flat (slope 0), everything else is bumped.
@@ -338,7 +322,7 @@ TEST_F(GpuTest, BumpExtremesGiveNoNaNAndFallBackToTheGeometricNormal) {
                            .colorSpace = ColorSpace::Linear,
                            .mipmaps = false};
         const Image image = render(nan, plane);
-        EXPECT_EQ(nonFinite(image), 0u) << bumpVariantName(variant);
+        EXPECT_EQ(countNonFinite(image), 0u) << bumpVariantName(variant);
         EXPECT_GT(largestChange(image, unbumpedPlane), 0.05) << "still bumped elsewhere";
     }
 }

@@ -280,12 +280,8 @@ TEST_F(Displacement, NaNHeightsAndZeroNormalsGiveNoNaN) {
                                .colorSpace = ColorSpace::Linear,
                                .mipmaps = false};
     const MeshData torus = makeTorus(1.2f, 0.5f, 24, 12);
-    auto nonFinite = [](const Image& image) {
-        return std::count_if(image.pixels.begin(), image.pixels.end(),
-                             [](float v) { return !std::isfinite(v); });
-    };
     const Image withNaN = renderWith(context(), shaders(), nan, Form::MultiTexture, torus);
-    EXPECT_EQ(nonFinite(withNaN), 0);
+    EXPECT_EQ(countNonFinite(withNaN), 0u);
     Technique flat = nan;
     flat.displacement.tessellationLevel = 0;
     const Image undisplaced = renderWith(context(), shaders(), flat, Form::MultiTexture, torus);
@@ -298,7 +294,7 @@ TEST_F(Displacement, NaNHeightsAndZeroNormalsGiveNoNaN) {
     Technique flatPositions = positions;
     flatPositions.displacement.tessellationLevel = 0;
     const Image zeroNormals = renderWith(context(), shaders(), positions, Form::MultiTexture, noNormals);
-    EXPECT_EQ(nonFinite(zeroNormals), 0);
+    EXPECT_EQ(countNonFinite(zeroNormals), 0u);
     const Image base = renderWith(context(), shaders(), flatPositions, Form::MultiTexture, noNormals);
     EXPECT_LT(compare(zeroNormals, base).differing, 20u) << "without a normal the points stay where they are";
 }

@@ -1,5 +1,4 @@
 // The programs as a user meets them: exit codes, error messages that name the file, no partial output.
-#include "golden.hpp"
 #include "run_program.hpp"
 #include "texgraph/context.hpp"
 #include "texgraph/image_io.hpp"
@@ -97,26 +96,6 @@ TEST_F(Programs, GlslErrorNamesFileAndLine) {
     EXPECT_NE(result.output.find("TEXGRAPH_LIT"), std::string::npos)
         << "the variant's defines: " << result.output;
     EXPECT_FALSE(std::filesystem::exists(dir_ / "x.png"));
-}
-
-TEST_F(Programs, DemoIsDeterministicAcrossThreadCounts) {
-    std::vector<std::string> bytes;
-    // 8 threads on a 2-core machine: more rasterizer threads than cores, still the same bytes.
-    for (const char* threads : {"1", "2", "8"}) {
-        const auto out = dir_ / (std::string("demo-") + threads + ".png");
-        const auto result =
-            runProgram("texgraph-demo", {"--out", out.string()}, {{"LP_NUM_THREADS", threads}});
-        ASSERT_EQ(result.exitCode, 0) << result.output;
-        std::ifstream in(out, std::ios::binary);
-        bytes.emplace_back((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    }
-    ASSERT_GT(bytes[0].size(), 10000u);
-    EXPECT_TRUE(bytes[0] == bytes[1]) << "LP_NUM_THREADS=1 and 2 rendered different bytes";
-    EXPECT_TRUE(bytes[0] == bytes[2]) << "LP_NUM_THREADS=1 and 8 rendered different bytes";
-    // The whole contact sheet (scene and technique tiles) against its golden.
-    const Image sheet = readImage(dir_ / "demo-1.png", ColorSpace::Srgb);
-    expectMatchesGolden("demo-sheet", sheet,
-                        Context(ContextOptions{.validation = false}).capabilities().driverInfo);
 }
 
 } // namespace

@@ -25,11 +25,16 @@ TEST(Texbench, QuickLedgerIsCompleteAndFinite) {
     const auto& rows = ledger.at("rows");
     std::set<std::string> benchmarks, techniques, withFront, withDefault;
     for (const auto& row : rows) {
-        for (const char* key : {"median_ms", "rms_error", "max_error", "spread_ms"})
+        for (const char* key : {"median_ms", "rms_error", "max_error", "spread_ms", "wall_median_ms"})
             ASSERT_TRUE(row.at(key).is_number() && std::isfinite(row.at(key).get<double>()))
                 << key << " " << row;
         EXPECT_GE(row.at("median_ms").get<double>(), 0.0);
         EXPECT_GE(row.at("rms_error").get<double>(), 0.0);
+        // Every setting is timed on the host's clock too (it cannot be 0: it waits for the device).
+        EXPECT_GT(row.at("wall_median_ms").get<double>(), 0.0) << row;
+        // PSNR for errors in 1/255 (null for an exact match: JSON has no infinity).
+        if (row.at("error_unit") == "1/255" && row.at("rms_error").get<double>() > 0.0)
+            EXPECT_TRUE(row.at("psnr_db").is_number()) << row;
         benchmarks.insert(row.at("benchmark").get<std::string>());
         techniques.insert(row.at("technique").get<std::string>());
         if (row.at("pareto").get<bool>()) withFront.insert(row.at("technique").get<std::string>());
@@ -43,11 +48,11 @@ TEST(Texbench, QuickLedgerIsCompleteAndFinite) {
                             : row.at("max_error").get<double>() > 20.0)
                 << setting;
     }
-    EXPECT_EQ(benchmarks.size(), 8u) << "every benchmark program contributes, the combiners twice";
+    EXPECT_EQ(benchmarks.size(), 9u) << "every benchmark program contributes, the combiners twice";
     EXPECT_TRUE(benchmarks.count("texgraph-bench-techniques-gallivm=no_aos_sampling")) << "the sampling path";
     EXPECT_EQ(withFront, techniques) << "every technique has a Pareto front";
-    for (const char* technique :
-         {"environment_mirror", "displacement_torus", "bump_sphere", "alpha_test", "large_coordinates"})
+    for (const char* technique : {"environment_mirror", "displacement_torus", "bump_sphere", "alpha_test",
+                                  "large_coordinates", "filtering_ground"})
         EXPECT_TRUE(withDefault.count(technique)) << technique << ": its default setting is marked";
 
     std::ifstream csv(dir / "ledger.csv");

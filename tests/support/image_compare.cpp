@@ -33,6 +33,11 @@ std::string ImageStats::describe() const {
     return text.str();
 }
 
+std::size_t countNonFinite(const Image& image) {
+    return static_cast<std::size_t>(
+        std::count_if(image.pixels.begin(), image.pixels.end(), [](float v) { return !std::isfinite(v); }));
+}
+
 ImageStats compareImages(const Image& actual, const Image& expected, const Tolerance& tolerance) {
     ImageStats stats;
     if (actual.width != expected.width || actual.height != expected.height ||

@@ -42,6 +42,9 @@ struct Verdict {
 };
 Verdict judge(const ImageStats& stats, const Tolerance& tolerance);
 
+// How many values (channels of pixels) are NaN or infinite.
+std::size_t countNonFinite(const Image& image);
+
 // |actual - expected| per channel, scaled so the largest error is visible; alpha set to 1.
 Image differenceImage(const Image& actual, const Image& expected);
 

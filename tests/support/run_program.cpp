@@ -2,6 +2,9 @@
 
 #include <array>
 #include <cstdio>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <iostream>
 #include <stdexcept>
 #include <sys/wait.h>
 
@@ -23,13 +26,14 @@ std::string shellQuote(const std::string& text) {
 
 ProgramResult runProgram(const std::string& program, const std::vector<std::string>& arguments,
                          const std::map<std::string, std::string>& environment) {
+    // Appended piece by piece: GCC 12 warns falsely about concatenated temporaries here.
     std::string command = "env";
     for (const auto& [name, value] : environment)
-        command += " " + name + "=" + shellQuote(value);
-    command += " " + shellQuote(std::string(TEXGRAPH_BIN_DIR) + "/" + program);
+        command.append(" ").append(name).append("=").append(shellQuote(value));
+    command.append(" ").append(shellQuote(std::string(TEXGRAPH_BIN_DIR) + "/" + program));
     for (const auto& argument : arguments)
-        command += " " + shellQuote(argument);
-    command += " 2>&1 </dev/null";
+        command.append(" ").append(shellQuote(argument));
+    command.append(" 2>&1 </dev/null");
     FILE* pipe = popen(command.c_str(), "r");
     if (!pipe) throw std::runtime_error("cannot run " + command);
     ProgramResult result;
@@ -46,6 +50,22 @@ std::filesystem::path freshOutputDirectory(const std::string& name) {
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;
+}
+
+nlohmann::json runBenchmark(const std::string& program, std::vector<std::string> arguments) {
+    const auto dir = freshOutputDirectory(program);
+    const auto json = dir / "ledger.json";
+    arguments.insert(arguments.end(), {"--frames", "2", "--json", json.string()});
+    const auto result = runProgram(program, arguments, {{"TEXGRAPH_VALIDATION", "1"}});
+    EXPECT_EQ(result.exitCode, 0) << result.output;
+    EXPECT_EQ(result.output.find("validation"), std::string::npos) << result.output;
+    std::cout << result.output;
+    if (!std::filesystem::exists(json)) {
+        ADD_FAILURE() << program << " wrote no ledger";
+        return {};
+    }
+    std::ifstream in(json);
+    return nlohmann::json::parse(in);
 }
 
 } // namespace texgraph::testing

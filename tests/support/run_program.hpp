@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,10 @@ struct ProgramResult {
 // `program` is a file name in the build's bin/ folder; arguments are shell-quoted here.
 ProgramResult runProgram(const std::string& program, const std::vector<std::string>& arguments,
                          const std::map<std::string, std::string>& environment = {});
+
+// Runs a benchmark program with validation on, two timed frames and --json into a fresh folder, expects a
+// clean exit without a validation message, and returns its ledger (empty after a failure, which it reports).
+nlohmann::json runBenchmark(const std::string& program, std::vector<std::string> arguments);
 
 // An empty folder `name` under the test output folder, for a program's outputs.
 std::filesystem::path freshOutputDirectory(const std::string& name);

@@ -172,4 +172,14 @@ TextureSource checkerSource(int size, int cells, glm::vec4 a, glm::vec4 b, BaseF
     return source;
 }
 
+Stage primaryColorStage() {
+    Stage stage;
+    stage.mode = EnvMode::Combine;
+    stage.combine.rgb.function = CombineFunction::Replace;
+    stage.combine.rgb.sources[0] = {SourceKind::PrimaryColor};
+    stage.combine.alpha.function = CombineFunction::Replace;
+    stage.combine.alpha.sources[0] = {SourceKind::PrimaryColor};
+    return stage;
+}
+
 } // namespace texgraph::testing

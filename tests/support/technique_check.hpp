@@ -43,4 +43,8 @@ void expectFormsMatchReference(const Context& context, ShaderCompiler& shaders, 
 TextureSource checkerSource(int size, int cells, glm::vec4 a, glm::vec4 b,
                             BaseFormat format = BaseFormat::Rgba);
 
+// One stage that passes the primary colour through (COMBINE REPLACE of PRIMARY_COLOR), for techniques whose
+// subject is the primary colour itself (lighting, SURFACE_NORMAL).
+Stage primaryColorStage();
+
 } // namespace texgraph::testing

@@ -1,8 +1,7 @@
 // The environment-map table (environment_map.hpp): each representation's direction -> coordinate ->
-// direction round trip, its extremes (the sphere map's singular direction, cube edges and corners, lat/long's
-// poles and seam, the paraboloids' rim, zero and NaN directions), its sampling uniformity in numbers, and a
-// map made from the closed-form environment converging to it as the resolution grows.
-#include "random_directions.hpp"
+// direction round trip, its sampling uniformity in numbers, and a map made from the closed-form environment
+// converging to it as the resolution grows. Its extremes are in tests/extremes/.
+#include "directions.hpp"
 #include "texgraph/environment_map.hpp"
 #include "texgraph/reference_sampling.hpp"
 
@@ -15,10 +14,7 @@
 namespace texgraph {
 namespace {
 
-// atan2 of the cross and dot products: accurate for tiny angles, where acos is not.
-double degreesBetween(const glm::dvec3& a, const glm::dvec3& b) {
-    return glm::degrees(std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
-}
+using testing::degreesBetween;
 
 std::vector<glm::dvec3> directions(int count) {
     return testing::randomUnitDirections(count, 7);
@@ -68,99 +64,6 @@ TEST(EnvironmentMap, TexelCentresMapBackToThemselves) {
                     EXPECT_NEAR(c.st.y, st.y, 1e-9) << environmentMapKindName(kind);
                 }
     }
-}
-
-// R = (0, 0, -1) is the sphere map's one singular direction (m = 0): it and its neighbours within 1e-7 land
-// on the rim, finite; the other representations are regular there.
-TEST(EnvironmentMapExtremes, TheSphereMapsSingularDirectionLandsOnTheRim) {
-    for (const glm::dvec3 d : {glm::dvec3(0, 0, -1), glm::dvec3(1e-7, 0, -1), glm::dvec3(0, -1e-7, -1),
-                               glm::dvec3(3e-8, 4e-8, -1)}) {
-        for (const EnvironmentMapKind kind : kEnvironmentMapKinds)
-            EXPECT_TRUE(finite(environmentCoordinate(kind, d))) << environmentMapKindName(kind);
-        const EnvironmentCoordinate c = environmentCoordinate(EnvironmentMapKind::Sphere, d);
-        const double radius = glm::length(glm::dvec2(2.0 * c.st.x - 1.0, 1.0 - 2.0 * c.st.y));
-        EXPECT_NEAR(radius, 1.0, 1e-6) << d.x << " " << d.y;
-    }
-    // Off-axis neighbours keep their azimuth on the rim: (1e-7, 0, -1) is the rim's +x point.
-    const EnvironmentCoordinate right = environmentCoordinate(EnvironmentMapKind::Sphere, {1e-7, 0, -1});
-    EXPECT_NEAR(right.st.x, 1.0, 1e-6);
-    EXPECT_NEAR(right.st.y, 0.5, 1e-6);
-}
-
-// Vulkan's face selection: z wins ties, then y. The corner (1, 1, 1) is +Z's corner (s, t) = (1, 0), the edge
-// (1, 1, 0) is +Y's edge at (1, 1/2).
-TEST(EnvironmentMapExtremes, CubeEdgesAndCornersFollowVulkansTieOrder) {
-    const EnvironmentCoordinate corner = environmentCoordinate(EnvironmentMapKind::Cube, {1, 1, 1});
-    EXPECT_EQ(corner.layer, 4);
-    EXPECT_DOUBLE_EQ(corner.st.x, 1.0);
-    EXPECT_DOUBLE_EQ(corner.st.y, 0.0);
-    const EnvironmentCoordinate edge = environmentCoordinate(EnvironmentMapKind::Cube, {1, 1, 0});
-    EXPECT_EQ(edge.layer, 2);
-    EXPECT_DOUBLE_EQ(edge.st.x, 1.0);
-    EXPECT_DOUBLE_EQ(edge.st.y, 0.5);
-    const EnvironmentCoordinate xz = environmentCoordinate(EnvironmentMapKind::Cube, {-1, 0, 1});
-    EXPECT_EQ(xz.layer, 4);
-    // Just off the corner, each side of it: the same point of the cube, on three faces.
-    for (const glm::dvec3 d :
-         {glm::dvec3(1 + 1e-12, 1, 1), glm::dvec3(1, 1 + 1e-12, 1), glm::dvec3(1, 1, 1 + 1e-12)}) {
-        const EnvironmentCoordinate c = environmentCoordinate(EnvironmentMapKind::Cube, d);
-        const auto back = environmentDirection(EnvironmentMapKind::Cube, c.layer, c.st);
-        ASSERT_TRUE(back);
-        EXPECT_LT(degreesBetween(*back, {1, 1, 1}), 1e-9);
-    }
-}
-
-// Lat/long: the poles (Rx = Ry = 0) land in the middle column of the top and bottom rows; the seam at
-// azimuth pi is s = 0 on one side and 1 on the other, and a lookup across it wraps, so both sides agree.
-TEST(EnvironmentMapExtremes, LatLongPolesAndSeamAreFinite) {
-    const EnvironmentCoordinate north = environmentCoordinate(EnvironmentMapKind::LatLong, {0, 0, 1});
-    EXPECT_DOUBLE_EQ(north.st.x, 0.5);
-    EXPECT_DOUBLE_EQ(north.st.y, 0.0);
-    const EnvironmentCoordinate south = environmentCoordinate(EnvironmentMapKind::LatLong, {0, 0, -1});
-    EXPECT_DOUBLE_EQ(south.st.y, 1.0);
-    const EnvironmentCoordinate above = environmentCoordinate(EnvironmentMapKind::LatLong, {-1, 1e-12, 0});
-    const EnvironmentCoordinate below = environmentCoordinate(EnvironmentMapKind::LatLong, {-1, -1e-12, 0});
-    EXPECT_NEAR(above.st.x, 1.0, 1e-9);
-    EXPECT_NEAR(below.st.x, 0.0, 1e-9);
-    const EnvironmentImages map =
-        makeEnvironmentImages(EnvironmentMapKind::LatLong, 32, proceduralEnvironment);
-    const glm::dvec3 a = sampleEnvironment(map, {-1, 1e-12, 0.3}),
-                     b = sampleEnvironment(map, {-1, -1e-12, 0.3});
-    EXPECT_LT(glm::length(a - b), 1e-6) << "the lookup wraps across the seam";
-    for (const glm::dvec3 d : {glm::dvec3(0, 0, 1), glm::dvec3(0, 0, -1), glm::dvec3(1e-300, 0, 1)})
-        EXPECT_TRUE(std::isfinite(sampleEnvironment(map, d).x));
-}
-
-// The paraboloids meet at Rz = 0 on the circle of radius 1/2: directions 1e-7 above and below land on the two
-// layers at the same coordinate.
-TEST(EnvironmentMapExtremes, ParaboloidsAreContinuousAcrossRzZero) {
-    for (const glm::dvec3 horizontal :
-         {glm::dvec3(1, 0, 0), glm::dvec3(0.6, -0.8, 0), glm::dvec3(-1, 1, 0)}) {
-        const EnvironmentCoordinate front =
-            environmentCoordinate(EnvironmentMapKind::DualParaboloid, horizontal + glm::dvec3(0, 0, 1e-7));
-        const EnvironmentCoordinate back =
-            environmentCoordinate(EnvironmentMapKind::DualParaboloid, horizontal - glm::dvec3(0, 0, 1e-7));
-        const EnvironmentCoordinate exact =
-            environmentCoordinate(EnvironmentMapKind::DualParaboloid, horizontal);
-        EXPECT_EQ(front.layer, 0);
-        EXPECT_EQ(back.layer, 1);
-        EXPECT_EQ(exact.layer, 0) << "Rz = 0 belongs to the front map";
-        EXPECT_LT(glm::length(front.st - back.st), 1e-6);
-        EXPECT_NEAR(glm::length(2.0 * exact.st - 1.0), 1.0, 1e-12) << "on the rim";
-    }
-}
-
-TEST(EnvironmentMapExtremes, ZeroAndNaNDirectionsGiveFiniteCoordinates) {
-    const double nan = std::numeric_limits<double>::quiet_NaN(),
-                 inf = std::numeric_limits<double>::infinity();
-    for (const EnvironmentMapKind kind : kEnvironmentMapKinds)
-        for (const glm::dvec3 d :
-             {glm::dvec3(0.0), glm::dvec3(nan, 0, 1), glm::dvec3(inf, 1, 0), glm::dvec3(1e-300, 0, 0)}) {
-            const EnvironmentCoordinate c = environmentCoordinate(kind, d);
-            EXPECT_TRUE(finite(c)) << environmentMapKindName(kind);
-            EXPECT_GE(c.layer, 0);
-            EXPECT_LT(c.layer, environmentLayerCount(kind));
-        }
 }
 
 // The lecture's "highly non-uniform sampling", in numbers: the largest texel's solid angle over the smallest
@@ -238,40 +141,6 @@ TEST(LatLongGradient, WrapsAtTheSeamAndShrinksTowardsThePoles) {
         EXPECT_TRUE(std::isfinite(atPole.x) && std::isfinite(atPole.y));
         EXPECT_LE(std::abs(atPole.x), 0.4);
     }
-}
-
-} // namespace
-} // namespace texgraph
-
-namespace texgraph {
-namespace {
-
-// Looked up from the other side, a paraboloid map must be transparent (alpha 0), so that DECAL shows the
-// other map: straight out along an axis too, where the inscribed disc touches the image's edge (a clamped
-// lookup there read the rim's opaque texels, a visible line down the reflection).
-TEST(EnvironmentMapExtremes, ParaboloidsAreTransparentFromTheOtherSide) {
-    const EnvironmentImages map =
-        makeEnvironmentImages(EnvironmentMapKind::DualParaboloid, 64, proceduralEnvironment);
-    const SamplerDesc clamped = SamplerDesc::bilinear(Wrap::ClampToEdge);
-    int checked = 0;
-    for (int layer = 0; layer < 2; ++layer)
-        for (const double z : {-0.1, -0.3, -0.7, -0.999, -1.0})
-            for (int step = 0; step < 72; ++step) {
-                const double azimuth = glm::radians(5.0 * step), ring = std::sqrt(1.0 - z * z);
-                const glm::dvec3 facingAway(ring * std::cos(azimuth), ring * std::sin(azimuth),
-                                            layer == 0 ? z : -z);
-                const glm::dvec2 st = paraboloidCoordinate(layer, facingAway);
-                ASSERT_TRUE(std::isfinite(st.x) && std::isfinite(st.y));
-                const auto value =
-                    sampleReference(map.layers[static_cast<std::size_t>(layer)], clamped, st.x, st.y);
-                EXPECT_EQ(value[3], 0.0) << "layer " << layer << " z " << z << " azimuth " << 5 * step;
-                ++checked;
-            }
-    EXPECT_EQ(checked, 720);
-    // And continuous at the rim: 1e-7 past it, still at the rim.
-    const glm::dvec2 justPast = paraboloidCoordinate(0, {1.0, 0.0, -1e-7});
-    EXPECT_NEAR(justPast.x, 1.0, 1e-6);
-    EXPECT_NEAR(justPast.y, 0.5, 1e-6);
 }
 
 } // namespace

@@ -2,8 +2,8 @@
 // into every other and back stays close to the closed-form environment; the six cube faces and the cross
 // made of them load to the same map, seamless across cube edges (a face turned the wrong way is not); an
 // equirectangular HDR loads with its sky up. File tests skip where ../shared is absent.
+#include "directions.hpp"
 #include "image_compare.hpp"
-#include "random_directions.hpp"
 #include "texgraph/environment_sources.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/image_io.hpp"

@@ -5,6 +5,7 @@
 #include "texgraph/error.hpp"
 #include "texgraph/reference_cube_sampling.hpp"
 #include "texgraph/reference_sampling.hpp"
+#include "texgraph/technique_renderer.hpp"
 
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
@@ -44,9 +45,13 @@ ShadedVertex interpolate(const FragmentSite& site, const glm::dvec3& weights) {
     return result;
 }
 
-// texgen.glsl normalizes the eye normal it is given; referenceTexCoord expects it unit length.
+// texgen.glsl normalizes the eye normal it is given (texgenNormal); referenceTexCoord expects it unit
+// length. A normal without a usable length faces the viewer, by the same rule and limits as the shader's.
 glm::dvec4 texCoordAt(const TexCoordDesc& texCoord, ReferenceVertex surface) {
-    surface.eyeNormal = glm::normalize(surface.eyeNormal);
+    const double lengthSquared = glm::dot(surface.eyeNormal, surface.eyeNormal);
+    surface.eyeNormal = lengthSquared > 1e-30 && lengthSquared < 1e30
+                            ? surface.eyeNormal / std::sqrt(lengthSquared)
+                            : -glm::normalize(glm::dvec3(surface.eyePosition) / surface.eyePosition.w);
     return referenceTexCoord(texCoord, surface);
 }
 
@@ -120,18 +125,29 @@ glm::dvec4 ReferenceFragmentShader::primaryColor(PrimaryColor primary, const Fra
         (primary == PrimaryColor::SurfaceNormal || (info.lit && !info.perVertex)))
         throw Error("reference: bump mapping is not modelled here; bump tests compare the SURFACE_NORMAL "
                     "image with the analytic normal of the bumped surface (reference_bump.hpp)");
-    if (primary == PrimaryColor::SurfaceNormal) {
-        const glm::dvec3 normal = interpolate(site, site.centre).worldNormal;
-        const double length = glm::length(normal);
-        return glm::dvec4(length > 0.0 ? 0.5 * normal / length + 0.5 : glm::dvec3(0.5, 0.5, 1.0), 1.0);
-    }
+    if (primary == PrimaryColor::SurfaceNormal) return glm::dvec4(0.5 * shadingNormal(site) + 0.5, 1.0);
     if (primary == PrimaryColor::SurfacePosition)
         return glm::dvec4(interpolate(site, site.centre).worldPosition, 1.0);
     if (!info.lit) return glm::dvec4(technique_.material.diffuse);
     if (info.perVertex) // Gouraud: lit at the vertices, the colours interpolated
         return interpolate(std::array{lit(*site.vertices[0]), lit(*site.vertices[1]), lit(*site.vertices[2])},
                            site.centre);
-    return lit(interpolate(site, site.centre));
+    ShadedVertex centre = interpolate(site, site.centre);
+    centre.worldNormal = shadingNormal(site);
+    return lit(centre);
+}
+
+// The shader's shadingNormal() unbumped: the interpolated normal, or where it has no usable length the
+// triangle's own normal on the viewer's side.
+glm::dvec3 ReferenceFragmentShader::shadingNormal(const FragmentSite& site) const {
+    const glm::dvec3 normal = interpolate(site, site.centre).worldNormal;
+    const double lengthSquared = glm::dot(normal, normal);
+    if (lengthSquared > 1e-30 && lengthSquared < 1e30) return normal / std::sqrt(lengthSquared);
+    const auto& v = site.vertices;
+    glm::dvec3 face =
+        glm::cross(v[1]->worldPosition - v[0]->worldPosition, v[2]->worldPosition - v[0]->worldPosition);
+    face = glm::length(face) > 0.0 ? glm::normalize(face) : glm::dvec3(0.0, 0.0, 1.0);
+    return glm::dot(face, shading_.eye - v[0]->worldPosition) < 0.0 ? -face : face;
 }
 
 glm::dvec4 ReferenceFragmentShader::textureValue(const Stage& stage, const FragmentSite& site) {
@@ -154,6 +170,15 @@ glm::dvec4 ReferenceFragmentShader::sampledValue(const Stage& stage, const Fragm
             return {value[0], value[1], value[2], value[3]};
         }
         return glm::dvec4(0.0);
+    }
+    if (stage.texture.kind == TextureSource::Kind::Environment &&
+        stage.texture.environment.map == EnvironmentMapKind::Cube) {
+        if (stage.sampler.minFilter != stage.sampler.magFilter || stage.texture.mipmaps)
+            throw Error("reference: an environment cube map is modelled with one filter and no mip levels");
+        const glm::dvec4 c = coordinate(stage, site, site.centre);
+        const auto value =
+            sampleReferenceCube(environmentCube(stage.texture), stage.sampler.magFilter, glm::dvec3(c));
+        return {value[0], value[1], value[2], value[3]};
     }
     const auto& levels = levels_.levelsOf(stage.texture);
     auto projected = [](const glm::dvec4& c) { return glm::dvec2(c) / c.w; };
@@ -185,6 +210,17 @@ glm::dvec4 ReferenceFragmentShader::coordinate(const Stage& stage, const Fragmen
                           weights)
             : texCoordAt(texCoord, interpolate(site, weights).surface);
     return glm::dmat4(stage.textureMatrix) * c;
+}
+
+// An ENVIRONMENT cube map's six faces, made as the renderer makes them (environmentImagesOf).
+const std::array<Image, 6>& ReferenceFragmentShader::environmentCube(const TextureSource& source) {
+    if (auto found = environmentCubes_.find(&source); found != environmentCubes_.end()) return found->second;
+    EnvironmentImages map = environmentImagesOf(source, shading_.baseDir);
+    if (map.layers.size() != 6) throw Error("reference: an environment cube map has six faces");
+    std::array<Image, 6> faces;
+    for (std::size_t face = 0; face < 6; ++face)
+        faces[face] = std::move(map.layers[face]);
+    return environmentCubes_.emplace(&source, std::move(faces)).first->second;
 }
 
 // The cube map a cube-map pass renders: at every texel centre of every face, the pass's chain shaded on the

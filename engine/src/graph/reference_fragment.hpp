@@ -62,6 +62,7 @@ public:
 private:
     glm::dvec4 chain(const std::vector<Stage>& stages, PrimaryColor primary, const FragmentSite& site);
     glm::dvec4 primaryColor(PrimaryColor primary, const FragmentSite& site) const;
+    glm::dvec3 shadingNormal(const FragmentSite& site) const;
     glm::dvec4 textureValue(const Stage& stage, const FragmentSite& site);
     glm::dvec4 sampledValue(const Stage& stage, const FragmentSite& site); // before the clamp
     glm::dvec4 coordinate(const Stage& stage, const FragmentSite& site, const glm::dvec3& weights) const;
@@ -71,6 +72,8 @@ private:
     FragmentShading shading_;
     ReferenceTextureLevels levels_;
     std::map<std::string, std::array<Image, 6>> cubes_; // cube-map passes, rendered on first use
+    std::map<const TextureSource*, std::array<Image, 6>> environmentCubes_; // ENVIRONMENT cube maps
+    const std::array<Image, 6>& environmentCube(const TextureSource& source);
 };
 
 } // namespace texgraph

@@ -10,8 +10,11 @@ namespace texgraph {
 glm::dvec4 referenceLitColor(const Material& material, const DirectionalLight& light, const glm::dvec3& eye,
                              const glm::dvec3& worldPosition, const glm::dvec3& worldNormal,
                              const PrimaryColorInfo& terms) {
-    const glm::dvec3 normal = glm::normalize(worldNormal);
     const glm::dvec3 toEye = glm::normalize(eye - worldPosition);
+    // A normal without a usable length faces the viewer (technique_lighting.glsl: a vertex has no face).
+    const double lengthSquared = glm::dot(worldNormal, worldNormal);
+    const glm::dvec3 normal =
+        lengthSquared > 1e-30 && lengthSquared < 1e30 ? worldNormal / std::sqrt(lengthSquared) : toEye;
     const glm::dvec3 toLight = glm::normalize(glm::dvec3(light.towardsLight));
     const double lambert = std::max(glm::dot(normal, toLight), 0.0);
     const glm::dvec3 halfway = glm::normalize(toLight + toEye);

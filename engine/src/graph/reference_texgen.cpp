@@ -1,4 +1,5 @@
 // glTexGen and the texture matrix in double precision, written from the reference page's formulas.
+#include "graph/eye_planes.hpp"
 #include "texgraph/environment_map.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/reference_technique.hpp"
@@ -17,16 +18,6 @@ glm::dvec4 linearTexGen(const std::array<glm::vec4, 4>& planes, const glm::dmat4
     // (shaders/include/texgen.glsl does the same).
     if (planes[3] == glm::vec4(0.0f)) coord.w = 1.0;
     return coord;
-}
-
-// EYE_LINEAR planes are fixed when they are given: a plane p set under modelview M acts as p * M^-1 (a row
-// vector times the inverse), so it measures the vertex in the space the plane was written in.
-glm::dmat4 eyePlaneTransform(const glm::mat4& modelView) {
-    const glm::dmat4 m(modelView);
-    if (glm::determinant(m) == 0.0)
-        throw Error(
-            "EYE_LINEAR texgen: the eye-plane modelview matrix is singular, so the planes are undefined");
-    return glm::inverse(m);
 }
 
 glm::dvec3 eyeDirection(const glm::dvec4& eyePosition) {

@@ -168,7 +168,7 @@ std::string coordinateExpression(TexCoordSource source, const std::string& plane
     case TexCoordSource::ReflectionMap:
         return "texgenReflectionMap(vEyePosition, vEyeNormal)";
     case TexCoordSource::NormalMap:
-        return "texgenNormalMap(vEyeNormal)";
+        return "texgenNormalMap(vEyePosition, vEyeNormal)";
     case TexCoordSource::EnvironmentCube:
         return "environmentCube(environmentReflection(vEyePosition, vEyeNormal))";
     case TexCoordSource::EnvironmentSphere:
@@ -249,8 +249,8 @@ std::string PassBuilder::primaryExpression(PrimaryColor primary) {
     if (primary == PrimaryColor::SurfacePosition) return "vec4(vWorldPosition, 1.0)";
     if (!info.lit) return "pass.materialDiffuse";
     if (info.perVertex) return "vLit" + number(litVarying(primary));
-    if (technique_.bump.variant == BumpVariant::None)
-        return "litColor(vWorldPosition, vWorldNormal, " + lightingWeights(primary) + ")";
+    // Per pixel through the shading normal, bumped or not: its fallback for a normal without length is the
+    // triangle's own.
     usesShadingNormal_ = true;
     return "litColor(vWorldPosition, shadingNormal(), " + lightingWeights(primary) + ")";
 }

@@ -1,5 +1,6 @@
 #include "texgraph/technique_renderer.hpp"
 
+#include "graph/eye_planes.hpp"
 #include "graph/shader_generator.hpp"
 #include "graph/technique_interface.hpp"
 #include "texgraph/bump.hpp"
@@ -112,12 +113,11 @@ std::string textureKey(const TextureSource& source, const std::filesystem::path&
     return serializeTechnique(holder) + "|" + baseDir.string();
 }
 
-// Texgen planes as the shader uses them: EYE_LINEAR planes are given under `eyePlaneModelView` and used as
-// p * inverse(M), computed in double (the reference page warns that a poorly conditioned M loses accuracy).
+// Texgen planes as the shader uses them: EYE_LINEAR planes are given under `eyePlaneModelView`.
 std::array<glm::vec4, 4> shaderPlanes(const TexCoordDesc& texCoord) {
     std::array<glm::vec4, 4> planes = texCoord.planes;
     if (texCoord.source != TexCoordSource::EyeLinear) return planes;
-    const glm::dmat4 inverse = glm::inverse(glm::dmat4(texCoord.eyePlaneModelView));
+    const glm::dmat4 inverse = eyePlaneTransform(texCoord.eyePlaneModelView);
     for (auto& plane : planes)
         plane = glm::vec4(glm::dvec4(plane) * inverse); // row vector times matrix
     return planes;
