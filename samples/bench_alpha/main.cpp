@@ -2,9 +2,9 @@
 // true silhouette, measured in one run. The forest of sample_alphatest, drawn back to front, with the alpha
 // test, alpha blending, or alpha-to-coverage; single-sample or 4x MSAA; plain or coverage-preserving mip
 // maps. The reference is the alpha test on the full-resolution texture (no mip maps) rendered at 4x the width
-// and height and averaged over each 4x4 block: the share of every pixel that the cut-out tree covers. Error
-// in 1/255 of linear values (RGBA16F targets), GPU time the median of --frames frames. Also the tree
-// texture's coverage per mip level with both kinds of mip maps. --json writes the ledger.
+// and height into RGBA32F and averaged over each 4x4 block: the share of every pixel that the cut-out tree
+// covers. Error in 1/255 of linear values (RGBA16F targets), GPU time the median of --frames frames. Also the
+// tree texture's coverage per mip level with both kinds of mip maps. --json writes the ledger.
 #include "alpha_forest.hpp"
 #include "bench_support.hpp"
 #include "texgraph/draw_order.hpp"
@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
         truth.stages[0].sampler = SamplerDesc::bilinear(Wrap::ClampToEdge);
         const RenderTarget large(context, {.width = width * kSupersample,
                                            .height = height * kSupersample,
-                                           .format = TargetFormat::Rgba16F});
+                                           .format = TargetFormat::Rgba32F});
         renderOnce(truth, large, nullptr);
         const Image reference = program::boxDownsample(readback(context, large), kSupersample);
 
@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
                              {"size", size},
                              {"frames", bench.frames},
                              {"note", "error: /255 of linear RGBA16F values against the 4x4-supersampled "
-                                      "alpha test without mip maps; time: GPU median"},
+                                      "RGBA32F alpha test without mip maps; time: GPU median and wall clock"},
                              {"coverage_per_level", {{"plain", plain}, {"preserving", preserving}}},
                              {"results", results}});
             std::printf("wrote %s\n", bench.json.c_str());

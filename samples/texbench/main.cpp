@@ -12,9 +12,11 @@
 #include "texgraph/atomic_file.hpp"
 #include "texgraph/error.hpp"
 
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <set>
 #include <unistd.h>
 
 namespace {
@@ -52,7 +54,30 @@ const std::vector<Benchmark> kBenchmarks{
      {"--frames", "3", "--size", "64x64", "--error-size", "32"},
      {{"GALLIVM_PERF", "no_aos_sampling"}},
      "gallivm=no_aos_sampling"},
+    // And the filters, where the sampling path matters most.
+    {"texgraph-bench-filtering",
+     {},
+     {"--frames", "3", "--size", "96x48", "--error-size", "64x32"},
+     {{"GALLIVM_PERF", "no_aos_sampling"}},
+     "gallivm=no_aos_sampling"},
 };
+
+// The processor's name as the kernel reports it (x86 and most others: "model name").
+std::string cpuModel() {
+    std::ifstream cpuinfo("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(cpuinfo, line))
+        if (line.rfind("model name", 0) == 0 && line.find(':') != std::string::npos)
+            return line.substr(line.find(':') + 2);
+    return "unknown";
+}
+
+std::string utcDate() {
+    const std::time_t now = std::time(nullptr);
+    char text[32];
+    std::strftime(text, sizeof text, "%Y-%m-%d", std::gmtime(&now));
+    return text;
+}
 
 std::filesystem::path ownFolder() {
     return std::filesystem::read_symlink("/proc/self/exe").parent_path();
@@ -78,6 +103,7 @@ int main(int argc, char** argv) {
         fs::create_directories(logs);
 
         std::vector<texbench::LedgerRow> rows;
+        std::set<std::string> devices;
         texgraph::program::ProgressBar bar("texbench");
         for (std::size_t i = 0; i < chosen.size(); ++i) {
             const Benchmark& benchmark = *chosen[i];
@@ -94,6 +120,8 @@ int main(int argc, char** argv) {
             std::ifstream in(part);
             const auto document = nlohmann::json::parse(in, nullptr, false);
             if (document.is_discarded()) throw texgraph::Error(part.string() + ": not JSON");
+            if (document.contains("device") && document["device"].is_string())
+                devices.insert(document["device"].get<std::string>());
             auto found = texbench::rowsOf(label, document);
             for (auto& row : found)
                 if (!benchmark.tag.empty()) row.setting += " " + benchmark.tag;
@@ -104,16 +132,29 @@ int main(int argc, char** argv) {
 
         char host[256] = {};
         gethostname(host, sizeof host - 1);
-        const nlohmann::json machine{{"host", host},
-                                     {"cores", sysconf(_SC_NPROCESSORS_ONLN)},
-                                     {"quick", quick},
-                                     {"note", "GPU time: median of timed frames after warm-up; error: RMS"}};
+        const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+        const std::string cpu = cpuModel(), date = utcDate();
+        std::string deviceList;
+        for (const auto& device : devices)
+            deviceList += (deviceList.empty() ? "" : ", ") + device;
+        const nlohmann::json machine{
+            {"host", host},
+            {"cores", cores},
+            {"cpu", cpu},
+            {"devices", devices},
+            {"date", date},
+            {"quick", quick},
+            {"note", "GPU time: median of timed frames after warm-up (wall: the host's clock around each "
+                     "frame, submission to results); error: RMS"}};
+        const std::string measuredOn = "Measured on " + (deviceList.empty() ? std::string("?") : deviceList) +
+                                       ", " + cpu + ", " + std::to_string(cores) + " cores, " + date +
+                                       (quick ? " (quick)" : "") + ".\n\n";
         auto write = [&](const char* name, const std::string& text) {
             texgraph::writeFileAtomically(folder / name, std::as_bytes(std::span(text.data(), text.size())));
         };
         write("ledger.json", texbench::ledgerJson(rows, machine).dump(2) + "\n");
         write("ledger.csv", texbench::ledgerCsv(rows));
-        write("ledger.md", texbench::ledgerMarkdown(rows));
+        write("ledger.md", measuredOn + texbench::ledgerMarkdown(rows));
         texbench::plotLedger(rows, folder / "ledger.png", logs,
                              "texgraph ledger: RMS error against GPU time" +
                                  std::string(quick ? " (quick)" : ""));

@@ -1,8 +1,9 @@
 // Bump mapping against the analytic normal of the bumped surface: B = scale x SINE_BUMPS on a plane, a
 // sphere and a torus whose Ou and Ov are known in closed form, every variant and height precision, the
 // SURFACE_NORMAL render compared with the displaced surface's exact normal in degrees. Also: the lecture's
-// sign, the forms agreeing on a lit bumped surface, and the extremes (zero normals, zero or parallel
-// tangents, degenerate uv, a NaN height, a height too large for the small-B assumption).
+// sign, the forms agreeing on a lit bumped surface, and a height too large for the small-B assumption. The
+// other extremes (zero normals and tangents, degenerate uv, a NaN height) are in tests/extremes/.
+#include "bump_check.hpp"
 #include "gpu_test.hpp"
 #include "image_compare.hpp"
 #include "mesh_render.hpp"
@@ -22,26 +23,7 @@
 namespace texgraph::testing {
 namespace {
 
-constexpr int kCells = 4;
-
-Technique normalsTechnique() {
-    return Technique{
-        .name = "normals", .stages = {primaryColorStage()}, .primary = PrimaryColor::SurfaceNormal};
-}
-
-Technique bumpedNormals(BumpVariant variant, BumpStorage storage, float scale, float uvLength) {
-    Technique technique = normalsTechnique();
-    technique.bump = {
-        .variant = variant,
-        .height = {.kind = TextureSource::Kind::Procedural,
-                   .procedural = {.kind = ProceduralKind::SineBumps, .size = 256, .cells = kCells}},
-        .sampler = SamplerDesc::bilinear(Wrap::Repeat),
-        .scale = scale,
-        .storage = storage,
-        .normalMapUvLength = uvLength};
-    technique.bump.height.mipmaps = false;
-    return technique;
-}
+constexpr int kCells = kBumpCells;
 
 struct Measured {
     NormalError error;
@@ -49,11 +31,7 @@ struct Measured {
 };
 
 MeshView viewOf(const SurfaceShape& shape, std::uint32_t size) {
-    if (shape.kind == AnalyticSurface::Plane)
-        return {.camera = Camera::orthographicOverSquare(), .width = size, .height = size};
-    return {.camera = Camera{.eye = {0.0f, -4.2f, 2.2f}, .target = {0.0f, 0.0f, 0.0f}},
-            .width = size,
-            .height = size};
+    return bumpView(shape, size);
 }
 
 Measured measure(const Context& context, ShaderCompiler& shaders, const SurfaceShape& shape,
@@ -248,82 +226,6 @@ TEST_F(GpuTest, DisplacedTorusMatchesTheMeshReferenceInBothForms) {
                   << reference.reliableCoveredCount() << " covered pixels\n";
         EXPECT_GT(reference.reliableCoveredCount(), 3000u);
         EXPECT_LT(largest * 255.0, 2.6) << "the bilinear bound of the mesh tests";
-    }
-}
-
-// ---- Extremes: no NaN anywhere, and the stated fallback ----
-
-double largestChange(const Image& a, const Image& b) {
-    double largest = 0.0;
-    for (std::size_t i = 0; i < a.pixels.size(); ++i)
-        largest = std::max(largest, std::abs(static_cast<double>(a.pixels[i]) - b.pixels[i]));
-    return largest;
-}
-
-TEST_F(GpuTest, BumpExtremesGiveNoNaNAndFallBackToTheGeometricNormal) {
-    const Technique bumped = bumpedNormals(BumpVariant::Precomputed, BumpStorage::Rg16F, 0.05f, 2.0f);
-    const Technique plain = normalsTechnique();
-    const MeshView view = viewOf(kPlane, 64);
-    auto render = [&](const Technique& technique, const MeshData& mesh) {
-        return renderTechniqueMesh(context(), shaders(), technique, Form::MultiTexture,
-                                   IntermediatePrecision::Rgba32F, mesh, view);
-    };
-    const MeshData plane = surfaceMesh(kPlane);
-    const Image unbumpedPlane = render(plain, plane);
-
-    // Zero-length vertex normals: the face's own normal, (0, 0, 1) towards the camera, bumped as usual.
-    MeshData noNormals = plane;
-    for (auto& vertex : noNormals.vertices)
-        vertex.normal = glm::vec3(0.0f);
-    const Image faceNormal = render(plain, noNormals);
-    EXPECT_EQ(countNonFinite(faceNormal), 0u);
-    EXPECT_LT(largestChange(faceNormal, unbumpedPlane), 1e-6) << "the face normal of the plane is its normal";
-    EXPECT_EQ(countNonFinite(render(bumped, noNormals)), 0u);
-
-    // Zero tangents and parallel tangents: no geometry terms, so no perturbation: the unbumped normal.
-    for (const bool parallel : {false, true}) {
-        MeshData tangents = plane;
-        for (auto& vertex : tangents.vertices) {
-            vertex.dPdu = parallel ? glm::vec3(2.0f, 0.0f, 0.0f) : glm::vec3(0.0f);
-            vertex.dPdv = parallel ? glm::vec3(-4.0f, 0.0f, 0.0f) : glm::vec3(0.0f);
-        }
-        const Image image = render(bumped, tangents);
-        EXPECT_EQ(countNonFinite(image), 0u) << parallel;
-        EXPECT_LT(largestChange(image, unbumpedPlane), 1e-6)
-            << (parallel ? "parallel" : "zero") << " tangents";
-    }
-
-    // Degenerate uv: every vertex at the same (u, v). computeSurfaceDerivatives finds no derivatives, so the
-    // normal stays the geometric one, with the height's slope at that point ignored.
-    MeshData samePoint = plane;
-    for (auto& vertex : samePoint.vertices)
-        vertex.uv0 = glm::vec2(0.3f, 0.6f);
-    computeSurfaceDerivatives(samePoint);
-    for (const auto& vertex : samePoint.vertices)
-        EXPECT_EQ(vertex.dPdu, glm::vec3(0.0f));
-    const Image degenerate = render(bumped, samePoint);
-    EXPECT_EQ(countNonFinite(degenerate), 0u);
-    EXPECT_LT(largestChange(degenerate, unbumpedPlane), 1e-6);
-
-    // NaN in the height map: those texels are flat (slope 0), everything else is bumped.
-    Image height = makeSineBumps(64, kCells);
-    for (int x = 0; x < 64; ++x)
-        height.at(x, 20, 0) = std::numeric_limits<float>::quiet_NaN();
-    const auto dir = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / "bump";
-    std::filesystem::create_directories(dir);
-    const auto file = dir / "nan-height.exr";
-    writeImage(file.string(), height);
-    for (const BumpVariant variant : {BumpVariant::Precomputed, BumpVariant::ForwardDifference,
-                                      BumpVariant::CentralDifference, BumpVariant::NormalMap}) {
-        Technique nan = bumped;
-        nan.bump.variant = variant;
-        nan.bump.height = {.kind = TextureSource::Kind::File,
-                           .path = file.string(),
-                           .colorSpace = ColorSpace::Linear,
-                           .mipmaps = false};
-        const Image image = render(nan, plane);
-        EXPECT_EQ(countNonFinite(image), 0u) << bumpVariantName(variant);
-        EXPECT_GT(largestChange(image, unbumpedPlane), 0.05) << "still bumped elsewhere";
     }
 }
 

@@ -23,6 +23,11 @@ TEST(Texbench, QuickLedgerIsCompleteAndFinite) {
     std::ifstream in(dir / "ledger.json");
     const auto ledger = nlohmann::json::parse(in);
     const auto& rows = ledger.at("rows");
+    // The machine it was measured on: the device each benchmark drew with, the processor, the date.
+    const auto& machine = ledger.at("machine");
+    EXPECT_FALSE(machine.at("devices").empty()) << machine;
+    EXPECT_FALSE(machine.at("cpu").get<std::string>().empty()) << machine;
+    EXPECT_EQ(machine.at("date").get<std::string>().size(), 10u) << machine;
     std::set<std::string> benchmarks, techniques, withFront, withDefault;
     for (const auto& row : rows) {
         for (const char* key : {"median_ms", "rms_error", "max_error", "spread_ms", "wall_median_ms"})
@@ -48,8 +53,10 @@ TEST(Texbench, QuickLedgerIsCompleteAndFinite) {
                             : row.at("max_error").get<double>() > 20.0)
                 << setting;
     }
-    EXPECT_EQ(benchmarks.size(), 9u) << "every benchmark program contributes, the combiners twice";
+    EXPECT_EQ(benchmarks.size(), 10u)
+        << "every benchmark program contributes, the combiners and the filters twice";
     EXPECT_TRUE(benchmarks.count("texgraph-bench-techniques-gallivm=no_aos_sampling")) << "the sampling path";
+    EXPECT_TRUE(benchmarks.count("texgraph-bench-filtering-gallivm=no_aos_sampling")) << "the sampling path";
     EXPECT_EQ(withFront, techniques) << "every technique has a Pareto front";
     for (const char* technique : {"environment_mirror", "displacement_torus", "bump_sphere", "alpha_test",
                                   "large_coordinates", "filtering_ground"})
@@ -65,6 +72,7 @@ TEST(Texbench, QuickLedgerIsCompleteAndFinite) {
     const std::string table((std::istreambuf_iterator<char>(markdown)), std::istreambuf_iterator<char>());
     for (const std::string& technique : techniques)
         EXPECT_NE(table.find("| " + technique + " |"), std::string::npos) << technique << " in ledger.md";
+    EXPECT_EQ(table.rfind("Measured on ", 0), 0u) << "ledger.md opens with the machine";
     const Image plot = readImage(dir / "ledger.png", ColorSpace::Srgb);
     EXPECT_GT(plot.width, 800);
     EXPECT_GT(plot.height, 600);
