@@ -118,17 +118,10 @@ int main(int argc, char** argv) {
                     run(variant, storage);
         }
 
-        if (!bench.json.empty()) {
-            program::writeLedger(
-                bench.json, {{"device", context.capabilities().deviceName},
-                             {"size", sizes.size},
-                             {"error_size", sizes.errorSize},
-                             {"frames", bench.frames},
-                             {"height_scale", scale},
-                             {"note", "time: GPU median, lit textured render; error: degrees between the "
-                                      "SURFACE_NORMAL render and the displaced surface's exact normal"},
-                             {"results", results}});
-            std::printf("wrote %s\n", bench.json.c_str());
-        }
+        program::writeLedger(bench, context, sizes,
+                             {{"height_scale", scale},
+                              {"note", "time: GPU median, lit textured render; error: degrees between the "
+                                       "SURFACE_NORMAL render and the displaced surface's exact normal"},
+                              {"results", results}});
     });
 }

@@ -156,19 +156,12 @@ int main(int argc, char** argv) {
                 entry["non_finite_pixels"] = distance.nonFinite;
                 results.push_back(entry);
             }
-        if (!bench.json.empty()) {
-            program::writeLedger(bench.json,
-                                 {{"device", context.capabilities().deviceName},
-                                  {"size", sizes.size},
-                                  {"error_size", sizes.errorSize},
-                                  {"frames", bench.frames},
-                                  {"height_scale", scale},
-                                  {"base_triangles", base.indices.size() / 3},
-                                  {"floor_rms_distance", baseFloor.rms},
-                                  {"note", "time: GPU median, lit textured render; distance: drawn "
-                                           "surface to the exact displaced torus, torus units"},
-                                  {"results", results}});
-            std::printf("wrote %s\n", bench.json.c_str());
-        }
+        program::writeLedger(bench, context, sizes,
+                             {{"height_scale", scale},
+                              {"base_triangles", base.indices.size() / 3},
+                              {"floor_rms_distance", baseFloor.rms},
+                              {"note", "time: GPU median, lit textured render; distance: drawn "
+                                       "surface to the exact displaced torus, torus units"},
+                              {"results", results}});
     });
 }

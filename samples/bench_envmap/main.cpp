@@ -136,17 +136,10 @@ int main(int argc, char** argv) {
             std::printf("%-16s %5d %12.2f\n", "CUBE", mapSize, capture.medianMs);
             captures.push_back({{"map_size", mapSize}, {"capture_ms", capture.medianMs}});
         }
-        if (!bench.json.empty()) {
-            program::writeLedger(bench.json,
-                                 {{"device", context.capabilities().deviceName},
-                                  {"size", sizes.size},
-                                  {"error_size", sizes.errorSize},
-                                  {"frames", bench.frames},
-                                  {"note", "time: GPU median of the mirror render; error: against the exact "
-                                           "reflection of the clamped closed-form environment, 1/255"},
-                                  {"results", results},
-                                  {"scene_captures", captures}});
-            std::printf("wrote %s\n", bench.json.c_str());
-        }
+        program::writeLedger(bench, context, sizes,
+                             {{"note", "time: GPU median of the mirror render; error: against the exact "
+                                       "reflection of the clamped closed-form environment, 1/255"},
+                              {"results", results},
+                              {"scene_captures", captures}});
     });
 }

@@ -134,18 +134,11 @@ int main(int argc, char** argv) {
             entry["msaa_samples"] = setting.samples;
             results.push_back(entry);
         }
-        if (!bench.json.empty()) {
-            program::writeLedger(bench.json,
-                                 {{"device", context.capabilities().deviceName},
-                                  {"size", sizes.size},
-                                  {"error_size", sizes.errorSize},
-                                  {"frames", bench.frames},
-                                  {"max_anisotropy", anisotropy},
-                                  {"note", "error: /255 of linear values against the 4x4-supersampled render "
-                                           "with trilinear filtering and the device's largest anisotropy; "
-                                           "time: GPU median and wall clock"},
-                                  {"results", results}});
-            std::printf("wrote %s\n", bench.json.c_str());
-        }
+        program::writeLedger(bench, context, sizes,
+                             {{"max_anisotropy", anisotropy},
+                              {"note", "error: /255 of linear values against the 4x4-supersampled render "
+                                       "with trilinear filtering and the device's largest anisotropy; "
+                                       "time: GPU median and wall clock"},
+                              {"results", results}});
     });
 }

@@ -1,10 +1,12 @@
 #include "bench_support.hpp"
 
 #include "texgraph/atomic_file.hpp"
+#include "texgraph/context.hpp"
 #include "texgraph/error.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace texgraph::program {
 namespace {
@@ -137,6 +139,17 @@ nlohmann::json ledgerEntry(const std::string& technique, const std::string& form
 void writeLedger(const std::string& path, const nlohmann::json& document) {
     const std::string text = document.dump(2) + "\n";
     writeFileAtomically(path, std::as_bytes(std::span(text)));
+}
+
+void writeLedger(const BenchOptions& bench, const Context& context, const RenderSizes& sizes,
+                 nlohmann::json document) {
+    if (bench.json.empty()) return;
+    document["device"] = context.capabilities().deviceName;
+    document["size"] = sizes.size;
+    document["error_size"] = sizes.errorSize;
+    document["frames"] = bench.frames;
+    writeLedger(bench.json, document);
+    std::printf("wrote %s\n", bench.json.c_str());
 }
 
 } // namespace texgraph::program

@@ -79,5 +79,9 @@ nlohmann::json ledgerEntry(const std::string& technique, const std::string& form
 
 // Writes `document` (indented JSON) to `path` atomically.
 void writeLedger(const std::string& path, const nlohmann::json& document);
+// With --json: the ledger of a benchmark that renders at `sizes`, the device, sizes and frame count first,
+// then `document`'s keys; says where it wrote.
+void writeLedger(const BenchOptions& bench, const Context& context, const RenderSizes& sizes,
+                 nlohmann::json document);
 
 } // namespace texgraph::program

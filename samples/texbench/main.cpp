@@ -12,6 +12,7 @@
 #include "texgraph/atomic_file.hpp"
 #include "texgraph/error.hpp"
 
+#include <algorithm>
 #include <ctime>
 #include <fstream>
 #include <iostream>
@@ -23,6 +24,8 @@ namespace {
 
 struct Benchmark {
     std::string name; // the program, next to texbench
+    // The techniques its ledger holds rows of (a row of another is an error, so the table cannot go stale).
+    std::vector<std::string> techniques;
     std::vector<std::string> full, quick;
     // A knob only the environment sets (lavapipe's float sampling path), and the tag its rows' settings get.
     std::map<std::string, std::string> environment = {};
@@ -31,31 +34,49 @@ struct Benchmark {
 
 // Every benchmark with the arguments of a full run and of a quick one.
 const std::vector<Benchmark> kBenchmarks{
-    {"texgraph-bench-techniques", {}, {"--frames", "3", "--size", "64x64", "--error-size", "32"}},
-    {"texgraph-bench-alpha", {}, {"--frames", "3", "--size", "96x64"}},
+    {"texgraph-bench-techniques",
+     {"modulate2", "chain4", "dot3", "ab_plus_cd", "quake3"},
+     {},
+     {"--frames", "3", "--size", "64x64", "--error-size", "32"}},
+    {"texgraph-bench-alpha",
+     {"alpha_test", "alpha_blend", "alpha_coverage", "alpha_sharpened"},
+     {},
+     {"--frames", "3", "--size", "96x64"}},
     {"texgraph-bench-lightmap",
+     {"lightmap_resolution", "lightmap_form"},
      {},
      {"--frames", "3", "--resolutions", "2,16", "--floor-size", "64x64", "--forms-resolution", "4",
       "--room-size", "96x64", "--error-size", "96x64"}},
-    {"texgraph-bench-bump", {}, {"--frames", "3", "--size", "64x64", "--error-size", "96x96"}},
+    {"texgraph-bench-bump",
+     {"bump_plane", "bump_sphere", "bump_torus"},
+     {},
+     {"--frames", "3", "--size", "64x64", "--error-size", "96x96"}},
     {"texgraph-bench-displacement",
+     {"displacement_torus"},
      {},
      {"--frames", "3", "--size", "64x64", "--error-size", "96x96", "--levels", "1", "4", "8"}},
     {"texgraph-bench-envmap",
+     {"environment_mirror"},
      {},
      {"--frames", "3", "--size", "64x64", "--error-size", "96x96", "--sizes", "32", "128"}},
     {"texgraph-bench-coordinates",
+     {"large_coordinates"},
      {},
      {"--frames", "3", "--size", "64x64", "--offsets", "0", "4096", "100000"}},
-    {"texgraph-bench-filtering", {}, {"--frames", "3", "--size", "96x48", "--error-size", "64x32"}},
+    {"texgraph-bench-filtering",
+     {"filtering_ground"},
+     {},
+     {"--frames", "3", "--size", "96x48", "--error-size", "64x32"}},
     // The combine functions again on lavapipe's float (SoA) sampling path, in a child process of their own.
     {"texgraph-bench-techniques",
+     {"modulate2", "chain4", "dot3", "ab_plus_cd", "quake3"},
      {},
      {"--frames", "3", "--size", "64x64", "--error-size", "32"},
      {{"GALLIVM_PERF", "no_aos_sampling"}},
      "gallivm=no_aos_sampling"},
     // And the filters, where the sampling path matters most.
     {"texgraph-bench-filtering",
+     {"filtering_ground"},
      {},
      {"--frames", "3", "--size", "96x48", "--error-size", "64x32"},
      {{"GALLIVM_PERF", "no_aos_sampling"}},
@@ -91,15 +112,32 @@ int main(int argc, char** argv) {
     bool quick = false;
     app.add_option("--out", out, "Folder for ledger.json, ledger.csv, ledger.png and the logs")->required();
     app.add_flag("--quick", quick, "Small renders and few frames: checks the ledger, not the machine");
-    app.add_option("--only", only, "Run only the benchmarks whose name contains this");
+    app.add_option(
+        "--only", only,
+        "Only this technique (e.g. environment_mirror), or the benchmarks whose name contains this");
 
     return texgraph::program::run(app, argc, argv, [&] {
         namespace fs = std::filesystem;
         const fs::path folder(out), logs = fs::path(out) / "logs";
+        // --only a technique runs the benchmarks that measure it and keeps its rows; otherwise it picks
+        // benchmarks by name.
+        const auto measures = [&](const Benchmark& benchmark) {
+            return std::find(benchmark.techniques.begin(), benchmark.techniques.end(), only) !=
+                   benchmark.techniques.end();
+        };
+        const bool oneTechnique = std::any_of(kBenchmarks.begin(), kBenchmarks.end(), measures);
         std::vector<const Benchmark*> chosen;
         for (const Benchmark& benchmark : kBenchmarks)
-            if (benchmark.name.find(only) != std::string::npos) chosen.push_back(&benchmark);
-        if (chosen.empty()) throw texgraph::Error("--only " + only + ": no benchmark is called that");
+            if (oneTechnique ? measures(benchmark) : benchmark.name.find(only) != std::string::npos)
+                chosen.push_back(&benchmark);
+        if (chosen.empty()) {
+            std::string known;
+            for (const Benchmark& benchmark : kBenchmarks)
+                for (const std::string& technique : benchmark.techniques)
+                    if (known.find(technique) == std::string::npos) known += " " + technique;
+            throw texgraph::Error("--only " + only +
+                                  ": no technique or benchmark is called that (techniques:" + known + ")");
+        }
         fs::create_directories(logs);
 
         std::vector<texbench::LedgerRow> rows;
@@ -122,10 +160,14 @@ int main(int argc, char** argv) {
             if (document.is_discarded()) throw texgraph::Error(part.string() + ": not JSON");
             if (document.contains("device") && document["device"].is_string())
                 devices.insert(document["device"].get<std::string>());
-            auto found = texbench::rowsOf(label, document);
-            for (auto& row : found)
+            for (auto& row : texbench::rowsOf(label, document)) {
+                if (std::find(benchmark.techniques.begin(), benchmark.techniques.end(), row.technique) ==
+                    benchmark.techniques.end())
+                    throw texgraph::Error(part.string() + ": technique \"" + row.technique +
+                                          "\" is not in texbench's table for " + benchmark.name);
                 if (!benchmark.tag.empty()) row.setting += " " + benchmark.tag;
-            rows.insert(rows.end(), found.begin(), found.end());
+                if (!oneTechnique || row.technique == only) rows.push_back(std::move(row));
+            }
         }
         bar.update("benchmarks", 1.0);
         texbench::markFrontsAndDefaults(rows);

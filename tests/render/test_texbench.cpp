@@ -77,6 +77,20 @@ TEST(Texbench, QuickLedgerIsCompleteAndFinite) {
     EXPECT_GT(plot.width, 800);
     EXPECT_GT(plot.height, 600);
 
+    // One technique: only the benchmarks that measure it run, and only its rows are kept.
+    const auto one = freshOutputDirectory("texbench-one");
+    const auto single =
+        runProgram("texbench", {"--quick", "--only", "large_coordinates", "--out", one.string()},
+                   {{"TEXGRAPH_VALIDATION", "1"}});
+    ASSERT_EQ(single.exitCode, 0) << single.output;
+    std::ifstream oneIn(one / "ledger.json");
+    const auto oneLedger = nlohmann::json::parse(oneIn);
+    ASSERT_FALSE(oneLedger.at("rows").empty());
+    for (const auto& row : oneLedger.at("rows"))
+        EXPECT_EQ(row.at("technique"), "large_coordinates") << row;
+    EXPECT_FALSE(std::filesystem::exists(one / "logs" / "texgraph-bench-bump.json"))
+        << "only its benchmark ran";
+
     const auto unknown =
         runProgram("texbench", {"--quick", "--only", "teapot", "--out", (dir / "none").string()});
     EXPECT_EQ(unknown.exitCode, 1) << unknown.output;
