@@ -16,6 +16,14 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
 option(TEXGRAPH_BUILD_TESTS "Build the test suite" ON)
 option(TEXGRAPH_BUILD_SAMPLES "Build the sample programs" ON)
+# ./texgraph test --sanitize builds with this in build-sanitize/: every target of the project (not the
+# system's libraries, and not the Vulkan driver) under AddressSanitizer and UndefinedBehaviorSanitizer, and
+# any report fails the program that made it.
+option(TEXGRAPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(TEXGRAPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(cmake/Dependencies.cmake)
 

@@ -20,6 +20,7 @@ target_link_libraries(texgraph_test_support PUBLIC texgraph::engine GTest::gtest
                       PRIVATE PkgConfig::OIIO)
 target_compile_definitions(texgraph_test_support PUBLIC
   TEXGRAPH_SHARED_DIR="${TEXGRAPH_SHARED_DIR}"
+  TEXGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TEXGRAPH_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   TEXGRAPH_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output"
   TEXGRAPH_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders"
@@ -44,6 +45,9 @@ file(GLOB TEXGRAPH_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/re
 add_executable(texgraph_render_tests ${TEXGRAPH_RENDER_TESTS})
 target_link_libraries(texgraph_render_tests PRIVATE texgraph_test_support PkgConfig::OIIO)
 target_precompile_headers(texgraph_render_tests PRIVATE <vulkan/vulkan_raii.hpp> <gtest/gtest.h>)
-gtest_discover_tests(texgraph_render_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 300)
+# Label "validation": every render test runs with the validation layers on and fails on any message, and the
+# program tests run every sample and benchmark that way (ctest -L validation).
+gtest_discover_tests(texgraph_render_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 300
+                     LABELS validation)
 
 add_subdirectory(install_consumer)

@@ -1,12 +1,15 @@
 #include "run_program.hpp"
 
 #include <array>
+#include <csignal>
 #include <cstdio>
+#include <fcntl.h>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <iostream>
 #include <stdexcept>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace texgraph::testing {
 namespace {
@@ -66,6 +69,50 @@ nlohmann::json runBenchmark(const std::string& program, std::vector<std::string>
     }
     std::ifstream in(json);
     return nlohmann::json::parse(in);
+}
+
+StartedProgram::StartedProgram(const std::string& program, const std::vector<std::string>& arguments,
+                               const std::filesystem::path& log) {
+    const std::string path = std::string(TEXGRAPH_BIN_DIR) + "/" + program;
+    std::vector<std::string> owned{path};
+    owned.insert(owned.end(), arguments.begin(), arguments.end());
+    std::vector<char*> argv;
+    for (auto& argument : owned)
+        argv.push_back(argument.data());
+    argv.push_back(nullptr);
+    pid_ = fork();
+    if (pid_ < 0) throw std::runtime_error("cannot fork to start " + program);
+    if (pid_ == 0) {
+        setpgid(0, 0);
+        const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (fd >= 0) {
+            dup2(fd, 1);
+            dup2(fd, 2);
+        }
+        execv(path.c_str(), argv.data());
+        _exit(127);
+    }
+    setpgid(pid_, pid_); // also here, so that the group exists before kill() whichever runs first
+}
+
+StartedProgram::~StartedProgram() {
+    if (running()) kill();
+}
+
+bool StartedProgram::running() {
+    if (pid_ <= 0) return false;
+    int status = 0;
+    if (waitpid(pid_, &status, WNOHANG) == 0) return true;
+    pid_ = -1;
+    return false;
+}
+
+void StartedProgram::kill() {
+    if (pid_ <= 0) return;
+    ::kill(-pid_, SIGKILL);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    pid_ = -1;
 }
 
 } // namespace texgraph::testing

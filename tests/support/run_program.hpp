@@ -23,6 +23,23 @@ ProgramResult runProgram(const std::string& program, const std::vector<std::stri
 // clean exit without a validation message, and returns its ledger (empty after a failure, which it reports).
 nlohmann::json runBenchmark(const std::string& program, std::vector<std::string> arguments);
 
+// A program started without waiting for it, in a process group of its own (so that killing it kills the
+// children it started too), its output going to a log file. Killed when destroyed if still running.
+class StartedProgram {
+public:
+    StartedProgram(const std::string& program, const std::vector<std::string>& arguments,
+                   const std::filesystem::path& log);
+    ~StartedProgram();
+    StartedProgram(const StartedProgram&) = delete;
+    StartedProgram& operator=(const StartedProgram&) = delete;
+    bool running();
+    // SIGKILL to the whole group, as a power cut or an OOM kill would end it; waits for it.
+    void kill();
+
+private:
+    int pid_ = -1;
+};
+
 // An empty folder `name` under the test output folder, for a program's outputs.
 std::filesystem::path freshOutputDirectory(const std::string& name);
 

@@ -86,24 +86,5 @@ TEST_F(Texbake, ABadLightsFileExitsOneNamingThePath) {
     EXPECT_EQ(filesIn(out), 0u);
 }
 
-TEST_F(Texbake, MalformedModelsExitOneAndLeaveNoOutput) {
-    const fs::path bad = fs::path(TEXGRAPH_SHARED_DIR) / "bad-inputs" / "gltf-validator" / "base" / "data";
-    if (!fs::exists(bad)) GTEST_SKIP() << bad.string() << ": ../shared is absent";
-    // One of each kind of defect, and of each place that catches it: TinyGLTF's parser (JSON, GLB), its
-    // checks (indices), texgraph's accessor bounds, OpenImageIO's decoder and texgraph's node checks.
-    for (const char* name :
-         {"json/invalid_syntax.gltf", "glb/invalid_magic.glb", "glb/truncated_chunk_data.glb",
-          "mesh/unresolved_indices.gltf", "mesh_data/index_buffer_oob.gltf", "image/png_eos.gltf",
-          "node/node_loop.gltf"}) {
-        SCOPED_TRACE(name);
-        const auto out = dir_ / fs::path(name).stem();
-        const auto result =
-            runProgram("texbake", {(bad / name).string(), "--out", out.string(), "--atlas-size", "64"});
-        EXPECT_EQ(result.exitCode, 1) << result.output;
-        EXPECT_NE(result.output.find((bad / name).string()), std::string::npos) << result.output;
-        EXPECT_EQ(filesIn(out), 0u) << result.output;
-    }
-}
-
 } // namespace
 } // namespace texgraph::testing

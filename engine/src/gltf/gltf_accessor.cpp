@@ -2,12 +2,12 @@
 
 #include "texgraph/error.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <limits>
 
 namespace texgraph {
 namespace {
-
 
 std::string describe(const AccessorView& view) {
     static const char* const names[] = {"", "SCALAR", "VEC2", "VEC3", "VEC4"};
@@ -93,6 +93,20 @@ AccessorView accessorView(const tinygltf::Model& model, int index, const std::st
     return view;
 }
 
+namespace {
+
+// A float of a position, normal or coordinate: NaN or infinity there would spread through bounds, charts
+// and every pixel drawn, so it is an error naming the element.
+float finiteFloat(const unsigned char* at, const std::string& what, std::size_t element, int component) {
+    const float value = load<float>(at);
+    if (!std::isfinite(value))
+        throw Error(what + ": element " + std::to_string(element) + " component " +
+                    std::to_string(component) + " is " + (std::isnan(value) ? "NaN" : "infinite"));
+    return value;
+}
+
+} // namespace
+
 std::vector<glm::vec3> readVec3(const tinygltf::Model& model, int accessor, const std::string& what) {
     const AccessorView view = accessorView(model, accessor, what);
     if (view.components != 3 || view.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
@@ -100,7 +114,7 @@ std::vector<glm::vec3> readVec3(const tinygltf::Model& model, int accessor, cons
     std::vector<glm::vec3> values(view.count);
     for (std::size_t i = 0; i < view.count; ++i)
         for (int c = 0; c < 3; ++c)
-            values[i][c] = load<float>(view.element(i) + 4 * c);
+            values[i][c] = finiteFloat(view.element(i) + 4 * c, what, i, c);
     return values;
 }
 
@@ -117,7 +131,7 @@ std::vector<glm::vec2> readTexCoords(const tinygltf::Model& model, int accessor,
         for (int c = 0; c < 2; ++c) {
             const unsigned char* at = view.element(i);
             if (isFloat)
-                values[i][c] = load<float>(at + 4 * c);
+                values[i][c] = finiteFloat(at + 4 * c, what, i, c);
             else if (view.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE)
                 values[i][c] = static_cast<float>(at[c]) / 255.0f;
             else

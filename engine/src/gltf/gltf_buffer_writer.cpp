@@ -41,7 +41,6 @@ double component(const unsigned char* at, int componentType) {
 
 } // namespace
 
-
 int GltfBufferWriter::add(const unsigned char* elements, std::size_t count, std::size_t elementSize,
                           int componentType, int type, bool normalized, int target, bool withBounds) {
     // Vertex attributes start every element on a 4-byte boundary; indices must be tightly packed.

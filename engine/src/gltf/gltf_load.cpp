@@ -2,6 +2,7 @@
 #include "gltf/gltf_accessor.hpp"
 #include "gltf/gltf_document.hpp"
 #include "gltf/gltf_images.hpp"
+#include "gltf/gltf_uris.hpp"
 #include "texgraph/error.hpp"
 
 #include <algorithm>
@@ -160,6 +161,7 @@ GltfDocument GltfDocument::load(const std::filesystem::path& path, std::vector<s
     impl->name = path.string();
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw Error(impl->name + ": no such file");
+    checkExternalUris(path); // before TinyGLTF reads any file the document names
 
     tinygltf::TinyGLTF loader;
     GltfImageReader reader{.source = impl->name, .encoded = &impl->encodedImages, .error = {}};

@@ -142,6 +142,8 @@ void checkWritable(const std::filesystem::path& path, const Image& image) {
                              "empty image or pixel count does not match width x height x channels"));
 }
 
+constexpr std::uint64_t kMaxImagePixels = 16384ull * 16384ull;
+
 // Integer files are read as their codes and divided here, so that values are exactly code/255.0f (or
 // /65535.0f), the same floats quantizeToPrecision produces; OpenImageIO's own conversion can differ by an
 // ulp.
@@ -170,6 +172,14 @@ Image readOpened(OIIO::ImageInput& input, const std::filesystem::path& path, Col
     const OIIO::ImageSpec& spec = input.spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth > 1)
         throw Error(describe(path, "cannot read image", "unsupported dimensions or channel count"));
+    // A header may claim any size; the pixels are allocated before they are read, so a size no texture
+    // could have (the largest 2D image Vulkan devices take is 16384 x 16384) is refused first.
+    const auto pixels = static_cast<std::uint64_t>(spec.width) * static_cast<std::uint64_t>(spec.height);
+    if (pixels > kMaxImagePixels)
+        throw Error(describe(path, "cannot read image",
+                             "its header claims " + std::to_string(spec.width) + " x " +
+                                 std::to_string(spec.height) + " pixels, more than the " +
+                                 std::to_string(kMaxImagePixels) + " (16384 x 16384) texgraph reads"));
 
     Image image(spec.width, spec.height, std::min(spec.nchannels, maxChannels), colorSpace,
                 precisionForFileFormat(spec.format));
