@@ -21,8 +21,10 @@ option(TEXGRAPH_BUILD_SAMPLES "Build the sample programs" ON)
 # any report fails the program that made it.
 option(TEXGRAPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(TEXGRAPH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # Not vptr: Debian builds glslang without RTTI, so its classes have no typeinfo to check against.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
 include(cmake/Dependencies.cmake)

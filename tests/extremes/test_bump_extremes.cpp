@@ -74,21 +74,12 @@ TEST_F(GpuTest, BumpExtremesGiveNoNaNAndFallBackToTheGeometricNormal) {
     EXPECT_LT(largestChange(degenerate, unbumpedPlane), 1e-6);
 
     // NaN in the height map: those texels are flat (slope 0), everything else is bumped.
-    Image height = makeSineBumps(64, kBumpCells);
-    for (int x = 0; x < 64; ++x)
-        height.at(x, 20, 0) = std::numeric_limits<float>::quiet_NaN();
-    const auto dir = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / "bump";
-    std::filesystem::create_directories(dir);
-    const auto file = dir / "nan-height.exr";
-    writeImage(file.string(), height);
+    const TextureSource nanHeight = heightWithNaNRow("bump", kBumpCells);
     for (const BumpVariant variant : {BumpVariant::Precomputed, BumpVariant::ForwardDifference,
                                       BumpVariant::CentralDifference, BumpVariant::NormalMap}) {
         Technique nan = bumped;
         nan.bump.variant = variant;
-        nan.bump.height = {.kind = TextureSource::Kind::File,
-                           .path = file.string(),
-                           .colorSpace = ColorSpace::Linear,
-                           .mipmaps = false};
+        nan.bump.height = nanHeight;
         const Image image = render(nan, plane);
         EXPECT_EQ(countNonFinite(image), 0u) << bumpVariantName(variant);
         EXPECT_GT(largestChange(image, unbumpedPlane), 0.05) << "still bumped elsewhere";

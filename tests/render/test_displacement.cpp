@@ -3,6 +3,7 @@
 // where neighbouring patches meet, with a mesh whose split normals do crack to show the check finds them;
 // the drawn surface's distance to the exact displaced surface falling with the level; NaN and zero-normal
 // inputs that leave no NaN pixel.
+#include "bump_check.hpp"
 #include "gpu_test.hpp"
 #include "image_compare.hpp"
 #include "mesh_render.hpp"
@@ -267,18 +268,8 @@ TEST_F(Displacement, DrawnSurfaceApproachesTheExactOneWithTheLevel) {
 // A NaN height leaves its points where they were and flat; zero-length normals leave the surface
 // undisplaced: no NaN pixel either way, and the rest still displaced.
 TEST_F(Displacement, NaNHeightsAndZeroNormalsGiveNoNaN) {
-    Image height = makeSineBumps(64, kCells);
-    for (int x = 0; x < 64; ++x)
-        height.at(x, 20, 0) = std::numeric_limits<float>::quiet_NaN();
-    const auto dir = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / "displacement";
-    std::filesystem::create_directories(dir);
-    const auto file = dir / "nan-height.exr";
-    writeImage(file.string(), height);
     Technique nan = showingPrimary(displacedChecker(4), PrimaryColor::SurfaceNormal);
-    nan.displacement.height = {.kind = TextureSource::Kind::File,
-                               .path = file.string(),
-                               .colorSpace = ColorSpace::Linear,
-                               .mipmaps = false};
+    nan.displacement.height = heightWithNaNRow("displacement", kCells);
     const MeshData torus = makeTorus(1.2f, 0.5f, 24, 12);
     const Image withNaN = renderWith(context(), shaders(), nan, Form::MultiTexture, torus);
     EXPECT_EQ(countNonFinite(withNaN), 0u);

@@ -1,6 +1,11 @@
 #include "bump_check.hpp"
 
 #include "technique_check.hpp"
+#include "texgraph/bump.hpp"
+#include "texgraph/image_io.hpp"
+
+#include <filesystem>
+#include <limits>
 
 namespace texgraph::testing {
 
@@ -21,6 +26,20 @@ Technique bumpedNormals(BumpVariant variant, BumpStorage storage, float scale, f
         .normalMapUvLength = uvLength};
     technique.bump.height.mipmaps = false;
     return technique;
+}
+
+TextureSource heightWithNaNRow(const std::string& folder, int cells) {
+    Image height = makeSineBumps(64, cells);
+    for (int x = 0; x < 64; ++x)
+        height.at(x, 20, 0) = std::numeric_limits<float>::quiet_NaN();
+    const auto dir = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / folder;
+    std::filesystem::create_directories(dir);
+    const auto file = dir / "nan-height.exr";
+    writeImage(file.string(), height);
+    return {.kind = TextureSource::Kind::File,
+            .path = file.string(),
+            .colorSpace = ColorSpace::Linear,
+            .mipmaps = false};
 }
 
 MeshView bumpView(const SurfaceShape& shape, std::uint32_t size) {
