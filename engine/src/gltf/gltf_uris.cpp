@@ -16,20 +16,31 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::optional<std::string> readAll(const fs::path& path) {
+// The document's JSON: a .gltf whole, or a .glb's JSON chunk (the first chunk after the 12-byte header) when
+// its declared length fits the file, read without the binary chunk that follows (which may be large, and
+// which TinyGLTF reads anyway).
+std::optional<std::string> documentJson(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) return std::nullopt;
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-// A .glb's JSON chunk (the first chunk after the 12-byte header), when its declared length fits the file.
-std::optional<std::string> glbJson(const std::string& bytes) {
-    if (bytes.size() < 20 || bytes.compare(0, 4, "glTF") != 0) return std::nullopt;
+    char header[20] = {};
+    in.read(header, sizeof header);
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (got < 4 || std::memcmp(header, "glTF", 4) != 0) {
+        in.clear();
+        in.seekg(0);
+        return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    }
+    std::error_code ec;
+    const auto size = fs::file_size(path, ec);
     std::uint32_t length = 0, type = 0;
-    std::memcpy(&length, bytes.data() + 12, 4);
-    std::memcpy(&type, bytes.data() + 16, 4);
-    if (type != 0x4E4F534Au || length > bytes.size() - 20) return std::nullopt;
-    return bytes.substr(20, length);
+    std::memcpy(&length, header + 12, 4);
+    std::memcpy(&type, header + 16, 4);
+    if (got < sizeof header || ec || type != 0x4E4F534Au || length > size - sizeof header)
+        return std::nullopt;
+    std::string json(length, '\0');
+    in.read(json.data(), length);
+    if (static_cast<std::size_t>(in.gcount()) != length) return std::nullopt;
+    return json;
 }
 
 bool inside(const fs::path& folder, const fs::path& target) {
@@ -66,10 +77,7 @@ void checkUris(const nlohmann::json& document, const char* member, const fs::pat
 } // namespace
 
 void checkExternalUris(const fs::path& path) {
-    const auto bytes = readAll(path);
-    if (!bytes) return;
-    const auto text =
-        bytes->compare(0, 4, "glTF") == 0 ? glbJson(*bytes) : std::optional<std::string>(*bytes);
+    const auto text = documentJson(path);
     if (!text) return;
     const nlohmann::json document = nlohmann::json::parse(*text, nullptr, false);
     if (document.is_discarded() || !document.is_object()) return;
