@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 #include <vulkan/vulkan_raii.hpp>
 
 namespace texgraph {
@@ -25,7 +26,7 @@ enum class OversizePolicy {
 
 struct TextureDesc {
     BaseFormat baseFormat = BaseFormat::Rgba;
-    bool mipmaps = true; // a full chain generated on the CPU (sRGB-aware); false: level 0 only
+    bool mipmaps = true;   // a full chain generated on the CPU (sRGB-aware); false: level 0 only
     MipOptions mipOptions; // how the chain's alpha is made (mipmap.hpp)
     OversizePolicy oversize = OversizePolicy::Error;
     std::string name; // for messages, e.g. the file it came from
@@ -41,6 +42,11 @@ public:
     // A cube map from six square faces in Vulkan order +X, -X, +Y, -Y, +Z, -Z.
     static Texture createCube(const Context& context, std::span<const Image, 6> faces,
                               const TextureDesc& desc);
+    // A cube map whose levels are given: six faces (Vulkan order), each its levels from the largest, every
+    // level halving the previous one (prefiltered environments, where level k is a rougher lobe, not a
+    // box-filtered copy).
+    static Texture createCubeFromLevels(const Context& context, std::span<const std::vector<Image>, 6> faces,
+                                        const TextureDesc& desc);
 
     const vk::raii::ImageView& view() const { return view_; }
     vk::Format format() const { return image_.desc.format; }

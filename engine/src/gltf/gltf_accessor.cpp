@@ -105,6 +105,16 @@ float finiteFloat(const unsigned char* at, const std::string& what, std::size_t 
     return value;
 }
 
+// One component of an attribute stored as float or as normalized unsigned byte or short (the caller has
+// checked which).
+float floatOrUnorm(const AccessorView& view, std::size_t i, int c, const std::string& what) {
+    const unsigned char* at = view.element(i);
+    if (view.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) return finiteFloat(at + 4 * c, what, i, c);
+    if (view.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE)
+        return static_cast<float>(at[c]) / 255.0f;
+    return static_cast<float>(load<std::uint16_t>(at + 2 * c)) / 65535.0f;
+}
+
 } // namespace
 
 std::vector<glm::vec3> readVec3(const tinygltf::Model& model, int accessor, const std::string& what) {
@@ -118,6 +128,32 @@ std::vector<glm::vec3> readVec3(const tinygltf::Model& model, int accessor, cons
     return values;
 }
 
+std::vector<glm::vec4> readVec4(const tinygltf::Model& model, int accessor, const std::string& what) {
+    const AccessorView view = accessorView(model, accessor, what);
+    if (view.components != 4 || view.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+        throw Error(what + ": expected VEC4 of float, got " + describe(view));
+    std::vector<glm::vec4> values(view.count);
+    for (std::size_t i = 0; i < view.count; ++i)
+        for (int c = 0; c < 4; ++c)
+            values[i][c] = finiteFloat(view.element(i) + 4 * c, what, i, c);
+    return values;
+}
+
+std::vector<glm::vec4> readColors(const tinygltf::Model& model, int accessor, const std::string& what) {
+    const AccessorView view = accessorView(model, accessor, what);
+    const bool isFloat = view.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+    const bool isUnorm = view.normalized && (view.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                             view.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+    if ((view.components != 3 && view.components != 4) || !(isFloat || isUnorm))
+        throw Error(what + ": expected VEC3 or VEC4 of float or of normalized unsigned byte or short, got " +
+                    describe(view));
+    std::vector<glm::vec4> values(view.count, glm::vec4(1.0f));
+    for (std::size_t i = 0; i < view.count; ++i)
+        for (int c = 0; c < view.components; ++c)
+            values[i][c] = floatOrUnorm(view, i, c, what);
+    return values;
+}
+
 std::vector<glm::vec2> readTexCoords(const tinygltf::Model& model, int accessor, const std::string& what) {
     const AccessorView view = accessorView(model, accessor, what);
     const bool isFloat = view.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
@@ -128,15 +164,8 @@ std::vector<glm::vec2> readTexCoords(const tinygltf::Model& model, int accessor,
                     describe(view));
     std::vector<glm::vec2> values(view.count);
     for (std::size_t i = 0; i < view.count; ++i)
-        for (int c = 0; c < 2; ++c) {
-            const unsigned char* at = view.element(i);
-            if (isFloat)
-                values[i][c] = finiteFloat(at + 4 * c, what, i, c);
-            else if (view.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE)
-                values[i][c] = static_cast<float>(at[c]) / 255.0f;
-            else
-                values[i][c] = static_cast<float>(load<std::uint16_t>(at + 2 * c)) / 65535.0f;
-        }
+        for (int c = 0; c < 2; ++c)
+            values[i][c] = floatOrUnorm(view, i, c, what);
     return values;
 }
 

@@ -31,6 +31,10 @@ AccessorView accessorView(const tinygltf::Model& model, int accessor, const std:
 std::vector<glm::vec3> readVec3(const tinygltf::Model& model, int accessor, const std::string& what);
 // VEC2 of floats, or of normalized unsigned bytes or shorts (TEXCOORD_n).
 std::vector<glm::vec2> readTexCoords(const tinygltf::Model& model, int accessor, const std::string& what);
+// Float VEC4 (TANGENT: xyz and the handedness w).
+std::vector<glm::vec4> readVec4(const tinygltf::Model& model, int accessor, const std::string& what);
+// VEC3 or VEC4 of floats, or of normalized unsigned bytes or shorts (COLOR_n); VEC3 gets alpha 1.
+std::vector<glm::vec4> readColors(const tinygltf::Model& model, int accessor, const std::string& what);
 // SCALAR unsigned byte, short or int; every index below `vertexCount`.
 std::vector<std::uint32_t> readIndices(const tinygltf::Model& model, int accessor, std::size_t vertexCount,
                                        const std::string& what);

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <glm/glm.hpp>
 #include <string>
 #include <tiny_gltf.h>
@@ -32,6 +33,13 @@ struct GltfDocument::Impl {
 
     std::string primitiveName(const GltfInstance& instance) const;
 };
+
+// Reads a .gltf or .glb with TinyGLTF after checking its external URIs (gltf_uris.hpp): the model, the
+// encoded images (decoded through OpenImageIO too when `decodeImages`, so that a broken one is an error
+// now), the files it was read from and the scene's primitive instances. TinyGLTF's warnings are appended to
+// `warnings`, each naming the file.
+std::unique_ptr<GltfDocument::Impl> readGltfFile(const std::filesystem::path& path,
+                                                 std::vector<std::string>* warnings, bool decodeImages);
 
 // Visits every node of the scene (the default scene, else the first, else all root nodes) once, parents
 // first, with its world matrix. Throws for a node reached twice (a cycle, or two parents) or an index out

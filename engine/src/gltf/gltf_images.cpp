@@ -51,24 +51,36 @@ std::string base64(const std::vector<unsigned char>& bytes) {
 
 } // namespace
 
+Image decodeGltfImage(const tinygltf::Image& image, const unsigned char* bytes, std::size_t size,
+                      const std::string& label) {
+    const int clampedSize = static_cast<int>(std::min<std::size_t>(size, 1u << 30));
+    const std::string extension = formatExtension(image, bytes, clampedSize);
+    if (extension.empty()) throw Error(label + ": unknown image format");
+    return decodeImage(std::span(reinterpret_cast<const std::byte*>(bytes), size), extension, label,
+                       ColorSpace::Srgb);
+}
+
+std::string gltfImageLabel(const std::string& document, const tinygltf::Image& image, int index) {
+    return document + ": image " + std::to_string(index) +
+           (image.uri.empty() ? (image.name.empty() ? "" : " \"" + image.name + "\"")
+                              : " (" + image.uri + ")");
+}
+
 bool readGltfImage(tinygltf::Image* image, int index, std::string* error, std::string*, int, int,
                    const unsigned char* bytes, int size, void* context) {
     auto& reader = *static_cast<GltfImageReader*>(context);
-    const std::string label = reader.source + ": image " + std::to_string(index) +
-                              (image->uri.empty() ? (image->name.empty() ? "" : " \"" + image->name + "\"")
-                                                  : " (" + image->uri + ")");
     try {
-        const std::string extension = formatExtension(*image, bytes, size);
-        if (extension.empty()) throw Error(label + ": unknown image format");
-        const Image decoded =
-            decodeImage(std::span(reinterpret_cast<const std::byte*>(bytes), static_cast<std::size_t>(size)),
-                        extension, label, ColorSpace::Srgb);
-        // The baker needs no texels; the size is kept for whoever reads the model, the pixels are not.
-        image->width = decoded.width;
-        image->height = decoded.height;
-        image->component = decoded.channels;
-        image->bits = 8;
-        image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+        if (size < 0) throw Error(gltfImageLabel(reader.source, *image, index) + ": negative size");
+        if (reader.decode) {
+            const Image decoded = decodeGltfImage(*image, bytes, static_cast<std::size_t>(size),
+                                                  gltfImageLabel(reader.source, *image, index));
+            // The baker needs no texels; the size is kept for whoever reads the model, the pixels are not.
+            image->width = decoded.width;
+            image->height = decoded.height;
+            image->component = decoded.channels;
+            image->bits = 8;
+            image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+        }
         image->image.clear();
     } catch (const std::exception& e) {
         if (reader.error.empty()) reader.error = e.what();

@@ -155,8 +155,9 @@ GltfDocument::GltfDocument(GltfDocument&&) noexcept = default;
 GltfDocument& GltfDocument::operator=(GltfDocument&&) noexcept = default;
 GltfDocument::~GltfDocument() = default;
 
-GltfDocument GltfDocument::load(const std::filesystem::path& path, std::vector<std::string>* warnings) {
-    auto impl = std::make_unique<Impl>();
+std::unique_ptr<GltfDocument::Impl> readGltfFile(const std::filesystem::path& path,
+                                                 std::vector<std::string>* warnings, bool decodeImages) {
+    auto impl = std::make_unique<GltfDocument::Impl>();
     impl->path = path;
     impl->name = path.string();
     std::error_code ec;
@@ -164,7 +165,8 @@ GltfDocument GltfDocument::load(const std::filesystem::path& path, std::vector<s
     checkExternalUris(path); // before TinyGLTF reads any file the document names
 
     tinygltf::TinyGLTF loader;
-    GltfImageReader reader{.source = impl->name, .encoded = &impl->encodedImages, .error = {}};
+    GltfImageReader reader{
+        .source = impl->name, .encoded = &impl->encodedImages, .error = {}, .decode = decodeImages};
     loader.SetImageLoader(&readGltfImage, &reader);
     std::string error, warning;
     std::string extension = path.extension().string();
@@ -189,7 +191,11 @@ GltfDocument GltfDocument::load(const std::filesystem::path& path, std::vector<s
             impl->inputFiles.push_back(resolveUri(path, image.uri));
 
     impl->instances = sceneInstances(impl->model, impl->name);
-    GltfDocument document(std::move(impl));
+    return impl;
+}
+
+GltfDocument GltfDocument::load(const std::filesystem::path& path, std::vector<std::string>* warnings) {
+    GltfDocument document(readGltfFile(path, warnings, true));
     (void)document.sceneMeshes(); // every error in the meshes now, before anything is baked
     return document;
 }

@@ -198,6 +198,21 @@ Texture Texture::createCube(const Context& context, std::span<const Image, 6> fa
         layers.push_back(desc.mipmaps ? generateMipChain(fitted, desc.mipOptions)
                                       : std::vector<Image>{fitted});
     }
+    return createCubeFromLevels(context, std::span<const std::vector<Image>, 6>(layers.data(), 6), desc);
+}
+
+Texture Texture::createCubeFromLevels(const Context& context, std::span<const std::vector<Image>, 6> layers,
+                                      const TextureDesc& desc) {
+    const std::string name = desc.name.empty() ? "cube map" : desc.name;
+    for (const auto& levels : layers) {
+        checkLevels(levels, name);
+        if (levels.size() != layers[0].size() || levels[0].width != levels[0].height ||
+            levels[0].width != layers[0][0].width || levels[0].channels != layers[0][0].channels)
+            throw Error(name + ": cube faces must be square, of one size, level count and channel count");
+    }
+    const auto limit = context.capabilities().maxImageDimensionCube;
+    if (static_cast<std::uint32_t>(layers[0][0].width) > limit)
+        throw Error(name + " is larger than the device's maximum cube size of " + std::to_string(limit));
     const auto layout = layoutFor(context, layers[0][0], desc.baseFormat, name);
     Texture texture;
     texture.baseFormat_ = desc.baseFormat;
@@ -211,7 +226,7 @@ Texture Texture::createCube(const Context& context, std::span<const Image, 6> fa
                                                .usage = vk::ImageUsageFlagBits::eSampled |
                                                         vk::ImageUsageFlagBits::eTransferDst,
                                                .cubeCompatible = true});
-    upload(context, texture.image_, layers, layout);
+    upload(context, texture.image_, std::vector<std::vector<Image>>(layers.begin(), layers.end()), layout);
     texture.view_ = createImageView(context, texture.image_, vk::ImageViewType::eCube,
                                     vk::ImageAspectFlagBits::eColor, 0, 6, layout.swizzle);
     return texture;

@@ -1,0 +1,50 @@
+// Image-based lighting for the glTF metallic-roughness BRDF (the specification's appendix B), prepared on
+// the CPU in double precision from any environment map:
+//   - diffuse: the irradiance as nine spherical-harmonic coefficients, already convolved with the cosine
+//     lobe (Ramamoorthi and Hanrahan 2001), so E(n) = sum c_i Y_i(n);
+//   - specular: a cube map whose mip level k holds the radiance seen through the GGX lobe of roughness
+//     k / (levels - 1) about each direction (the split-sum approximation, n = v = r), importance-sampled from
+//     a box-filtered chain of the source (filtered importance sampling, Krivanek and Colbert 2008);
+//   - the split sum's second factor: the directional albedo of the BRDF as scale and bias of F0, by n.v and
+//     roughness, with the specification's height-correlated Smith visibility.
+// Directions are in the map frame (environment_map.hpp, +z up).
+#pragma once
+
+#include "texgraph/environment_map.hpp"
+#include "texgraph/image.hpp"
+
+#include <array>
+#include <glm/glm.hpp>
+#include <vector>
+
+namespace texgraph {
+
+struct PrefilteredEnvironment {
+    // Per cube face (Vulkan order), its levels from `size` down to 1 texel; level k is roughness
+    // k / (levelCount - 1). Linear RGBA float.
+    std::array<std::vector<Image>, 6> faces;
+    std::array<glm::vec3, 9> irradiance{}; // c_i, cosine-convolved: E(n) = sum c_i Y_i(n)
+    int levelCount() const { return static_cast<int>(faces[0].size()); }
+};
+
+// `map` (any kind) resampled as a cube of `size` (a power of two), then prefiltered with `samples` GGX
+// samples per texel.
+PrefilteredEnvironment prefilterEnvironment(const EnvironmentImages& map, int size, int samples = 64);
+
+// The nine real spherical harmonics of band 0 to 2 at a unit direction, in the order the shader uses.
+std::array<double, 9> sphericalHarmonics(const glm::dvec3& direction);
+// The irradiance the coefficients give at a surface facing `normal`.
+glm::dvec3 evaluateIrradiance(const std::array<glm::vec3, 9>& coefficients, const glm::dvec3& normal);
+// The cosine-convolved coefficients of a map, each texel weighted by its solid angle.
+std::array<glm::vec3, 9> irradianceCoefficients(const EnvironmentImages& map);
+
+// The glTF BRDF's pieces (appendix B), alpha = roughness^2.
+double ggxDistribution(double nDotH, double alpha);
+double smithVisibility(double nDotL, double nDotV, double alpha); // V, with the 1 / (4 n.l n.v) folded in
+// The split sum's scale and bias of F0 for n.v and roughness, integrated with `samples` GGX samples.
+glm::dvec2 directionalAlbedo(double nDotV, double roughness, int samples);
+// A size x size table of directionalAlbedo, columns by n.v (texel centres), rows by roughness; RGBA float
+// with the scale in R, the bias in G.
+Image directionalAlbedoTable(int size, int samples);
+
+} // namespace texgraph

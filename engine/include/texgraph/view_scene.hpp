@@ -1,0 +1,113 @@
+// A glTF 2.0 scene as the viewer draws it, as plain data: primitives in their own space with world
+// matrices, metallic-roughness materials, textures with their samplers, decoded images and cameras, all in
+// glTF's own frame (+y up, metres). Loading checks everything the file declares before anything is used
+// (external URIs, buffer and accessor ranges, indices, NaN and infinite attributes, required extensions) and
+// decodes only the images that the scene's materials use on meshes able to show them, each image once.
+#pragma once
+
+#include "texgraph/image.hpp"
+#include "texgraph/mesh.hpp"
+#include "texgraph/sampler_desc.hpp"
+
+#include <array>
+#include <filesystem>
+#include <glm/glm.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace texgraph {
+
+enum class AlphaMode { Opaque, Mask, Blend };
+std::string_view alphaModeName(AlphaMode mode); // "OPAQUE", "MASK", "BLEND" as glTF spells them
+
+// The texture slots of a glTF material, in one order that the analysis, the shaders and --explain share.
+enum class MaterialSlot { BaseColor, MetallicRoughness, Normal, Occlusion, Emissive };
+inline constexpr int kMaterialSlotCount = 5;
+std::string_view materialSlotName(MaterialSlot slot); // "baseColor", "metallicRoughness", ...
+// Whether a slot holds colour (decoded from sRGB by the sampler) or data (read as stored).
+ColorSpace materialSlotColorSpace(MaterialSlot slot);
+
+struct MaterialTexture {
+    int texture = -1; // index into ViewScene::textures; -1: none
+    int texCoord = 0; // the TEXCOORD_n set, after KHR_texture_transform's texCoord override
+    // KHR_texture_transform as the matrix T * R * S that maps a mesh coordinate to the one sampled.
+    glm::mat3 transform{1.0f};
+    bool transformed = false;
+    bool present() const { return texture >= 0; }
+};
+
+struct ViewMaterial {
+    std::string name;
+    glm::vec4 baseColorFactor{1.0f};
+    float metallicFactor = 1.0f;
+    float roughnessFactor = 1.0f;
+    float normalScale = 1.0f;
+    float occlusionStrength = 1.0f;
+    glm::vec3 emissiveFactor{0.0f}; // already multiplied by KHR_materials_emissive_strength
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;
+    bool doubleSided = false;
+    bool unlit = false; // KHR_materials_unlit
+    std::array<MaterialTexture, kMaterialSlotCount> textures{};
+    const MaterialTexture& slot(MaterialSlot s) const { return textures[static_cast<std::size_t>(s)]; }
+};
+
+struct ViewTexture {
+    int image = -1;
+    SamplerDesc sampler; // the glTF sampler's wrap and filters; the default sampler (repeat, trilinear)
+};
+
+struct ViewImage {
+    std::string label; // "BoxTextured.gltf: image 0 (CesiumLogoFlat.png)"
+    Image pixels;      // empty unless a used texture reads it
+};
+
+struct ViewPrimitive {
+    std::string name; // "BoxTextured.gltf: mesh 0 primitive 0 (node 1)"
+    MeshData mesh;    // in the primitive's own space; triangles counter-clockwise in world space
+    glm::mat4 world{1.0f};
+    int material = -1; // -1: glTF's default material
+    // Which attributes the file supplied (the mesh holds defaults or generated values for the others: flat
+    // normals where NORMAL is missing, tangents from TEXCOORD_0 where TANGENT is).
+    bool hasNormals = false, hasTangents = false, hasColors = false;
+    int texCoordSets = 0; // TEXCOORD_0 .. TEXCOORD_{n-1} present (the mesh keeps the first two)
+    bool tangentsGenerated = false;
+    glm::vec3 boundsMin{0.0f}, boundsMax{0.0f}; // world space
+};
+
+struct ViewCamera {
+    std::string name;
+    bool orthographic = false;
+    float yfovRadians = 0.8f;
+    float aspectRatio = 0.0f; // 0: the target's
+    float xmag = 1.0f, ymag = 1.0f;
+    float znear = 0.01f;
+    float zfar = 0.0f;     // 0: infinite (perspective only)
+    glm::mat4 world{1.0f}; // the camera looks down its -z, +y up
+};
+
+struct ViewScene {
+    std::filesystem::path path;
+    std::vector<ViewPrimitive> primitives;
+    std::vector<ViewMaterial> materials;
+    std::vector<ViewTexture> textures;
+    std::vector<ViewImage> images;
+    std::vector<ViewCamera> cameras;
+    std::vector<std::string> warnings; // unknown optional extensions, skipped primitives, TinyGLTF's notes
+    glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};
+    int decodedImages = 0; // how many images were decoded (each at most once)
+
+    // The material a primitive is drawn with: its own, or glTF's default material.
+    const ViewMaterial& materialOf(const ViewPrimitive& primitive) const;
+};
+
+// The extensions the viewer implements; a file that requires any other is refused.
+inline constexpr std::string_view kSupportedGltfExtensions[] = {
+    "KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_materials_unlit"};
+
+// Reads a .gltf or .glb. Throws texgraph::Error naming the file and what is wrong in it (the JSON path
+// where it is known, e.g. "materials[2].normalTexture.index: texture 9 does not exist").
+ViewScene loadViewScene(const std::filesystem::path& path);
+
+} // namespace texgraph

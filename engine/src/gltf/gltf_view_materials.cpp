@@ -1,0 +1,255 @@
+// glTF materials, textures, samplers and cameras as the viewer's plain data, every index checked and every
+// error named by its JSON path.
+#include "gltf/gltf_view_parts.hpp"
+#include "texgraph/error.hpp"
+
+#include <cmath>
+#include <glm/gtc/type_ptr.hpp>
+
+namespace texgraph {
+namespace {
+
+std::string at(const std::string& array, std::size_t index) {
+    return array + "[" + std::to_string(index) + "]";
+}
+
+Wrap wrapOf(int glWrap, const std::string& path) {
+    switch (glWrap) {
+    case TINYGLTF_TEXTURE_WRAP_REPEAT:
+        return Wrap::Repeat;
+    case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE:
+        return Wrap::ClampToEdge;
+    case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT:
+        return Wrap::MirroredRepeat;
+    default:
+        throw Error(path + ": unknown wrap mode " + std::to_string(glWrap));
+    }
+}
+
+// glTF's sampler as a SamplerDesc; filters it leaves undefined (-1) are trilinear, its wraps default to
+// REPEAT.
+SamplerDesc samplerOf(const tinygltf::Sampler& sampler, const std::string& path) {
+    SamplerDesc desc = SamplerDesc::trilinear();
+    desc.wrapU = wrapOf(sampler.wrapS, path + ".wrapS");
+    desc.wrapV = wrapOf(sampler.wrapT, path + ".wrapT");
+    switch (sampler.magFilter) {
+    case -1:
+    case TINYGLTF_TEXTURE_FILTER_LINEAR:
+        break;
+    case TINYGLTF_TEXTURE_FILTER_NEAREST:
+        desc.magFilter = Filter::Nearest;
+        break;
+    default:
+        throw Error(path + ".magFilter: unknown filter " + std::to_string(sampler.magFilter));
+    }
+    switch (sampler.minFilter) {
+    case -1:
+    case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR:
+        break;
+    case TINYGLTF_TEXTURE_FILTER_NEAREST:
+        desc.minFilter = Filter::Nearest, desc.mipMode = MipMode::None;
+        break;
+    case TINYGLTF_TEXTURE_FILTER_LINEAR:
+        desc.mipMode = MipMode::None;
+        break;
+    case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
+        desc.minFilter = Filter::Nearest, desc.mipMode = MipMode::Nearest;
+        break;
+    case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST:
+        desc.mipMode = MipMode::Nearest;
+        break;
+    case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR:
+        desc.minFilter = Filter::Nearest;
+        break;
+    default:
+        throw Error(path + ".minFilter: unknown filter " + std::to_string(sampler.minFilter));
+    }
+    return desc;
+}
+
+double number(const tinygltf::Value& value, const std::string& path) {
+    if (!value.IsNumber()) throw Error(path + ": expected a number");
+    const double result = value.GetNumberAsDouble();
+    if (!std::isfinite(result)) throw Error(path + ": is not finite");
+    return result;
+}
+
+glm::vec2 pair(const tinygltf::Value& value, const std::string& path) {
+    if (!value.IsArray() || value.ArrayLen() != 2) throw Error(path + ": expected an array of 2 numbers");
+    return {static_cast<float>(number(value.Get(0), path + "[0]")),
+            static_cast<float>(number(value.Get(1), path + "[1]"))};
+}
+
+// A textureInfo: its index checked, KHR_texture_transform as a matrix (translation * rotation * scale, as
+// the extension defines it) and its texCoord override.
+MaterialTexture textureOf(int index, int texCoord, const tinygltf::ExtensionMap& extensions,
+                          std::size_t textureCount, const std::string& path) {
+    MaterialTexture result;
+    if (index < 0) return result;
+    if (static_cast<std::size_t>(index) >= textureCount)
+        throw Error(path + ".index: texture " + std::to_string(index) + " does not exist");
+    if (texCoord < 0) throw Error(path + ".texCoord: " + std::to_string(texCoord) + " is negative");
+    result.texture = index;
+    result.texCoord = texCoord;
+    const auto found = extensions.find("KHR_texture_transform");
+    if (found == extensions.end()) return result;
+    const tinygltf::Value& transform = found->second;
+    const std::string extensionPath = path + ".extensions.KHR_texture_transform";
+    glm::vec2 offset(0.0f), scale(1.0f);
+    float rotation = 0.0f;
+    if (transform.Has("offset")) offset = pair(transform.Get("offset"), extensionPath + ".offset");
+    if (transform.Has("scale")) scale = pair(transform.Get("scale"), extensionPath + ".scale");
+    if (transform.Has("rotation"))
+        rotation = static_cast<float>(number(transform.Get("rotation"), extensionPath + ".rotation"));
+    if (transform.Has("texCoord")) {
+        const double set = number(transform.Get("texCoord"), extensionPath + ".texCoord");
+        if (set < 0 || set != std::floor(set) || set > 64)
+            throw Error(extensionPath + ".texCoord: " + std::to_string(set) +
+                        " is not a texture coordinate set");
+        result.texCoord = static_cast<int>(set);
+    }
+    const float c = std::cos(rotation), s = std::sin(rotation);
+    const glm::mat3 translationMatrix(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1); // glm: column by column
+    const glm::mat3 rotationMatrix(c, -s, 0, s, c, 0, 0, 0, 1);
+    const glm::mat3 scaleMatrix(scale.x, 0, 0, 0, scale.y, 0, 0, 0, 1);
+    result.transform = translationMatrix * rotationMatrix * scaleMatrix;
+    result.transformed = true;
+    return result;
+}
+
+float factor(double value, const std::string& path, double low, double high) {
+    if (!std::isfinite(value) || value < low || value > high)
+        throw Error(path + ": " + std::to_string(value) + " is outside [" + std::to_string(low) + ", " +
+                    std::to_string(high) + "]");
+    return static_cast<float>(value);
+}
+
+} // namespace
+
+std::vector<ViewTexture> viewTextures(const tinygltf::Model& model) {
+    std::vector<ViewTexture> textures;
+    for (std::size_t t = 0; t < model.textures.size(); ++t) {
+        const auto& texture = model.textures[t];
+        const std::string path = at("textures", t);
+        ViewTexture result;
+        if (texture.source < 0 || static_cast<std::size_t>(texture.source) >= model.images.size())
+            throw Error(path + ".source: image " + std::to_string(texture.source) + " does not exist");
+        result.image = texture.source;
+        if (texture.sampler >= 0) {
+            if (static_cast<std::size_t>(texture.sampler) >= model.samplers.size())
+                throw Error(path + ".sampler: sampler " + std::to_string(texture.sampler) +
+                            " does not exist");
+            result.sampler = samplerOf(model.samplers[static_cast<std::size_t>(texture.sampler)],
+                                       at("samplers", static_cast<std::size_t>(texture.sampler)));
+        } else {
+            result.sampler = SamplerDesc::trilinear();
+        }
+        textures.push_back(result);
+    }
+    return textures;
+}
+
+std::vector<ViewMaterial> viewMaterials(const tinygltf::Model& model) {
+    std::vector<ViewMaterial> materials;
+    const std::size_t textureCount = model.textures.size();
+    for (std::size_t m = 0; m < model.materials.size(); ++m) {
+        const tinygltf::Material& source = model.materials[m];
+        const std::string path = at("materials", m);
+        const auto& pbr = source.pbrMetallicRoughness;
+        ViewMaterial material;
+        material.name = source.name;
+        if (pbr.baseColorFactor.size() != 4)
+            throw Error(path + ".pbrMetallicRoughness.baseColorFactor: expected 4 numbers");
+        for (int c = 0; c < 4; ++c)
+            material.baseColorFactor[c] = factor(pbr.baseColorFactor[static_cast<std::size_t>(c)],
+                                                 path + ".pbrMetallicRoughness.baseColorFactor", 0, 1);
+        material.metallicFactor =
+            factor(pbr.metallicFactor, path + ".pbrMetallicRoughness.metallicFactor", 0, 1);
+        material.roughnessFactor =
+            factor(pbr.roughnessFactor, path + ".pbrMetallicRoughness.roughnessFactor", 0, 1);
+        if (source.emissiveFactor.size() != 3) throw Error(path + ".emissiveFactor: expected 3 numbers");
+        float emissiveStrength = 1.0f;
+        if (const auto found = source.extensions.find("KHR_materials_emissive_strength");
+            found != source.extensions.end() && found->second.Has("emissiveStrength"))
+            emissiveStrength =
+                factor(number(found->second.Get("emissiveStrength"),
+                              path + ".extensions.KHR_materials_emissive_strength.emissiveStrength"),
+                       path + ".extensions.KHR_materials_emissive_strength.emissiveStrength", 0, 1e6);
+        for (int c = 0; c < 3; ++c)
+            material.emissiveFactor[c] =
+                factor(source.emissiveFactor[static_cast<std::size_t>(c)], path + ".emissiveFactor", 0, 1) *
+                emissiveStrength;
+        material.unlit = source.extensions.count("KHR_materials_unlit") > 0;
+        if (source.alphaMode == "OPAQUE" || source.alphaMode.empty())
+            material.alphaMode = AlphaMode::Opaque;
+        else if (source.alphaMode == "MASK")
+            material.alphaMode = AlphaMode::Mask;
+        else if (source.alphaMode == "BLEND")
+            material.alphaMode = AlphaMode::Blend;
+        else
+            throw Error(path + ".alphaMode: unknown mode \"" + source.alphaMode + "\"");
+        material.alphaCutoff = factor(source.alphaCutoff, path + ".alphaCutoff", 0, 1e30);
+        material.doubleSided = source.doubleSided;
+        material.normalScale = factor(source.normalTexture.scale, path + ".normalTexture.scale", -1e6, 1e6);
+        material.occlusionStrength =
+            factor(source.occlusionTexture.strength, path + ".occlusionTexture.strength", 0, 1);
+        auto& slots = material.textures;
+        slots[static_cast<std::size_t>(MaterialSlot::BaseColor)] = textureOf(
+            pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, pbr.baseColorTexture.extensions,
+            textureCount, path + ".pbrMetallicRoughness.baseColorTexture");
+        slots[static_cast<std::size_t>(MaterialSlot::MetallicRoughness)] =
+            textureOf(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                      pbr.metallicRoughnessTexture.extensions, textureCount,
+                      path + ".pbrMetallicRoughness.metallicRoughnessTexture");
+        slots[static_cast<std::size_t>(MaterialSlot::Normal)] =
+            textureOf(source.normalTexture.index, source.normalTexture.texCoord,
+                      source.normalTexture.extensions, textureCount, path + ".normalTexture");
+        slots[static_cast<std::size_t>(MaterialSlot::Occlusion)] =
+            textureOf(source.occlusionTexture.index, source.occlusionTexture.texCoord,
+                      source.occlusionTexture.extensions, textureCount, path + ".occlusionTexture");
+        slots[static_cast<std::size_t>(MaterialSlot::Emissive)] =
+            textureOf(source.emissiveTexture.index, source.emissiveTexture.texCoord,
+                      source.emissiveTexture.extensions, textureCount, path + ".emissiveTexture");
+        materials.push_back(std::move(material));
+    }
+    return materials;
+}
+
+std::vector<ViewCamera> viewCameras(const tinygltf::Model& model, const std::string& source) {
+    std::vector<ViewCamera> cameras;
+    visitSceneNodes(model, source, [&](int node, const glm::dmat4& world) {
+        const int index = model.nodes[static_cast<std::size_t>(node)].camera;
+        if (index < 0) return;
+        const std::string path = "nodes[" + std::to_string(node) + "].camera";
+        if (static_cast<std::size_t>(index) >= model.cameras.size())
+            throw Error(source + ": " + path + ": camera " + std::to_string(index) + " does not exist");
+        const tinygltf::Camera& camera = model.cameras[static_cast<std::size_t>(index)];
+        const std::string cameraPath = source + ": " + at("cameras", static_cast<std::size_t>(index));
+        ViewCamera result;
+        result.name = camera.name.empty() ? "camera " + std::to_string(index) : camera.name;
+        result.world = glm::mat4(world);
+        if (camera.type == "perspective") {
+            const auto& p = camera.perspective;
+            result.yfovRadians = factor(p.yfov, cameraPath + ".perspective.yfov", 1e-6, 3.14159);
+            result.aspectRatio = factor(p.aspectRatio, cameraPath + ".perspective.aspectRatio", 0, 1e6);
+            result.znear = factor(p.znear, cameraPath + ".perspective.znear", 1e-9, 1e30);
+            result.zfar = factor(p.zfar, cameraPath + ".perspective.zfar", 0, 1e30);
+        } else if (camera.type == "orthographic") {
+            const auto& o = camera.orthographic;
+            result.orthographic = true;
+            result.xmag = factor(std::abs(o.xmag), cameraPath + ".orthographic.xmag", 1e-9, 1e30);
+            result.ymag = factor(std::abs(o.ymag), cameraPath + ".orthographic.ymag", 1e-9, 1e30);
+            result.znear = factor(o.znear, cameraPath + ".orthographic.znear", 0, 1e30);
+            result.zfar = factor(o.zfar, cameraPath + ".orthographic.zfar", 1e-9, 1e30);
+        } else {
+            throw Error(cameraPath + ".type: unknown camera type \"" + camera.type + "\"");
+        }
+        if (result.zfar != 0.0f && result.zfar <= result.znear)
+            throw Error(cameraPath + ": zfar " + std::to_string(result.zfar) + " is not beyond znear " +
+                        std::to_string(result.znear));
+        cameras.push_back(result);
+    });
+    return cameras;
+}
+
+} // namespace texgraph

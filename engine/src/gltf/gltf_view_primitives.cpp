@@ -1,0 +1,182 @@
+// The primitives of a glTF scene as the viewer draws them: attributes read with every range checked, flat
+// normals where the file has none (as the specification asks), triangle strips and fans unrolled.
+#include "gltf/gltf_accessor.hpp"
+#include "gltf/gltf_view_parts.hpp"
+#include "texgraph/error.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+namespace texgraph {
+namespace {
+
+int attribute(const tinygltf::Primitive& primitive, const std::string& name) {
+    const auto found = primitive.attributes.find(name);
+    return found == primitive.attributes.end() ? -1 : found->second;
+}
+
+// Triangle-list indices from a list, strip or fan (glTF 2.0 section 3.7.2.1 gives the strip and fan orders).
+std::vector<std::uint32_t> triangleList(std::vector<std::uint32_t> indices, int mode,
+                                        const std::string& what) {
+    std::vector<std::uint32_t> list;
+    if (mode == TINYGLTF_MODE_TRIANGLES) {
+        if (indices.size() % 3 != 0)
+            throw Error(what + ": " + std::to_string(indices.size()) +
+                        " indices do not make whole triangles");
+        return indices;
+    }
+    for (std::size_t i = 2; i < indices.size(); ++i) {
+        if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+            const bool even = i % 2 == 0;
+            list.insert(list.end(), {indices[i - 2], indices[even ? i - 1 : i], indices[even ? i : i - 1]});
+        } else { // fan
+            list.insert(list.end(), {indices[i - 1], indices[i], indices[0]});
+        }
+    }
+    return list;
+}
+
+// Every triangle given vertices of its own with the face's normal (zero for a triangle without area: the
+// shader then takes the normal from the rasterized position's derivatives).
+void makeFlatNormals(MeshData& mesh) {
+    MeshData flat;
+    flat.vertices.reserve(mesh.indices.size());
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const Vertex& a = mesh.vertices[mesh.indices[t]];
+        const Vertex& b = mesh.vertices[mesh.indices[t + 1]];
+        const Vertex& c = mesh.vertices[mesh.indices[t + 2]];
+        const glm::dvec3 n =
+            glm::cross(glm::dvec3(b.position - a.position), glm::dvec3(c.position - a.position));
+        const double length = glm::length(n);
+        const glm::vec3 normal = length > 0.0 ? glm::vec3(n / length) : glm::vec3(0.0f);
+        for (const Vertex* v : {&a, &b, &c}) {
+            Vertex copy = *v;
+            copy.normal = normal;
+            flat.vertices.push_back(copy);
+        }
+    }
+    flat.indices.resize(flat.vertices.size());
+    std::iota(flat.indices.begin(), flat.indices.end(), 0u);
+    mesh = std::move(flat);
+}
+
+ViewPrimitive readPrimitive(const GltfDocument::Impl& document, const GltfInstance& instance) {
+    const tinygltf::Model& model = document.model;
+    const tinygltf::Primitive& primitive = model.meshes[static_cast<std::size_t>(instance.mesh)]
+                                               .primitives[static_cast<std::size_t>(instance.primitive)];
+    ViewPrimitive result;
+    result.name = document.primitiveName(instance);
+    const std::string& what = result.name;
+    const std::string path = "meshes[" + std::to_string(instance.mesh) + "].primitives[" +
+                             std::to_string(instance.primitive) + "]";
+    if (primitive.material >= static_cast<int>(model.materials.size()))
+        throw Error(what + ": " + path + ".material: material " + std::to_string(primitive.material) +
+                    " does not exist");
+    result.material = primitive.material;
+    const int positionAccessor = attribute(primitive, "POSITION");
+    if (positionAccessor < 0) throw Error(what + ": " + path + ".attributes: has no POSITION");
+    const auto positions = readVec3(model, positionAccessor, what + " POSITION");
+    auto sameCount = [&](std::size_t count, const std::string& name) {
+        if (count != positions.size())
+            throw Error(what + " " + name + ": " + std::to_string(count) + " elements, but POSITION has " +
+                        std::to_string(positions.size()));
+    };
+    MeshData& mesh = result.mesh;
+    mesh.vertices.resize(positions.size());
+    for (std::size_t v = 0; v < positions.size(); ++v)
+        mesh.vertices[v].position = positions[v];
+    if (const int a = attribute(primitive, "NORMAL"); a >= 0) {
+        const auto normals = readVec3(model, a, what + " NORMAL");
+        sameCount(normals.size(), "NORMAL");
+        for (std::size_t v = 0; v < normals.size(); ++v)
+            mesh.vertices[v].normal = normals[v];
+        result.hasNormals = true;
+    }
+    if (const int a = attribute(primitive, "TANGENT"); a >= 0) {
+        const auto tangents = readVec4(model, a, what + " TANGENT");
+        sameCount(tangents.size(), "TANGENT");
+        for (std::size_t v = 0; v < tangents.size(); ++v)
+            mesh.vertices[v].tangent = glm::vec4(glm::vec3(tangents[v]), tangents[v].w < 0.0f ? -1.0f : 1.0f);
+        result.hasTangents = true;
+    }
+    for (int set = 0;; ++set) {
+        const int a = attribute(primitive, "TEXCOORD_" + std::to_string(set));
+        if (a < 0) break;
+        result.texCoordSets = set + 1;
+        if (set > 1)
+            continue; // the engine's vertex holds two sets; the analysis reports a material that reads more
+        const auto uv = readTexCoords(model, a, what + " TEXCOORD_" + std::to_string(set));
+        sameCount(uv.size(), "TEXCOORD_" + std::to_string(set));
+        for (std::size_t v = 0; v < uv.size(); ++v)
+            (set == 0 ? mesh.vertices[v].uv0 : mesh.vertices[v].uv1) = uv[v];
+    }
+    if (const int a = attribute(primitive, "COLOR_0"); a >= 0) {
+        const auto colors = readColors(model, a, what + " COLOR_0");
+        sameCount(colors.size(), "COLOR_0");
+        for (std::size_t v = 0; v < colors.size(); ++v)
+            mesh.vertices[v].color = colors[v];
+        result.hasColors = true;
+    }
+    std::vector<std::uint32_t> indices;
+    if (primitive.indices >= 0) {
+        indices = readIndices(model, primitive.indices, positions.size(), what + " indices");
+    } else {
+        indices.resize(positions.size());
+        std::iota(indices.begin(), indices.end(), 0u);
+    }
+    mesh.indices = triangleList(std::move(indices), primitive.mode, what);
+    if (instance
+            .mirrored) // a mirroring node turns counter-clockwise triangles clockwise: keep them front-facing
+        for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+            std::swap(mesh.indices[t + 1], mesh.indices[t + 2]);
+    if (!result.hasNormals) makeFlatNormals(mesh);
+
+    result.world = glm::mat4(instance.world);
+    result.boundsMin = glm::vec3(std::numeric_limits<float>::max());
+    result.boundsMax = glm::vec3(std::numeric_limits<float>::lowest());
+    for (const std::uint32_t index : mesh.indices) {
+        const glm::vec3 p(instance.world * glm::dvec4(mesh.vertices[index].position, 1.0));
+        result.boundsMin = glm::min(result.boundsMin, p);
+        result.boundsMax = glm::max(result.boundsMax, p);
+    }
+    return result;
+}
+
+const char* modeName(int mode) {
+    static const char* const names[] = {"POINTS", "LINES", "LINE_LOOP", "LINE_STRIP"};
+    return mode >= 0 && mode <= 3 ? names[mode] : "unknown";
+}
+
+} // namespace
+
+std::vector<ViewPrimitive> viewPrimitives(const GltfDocument::Impl& document,
+                                          std::vector<std::string>& warnings) {
+    std::vector<ViewPrimitive> primitives;
+    for (const GltfInstance& instance : document.instances) {
+        const auto& primitive = document.model.meshes[static_cast<std::size_t>(instance.mesh)]
+                                    .primitives[static_cast<std::size_t>(instance.primitive)];
+        const int mode = primitive.mode;
+        if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+            mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+            warnings.push_back(document.primitiveName(instance) + ": mode " + std::to_string(mode) + " (" +
+                               modeName(mode) + ") is not drawn: the viewer draws triangles only");
+            continue;
+        }
+        ViewPrimitive read = readPrimitive(document, instance);
+        if (!read.mesh.indices.empty()) primitives.push_back(std::move(read));
+    }
+    return primitives;
+}
+
+void ensureTangents(ViewPrimitive& primitive) {
+    if (primitive.hasTangents || primitive.tangentsGenerated) return;
+    computeSurfaceDerivatives(primitive.mesh, false);
+    // The engine's handedness follows dP/dv; glTF's v runs down the image while a normal map's +y points up
+    // it, so glTF's bitangent is -dP/dv (what MikkTSpace gives for glTF's coordinates).
+    for (Vertex& vertex : primitive.mesh.vertices)
+        vertex.tangent.w = -vertex.tangent.w;
+    primitive.tangentsGenerated = true;
+}
+
+} // namespace texgraph

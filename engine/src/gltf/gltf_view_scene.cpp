@@ -1,0 +1,113 @@
+// loadViewScene: a glTF file read, checked and reduced to what its scene draws, with only the images that
+// the drawn materials use decoded, each once.
+#include "gltf/gltf_images.hpp"
+#include "gltf/gltf_view_parts.hpp"
+#include "texgraph/error.hpp"
+#include "texgraph/view_analysis.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace texgraph {
+namespace {
+
+bool supported(const std::string& extension) {
+    return std::find(std::begin(kSupportedGltfExtensions), std::end(kSupportedGltfExtensions), extension) !=
+           std::end(kSupportedGltfExtensions);
+}
+
+void checkExtensions(const tinygltf::Model& model, const std::string& source,
+                     std::vector<std::string>& warnings) {
+    std::string missing;
+    for (const auto& extension : model.extensionsRequired)
+        if (!supported(extension)) missing += (missing.empty() ? "" : ", ") + extension;
+    if (!missing.empty()) throw Error(source + ": extensionsRequired: texview does not implement " + missing);
+    for (const auto& extension : model.extensionsUsed)
+        if (!supported(extension))
+            warnings.push_back(source + ": extensionsUsed: " + extension +
+                               " is not implemented and is ignored");
+}
+
+// Adds the file's name to a message that names only a JSON path.
+template <typename Read>
+auto named(const std::string& source, Read read) {
+    try {
+        return read();
+    } catch (const Error& e) {
+        throw Error(source + ": " + e.what());
+    }
+}
+
+} // namespace
+
+std::string_view alphaModeName(AlphaMode mode) {
+    switch (mode) {
+    case AlphaMode::Opaque:
+        return "OPAQUE";
+    case AlphaMode::Mask:
+        return "MASK";
+    case AlphaMode::Blend:
+        return "BLEND";
+    }
+    return "?";
+}
+
+std::string_view materialSlotName(MaterialSlot slot) {
+    static constexpr std::string_view names[kMaterialSlotCount] = {"baseColor", "metallicRoughness", "normal",
+                                                                   "occlusion", "emissive"};
+    return names[static_cast<std::size_t>(slot)];
+}
+
+ColorSpace materialSlotColorSpace(MaterialSlot slot) {
+    return slot == MaterialSlot::BaseColor || slot == MaterialSlot::Emissive ? ColorSpace::Srgb
+                                                                             : ColorSpace::Linear;
+}
+
+const ViewMaterial& ViewScene::materialOf(const ViewPrimitive& primitive) const {
+    static const ViewMaterial defaultMaterial{.name = "(default material)"};
+    return primitive.material >= 0 ? materials[static_cast<std::size_t>(primitive.material)]
+                                   : defaultMaterial;
+}
+
+ViewScene loadViewScene(const std::filesystem::path& path) {
+    ViewScene scene;
+    scene.path = path;
+    const auto document = readGltfFile(path, &scene.warnings, false);
+    const std::string& source = document->name;
+    const tinygltf::Model& model = document->model;
+    checkExtensions(model, source, scene.warnings);
+    scene.textures = named(source, [&] { return viewTextures(model); });
+    scene.materials = named(source, [&] { return viewMaterials(model); });
+    scene.cameras = viewCameras(model, source);
+    scene.primitives = viewPrimitives(*document, scene.warnings);
+    if (scene.primitives.empty()) throw Error(source + ": the scene draws no triangles");
+
+    scene.boundsMin = glm::vec3(std::numeric_limits<float>::max());
+    scene.boundsMax = glm::vec3(std::numeric_limits<float>::lowest());
+    for (const auto& primitive : scene.primitives) {
+        scene.boundsMin = glm::min(scene.boundsMin, primitive.boundsMin);
+        scene.boundsMax = glm::max(scene.boundsMax, primitive.boundsMax);
+    }
+
+    for (std::size_t i = 0; i < model.images.size(); ++i)
+        scene.images.push_back(
+            {.label = gltfImageLabel(source, model.images[i], static_cast<int>(i)), .pixels = {}});
+    // What the scene needs decides what is decoded and which meshes get tangents; the shading does not
+    // change which textures are read.
+    const ViewAnalysis analysis = analyseViewScene(scene, ViewShading::Pbr);
+    for (std::size_t p = 0; p < scene.primitives.size(); ++p)
+        if (analysis.variants[static_cast<std::size_t>(analysis.primitiveVariant[p])].key.has(
+                MaterialSlot::Normal))
+            ensureTangents(scene.primitives[p]);
+    for (std::size_t i = 0; i < scene.images.size(); ++i) {
+        if (!analysis.imagesUsed[i]) continue;
+        const auto& bytes = document->encodedImages[i];
+        if (bytes.empty()) throw Error(scene.images[i].label + ": no image data");
+        scene.images[i].pixels =
+            decodeGltfImage(model.images[i], bytes.data(), bytes.size(), scene.images[i].label);
+        ++scene.decodedImages;
+    }
+    return scene;
+}
+
+} // namespace texgraph

@@ -1,0 +1,212 @@
+#include "texgraph/image_lighting.hpp"
+
+#include "texgraph/environment_sources.hpp"
+#include "texgraph/error.hpp"
+#include "texgraph/mipmap.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/constants.hpp>
+
+namespace texgraph {
+namespace {
+
+constexpr double kPi = glm::pi<double>();
+
+// The Hammersley point set: evenly spread and the same every run, so prefiltering is deterministic.
+glm::dvec2 hammersley(int i, int count) {
+    auto bits = static_cast<std::uint32_t>(i);
+    bits = (bits << 16u) | (bits >> 16u);
+    bits = ((bits & 0x55555555u) << 1u) | ((bits & 0xAAAAAAAAu) >> 1u);
+    bits = ((bits & 0x33333333u) << 2u) | ((bits & 0xCCCCCCCCu) >> 2u);
+    bits = ((bits & 0x0F0F0F0Fu) << 4u) | ((bits & 0xF0F0F0F0u) >> 4u);
+    bits = ((bits & 0x00FF00FFu) << 8u) | ((bits & 0xFF00FF00u) >> 8u);
+    return {(i + 0.5) / count, static_cast<double>(bits) * 2.3283064365386963e-10};
+}
+
+// A half vector drawn with density D(h) (n.h) about +z.
+glm::dvec3 sampleGgxHalfVector(const glm::dvec2& u, double alpha) {
+    const double phi = 2.0 * kPi * u.x;
+    const double cosTheta = std::sqrt((1.0 - u.y) / (1.0 + (alpha * alpha - 1.0) * u.y));
+    const double sinTheta = std::sqrt(std::max(0.0, 1.0 - cosTheta * cosTheta));
+    return {sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta};
+}
+
+// An orthonormal frame with `n` as its z axis.
+glm::dmat3 frameAbout(const glm::dvec3& n) {
+    const glm::dvec3 helper = std::abs(n.z) < 0.999 ? glm::dvec3(0, 0, 1) : glm::dvec3(1, 0, 0);
+    const glm::dvec3 x = glm::normalize(glm::cross(helper, n));
+    return {x, glm::cross(n, x), n};
+}
+
+EnvironmentImages cubeLevel(const std::array<std::vector<Image>, 6>& chain, std::size_t level) {
+    EnvironmentImages map{.kind = EnvironmentMapKind::Cube, .layers = {}};
+    for (const auto& face : chain)
+        map.layers.push_back(face[level]);
+    return map;
+}
+
+// The radiance the GGX lobe of `alpha` about `direction` gathers from the source chain.
+glm::dvec3 prefilteredRadiance(const std::vector<EnvironmentImages>& chain, const glm::dvec3& direction,
+                               double alpha, int samples, double texelSolidAngle) {
+    const glm::dmat3 frame = frameAbout(direction);
+    glm::dvec3 sum(0.0);
+    double weight = 0.0;
+    const double maxLevel = static_cast<double>(chain.size() - 1);
+    for (int i = 0; i < samples; ++i) {
+        const glm::dvec3 h = frame * sampleGgxHalfVector(hammersley(i, samples), alpha);
+        const double vDotH = glm::dot(direction, h);
+        const glm::dvec3 l = 2.0 * vDotH * h - direction;
+        const double nDotL = glm::dot(direction, l);
+        if (nDotL <= 0.0) continue;
+        // With n = v the sample's density over directions is D / 4; the level whose texel covers the solid
+        // angle one sample stands for keeps the few samples from aliasing.
+        const double pdf = ggxDistribution(glm::dot(direction, h), alpha) / 4.0;
+        const double sampleSolidAngle = 1.0 / (samples * pdf + 1e-12);
+        const double level =
+            std::clamp(0.5 * std::log2(sampleSolidAngle / texelSolidAngle) + 1.0, 0.0, maxLevel);
+        const auto below = static_cast<std::size_t>(std::floor(level));
+        const std::size_t above = std::min(below + 1, chain.size() - 1);
+        const double t = level - static_cast<double>(below);
+        const glm::dvec3 radiance =
+            glm::mix(sampleEnvironment(chain[below], l), sampleEnvironment(chain[above], l), t);
+        sum += radiance * nDotL;
+        weight += nDotL;
+    }
+    return weight > 0.0 ? sum / weight : glm::dvec3(0.0);
+}
+
+} // namespace
+
+double ggxDistribution(double nDotH, double alpha) {
+    const double a2 = alpha * alpha;
+    const double d = nDotH * nDotH * (a2 - 1.0) + 1.0;
+    return a2 / (kPi * d * d);
+}
+
+double smithVisibility(double nDotL, double nDotV, double alpha) {
+    const double a2 = alpha * alpha;
+    const double ggxV = nDotL * std::sqrt(nDotV * nDotV * (1.0 - a2) + a2);
+    const double ggxL = nDotV * std::sqrt(nDotL * nDotL * (1.0 - a2) + a2);
+    const double sum = ggxV + ggxL;
+    return sum > 0.0 ? 0.5 / sum : 0.0;
+}
+
+glm::dvec2 directionalAlbedo(double nDotV, double roughness, int samples) {
+    const double alpha = roughness * roughness;
+    const glm::dvec3 v(std::sqrt(std::max(0.0, 1.0 - nDotV * nDotV)), 0.0, nDotV);
+    glm::dvec2 result(0.0);
+    for (int i = 0; i < samples; ++i) {
+        const glm::dvec3 h = sampleGgxHalfVector(hammersley(i, samples), alpha);
+        const double vDotH = glm::dot(v, h);
+        const glm::dvec3 l = 2.0 * vDotH * h - v;
+        const double nDotL = l.z, nDotH = h.z;
+        if (nDotL <= 0.0 || vDotH <= 0.0) continue;
+        // f n.l / pdf with f = F D V and pdf = D n.h / (4 v.h): D cancels.
+        const double weight = smithVisibility(nDotL, nDotV, alpha) * nDotL * 4.0 * vDotH / nDotH;
+        const double fresnel = std::pow(1.0 - vDotH, 5.0);
+        result += glm::dvec2((1.0 - fresnel) * weight, fresnel * weight);
+    }
+    return result / static_cast<double>(samples);
+}
+
+Image directionalAlbedoTable(int size, int samples) {
+    Image table(size, size, 4, ColorSpace::Linear, Precision::F32);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const glm::dvec2 albedo = directionalAlbedo((x + 0.5) / size, (y + 0.5) / size, samples);
+            table.at(x, y, 0) = static_cast<float>(albedo.x);
+            table.at(x, y, 1) = static_cast<float>(albedo.y);
+            table.at(x, y, 2) = 0.0f;
+            table.at(x, y, 3) = 1.0f;
+        }
+    return table;
+}
+
+std::array<double, 9> sphericalHarmonics(const glm::dvec3& d) {
+    return {0.282095,
+            0.488603 * d.y,
+            0.488603 * d.z,
+            0.488603 * d.x,
+            1.092548 * d.x * d.y,
+            1.092548 * d.y * d.z,
+            0.315392 * (3.0 * d.z * d.z - 1.0),
+            1.092548 * d.x * d.z,
+            0.546274 * (d.x * d.x - d.y * d.y)};
+}
+
+glm::dvec3 evaluateIrradiance(const std::array<glm::vec3, 9>& coefficients, const glm::dvec3& normal) {
+    const auto basis = sphericalHarmonics(glm::normalize(normal));
+    glm::dvec3 sum(0.0);
+    for (std::size_t i = 0; i < 9; ++i)
+        sum += glm::dvec3(coefficients[i]) * basis[i];
+    return sum;
+}
+
+std::array<glm::vec3, 9> irradianceCoefficients(const EnvironmentImages& map) {
+    // The cosine lobe's band factors: pi, 2 pi / 3, pi / 4.
+    constexpr double band[9] = {kPi,     2 * kPi / 3, 2 * kPi / 3, 2 * kPi / 3, kPi / 4,
+                                kPi / 4, kPi / 4,     kPi / 4,     kPi / 4};
+    std::array<glm::dvec3, 9> sum{};
+    for (int layer = 0; layer < static_cast<int>(map.layers.size()); ++layer) {
+        const Image& image = map.layers[static_cast<std::size_t>(layer)];
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x) {
+                const glm::dvec2 st((x + 0.5) / image.width, (y + 0.5) / image.height);
+                const auto direction = environmentDirection(map.kind, layer, st);
+                if (!direction) continue;
+                const double solidAngle = texelSolidAngle(map.kind, layer, st, image.width, image.height);
+                const glm::dvec3 radiance(image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2));
+                const auto basis = sphericalHarmonics(*direction);
+                for (std::size_t i = 0; i < 9; ++i)
+                    sum[i] += radiance * (basis[i] * solidAngle);
+            }
+    }
+    std::array<glm::vec3, 9> coefficients{};
+    for (std::size_t i = 0; i < 9; ++i)
+        coefficients[i] = glm::vec3(sum[i] * band[i]);
+    return coefficients;
+}
+
+PrefilteredEnvironment prefilterEnvironment(const EnvironmentImages& map, int size, int samples) {
+    if (size < 1 || (size & (size - 1)) != 0)
+        throw Error("prefilterEnvironment: size " + std::to_string(size) + " is not a power of two");
+    const EnvironmentImages cube = map.kind == EnvironmentMapKind::Cube && map.layers[0].width == size
+                                       ? map
+                                       : convertEnvironment(map, EnvironmentMapKind::Cube, size);
+    std::array<std::vector<Image>, 6> sourceChain;
+    for (std::size_t f = 0; f < 6; ++f)
+        sourceChain[f] = generateMipChain(cube.layers[f]);
+    std::vector<EnvironmentImages> chain;
+    for (std::size_t level = 0; level < sourceChain[0].size(); ++level)
+        chain.push_back(cubeLevel(sourceChain, level));
+
+    PrefilteredEnvironment result;
+    result.irradiance = irradianceCoefficients(cube);
+    const int levels = static_cast<int>(chain.size());
+    const double texelSolidAngleAtBase = 4.0 * kPi / (6.0 * size * size);
+    for (std::size_t f = 0; f < 6; ++f) {
+        result.faces[f].push_back(cube.layers[f]); // roughness 0: the mirror reflection itself
+        for (int level = 1; level < levels; ++level) {
+            const double roughness = static_cast<double>(level) / (levels - 1);
+            const double alpha = roughness * roughness;
+            const int levelSize = std::max(1, size >> level);
+            Image face(levelSize, levelSize, 4, ColorSpace::Linear, Precision::F32);
+            for (int y = 0; y < levelSize; ++y)
+                for (int x = 0; x < levelSize; ++x) {
+                    const glm::dvec2 st((x + 0.5) / levelSize, (y + 0.5) / levelSize);
+                    const glm::dvec3 direction =
+                        *environmentDirection(EnvironmentMapKind::Cube, static_cast<int>(f), st);
+                    const glm::dvec3 radiance = prefilteredRadiance(chain, glm::normalize(direction), alpha,
+                                                                    samples, texelSolidAngleAtBase);
+                    for (int c = 0; c < 3; ++c)
+                        face.at(x, y, c) = static_cast<float>(radiance[c]);
+                    face.at(x, y, 3) = 1.0f;
+                }
+            result.faces[f].push_back(std::move(face));
+        }
+    }
+    return result;
+}
+
+} // namespace texgraph
