@@ -197,17 +197,22 @@ void main() {
     LightingTerms light = blinnPhong(n, toEye, frame.lightDirection.xyz, frame.lightColor.rgb,
                                      frame.ambientColor.rgb, gloss, shininess);
     vec3 lit = baseColor.rgb * light.diffuse * occlusion + light.specular;
-    vec3 reflection = textureLod(prefilteredEnvironment, mapDirection(reflected), 0.0).rgb * baseColor.rgb;
+    // The reflection blurs with roughness, as the gloss map dims the highlight.
+    vec3 reflection =
+        textureLod(prefilteredEnvironment, mapDirection(reflected), roughness * frame.params.x).rgb * baseColor.rgb;
     vec3 color = mix(lit, reflection * occlusion, metallic) + emissive;
 #else
     float nDotV = clamp(dot(n, toEye), 1e-4, 1.0);
     vec3 f0 = mix(vec3(0.04), baseColor.rgb, metallic);
     vec3 diffuseColor = mix(baseColor.rgb, vec3(0.0), metallic);
-    vec3 diffuse = diffuseColor * irradianceAt(n) / kPi;
+    vec2 albedo = texture(albedoTable, vec2(nDotV, roughness)).rg;
+    vec3 specularAlbedo = f0 * albedo.x + albedo.y; // the split sum's second factor
+    // The diffuse layer gets what the specular lobe does not reflect (the (1 - F) of the specification's
+    // dielectric mix, integrated), so a white dielectric under a uniform sky reflects exactly the sky.
+    vec3 diffuse = diffuseColor * (1.0 - specularAlbedo) * irradianceAt(n) / kPi;
     vec3 prefiltered =
         textureLod(prefilteredEnvironment, mapDirection(reflected), roughness * frame.params.x).rgb;
-    vec2 albedo = texture(albedoTable, vec2(nDotV, roughness)).rg;
-    vec3 specular = prefiltered * (f0 * albedo.x + albedo.y);
+    vec3 specular = prefiltered * specularAlbedo;
     // Occlusion darkens the environment's light only; emission is the surface's own.
     vec3 color = (diffuse + specular) * occlusion + emissive;
 #endif

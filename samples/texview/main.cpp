@@ -9,7 +9,9 @@
 #include "texgraph/view_renderer.hpp"
 
 #include <cmath>
+#include <functional>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace {
@@ -31,16 +33,25 @@ texgraph::EnvironmentImages loadEnvironment(const std::string& spec, int size) {
     return texgraph::makeEnvironment(texgraph::EnvironmentMapKind::Cube, size, origin, path);
 }
 
-std::array<float, 3> parseOrbit(const std::string& text) {
+// YAW,PITCH,DIST; nothing when the text is not that.
+std::optional<std::array<float, 3>> parseOrbit(const std::string& text) {
     std::array<float, 3> values{};
     char comma1 = 0, comma2 = 0;
     std::istringstream in(text);
     if (!(in >> values[0] >> comma1 >> values[1] >> comma2 >> values[2]) || comma1 != ',' || comma2 != ',' ||
         !in.eof() || !std::isfinite(values[0]) || !std::isfinite(values[1]) || !std::isfinite(values[2]) ||
         values[2] < 0.0f)
-        throw CLI::ValidationError("--orbit",
-                                   "expected YAW,PITCH,DIST in degrees and scene units (DIST 0: framed)");
+        return std::nullopt;
     return values;
+}
+
+// Usage errors are found while parsing, so that they exit 2 like every other usage error.
+CLI::Validator checkedBy(std::function<bool(const std::string&)> valid, std::string message) {
+    return CLI::Validator(
+        [valid = std::move(valid), message = std::move(message)](std::string& text) {
+            return valid(text) ? std::string() : message + ", got \"" + text + "\"";
+        },
+        "");
 }
 
 } // namespace
@@ -54,7 +65,13 @@ int main(int argc, char** argv) {
     bool explain = false;
     texgraph::program::EngineOptions engineOptions;
     app.add_option("scene", scenePath, "A .gltf or .glb file")->required();
-    app.add_option("--out", out, "Output image, .png or .exr (linear); default: <scene name>.png here");
+    app.add_option("--out", out, "Output image, .png or .exr (linear); default: <scene name>.png here")
+        ->check(checkedBy(
+            [](const std::string& text) {
+                const auto extension = std::filesystem::path(text).extension();
+                return extension == ".png" || extension == ".exr";
+            },
+            "expected a .png or .exr file"));
     app.add_option("--size", size, "Image size WxH")
         ->capture_default_str()
         ->check(texgraph::program::sizeCheck());
@@ -62,7 +79,9 @@ int main(int argc, char** argv) {
                        ->check(CLI::NonNegativeNumber);
     app.add_option("--orbit", orbit,
                    "Orbit camera YAW,PITCH,DIST (degrees, degrees, scene units; DIST 0 frames)")
-        ->excludes(camera);
+        ->excludes(camera)
+        ->check(checkedBy([](const std::string& text) { return parseOrbit(text).has_value(); },
+                          "expected YAW,PITCH,DIST (numbers, DIST not negative)"));
     app.add_option("--env", env, "procedural, a folder of cube faces (px, nx, ...), or an image file")
         ->capture_default_str();
     app.add_option("--env-size", envSize, "Cube face size the environment is prefiltered at")
@@ -73,7 +92,10 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"pbr", "classic"}));
     app.add_option("--debug-view", debugView,
                    "none, base-color, normal, metallic, roughness, occlusion, emissive, uv0 or uv1")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(
+            checkedBy([](const std::string& text) { return texgraph::viewDebugFromName(text).has_value(); },
+                      "unknown debug view"));
     app.add_option("--exposure", exposure, "Scale of the linear colour before it is stored")
         ->capture_default_str()
         ->check(CLI::Range(1e-6f, 1e6f));
@@ -83,8 +105,7 @@ int main(int argc, char** argv) {
     return texgraph::program::run(app, argc, argv, [&] {
         const auto [width, height] = texgraph::program::parseSize(size);
         const auto debug = texgraph::viewDebugFromName(debugView);
-        if (!debug) throw CLI::ValidationError("--debug-view", "unknown debug view \"" + debugView + "\"");
-        const auto orbitValues = orbit.empty() ? std::array<float, 3>{0, 0, 0} : parseOrbit(orbit);
+        const auto orbitValues = orbit.empty() ? std::array<float, 3>{0, 0, 0} : *parseOrbit(orbit);
         // Everything from files first: a bad scene or environment fails before the device is touched and
         // leaves nothing written.
         const texgraph::ViewScene scene = texgraph::loadViewScene(scenePath);
@@ -98,8 +119,6 @@ int main(int argc, char** argv) {
             out.empty() ? std::filesystem::path(std::filesystem::path(scenePath).stem().string() + ".png")
                         : std::filesystem::path(out);
         const bool linearOutput = output.extension() == ".exr";
-        if (!linearOutput && output.extension() != ".png")
-            throw CLI::ValidationError("--out", "expected a .png or .exr file, got " + output.string());
 
         auto engine = texgraph::program::createEngine(engineOptions);
         texgraph::SamplerCache samplers(engine->context);

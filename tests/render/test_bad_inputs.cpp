@@ -1,6 +1,6 @@
 // The bad-input corpus (tests/bad_inputs/, written for texgraph) and the glTF validator's malformed files
-// (../shared/bad-inputs/), each given to the program that reads that kind of file as a user would: glTF to
-// texbake, images to texgraph-texture, technique JSON to sample_multitexture. Every one must end with exit 1
+// (../shared/bad-inputs/), each given to the programs that read that kind of file as a user would: glTF to
+// texbake and texview, images to texgraph-texture, technique JSON to sample_multitexture. Every one must end with exit 1
 // and an error that names the file and what is wrong with it (the JSON path where there is one), with
 // validation on and no validation message, no crash or sanitizer report, and no output written.
 #include "run_program.hpp"
@@ -9,6 +9,7 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <iostream>
+#include <map>
 
 namespace texgraph::testing {
 namespace {
@@ -50,24 +51,10 @@ std::size_t filesIn(const fs::path& folder) {
     return static_cast<std::size_t>(std::distance(fs::directory_iterator(folder), fs::directory_iterator()));
 }
 
-// Runs the reader of `input`'s kind with its output in the empty folder `out`; expects the failure a bad
-// file must give.
-void expectRefused(const fs::path& input, const fs::path& out, const std::string& expected) {
-    SCOPED_TRACE(input.string());
-    fs::create_directories(out);
-    const std::string extension = input.extension().string();
-    ProgramResult result;
-    if (extension == ".gltf" || extension == ".glb")
-        result = runProgram("texbake", {input.string(), "--out", out.string(), "--atlas-size", "64"},
-                            {{"TEXGRAPH_VALIDATION", "1"}});
-    else if (extension == ".png")
-        result = runProgram("texgraph-texture", {input.string(), "--out", (out / "image.png").string()},
-                            {{"TEXGRAPH_VALIDATION", "1"}});
-    else
-        result =
-            runProgram("sample_multitexture",
-                       {"--graph", input.string(), "--size", "32x32", "--out", (out / "image.png").string()},
-                       {{"TEXGRAPH_VALIDATION", "1"}});
+// What every refusal must look like: exit 1, the file and the defect named, no validation message, crash or
+// sanitizer report, and nothing in the output folder.
+void expectCleanRefusal(const ProgramResult& result, const fs::path& input, const fs::path& out,
+                        const std::string& expected) {
     EXPECT_EQ(result.exitCode, 1) << result.output;
     EXPECT_NE(result.output.find(input.string()), std::string::npos) << "names the file:\n" << result.output;
     EXPECT_NE(result.output.find(expected), std::string::npos) << "says what is wrong:\n" << result.output;
@@ -75,6 +62,35 @@ void expectRefused(const fs::path& input, const fs::path& out, const std::string
          {"Validation Error", "VUID-", "AddressSanitizer", "runtime error:", "terminate called"})
         EXPECT_EQ(result.output.find(bad), std::string::npos) << result.output;
     EXPECT_EQ(filesIn(out), 0u) << "nothing written";
+}
+
+// Runs the readers of `input`'s kind with their output in the empty folder `out` (glTF goes to both texbake
+// and texview); `expected` is part of the message, or per program for the glTF validator's files.
+void expectRefused(const fs::path& input, const fs::path& out, const std::string& expected,
+                   const std::string& texviewExpected = "") {
+    SCOPED_TRACE(input.string());
+    fs::create_directories(out);
+    const std::string extension = input.extension().string();
+    const std::map<std::string, std::string> validation{{"TEXGRAPH_VALIDATION", "1"}};
+    if (extension == ".gltf" || extension == ".glb") {
+        expectCleanRefusal(
+            runProgram("texbake", {input.string(), "--out", out.string(), "--atlas-size", "64"}, validation),
+            input, out, expected);
+        expectCleanRefusal(runProgram("texview", {input.string(), "--out", (out / "view.png").string(),
+                                                  "--size", "32x32", "--env-size", "8"},
+                                      validation),
+                           input, out, texviewExpected.empty() ? expected : texviewExpected);
+    } else if (extension == ".png") {
+        expectCleanRefusal(
+            runProgram("texgraph-texture", {input.string(), "--out", (out / "image.png").string()}, validation),
+            input, out, expected);
+    } else {
+        expectCleanRefusal(runProgram("sample_multitexture",
+                                      {"--graph", input.string(), "--size", "32x32", "--out",
+                                       (out / "image.png").string()},
+                                      validation),
+                           input, out, expected);
+    }
 }
 
 TEST(BadInputs, TheCorpusIsRefusedClearly) {
@@ -114,7 +130,7 @@ TEST(BadInputs, TheGltfValidatorsMalformedFilesAreRefusedClearly) {
         const std::string extension = entry.path().extension().string();
         if (extension != ".gltf" && extension != ".glb") continue;
         // The error names the file; what is wrong differs per file, and is checked by the message's form.
-        expectRefused(entry.path(), dir / std::to_string(checked), "texbake: error: ");
+        expectRefused(entry.path(), dir / std::to_string(checked), "texbake: error: ", "texview: error: ");
         ++checked;
     }
     std::cout << checked << " malformed glTF files refused\n";

@@ -61,6 +61,12 @@ ViewFrame orbitFrame(const ViewScene& scene, float aspect, float yawDegrees = 0.
 // at 1e4 times the near one, beyond any scene it was framed for).
 ViewFrame cameraFrame(const ViewCamera& camera, float aspect);
 
+struct ShaderRequest;
+// A sample of the shader variants ViewRenderer can ask for (part of declaredShaderVariants()): its vertex
+// shader, and for each shading every feature alone, none and all together. A scene's own variants are only
+// known from the scene.
+std::vector<ShaderRequest> viewRendererShaderVariants();
+
 struct ViewSettings {
     ViewShading shading = ViewShading::Pbr;
     ViewDebug debug = ViewDebug::None;

@@ -1,5 +1,6 @@
 #include "texgraph/shader_compiler.hpp"
 #include "texgraph/textured_renderer.hpp"
+#include "texgraph/view_renderer.hpp"
 
 namespace texgraph {
 
@@ -7,7 +8,7 @@ namespace texgraph {
 // compiles each one without a device.
 std::vector<ShaderRequest> declaredShaderVariants() {
     std::vector<ShaderRequest> variants;
-    for (auto&& list : {texturedRendererShaderVariants()})
+    for (auto&& list : {texturedRendererShaderVariants(), viewRendererShaderVariants()})
         variants.insert(variants.end(), list.begin(), list.end());
     return variants;
 }

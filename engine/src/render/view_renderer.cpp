@@ -46,6 +46,33 @@ vk::DescriptorSetLayoutBinding binding(std::uint32_t index, vk::DescriptorType t
 
 } // namespace
 
+std::vector<ShaderRequest> viewRendererShaderVariants() {
+    std::vector<ShaderRequest> requests{{.file = "view.vert", .stage = ShaderStage::Vertex}};
+    auto add = [&](const ViewVariantKey& key) {
+        requests.push_back(
+            {.file = "view.frag", .stage = ShaderStage::Fragment, .defines = viewVariantDefines(key)});
+    };
+    for (const ViewShading shading : {ViewShading::Pbr, ViewShading::Classic}) {
+        const ViewVariantKey none{.shading = shading};
+        add(none);
+        for (int s = 0; s < kMaterialSlotCount; ++s) {
+            ViewVariantKey key = none;
+            key.textures[static_cast<std::size_t>(s)] = true;
+            add(key);
+        }
+        ViewVariantKey all = none;
+        all.textures.fill(true);
+        all.secondTexCoord = all.textureTransform = all.vertexColor = all.doubleSided = true;
+        for (const AlphaMode mode : {AlphaMode::Opaque, AlphaMode::Mask, AlphaMode::Blend}) {
+            all.alphaMode = mode;
+            add(all);
+        }
+        all.unlit = true;
+        add(all);
+    }
+    return requests;
+}
+
 std::string_view viewDebugName(ViewDebug view) {
     return kDebugNames[static_cast<std::size_t>(view)];
 }

@@ -1,0 +1,303 @@
+// texview on small glTF scenes written here, so that none of this needs ../shared: the scene analysis as
+// --explain reports it (dropped features, unused images never decoded), closed-form shading results under a
+// uniform sky, blending order, the file's cameras, extensions and usage errors.
+#include "run_program.hpp"
+#include "texgraph/image_io.hpp"
+#include "texgraph/image_lighting.hpp"
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace texgraph::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// A scene of unit quads (2 x 2, facing +z, TEXCOORD_0 upright), each a node at its own offset with its own
+// material.
+struct QuadScene {
+    json materials = json::array();
+    json textures = json::array();
+    json images = json::array();
+    std::vector<std::pair<int, glm::vec3>> quads; // material, translation
+    json extra = json::object();                  // merged into the document (extensions, cameras, ...)
+    json extraNodes = json::array();
+};
+
+fs::path writeScene(const fs::path& dir, const QuadScene& scene) {
+    fs::create_directories(dir);
+    const float positions[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+    const float normals[] = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+    const float uvs[] = {0, 1, 1, 1, 1, 0, 0, 0};
+    const std::uint16_t indices[] = {0, 1, 2, 0, 2, 3};
+    std::string bin;
+    for (const auto& [data, size] : {std::pair<const void*, std::size_t>{positions, sizeof positions},
+                                     {normals, sizeof normals},
+                                     {uvs, sizeof uvs},
+                                     {indices, sizeof indices}})
+        bin.append(static_cast<const char*>(data), size);
+    std::ofstream(dir / "quad.bin", std::ios::binary) << bin;
+    json document = {
+        {"asset", {{"version", "2.0"}}},
+        {"buffers", {{{"uri", "quad.bin"}, {"byteLength", bin.size()}}}},
+        {"bufferViews",
+         {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 48}},
+          {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 48}},
+          {{"buffer", 0}, {"byteOffset", 96}, {"byteLength", 32}},
+          {{"buffer", 0}, {"byteOffset", 128}, {"byteLength", 12}}}},
+        {"accessors",
+         {{{"bufferView", 0},
+           {"componentType", 5126},
+           {"count", 4},
+           {"type", "VEC3"},
+           {"min", {-1, -1, 0}},
+           {"max", {1, 1, 0}}},
+          {{"bufferView", 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}},
+          {{"bufferView", 2}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}},
+          {{"bufferView", 3}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}}},
+        {"materials", scene.materials},
+        {"meshes", json::array()},
+        {"nodes", json::array()},
+        {"scenes", {{{"nodes", json::array()}}}},
+    };
+    if (!scene.textures.empty()) document["textures"] = scene.textures;
+    if (!scene.images.empty()) document["images"] = scene.images;
+    for (const auto& [material, offset] : scene.quads) {
+        const int index = static_cast<int>(document["meshes"].size());
+        document["meshes"].push_back({{"primitives",
+                                       {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}},
+                                         {"indices", 3},
+                                         {"material", material}}}}});
+        document["nodes"].push_back({{"mesh", index}, {"translation", {offset.x, offset.y, offset.z}}});
+        document["scenes"][0]["nodes"].push_back(index);
+    }
+    for (const auto& node : scene.extraNodes) {
+        document["scenes"][0]["nodes"].push_back(document["nodes"].size());
+        document["nodes"].push_back(node);
+    }
+    document.update(scene.extra);
+    const fs::path file = dir / "scene.gltf";
+    std::ofstream(file) << document.dump(1);
+    return file;
+}
+
+void writeSolidImage(const fs::path& file, glm::vec4 color, int size = 8) {
+    Image image(size, size, 4, ColorSpace::Srgb, Precision::U8);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x)
+            for (int c = 0; c < 4; ++c)
+                image.at(x, y, c) = color[c];
+    writeImage(file, image);
+}
+
+// A uniform sky of radiance `value`, as a 2:1 equirectangular EXR.
+fs::path writeUniformSky(const fs::path& dir, float value) {
+    Image sky(32, 16, 4, ColorSpace::Linear, Precision::F32);
+    for (float& v : sky.pixels)
+        v = value;
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 32; ++x)
+            sky.at(x, y, 3) = 1.0f;
+    const fs::path file = dir / "sky.exr";
+    writeImage(file, sky);
+    return file;
+}
+
+struct Result {
+    ProgramResult run;
+    Image image; // linear (EXR)
+};
+
+Result view(const fs::path& scene, std::vector<std::string> arguments, const std::string& size = "64x64") {
+    const fs::path out = scene.parent_path() / "view.exr";
+    fs::remove(out);
+    arguments.insert(arguments.begin(), {scene.string(), "--out", out.string(), "--size", size});
+    Result result;
+    result.run = runProgram("texview", arguments, {{"TEXGRAPH_VALIDATION", "1"}});
+    if (result.run.exitCode == 0) result.image = readImage(out, ColorSpace::Linear);
+    for (const char* bad : {"Validation Error", "Validation Warning", "VUID-"})
+        EXPECT_EQ(result.run.output.find(bad), std::string::npos) << result.run.output;
+    return result;
+}
+
+glm::vec3 centre(const Image& image) {
+    glm::vec3 sum(0.0f);
+    for (int y = image.height / 2 - 2; y < image.height / 2 + 2; ++y)
+        for (int x = image.width / 2 - 2; x < image.width / 2 + 2; ++x)
+            sum += glm::vec3(image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2));
+    return sum / 16.0f;
+}
+
+TEST(TexviewCore, ExplainNamesVariantsDroppedFeaturesAndUndecodedImages) {
+    const auto dir = freshOutputDirectory("texview-explain");
+    writeSolidImage(dir / "base.png", {1, 0.5f, 0, 1});
+    writeSolidImage(dir / "normal.png", {0.5f, 0.5f, 1, 1});
+    writeSolidImage(dir / "unused.png", {0, 0, 1, 1});
+    QuadScene scene;
+    scene.images = {{{"uri", "base.png"}}, {{"uri", "normal.png"}}, {{"uri", "unused.png"}}};
+    scene.textures = {{{"source", 0}}, {{"source", 1}}, {{"source", 2}}};
+    scene.materials = {
+        {{"name", "mapped"},
+         {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}},
+         {"normalTexture", {{"index", 1}, {"texCoord", 1}}}}, // the quads have no TEXCOORD_1
+        {{"name", "glass"},
+         {"alphaMode", "BLEND"},
+         {"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 0.5}}}}},
+        {{"name", "unused"}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 2}}}}}}};
+    scene.quads = {{0, {-1.2f, 0, 0}}, {0, {1.2f, 0, 0}}, {1, {0, 0, 0.5f}}};
+    const auto file = writeScene(dir, scene);
+    const auto result = view(file, {"--explain"});
+    ASSERT_EQ(result.run.exitCode, 0) << result.run.output;
+    const std::string& text = result.run.output;
+    for (const char* expected : {
+             "variant 0: pbr baseColor, 2 primitives",
+             "variant 1: pbr untextured+BLEND, 1 primitive",
+             "normalTexture dropped: it reads TEXCOORD_1, which the mesh does not have",
+             "pass 1: blended, 1 primitive sorted back to front",
+             "texture 1 (image 1): not loaded, no drawn variant reads it",
+             "texture 2 (image 2): not loaded, no drawn variant reads it",
+             "image 0 (base.png): decoded once, as sRGB colour",
+             "1 image of 3 decoded",
+         })
+        EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;
+    EXPECT_EQ(text.find("variant 2"), std::string::npos) << "the unused material makes no variant\n" << text;
+    EXPECT_NE(text.find("(2 pipelines, 1 textures, 1 of 3 images decoded)"), std::string::npos) << text;
+}
+
+// Under a sky of uniform radiance L, a white dielectric reflects exactly L whatever its roughness: its
+// diffuse layer takes what the specular lobe leaves. A white metal reflects L times the BRDF's directional
+// albedo (A + B of the split sum), which the table holds.
+TEST(TexviewCore, UniformSkyGivesClosedFormColours) {
+    const auto dir = freshOutputDirectory("texview-furnace");
+    const auto sky = writeUniformSky(dir, 0.5f);
+    QuadScene scene;
+    scene.materials = {{{"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 0.6}}}}};
+    scene.quads = {{0, {0, 0, 0}}};
+    const auto dielectric = view(writeScene(dir / "dielectric", scene), {"--env", sky.string()});
+    ASSERT_EQ(dielectric.run.exitCode, 0) << dielectric.run.output;
+    const glm::vec3 white = centre(dielectric.image);
+    std::cout << "white dielectric: " << white.r << " (sky 0.5)\n";
+    for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(white[c], 0.5f, 0.003f);
+
+    scene.materials = {{{"pbrMetallicRoughness", {{"metallicFactor", 1.0}, {"roughnessFactor", 0.5}}}}};
+    const auto metal = view(writeScene(dir / "metal", scene), {"--env", sky.string()});
+    ASSERT_EQ(metal.run.exitCode, 0) << metal.run.output;
+    // The centre pixel sees the quad head-on (n.v = 1); the table's last column is n.v = 63/64.
+    const glm::dvec2 albedo = directionalAlbedo(63.0 / 64.0, 0.5, 4096);
+    const glm::vec3 shiny = centre(metal.image);
+    std::cout << "white metal: " << shiny.r << ", expected " << 0.5 * (albedo.x + albedo.y) << "\n";
+    for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(shiny[c], 0.5 * (albedo.x + albedo.y), 0.005);
+}
+
+// Two half-transparent unlit quads, the near one first in the file: sorted back to front, the far one is
+// blended first. With the clear colour 0.1: far = 0.5 blue + 0.5 * 0.1, then near = 0.5 red + 0.5 far.
+TEST(TexviewCore, BlendedPrimitivesAreDrawnBackToFront) {
+    const auto dir = freshOutputDirectory("texview-blend");
+    QuadScene scene;
+    const json unlit = {{"KHR_materials_unlit", json::object()}};
+    scene.materials = {{{"alphaMode", "BLEND"},
+                        {"extensions", unlit},
+                        {"pbrMetallicRoughness", {{"baseColorFactor", {1, 0, 0, 0.5}}}}},
+                       {{"alphaMode", "BLEND"},
+                        {"extensions", unlit},
+                        {"pbrMetallicRoughness", {{"baseColorFactor", {0, 0, 1, 0.5}}}}}};
+    scene.quads = {{0, {0, 0, 0.5f}}, {1, {0, 0, -0.5f}}};
+    scene.extra = {{"extensionsUsed", {"KHR_materials_unlit"}}};
+    const auto result = view(writeScene(dir, scene), {});
+    ASSERT_EQ(result.run.exitCode, 0) << result.run.output;
+    const glm::vec3 c = centre(result.image);
+    EXPECT_NEAR(c.r, 0.525f, 0.002f);
+    EXPECT_NEAR(c.g, 0.025f, 0.002f);
+    EXPECT_NEAR(c.b, 0.275f, 0.002f);
+}
+
+TEST(TexviewCore, BaseColorDebugViewShowsTheFactor) {
+    const auto dir = freshOutputDirectory("texview-debug");
+    QuadScene scene;
+    scene.materials = {{{"pbrMetallicRoughness", {{"baseColorFactor", {0.5, 0.25, 1.0, 1.0}}}}}};
+    scene.quads = {{0, {0, 0, 0}}};
+    const auto result = view(writeScene(dir, scene), {"--debug-view", "base-color"});
+    ASSERT_EQ(result.run.exitCode, 0) << result.run.output;
+    const glm::vec3 c = centre(result.image);
+    EXPECT_NEAR(c.r, 0.5f, 1e-5f);
+    EXPECT_NEAR(c.g, 0.25f, 1e-5f);
+    EXPECT_NEAR(c.b, 1.0f, 1e-5f);
+}
+
+// A camera 3 units in front of the quad with a vertical field of view of 2 atan(1/3) sees exactly the quad
+// from top to bottom: on a square image every pixel is the quad's.
+TEST(TexviewCore, TheFilesCameraIsUsed) {
+    const auto dir = freshOutputDirectory("texview-camera");
+    QuadScene scene;
+    scene.materials = {{{"pbrMetallicRoughness", {{"baseColorFactor", {0.0, 1.0, 0.0, 1.0}}}}}};
+    scene.quads = {{0, {0, 0, 0}}};
+    scene.extra = {
+        {"cameras",
+         {{{"type", "perspective"},
+           {"perspective", {{"yfov", 2.0 * std::atan(1.0 / 3.0)}, {"znear", 0.1}, {"aspectRatio", 1.0}}}}}}};
+    scene.extraNodes = {{{"camera", 0}, {"translation", {0, 0, 3}}}};
+    const auto file = writeScene(dir, scene);
+    const auto result = view(file, {"--camera", "0", "--debug-view", "base-color"});
+    ASSERT_EQ(result.run.exitCode, 0) << result.run.output;
+    int quadPixels = 0;
+    for (int y = 0; y < result.image.height; ++y)
+        for (int x = 0; x < result.image.width; ++x)
+            quadPixels += result.image.at(x, y, 1) > 0.99f && result.image.at(x, y, 0) < 0.01f;
+    EXPECT_EQ(quadPixels, result.image.width * result.image.height);
+    const auto missing = view(file, {"--camera", "1"});
+    EXPECT_EQ(missing.run.exitCode, 1);
+    EXPECT_NE(missing.run.output.find("has 1 cameras; --camera 1 does not exist"), std::string::npos)
+        << missing.run.output;
+}
+
+TEST(TexviewCore, RequiredExtensionsItLacksAreRefusedOptionalOnesWarned) {
+    const auto dir = freshOutputDirectory("texview-extensions");
+    QuadScene scene;
+    scene.materials = {json::object()};
+    scene.quads = {{0, {0, 0, 0}}};
+    scene.extra = {{"extensionsUsed", {"KHR_draco_mesh_compression", "EXT_unknown_thing"}},
+                   {"extensionsRequired", {"KHR_draco_mesh_compression"}}};
+    const auto refused = view(writeScene(dir / "required", scene), {});
+    EXPECT_EQ(refused.run.exitCode, 1);
+    EXPECT_NE(
+        refused.run.output.find("extensionsRequired: texview does not implement KHR_draco_mesh_compression"),
+        std::string::npos)
+        << refused.run.output;
+    EXPECT_FALSE(fs::exists(dir / "required" / "view.exr"));
+
+    scene.extra = {{"extensionsUsed", {"EXT_unknown_thing"}}};
+    const auto warned = view(writeScene(dir / "optional", scene), {});
+    EXPECT_EQ(warned.run.exitCode, 0) << warned.run.output;
+    EXPECT_NE(warned.run.output.find("warning: " + (dir / "optional" / "scene.gltf").string() +
+                                     ": extensionsUsed: EXT_unknown_thing is not implemented and is ignored"),
+              std::string::npos)
+        << warned.run.output;
+}
+
+TEST(TexviewCore, UsageErrorsExitTwo) {
+    const auto dir = freshOutputDirectory("texview-usage");
+    QuadScene scene;
+    scene.materials = {json::object()};
+    scene.quads = {{0, {0, 0, 0}}};
+    const auto file = writeScene(dir, scene).string();
+    for (const std::vector<std::string>& arguments : {std::vector<std::string>{file, "--size", "0x10"},
+                                                      {file, "--orbit", "1,2"},
+                                                      {file, "--debug-view", "sparkles"},
+                                                      {file, "--shading", "toon"},
+                                                      {file, "--out", (dir / "x.jpg").string()},
+                                                      {file, "--camera", "0", "--orbit", "0,0,0"},
+                                                      {}}) {
+        const auto result = runProgram("texview", arguments);
+        EXPECT_EQ(result.exitCode, 2) << result.output;
+    }
+    EXPECT_FALSE(fs::exists(dir / "x.jpg"));
+}
+
+} // namespace
+} // namespace texgraph::testing
