@@ -26,7 +26,8 @@ texgraph_sample(sample_bump bump/main.cpp)
 texgraph_sample(sample_displacement displacement/main.cpp)
 texgraph_sample(sample_envmap envmap/main.cpp)
 texgraph_sample(texbake texbake/main.cpp)
-texgraph_sample(texview texview/main.cpp)
+texgraph_sample(texview texview/main.cpp texview/options.cpp texview/view_window.cpp)
+target_link_libraries(texview PRIVATE glfw)
 
 # What the benchmark programs share: timing, error statistics and the ledger's shape.
 add_library(texgraph_bench STATIC common/bench_support.cpp)

@@ -13,7 +13,8 @@ add_library(texgraph_test_support STATIC
   support/mesh_render.cpp
   support/run_program.cpp
   support/technique_check.cpp
-  support/bump_check.cpp)
+  support/bump_check.cpp
+  support/quad_scene.cpp)
 target_precompile_headers(texgraph_test_support PRIVATE <vulkan/vulkan_raii.hpp> <gtest/gtest.h>)
 target_include_directories(texgraph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(texgraph_test_support PUBLIC texgraph::engine GTest::gtest nlohmann_json::nlohmann_json

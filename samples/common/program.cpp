@@ -24,7 +24,9 @@ void addEngineOptions(CLI::App& app, EngineOptions& options) {
 }
 
 std::unique_ptr<Engine> createEngine(const EngineOptions& options) {
-    ContextOptions contextOptions{.deviceName = options.deviceName};
+    ContextOptions contextOptions{.deviceName = options.deviceName,
+                                  .instanceExtensions = options.instanceExtensions,
+                                  .presentation = options.presentation};
     if (options.validation) contextOptions.validation = true;
     Context context(contextOptions);
     const std::filesystem::path cacheDir =

@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace texgraph::program {
 
@@ -21,6 +22,9 @@ struct EngineOptions {
     bool validation = false;
     bool noCache = false;
     std::string cacheDir;
+    // Set by programs that open a window, not by the command line.
+    std::vector<std::string> instanceExtensions;
+    bool presentation = false;
 };
 
 void addEngineOptions(CLI::App& app, EngineOptions& options);

@@ -1,6 +1,7 @@
 // texview on small glTF scenes written here, so that none of this needs ../shared: the scene analysis as
 // --explain reports it (dropped features, unused images never decoded), closed-form shading results under a
 // uniform sky, blending order, the file's cameras, extensions and usage errors.
+#include "quad_scene.hpp"
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
 #include "texgraph/image_lighting.hpp"
@@ -16,83 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-// A scene of unit quads (2 x 2, facing +z, TEXCOORD_0 upright), each a node at its own offset with its own
-// material.
-struct QuadScene {
-    json materials = json::array();
-    json textures = json::array();
-    json images = json::array();
-    std::vector<std::pair<int, glm::vec3>> quads; // material, translation
-    json extra = json::object();                  // merged into the document (extensions, cameras, ...)
-    json extraNodes = json::array();
-};
-
-fs::path writeScene(const fs::path& dir, const QuadScene& scene) {
-    fs::create_directories(dir);
-    const float positions[] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
-    const float normals[] = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
-    const float uvs[] = {0, 1, 1, 1, 1, 0, 0, 0};
-    const std::uint16_t indices[] = {0, 1, 2, 0, 2, 3};
-    std::string bin;
-    for (const auto& [data, size] : {std::pair<const void*, std::size_t>{positions, sizeof positions},
-                                     {normals, sizeof normals},
-                                     {uvs, sizeof uvs},
-                                     {indices, sizeof indices}})
-        bin.append(static_cast<const char*>(data), size);
-    std::ofstream(dir / "quad.bin", std::ios::binary) << bin;
-    json document = {
-        {"asset", {{"version", "2.0"}}},
-        {"buffers", {{{"uri", "quad.bin"}, {"byteLength", bin.size()}}}},
-        {"bufferViews",
-         {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 48}},
-          {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 48}},
-          {{"buffer", 0}, {"byteOffset", 96}, {"byteLength", 32}},
-          {{"buffer", 0}, {"byteOffset", 128}, {"byteLength", 12}}}},
-        {"accessors",
-         {{{"bufferView", 0},
-           {"componentType", 5126},
-           {"count", 4},
-           {"type", "VEC3"},
-           {"min", {-1, -1, 0}},
-           {"max", {1, 1, 0}}},
-          {{"bufferView", 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}},
-          {{"bufferView", 2}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}},
-          {{"bufferView", 3}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}}},
-        {"materials", scene.materials},
-        {"meshes", json::array()},
-        {"nodes", json::array()},
-        {"scenes", {{{"nodes", json::array()}}}},
-    };
-    if (!scene.textures.empty()) document["textures"] = scene.textures;
-    if (!scene.images.empty()) document["images"] = scene.images;
-    for (const auto& [material, offset] : scene.quads) {
-        const int index = static_cast<int>(document["meshes"].size());
-        document["meshes"].push_back({{"primitives",
-                                       {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}},
-                                         {"indices", 3},
-                                         {"material", material}}}}});
-        document["nodes"].push_back({{"mesh", index}, {"translation", {offset.x, offset.y, offset.z}}});
-        document["scenes"][0]["nodes"].push_back(index);
-    }
-    for (const auto& node : scene.extraNodes) {
-        document["scenes"][0]["nodes"].push_back(document["nodes"].size());
-        document["nodes"].push_back(node);
-    }
-    document.update(scene.extra);
-    const fs::path file = dir / "scene.gltf";
-    std::ofstream(file) << document.dump(1);
-    return file;
-}
-
-void writeSolidImage(const fs::path& file, glm::vec4 color, int size = 8) {
-    Image image(size, size, 4, ColorSpace::Srgb, Precision::U8);
-    for (int y = 0; y < size; ++y)
-        for (int x = 0; x < size; ++x)
-            for (int c = 0; c < 4; ++c)
-                image.at(x, y, c) = color[c];
-    writeImage(file, image);
-}
 
 // A uniform sky of radiance `value`, as a 2:1 equirectangular EXR.
 fs::path writeUniformSky(const fs::path& dir, float value) {
@@ -149,7 +73,7 @@ TEST(TexviewCore, ExplainNamesVariantsDroppedFeaturesAndUndecodedImages) {
          {"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 0.5}}}}},
         {{"name", "unused"}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 2}}}}}}};
     scene.quads = {{0, {-1.2f, 0, 0}}, {0, {1.2f, 0, 0}}, {1, {0, 0, 0.5f}}};
-    const auto file = writeScene(dir, scene);
+    const auto file = writeQuadScene(dir, scene);
     const auto result = view(file, {"--explain"});
     ASSERT_EQ(result.run.exitCode, 0) << result.run.output;
     const std::string& text = result.run.output;
@@ -177,7 +101,7 @@ TEST(TexviewCore, UniformSkyGivesClosedFormColours) {
     QuadScene scene;
     scene.materials = {{{"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 0.6}}}}};
     scene.quads = {{0, {0, 0, 0}}};
-    const auto dielectric = view(writeScene(dir / "dielectric", scene), {"--env", sky.string()});
+    const auto dielectric = view(writeQuadScene(dir / "dielectric", scene), {"--env", sky.string()});
     ASSERT_EQ(dielectric.run.exitCode, 0) << dielectric.run.output;
     const glm::vec3 white = centre(dielectric.image);
     std::cout << "white dielectric: " << white.r << " (sky 0.5)\n";
@@ -185,7 +109,7 @@ TEST(TexviewCore, UniformSkyGivesClosedFormColours) {
         EXPECT_NEAR(white[c], 0.5f, 0.003f);
 
     scene.materials = {{{"pbrMetallicRoughness", {{"metallicFactor", 1.0}, {"roughnessFactor", 0.5}}}}};
-    const auto metal = view(writeScene(dir / "metal", scene), {"--env", sky.string()});
+    const auto metal = view(writeQuadScene(dir / "metal", scene), {"--env", sky.string()});
     ASSERT_EQ(metal.run.exitCode, 0) << metal.run.output;
     // The centre pixel sees the quad head-on (n.v = 1); the table's last column is n.v = 63/64.
     const glm::dvec2 albedo = directionalAlbedo(63.0 / 64.0, 0.5, 4096);
@@ -209,7 +133,7 @@ TEST(TexviewCore, BlendedPrimitivesAreDrawnBackToFront) {
                         {"pbrMetallicRoughness", {{"baseColorFactor", {0, 0, 1, 0.5}}}}}};
     scene.quads = {{0, {0, 0, 0.5f}}, {1, {0, 0, -0.5f}}};
     scene.extra = {{"extensionsUsed", {"KHR_materials_unlit"}}};
-    const auto result = view(writeScene(dir, scene), {});
+    const auto result = view(writeQuadScene(dir, scene), {});
     ASSERT_EQ(result.run.exitCode, 0) << result.run.output;
     const glm::vec3 c = centre(result.image);
     EXPECT_NEAR(c.r, 0.525f, 0.002f);
@@ -222,7 +146,7 @@ TEST(TexviewCore, BaseColorDebugViewShowsTheFactor) {
     QuadScene scene;
     scene.materials = {{{"pbrMetallicRoughness", {{"baseColorFactor", {0.5, 0.25, 1.0, 1.0}}}}}};
     scene.quads = {{0, {0, 0, 0}}};
-    const auto result = view(writeScene(dir, scene), {"--debug-view", "base-color"});
+    const auto result = view(writeQuadScene(dir, scene), {"--debug-view", "base-color"});
     ASSERT_EQ(result.run.exitCode, 0) << result.run.output;
     const glm::vec3 c = centre(result.image);
     EXPECT_NEAR(c.r, 0.5f, 1e-5f);
@@ -242,7 +166,7 @@ TEST(TexviewCore, TheFilesCameraIsUsed) {
          {{{"type", "perspective"},
            {"perspective", {{"yfov", 2.0 * std::atan(1.0 / 3.0)}, {"znear", 0.1}, {"aspectRatio", 1.0}}}}}}};
     scene.extraNodes = {{{"camera", 0}, {"translation", {0, 0, 3}}}};
-    const auto file = writeScene(dir, scene);
+    const auto file = writeQuadScene(dir, scene);
     const auto result = view(file, {"--camera", "0", "--debug-view", "base-color"});
     ASSERT_EQ(result.run.exitCode, 0) << result.run.output;
     int quadPixels = 0;
@@ -263,7 +187,7 @@ TEST(TexviewCore, RequiredExtensionsItLacksAreRefusedOptionalOnesWarned) {
     scene.quads = {{0, {0, 0, 0}}};
     scene.extra = {{"extensionsUsed", {"KHR_draco_mesh_compression", "EXT_unknown_thing"}},
                    {"extensionsRequired", {"KHR_draco_mesh_compression"}}};
-    const auto refused = view(writeScene(dir / "required", scene), {});
+    const auto refused = view(writeQuadScene(dir / "required", scene), {});
     EXPECT_EQ(refused.run.exitCode, 1);
     EXPECT_NE(
         refused.run.output.find("extensionsRequired: texview does not implement KHR_draco_mesh_compression"),
@@ -272,7 +196,7 @@ TEST(TexviewCore, RequiredExtensionsItLacksAreRefusedOptionalOnesWarned) {
     EXPECT_FALSE(fs::exists(dir / "required" / "view.exr"));
 
     scene.extra = {{"extensionsUsed", {"EXT_unknown_thing"}}};
-    const auto warned = view(writeScene(dir / "optional", scene), {});
+    const auto warned = view(writeQuadScene(dir / "optional", scene), {});
     EXPECT_EQ(warned.run.exitCode, 0) << warned.run.output;
     EXPECT_NE(warned.run.output.find("warning: " + (dir / "optional" / "scene.gltf").string() +
                                      ": extensionsUsed: EXT_unknown_thing is not implemented and is ignored"),
@@ -285,7 +209,7 @@ TEST(TexviewCore, UsageErrorsExitTwo) {
     QuadScene scene;
     scene.materials = {json::object()};
     scene.quads = {{0, {0, 0, 0}}};
-    const auto file = writeScene(dir, scene).string();
+    const auto file = writeQuadScene(dir, scene).string();
     for (const std::vector<std::string>& arguments : {std::vector<std::string>{file, "--size", "0x10"},
                                                       {file, "--orbit", "1,2"},
                                                       {file, "--debug-view", "sparkles"},

@@ -73,7 +73,7 @@ nlohmann::json runBenchmark(const std::string& program, std::vector<std::string>
 
 StartedProgram::StartedProgram(const std::string& program, const std::vector<std::string>& arguments,
                                const std::filesystem::path& log) {
-    const std::string path = std::string(TEXGRAPH_BIN_DIR) + "/" + program;
+    const std::string path = program.front() == '/' ? program : std::string(TEXGRAPH_BIN_DIR) + "/" + program;
     std::vector<std::string> owned{path};
     owned.insert(owned.end(), arguments.begin(), arguments.end());
     std::vector<char*> argv;
@@ -103,6 +103,7 @@ bool StartedProgram::running() {
     if (pid_ <= 0) return false;
     int status = 0;
     if (waitpid(pid_, &status, WNOHANG) == 0) return true;
+    exitCode_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     pid_ = -1;
     return false;
 }

@@ -27,17 +27,21 @@ nlohmann::json runBenchmark(const std::string& program, std::vector<std::string>
 // children it started too), its output going to a log file. Killed when destroyed if still running.
 class StartedProgram {
 public:
+    // `program` is a file name in the build's bin/ folder, or an absolute path.
     StartedProgram(const std::string& program, const std::vector<std::string>& arguments,
                    const std::filesystem::path& log);
     ~StartedProgram();
     StartedProgram(const StartedProgram&) = delete;
     StartedProgram& operator=(const StartedProgram&) = delete;
     bool running();
+    // Its exit status once it has ended by itself (-1 while running, killed or killed by a signal).
+    int exitCode() const { return exitCode_; }
     // SIGKILL to the whole group, as a power cut or an OOM kill would end it; waits for it.
     void kill();
 
 private:
     int pid_ = -1;
+    int exitCode_ = -1;
 };
 
 // An empty folder `name` under the test output folder, for a program's outputs.

@@ -21,6 +21,19 @@ struct ContextOptions {
     std::string deviceName;
     // Unset: on when the environment variable TEXGRAPH_VALIDATION is 1.
     std::optional<bool> validation;
+    // Instance extensions a window system needs for its surfaces (e.g. from
+    // glfwGetRequiredInstanceExtensions).
+    std::vector<std::string> instanceExtensions;
+    // Enables VK_KHR_swapchain on the device, for presenting to a window (swapchain.hpp).
+    bool presentation = false;
+};
+
+// Semaphores a submission waits on and signals (acquiring and presenting swapchain images); null ones are
+// left out.
+struct SubmitSync {
+    vk::Semaphore wait = nullptr;
+    vk::PipelineStageFlags2 waitStage = vk::PipelineStageFlagBits2::eAllCommands;
+    vk::Semaphore signal = nullptr;
 };
 
 // What the device can do, as far as texgraph needs to know when lowering and loading.
@@ -70,6 +83,8 @@ public:
 
     // Records commands into a fresh primary command buffer, submits it and waits for completion.
     void submitAndWait(const std::function<void(const vk::raii::CommandBuffer&)>& record) const;
+    void submitAndWait(const std::function<void(const vk::raii::CommandBuffer&)>& record,
+                       const SubmitSync& sync) const;
 
     std::uint32_t findMemoryType(std::uint32_t typeBits, vk::MemoryPropertyFlags properties) const;
     bool supportsSampledLinear(vk::Format format) const;

@@ -55,8 +55,9 @@ struct ViewFrame {
 // Looks at the centre of the scene's bounds from `yawDegrees` about +y (0: from +z, glTF's front) and
 // `pitchDegrees` above the horizon; `distance` 0: the nearest at which the whole bounding box is in view
 // (45 degrees vertically), plus 5%.
+// `pan` moves the point looked at (and the camera with it) from the bounds' centre.
 ViewFrame orbitFrame(const ViewScene& scene, float aspect, float yawDegrees = 0.0f, float pitchDegrees = 0.0f,
-                     float distance = 0.0f);
+                     float distance = 0.0f, glm::vec3 pan = glm::vec3(0.0f));
 // The file's camera (its aspect ratio where it has one, else `aspect`; an infinite far plane is made finite
 // at 1e4 times the near one, beyond any scene it was framed for).
 ViewFrame cameraFrame(const ViewCamera& camera, float aspect);

@@ -84,8 +84,8 @@ std::optional<ViewDebug> viewDebugFromName(std::string_view name) {
 }
 
 ViewFrame orbitFrame(const ViewScene& scene, float aspect, float yawDegrees, float pitchDegrees,
-                     float distance) {
-    const glm::vec3 centre = 0.5f * (scene.boundsMin + scene.boundsMax);
+                     float distance, glm::vec3 pan) {
+    const glm::vec3 centre = 0.5f * (scene.boundsMin + scene.boundsMax) + pan;
     const glm::vec3 half = glm::max(0.5f * (scene.boundsMax - scene.boundsMin), glm::vec3(1e-6f));
     const float radius = glm::length(half);
     const float fovY = glm::radians(45.0f);
@@ -108,8 +108,10 @@ ViewFrame orbitFrame(const ViewScene& scene, float aspect, float yawDegrees, flo
     ViewFrame frame;
     frame.eye = centre + distance * back;
     frame.view = glm::lookAtRH(frame.eye, centre, up);
-    const float nearPlane = std::max(distance - 2.0f * radius, distance * 1e-3f);
-    const float farPlane = distance + 2.0f * radius;
+    // The scene lies within radius of the bounds' centre, which is |pan| from the point looked at.
+    const float reach = 2.0f * radius + glm::length(pan);
+    const float nearPlane = std::max(distance - reach, distance * 1e-3f);
+    const float farPlane = distance + reach;
     frame.projection = glm::perspectiveRH_ZO(fovY, aspect, nearPlane, farPlane);
     return frame;
 }

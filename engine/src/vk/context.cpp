@@ -68,7 +68,8 @@ std::string lowercase(std::string text) {
     return text;
 }
 
-vk::raii::Instance createInstance(const vk::raii::Context& loader, ValidationCounter* counter) {
+vk::raii::Instance createInstance(const vk::raii::Context& loader, ValidationCounter* counter,
+                                  const std::vector<std::string>& extraExtensions = {}) {
     const vk::ApplicationInfo app{.pApplicationName = "texgraph",
                                   .applicationVersion = 1,
                                   .pEngineName = "texgraph",
@@ -84,6 +85,8 @@ vk::raii::Instance createInstance(const vk::raii::Context& loader, ValidationCou
         layers.push_back(kValidationLayer);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     }
+    for (const auto& extension : extraExtensions)
+        extensions.push_back(extension.c_str());
     const vk::InstanceCreateInfo info{.pNext = counter ? &messenger : nullptr,
                                       .pApplicationInfo = &app,
                                       .enabledLayerCount = static_cast<std::uint32_t>(layers.size()),
@@ -153,8 +156,9 @@ std::uint32_t findGraphicsQueueFamily(const vk::raii::PhysicalDevice& device) {
 }
 
 DeviceCapabilities readCapabilities(const vk::raii::PhysicalDevice& device, std::uint32_t queueFamily) {
-    const auto props = device.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceDriverProperties,
-                                             vk::PhysicalDevicePushDescriptorPropertiesKHR>();
+    const auto props =
+        device.getProperties2<vk::PhysicalDeviceProperties2, vk::PhysicalDeviceDriverProperties,
+                              vk::PhysicalDevicePushDescriptorPropertiesKHR>();
     const auto& base = props.get<vk::PhysicalDeviceProperties2>().properties;
     const auto& driver = props.get<vk::PhysicalDeviceDriverProperties>();
     const auto features = device.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan12Features,
@@ -188,7 +192,7 @@ DeviceCapabilities readCapabilities(const vk::raii::PhysicalDevice& device, std:
 }
 
 vk::raii::Device createDevice(const vk::raii::PhysicalDevice& physical, std::uint32_t queueFamily,
-                              const DeviceCapabilities& caps) {
+                              const DeviceCapabilities& caps, bool presentation) {
     const auto supported =
         physical.getFeatures2<vk::PhysicalDeviceFeatures2, vk::PhysicalDeviceVulkan13Features>();
     if (!supported.get<vk::PhysicalDeviceVulkan13Features>().dynamicRendering ||
@@ -213,6 +217,12 @@ vk::raii::Device createDevice(const vk::raii::PhysicalDevice& physical, std::uin
     enabled.get<vk::PhysicalDeviceVulkan13Features>().dynamicRendering = true;
     enabled.get<vk::PhysicalDeviceVulkan13Features>().synchronization2 = true;
     std::vector<const char*> extensions{VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+    if (presentation) {
+        if (!hasDeviceExtension(physical, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
+            throw Error("Vulkan device \"" + caps.deviceName +
+                        "\" cannot present to windows (no VK_KHR_swapchain)");
+        extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+    }
     if (caps.customBorderColor) {
         extensions.push_back(VK_EXT_CUSTOM_BORDER_COLOR_EXTENSION_NAME);
         enabled.get<vk::PhysicalDeviceCustomBorderColorFeaturesEXT>().customBorderColors = true;
@@ -245,13 +255,13 @@ std::vector<std::string> listDeviceNames() {
 Context::Context(const ContextOptions& options) {
     if (options.validation.value_or(validationRequestedByEnvironment()))
         validation_ = std::make_unique<ValidationCounter>();
-    instance_ = createInstance(loader_, validation_.get());
+    instance_ = createInstance(loader_, validation_.get(), options.instanceExtensions);
     if (validation_)
         messenger_ = vk::raii::DebugUtilsMessengerEXT(instance_, messengerInfo(validation_.get()));
     physicalDevice_ = choosePhysicalDevice(instance_, options.deviceName);
     queueFamily_ = findGraphicsQueueFamily(physicalDevice_);
     capabilities_ = readCapabilities(physicalDevice_, queueFamily_);
-    device_ = createDevice(physicalDevice_, queueFamily_, capabilities_);
+    device_ = createDevice(physicalDevice_, queueFamily_, capabilities_, options.presentation);
     queue_ = vk::raii::Queue(device_, queueFamily_, 0);
     commandPool_ = vk::raii::CommandPool(
         device_, vk::CommandPoolCreateInfo{.flags = vk::CommandPoolCreateFlagBits::eTransient,
@@ -268,6 +278,11 @@ void Context::destroyDevice() {
 }
 
 void Context::submitAndWait(const std::function<void(const vk::raii::CommandBuffer&)>& record) const {
+    submitAndWait(record, SubmitSync{});
+}
+
+void Context::submitAndWait(const std::function<void(const vk::raii::CommandBuffer&)>& record,
+                            const SubmitSync& sync) const {
     vk::raii::CommandBuffers buffers(device_,
                                      vk::CommandBufferAllocateInfo{.commandPool = *commandPool_,
                                                                    .level = vk::CommandBufferLevel::ePrimary,
@@ -278,7 +293,16 @@ void Context::submitAndWait(const std::function<void(const vk::raii::CommandBuff
     cmd.end();
     vk::raii::Fence fence(device_, vk::FenceCreateInfo{});
     const vk::CommandBufferSubmitInfo cmdInfo{.commandBuffer = *cmd};
-    queue_.submit2(vk::SubmitInfo2{.commandBufferInfoCount = 1, .pCommandBufferInfos = &cmdInfo}, *fence);
+    const vk::SemaphoreSubmitInfo waitInfo{.semaphore = sync.wait, .stageMask = sync.waitStage};
+    const vk::SemaphoreSubmitInfo signalInfo{.semaphore = sync.signal,
+                                             .stageMask = vk::PipelineStageFlagBits2::eAllCommands};
+    queue_.submit2(vk::SubmitInfo2{.waitSemaphoreInfoCount = sync.wait ? 1u : 0u,
+                                   .pWaitSemaphoreInfos = &waitInfo,
+                                   .commandBufferInfoCount = 1,
+                                   .pCommandBufferInfos = &cmdInfo,
+                                   .signalSemaphoreInfoCount = sync.signal ? 1u : 0u,
+                                   .pSignalSemaphoreInfos = &signalInfo},
+                   *fence);
     if (device_.waitForFences(*fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
         throw Error("waiting for a Vulkan submission failed");
 }

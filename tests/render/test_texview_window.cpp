@@ -1,0 +1,174 @@
+// texview --window on a virtual X display (Xvfb), driven by xdotool as a user would: the window appears,
+// F12 writes what it shows, which is the image a headless run writes; dragging orbits, a key switches the
+// debug view, resizing makes the images anew at the new size, Escape closes it cleanly. Skips, saying why,
+// where Xvfb or xdotool is not installed.
+#include "quad_scene.hpp"
+#include "run_program.hpp"
+#include "texgraph/image_io.hpp"
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+
+namespace texgraph::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+bool installed(const char* program) {
+    return std::system((std::string("command -v ") + program + " > /dev/null 2>&1").c_str()) == 0;
+}
+
+// Xvfb on a display it picks itself (-displayfd), until destroyed.
+class VirtualDisplay {
+public:
+    explicit VirtualDisplay(const fs::path& log) {
+        int fds[2];
+        if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
+        server_ = std::make_unique<StartedProgram>(
+            "/usr/bin/Xvfb",
+            std::vector<std::string>{"-displayfd", std::to_string(fds[1]), "-screen", "0", "800x600x24",
+                                     "-nolisten", "tcp"},
+            log);
+        close(fds[1]);
+        std::string number;
+        char c = 0;
+        while (read(fds[0], &c, 1) == 1 && c != '\n')
+            number += c;
+        close(fds[0]);
+        name_ = ":" + number;
+    }
+    const std::string& name() const { return name_; }
+    bool ok() const { return name_.size() > 1; }
+
+private:
+    std::unique_ptr<StartedProgram> server_;
+    std::string name_;
+};
+
+// The first line xdotool prints (a window id), empty when it fails.
+std::string xdotoolOutput(const std::string& arguments) {
+    std::string line;
+    if (FILE* pipe = popen(("xdotool " + arguments + " 2>/dev/null").c_str(), "r")) {
+        char buffer[64];
+        if (fgets(buffer, sizeof buffer, pipe)) line = buffer;
+        pclose(pipe);
+    }
+    while (!line.empty() && (line.back() == '\n' || line.back() == ' '))
+        line.pop_back();
+    return line;
+}
+
+int xdotool(const std::string& arguments) {
+    return std::system(("xdotool " + arguments + " > /dev/null 2>&1").c_str());
+}
+
+// Presses F12 and waits for the screenshot; returns it (empty after 30 s without one).
+Image screenshot(const fs::path& file) {
+    fs::remove(file);
+    xdotool("key F12");
+    for (int i = 0; i < 300 && !fs::exists(file); ++i)
+        std::this_thread::sleep_for(100ms);
+    if (!fs::exists(file)) return {};
+    return readImage(file, ColorSpace::Srgb);
+}
+
+double meanDifference(const Image& a, const Image& b) {
+    if (a.width != b.width || a.height != b.height) return 1.0;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i)
+        sum += std::abs(a.pixels[i] - b.pixels[i]);
+    return sum / static_cast<double>(a.pixels.size());
+}
+
+double maxDifference(const Image& a, const Image& b) {
+    if (a.width != b.width || a.height != b.height) return 1.0;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i)
+        worst = std::max(worst, static_cast<double>(std::abs(a.pixels[i] - b.pixels[i])));
+    return worst;
+}
+
+TEST(TexviewWindow, OpensDrawsFollowsInputResizesAndCloses) {
+    if (!installed("Xvfb") || !installed("xdotool"))
+        GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
+    const auto dir = freshOutputDirectory("texview-window");
+    writeSolidImage(dir / "checker.png", {0.9f, 0.6f, 0.1f, 1.0f});
+    QuadScene scene;
+    scene.images = {{{"uri", "checker.png"}}};
+    scene.textures = {{{"source", 0}}};
+    scene.materials = {
+        {{"pbrMetallicRoughness",
+          {{"baseColorTexture", {{"index", 0}}}, {"metallicFactor", 0.2}, {"roughnessFactor", 0.4}}}}};
+    scene.quads = {{0, {0, 0, 0}}};
+    const fs::path file = writeQuadScene(dir, scene);
+
+    // What a headless run writes at the window's size.
+    const auto headless =
+        runProgram("texview", {file.string(), "--size", "320x240", "--out", (dir / "headless.png").string()},
+                   {{"TEXGRAPH_VALIDATION", "1"}});
+    ASSERT_EQ(headless.exitCode, 0) << headless.output;
+
+    const VirtualDisplay display(dir / "xvfb.log");
+    ASSERT_TRUE(display.ok()) << "Xvfb did not start";
+    setenv("DISPLAY", display.name().c_str(), 1);
+    setenv("TEXGRAPH_VALIDATION", "1", 1);
+    const fs::path shot = dir / "shot.png", log = dir / "texview.log";
+    StartedProgram viewer(
+        "texview", {file.string(), "--window", "--size", "320x240", "--screenshot", shot.string()}, log);
+    // Without a window manager there is no "active window": the window is named by its id throughout.
+    const std::string window = xdotoolOutput("search --sync --name '^texview - scene.gltf$'");
+    ASSERT_FALSE(window.empty()) << "the window did not appear";
+    ASSERT_EQ(xdotool("windowfocus --sync " + window), 0);
+
+    const Image first = screenshot(shot);
+    ASSERT_FALSE(first.empty()) << "no screenshot";
+    const Image expected = readImage(dir / "headless.png", ColorSpace::Srgb);
+    std::cout << "window vs headless: max " << maxDifference(first, expected) * 255 << "/255\n";
+    EXPECT_LE(maxDifference(first, expected), 1.0 / 255 + 1e-6) << "the window shows the headless image";
+
+    // Drag with the left button: the view orbits.
+    xdotool("mousemove --window " + window + " 160 120");
+    std::this_thread::sleep_for(200ms);
+    xdotool("mousedown 1");
+    for (int x = 170; x <= 260; x += 30) {
+        std::this_thread::sleep_for(100ms);
+        xdotool("mousemove --window " + window + " " + std::to_string(x) + " 110");
+    }
+    xdotool("mouseup 1");
+    const Image orbited = screenshot(shot);
+    EXPECT_GT(meanDifference(orbited, first), 0.01) << "dragging changed nothing";
+
+    // d: the next debug view (base colour), unlit.
+    xdotool("key d");
+    const Image debug = screenshot(shot);
+    EXPECT_GT(meanDifference(debug, orbited), 0.01) << "the debug view key changed nothing";
+
+    // A new size: the next frame fills it.
+    xdotool("windowsize " + window + " 400 300");
+    std::this_thread::sleep_for(500ms);
+    const Image resized = screenshot(shot);
+    EXPECT_EQ(resized.width, 400);
+    EXPECT_EQ(resized.height, 300);
+
+    xdotool("key Escape");
+    for (int i = 0; i < 100 && viewer.running(); ++i)
+        std::this_thread::sleep_for(100ms);
+    EXPECT_FALSE(viewer.running()) << "Escape did not close the window";
+    EXPECT_EQ(viewer.exitCode(), 0);
+    std::ifstream in(log);
+    std::stringstream text;
+    text << in.rdbuf();
+    for (const char* bad : {"Validation Error", "Validation Warning", "VUID-", "error"})
+        EXPECT_EQ(text.str().find(bad), std::string::npos) << text.str();
+    unsetenv("DISPLAY");
+}
+
+} // namespace
+} // namespace texgraph::testing

@@ -1,0 +1,29 @@
+// Small glTF scenes written by tests, so that the viewer's tests need no files from elsewhere: unit quads
+// (2 x 2, facing +z, TEXCOORD_0 upright), each a node at its own offset with its own material, and solid
+// images for them to reference.
+#pragma once
+
+#include <filesystem>
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+#include <utility>
+#include <vector>
+
+namespace texgraph::testing {
+
+struct QuadScene {
+    nlohmann::json materials = nlohmann::json::array();
+    nlohmann::json textures = nlohmann::json::array();
+    nlohmann::json images = nlohmann::json::array();
+    std::vector<std::pair<int, glm::vec3>> quads;    // material, translation
+    nlohmann::json extra = nlohmann::json::object(); // merged into the document (extensions, cameras, ...)
+    nlohmann::json extraNodes = nlohmann::json::array(); // more root nodes (cameras)
+};
+
+// Writes dir/scene.gltf and dir/quad.bin; returns the .gltf.
+std::filesystem::path writeQuadScene(const std::filesystem::path& dir, const QuadScene& scene);
+
+// A size x size PNG of one sRGB colour.
+void writeSolidImage(const std::filesystem::path& file, glm::vec4 color, int size = 8);
+
+} // namespace texgraph::testing
