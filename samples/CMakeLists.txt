@@ -45,6 +45,7 @@ texgraph_benchmark(texgraph-bench-displacement bench_displacement/main.cpp)
 texgraph_benchmark(texgraph-bench-envmap bench_envmap/main.cpp)
 texgraph_benchmark(texgraph-bench-coordinates bench_coordinates/main.cpp)
 texgraph_benchmark(texgraph-bench-filtering bench_filtering/main.cpp)
+texgraph_benchmark(texgraph-bench-texview bench_texview/main.cpp)
 
 # texbench runs the benchmarks above as child processes and gathers their ledgers.
 texgraph_sample(texbench texbench/main.cpp texbench/ledger.cpp texbench/plot.cpp texbench/child_process.cpp)
