@@ -240,5 +240,21 @@ TEST_F(TexviewModels, MultiUVTestReadsTheSecondSet) {
     EXPECT_EQ(white, 0) << "no warning text";
 }
 
+// The top row offsets UV.png (four quadrants) by half in u, v or both: each cell then shows the green U, blue
+// V or teal UV quadrant. Without the transform, all three would show the yellow "not supported" one.
+TEST_F(TexviewModels, TextureTransformTestOffsetsReachTheirQuadrants) {
+    const Render render = renderModel("TextureTransformTest");
+    expectCleanRun(render);
+    if (render.srgb.empty()) return;
+    const glm::vec3 u = meanColor(render.srgb, 28, 42, 5), v = meanColor(render.srgb, 195, 42, 5),
+                    uv = meanColor(render.srgb, 362, 42, 5);
+    EXPECT_TRUE(u.g > u.r + 0.2f && u.g > u.b + 0.2f)
+        << "offset U: green, got " << u.r << "," << u.g << "," << u.b;
+    EXPECT_TRUE(v.b > v.r + 0.2f && v.b > v.g + 0.2f)
+        << "offset V: blue, got " << v.r << "," << v.g << "," << v.b;
+    EXPECT_TRUE(uv.g > uv.r + 0.2f && uv.b > uv.r + 0.2f)
+        << "offset UV: teal, got " << uv.r << "," << uv.g << "," << uv.b;
+}
+
 } // namespace
 } // namespace texgraph::testing

@@ -6,6 +6,7 @@
 #include "texgraph/image_io.hpp"
 #include "texgraph/image_lighting.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -155,7 +156,8 @@ TEST(TexviewCore, BaseColorDebugViewShowsTheFactor) {
 }
 
 // A camera 3 units in front of the quad with a vertical field of view of 2 atan(1/3) sees exactly the quad
-// from top to bottom: on a square image every pixel is the quad's.
+// from top to bottom: on a square image every pixel is the quad's. So does an orthographic one of
+// magnification 1, from any distance.
 TEST(TexviewCore, TheFilesCameraIsUsed) {
     const auto dir = freshOutputDirectory("texview-camera");
     QuadScene scene;
@@ -164,8 +166,11 @@ TEST(TexviewCore, TheFilesCameraIsUsed) {
     scene.extra = {
         {"cameras",
          {{{"type", "perspective"},
-           {"perspective", {{"yfov", 2.0 * std::atan(1.0 / 3.0)}, {"znear", 0.1}, {"aspectRatio", 1.0}}}}}}};
-    scene.extraNodes = {{{"camera", 0}, {"translation", {0, 0, 3}}}};
+           {"perspective", {{"yfov", 2.0 * std::atan(1.0 / 3.0)}, {"znear", 0.1}, {"aspectRatio", 1.0}}}},
+          {{"type", "orthographic"},
+           {"orthographic", {{"xmag", 1.0}, {"ymag", 1.0}, {"znear", 0.1}, {"zfar", 10.0}}}}}}};
+    scene.extraNodes = {{{"camera", 0}, {"translation", {0, 0, 3}}},
+                        {{"camera", 1}, {"translation", {0, 0, 5}}}};
     const auto file = writeQuadScene(dir, scene);
     const auto result = view(file, {"--camera", "0", "--debug-view", "base-color"});
     ASSERT_EQ(result.run.exitCode, 0) << result.run.output;
@@ -174,10 +179,43 @@ TEST(TexviewCore, TheFilesCameraIsUsed) {
         for (int x = 0; x < result.image.width; ++x)
             quadPixels += result.image.at(x, y, 1) > 0.99f && result.image.at(x, y, 0) < 0.01f;
     EXPECT_EQ(quadPixels, result.image.width * result.image.height);
-    const auto missing = view(file, {"--camera", "1"});
+    // The orthographic camera: xmag = ymag = 1 shows exactly the 2 x 2 quad.
+    const auto orthographic = view(file, {"--camera", "1", "--debug-view", "base-color"});
+    ASSERT_EQ(orthographic.run.exitCode, 0) << orthographic.run.output;
+    int orthographicPixels = 0;
+    for (int y = 0; y < orthographic.image.height; ++y)
+        for (int x = 0; x < orthographic.image.width; ++x)
+            orthographicPixels +=
+                orthographic.image.at(x, y, 1) > 0.99f && orthographic.image.at(x, y, 0) < 0.01f;
+    EXPECT_EQ(orthographicPixels, orthographic.image.width * orthographic.image.height);
+    const auto missing = view(file, {"--camera", "2"});
     EXPECT_EQ(missing.run.exitCode, 1);
-    EXPECT_NE(missing.run.output.find("has 1 cameras; --camera 1 does not exist"), std::string::npos)
+    EXPECT_NE(missing.run.output.find("has 2 cameras; --camera 2 does not exist"), std::string::npos)
         << missing.run.output;
+}
+
+// Classic shading on a rough dielectric facing the camera: Blinn-Phong's diffuse term, (ambient 0.25 + n.l)
+// times the base colour, with no highlight (gloss 1 - roughness = 0), times the occlusion map as a light map.
+// The light is (0.3, 0.8, 0.5) normalized, so n.l = 0.5 / 0.98995.
+TEST(TexviewCore, ClassicShadingIsBlinnPhongWithOcclusionAsALightMap) {
+    const auto dir = freshOutputDirectory("texview-classic");
+    writeSolidImage(dir / "occlusion.png", {0.5f, 0.5f, 0.5f, 1.0f});
+    QuadScene scene;
+    scene.images = {{{"uri", "occlusion.png"}}};
+    scene.textures = {{{"source", 0}}};
+    scene.materials = {
+        {{"pbrMetallicRoughness",
+          {{"baseColorFactor", {0.8, 0.4, 0.2, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 1.0}}},
+         {"occlusionTexture", {{"index", 0}}}}};
+    scene.quads = {{0, {0, 0, 0}}};
+    const auto result = view(writeQuadScene(dir, scene), {"--shading", "classic"});
+    ASSERT_EQ(result.run.exitCode, 0) << result.run.output;
+    const double light = 0.25 + 0.5 / std::sqrt(0.3 * 0.3 + 0.8 * 0.8 + 0.5 * 0.5);
+    const double occlusion = 128.0 / 255.0; // the PNG's byte, read as linear data
+    const glm::vec3 c = centre(result.image);
+    const glm::dvec3 base(0.8, 0.4, 0.2);
+    for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(c[i], base[i] * light * occlusion, 2e-4) << "channel " << i;
 }
 
 TEST(TexviewCore, RequiredExtensionsItLacksAreRefusedOptionalOnesWarned) {

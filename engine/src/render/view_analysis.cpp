@@ -55,6 +55,12 @@ ViewVariantKey keyOf(const ViewScene& scene, const ViewPrimitive& primitive, Vie
     return key;
 }
 
+// A message's "<file>: " prefix dropped: the explanation names the file once, on its first line.
+std::string withoutFile(const ViewScene& scene, const std::string& text) {
+    const std::string prefix = scene.path.string() + ": ";
+    return text.rfind(prefix, 0) == 0 ? text.substr(prefix.size()) : text;
+}
+
 } // namespace
 
 std::string_view viewShadingName(ViewShading shading) {
@@ -135,9 +141,7 @@ std::string explainViewAnalysis(const ViewScene& scene, const ViewAnalysis& anal
         for (const int p : variant.primitives) {
             const ViewPrimitive& primitive = scene.primitives[static_cast<std::size_t>(p)];
             const ViewMaterial& material = scene.materialOf(primitive);
-            const std::string prefix = scene.path.string() + ": ";
-            const bool named = primitive.name.rfind(prefix, 0) == 0; // the file is named once, above
-            out << "  " << (named ? primitive.name.substr(prefix.size()) : primitive.name) << ", material \""
+            out << "  " << withoutFile(scene, primitive.name) << ", material \""
                 << material.name << "\"\n";
             for (const auto& note : analysis.notes[static_cast<std::size_t>(p)])
                 out << "    " << note << "\n";
@@ -161,7 +165,7 @@ std::string explainViewAnalysis(const ViewScene& scene, const ViewAnalysis& anal
     for (std::size_t i = 0; i < scene.images.size(); ++i) {
         if (!analysis.imagesUsed[i]) continue;
         ++used;
-        out << scene.images[i].label << ": decoded once, as "
+        out << withoutFile(scene, scene.images[i].label) << ": decoded once, as "
             << (analysis.imagesAsColor[i] && analysis.imagesAsData[i] ? "sRGB colour and linear data"
                 : analysis.imagesAsColor[i]                           ? "sRGB colour"
                                                                       : "linear data")
