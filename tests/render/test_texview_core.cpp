@@ -242,6 +242,36 @@ TEST(TexviewCore, RequiredExtensionsItLacksAreRefusedOptionalOnesWarned) {
         << warned.run.output;
 }
 
+// A material's defects are named by their JSON path, with the file, and nothing is written.
+TEST(TexviewCore, MaterialErrorsNameTheFileAndTheJsonPath) {
+    const auto dir = freshOutputDirectory("texview-material-errors");
+    const std::pair<nlohmann::json, std::string> cases[] = {
+        {{{"pbrMetallicRoughness", {{"metallicFactor", 1.5}}}},
+         "materials[0].pbrMetallicRoughness.metallicFactor: 1.5 is outside [0, 1]"},
+        {{{"normalTexture", {{"index", 9}}}}, "materials[0].normalTexture.index: texture 9 does not exist"},
+        {{{"alphaMode", "SHINY"}}, "materials[0].alphaMode: unknown mode \"SHINY\""},
+        {{{"emissiveTexture",
+           {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"scale", {1, "x"}}}}}}}}},
+         "materials[0].emissiveTexture.extensions.KHR_texture_transform.scale[1]: expected a number"},
+    };
+    int index = 0;
+    for (const auto& [material, expected] : cases) {
+        QuadScene scene;
+        writeSolidImage(dir / std::to_string(index) / "base.png", {1, 1, 1, 1});
+        scene.images = {{{"uri", "base.png"}}};
+        scene.textures = {{{"source", 0}}};
+        scene.materials = {material};
+        scene.quads = {{0, {0, 0, 0}}};
+        const auto file = writeQuadScene(dir / std::to_string(index++), scene);
+        const auto result = view(file, {});
+        EXPECT_EQ(result.run.exitCode, 1) << result.run.output;
+        EXPECT_NE(result.run.output.find(file.string() + ": " + expected), std::string::npos)
+            << expected << "\n"
+            << result.run.output;
+        EXPECT_FALSE(std::filesystem::exists(file.parent_path() / "view.exr"));
+    }
+}
+
 TEST(TexviewCore, UsageErrorsExitTwo) {
     const auto dir = freshOutputDirectory("texview-usage");
     QuadScene scene;

@@ -69,6 +69,7 @@ fs::path writeQuadScene(const fs::path& dir, const QuadScene& scene) {
 }
 
 void writeSolidImage(const fs::path& file, glm::vec4 color, int size) {
+    fs::create_directories(file.parent_path());
     Image image(size, size, 4, ColorSpace::Srgb, Precision::U8);
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x)

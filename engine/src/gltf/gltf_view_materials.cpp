@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
+#include <sstream>
 
 namespace texgraph {
 namespace {
@@ -117,10 +118,16 @@ MaterialTexture textureOf(int index, int texCoord, const tinygltf::ExtensionMap&
     return result;
 }
 
+// A number as a message shows it: "1.5", "0", "1e+06".
+std::string shown(double value) {
+    std::ostringstream text;
+    text << value;
+    return text.str();
+}
+
 float factor(double value, const std::string& path, double low, double high) {
     if (!std::isfinite(value) || value < low || value > high)
-        throw Error(path + ": " + std::to_string(value) + " is outside [" + std::to_string(low) + ", " +
-                    std::to_string(high) + "]");
+        throw Error(path + ": " + shown(value) + " is outside [" + shown(low) + ", " + shown(high) + "]");
     return static_cast<float>(value);
 }
 
