@@ -117,26 +117,30 @@ float floatOrUnorm(const AccessorView& view, std::size_t i, int c, const std::st
 
 } // namespace
 
-std::vector<glm::vec3> readVec3(const tinygltf::Model& model, int accessor, const std::string& what) {
+namespace {
+
+// N floats per element, every one finite.
+template <int N>
+std::vector<glm::vec<N, float>> readFloatVectors(const tinygltf::Model& model, int accessor,
+                                                 const std::string& what) {
     const AccessorView view = accessorView(model, accessor, what);
-    if (view.components != 3 || view.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
-        throw Error(what + ": expected VEC3 of float, got " + describe(view));
-    std::vector<glm::vec3> values(view.count);
+    if (view.components != N || view.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+        throw Error(what + ": expected VEC" + std::to_string(N) + " of float, got " + describe(view));
+    std::vector<glm::vec<N, float>> values(view.count);
     for (std::size_t i = 0; i < view.count; ++i)
-        for (int c = 0; c < 3; ++c)
+        for (int c = 0; c < N; ++c)
             values[i][c] = finiteFloat(view.element(i) + 4 * c, what, i, c);
     return values;
 }
 
+} // namespace
+
+std::vector<glm::vec3> readVec3(const tinygltf::Model& model, int accessor, const std::string& what) {
+    return readFloatVectors<3>(model, accessor, what);
+}
+
 std::vector<glm::vec4> readVec4(const tinygltf::Model& model, int accessor, const std::string& what) {
-    const AccessorView view = accessorView(model, accessor, what);
-    if (view.components != 4 || view.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
-        throw Error(what + ": expected VEC4 of float, got " + describe(view));
-    std::vector<glm::vec4> values(view.count);
-    for (std::size_t i = 0; i < view.count; ++i)
-        for (int c = 0; c < 4; ++c)
-            values[i][c] = finiteFloat(view.element(i) + 4 * c, what, i, c);
-    return values;
+    return readFloatVectors<4>(model, accessor, what);
 }
 
 std::vector<glm::vec4> readColors(const tinygltf::Model& model, int accessor, const std::string& what) {
