@@ -27,13 +27,26 @@ if(TEXGRAPH_SANITIZE)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
+# ./texgraph fuzz builds with this in build-fuzz/ (clang only): the engine instrumented for libFuzzer's
+# coverage, and the fuzz targets of tests/fuzz/ linked against libFuzzer, all under ASan and UBSan.
+option(TEXGRAPH_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(TEXGRAPH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TEXGRAPH_FUZZ needs clang (libFuzzer): configure with CMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+endif()
+
 include(cmake/Dependencies.cmake)
 
 add_subdirectory(engine)
 if(TEXGRAPH_BUILD_SAMPLES)
   add_subdirectory(samples)
 endif()
-if(TEXGRAPH_BUILD_TESTS)
+if(TEXGRAPH_FUZZ)
+  add_subdirectory(tests/fuzz)
+elseif(TEXGRAPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

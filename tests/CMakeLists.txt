@@ -52,3 +52,4 @@ gtest_discover_tests(texgraph_render_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
                      LABELS validation)
 
 add_subdirectory(install_consumer)
+add_subdirectory(fuzz)

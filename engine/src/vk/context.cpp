@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <cstring>
+#include <dlfcn.h>
 #include <iostream>
+#include <link.h>
 #include <sstream>
 
 namespace texgraph {
@@ -66,6 +69,23 @@ bool hasDeviceExtension(const vk::raii::PhysicalDevice& device, std::string_view
 std::string lowercase(std::string text) {
     std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
     return text;
+}
+
+// LeakSanitizer reports at exit, when the Vulkan loader has already unloaded the driver and the layers: a
+// leak inside them then shows as "<unknown module>", which no suppression can name. With
+// TEXGRAPH_KEEP_VULKAN_MODULES=1 (./texgraph test --sanitize sets it) the loaded drivers and layers are
+// marked never to be unloaded, so their reports carry their names.
+void keepVulkanModulesLoaded() {
+    const char* keep = std::getenv("TEXGRAPH_KEEP_VULKAN_MODULES");
+    if (!keep || std::string_view(keep) != "1") return;
+    dl_iterate_phdr(
+        [](dl_phdr_info* info, std::size_t, void*) {
+            const char* name = info->dlpi_name;
+            if (name && (std::strstr(name, "libvulkan_") || std::strstr(name, "libVkLayer_")))
+                (void)dlopen(name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE); // a reference never released
+            return 0;
+        },
+        nullptr);
 }
 
 vk::raii::Instance createInstance(const vk::raii::Context& loader, ValidationCounter* counter,
@@ -263,6 +283,7 @@ Context::Context(const ContextOptions& options) {
     capabilities_ = readCapabilities(physicalDevice_, queueFamily_);
     device_ = createDevice(physicalDevice_, queueFamily_, capabilities_, options.presentation);
     queue_ = vk::raii::Queue(device_, queueFamily_, 0);
+    keepVulkanModulesLoaded(); // the driver and layers are loaded by now
     commandPool_ = vk::raii::CommandPool(
         device_, vk::CommandPoolCreateInfo{.flags = vk::CommandPoolCreateFlagBits::eTransient,
                                            .queueFamilyIndex = queueFamily_});
