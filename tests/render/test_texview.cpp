@@ -112,8 +112,8 @@ int countIf(const Image& image, int x0, int y0, int x1, int y1, const std::funct
 class TexviewModels : public GpuTest {
 protected:
     void SetUp() override {
+        GpuTest::SetUp(); // first: its TearDown runs after a skip too, and needs what SetUp made
         if (!fs::exists(kModels)) GTEST_SKIP() << kModels.string() << ": ../shared is absent";
-        GpuTest::SetUp();
     }
 };
 

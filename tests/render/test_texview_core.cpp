@@ -228,7 +228,7 @@ TEST(TexviewCore, RequiredExtensionsItLacksAreRefusedOptionalOnesWarned) {
     const auto refused = view(writeQuadScene(dir / "required", scene), {});
     EXPECT_EQ(refused.run.exitCode, 1);
     EXPECT_NE(
-        refused.run.output.find("extensionsRequired: texview does not implement KHR_draco_mesh_compression"),
+        refused.run.output.find("extensionsRequired: texgraph does not implement KHR_draco_mesh_compression"),
         std::string::npos)
         << refused.run.output;
     EXPECT_FALSE(fs::exists(dir / "required" / "view.exr"));

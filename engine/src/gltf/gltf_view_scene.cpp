@@ -21,7 +21,8 @@ void checkExtensions(const tinygltf::Model& model, const std::string& source,
     std::string missing;
     for (const auto& extension : model.extensionsRequired)
         if (!supported(extension)) missing += (missing.empty() ? "" : ", ") + extension;
-    if (!missing.empty()) throw Error(source + ": extensionsRequired: texview does not implement " + missing);
+    if (!missing.empty())
+        throw Error(source + ": extensionsRequired: texgraph does not implement " + missing);
     for (const auto& extension : model.extensionsUsed)
         if (!supported(extension))
             warnings.push_back(source + ": extensionsUsed: " + extension +

@@ -191,7 +191,7 @@ const Texture* ViewRenderer::textureFor(int texture, MaterialSlot slot) const {
     const int image = scene_->textures[static_cast<std::size_t>(texture)].image;
     const auto found = images_.find({image, materialSlotColorSpace(slot)});
     if (found == images_.end())
-        throw Error("texview: texture " + std::to_string(texture) + " was not uploaded");
+        throw Error("ViewRenderer: texture " + std::to_string(texture) + " was not uploaded");
     return &found->second;
 }
 
@@ -258,7 +258,7 @@ void ViewRenderer::render(const RenderTarget& target, const ViewFrame& frame, co
 
 void ViewRenderer::record(const vk::raii::CommandBuffer& cmd, const RenderTarget& target,
                           const ViewFrame& frame, const ViewSettings& settings) {
-    if (!target.desc().depth) throw Error("texview: the target needs a depth attachment");
+    if (!target.desc().depth) throw Error("ViewRenderer: the target needs a depth attachment");
     const ViewAnalysis& analysis = this->analysis(settings.shading);
     ViewFrameBlock block{};
     block.viewProjection = frame.projection * frame.view;
