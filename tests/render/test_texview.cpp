@@ -65,15 +65,14 @@ struct Render {
     Image srgb;
 };
 
-Render renderModel(const std::string& name, const std::vector<std::string>& extra = {}) {
+// `name` names the output folder; `file` is the model's .gltf unless given.
+Render renderModel(const std::string& name, const std::vector<std::string>& extra = {},
+                   const fs::path& file = {}) {
     const auto dir = freshOutputDirectory("texview-" + name);
     const fs::path out = dir / (name + ".exr");
-    std::vector<std::string> arguments{modelFile(name).string(),
-                                       "--out",
-                                       out.string(),
-                                       "--size",
-                                       std::to_string(kWidth) + "x" + std::to_string(kHeight),
-                                       "--explain"};
+    std::vector<std::string> arguments{
+        (file.empty() ? modelFile(name) : file).string(),       "--out",    out.string(), "--size",
+        std::to_string(kWidth) + "x" + std::to_string(kHeight), "--explain"};
     arguments.insert(arguments.end(), extra.begin(), extra.end());
     Render render;
     render.run = runProgram("texview", arguments, {{"TEXGRAPH_VALIDATION", "1"}});
@@ -254,6 +253,20 @@ TEST_F(TexviewModels, TextureTransformTestOffsetsReachTheirQuadrants) {
         << "offset V: blue, got " << v.r << "," << v.g << "," << v.b;
     EXPECT_TRUE(uv.g > uv.r + 0.2f && uv.b > uv.r + 0.2f)
         << "offset UV: teal, got " << uv.r << "," << uv.g << "," << uv.b;
+}
+
+// The same model as .gltf with external files, as .glb and with everything in data URIs: the same image.
+TEST_F(TexviewModels, BoxTexturedReadsTheSameFromEveryPackaging) {
+    const Render gltf = renderModel("BoxTextured");
+    const Render glb =
+        renderModel("BoxTextured-glb", {}, kModels / "BoxTextured" / "glTF-Binary" / "BoxTextured.glb");
+    const Render embedded = renderModel("BoxTextured-embedded", {},
+                                        kModels / "BoxTextured" / "glTF-Embedded" / "BoxTextured.gltf");
+    for (const Render* render : {&gltf, &glb, &embedded})
+        expectCleanRun(*render);
+    if (gltf.linear.empty() || glb.linear.empty() || embedded.linear.empty()) return;
+    EXPECT_EQ(glb.linear.pixels, gltf.linear.pixels) << ".glb differs from .gltf";
+    EXPECT_EQ(embedded.linear.pixels, gltf.linear.pixels) << "embedded differs from .gltf";
 }
 
 } // namespace
