@@ -37,7 +37,7 @@ target_link_libraries(texgraph_unit_tests PRIVATE texgraph_test_support GTest::g
                       nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
 # The public headers bring in vulkan_raii.hpp: one precompiled header per test program keeps the build short.
 target_precompile_headers(texgraph_unit_tests PRIVATE <vulkan/vulkan_raii.hpp> <gtest/gtest.h>)
-gtest_discover_tests(texgraph_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+gtest_discover_tests(texgraph_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS unit)
 
 # Tests that render on the Vulkan device (lavapipe), with validation on.
 # The extreme-input suite runs on the device too.
@@ -50,6 +50,12 @@ target_precompile_headers(texgraph_render_tests PRIVATE <vulkan/vulkan_raii.hpp>
 # program tests run every sample and benchmark that way (ctest -L validation).
 gtest_discover_tests(texgraph_render_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 300
                      LABELS validation)
+
+# The core subset (ctest -L "unit|fuzz"): every test that needs no Vulkan device, which includes all the
+# parsing of files from strangers. ./texgraph test --sanitize --core builds only this target (the unit tests
+# here, the fuzz replays in fuzz/), in about a third of the whole suite's build time.
+add_custom_target(texgraph_core_tests)
+add_dependencies(texgraph_core_tests texgraph_unit_tests)
 
 add_subdirectory(install_consumer)
 add_subdirectory(fuzz)

@@ -17,8 +17,15 @@ endfunction()
 file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 run_step(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+# A library built under the sanitizers (./texgraph test --sanitize) needs a program built the same way: the
+# sanitizer runtime must be the first library the program loads.
+set(sanitizer_flags)
+if(SANITIZE)
+  set(sanitizer_flags "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-sanitize=vptr"
+                      "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined -fno-sanitize=vptr")
+endif()
 run_step(${CMAKE_COMMAND} -S ${APP_DIR} -B ${WORK_DIR}/build -G Ninja -DCMAKE_BUILD_TYPE=Release
-         -DCMAKE_PREFIX_PATH=${prefix})
+         -DCMAKE_PREFIX_PATH=${prefix} ${sanitizer_flags})
 run_step(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 # Nothing points it at the source tree: it must find the shaders that were installed next to the library.
 run_step(${CMAKE_COMMAND} -E env --unset=TEXGRAPH_SHADER_DIR TEXGRAPH_VALIDATION=1

@@ -126,7 +126,11 @@ vk::raii::Instance createInstance(const vk::raii::Context& loader, ValidationCou
 
 std::vector<vk::raii::PhysicalDevice> enumerateDevices(const vk::raii::Instance& instance) {
     try {
-        return vk::raii::PhysicalDevices(instance);
+        vk::raii::PhysicalDevices devices(instance);
+        // Every path that touches a device comes here, including those that end before a Context is made
+        // (--list-devices, an unknown --device): by now the loader has loaded the drivers and the layers.
+        keepVulkanModulesLoaded();
+        return devices;
     } catch (const vk::SystemError&) {
         return {}; // VK_ERROR_INITIALIZATION_FAILED when no ICD works: same as "no device"
     }
@@ -283,7 +287,6 @@ Context::Context(const ContextOptions& options) {
     capabilities_ = readCapabilities(physicalDevice_, queueFamily_);
     device_ = createDevice(physicalDevice_, queueFamily_, capabilities_, options.presentation);
     queue_ = vk::raii::Queue(device_, queueFamily_, 0);
-    keepVulkanModulesLoaded(); // the driver and layers are loaded by now
     commandPool_ = vk::raii::CommandPool(
         device_, vk::CommandPoolCreateInfo{.flags = vk::CommandPoolCreateFlagBits::eTransient,
                                            .queueFamilyIndex = queueFamily_});
