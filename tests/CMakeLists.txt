@@ -53,7 +53,7 @@ gtest_discover_tests(texgraph_render_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
 
 # The core subset (ctest -L "unit|fuzz"): every test that needs no Vulkan device, which includes all the
 # parsing of files from strangers. ./texgraph test --sanitize --core builds only this target (the unit tests
-# here, the fuzz replays in fuzz/), in about a third of the whole suite's build time.
+# here, the fuzz replays in fuzz/), in about two fifths of the whole suite's build time.
 add_custom_target(texgraph_core_tests)
 add_dependencies(texgraph_core_tests texgraph_unit_tests)
 
