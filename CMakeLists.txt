@@ -22,9 +22,10 @@ option(TEXGRAPH_BUILD_SAMPLES "Build the sample programs" ON)
 option(TEXGRAPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(TEXGRAPH_SANITIZE)
   # Not vptr: Debian builds glslang without RTTI, so its classes have no typeinfo to check against.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+  # The installed-package test builds its program with these too (tests/install_consumer).
+  set(TEXGRAPH_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize=vptr)
+  add_compile_options(${TEXGRAPH_SANITIZER_FLAGS} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(${TEXGRAPH_SANITIZER_FLAGS})
 endif()
 
 # ./texgraph fuzz builds with this in build-fuzz/ (clang only): the engine instrumented for libFuzzer's

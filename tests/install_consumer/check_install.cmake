@@ -20,9 +20,8 @@ run_step(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 # A library built under the sanitizers (./texgraph test --sanitize) needs a program built the same way: the
 # sanitizer runtime must be the first library the program loads.
 set(sanitizer_flags)
-if(SANITIZE)
-  set(sanitizer_flags "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-sanitize=vptr"
-                      "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined -fno-sanitize=vptr")
+if(SANITIZER_FLAGS)
+  set(sanitizer_flags "-DCMAKE_CXX_FLAGS=${SANITIZER_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${SANITIZER_FLAGS}")
 endif()
 run_step(${CMAKE_COMMAND} -S ${APP_DIR} -B ${WORK_DIR}/build -G Ninja -DCMAKE_BUILD_TYPE=Release
          -DCMAKE_PREFIX_PATH=${prefix} ${sanitizer_flags})
