@@ -51,17 +51,37 @@ void addTechniqueSampleOptions(CLI::App& app, TechniqueSampleOptions& options, c
     addEngineOptions(app, options.engine);
 }
 
+void addLightAndTargetOptions(CLI::App& app, TechniqueSampleOptions& options) {
+    app.add_option_function<std::vector<float>>(
+           "--light",
+           [&options](const std::vector<float>& towards) {
+               options.light.towardsLight = {towards[0], towards[1], towards[2]};
+           },
+           "Direction towards the frame's light X,Y,Z (a technique with a \"light\" of its own keeps it)")
+        ->delimiter(',')
+        ->expected(3);
+    app.add_option_function<float>(
+           "--ambient", [&options](float ambient) { options.light.ambient = glm::vec3(ambient); },
+           "The frame's ambient light, grey (default 0.15)")
+        ->check(CLI::Range(0.0f, 1.0f));
+    app.add_option("--target", options.target,
+                   "srgb (RGBA8 sRGB, decoded for display) or unorm (RGBA8 UNORM, the values as an OpenGL "
+                   "framebuffer holds them)")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, TargetFormat>{
+            {"srgb", TargetFormat::Rgba8Srgb}, {"unorm", TargetFormat::Rgba8Unorm}}));
+}
+
 Image renderTiles(Engine& engine, const std::vector<Tile>& tiles, int columns, std::uint32_t width,
                   std::uint32_t height, Form form, IntermediatePrecision intermediate,
-                  const std::filesystem::path& baseDir, SheetResult& result, bool rebase) {
+                  const std::filesystem::path& baseDir, SheetResult& result, bool rebase,
+                  const DirectionalLight& light, TargetFormat targetFormat) {
     const int rows = (static_cast<int>(tiles.size()) + columns - 1) / columns;
     const auto tileWidth = static_cast<std::uint32_t>(width / static_cast<std::uint32_t>(columns));
     const auto tileHeight = static_cast<std::uint32_t>(height / static_cast<std::uint32_t>(rows));
     const auto& context = engine.context;
     SamplerCache samplers(context);
     TechniqueRenderer renderer(context, engine.shaders, samplers, engine.pipelineCache.get());
-    const RenderTarget target(context,
-                              {.width = tileWidth, .height = tileHeight, .format = TargetFormat::Rgba8Srgb});
+    const RenderTarget target(context, {.width = tileWidth, .height = tileHeight, .format = targetFormat});
     Image sheet(static_cast<int>(width), static_cast<int>(height), 4, ColorSpace::Srgb, Precision::U8);
     for (std::size_t i = 0; i < tiles.size(); ++i) {
         const auto& original = tiles[i];
@@ -78,6 +98,7 @@ Image renderTiles(Engine& engine, const std::vector<Tile>& tiles, int columns, s
         const GpuMesh mesh(context, rebased.mesh);
         const TechniqueDraw draw{.mesh = &mesh};
         TechniqueFrame frame{.camera = Camera::orthographicOverSquare(),
+                             .light = light,
                              .clearColor = {0.12f, 0.12f, 0.14f, 1.0f}};
         if (tile.mesh)
             frame.camera =
@@ -117,9 +138,9 @@ SheetResult renderSheet(const TechniqueSampleOptions& options, const std::vector
     const auto [width, height] = parseSize(options.size);
     auto engine = createEngine(options.engine);
     SheetResult result;
-    const Image sheet =
-        renderTiles(*engine, tiles, columns, width, height, *formFromName(options.form),
-                    *intermediateFromName(options.intermediate), baseDir, result, options.rebase);
+    const Image sheet = renderTiles(*engine, tiles, columns, width, height, *formFromName(options.form),
+                                    *intermediateFromName(options.intermediate), baseDir, result,
+                                    options.rebase, options.light, options.target);
     writeImage(options.out, sheet);
     for (const auto& marked : result.marked)
         std::cout << "marked, not drawn: " << marked << "\n";

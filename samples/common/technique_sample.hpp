@@ -7,6 +7,7 @@
 #include "texgraph/camera.hpp"
 #include "texgraph/mesh.hpp"
 #include "texgraph/plan.hpp"
+#include "texgraph/render_target.hpp"
 #include "texgraph/technique.hpp"
 
 #include <filesystem>
@@ -23,7 +24,15 @@ struct TechniqueSampleOptions {
     std::string intermediate = "rgba16f";
     bool rebase = true; // --no-rebase: draw texture coordinates as given, however far from the origin
     EngineOptions engine;
+    // What techniques without a light of their own are lit by, and what the tiles render into: RGBA8 sRGB
+    // (decoded for display) or RGBA8 UNORM (the values as an OpenGL 1.x framebuffer holds them).
+    DirectionalLight light;
+    TargetFormat target = TargetFormat::Rgba8Srgb;
 };
+
+// --light X,Y,Z (towards the light), --ambient A and --target srgb|unorm, for the samples that draw any
+// technique a user gives.
+void addLightAndTargetOptions(CLI::App& app, TechniqueSampleOptions& options);
 
 // `extraForms`: forms a sample offers beyond multitexture, multipass and auto (e.g. sample_lightmap's
 // prelit).
@@ -48,7 +57,8 @@ struct SheetResult {
 // origin, and far from it the image the same coordinates give near the origin.
 Image renderTiles(Engine& engine, const std::vector<Tile>& tiles, int columns, std::uint32_t width,
                   std::uint32_t height, Form form, IntermediatePrecision intermediate,
-                  const std::filesystem::path& baseDir, SheetResult& result, bool rebase = true);
+                  const std::filesystem::path& baseDir, SheetResult& result, bool rebase = true,
+                  const DirectionalLight& light = {}, TargetFormat targetFormat = TargetFormat::Rgba8Srgb);
 
 // Renders `tiles` in a grid of `columns` into options.out (each tile is size / columns wide); throws on
 // error.

@@ -1,15 +1,17 @@
-// sample_multitexture: a technique on the quad, in the form --form asks for, and its plan printed. The
-// technique is --graph FILE.json (file textures relative to the JSON file's folder) or, by default, the
-// light-map idea: a brick colour texture on UV0 (REPLACE) times a value-noise light map on UV1 (LUMINANCE,
-// linear, MODULATE) on two texture units. Several --graph files render as a grid of tiles in one run. A
-// missing or malformed file is an error naming it (exit 1).
+// sample_multitexture: a technique drawn as a user sets it up, in the form --form asks for, and its plan
+// printed. The technique is --graph FILE.json (file textures relative to the JSON file's folder) or, by
+// default, the light-map idea: a brick colour texture on UV0 (REPLACE) times a value-noise light map on UV1
+// (LUMINANCE, linear, MODULATE) on two texture units. Several --graph files render as a grid of tiles in one
+// run. --geometry quad|sphere|torus, --eye and --look-at (the camera for a mesh), --light and --ambient (for
+// techniques without a light of their own) and --target srgb|unorm set up the scene. A missing or malformed
+// file is an error naming it (exit 1).
 #include "sample_stages.hpp"
 #include "technique_sample.hpp"
+#include "texgraph/combine_table.hpp"
 #include "texgraph/technique_json.hpp"
 
 #include <iostream>
-
-#include "texgraph/combine_table.hpp"
+#include <optional>
 
 namespace {
 
@@ -32,6 +34,14 @@ std::vector<std::vector<Stage>*> stageLists(Technique& technique) {
     return lists;
 }
 
+// The mesh of --geometry, with the surface derivatives bump mapping reads; none for the quad.
+std::optional<MeshData> geometryMesh(const std::string& geometry) {
+    if (geometry == "quad") return std::nullopt;
+    MeshData mesh = geometry == "sphere" ? makeUvSphere(1.0f, 48, 24) : makeTorus(1.0f, 0.4f, 64, 32);
+    computeSurfaceDerivatives(mesh);
+    return mesh;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -42,6 +52,17 @@ int main(int argc, char** argv) {
     app.add_option("--graph", graphs,
                    "Technique file (.json); several: one tile each, in a grid. Default: colour x light map");
     program::addTechniqueSampleOptions(app, options, "out/multitexture.png");
+    program::addLightAndTargetOptions(app, options);
+    std::string geometry = "quad";
+    app.add_option("--geometry", geometry, "quad (orthographic, uv 0..1 over the image), sphere or torus")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"quad", "sphere", "torus"}));
+    std::vector<float> eye{0.0f, -4.0f, 2.0f}, lookAt{0.0f, 0.0f, 0.0f};
+    app.add_option("--eye", eye, "Camera position X,Y,Z for a sphere or torus (z is up)")
+        ->delimiter(',')
+        ->expected(3)
+        ->capture_default_str();
+    app.add_option("--look-at", lookAt, "Point the camera looks at X,Y,Z")->delimiter(',')->expected(3);
 
     return program::run(app, argc, argv, [&] {
         // File textures are relative to their JSON file's folder: the first file's folder is the sheet's
@@ -71,6 +92,11 @@ int main(int argc, char** argv) {
         }
         if (graphs.empty())
             tiles.push_back({.label = "built-in colour x light map", .technique = lightMapped()});
+        for (auto& tile : tiles) {
+            tile.mesh = geometryMesh(geometry);
+            tile.camera =
+                Camera{.eye = {eye[0], eye[1], eye[2]}, .target = {lookAt[0], lookAt[1], lookAt[2]}};
+        }
         int columns = 1;
         while (columns * columns < static_cast<int>(tiles.size()))
             ++columns;

@@ -2,7 +2,7 @@
 // BLEND, ADD) meets every base format (columns: ALPHA, LUMINANCE, LUMINANCE_ALPHA, INTENSITY, RGB, RGBA).
 // Stage 0 REPLACEs with a colourful checker whose blue squares are translucent (alpha 0.3); stage 1 applies
 // the mode under test with a coarser, rotated checker of that base format whose purple squares have alpha
-// 0.25, and a green constant colour for BLEND. DECAL on ALPHA and INTENSITY is undefined in GL: those two
+// 0.25, and a green constant colour for BLEND. DECAL is defined in GL for RGB and RGBA only: the other four
 // cells are striped and listed, not drawn. The image is shown over a grey backdrop checker so that alpha is
 // visible in any viewer (the pixels are composited, "over", and written opaque).
 #include "technique_sample.hpp"

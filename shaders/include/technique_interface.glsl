@@ -11,9 +11,10 @@ layout(set = 0, binding = 0, std140) uniform FrameBlock {
     mat4 viewProjection;
     mat4 view;
     vec4 eyePosition;    // world space
-    vec4 lightDirection; // world space, towards the light
-    vec4 lightColor;
+    vec4 lightDirection; // world space: w = 0 the direction towards the light, w = 1 its position
+    vec4 lightColor;     // diffuse
     vec4 ambientColor;
+    vec4 lightSpecular;
 } frame;
 
 struct StageUniforms {

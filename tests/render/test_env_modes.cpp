@@ -1,11 +1,12 @@
 // Every TEXTURE_ENV_MODE on every base format, rendered in both forms at every intermediate precision and
 // compared pixel by pixel with the double-precision reference; the undefined cells are errors.
-#include <gtest/gtest.h>
-
 #include "gpu_test.hpp"
 #include "technique_check.hpp"
+#include "texgraph/combine_table.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/technique_names.hpp"
+
+#include <gtest/gtest.h>
 
 namespace texgraph::testing {
 namespace {
@@ -30,7 +31,7 @@ Technique envModeTechnique(EnvMode mode, BaseFormat format) {
 }
 
 bool undefinedCell(EnvMode mode, BaseFormat format) {
-    return mode == EnvMode::Decal && (format == BaseFormat::Alpha || format == BaseFormat::Intensity);
+    return !envModeAsCombine(mode, format);
 }
 
 class EnvModes : public GpuTest, public ::testing::WithParamInterface<EnvMode> {};
@@ -55,8 +56,8 @@ TEST_P(EnvModes, EveryBaseFormatMatchesTheReferenceInEveryForm) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllModes, EnvModes,
-                         ::testing::Values(EnvMode::Replace, EnvMode::Modulate, EnvMode::Decal, EnvMode::Blend,
-                                           EnvMode::Add),
+                         ::testing::Values(EnvMode::Replace, EnvMode::Modulate, EnvMode::Decal,
+                                           EnvMode::Blend, EnvMode::Add),
                          [](const auto& info) { return std::string(envModeName(info.param)); });
 
 } // namespace

@@ -1,7 +1,7 @@
-// The technique samples (sample_texenv, sample_combine, sample_wrap, sample_abcd, sample_alphatest, sample_bump) as a user
-// runs them: each writes a non-blank image with validation on and clean, follows the exit-code conventions (0,
-// 2 for usage errors), and prints what it promises (the undefined texenv cells; A*B + C*D's
-// multipass-vs-multitexture difference; the alpha sample's order difference).
+// The technique samples (sample_texenv, sample_combine, sample_wrap, sample_abcd, sample_alphatest,
+// sample_bump) as a user runs them: each writes a non-blank image with validation on and clean, follows the
+// exit-code conventions (0, 2 for usage errors), and prints what it promises (the undefined texenv cells; A*B
+// + C*D's multipass-vs-multitexture difference; the alpha sample's order difference).
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
 
@@ -94,13 +94,17 @@ INSTANTIATE_TEST_SUITE_P(SampleBasic, SampleBasicEach,
                                            "sample_alphatest", "sample_bump", "sample_displacement"),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
-TEST(SampleBasic, TexenvNamesTheTwoUndefinedCells) {
+TEST(SampleBasic, TexenvNamesTheFourUndefinedCells) {
     const auto out = freshDirectory() / "texenv.png";
     const auto result = runSample("sample_texenv", {"--out", out.string(), "--size", "240x200"});
     ASSERT_EQ(result.exitCode, 0) << result.output;
-    EXPECT_NE(result.output.find("marked, not drawn: DECAL x ALPHA"), std::string::npos) << result.output;
-    EXPECT_NE(result.output.find("marked, not drawn: DECAL x INTENSITY"), std::string::npos) << result.output;
-    for (const char* other : {"DECAL x LUMINANCE", "DECAL x RGB", "BLEND x ALPHA", "REPLACE x INTENSITY"})
+    // OpenGL defines DECAL for RGB and RGBA textures only.
+    for (const char* undefined :
+         {"DECAL x ALPHA:", "DECAL x LUMINANCE:", "DECAL x LUMINANCE_ALPHA:", "DECAL x INTENSITY:"})
+        EXPECT_NE(result.output.find(std::string("marked, not drawn: ") + undefined), std::string::npos)
+            << undefined << " is undefined: " << result.output;
+    EXPECT_NE(result.output.find("4 undefined"), std::string::npos) << result.output;
+    for (const char* other : {"DECAL x RGB:", "DECAL x RGBA:", "BLEND x ALPHA:", "REPLACE x INTENSITY:"})
         EXPECT_EQ(result.output.find(std::string("marked, not drawn: ") + other), std::string::npos)
             << other << " is defined: " << result.output;
     EXPECT_NE(result.output.find("REPLACE MODULATE DECAL BLEND ADD"), std::string::npos) << "the row legend";

@@ -96,6 +96,49 @@ TEST_F(SamplesMore, MultitextureRendersEveryProceduralExample) {
     expectNotBlank(dir_ / "examples.png");
 }
 
+// The mean of channel 0 over the image.
+double meanRed(const std::filesystem::path& path) {
+    const Image image = readImage(path, ColorSpace::Srgb);
+    double sum = 0.0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x)
+            sum += image.at(x, y, 0);
+    return sum / (image.width * image.height);
+}
+
+// Any technique file drawn as a user sets it up: on a sphere or a torus seen from a chosen eye, lit by a
+// chosen light, into an 8-bit UNORM target (the values as a GL framebuffer holds them) or an sRGB one.
+TEST_F(SamplesMore, MultitextureSetsUpGeometryCameraLightAndTarget) {
+    const auto graph = std::filesystem::path(TEXGRAPH_TECHNIQUE_EXAMPLES_DIR) / "lighting_per_vertex.json";
+    const auto srgb = dir_ / "sphere-srgb.png", unorm = dir_ / "sphere-unorm.png";
+    const std::vector<std::string> scene{"--size",  "96x96",   "--graph",    graph.string(), "--geometry",
+                                         "sphere",  "--eye",   "0,-3.5,1.2", "--look-at",    "0,0,0.1",
+                                         "--light", "-1,-1,1", "--ambient",  "0.3"};
+    auto arguments = scene;
+    arguments.insert(arguments.end(), {"--out", srgb.string()});
+    runClean("sample_multitexture", arguments);
+    arguments = scene;
+    arguments.insert(arguments.end(), {"--target", "unorm", "--out", unorm.string()});
+    runClean("sample_multitexture", arguments);
+    expectNotBlank(srgb);
+    expectNotBlank(unorm);
+    // The same linear colours stored without the sRGB encoding read darker.
+    EXPECT_LT(meanRed(unorm), meanRed(srgb) - 0.02);
+    // The light from the other side darkens the side the camera sees.
+    const auto behind = dir_ / "sphere-lit-from-behind.png";
+    arguments = scene;
+    arguments[scene.size() - 3] = "1,1,-1";
+    arguments.insert(arguments.end(), {"--out", behind.string()});
+    runClean("sample_multitexture", arguments);
+    EXPECT_LT(meanRed(behind), meanRed(srgb) - 0.02);
+    const auto torus = dir_ / "torus.png";
+    runClean("sample_multitexture", {"--size", "96x96", "--geometry", "torus", "--out", torus.string()});
+    expectNotBlank(torus);
+    const auto refused =
+        runProgram("sample_multitexture", {"--geometry", "cube", "--out", (dir_ / "x.png").string()});
+    EXPECT_EQ(refused.exitCode, 2) << refused.output;
+}
+
 TEST_F(SamplesMore, MultitextureNamesAMissingOrMalformedGraph) {
     const auto missing = (dir_ / "no-such-technique.json").string();
     const auto out = dir_ / "out.png";

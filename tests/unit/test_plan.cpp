@@ -1,17 +1,17 @@
 // compile() without a device: plans of known techniques against golden text (tests/golden/plans/, changed
-// only with ./texgraph test --update-golden), the Graphviz export, and the errors that name the stage or pass.
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
-#include <gtest/gtest.h>
-
+// only with ./texgraph test --update-golden), the Graphviz export, and the errors that name the stage or
+// pass.
 #include "golden.hpp"
 #include "texgraph/atomic_file.hpp"
 #include "texgraph/context.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/plan.hpp"
 #include "texgraph/technique_json.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
 
 namespace texgraph {
 namespace {
@@ -53,22 +53,25 @@ class PlanGolden : public ::testing::TestWithParam<PlanCase> {};
 TEST_P(PlanGolden, MatchesItsGoldenText) {
     const auto& [file, form, intermediate] = GetParam();
     const Plan plan = compile(example(file), {.form = form, .intermediate = intermediate}, lavapipeLimits());
-    const std::string name = std::filesystem::path(file).stem().string() + "-" + std::string(formName(form)) + "-" +
-                             std::string(intermediateName(intermediate));
+    const std::string name = std::filesystem::path(file).stem().string() + "-" + std::string(formName(form)) +
+                             "-" + std::string(intermediateName(intermediate));
     expectPlanGolden(name, plan);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Examples, PlanGolden,
-    ::testing::Values(PlanCase{"extra_pass_ab_plus_cd.json", Form::MultiTexture, IntermediatePrecision::Rgba16F},
-                      PlanCase{"extra_pass_ab_plus_cd.json", Form::MultiPass, IntermediatePrecision::Rgba8},
-                      PlanCase{"extra_pass_ab_plus_cd.json", Form::MultiPass, IntermediatePrecision::Rgba16F},
-                      PlanCase{"light_map_uv1.json", Form::MultiPass, IntermediatePrecision::Rgba8},
-                      PlanCase{"combine_dot3_rgb.json", Form::MultiPass, IntermediatePrecision::Rgba32F},
-                      PlanCase{"extra_pass_cube_map.json", Form::MultiTexture, IntermediatePrecision::Rgba16F},
-                      PlanCase{"extra_pass_cube_map.json", Form::MultiPass, IntermediatePrecision::Rgba8},
-                      PlanCase{"alpha_to_coverage.json", Form::MultiTexture, IntermediatePrecision::Rgba16F},
-                      PlanCase{"alpha_to_coverage.json", Form::MultiPass, IntermediatePrecision::Rgba8}),
+    ::testing::Values(
+        PlanCase{"extra_pass_ab_plus_cd.json", Form::MultiTexture, IntermediatePrecision::Rgba16F},
+        PlanCase{"extra_pass_ab_plus_cd.json", Form::MultiPass, IntermediatePrecision::Rgba8},
+        PlanCase{"extra_pass_ab_plus_cd.json", Form::MultiPass, IntermediatePrecision::Rgba16F},
+        PlanCase{"light_map_uv1.json", Form::MultiPass, IntermediatePrecision::Rgba8},
+        PlanCase{"combine_dot3_rgb.json", Form::MultiPass, IntermediatePrecision::Rgba32F},
+        PlanCase{"extra_pass_cube_map.json", Form::MultiTexture, IntermediatePrecision::Rgba16F},
+        PlanCase{"extra_pass_cube_map.json", Form::MultiPass, IntermediatePrecision::Rgba8},
+        PlanCase{"alpha_to_coverage.json", Form::MultiTexture, IntermediatePrecision::Rgba16F},
+        PlanCase{"alpha_to_coverage.json", Form::MultiPass, IntermediatePrecision::Rgba8},
+        PlanCase{"framebuffer_passes.json", Form::MultiTexture, IntermediatePrecision::Rgba16F},
+        PlanCase{"framebuffer_passes.json", Form::MultiPass, IntermediatePrecision::Rgba8}),
     [](const auto& info) {
         std::string name = std::filesystem::path(info.param.file).stem().string() + "_" +
                            std::string(formName(info.param.form)) + "_" +
@@ -77,10 +80,12 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(Plan, DotExportNamesEveryPassAndTarget) {
-    const Plan plan = compile(example("extra_pass_ab_plus_cd.json"), {.form = Form::MultiPass}, lavapipeLimits());
+    const Plan plan =
+        compile(example("extra_pass_ab_plus_cd.json"), {.form = Form::MultiPass}, lavapipeLimits());
     const std::string dot = plan.dot();
     EXPECT_EQ(dot.rfind("digraph plan {", 0), 0u);
-    for (const auto& pass : plan.passes) EXPECT_NE(dot.find(pass.name), std::string::npos) << pass.name;
+    for (const auto& pass : plan.passes)
+        EXPECT_NE(dot.find(pass.name), std::string::npos) << pass.name;
     EXPECT_NE(dot.find("\"pass:cd\""), std::string::npos);
     EXPECT_NE(dot.find("\"accumulation\""), std::string::npos);
 }
@@ -105,7 +110,8 @@ TEST(Plan, PassesNoStageReadsAreNotRenderedAndSaySo) {
     technique.stages[0].texture = TextureSource{}; // the main chain no longer reads the cube map
     for (Form form : {Form::MultiTexture, Form::MultiPass}) {
         const Plan plan = compile(technique, {.form = form}, lavapipeLimits());
-        for (const auto& pass : plan.passes) EXPECT_NE(pass.target, PlanPass::Target::CubeMap);
+        for (const auto& pass : plan.passes)
+            EXPECT_NE(pass.target, PlanPass::Target::CubeMap);
         ASSERT_FALSE(plan.notes.empty());
         EXPECT_NE(plan.notes[0].find("\"sky\" is read by no stage"), std::string::npos) << plan.notes[0];
     }
@@ -119,7 +125,8 @@ TEST(Plan, ASameFragmentPassReadOnlyByACubePassIsInlinedThere) {
     const Plan plan = compile(technique, {.form = Form::MultiPass}, lavapipeLimits());
     ASSERT_EQ(plan.passes[0].target, PlanPass::Target::CubeMap);
     EXPECT_TRUE(plan.passes[0].program.fusesExtraPasses);
-    for (const auto& pass : plan.passes) EXPECT_NE(pass.target, PlanPass::Target::ExtraPass) << pass.name;
+    for (const auto& pass : plan.passes)
+        EXPECT_NE(pass.target, PlanPass::Target::ExtraPass) << pass.name;
 }
 
 TEST(Plan, MultiPassUsesEqualDepthAfterTheFirstPass) {
@@ -152,7 +159,8 @@ TEST(Plan, AlphaToCoverageIsLoweredOntoThePassThatWritesTheOutput) {
     }
     technique.alphaTest.alphaToCoverage = false;
     const Plan off = compile(technique, {.form = Form::MultiPass}, lavapipeLimits());
-    for (const auto& pass : off.passes) EXPECT_FALSE(pass.alphaToCoverage) << pass.name;
+    for (const auto& pass : off.passes)
+        EXPECT_FALSE(pass.alphaToCoverage) << pass.name;
     EXPECT_EQ(off.text().find("alpha to coverage"), std::string::npos) << off.text();
 }
 
@@ -169,6 +177,50 @@ void expectCompileError(const Technique& technique, const std::string& fragment)
         ADD_FAILURE() << "expected an error containing " << fragment;
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+}
+
+// FRAMEBUFFER passes fold into the fused shader only where the technique's state keeps the nearest fragment
+// in the output; otherwise, and in the multi-pass form, they are Output passes of their own, depth EQUAL,
+// with their own blending, in the order listed.
+TEST(Plan, FramebufferPassesFoldOnlyWhereTheOutputHoldsTheFragment) {
+    Technique technique = example("framebuffer_passes.json");
+    const Plan folded = compile(technique, {.form = Form::MultiTexture}, lavapipeLimits());
+    ASSERT_EQ(folded.passes.size(), 1u) << folded.text();
+    EXPECT_EQ(folded.passes[0].program.framebufferPasses, (std::vector<std::string>{"light_map", "decal"}));
+    const auto apartFor = [&](Technique changed) {
+        const Plan plan = compile(changed, {.form = Form::MultiTexture}, lavapipeLimits());
+        EXPECT_EQ(plan.passes.size(), 3u) << plan.text();
+        if (plan.passes.size() != 3u) return;
+        EXPECT_EQ(plan.passes[1].name, "framebuffer light_map");
+        EXPECT_EQ(plan.passes[1].blend.srcColor, BlendFactor::DstColor);
+        EXPECT_EQ(plan.passes[1].depth.function, CompareFunction::Equal);
+        EXPECT_FALSE(plan.passes[1].depth.write);
+        EXPECT_EQ(plan.passes[2].name, "framebuffer decal");
+        EXPECT_TRUE(plan.passes[2].program.alphaTest);
+        EXPECT_NE(plan.text().find("FRAMEBUFFER passes drawn as passes of their own"), std::string::npos);
+    };
+    Technique blended = technique;
+    blended.blending.enable = true;
+    apartFor(blended);
+    Technique noDepthWrites = technique;
+    noDepthWrites.depth.write = false;
+    apartFor(noDepthWrites);
+    // Three samplers folded in against a limit of two.
+    const Plan limited = compile(technique, {.form = Form::MultiTexture, .maxSamplers = 2}, lavapipeLimits());
+    EXPECT_EQ(limited.passes.size(), 3u) << limited.text();
+    const Plan passes = compile(technique, {.form = Form::MultiPass}, lavapipeLimits());
+    EXPECT_EQ(passes.passes.back().name, "framebuffer decal") << passes.text();
+}
+
+TEST(PlanErrors, AStageCannotReadAFramebufferPass) {
+    Technique technique = example("framebuffer_passes.json");
+    technique.stages[0].texture = {.kind = TextureSource::Kind::Pass, .pass = "decal"};
+    try {
+        compile(technique, {}, lavapipeLimits());
+        ADD_FAILURE() << "reading a FRAMEBUFFER pass compiled";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("FRAMEBUFFER pass"), std::string::npos) << e.what();
     }
 }
 

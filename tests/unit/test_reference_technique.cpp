@@ -96,10 +96,8 @@ std::vector<EnvCell> envModeTable() {
         {M::Modulate, "MODULATE", kRgba, Cp * RGB, Ap * RGBA_A},
         {M::Modulate, "MODULATE", kAlpha, Cp, Ap * ALPHA_A},
         {M::Modulate, "MODULATE", kIntensity, Cp * I, Ap * I_A},
-        // DECAL (ALPHA and INTENSITY are undefined: see DecalOnAlphaOrIntensityThrows)
-        {M::Decal, "DECAL", kLuminance, L, Ap},
+        // DECAL (defined for RGB and RGBA only: see DecalOnAnyOtherBaseFormatThrowsNamingTheStage)
         {M::Decal, "DECAL", kRgb, RGB, Ap},
-        {M::Decal, "DECAL", kLuminanceAlpha, Cp * (1 - LA_A) + L * LA_A, Ap},
         {M::Decal, "DECAL", kRgba, Cp * (1 - RGBA_A) + RGB * RGBA_A, Ap},
         // BLEND
         {M::Blend, "BLEND", kLuminance, Cp * (1.0 - L) + Cc * L, Ap},
@@ -130,8 +128,10 @@ TEST(ReferenceEnvMode, DefaultStageIsModulate) {
     expectColor(runOneStage(stage, kTexel), Cp * dvec3(kTexel), Ap * kTexel.a);
 }
 
-TEST(ReferenceEnvMode, DecalOnAlphaOrIntensityThrowsNamingTheStage) {
-    for (const FormatView& view : {kAlpha, kIntensity}) {
+// OpenGL's table of texture functions leaves DECAL undefined for ALPHA, LUMINANCE, LUMINANCE_ALPHA and
+// INTENSITY; all four are refused alike.
+TEST(ReferenceEnvMode, DecalOnAnyOtherBaseFormatThrowsNamingTheStage) {
+    for (const FormatView& view : {kAlpha, kLuminance, kLuminanceAlpha, kIntensity}) {
         SCOPED_TRACE(view.name);
         const std::vector<Stage> stages{envStage(EnvMode::Modulate, BaseFormat::Rgba),
                                         envStage(EnvMode::Decal, view.format)};
@@ -351,14 +351,35 @@ TEST(ReferenceCombine, Dot3RgbaWritesAlphaAndIgnoresTheAlphaFunction) {
     expectColor(referenceCombineChain({combineStage(dot3, kAlphaIsTexture)}, textures, primary, std::nullopt),
                 dvec3(0.625), 0.625);
     const auto dot3Scaled = channel(CombineFunction::Dot3Rgba, {kTex, kPrev, kConst}, kColors, 2);
+    // RGB_SCALE 2 scales the colour (1.25, clamped); alpha keeps ALPHA_SCALE 1.
     expectColor(
         referenceCombineChain({combineStage(dot3Scaled, kAlphaIsTexture)}, textures, primary, std::nullopt),
-        dvec3(1.0), 1.0); // 1.25 clamped
+        dvec3(1.0), 0.625);
     // Opposite signs about 0.5 give a negative dot product, clamped to 0: 4 (-0.25 * 0.25) * 3 axes.
     const std::vector<dvec4> darkTexture{dvec4(0.25, 0.25, 0.25, 1.0)};
     expectColor(
         referenceCombineChain({combineStage(dot3, kAlphaIsTexture)}, darkTexture, dvec4(0.75), std::nullopt),
         dvec3(0.0), 0.0);
+}
+
+// ARB_texture_env_dot3 places the dot product in alpha and then scales each channel by its own scale:
+// RGB_SCALE for colour, ALPHA_SCALE for alpha (OpenGL and Mesa agree; the alpha function is ignored).
+TEST(ReferenceCombine, Dot3RgbaScalesAlphaByAlphaScale) {
+    // 4 ((0.625 - 0.5)(1 - 0.5) + 0 + 0) = 0.25
+    const std::vector<dvec4> textures{dvec4(0.625, 0.5, 0.5, 0.9)};
+    const dvec4 primary{1.0, 0.75, 0.5, 0.625};
+    struct Case {
+        int rgbScale, alphaScale;
+        double rgb, alpha;
+    };
+    for (const auto& [rgbScale, alphaScale, rgb, alpha] :
+         {Case{1, 4, 0.25, 1.0}, Case{4, 1, 1.0, 0.25}, Case{1, 2, 0.25, 0.5}, Case{2, 1, 0.5, 0.25}}) {
+        SCOPED_TRACE("RGB_SCALE " + std::to_string(rgbScale) + ", ALPHA_SCALE " + std::to_string(alphaScale));
+        const auto dot3 = channel(CombineFunction::Dot3Rgba, {kTex, kPrev, kConst}, kColors, rgbScale);
+        const auto ignored = channel(CombineFunction::Replace, {kTex, kPrev, kConst}, kAlphas, alphaScale);
+        expectColor(referenceCombineChain({combineStage(dot3, ignored)}, textures, primary, std::nullopt),
+                    dvec3(rgb), alpha);
+    }
 }
 
 TEST(ReferenceCombine, ArgumentsAFunctionDoesNotReadAreNotEvaluated) {

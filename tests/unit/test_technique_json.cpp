@@ -77,6 +77,10 @@ Stage proceduralStage() {
                                                  .colorA = glm::vec4(0.25f, 0.5f, 0.75f, 0.125f),
                                                  .colorB = glm::vec4(0.3f, 0.6f, 0.9f, 0.7f),
                                                  .seed = 4000000000u}; // beyond int32
+    // glTexGen per coordinate: s and r generated, t and q from UV1.
+    stage.texCoord.source = TexCoordSource::Uv1;
+    stage.texCoord.perCoordinate = {TexGenMode::ObjectLinear, TexGenMode::Off, TexGenMode::ReflectionMap,
+                                    TexGenMode::Off};
     return stage;
 }
 
@@ -109,7 +113,14 @@ Technique everyFieldNonDefault() {
                               .scale = 0.0625f};
     technique.material = Material{.diffuse = glm::vec4(0.5f, 0.25f, 0.1f, 0.75f),
                                   .specular = glm::vec3(0.1f, 0.2f, 0.3f),
-                                  .shininess = 7.5f};
+                                  .shininess = 7.5f,
+                                  .colorMaterial = true};
+    technique.cull = CullMode::Front;
+    technique.light = Light{.position = glm::vec4(1.5f, -2.0f, 3.0f, 1.0f),
+                            .diffuse = glm::vec3(0.9f, 0.8f, 0.7f),
+                            .specular = glm::vec3(0.5f, 0.6f, 0.7f),
+                            .ambient = glm::vec3(0.05f, 0.1f, 0.15f)};
+    technique.lightModel.twoSide = true;
     technique.alphaTest = AlphaTest{.function = CompareFunction::GreaterOrEqual,
                                     .reference = 0.3f,
                                     .alphaToCoverage = true,
@@ -128,8 +139,15 @@ Technique everyFieldNonDefault() {
     technique.stages = {fileStage(), proceduralStage(), passStage("reads p1"), environment};
     technique.passes = {
         ExtraPass{.name = "p1", .stages = {proceduralStage()}, .primary = PrimaryColor::VertexColor},
-        ExtraPass{
-            .name = "reads p1", .stages = {passStage("p1")}, .primary = PrimaryColor::LightingPerPixel}};
+        ExtraPass{.name = "reads p1", .stages = {passStage("p1")}, .primary = PrimaryColor::LightingPerPixel},
+        ExtraPass{.name = "overlay",
+                  .stages = {proceduralStage()},
+                  .target = PassTarget::Framebuffer,
+                  .alphaTest = AlphaTest{.function = CompareFunction::Greater, .reference = 0.25f},
+                  .blending = Blending{.enable = true,
+                                       .source = BlendFactor::DstColor,
+                                       .destination = BlendFactor::ConstantColor,
+                                       .constant = glm::vec4(0.1f, 0.2f, 0.3f, 0.4f)}}};
     return technique;
 }
 
@@ -166,6 +184,23 @@ void expectNoDefaultField(const Technique& technique) {
     EXPECT_NE(technique.depth.write, DepthTest{}.write);
     EXPECT_NE(technique.depth.function, DepthTest{}.function);
     EXPECT_NE(technique.passes[0].primary, ExtraPass{}.primary);
+    EXPECT_NE(technique.material.colorMaterial, material.colorMaterial);
+    EXPECT_NE(technique.cull, defaults.cull);
+    ASSERT_TRUE(technique.light.has_value());
+    EXPECT_NE(technique.light->position, Light{}.position);
+    EXPECT_NE(technique.light->diffuse, Light{}.diffuse);
+    EXPECT_NE(technique.light->specular, Light{}.specular);
+    EXPECT_NE(technique.light->ambient, Light{}.ambient);
+    EXPECT_NE(technique.lightModel.twoSide, LightModel{}.twoSide);
+    const ExtraPass& overlay = technique.passes.back();
+    EXPECT_NE(overlay.target, ExtraPass{}.target);
+    EXPECT_NE(overlay.alphaTest, AlphaTest{});
+    EXPECT_NE(overlay.blending.enable, Blending{}.enable);
+    EXPECT_NE(overlay.blending.source, Blending{}.source);
+    EXPECT_NE(overlay.blending.destination, Blending{}.destination);
+    EXPECT_NE(overlay.blending.constant, Blending{}.constant);
+    for (std::size_t i : {0u, 2u})
+        EXPECT_NE(technique.stages[1].texCoord.perCoordinate[i], TexGenMode::Off) << "coordinate " << i;
 
     const Stage& file = technique.stages[0];
     const Stage stage;
@@ -410,6 +445,69 @@ TEST(TechniqueJsonErrors, MalformedJsonGivesLineAndColumn) {
     EXPECT_EQ(errorOf("{\n").rfind("wall.json:2:1: syntax error: ", 0), 0u) << errorOf("{\n");
     EXPECT_EQ(errorOf(R"({"stages":[{"constant":[1e999,0,0]}]})"),
               "wall.json: invalid JSON: number overflow parsing '1e999'");
+}
+
+TEST(TechniqueJsonErrors, FixedFunctionStateIsChecked) {
+    EXPECT_EQ(errorOf(R"({"cull":"BOTH"})"),
+              "wall.json: cull: unknown cull mode \"BOTH\" (expected one of NONE, BACK, FRONT)");
+    EXPECT_EQ(errorOf(R"({"cull":"NONE","lightModel":{"twoSide":true}})"), "no error");
+    EXPECT_EQ(errorOf(R"({"lightModel":{"twoSided":true}})"),
+              "wall.json: lightModel: unknown key \"twoSided\"");
+    EXPECT_EQ(
+        errorOf(R"({"light":{"position":[0,0,1,0.5]}})"),
+        "wall.json: light.position: w must be 0 (a direction towards the light) or 1 (a position), got 0.5");
+    EXPECT_EQ(errorOf(R"({"light":{"position":[0,0,0,0]}})"),
+              "wall.json: light.position: a direction towards the light needs a length");
+    EXPECT_EQ(errorOf(R"({"light":{"diffuse":[1,1]}})").rfind("wall.json: light.diffuse: ", 0), 0u)
+        << errorOf(R"({"light":{"diffuse":[1,1]}})");
+    EXPECT_EQ(errorOf(R"({"material":{"colorMaterial":1}})"),
+              "wall.json: material.colorMaterial: expected a boolean, got a number");
+}
+
+TEST(TechniqueJsonErrors, TexgenPerCoordinateIsChecked) {
+    EXPECT_EQ(errorOf(R"({"stages":[{"texCoord":{"generate":{"s":"OBJECT_LINEAR","q":"EYE_LINEAR"}}}]})"),
+              "no error");
+    EXPECT_EQ(
+        errorOf(R"({"stages":[{"texCoord":{"generate":{"r":"SPHERE_MAP"}}}]})"),
+        "wall.json: stages[0].texCoord.generate.r: SPHERE_MAP does not generate r (SPHERE_MAP: s and t; "
+        "REFLECTION_MAP and NORMAL_MAP: s, t and r)");
+    EXPECT_EQ(
+        errorOf(R"({"stages":[{"texCoord":{"generate":{"q":"NORMAL_MAP"}}}]})"),
+        "wall.json: stages[0].texCoord.generate.q: NORMAL_MAP does not generate q (SPHERE_MAP: s and t; "
+        "REFLECTION_MAP and NORMAL_MAP: s, t and r)");
+    EXPECT_EQ(
+        errorOf(R"({"stages":[{"texCoord":{"source":"SPHERE_MAP","generate":{"s":"OBJECT_LINEAR"}}}]})"),
+        "wall.json: stages[0].texCoord.source: must be UV0 or UV1 with texgen per coordinate (the "
+        "coordinates left OFF come from it), got SPHERE_MAP");
+    EXPECT_EQ(errorOf(R"({"stages":[{"texCoord":{"generate":{"u":"OBJECT_LINEAR"}}}]})"),
+              "wall.json: stages[0].texCoord.generate: unknown key \"u\"");
+}
+
+TEST(TechniqueJsonErrors, OnlyFramebufferPassesHaveTheirOwnTestAndBlending) {
+    EXPECT_EQ(
+        errorOf(R"({"passes":[{"name":"p","stages":[{}],"alphaTest":{"function":"LESS"}}]})"),
+        "wall.json: passes[0].alphaTest: only a FRAMEBUFFER pass has an alpha test of its own (this pass "
+        "is SAME_FRAGMENT)");
+    EXPECT_EQ(
+        errorOf(R"({"passes":[{"name":"p","target":"CUBE_MAP","stages":[{}],"blending":{"enable":true}}]})"),
+        "wall.json: passes[0].blending: only a FRAMEBUFFER pass has blending of its own (this pass is "
+        "CUBE_MAP)");
+    EXPECT_EQ(errorOf(R"({"passes":[{"name":"f","target":"FRAMEBUFFER","stages":[{}],
+                         "alphaTest":{"function":"LESS","reference":2}}]})"),
+              "wall.json: passes[0].alphaTest.reference: must be in [0, 1], got 2");
+    EXPECT_EQ(
+        errorOf(R"({"passes":[{"name":"f","target":"FRAMEBUFFER","stages":[{}],
+                         "alphaTest":{"alphaToCoverage":true}}]})"),
+        "wall.json: passes[0].alphaTest: alpha to coverage belongs to the technique's own alpha test, not "
+        "a FRAMEBUFFER pass's");
+    EXPECT_EQ(
+        errorOf(
+            R"({"stages":[{"texture":{"pass":"f"}}],"passes":[{"name":"f","target":"FRAMEBUFFER","stages":[{}]}]})"),
+        "wall.json: stages[0].texture.pass: pass \"f\" is a FRAMEBUFFER pass: it draws into the output "
+        "and has no result a stage can read");
+    EXPECT_EQ(errorOf(R"({"passes":[{"name":"f","target":"FRAMEBUFFER","stages":[{}],
+                         "blending":{"enable":true,"source":"DST_COLOR","destination":"ZERO"}}]})"),
+              "no error");
 }
 
 TEST(TechniqueJsonErrors, ScaleMustBeOneTwoOrFour) {

@@ -113,8 +113,25 @@ TEST(TechniqueNames, PrimaryColor) {
 }
 
 TEST(TechniqueNames, PassTarget) {
-    expectTable<PassTarget>({{PassTarget::SameFragment, "SAME_FRAGMENT"}, {PassTarget::CubeMap, "CUBE_MAP"}},
+    expectTable<PassTarget>({{PassTarget::SameFragment, "SAME_FRAGMENT"},
+                             {PassTarget::CubeMap, "CUBE_MAP"},
+                             {PassTarget::Framebuffer, "FRAMEBUFFER"}},
                             passTargetName, passTargetFromName, allPassTargets);
+}
+
+TEST(TechniqueNames, TexGenMode) {
+    expectTable<TexGenMode>({{TexGenMode::Off, "OFF"},
+                             {TexGenMode::ObjectLinear, "OBJECT_LINEAR"},
+                             {TexGenMode::EyeLinear, "EYE_LINEAR"},
+                             {TexGenMode::SphereMap, "SPHERE_MAP"},
+                             {TexGenMode::ReflectionMap, "REFLECTION_MAP"},
+                             {TexGenMode::NormalMap, "NORMAL_MAP"}},
+                            texGenModeName, texGenModeFromName, allTexGenModes);
+}
+
+TEST(TechniqueNames, CullMode) {
+    expectTable<CullMode>({{CullMode::None, "NONE"}, {CullMode::Back, "BACK"}, {CullMode::Front, "FRONT"}},
+                          cullModeName, cullModeFromName, allCullModes);
 }
 
 TEST(TechniqueNames, BumpVariant) {

@@ -43,17 +43,31 @@ struct CombineFunctionInfo {
     // intermediate.
     std::array<BlendPattern, 3> blendPatterns;
     int blendPatternCount;
+    // How far an error of e in one argument (each channel) can move the result, before the scale: e for
+    // every function but DOT3, whose 4 (a0 - 1/2) . (a1 - 1/2) moves by 4 x 3 x 1/2 e = 6 e. What a stored
+    // (rounded) PREVIOUS costs a later stage (multiPassErrorBound255).
+    double argumentGain = 1.0;
 };
 
 const CombineFunctionInfo& combineFunctionInfo(CombineFunction function);
 
 // The COMBINE setting an env mode equals for a base format; nullopt where the reference page says
-// "undefined" (DECAL on ALPHA or INTENSITY textures).
+// "undefined" (DECAL on ALPHA, LUMINANCE, LUMINANCE_ALPHA or INTENSITY textures).
 std::optional<Combine> envModeAsCombine(EnvMode mode, BaseFormat format);
 
 // The combine a stage actually performs: its COMBINE setting, or its env mode's equivalent. Throws
 // texgraph::Error naming the stage for an undefined combination.
 Combine effectiveCombine(const Stage& stage, int stageIndex);
+
+// glBlendFunc's factors, for the blends a fused shader computes itself (FRAMEBUFFER passes folded into one
+// pass) and for the reference: GLSL over vec4 `src`, `dst` and `constant`, and the same in double for one
+// channel (0..3). The alpha channel of a *_COLOR factor is the alpha, as in GL.
+struct BlendFactorInfo {
+    BlendFactor factor;
+    std::string_view glsl; // a vec4
+    double (*evaluate)(const glm::dvec4& src, const glm::dvec4& dst, const glm::dvec4& constant, int channel);
+};
+const BlendFactorInfo& blendFactorInfo(BlendFactor factor);
 
 // Operands, applied to a source's colour (RGB) or alpha; one definition for GLSL and the reference.
 std::string_view operandGlsl(Operand operand, bool alphaChannel); // e.g. "(1.0 - {}.rgb)"

@@ -45,9 +45,18 @@ struct PassProgram {
     enum class Start { Primary, ReadAccumulation } start = Start::Primary; // PREVIOUS before the first stage
     // Blended multi-pass stage: the shader writes this stage's source term instead of the combined result.
     bool writesBlendSource = false;
-    bool fusesExtraPasses = false;      // multi-texture: extra passes' chains are evaluated inline
-    bool alphaTest = false;             // the technique's alpha test runs in this pass
+    bool fusesExtraPasses = false; // multi-texture: extra passes' chains are evaluated inline
+    bool alphaTest = false;        // the technique's alpha test runs in this pass
+    // The alpha test compares the alpha of the whole main chain, evaluated here for the purpose, not the
+    // value the pass writes: in the pass that first writes depth and in the present pass of a split
+    // technique, so that a fragment the test discards leaves what lies behind it visible (the accumulation
+    // would otherwise hold the nearest fragment's colour, hole or not).
+    bool alphaTestsWholeChain = false;
     bool readsAccumulationOnly = false; // the present pass: PREVIOUS is the accumulation, no stages
+    // FRAMEBUFFER passes folded into this shader: after the chain (and its alpha test), each one's chain is
+    // evaluated, alpha tested and blended over the result so far by its own factors, in order, clamped to
+    // [0, 1] as a fixed-point framebuffer holds each pass's result.
+    std::vector<std::string> framebufferPasses;
     bool operator==(const PassProgram&) const = default;
 };
 
@@ -63,7 +72,7 @@ struct PlanPass {
     // Intermediate targets this pass samples: same-fragment results and the accumulation are read at the
     // fragment; cube maps are sampled by direction through a texture unit.
     std::vector<std::string> reads;
-    std::string copyScratchTo;      // after the pass, the scratch target is copied here: it becomes PREVIOUS
+    std::string copyScratchTo; // after the pass, the scratch target is copied here: it becomes PREVIOUS
     std::string why;
     // The pass's alpha also masks the output's samples (the technique's alphaTest.alphaToCoverage); set on
     // the pass that writes the output, since coverage is a property of the multisampled output.

@@ -2,23 +2,25 @@
 // the engine's Vulkan pipelines rasterize: clip = viewProjection * (model * position) with the camera's
 // matrices for the target's aspect (as the renderers compute them); RenderTarget's flipped viewport, so the
 // centre of pixel (x, y) of a W x H target is NDC ((x + 0.5) / W * 2 - 1, 1 - (y + 0.5) / H * 2) and row 0
-// is the top; counter-clockwise front faces with back faces culled; fragments clipped to depth z / w in
+// is the top; counter-clockwise front faces, the faces a CullMode culls left out (back faces by default);
+// fragments clipped to depth z / w in
 // [0, 1]; perspective-correct barycentrics. The rasterization is homogeneous (Olano and Greer): the
 // barycentrics come from the inverse of the vertices' (x, y, w), so a triangle that crosses the eye plane
 // needs no clipping.
 //
 // It also says which pixels a test may compare: a pixel whose centre lies within `edgeTolerance` pixels of
 // a place where the image can change abruptly is marked unreliable, because the device may decide its
-// coverage the other way. Those places are the edges that are not shared with exactly one front-facing
-// neighbour that has the same two vertices (silhouettes, boundaries, seams where a vertex is duplicated to
-// carry other attributes, the fans at a UV sphere's poles, edges of slivers thinner than the tolerance), the
-// lines where two covering surfaces swap depth order (intersections, coplanar overlaps), and the near and
-// far planes. Everything else is continuous across the pixel centre, so a device that puts an interior edge
-// a little elsewhere shows the same value.
+// coverage the other way. Those places are the edges that are not shared with exactly one drawn neighbour
+// facing the same way that has the same two vertices (silhouettes, boundaries, seams where a vertex is
+// duplicated to carry other attributes, the fans at a UV sphere's poles, edges of slivers thinner than the
+// tolerance), the lines where two covering surfaces swap depth order (intersections, coplanar overlaps), and
+// the near and far planes. Everything else is continuous across the pixel centre, so a device that puts an
+// interior edge a little elsewhere shows the same value.
 #pragma once
 
 #include "texgraph/camera.hpp"
 #include "texgraph/mesh.hpp"
+#include "texgraph/technique.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -43,9 +45,10 @@ struct MeshView {
     double depthTolerance = 1e-6;
 };
 
-// One front-facing triangle covering a pixel centre.
+// One drawn triangle covering a pixel centre.
 struct RasterFragment {
     std::uint32_t triangle = 0; // the triangle's index: its vertices are mesh.indices[3 t .. 3 t + 2]
+    bool frontFacing = true;    // counter-clockwise on the screen (gl_FrontFacing)
     // Perspective-correct weights of its three vertices (summing to 1) at the pixel centre, and at the
     // centres of the neighbours (x + 1, y) and (x, y + 1) on the same triangle's plane, extrapolated beyond
     // its edges where need be: the differences a device takes for the level of detail.
@@ -74,6 +77,6 @@ private:
 
 // Throws texgraph::Error for an index count that is not a multiple of 3, an index beyond the vertices, or a
 // target of zero size.
-RasterCoverage rasterizeReference(const MeshData& mesh, const MeshView& view);
+RasterCoverage rasterizeReference(const MeshData& mesh, const MeshView& view, CullMode cull = CullMode::Back);
 
 } // namespace texgraph

@@ -63,6 +63,12 @@ glm::dvec4
 referenceLitColor(const Material& material, const DirectionalLight& light, const glm::dvec3& eye,
                   const glm::dvec3& worldPosition, const glm::dvec3& worldNormal,
                   const PrimaryColorInfo& terms = primaryColorInfo(PrimaryColor::LightingPerPixel));
+// The same under a technique's Light (directional or a point), reflecting `diffuseColor` as the diffuse and
+// ambient colour (the material's, or the vertex colour with COLOR_MATERIAL), with the light's own
+// diffuse and specular colours.
+glm::dvec4 referenceLitColor(const Material& material, const Light& light, const glm::dvec3& eye,
+                             const glm::dvec3& worldPosition, const glm::dvec3& worldNormal,
+                             const PrimaryColorInfo& terms, const glm::dvec4& diffuseColor);
 
 // The technique's final blend of `source` over `destination` (what the target holds), with the same factors
 // for colour and alpha as the fused and present passes set them; unclamped, as a float target stores it.

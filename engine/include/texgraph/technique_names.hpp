@@ -71,7 +71,7 @@ std::string_view bumpStorageName(BumpStorage storage);
 std::optional<BumpStorage> bumpStorageFromName(std::string_view name);
 std::span<const BumpStorage> allBumpStorages();
 
-// "SAME_FRAGMENT", "CUBE_MAP"
+// "SAME_FRAGMENT", "CUBE_MAP", "FRAMEBUFFER"
 std::string_view passTargetName(PassTarget target);
 std::optional<PassTarget> passTargetFromName(std::string_view name);
 std::span<const PassTarget> allPassTargets();
@@ -86,6 +86,16 @@ std::span<const CompareFunction> allCompareFunctions();
 std::string_view blendFactorName(BlendFactor factor);
 std::optional<BlendFactor> blendFactorFromName(std::string_view name);
 std::span<const BlendFactor> allBlendFactors();
+
+// "OFF", "OBJECT_LINEAR", "EYE_LINEAR", "SPHERE_MAP", "REFLECTION_MAP", "NORMAL_MAP"
+std::string_view texGenModeName(TexGenMode mode);
+std::optional<TexGenMode> texGenModeFromName(std::string_view name);
+std::span<const TexGenMode> allTexGenModes();
+
+// "NONE", "BACK", "FRONT"
+std::string_view cullModeName(CullMode mode);
+std::optional<CullMode> cullModeFromName(std::string_view name);
+std::span<const CullMode> allCullModes();
 
 // "srgb", "linear"
 std::string_view colorSpaceName(ColorSpace colorSpace);

@@ -94,7 +94,8 @@ private:
     const BumpTexture& bumpTextureFor(const BumpMapping& bump, const std::filesystem::path& baseDir);
     const Variant& variantFor(const struct GeneratedPass& generated);
     const GraphicsPipeline& pipelineFor(const Variant& variant, const struct GeneratedPass& generated,
-                                        const PlanPass& pass, const RenderTarget& target, bool mirrored);
+                                        const PlanPass& pass, const RenderTarget& target, bool mirrored,
+                                        CullMode cull);
 
     const Context* context_;
     ShaderCompiler* shaders_;

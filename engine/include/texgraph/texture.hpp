@@ -8,6 +8,7 @@
 #include "texgraph/image.hpp"
 #include "texgraph/mipmap.hpp"
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -56,6 +57,11 @@ public:
     bool isCube() const { return image_.desc.cubeCompatible; }
     BaseFormat baseFormat() const { return baseFormat_; }
     ColorSpace colorSpace() const { return colorSpace_; }
+    // The custom border colour a sampler must carry so that CLAMP_TO_BORDER on this texture's view returns
+    // OpenGL's `border` (RGBA) converted to the base format. Devices apply the view's swizzle to a custom
+    // border colour (lavapipe does; VK_EXT_border_color_swizzle defines it so), so a view that keeps
+    // ALPHA's A or LUMINANCE_ALPHA's A in a stored R or G channel needs the border put there first.
+    std::array<float, 4> borderColorForView(const std::array<float, 4>& border) const;
 
 private:
     Texture() = default;
@@ -63,6 +69,8 @@ private:
     vk::raii::ImageView view_{nullptr};
     BaseFormat baseFormat_ = BaseFormat::Rgba;
     ColorSpace colorSpace_ = ColorSpace::Srgb;
+    std::array<SwizzleSource, 4> swizzle_{SwizzleSource::Channel0, SwizzleSource::Channel1,
+                                          SwizzleSource::Channel2, SwizzleSource::Channel3};
 };
 
 } // namespace texgraph

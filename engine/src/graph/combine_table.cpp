@@ -75,14 +75,35 @@ constexpr std::array<CombineFunctionInfo, 8> kCombineFunctions{{
      "vec3(4.0 * dot(a0 - 0.5, a1 - 0.5))",
      [](const V& a0, const V& a1, const V&) { return V(4.0 * glm::dot(a0 - 0.5, a1 - 0.5)); },
      {kNoPattern, kNoPattern, kNoPattern},
-     0},
+     0,
+     6.0},
     {CombineFunction::Dot3Rgba,
      2,
      true,
      "vec3(4.0 * dot(a0 - 0.5, a1 - 0.5))",
      [](const V& a0, const V& a1, const V&) { return V(4.0 * glm::dot(a0 - 0.5, a1 - 0.5)); },
      {kNoPattern, kNoPattern, kNoPattern},
-     0},
+     0,
+     6.0},
+}};
+
+using D = glm::dvec4;
+constexpr std::array<BlendFactorInfo, 12> kBlendFactors{{
+    {BF::Zero, "vec4(0.0)", [](const D&, const D&, const D&, int) { return 0.0; }},
+    {BF::One, "vec4(1.0)", [](const D&, const D&, const D&, int) { return 1.0; }},
+    {BF::SrcColor, "src", [](const D& s, const D&, const D&, int c) { return s[c]; }},
+    {BF::OneMinusSrcColor, "(1.0 - src)", [](const D& s, const D&, const D&, int c) { return 1.0 - s[c]; }},
+    {BF::DstColor, "dst", [](const D&, const D& d, const D&, int c) { return d[c]; }},
+    {BF::OneMinusDstColor, "(1.0 - dst)", [](const D&, const D& d, const D&, int c) { return 1.0 - d[c]; }},
+    {BF::SrcAlpha, "vec4(src.a)", [](const D& s, const D&, const D&, int) { return s.a; }},
+    {BF::OneMinusSrcAlpha, "vec4(1.0 - src.a)",
+     [](const D& s, const D&, const D&, int) { return 1.0 - s.a; }},
+    {BF::DstAlpha, "vec4(dst.a)", [](const D&, const D& d, const D&, int) { return d.a; }},
+    {BF::OneMinusDstAlpha, "vec4(1.0 - dst.a)",
+     [](const D&, const D& d, const D&, int) { return 1.0 - d.a; }},
+    {BF::ConstantColor, "constant", [](const D&, const D&, const D& k, int c) { return k[c]; }},
+    {BF::OneMinusConstantColor, "(1.0 - constant)",
+     [](const D&, const D&, const D& k, int c) { return 1.0 - k[c]; }},
 }};
 
 constexpr CombineSource kTexture{SourceKind::Texture};
@@ -118,13 +139,19 @@ const CombineFunctionInfo& combineFunctionInfo(CombineFunction function) {
     throw Error("unknown combine function");
 }
 
+const BlendFactorInfo& blendFactorInfo(BlendFactor factor) {
+    for (const auto& info : kBlendFactors)
+        if (info.factor == factor) return info;
+    throw Error("unknown blend factor");
+}
+
 std::optional<Combine> envModeAsCombine(EnvMode mode, BaseFormat format) {
     using F = CombineFunction;
     const auto keepPreviousColor = channel(F::Replace, kPrevious);
     const auto keepPreviousAlpha = alphaChannel(F::Replace, kPrevious);
     const auto modulateAlpha = alphaChannel(F::Modulate, kTexture, kPrevious);
     // The rows of the reference page's GL_TEXTURE_ENV_MODE table; LUMINANCE behaves as RGB and
-    // LUMINANCE_ALPHA as RGBA, which the predicates above already express.
+    // LUMINANCE_ALPHA as RGBA, which the predicates above already express, except in DECAL.
     switch (mode) {
     case EnvMode::Replace:
         return Combine{.rgb = hasColor(format) ? channel(F::Replace, kTexture) : keepPreviousColor,
@@ -134,7 +161,10 @@ std::optional<Combine> envModeAsCombine(EnvMode mode, BaseFormat format) {
                            hasColor(format) ? channel(F::Modulate, kTexture, kPrevious) : keepPreviousColor,
                        .alpha = hasAlpha(format) ? modulateAlpha : keepPreviousAlpha};
     case EnvMode::Decal:
-        if (format == BaseFormat::Alpha || format == BaseFormat::Intensity) return std::nullopt;
+        // The specification's table of texture functions defines DECAL for RGB and RGBA textures only; it
+        // is undefined for ALPHA, LUMINANCE, LUMINANCE_ALPHA and INTENSITY (Mesa passes the previous colour
+        // through; other drivers need not), so a technique must say what it means with COMBINE.
+        if (format != BaseFormat::Rgb && format != BaseFormat::Rgba) return std::nullopt;
         // Cv = Cp(1 - As) + Cs As: INTERPOLATE(Cs, Cp, As); without alpha As = 1, so Cv = Cs.
         return Combine{.rgb = hasAlpha(format) ? channel(F::Interpolate, kTexture, kPrevious, kTexture)
                                                : channel(F::Replace, kTexture),

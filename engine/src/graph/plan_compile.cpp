@@ -36,6 +36,10 @@ void checkChain(const Technique& technique, const std::vector<Stage>& stages, co
         if (stage.texture.kind == TextureSource::Kind::Pass && !findPass(technique, stage.texture.pass))
             throw Error(where + ": reads pass \"" + stage.texture.pass +
                         "\", which the technique does not have");
+        if (stage.texture.kind == TextureSource::Kind::Pass &&
+            findPass(technique, stage.texture.pass)->target == PassTarget::Framebuffer)
+            throw Error(where + ": reads pass \"" + stage.texture.pass +
+                        "\", a FRAMEBUFFER pass, which draws into the output and has no result to read");
         const Combine combine = effectiveCombine(stage, i);
         for (const auto* channel : {&combine.rgb, &combine.alpha})
             for (const auto& source : channel->sources)
@@ -153,7 +157,14 @@ void lowerCubePass(const Technique& technique, const ExtraPass& extra, int limit
     plan.passes.push_back(std::move(pass));
 }
 
-// Every extra pass the main chain depends on, through any reads.
+std::vector<const ExtraPass*> framebufferPasses(const Technique& technique) {
+    std::vector<const ExtraPass*> passes;
+    for (const auto& pass : technique.passes)
+        if (pass.target == PassTarget::Framebuffer) passes.push_back(&pass);
+    return passes;
+}
+
+// Every extra pass the output depends on, through any reads: of the main chain and the FRAMEBUFFER passes.
 std::set<std::string> passesRead(const Technique& technique) {
     std::set<std::string> read;
     std::function<void(const std::vector<Stage>&)> visit = [&](const std::vector<Stage>& stages) {
@@ -162,13 +173,15 @@ std::set<std::string> passesRead(const Technique& technique) {
                 visit(findPass(technique, stage.texture.pass)->stages);
     };
     visit(technique.stages);
+    for (const auto* pass : framebufferPasses(technique))
+        visit(pass->stages);
     return read;
 }
 
 void noteUnreadPasses(const Technique& technique, Plan& plan) {
     const auto read = passesRead(technique);
     for (const auto& pass : technique.passes)
-        if (!read.count(pass.name))
+        if (!read.count(pass.name) && pass.target != PassTarget::Framebuffer)
             plan.notes.push_back("pass \"" + pass.name +
                                  "\" is read by no stage the output depends on: not rendered");
 }
@@ -185,19 +198,61 @@ DepthTest laterPassDepth() {
     return DepthTest{.test = true, .write = false, .function = CompareFunction::Equal};
 }
 
-PassBlend techniqueBlend(const Technique& technique) {
-    if (!technique.blending.enable) return {};
+// glBlendFunc's one factor pair for colour and alpha; its constant is the Blending's own (the technique's,
+// or a FRAMEBUFFER pass's).
+PassBlend blendOf(const Blending& blending) {
+    if (!blending.enable) return {};
     const auto constant = [](BlendFactor factor) {
         return factor == BlendFactor::ConstantColor || factor == BlendFactor::OneMinusConstantColor;
     };
     return PassBlend{.enable = true,
-                     .srcColor = technique.blending.source,
-                     .dstColor = technique.blending.destination,
-                     .srcAlpha = technique.blending.source,
-                     .dstAlpha = technique.blending.destination,
-                     .usesConstant =
-                         constant(technique.blending.source) || constant(technique.blending.destination),
+                     .srcColor = blending.source,
+                     .dstColor = blending.destination,
+                     .srcAlpha = blending.source,
+                     .dstAlpha = blending.destination,
+                     .usesConstant = constant(blending.source) || constant(blending.destination),
                      .constantStage = -1};
+}
+
+PassBlend techniqueBlend(const Technique& technique) {
+    return blendOf(technique.blending);
+}
+
+// A FRAMEBUFFER pass as OpenGL draws it: its whole chain over the same geometry into the output, on the
+// fragments the technique left there (depth EQUAL), with its own alpha test and blending.
+PlanPass framebufferPlanPass(const Technique& technique, const ExtraPass& extra) {
+    PlanPass pass{.name = "framebuffer " + extra.name,
+                  .target = PlanPass::Target::Output,
+                  .program = {.chain = extra.name,
+                              .fusesExtraPasses = inlinesSameFragmentPasses(technique, extra.stages),
+                              .alphaTest = true},
+                  .blend = blendOf(extra.blending),
+                  .depth = laterPassDepth()};
+    for (int i = 0; i < static_cast<int>(extra.stages.size()); ++i)
+        pass.program.stages.push_back(i);
+    fusedCubeReads(technique, extra.stages, pass.reads);
+    pass.why =
+        "FRAMEBUFFER pass: drawn again over the technique's fragments (depth EQUAL) with its own alpha "
+        "test and blending";
+    return pass;
+}
+
+void appendFramebufferPasses(const Technique& technique, Plan& plan) {
+    for (const auto* extra : framebufferPasses(technique))
+        plan.passes.push_back(framebufferPlanPass(technique, *extra));
+}
+
+// Why FRAMEBUFFER passes cannot be folded into the fused shader ("" when they can). Folding blends each
+// pass over the fragment's own result instead of over what the target holds, which is the same only when
+// the fragment's result is what the target holds: no technique blending, and a depth test that keeps the
+// nearest fragment and writes it (so the later passes' EQUAL passes exactly the fragment that stayed).
+std::string whyFramebufferPassesStayApart(const Technique& technique) {
+    if (technique.blending.enable) return "the technique blends its result into the target";
+    const DepthTest& depth = technique.depth;
+    if (!depth.test || !depth.write ||
+        (depth.function != CompareFunction::Less && depth.function != CompareFunction::LessOrEqual))
+        return "the depth state does not keep only the nearest fragment (LESS or LEQUAL with writes)";
+    return "";
 }
 
 void lowerMultiTexture(const Technique& technique, int limit, Plan& plan) {
@@ -205,6 +260,21 @@ void lowerMultiTexture(const Technique& technique, int limit, Plan& plan) {
     std::set<std::string> seen;
     const int samplers = fusedSamplerCount(technique, technique.stages, seen);
     const int stageCount = static_cast<int>(technique.stages.size());
+    const auto overlays = framebufferPasses(technique);
+    int samplersWithOverlays = samplers;
+    for (const auto* overlay : overlays)
+        samplersWithOverlays += fusedSamplerCount(technique, overlay->stages, seen);
+    std::string apart = whyFramebufferPassesStayApart(technique);
+    if (apart.empty() && samplersWithOverlays > limit)
+        apart = "folded in, they would need " + std::to_string(samplersWithOverlays) +
+                " samplers, more than the device limit of " + std::to_string(limit);
+    const bool foldOverlays = !overlays.empty() && apart.empty();
+    if (!overlays.empty())
+        plan.notes.push_back(foldOverlays
+                                 ? "FRAMEBUFFER passes folded into the fused shader: each blended over "
+                                   "the fragment's result by its own factors, clamped as a fixed-point "
+                                   "framebuffer holds it"
+                                 : "FRAMEBUFFER passes drawn as passes of their own: " + apart);
     if (samplers <= limit) {
         PlanPass pass{.name = "fused",
                       .target = PlanPass::Target::Output,
@@ -218,8 +288,17 @@ void lowerMultiTexture(const Technique& technique, int limit, Plan& plan) {
             pass.program.stages.push_back(i);
         fusedCubeReads(technique, technique.stages, pass.reads);
         pass.why = "all " + std::to_string(stageCount) + " stages in one fragment shader (" +
-                   std::to_string(samplers) + " samplers, device limit " + std::to_string(limit) + ")";
+                   std::to_string(foldOverlays ? samplersWithOverlays : samplers) +
+                   " samplers, device limit " + std::to_string(limit) + ")";
+        if (foldOverlays) {
+            for (const auto* overlay : overlays) {
+                pass.program.framebufferPasses.push_back(overlay->name);
+                fusedCubeReads(technique, overlay->stages, pass.reads);
+            }
+            pass.program.fusesExtraPasses = true; // the FRAMEBUFFER passes' chains are functions too
+        }
         plan.passes.push_back(std::move(pass));
+        if (!foldOverlays) appendFramebufferPasses(technique, plan);
         return;
     }
     if (hasSameFragmentPasses(technique))
@@ -317,7 +396,7 @@ void lowerMultiPass(const Technique& technique, IntermediatePrecision precision,
     for (const auto* extra : orderExtraPasses(technique))
         if (extra->target == PassTarget::CubeMap) {
             if (read.count(extra->name)) lowerCubePass(technique, *extra, limit, plan);
-        } else if (needed.count(extra->name))
+        } else if (extra->target == PassTarget::SameFragment && needed.count(extra->name))
             lowerChainMultiPass(extra->name, extra->stages, PlanPass::Target::ExtraPass, extra->name,
                                 precision, plan);
     lowerChainMultiPass("main", technique.stages, PlanPass::Target::Accumulation, "", precision, plan);
@@ -330,6 +409,11 @@ void lowerMultiPass(const Technique& technique, IntermediatePrecision precision,
                  .reads = {"accumulation"},
                  .why = "the accumulated colour into the output, with the technique's alpha test, "
                         "blending and depth state"});
+    if (!framebufferPasses(technique).empty())
+        plan.notes.push_back(
+            "FRAMEBUFFER passes drawn after the present pass, each with its own alpha test and "
+            "blending");
+    appendFramebufferPasses(technique, plan);
 }
 
 // Alpha-to-coverage belongs to the pass that writes the output: only there are the samples of a
@@ -338,7 +422,8 @@ void lowerMultiPass(const Technique& technique, IntermediatePrecision precision,
 void lowerAlphaToCoverage(const Technique& technique, Plan& plan) {
     if (!technique.alphaTest.alphaToCoverage) return;
     for (auto& pass : plan.passes)
-        if (pass.target == PlanPass::Target::Output && pass.program.alphaTest) pass.alphaToCoverage = true;
+        if (pass.target == PlanPass::Target::Output && pass.program.alphaTest && pass.program.chain == "main")
+            pass.alphaToCoverage = true;
     plan.notes.push_back(
         "alpha to coverage in the pass that writes the output: with a 4x MSAA output, alpha covers 0 to 4 of "
         "each pixel's samples; a single-sample output keeps all or none" +
@@ -349,6 +434,28 @@ void lowerAlphaToCoverage(const Technique& technique, Plan& plan) {
         plan.notes.push_back(
             "coverage sharpened at the alpha test's reference: alpha becomes (alpha - reference) / "
             "fwidth(alpha) + 0.5, an antialiased alpha test, instead of the discard");
+}
+
+// A technique split into passes must alpha test where depth is first written and where the result is
+// presented, each by the whole chain's alpha: the accumulation passes see only part of the chain, and a
+// fragment that fails the test must neither hide what lies behind it nor be presented.
+void lowerWholeChainAlphaTest(const Technique& technique, Plan& plan) {
+    if (technique.alphaTest.function == CompareFunction::Always || technique.alphaTest.sharpenCoverage)
+        return;
+    bool split = false;
+    for (auto& pass : plan.passes) {
+        if (pass.program.chain != "main") continue;
+        const bool firstDepthWrite = pass.target == PlanPass::Target::Accumulation && pass.clear;
+        if (!firstDepthWrite && !pass.program.readsAccumulationOnly) continue;
+        pass.program.alphaTest = true;
+        pass.program.alphaTestsWholeChain = true;
+        split = true;
+    }
+    if (split)
+        plan.notes.push_back(
+            "the alpha test discards by the whole chain's alpha, evaluated again in the pass "
+            "that first writes depth and in the present pass, so that what lies behind a "
+            "discarded fragment shows");
 }
 
 } // namespace
@@ -380,7 +487,7 @@ Plan compile(const Technique& technique, const CompileOptions& options, const De
     const bool usesAccumulation =
         std::any_of(plan.passes.begin(), plan.passes.end(),
                     [](const PlanPass& pass) { return pass.target == PlanPass::Target::Accumulation; });
-    if (usesAccumulation && plan.form == Form::MultiTexture)
+    if (usesAccumulation && plan.form == Form::MultiTexture) {
         plan.passes.push_back(
             PlanPass{.name = "present",
                      .target = PlanPass::Target::Output,
@@ -389,6 +496,9 @@ Plan compile(const Technique& technique, const CompileOptions& options, const De
                      .depth = technique.depth,
                      .reads = {"accumulation"},
                      .why = "the split runs' result into the output"});
+        appendFramebufferPasses(technique, plan);
+    }
+    lowerWholeChainAlphaTest(technique, plan);
     lowerAlphaToCoverage(technique, plan);
     return plan;
 }

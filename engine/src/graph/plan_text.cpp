@@ -73,14 +73,22 @@ std::string programText(const PassProgram& program) {
     if (program.start == PassProgram::Start::ReadAccumulation) text += ", PREVIOUS from the accumulation";
     if (program.writesBlendSource) text += ", writes the blend source";
     if (program.fusesExtraPasses) text += ", extra passes inline";
+    for (const auto& framebufferPass : program.framebufferPasses)
+        text += ", then FRAMEBUFFER pass " + framebufferPass + " blended in";
     return text;
 }
 
 } // namespace
 
-std::string_view formName(Form form) { return nameOf(kFormNames, form); }
-std::optional<Form> formFromName(std::string_view name) { return valueOf(kFormNames, name); }
-std::string_view intermediateName(IntermediatePrecision precision) { return nameOf(kIntermediateNames, precision); }
+std::string_view formName(Form form) {
+    return nameOf(kFormNames, form);
+}
+std::optional<Form> formFromName(std::string_view name) {
+    return valueOf(kFormNames, name);
+}
+std::string_view intermediateName(IntermediatePrecision precision) {
+    return nameOf(kIntermediateNames, precision);
+}
 std::optional<IntermediatePrecision> intermediateFromName(std::string_view name) {
     return valueOf(kIntermediateNames, name);
 }
@@ -96,7 +104,10 @@ std::string Plan::text() const {
         const auto& pass = passes[i];
         out << "pass " << i << " \"" << pass.name << "\" -> " << targetText(pass)
             << (pass.clear ? " (cleared)" : "") << "\n";
-        out << "  computes: " << programText(pass.program) << (pass.program.alphaTest ? ", alpha test" : "")
+        out << "  computes: " << programText(pass.program)
+            << (pass.program.alphaTestsWholeChain ? ", alpha test by the whole chain's alpha"
+                : pass.program.alphaTest          ? ", alpha test"
+                                                  : "")
             << "\n";
         if (pass.alphaToCoverage) out << "  coverage: alpha to coverage (alpha masks the output's samples)\n";
         out << "  blend: " << blendText(pass.blend) << "\n";
@@ -127,8 +138,7 @@ std::string Plan::dot() const {
         const std::string target = targetText(pass);
         out << "  \"" << target << "\" [shape=ellipse];\n  p" << i << " -> \"" << target << "\";\n";
         for (const auto& read : pass.reads)
-            out << "  \"" << readNode(*this, read) << "\" -> p" << i
-                << " [style=dashed];\n";
+            out << "  \"" << readNode(*this, read) << "\" -> p" << i << " [style=dashed];\n";
         if (!pass.copyScratchTo.empty())
             out << "  \"scratch\" -> \""
                 << (pass.copyScratchTo == "accumulation" ? pass.copyScratchTo : "pass:" + pass.copyScratchTo)

@@ -70,8 +70,14 @@ glm::dvec3 evaluateChannel(const CombineChannel& channel, const StageInputs& in,
 glm::dvec4 evaluateStage(const StageInputs& in) {
     const Combine combine = effectiveCombine(in.stage, in.stageIndex);
     const glm::dvec3 rgb = evaluateChannel(combine.rgb, in, false);
-    // DOT3_RGBA writes its (scaled, clamped) dot product to alpha as well; the alpha function is ignored.
-    if (combine.rgb.function == CombineFunction::Dot3Rgba) return {rgb, rgb.r};
+    // DOT3_RGBA writes its dot product to alpha as well, and the alpha function is ignored; but alpha is
+    // still scaled by ALPHA_SCALE (ARB_texture_env_dot3: "the result is multiplied by RGB_SCALE and
+    // ALPHA_SCALE" applies to the alpha it places), so it is the RGB channel evaluated at the alpha scale.
+    if (combine.rgb.function == CombineFunction::Dot3Rgba) {
+        CombineChannel dotAtAlphaScale = combine.rgb;
+        dotAtAlphaScale.scale = combine.alpha.scale;
+        return {rgb, evaluateChannel(dotAtAlphaScale, in, false).r};
+    }
     return {rgb, evaluateChannel(combine.alpha, in, true).x};
 }
 

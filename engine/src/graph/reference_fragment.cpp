@@ -13,10 +13,6 @@
 namespace texgraph {
 namespace {
 
-bool generated(const TexCoordDesc& texCoord) {
-    return texCoord.source != TexCoordSource::Uv0 && texCoord.source != TexCoordSource::Uv1;
-}
-
 // Varyings are interpolated component by component with the perspective-correct weights.
 template <typename T>
 T interpolate(const std::array<T, 3>& values, const glm::dvec3& weights) {
@@ -103,6 +99,10 @@ glm::dvec4 ReferenceFragmentShader::shade(const FragmentSite& site) {
     return chain(technique_.stages, technique_.primary, site);
 }
 
+glm::dvec4 ReferenceFragmentShader::shadePass(const ExtraPass& pass, const FragmentSite& site) {
+    return chain(pass.stages, pass.primary, site);
+}
+
 glm::dvec4 ReferenceFragmentShader::chain(const std::vector<Stage>& stages, PrimaryColor primary,
                                           const FragmentSite& site) {
     std::vector<glm::dvec4> values;
@@ -114,9 +114,13 @@ glm::dvec4 ReferenceFragmentShader::chain(const std::vector<Stage>& stages, Prim
 
 glm::dvec4 ReferenceFragmentShader::primaryColor(PrimaryColor primary, const FragmentSite& site) const {
     const PrimaryColorInfo info = primaryColorInfo(primary);
-    auto lit = [&](const ShadedVertex& at) {
-        return referenceLitColor(technique_.material, shading_.light, shading_.eye, at.worldPosition,
-                                 at.worldNormal, info);
+    // Two-sided lighting lights a back face with its normal turned around; COLOR_MATERIAL takes the diffuse
+    // colour from the vertex colour (at the vertex per vertex, interpolated per pixel).
+    auto lit = [&](const ShadedVertex& at, const glm::dvec3& normal) {
+        const glm::dvec4 diffuse =
+            technique_.material.colorMaterial ? at.color : glm::dvec4(technique_.material.diffuse);
+        return referenceLitColor(technique_.material, shading_.light, shading_.eye, at.worldPosition, normal,
+                                 info, diffuse);
     };
     if (primary == PrimaryColor::VertexColor) return interpolate(site, site.centre).color;
     // Bump mapping changes the normal of every per-pixel primary; rather than a silently unbumped reference,
@@ -129,18 +133,23 @@ glm::dvec4 ReferenceFragmentShader::primaryColor(PrimaryColor primary, const Fra
     if (primary == PrimaryColor::SurfacePosition)
         return glm::dvec4(interpolate(site, site.centre).worldPosition, 1.0);
     if (!info.lit) return glm::dvec4(technique_.material.diffuse);
-    if (info.perVertex) // Gouraud: lit at the vertices, the colours interpolated
-        return interpolate(std::array{lit(*site.vertices[0]), lit(*site.vertices[1]), lit(*site.vertices[2])},
+    if (info.perVertex) { // Gouraud: lit at the vertices (on the fragment's side), the colours interpolated
+        const double side = technique_.lightModel.twoSide && !site.frontFacing ? -1.0 : 1.0;
+        const auto& v = site.vertices;
+        return interpolate(std::array{lit(*v[0], side * v[0]->worldNormal),
+                                      lit(*v[1], side * v[1]->worldNormal),
+                                      lit(*v[2], side * v[2]->worldNormal)},
                            site.centre);
-    ShadedVertex centre = interpolate(site, site.centre);
-    centre.worldNormal = shadingNormal(site);
-    return lit(centre);
+    }
+    const ShadedVertex centre = interpolate(site, site.centre);
+    return lit(centre, shadingNormal(site));
 }
 
 // The shader's shadingNormal() unbumped: the interpolated normal, or where it has no usable length the
 // triangle's own normal on the viewer's side.
 glm::dvec3 ReferenceFragmentShader::shadingNormal(const FragmentSite& site) const {
-    const glm::dvec3 normal = interpolate(site, site.centre).worldNormal;
+    const double side = technique_.lightModel.twoSide && !site.frontFacing ? -1.0 : 1.0;
+    const glm::dvec3 normal = side * interpolate(site, site.centre).worldNormal;
     const double lengthSquared = glm::dot(normal, normal);
     if (lengthSquared > 1e-30 && lengthSquared < 1e30) return normal / std::sqrt(lengthSquared);
     const auto& v = site.vertices;
@@ -204,7 +213,7 @@ glm::dvec4 ReferenceFragmentShader::coordinate(const Stage& stage, const Fragmen
     // Per-vertex texgen is the vertex shader's output vTexCoordN, interpolated; per-pixel texgen (and the
     // UV sets, for which both are the same) evaluates the interpolated varyings.
     const glm::dvec4 c =
-        generated(texCoord) && texCoord.evaluation == Evaluation::PerVertex
+        generatesCoordinates(texCoord) && texCoord.evaluation == Evaluation::PerVertex
             ? interpolate(std::array{texCoordAt(texCoord, v[0]->surface), texCoordAt(texCoord, v[1]->surface),
                                      texCoordAt(texCoord, v[2]->surface)},
                           weights)

@@ -40,13 +40,14 @@ struct FragmentSite {
     glm::dvec3 centre{0.0};
     glm::dvec3 right{0.0};
     glm::dvec3 below{0.0};
+    bool frontFacing = true; // two-sided lighting turns a back face's normal around
 };
 
 struct FragmentShading {
     std::optional<int> quantizeBits; // every stage stored in this many bits (referenceCombineChain)
-    DirectionalLight light;
-    glm::dvec3 eye{0.0};           // the camera's world position
-    std::filesystem::path baseDir; // for file textures
+    Light light;                     // techniqueLight(): the technique's, or the frame's
+    glm::dvec3 eye{0.0};             // the camera's world position
+    std::filesystem::path baseDir;   // for file textures
     // What cube-map passes are stored in: their texels are rounded to it (the plan's intermediate).
     IntermediatePrecision cubeStorage = IntermediatePrecision::Rgba32F;
 };
@@ -58,6 +59,8 @@ public:
 
     // The technique's colour at the fragment before the alpha test and blending.
     glm::dvec4 shade(const FragmentSite& site);
+    // An extra pass's chain at the fragment (a FRAMEBUFFER pass's colour before its alpha test and blend).
+    glm::dvec4 shadePass(const ExtraPass& pass, const FragmentSite& site);
 
 private:
     glm::dvec4 chain(const std::vector<Stage>& stages, PrimaryColor primary, const FragmentSite& site);

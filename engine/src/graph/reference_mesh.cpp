@@ -24,14 +24,14 @@ std::size_t MeshReference::reliableCoveredCount() const {
 
 MeshReference referenceTechniqueMesh(const Technique& technique, const MeshData& mesh, const MeshView& view,
                                      const ReferenceOptions& options) {
-    const RasterCoverage coverage = rasterizeReference(mesh, view);
+    const RasterCoverage coverage = rasterizeReference(mesh, view, technique.cull);
     const glm::dmat4 model(view.model), viewMatrix(view.camera.view());
     std::vector<ShadedVertex> vertices;
     vertices.reserve(mesh.vertices.size());
     for (const auto& vertex : mesh.vertices)
         vertices.push_back(shadeVertex(vertex, model, viewMatrix));
     ReferenceFragmentShader shader(technique, {.quantizeBits = options.quantizeBits,
-                                               .light = options.light,
+                                               .light = techniqueLight(technique, options.light),
                                                .eye = glm::dvec3(view.camera.eye),
                                                .baseDir = options.baseDir,
                                                .cubeStorage = options.cubeStorage});
@@ -42,6 +42,14 @@ MeshReference referenceTechniqueMesh(const Technique& technique, const MeshData&
     result.reliable = coverage.reliable;
     result.covered.assign(coverage.reliable.size(), 0);
     const auto& depthTest = technique.depth;
+    auto siteOf = [&](const RasterFragment& fragment) {
+        const auto* indices = &mesh.indices[3 * static_cast<std::size_t>(fragment.triangle)];
+        return FragmentSite{.vertices = {&vertices[indices[0]], &vertices[indices[1]], &vertices[indices[2]]},
+                            .centre = fragment.barycentric,
+                            .right = fragment.barycentricRight,
+                            .below = fragment.barycentricBelow,
+                            .frontFacing = fragment.frontFacing};
+    };
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             glm::dvec4 color = options.clearColor;
@@ -53,19 +61,27 @@ MeshReference referenceTechniqueMesh(const Technique& technique, const MeshData&
             for (const auto& fragment : fragments) {
                 if (depthTest.test && !referenceCompare(depthTest.function, fragment.depth, storedDepth))
                     continue;
-                const auto* indices = &mesh.indices[3 * static_cast<std::size_t>(fragment.triangle)];
-                const FragmentSite site{
-                    .vertices = {&vertices[indices[0]], &vertices[indices[1]], &vertices[indices[2]]},
-                    .centre = fragment.barycentric,
-                    .right = fragment.barycentricRight,
-                    .below = fragment.barycentricBelow};
-                const glm::dvec4 source = shader.shade(site);
+                const glm::dvec4 source = shader.shade(siteOf(fragment));
                 // A discarded fragment writes neither colour nor depth: what lies behind it may show.
                 if (!referenceAlphaTest(technique.alphaTest, source.a)) continue;
                 color =
                     technique.blending.enable ? referenceBlend(technique.blending, source, color) : source;
                 // A disabled depth test also disables depth writes (Vulkan, as GL).
                 if (depthTest.test && depthTest.write) storedDepth = fragment.depth;
+            }
+            // FRAMEBUFFER passes, in order, each over every fragment again: those at the stored depth (EQUAL)
+            // pass, are alpha tested and blended over the pixel by the pass's factors, clamped to [0, 1] as a
+            // fixed-point framebuffer stores them (a float target would not clamp: see ExtraPass).
+            for (const ExtraPass& pass : technique.passes) {
+                if (pass.target != PassTarget::Framebuffer) continue;
+                for (const auto& fragment : fragments) {
+                    if (fragment.depth != storedDepth) continue;
+                    const glm::dvec4 source = shader.shadePass(pass, siteOf(fragment));
+                    if (!referenceAlphaTest(pass.alphaTest, source.a)) continue;
+                    color = glm::clamp(pass.blending.enable ? referenceBlend(pass.blending, source, color)
+                                                            : source,
+                                       0.0, 1.0);
+                }
             }
             for (int c = 0; c < 4; ++c)
                 result.image.at(x, y, c) = static_cast<float>(color[c]);

@@ -22,9 +22,10 @@ struct Triangle {
     std::array<glm::dvec4, 3> clip{};
     std::array<glm::dvec3, 3> edge{};
     double det = 0.0;
-    bool front = false;
-    bool sliver = false;                  // thinner than the edge tolerance on the screen
-    std::array<bool, 3> smoothEdge{};     // edge k (opposite vertex k) continues into one front neighbour
+    bool facesFront = true; // counter-clockwise on the screen; a back face's edge functions are negated
+    bool drawn = false;     // in front of the eye, not degenerate, and not culled
+    bool sliver = false;    // thinner than the edge tolerance on the screen
+    std::array<bool, 3> smoothEdge{};     // edge k (opposite vertex k) continues into one drawn neighbour
     std::array<double, 3> edgeScale{};    // 1 / |gradient of edge k in pixels|: signed distance per unit
     std::array<bool, 3> ownsEdge{};       // a pixel centre exactly on edge k is covered (top-left rule)
     int x0 = 0, y0 = 0, x1 = -1, y1 = -1; // the pixels it may concern, inclusive
@@ -50,7 +51,7 @@ void checkMesh(const MeshData& mesh, const MeshView& view) {
 }
 
 Triangle setUp(const MeshData& mesh, std::size_t t, const glm::dmat4& modelViewProjection,
-               const Screen& screen, const MeshView& view) {
+               const Screen& screen, const MeshView& view, CullMode cull) {
     Triangle triangle;
     std::array<glm::dvec3, 3> xyw;
     for (int k = 0; k < 3; ++k) {
@@ -64,8 +65,17 @@ Triangle setUp(const MeshData& mesh, std::size_t t, const glm::dmat4& modelViewP
     triangle.det = glm::dot(xyw[0], triangle.edge[0]);
     // Wholly behind the eye it covers nothing (its edge functions are those of its mirror image in front).
     const bool behind = triangle.clip[0].w <= 0.0 && triangle.clip[1].w <= 0.0 && triangle.clip[2].w <= 0.0;
-    triangle.front = triangle.det > 0.0 && std::isfinite(triangle.det) && !behind;
-    if (!triangle.front) return triangle;
+    triangle.facesFront = triangle.det > 0.0;
+    triangle.drawn = triangle.det != 0.0 && std::isfinite(triangle.det) && !behind &&
+                     !(cull == CullMode::Back && !triangle.facesFront) &&
+                     !(cull == CullMode::Front && triangle.facesFront);
+    if (!triangle.drawn) return triangle;
+    // A back face's edge functions are negative inside: turned around, everything below holds for both.
+    if (!triangle.facesFront) {
+        for (auto& edge : triangle.edge)
+            edge = -edge;
+        triangle.det = -triangle.det;
+    }
     // d edge / d pixel: ndcX = 2 x / W - 1 and ndcY = 1 - 2 y / H.
     for (int k = 0; k < 3; ++k) {
         const double gx = triangle.edge[k].x * 2.0 / screen.width,
@@ -108,8 +118,9 @@ Triangle setUp(const MeshData& mesh, std::size_t t, const glm::dmat4& modelViewP
 }
 
 // An edge is smooth when exactly one other triangle has it, running the other way (a consistently wound
-// neighbour), and both are front-facing and not slivers: then the two share the vertices, hence the values,
-// along it, and which of them covers a pixel centre on it makes no difference.
+// neighbour), and both are drawn, face the same way and are not slivers: then the two share the vertices,
+// hence the values, along it, and which of them covers a pixel centre on it makes no difference. (Where a
+// front face meets a back face the surface folds over: a silhouette.)
 void findSmoothEdges(std::vector<Triangle>& triangles) {
     struct HalfEdge {
         std::uint64_t key;
@@ -130,7 +141,7 @@ void findSmoothEdges(std::vector<Triangle>& triangles) {
               [](const HalfEdge& a, const HalfEdge& b) { return a.key < b.key; });
     auto usable = [&](const HalfEdge& half) {
         const Triangle& triangle = triangles[half.triangle];
-        return triangle.front && !triangle.sliver;
+        return triangle.drawn && !triangle.sliver;
     };
     for (std::size_t begin = 0; begin < halfEdges.size();) {
         std::size_t end = begin;
@@ -138,7 +149,8 @@ void findSmoothEdges(std::vector<Triangle>& triangles) {
             ++end;
         if (end - begin == 2) {
             const HalfEdge &a = halfEdges[begin], &b = halfEdges[begin + 1];
-            const bool smooth = a.forward != b.forward && usable(a) && usable(b);
+            const bool smooth = a.forward != b.forward && usable(a) && usable(b) &&
+                                triangles[a.triangle].facesFront == triangles[b.triangle].facesFront;
             triangles[a.triangle].smoothEdge[a.edge] = smooth;
             triangles[b.triangle].smoothEdge[b.edge] = smooth;
         }
@@ -186,7 +198,7 @@ std::size_t RasterCoverage::unreliableCount() const {
     return static_cast<std::size_t>(std::count(reliable.begin(), reliable.end(), std::uint8_t{0}));
 }
 
-RasterCoverage rasterizeReference(const MeshData& mesh, const MeshView& view) {
+RasterCoverage rasterizeReference(const MeshData& mesh, const MeshView& view, CullMode cull) {
     checkMesh(mesh, view);
     const Screen screen{static_cast<double>(view.width), static_cast<double>(view.height)};
     // The matrices the renderers hand the device (computed in float there), applied in double.
@@ -196,7 +208,7 @@ RasterCoverage rasterizeReference(const MeshData& mesh, const MeshView& view) {
     std::vector<Triangle> triangles;
     triangles.reserve(mesh.indices.size() / 3);
     for (std::size_t t = 0; t < mesh.indices.size() / 3; ++t)
-        triangles.push_back(setUp(mesh, t, modelViewProjection, screen, view));
+        triangles.push_back(setUp(mesh, t, modelViewProjection, screen, view, cull));
     findSmoothEdges(triangles);
 
     const std::size_t pixels = static_cast<std::size_t>(view.width) * view.height;
@@ -208,7 +220,7 @@ RasterCoverage rasterizeReference(const MeshData& mesh, const MeshView& view) {
     const double tolerance = view.edgeTolerance;
     for (std::size_t t = 0; t < triangles.size(); ++t) {
         const Triangle& triangle = triangles[t];
-        if (!triangle.front) continue;
+        if (!triangle.drawn) continue;
         for (int y = triangle.y0; y <= triangle.y1; ++y)
             for (int x = triangle.x0; x <= triangle.x1; ++x) {
                 const std::size_t i = static_cast<std::size_t>(y) * view.width + static_cast<std::size_t>(x);
@@ -226,6 +238,7 @@ RasterCoverage rasterizeReference(const MeshData& mesh, const MeshView& view) {
                 if (!inside) continue;
                 Candidate candidate;
                 candidate.fragment.triangle = static_cast<std::uint32_t>(t);
+                candidate.fragment.frontFacing = triangle.facesFront;
                 candidate.fragment.barycentric = weightsAt(triangle, ndc);
                 candidate.fragment.barycentricRight = weightsAt(triangle, screen.ndc(x + 1.5, y + 0.5));
                 candidate.fragment.barycentricBelow = weightsAt(triangle, screen.ndc(x + 0.5, y + 1.5));

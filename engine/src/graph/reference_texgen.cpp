@@ -37,10 +37,26 @@ glm::dvec4 sphereMap(const ReferenceVertex& vertex) {
     return {r.x / m + 0.5, r.y / m + 0.5, 0.0, 1.0};
 }
 
+glm::dvec4 sourceCoordinate(TexCoordSource source, const TexCoordDesc& texCoord,
+                            const ReferenceVertex& vertex);
+
 } // namespace
 
+// Texgen per coordinate: coordinate i from mode i where it is not OFF, else from the source.
 glm::dvec4 referenceTexCoord(const TexCoordDesc& texCoord, const ReferenceVertex& vertex) {
-    switch (texCoord.source) {
+    glm::dvec4 coordinate = sourceCoordinate(texCoord.source, texCoord, vertex);
+    for (int i = 0; i < 4; ++i)
+        if (const TexGenMode mode = texCoord.perCoordinate[static_cast<std::size_t>(i)];
+            mode != TexGenMode::Off)
+            coordinate[i] = sourceCoordinate(texGenModeSource(mode), texCoord, vertex)[i];
+    return coordinate;
+}
+
+namespace {
+
+glm::dvec4 sourceCoordinate(TexCoordSource source, const TexCoordDesc& texCoord,
+                            const ReferenceVertex& vertex) {
+    switch (source) {
     case TexCoordSource::Uv0:
         return {vertex.uv0, 0.0, 1.0};
     case TexCoordSource::Uv1:
@@ -71,6 +87,8 @@ glm::dvec4 referenceTexCoord(const TexCoordDesc& texCoord, const ReferenceVertex
     }
     throw Error("referenceTexCoord: unknown texture-coordinate source");
 }
+
+} // namespace
 
 glm::dvec2 applyTextureMatrix(const glm::mat4& textureMatrix, glm::dvec4 coord) {
     const glm::dvec4 transformed = glm::dmat4(textureMatrix) * coord;

@@ -1,12 +1,14 @@
 #include "graph/shader_generator.hpp"
 
 #include "graph/blend_lowering.hpp"
+#include "graph/json_path.hpp"
 #include "graph/technique_interface.hpp"
 #include "texgraph/combine_table.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/technique_names.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -23,9 +25,11 @@ std::string number(int value) {
     return std::to_string(value);
 }
 
-bool isTexgen(TexCoordSource source) {
-    return source != TexCoordSource::Uv0 && source != TexCoordSource::Uv1;
+bool isPerVertexTexgen(const TexCoordDesc& texCoord) {
+    return generatesCoordinates(texCoord) && texCoord.evaluation == Evaluation::PerVertex;
 }
+
+std::string compareGlsl(CompareFunction function); // the alpha test's comparison of a with r
 
 // Everything one pass's shaders need, gathered before any code is written.
 class PassBuilder {
@@ -47,6 +51,7 @@ private:
                          int stage);
     void emitStage(std::ostringstream& out, const std::string& chain, int stage, bool writesBlendSource);
     void emitChainFunction(std::ostringstream& out, const std::string& chain);
+    void emitFramebufferPass(std::ostringstream& out, const std::string& name);
     std::string vertexShader() const;
     std::string fragmentShader();
 
@@ -108,6 +113,18 @@ PrimaryColor chainPrimary(const Technique& technique, const std::string& chain) 
     return chain == "main" ? technique.primary : extraPass(technique, chain).primary;
 }
 
+const AlphaTest& chainAlphaTest(const Technique& technique, const std::string& chain) {
+    if (chain == "main") return technique.alphaTest;
+    const ExtraPass& pass = extraPass(technique, chain);
+    return pass.target == PassTarget::Framebuffer ? pass.alphaTest : technique.alphaTest;
+}
+
+const Blending& chainBlending(const Technique& technique, const std::string& chain) {
+    if (chain == "main") return technique.blending;
+    const ExtraPass& pass = extraPass(technique, chain);
+    return pass.target == PassTarget::Framebuffer ? pass.blending : technique.blending;
+}
+
 namespace {
 
 int PassBuilder::slotOf(const std::string& chain, int stage) {
@@ -120,8 +137,7 @@ int PassBuilder::slotOf(const std::string& chain, int stage) {
     slots_.push_back(wanted);
     const int slot = static_cast<int>(slots_.size()) - 1;
     const auto& stageDesc = chainStages(technique_, chain)[static_cast<std::size_t>(stage)];
-    if (isTexgen(stageDesc.texCoord.source) && stageDesc.texCoord.evaluation == Evaluation::PerVertex)
-        perVertexSlots_.push_back(slot);
+    if (isPerVertexTexgen(stageDesc.texCoord)) perVertexSlots_.push_back(slot);
     return slot;
 }
 
@@ -152,7 +168,7 @@ void PassBuilder::collectSlots(const std::string& chain, const std::vector<int>&
 
 // The GLSL of a coordinate source, from the varyings both stages have (the vertex shader sets them from its
 // inputs first), so per-vertex and per-pixel texgen are the same expression evaluated in different stages.
-std::string coordinateExpression(TexCoordSource source, const std::string& planes) {
+std::string sourceExpression(TexCoordSource source, const std::string& planes) {
     const std::string allPlanes = planes + "[0], " + planes + "[1], " + planes + "[2], " + planes + "[3]";
     switch (source) {
     case TexCoordSource::Uv0:
@@ -183,12 +199,30 @@ std::string coordinateExpression(TexCoordSource source, const std::string& plane
     return "vec4(0.0)";
 }
 
+// A stage's (s, t, r, q): its source's, or with texgen per coordinate, each generated coordinate from its
+// mode's expression and the others from the source.
+std::string coordinateExpression(const TexCoordDesc& texCoord, const std::string& planes) {
+    const std::string base = sourceExpression(texCoord.source, planes);
+    bool perCoordinate = false;
+    for (TexGenMode mode : texCoord.perCoordinate)
+        perCoordinate = perCoordinate || mode != TexGenMode::Off;
+    if (!perCoordinate) return base;
+    std::string expression = "vec4(";
+    constexpr const char* kComponents[] = {".x", ".y", ".z", ".w"};
+    for (std::size_t i = 0; i < 4; ++i) {
+        const TexGenMode mode = texCoord.perCoordinate[i];
+        expression += (i ? ", " : "") +
+                      (mode == TexGenMode::Off ? base : sourceExpression(texGenModeSource(mode), planes)) +
+                      kComponents[i];
+    }
+    return expression + ")";
+}
+
 std::string PassBuilder::coordinate(int slot) {
     const auto& [chain, stage] = slots_[static_cast<std::size_t>(slot)];
     const auto& texCoord = chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texCoord;
-    if (isTexgen(texCoord.source) && texCoord.evaluation == Evaluation::PerVertex)
-        return "vTexCoord" + number(slot);
-    return coordinateExpression(texCoord.source, "pass.stages[" + number(slot) + "].planes");
+    if (isPerVertexTexgen(texCoord)) return "vTexCoord" + number(slot);
+    return coordinateExpression(texCoord, "pass.stages[" + number(slot) + "].planes");
 }
 
 // Texel values enter the stages clamped to [0, 1], as a fixed-point texture unit holds them: float textures
@@ -232,6 +266,12 @@ int PassBuilder::litVarying(PrimaryColor primary) {
     return static_cast<int>(perVertexLighting_.size()) - 1;
 }
 
+// What litColor reflects as its diffuse and ambient colour: the material's, or with COLOR_MATERIAL the
+// vertex colour (interpolated for per-pixel lighting, the vertex's own per vertex).
+std::string diffuseColorOf(const Technique& technique) {
+    return technique.material.colorMaterial ? "vColor" : "pass.materialDiffuse";
+}
+
 // litColor's weights for a lit primary: which of the diffuse and specular terms it keeps.
 std::string lightingWeights(PrimaryColor primary) {
     const PrimaryColorInfo info = primaryColorInfo(primary);
@@ -248,11 +288,17 @@ std::string PassBuilder::primaryExpression(PrimaryColor primary) {
     }
     if (primary == PrimaryColor::SurfacePosition) return "vec4(vWorldPosition, 1.0)";
     if (!info.lit) return "pass.materialDiffuse";
-    if (info.perVertex) return "vLit" + number(litVarying(primary));
+    if (info.perVertex) {
+        const std::string index = number(litVarying(primary));
+        // Two-sided lighting: each vertex is lit on both sides and the fragment takes its face's colour.
+        return technique_.lightModel.twoSide ? "(gl_FrontFacing ? vLit" + index + " : vLitBack" + index + ")"
+                                             : "vLit" + index;
+    }
     // Per pixel through the shading normal, bumped or not: its fallback for a normal without length is the
     // triangle's own.
     usesShadingNormal_ = true;
-    return "litColor(vWorldPosition, shadingNormal(), " + lightingWeights(primary) + ")";
+    return "litColor(vWorldPosition, shadingNormal(), " + lightingWeights(primary) + ", " +
+           diffuseColorOf(technique_) + ")";
 }
 
 // The shading normal: the interpolated vertex normal (the face's own where it has no length), perturbed by
@@ -273,7 +319,10 @@ vec3 faceNormal() {
 
 )";
     const BumpVariant variant = technique_.bump.variant;
-    out << "vec3 shadingNormal() {\n    vec3 n = safeNormalize(vWorldNormal, faceNormal());\n";
+    // Two-sided lighting turns the normal of back-facing fragments around, as GL_LIGHT_MODEL_TWO_SIDE does.
+    out << "vec3 shadingNormal() {\n    vec3 n = safeNormalize("
+        << (technique_.lightModel.twoSide ? "gl_FrontFacing ? vWorldNormal : -vWorldNormal" : "vWorldNormal")
+        << ", faceNormal());\n";
     if (!bumps()) {
         out << "    return n;\n}\n\n";
         return out.str();
@@ -324,9 +373,13 @@ std::string PassBuilder::perVertexDeclarations(const char* direction) const {
         out << "layout(location = " << location++ << ") " << direction << " vec3 vBumpU;\n";
         out << "layout(location = " << location++ << ") " << direction << " vec3 vBumpV;\n";
     }
-    for (std::size_t i = 0; i < perVertexLighting_.size(); ++i)
+    for (std::size_t i = 0; i < perVertexLighting_.size(); ++i) {
         out << "layout(location = " << location++ << ") " << direction << " vec4 vLit" << i << "; // "
             << primaryColorName(perVertexLighting_[i]) << "\n";
+        if (technique_.lightModel.twoSide)
+            out << "layout(location = " << location++ << ") " << direction << " vec4 vLitBack" << i
+                << "; // the back face's\n";
+    }
     for (int slot : perVertexSlots_)
         out << "layout(location = " << location++ << ") " << direction << " vec4 vTexCoord" << slot << ";\n";
     return out.str();
@@ -367,13 +420,21 @@ void PassBuilder::emitStage(std::ostringstream& out, const std::string& chain, i
     for (int a = 0; a < 3; ++a)
         out << "        vec3 a" << a << " = "
             << (a < rgbInfo.arguments ? argument(combine.rgb, a, false, chain, stage) : "vec3(0.0)") << ";\n";
-    out << "        vec3 rgb = clamp((" << rgbInfo.glsl << ") * " << combine.rgb.scale << ".0, 0.0, 1.0);\n";
+    const bool dot3Rgba = combine.rgb.function == CombineFunction::Dot3Rgba;
+    if (dot3Rgba) // its alpha is the same dot product, at ALPHA_SCALE: keep it before the RGB scale
+        out << "        float dotProduct = (" << rgbInfo.glsl << ").r;\n"
+            << "        vec3 rgb = vec3(clamp(dotProduct * " << combine.rgb.scale << ".0, 0.0, 1.0));\n";
+    else
+        out << "        vec3 rgb = clamp((" << rgbInfo.glsl << ") * " << combine.rgb.scale
+            << ".0, 0.0, 1.0);\n";
     out << "        float alpha;\n        {\n";
     for (int a = 0; a < 3; ++a)
         out << "            float a" << a << " = "
-            << (a < alphaInfo.arguments ? argument(combine.alpha, a, true, chain, stage) : "0.0") << ";\n";
-    if (combine.rgb.function == CombineFunction::Dot3Rgba)
-        out << "            alpha = rgb.r; // DOT3_RGBA\n";
+            << (a < alphaInfo.arguments && !dot3Rgba ? argument(combine.alpha, a, true, chain, stage) : "0.0")
+            << ";\n";
+    if (dot3Rgba)
+        out << "            alpha = clamp(dotProduct * " << combine.alpha.scale
+            << ".0, 0.0, 1.0); // DOT3_RGBA: the alpha function is ignored, ALPHA_SCALE is not\n";
     else if (alphaInfo.rgbOnly)
         throw Error(chain + " stages[" + number(stage) + "]: DOT3 is not an alpha function");
     else
@@ -412,6 +473,33 @@ void PassBuilder::emitStage(std::ostringstream& out, const std::string& chain, i
     else if (rgbOut.weightArgument >= 0)
         alphaValue = "a" + number(rgbOut.weightArgument) + ".r";
     out << "        blendSource = vec4(" << rgbValue << ", " << alphaValue << ");\n    }\n";
+}
+
+// A FRAMEBUFFER pass folded into this shader: what GL's pass would do to the pixel this fragment left, with
+// the pass's alpha test (a reference known when the shader is made) and blend factors, clamped as a
+// fixed-point framebuffer stores the blend.
+void PassBuilder::emitFramebufferPass(std::ostringstream& out, const std::string& name) {
+    const ExtraPass& extra = extraPass(technique_, name);
+    out << "    { // FRAMEBUFFER pass " << name << "\n        vec4 src = chain_" << name
+        << "();\n        vec4 dst = previous;\n";
+    bool tested = extra.alphaTest.function != CompareFunction::Always;
+    if (tested)
+        out << "        float a = round(clamp(src.a, 0.0, 1.0) * 255.0);\n        float r = "
+            << number(
+                   static_cast<int>(std::lround(std::clamp(extra.alphaTest.reference, 0.0f, 1.0f) * 255.0f)))
+            << ".0;\n        if (" << compareGlsl(extra.alphaTest.function) << ") {\n";
+    const auto& blending = extra.blending;
+    if (!blending.enable) {
+        out << "        previous = src;\n";
+    } else {
+        const glm::vec4 constant = glm::clamp(blending.constant, 0.0f, 1.0f);
+        out << "        vec4 constant = vec4(" << formatNumber(constant.r) << ", " << formatNumber(constant.g)
+            << ", " << formatNumber(constant.b) << ", " << formatNumber(constant.a) << ");\n"
+            << "        previous = clamp(src * " << blendFactorInfo(blending.source).glsl << " + dst * "
+            << blendFactorInfo(blending.destination).glsl << ", 0.0, 1.0);\n";
+    }
+    if (tested) out << "        }\n";
+    out << "    }\n";
 }
 
 void PassBuilder::emitChainFunction(std::ostringstream& out, const std::string& chain) {
@@ -525,14 +613,17 @@ std::string PassBuilder::vertexBody() const {
         << "    vEyePosition = (frame.view * world).xyz;\n"
         << "    vEyeNormal = mat3(frame.view) * vWorldNormal;\n"
         << "    vObjectPosition = inPosition;\n    vUv0 = inUv0;\n    vUv1 = inUv1;\n    vColor = inColor;\n";
-    for (std::size_t i = 0; i < perVertexLighting_.size(); ++i)
-        out << "    vLit" << i << " = litColor(vWorldPosition, vWorldNormal, "
-            << lightingWeights(perVertexLighting_[i]) << ");\n";
+    for (std::size_t i = 0; i < perVertexLighting_.size(); ++i) {
+        const std::string arguments =
+            lightingWeights(perVertexLighting_[i]) + ", " + diffuseColorOf(technique_) + ");\n";
+        out << "    vLit" << i << " = litColor(vWorldPosition, vWorldNormal, " << arguments;
+        if (technique_.lightModel.twoSide)
+            out << "    vLitBack" << i << " = litColor(vWorldPosition, -vWorldNormal, " << arguments;
+    }
     for (int slot : perVertexSlots_) {
         const auto& [chain, stage] = slots_[static_cast<std::size_t>(slot)];
         const auto& texCoord = chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texCoord;
-        const std::string value =
-            coordinateExpression(texCoord.source, "pass.stages[" + number(slot) + "].planes");
+        const std::string value = coordinateExpression(texCoord, "pass.stages[" + number(slot) + "].planes");
         out << "    vTexCoord" << slot << " = " << value << ";\n";
     }
     if (bumps()) {
@@ -640,18 +731,23 @@ std::string PassBuilder::fragmentShader() {
             emitStage(main, program.chain, stage, program.writesBlendSource);
         if (program.writesBlendSource) main << "    previous = blendSource;\n";
     }
-    if (program.alphaTest && pass_.alphaToCoverage && technique_.alphaTest.sharpenCoverage)
+    const AlphaTest& alphaTest = chainAlphaTest(technique_, program.chain);
+    if (program.alphaTest && pass_.alphaToCoverage && alphaTest.sharpenCoverage)
         // The antialiased alpha test: alpha's distance past the reference in pixels (fwidth is its change
         // across one), so the samples covered are the share of the pixel beyond the edge.
         main << "    previous.a = clamp((previous.a - pass.alphaTest.x) / max(fwidth(previous.a), 1.0 / "
                 "1024.0) + "
                 "0.5, 0.0, 1.0);\n";
-    else if (program.alphaTest && technique_.alphaTest.function != CompareFunction::Always)
+    else if (program.alphaTest && alphaTest.function != CompareFunction::Always)
         // Compared in 8-bit steps, as GL compares at the framebuffer's fixed-point alpha precision (and as
         // the reference does): EQUAL then means the same stored alpha whatever the intermediate held.
-        main << "    {\n        float a = round(clamp(previous.a, 0.0, 1.0) * 255.0);\n"
+        main << "    {\n        float a = round(clamp("
+             << (program.alphaTestsWholeChain ? "chain_main().a" : "previous.a")
+             << ", 0.0, 1.0) * 255.0);\n"
                 "        float r = round(clamp(pass.alphaTest.x, 0.0, 1.0) * 255.0);\n        if (!("
-             << compareGlsl(technique_.alphaTest.function) << ")) discard;\n    }\n";
+             << compareGlsl(alphaTest.function) << ")) discard;\n    }\n";
+    for (const auto& name : program.framebufferPasses)
+        emitFramebufferPass(main, name);
     main << "    outColor = previous;\n}\n";
 
     std::ostringstream out;
@@ -692,6 +788,21 @@ std::string PassBuilder::fragmentShader() {
 GeneratedPass PassBuilder::build() {
     const auto& program = pass_.program;
     if (!program.readsAccumulationOnly) collectSlots(program.chain, program.stages, program.fusesExtraPasses);
+    if (program.alphaTestsWholeChain) { // the chain evaluated as a function, for its alpha
+        std::vector<int> all(technique_.stages.size());
+        for (std::size_t i = 0; i < all.size(); ++i)
+            all[i] = static_cast<int>(i);
+        collectSlots("main", all, program.fusesExtraPasses);
+        inlineChains_.push_back("main");
+    }
+    for (const auto& name : program.framebufferPasses) {
+        const auto& stages = extraPass(technique_, name).stages;
+        std::vector<int> all(stages.size());
+        for (std::size_t i = 0; i < all.size(); ++i)
+            all[i] = static_cast<int>(i);
+        collectSlots(name, all, true);
+        inlineChains_.push_back(name);
+    }
     // The fragment shader is written first: writing it settles the units and reads, which declarations list.
     std::string fragment = fragmentShader();
     GeneratedPass generated{.vertexSource = vertexShader(),

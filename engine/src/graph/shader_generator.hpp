@@ -37,6 +37,10 @@ GeneratedPass generatePass(const Technique& technique, const Plan& plan, const P
 // The stage list of a chain ("main" or an extra pass).
 const std::vector<Stage>& chainStages(const Technique& technique, const std::string& chain);
 PrimaryColor chainPrimary(const Technique& technique, const std::string& chain);
+// The alpha test and blending that apply where a chain meets the output: a FRAMEBUFFER pass's own, else the
+// technique's.
+const AlphaTest& chainAlphaTest(const Technique& technique, const std::string& chain);
+const Blending& chainBlending(const Technique& technique, const std::string& chain);
 // Whether `texture` is a cube-map pass's result (sampled through a samplerCube unit by direction).
 bool readsCubeMap(const Technique& technique, const TextureSource& texture);
 

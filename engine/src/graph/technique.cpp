@@ -4,6 +4,8 @@
 //   translate(offset) * translate(0.5, 0.5) * rotateZ(degrees) * scale(scale) * translate(-0.5, -0.5)
 #include "texgraph/technique.hpp"
 
+#include "texgraph/error.hpp"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace texgraph {
@@ -39,6 +41,38 @@ glm::mat4 textureMatrixFrom(glm::vec2 offset, glm::vec2 scale, float rotationDeg
     matrix = glm::rotate(matrix, glm::radians(rotationDegrees), glm::vec3(0.0f, 0.0f, 1.0f));
     matrix = glm::scale(matrix, glm::vec3(scale, 1.0f));
     return glm::translate(matrix, -centre);
+}
+
+Light techniqueLight(const Technique& technique, const DirectionalLight& frameLight) {
+    if (technique.light) return *technique.light;
+    return Light{.position = glm::vec4(frameLight.towardsLight, 0.0f),
+                 .diffuse = frameLight.color,
+                 .specular = frameLight.color,
+                 .ambient = frameLight.ambient};
+}
+
+TexCoordSource texGenModeSource(TexGenMode mode) {
+    switch (mode) {
+    case TexGenMode::ObjectLinear:
+        return TexCoordSource::ObjectLinear;
+    case TexGenMode::EyeLinear:
+        return TexCoordSource::EyeLinear;
+    case TexGenMode::SphereMap:
+        return TexCoordSource::SphereMap;
+    case TexGenMode::ReflectionMap:
+        return TexCoordSource::ReflectionMap;
+    case TexGenMode::NormalMap:
+        return TexCoordSource::NormalMap;
+    case TexGenMode::Off:
+        break;
+    }
+    throw Error("texgen mode OFF generates no coordinate");
+}
+
+bool generatesCoordinates(const TexCoordDesc& texCoord) {
+    for (TexGenMode mode : texCoord.perCoordinate)
+        if (mode != TexGenMode::Off) return true;
+    return texCoord.source != TexCoordSource::Uv0 && texCoord.source != TexCoordSource::Uv1;
 }
 
 } // namespace texgraph

@@ -190,7 +190,7 @@ SamplerDesc readSampler(const JsonNode& node) {
 }
 
 TexCoordDesc readTexCoord(const JsonNode& node) {
-    node.expectObject({"source", "evaluation", "planes", "eyePlaneModelView"});
+    node.expectObject({"source", "evaluation", "planes", "eyePlaneModelView", "generate"});
     TexCoordDesc texCoord;
     readMember(node, "source", texCoord.source, [](const JsonNode& source) {
         return source.enumValue("texture coordinate source", allTexCoordSources(), texCoordSourceName);
@@ -205,6 +205,15 @@ TexCoordDesc readTexCoord(const JsonNode& node) {
             texCoord.planes[i] = readVector<4>(given[i]);
     }
     readMember(node, "eyePlaneModelView", texCoord.eyePlaneModelView, readMatrixElements);
+    // glTexGen per coordinate: {"s": "OBJECT_LINEAR", "r": "REFLECTION_MAP", ...}; those left out are OFF.
+    if (std::optional<JsonNode> generate = node.member("generate")) {
+        generate->expectObject({"s", "t", "r", "q"});
+        constexpr const char* kCoordinates[] = {"s", "t", "r", "q"};
+        for (std::size_t i = 0; i < 4; ++i)
+            readMember(*generate, kCoordinates[i], texCoord.perCoordinate[i], [](const JsonNode& mode) {
+                return mode.enumValue("texgen mode", allTexGenModes(), texGenModeName);
+            });
+    }
     return texCoord;
 }
 
@@ -299,12 +308,30 @@ BlendFactor readBlendFactor(const JsonNode& node) {
 }
 
 Material readMaterial(const JsonNode& node) {
-    node.expectObject({"diffuse", "specular", "shininess"});
+    node.expectObject({"diffuse", "specular", "shininess", "colorMaterial"});
     Material material;
     readMember(node, "diffuse", material.diffuse, readColor);
     readMember(node, "specular", material.specular, readVector<3>);
     readMember(node, "shininess", material.shininess, readNumber);
+    readMember(node, "colorMaterial", material.colorMaterial, readBool);
     return material;
+}
+
+Light readLight(const JsonNode& node) {
+    node.expectObject({"position", "diffuse", "specular", "ambient"});
+    Light light;
+    readMember(node, "position", light.position, readVector<4>);
+    readMember(node, "diffuse", light.diffuse, readVector<3>);
+    readMember(node, "specular", light.specular, readVector<3>);
+    readMember(node, "ambient", light.ambient, readVector<3>);
+    return light;
+}
+
+LightModel readLightModel(const JsonNode& node) {
+    node.expectObject({"twoSide"});
+    LightModel model;
+    readMember(node, "twoSide", model.twoSide, readBool);
+    return model;
 }
 
 AlphaTest readAlphaTest(const JsonNode& node) {
@@ -374,7 +401,7 @@ DisplacementMapping readDisplacement(const JsonNode& node) {
 }
 
 ExtraPass readPass(const JsonNode& node) {
-    node.expectObject({"name", "primary", "target", "cube", "stages"});
+    node.expectObject({"name", "primary", "target", "cube", "stages", "alphaTest", "blending"});
     ExtraPass pass;
     readMember(node, "name", pass.name, [](const JsonNode& name) { return name.string(); });
     readMember(node, "primary", pass.primary, readPrimary);
@@ -383,14 +410,16 @@ ExtraPass readPass(const JsonNode& node) {
     });
     readMember(node, "cube", pass.cube, readCubeCapture);
     readMember(node, "stages", pass.stages, readStages);
+    readMember(node, "alphaTest", pass.alphaTest, readAlphaTest);
+    readMember(node, "blending", pass.blending, readBlending);
     return pass;
 }
 
 } // namespace
 
 Technique techniqueFromJson(const JsonNode& document) {
-    document.expectObject({"name", "primary", "material", "alphaTest", "blending", "depth", "stages",
-                           "passes", "bump", "displacement"});
+    document.expectObject({"name", "primary", "material", "alphaTest", "blending", "depth", "cull", "light",
+                           "lightModel", "stages", "passes", "bump", "displacement"});
     Technique technique;
     readMember(document, "name", technique.name, [](const JsonNode& name) { return name.string(); });
     readMember(document, "primary", technique.primary, readPrimary);
@@ -398,6 +427,11 @@ Technique techniqueFromJson(const JsonNode& document) {
     readMember(document, "alphaTest", technique.alphaTest, readAlphaTest);
     readMember(document, "blending", technique.blending, readBlending);
     readMember(document, "depth", technique.depth, readDepth);
+    readMember(document, "cull", technique.cull, [](const JsonNode& cull) {
+        return cull.enumValue("cull mode", allCullModes(), cullModeName);
+    });
+    if (std::optional<JsonNode> light = document.member("light")) technique.light = readLight(*light);
+    readMember(document, "lightModel", technique.lightModel, readLightModel);
     readMember(document, "stages", technique.stages, readStages);
     readMember(document, "bump", technique.bump, readBump);
     readMember(document, "displacement", technique.displacement, readDisplacement);

@@ -16,6 +16,7 @@ struct FrameBlock {
     glm::vec4 lightDirection;
     glm::vec4 lightColor;
     glm::vec4 ambientColor;
+    glm::vec4 lightSpecular;
 };
 
 struct StageUniforms {

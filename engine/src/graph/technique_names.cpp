@@ -124,8 +124,26 @@ constexpr auto kBumpStorages = valuesOf(kBumpStorageNames);
 constexpr EnumName<PassTarget> kPassTargetNames[] = {
     {PassTarget::SameFragment, "SAME_FRAGMENT"},
     {PassTarget::CubeMap, "CUBE_MAP"},
+    {PassTarget::Framebuffer, "FRAMEBUFFER"},
 };
 constexpr auto kPassTargets = valuesOf(kPassTargetNames);
+
+constexpr EnumName<TexGenMode> kTexGenModeNames[] = {
+    {TexGenMode::Off, "OFF"},
+    {TexGenMode::ObjectLinear, "OBJECT_LINEAR"},
+    {TexGenMode::EyeLinear, "EYE_LINEAR"},
+    {TexGenMode::SphereMap, "SPHERE_MAP"},
+    {TexGenMode::ReflectionMap, "REFLECTION_MAP"},
+    {TexGenMode::NormalMap, "NORMAL_MAP"},
+};
+constexpr auto kTexGenModes = valuesOf(kTexGenModeNames);
+
+constexpr EnumName<CullMode> kCullModeNames[] = {
+    {CullMode::None, "NONE"},
+    {CullMode::Back, "BACK"},
+    {CullMode::Front, "FRONT"},
+};
+constexpr auto kCullModes = valuesOf(kCullModeNames);
 
 constexpr EnumName<CompareFunction> kCompareFunctionNames[] = {
     {CompareFunction::Never, "NEVER"},           {CompareFunction::Less, "LESS"},
@@ -302,6 +320,26 @@ std::optional<BumpStorage> bumpStorageFromName(std::string_view name) {
 }
 std::span<const BumpStorage> allBumpStorages() {
     return kBumpStorages;
+}
+
+std::string_view texGenModeName(TexGenMode mode) {
+    return nameOf(kTexGenModeNames, mode);
+}
+std::optional<TexGenMode> texGenModeFromName(std::string_view name) {
+    return valueOf(kTexGenModeNames, name);
+}
+std::span<const TexGenMode> allTexGenModes() {
+    return kTexGenModes;
+}
+
+std::string_view cullModeName(CullMode mode) {
+    return nameOf(kCullModeNames, mode);
+}
+std::optional<CullMode> cullModeFromName(std::string_view name) {
+    return valueOf(kCullModeNames, name);
+}
+std::span<const CullMode> allCullModes() {
+    return kCullModes;
 }
 
 } // namespace texgraph

@@ -72,6 +72,18 @@ vk::BlendOp toVk(BlendOp op) {
     return vk::BlendOp::eAdd;
 }
 
+vk::CullModeFlags toVk(CullMode cull) {
+    switch (cull) {
+    case CullMode::None:
+        return vk::CullModeFlagBits::eNone;
+    case CullMode::Back:
+        return vk::CullModeFlagBits::eBack;
+    case CullMode::Front:
+        return vk::CullModeFlagBits::eFront;
+    }
+    return vk::CullModeFlagBits::eBack;
+}
+
 vk::CompareOp toVk(CompareFunction function) {
     switch (function) {
     case CompareFunction::Never:
@@ -262,7 +274,7 @@ const TechniqueRenderer::Variant& TechniqueRenderer::variantFor(const GeneratedP
 
 const GraphicsPipeline& TechniqueRenderer::pipelineFor(const Variant& variant, const GeneratedPass& generated,
                                                        const PlanPass& pass, const RenderTarget& target,
-                                                       bool mirrored) {
+                                                       bool mirrored, CullMode cull) {
     const std::string key =
         variant.key + "|" + std::to_string(static_cast<int>(target.colorFormat())) + "|" +
         std::to_string(target.desc().samples) + "|" + std::to_string(target.desc().depth) + "|" +
@@ -273,7 +285,8 @@ const GraphicsPipeline& TechniqueRenderer::pipelineFor(const Variant& variant, c
         std::to_string(static_cast<int>(pass.blend.dstAlpha)) +
         std::to_string(static_cast<int>(pass.blend.alphaOp)) + "|" + std::to_string(pass.depth.test) +
         std::to_string(pass.depth.write) + std::to_string(static_cast<int>(pass.depth.function)) + "|" +
-        std::to_string(mirrored) + std::to_string(pass.alphaToCoverage);
+        std::to_string(mirrored) + std::to_string(pass.alphaToCoverage) +
+        std::to_string(static_cast<int>(cull));
     if (auto found = pipelines_.find(key); found != pipelines_.end()) return *found->second;
     std::vector<vk::DescriptorSetLayoutBinding> bindings;
     // Every graphics stage: with tessellation the evaluation shader reads the frame and pass blocks.
@@ -305,8 +318,9 @@ const GraphicsPipeline& TechniqueRenderer::pipelineFor(const Variant& variant, c
         .stages = stages,
         .topology = tessellates ? vk::PrimitiveTopology::ePatchList : vk::PrimitiveTopology::eTriangleList,
         .patchControlPoints = tessellates ? 3u : 0u,
-        // A cube face's eye space mirrors world space (cube_faces.hpp), which flips front faces.
-        .cull = mirrored ? vk::CullModeFlags{} : vk::CullModeFlagBits::eBack,
+        // A cube face's eye space mirrors world space (cube_faces.hpp), which flips front faces; otherwise
+        // the technique's choice, OpenGL's glCullFace.
+        .cull = mirrored ? vk::CullModeFlags{} : toVk(cull),
         .depth = {.test = pass.depth.test, .write = pass.depth.write, .compare = toVk(pass.depth.function)},
         .blend = {.enable = pass.blend.enable,
                   .srcColor = toVk(pass.blend.srcColor),
@@ -399,13 +413,19 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
         std::vector<vk::DescriptorImageInfo> images; // units, then reads
         std::vector<GpuBuffer> faceFrames;           // cube-map passes: the frame block of each face
     };
+    const Light light = techniqueLight(technique, frame.light);
+    // A direction is normalized once here; a position stays as given (w = 1).
+    const glm::vec4 lightPosition = light.position.w == 0.0f
+                                        ? glm::vec4(glm::normalize(glm::vec3(light.position)), 0.0f)
+                                        : glm::vec4(glm::vec3(light.position), 1.0f);
     auto frameBuffer = [&](const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye) {
         const FrameBlock block{.viewProjection = projection * view,
                                .view = view,
                                .eyePosition = glm::vec4(eye, 1.0f),
-                               .lightDirection = glm::vec4(glm::normalize(frame.light.towardsLight), 0.0f),
-                               .lightColor = glm::vec4(frame.light.color, 1.0f),
-                               .ambientColor = glm::vec4(frame.light.ambient, 1.0f)};
+                               .lightDirection = lightPosition,
+                               .lightColor = glm::vec4(light.diffuse, 1.0f),
+                               .ambientColor = glm::vec4(light.ambient, 1.0f),
+                               .lightSpecular = glm::vec4(light.specular, 1.0f)};
         return GpuBuffer::withData(*context_, std::as_bytes(std::span(&block, 1)),
                                    vk::BufferUsageFlagBits::eUniformBuffer);
     };
@@ -430,7 +450,8 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
                        .images = {}};
         const auto& variant = variantFor(p.generated);
         p.pipeline = &pipelineFor(variant, p.generated, pass, targetOf(pass),
-                                  pass.target == PlanPass::Target::CubeMap || frame.cubeFace.has_value());
+                                  pass.target == PlanPass::Target::CubeMap || frame.cubeFace.has_value(),
+                                  technique.cull);
         auto block = std::make_unique<PassBlock>();
         for (std::size_t s = 0; s < p.generated.slots.size(); ++s) {
             const auto& slot = p.generated.slots[s];
@@ -441,7 +462,7 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
         }
         block->materialDiffuse = technique.material.diffuse;
         block->materialSpecular = glm::vec4(technique.material.specular, technique.material.shininess);
-        block->alphaTest = glm::vec4(technique.alphaTest.reference, 0, 0, 0);
+        block->alphaTest = glm::vec4(chainAlphaTest(technique, pass.program.chain).reference, 0, 0, 0);
         const BumpTexture* bump =
             p.generated.readsBumpMap ? &bumpTextureFor(technique.bump, baseDir) : nullptr;
         if (bump) block->bump = glm::vec4(bump->range, 0, 0, 0);
@@ -460,11 +481,19 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
             const auto& stageSlot = p.generated.slots[static_cast<std::size_t>(slot)];
             const auto& stage =
                 chainStages(technique, stageSlot.chain)[static_cast<std::size_t>(stageSlot.stage)];
-            const vk::ImageView view =
-                readsCubeMap(technique, stage.texture) ? *readTarget(stage.texture.pass).sampledView()
-                : readsSceneEnvironment(stage.texture) ? sceneEnvironmentView(technique, stage.texture, frame)
-                                                       : *textureFor(stage.texture, baseDir).view();
-            p.images.push_back({.sampler = *samplers_->get(stage.sampler),
+            SamplerDesc sampler = stage.sampler;
+            vk::ImageView view;
+            if (readsCubeMap(technique, stage.texture))
+                view = *readTarget(stage.texture.pass).sampledView();
+            else if (readsSceneEnvironment(stage.texture))
+                view = sceneEnvironmentView(technique, stage.texture, frame);
+            else {
+                const Texture& texture = textureFor(stage.texture, baseDir);
+                view = *texture.view();
+                // The border as OpenGL converts it to the base format, in the channels the view reads.
+                sampler.borderColor = texture.borderColorForView(sampler.borderColor);
+            }
+            p.images.push_back({.sampler = *samplers_->get(sampler),
                                 .imageView = view,
                                 .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal});
         }
@@ -541,7 +570,7 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
                 if (pass.blend.usesConstant) {
                     const glm::vec4 constant = glm::clamp(
                         pass.blend.constantStage < 0
-                            ? technique.blending.constant
+                            ? chainBlending(technique, pass.program.chain).constant
                             : chainStages(
                                   technique,
                                   pass.program.chain)[static_cast<std::size_t>(pass.blend.constantStage)]

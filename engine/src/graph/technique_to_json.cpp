@@ -91,10 +91,17 @@ Json texCoord(const TexCoordDesc& desc) {
     Json planes = Json::array();
     for (const glm::vec4& plane : desc.planes)
         planes.push_back(vector(plane));
-    return Json{{"source", name(texCoordSourceName(desc.source))},
-                {"evaluation", name(evaluationName(desc.evaluation))},
-                {"planes", planes},
-                {"eyePlaneModelView", matrix(desc.eyePlaneModelView)}};
+    Json json{{"source", name(texCoordSourceName(desc.source))},
+              {"evaluation", name(evaluationName(desc.evaluation))},
+              {"planes", planes},
+              {"eyePlaneModelView", matrix(desc.eyePlaneModelView)}};
+    constexpr const char* kCoordinates[] = {"s", "t", "r", "q"};
+    Json generate = Json::object();
+    for (std::size_t i = 0; i < 4; ++i)
+        if (desc.perCoordinate[i] != TexGenMode::Off)
+            generate[kCoordinates[i]] = name(texGenModeName(desc.perCoordinate[i]));
+    if (!generate.empty()) json["generate"] = generate;
+    return json;
 }
 
 Json channel(const CombineChannel& channel) {
@@ -108,6 +115,20 @@ Json channel(const CombineChannel& channel) {
                 {"sources", sources},
                 {"operands", operands},
                 {"scale", channel.scale}};
+}
+
+Json alphaTest(const AlphaTest& test) {
+    return Json{{"function", name(compareFunctionName(test.function))},
+                {"reference", number(test.reference)},
+                {"alphaToCoverage", test.alphaToCoverage},
+                {"sharpenCoverage", test.sharpenCoverage}};
+}
+
+Json blending(const Blending& blending) {
+    return Json{{"enable", blending.enable},
+                {"source", name(blendFactorName(blending.source))},
+                {"destination", name(blendFactorName(blending.destination))},
+                {"constant", vector(blending.constant)}};
 }
 
 Json stages(const std::vector<Stage>& stages) {
@@ -133,25 +154,24 @@ Json techniqueToJson(const Technique& technique) {
                               {"primary", name(primaryColorName(pass.primary))},
                               {"target", name(passTargetName(pass.target))},
                               {"cube", Json{{"size", pass.cube.size}, {"center", vector(pass.cube.center)}}},
-                              {"stages", stages(pass.stages)}});
+                              {"stages", stages(pass.stages)},
+                              {"alphaTest", alphaTest(pass.alphaTest)},
+                              {"blending", blending(pass.blending)}});
     const Material& material = technique.material;
-    return Json{
+    Json json{
         {"name", technique.name},
         {"primary", name(primaryColorName(technique.primary))},
         {"material", Json{{"diffuse", vector(material.diffuse)},
                           {"specular", vector(material.specular)},
-                          {"shininess", number(material.shininess)}}},
-        {"alphaTest", Json{{"function", name(compareFunctionName(technique.alphaTest.function))},
-                           {"reference", number(technique.alphaTest.reference)},
-                           {"alphaToCoverage", technique.alphaTest.alphaToCoverage},
-                           {"sharpenCoverage", technique.alphaTest.sharpenCoverage}}},
-        {"blending", Json{{"enable", technique.blending.enable},
-                          {"source", name(blendFactorName(technique.blending.source))},
-                          {"destination", name(blendFactorName(technique.blending.destination))},
-                          {"constant", vector(technique.blending.constant)}}},
+                          {"shininess", number(material.shininess)},
+                          {"colorMaterial", material.colorMaterial}}},
+        {"alphaTest", alphaTest(technique.alphaTest)},
+        {"blending", blending(technique.blending)},
         {"depth", Json{{"test", technique.depth.test},
                        {"write", technique.depth.write},
                        {"function", name(compareFunctionName(technique.depth.function))}}},
+        {"cull", name(cullModeName(technique.cull))},
+        {"lightModel", Json{{"twoSide", technique.lightModel.twoSide}}},
         {"stages", stages(technique.stages)},
         {"passes", passes},
         {"bump", Json{{"variant", name(bumpVariantName(technique.bump.variant))},
@@ -166,6 +186,12 @@ Json techniqueToJson(const Technique& technique) {
                               {"sampler", sampler(technique.displacement.sampler)},
                               {"scale", number(technique.displacement.scale)}}},
     };
+    if (technique.light)
+        json["light"] = Json{{"position", vector(technique.light->position)},
+                             {"diffuse", vector(technique.light->diffuse)},
+                             {"specular", vector(technique.light->specular)},
+                             {"ambient", vector(technique.light->ambient)}};
+    return json;
 }
 
 } // namespace texgraph

@@ -96,13 +96,44 @@ void checkTexture(const Checker& checker, const TextureSource& texture, const st
                              " to make the map from");
         break;
     }
-    case TextureSource::Kind::Pass:
-        if (std::none_of(passes.begin(), passes.end(),
-                         [&](const ExtraPass& pass) { return pass.name == texture.pass; }))
+    case TextureSource::Kind::Pass: {
+        const auto read = std::find_if(passes.begin(), passes.end(),
+                                       [&](const ExtraPass& pass) { return pass.name == texture.pass; });
+        if (read == passes.end())
             checker.fail(memberPath(path, "pass"),
                          "unknown pass \"" + texture.pass + "\" (" + passNameList(passes) + ")");
+        if (read->target == PassTarget::Framebuffer)
+            checker.fail(memberPath(path, "pass"),
+                         "pass \"" + texture.pass +
+                             "\" is a FRAMEBUFFER pass: it draws into the output and "
+                             "has no result a stage can read");
         break;
     }
+    }
+}
+
+// Texgen per coordinate, as glTexGen allows it: SPHERE_MAP for s and t, REFLECTION_MAP and NORMAL_MAP for
+// s, t and r; the coordinates left OFF come from a UV set.
+void checkTexCoord(const Checker& checker, const TexCoordDesc& texCoord, const std::string& path) {
+    constexpr const char* kCoordinates[] = {"s", "t", "r", "q"};
+    bool generates = false;
+    for (std::size_t i = 0; i < 4; ++i) {
+        const TexGenMode mode = texCoord.perCoordinate[i];
+        if (mode == TexGenMode::Off) continue;
+        generates = true;
+        const bool allowed = mode == TexGenMode::SphereMap                                        ? i < 2
+                             : mode == TexGenMode::ReflectionMap || mode == TexGenMode::NormalMap ? i < 3
+                                                                                                  : true;
+        if (!allowed)
+            checker.fail(memberPath(memberPath(path, "generate"), kCoordinates[i]),
+                         std::string(texGenModeName(mode)) + " does not generate " + kCoordinates[i] +
+                             " (SPHERE_MAP: s and t; REFLECTION_MAP and NORMAL_MAP: s, t and r)");
+    }
+    if (generates && texCoord.source != TexCoordSource::Uv0 && texCoord.source != TexCoordSource::Uv1)
+        checker.fail(memberPath(path, "source"),
+                     "must be UV0 or UV1 with texgen per coordinate (the coordinates left OFF come from it), "
+                     "got " +
+                         std::string(texCoordSourceName(texCoord.source)));
 }
 
 void checkChain(const Checker& checker, const std::vector<Stage>& stages,
@@ -112,6 +143,7 @@ void checkChain(const Checker& checker, const std::vector<Stage>& stages,
         const Stage& stage = stages[i];
         const std::string path = elementPath(stagesPath, i);
         checkTexture(checker, stage.texture, passes, memberPath(path, "texture"));
+        checkTexCoord(checker, stage.texCoord, memberPath(path, "texCoord"));
         const float anisotropy = stage.sampler.maxAnisotropy;
         if (!(anisotropy >= 1.0f && anisotropy <= 16.0f))
             checker.fail(memberPath(memberPath(path, "sampler"), "maxAnisotropy"),
@@ -190,6 +222,46 @@ void checkBump(const Checker& checker, const Technique& technique) {
         checkPrimary(technique.passes[i].primary, elementPath("passes", i) + ".primary");
 }
 
+void checkAlphaReference(const Checker& checker, const AlphaTest& alphaTest, const std::string& path) {
+    const float reference = alphaTest.reference;
+    if (!(reference >= 0.0f && reference <= 1.0f))
+        checker.fail(memberPath(path, "reference"), "must be in [0, 1], got " + formatNumber(reference));
+}
+
+// Only a FRAMEBUFFER pass meets the output, so only it has an alpha test and blending of its own; on any
+// other pass they would be silently ignored.
+void checkPassState(const Checker& checker, const ExtraPass& pass, const std::string& path) {
+    if (pass.target != PassTarget::Framebuffer) {
+        if (pass.alphaTest != AlphaTest{})
+            checker.fail(memberPath(path, "alphaTest"),
+                         "only a FRAMEBUFFER pass has an alpha test of its own (this pass is " +
+                             std::string(passTargetName(pass.target)) + ")");
+        if (pass.blending != Blending{})
+            checker.fail(memberPath(path, "blending"),
+                         "only a FRAMEBUFFER pass has blending of its own (this pass is " +
+                             std::string(passTargetName(pass.target)) + ")");
+        return;
+    }
+    checkAlphaReference(checker, pass.alphaTest, memberPath(path, "alphaTest"));
+    if (pass.alphaTest.alphaToCoverage || pass.alphaTest.sharpenCoverage)
+        checker.fail(memberPath(path, "alphaTest"),
+                     "alpha to coverage belongs to the technique's own alpha test, not a FRAMEBUFFER pass's");
+}
+
+void checkLight(const Checker& checker, const Light& light) {
+    if (light.position.w != 0.0f && light.position.w != 1.0f)
+        checker.fail("light.position", "w must be 0 (a direction towards the light) or 1 (a position), got " +
+                                           formatNumber(light.position.w));
+    const glm::vec3 direction(light.position);
+    if (light.position.w == 0.0f && !(glm::dot(direction, direction) > 0.0f))
+        checker.fail("light.position", "a direction towards the light needs a length");
+    for (const auto& [name, value] :
+         {std::pair{"position", glm::vec3(light.position)}, std::pair{"diffuse", light.diffuse},
+          std::pair{"specular", light.specular}, std::pair{"ambient", light.ambient}})
+        if (!std::isfinite(value.x) || !std::isfinite(value.y) || !std::isfinite(value.z))
+            checker.fail(memberPath("light", name), "must be finite numbers");
+}
+
 } // namespace
 
 void validateTechnique(const Technique& technique, const std::string& sourceName) {
@@ -199,9 +271,10 @@ void validateTechnique(const Technique& technique, const std::string& sourceName
     for (std::size_t i = 0; i < technique.passes.size(); ++i)
         checkChain(checker, technique.passes[i].stages, technique.passes, elementPath("passes", i));
     checkPassCycles(checker, technique.passes);
-    const float reference = technique.alphaTest.reference;
-    if (!(reference >= 0.0f && reference <= 1.0f))
-        checker.fail("alphaTest.reference", "must be in [0, 1], got " + formatNumber(reference));
+    for (std::size_t i = 0; i < technique.passes.size(); ++i)
+        checkPassState(checker, technique.passes[i], elementPath("passes", i));
+    checkAlphaReference(checker, technique.alphaTest, "alphaTest");
+    if (technique.light) checkLight(checker, *technique.light);
     checkBump(checker, technique);
     const DisplacementMapping& displacement = technique.displacement;
     if (displacement.tessellationLevel < 0 || displacement.tessellationLevel > 64)

@@ -17,8 +17,10 @@ double evenIntegerNear(double x) {
     return std::isfinite(x) ? 2.0 * std::round(x / 2.0) : 0.0;
 }
 
-int uvSetOf(TexCoordSource source) {
-    return source == TexCoordSource::Uv0 ? 0 : source == TexCoordSource::Uv1 ? 1 : -1;
+// The UV set a stage reads as it is, or -1 where any of its coordinates is generated.
+int uvSetOf(const TexCoordDesc& texCoord) {
+    if (generatesCoordinates(texCoord)) return -1;
+    return texCoord.source == TexCoordSource::Uv0 ? 0 : 1;
 }
 
 bool readsCoordinates(const TextureSource& texture) {
@@ -33,7 +35,7 @@ bool affine(const glm::mat4& m) {
 std::vector<std::vector<Stage>*> meshChains(Technique& technique) {
     std::vector<std::vector<Stage>*> chains{&technique.stages};
     for (ExtraPass& pass : technique.passes)
-        if (pass.target == PassTarget::SameFragment) chains.push_back(&pass.stages);
+        if (pass.target != PassTarget::CubeMap) chains.push_back(&pass.stages);
     return chains;
 }
 
@@ -88,7 +90,7 @@ CoordinateRebase planCoordinateRebase(const Technique& technique, const MeshData
     for (std::vector<Stage>* chain : meshChains(copy))
         for (const Stage& stage : *chain) {
             glm::dvec2 dropped(0.0);
-            const int set = uvSetOf(stage.texCoord.source);
+            const int set = uvSetOf(stage.texCoord);
             const glm::dmat4 m(stage.textureMatrix);
             if (readsCoordinates(stage.texture) && set >= 0 && affine(stage.textureMatrix)) {
                 const glm::dvec2 k = plan.uvShift[static_cast<std::size_t>(set)];
@@ -119,7 +121,7 @@ RebasedDraw rebaseCoordinates(const Technique& technique, const MeshData& mesh) 
     for (std::vector<Stage>* chain : meshChains(result.technique))
         for (Stage& stage : *chain) {
             const glm::dvec2 dropped = plan.translationDropped[index++];
-            const int set = uvSetOf(stage.texCoord.source);
+            const int set = uvSetOf(stage.texCoord);
             if (set < 0 || !readsCoordinates(stage.texture)) {
                 continue; // texgen and pass reads: their coordinates do not come from the mesh's UVs
             }

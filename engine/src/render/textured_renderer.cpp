@@ -79,7 +79,10 @@ void TexturedRenderer::render(const RenderTarget& target, const TexturedScene& s
     for (const auto& draw : draws) {
         if (!draw.mesh || !draw.texture) throw Error("TexturedRenderer: a draw without a mesh or texture");
         pipelines.push_back(&pipelineFor({target.colorFormat(), target.sampleCount(), desc.depth, draw.lit}));
-        samplers.push_back(*samplers_->get(draw.sampler));
+        // The border as OpenGL converts it to the texture's base format, in the channels its view reads.
+        SamplerDesc sampler = draw.sampler;
+        sampler.borderColor = draw.texture->borderColorForView(sampler.borderColor);
+        samplers.push_back(*samplers_->get(sampler));
     }
 
     context_->submitAndWait([&](const vk::raii::CommandBuffer& cmd) {

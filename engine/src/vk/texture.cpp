@@ -4,6 +4,7 @@
 #include "texgraph/context.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/mipmap.hpp"
+#include "texgraph/reference_sampling.hpp"
 
 #include <iostream>
 #include <string>
@@ -18,6 +19,7 @@ struct StoredLayout {
     TexelFormat format;
     std::array<int, 4> sourceChannel{kSourceZero, kSourceZero, kSourceZero, kSourceZero};
     vk::ComponentMapping swizzle;
+    std::array<SwizzleSource, 4> swizzleSources{}; // the same, as the base-format table writes it
 };
 
 int alphaChannelOf(const Image& image) {
@@ -91,6 +93,7 @@ StoredLayout layoutFor(const Context& context, const Image& image, BaseFormat ba
     layout.format = *format;
     layout.swizzle = vk::ComponentMapping{
         .r = toVk(swizzle[0]), .g = toVk(swizzle[1]), .b = toVk(swizzle[2]), .a = toVk(swizzle[3])};
+    layout.swizzleSources = swizzle;
     return layout;
 }
 
@@ -172,6 +175,7 @@ Texture Texture::create2DFromLevels(const Context& context, std::span<const Imag
     Texture texture;
     texture.baseFormat_ = desc.baseFormat;
     texture.colorSpace_ = layout.format.colorSpace;
+    texture.swizzle_ = layout.swizzleSources;
     texture.image_ =
         GpuImage::create(context, GpuImageDesc{.format = layout.format.format,
                                                .extent = {static_cast<std::uint32_t>(levels[0].width),
@@ -217,6 +221,7 @@ Texture Texture::createCubeFromLevels(const Context& context, std::span<const st
     Texture texture;
     texture.baseFormat_ = desc.baseFormat;
     texture.colorSpace_ = layout.format.colorSpace;
+    texture.swizzle_ = layout.swizzleSources;
     const auto size = static_cast<std::uint32_t>(layers[0][0].width);
     texture.image_ =
         GpuImage::create(context, GpuImageDesc{.format = layout.format.format,
@@ -230,6 +235,23 @@ Texture Texture::createCubeFromLevels(const Context& context, std::span<const st
     texture.view_ = createImageView(context, texture.image_, vk::ImageViewType::eCube,
                                     vk::ImageAspectFlagBits::eColor, 0, 6, layout.swizzle);
     return texture;
+}
+
+std::array<float, 4> Texture::borderColorForView(const std::array<float, 4>& border) const {
+    // OpenGL first converts the border colour to the base format (ALPHA keeps A; LUMINANCE and INTENSITY
+    // take R; LUMINANCE_ALPHA takes R and A): that is the swizzle applied to the border as if it were a
+    // texel (applyBaseFormat). Each stored channel then gets the converted value of the first output the
+    // view's swizzle fills from it, so that the device's swizzle of the border gives the converted colour.
+    const auto converted = applyBaseFormat(
+        baseFormat_, {double(border[0]), double(border[1]), double(border[2]), double(border[3])});
+    std::array<float, 4> stored = border; // a channel no output reads keeps the given value
+    for (int channel = 3; channel >= 0; --channel)
+        for (int output = 3; output >= 0; --output)
+            if (swizzle_[static_cast<std::size_t>(output)] ==
+                static_cast<SwizzleSource>(static_cast<int>(SwizzleSource::Channel0) + channel))
+                stored[static_cast<std::size_t>(channel)] =
+                    static_cast<float>(converted[static_cast<std::size_t>(output)]);
+    return stored;
 }
 
 } // namespace texgraph
