@@ -51,6 +51,30 @@ target_precompile_headers(texgraph_render_tests PRIVATE <vulkan/vulkan_raii.hpp>
 gtest_discover_tests(texgraph_render_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 300
                      LABELS validation)
 
+# The OpenGL oracle: a technique's OpenGL 1.x fixed-function equivalent drawn by OSMesa (libosmesa6-dev),
+# a second oracle besides the CPU reference. Without OSMesa the library draws nothing and every oracle test
+# skips with a message, so the suite builds and passes on a machine without it.
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+add_library(texgraph_gl_oracle STATIC gl_oracle/gl_refusal.cpp)
+if(OSMESA_FOUND)
+  target_sources(texgraph_gl_oracle PRIVATE gl_oracle/gl_render.cpp gl_oracle/gl_unit_state.cpp)
+  target_link_libraries(texgraph_gl_oracle PRIVATE PkgConfig::OSMESA)
+else()
+  message(STATUS "OSMesa not found: the OpenGL oracle tests will skip")
+  target_sources(texgraph_gl_oracle PRIVATE gl_oracle/gl_oracle_absent.cpp)
+endif()
+target_include_directories(texgraph_gl_oracle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gl_oracle)
+target_link_libraries(texgraph_gl_oracle PUBLIC texgraph::engine)
+target_precompile_headers(texgraph_gl_oracle PRIVATE <vulkan/vulkan_raii.hpp>)
+
+add_executable(texgraph_gl_oracle_tests gl_oracle/test_gl_oracle.cpp gl_oracle/oracle_compare.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/render/main.cpp)
+target_link_libraries(texgraph_gl_oracle_tests PRIVATE texgraph_gl_oracle texgraph_test_support)
+target_precompile_headers(texgraph_gl_oracle_tests PRIVATE <vulkan/vulkan_raii.hpp> <gtest/gtest.h>)
+# Label "gl" (ctest -L gl) besides "validation": the engine side renders with the validation layers on.
+gtest_discover_tests(texgraph_gl_oracle_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 300
+                     LABELS "validation;gl")
+
 # The core subset (ctest -L "unit|fuzz"): every test that needs no Vulkan device, which includes all the
 # parsing of files from strangers. ./texgraph test --sanitize --core builds only this target (the unit tests
 # here, the fuzz replays in fuzz/), in about two fifths of the whole suite's build time.

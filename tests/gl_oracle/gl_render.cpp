@@ -1,0 +1,274 @@
+// The oracle's drawing: an OSMesa compatibility context over a client RGBA8 buffer, the technique's state
+// unit by unit, the lighting set so that GL computes the engine's formula, and the mesh in immediate mode.
+#include "gl_oracle.hpp"
+#include "gl_unit_state.hpp"
+#include "texgraph/error.hpp"
+
+#include <GL/osmesa.h>
+#include <glm/gtc/type_ptr.hpp>
+#include <string>
+#include <vector>
+
+namespace texgraph::testing {
+namespace {
+
+// One OSMesa context made current over its own buffer for the lifetime of the object.
+class OsMesaTarget {
+public:
+    OsMesaTarget(std::uint32_t width, std::uint32_t height)
+        : buffer_(static_cast<std::size_t>(width) * height * 4), width_(width), height_(height) {
+        context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+        if (context_ == nullptr) throw Error("OpenGL oracle: OSMesaCreateContextExt failed");
+        if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, static_cast<GLsizei>(width),
+                               static_cast<GLsizei>(height))) {
+            OSMesaDestroyContext(context_);
+            throw Error("OpenGL oracle: OSMesaMakeCurrent failed");
+        }
+    }
+    ~OsMesaTarget() { OSMesaDestroyContext(context_); }
+    OsMesaTarget(const OsMesaTarget&) = delete;
+    OsMesaTarget& operator=(const OsMesaTarget&) = delete;
+
+    // The framebuffer's bytes, top row first (GL's rows run bottom-up; the engine's images are upright).
+    std::vector<std::uint8_t> readTopRowFirst() const {
+        std::vector<std::uint8_t> bottomUp(buffer_.size()), topDown(buffer_.size());
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadPixels(0, 0, static_cast<GLsizei>(width_), static_cast<GLsizei>(height_), GL_RGBA,
+                     GL_UNSIGNED_BYTE, bottomUp.data());
+        const std::size_t row = static_cast<std::size_t>(width_) * 4;
+        for (std::size_t y = 0; y < height_; ++y)
+            std::copy_n(bottomUp.begin() + static_cast<std::ptrdiff_t>((height_ - 1 - y) * row), row,
+                        topDown.begin() + static_cast<std::ptrdiff_t>(y * row));
+        return topDown;
+    }
+
+private:
+    OSMesaContext context_ = nullptr;
+    std::vector<std::uint8_t> buffer_;
+    std::uint32_t width_, height_;
+};
+
+void checkGlErrors(const char* when) {
+    if (const GLenum error = glGetError(); error != GL_NO_ERROR)
+        throw Error(std::string("OpenGL oracle: GL error 0x") + std::to_string(error) + " " + when);
+}
+
+GLenum compareFunction(CompareFunction function) {
+    switch (function) {
+    case CompareFunction::Never:
+        return GL_NEVER;
+    case CompareFunction::Less:
+        return GL_LESS;
+    case CompareFunction::Equal:
+        return GL_EQUAL;
+    case CompareFunction::LessOrEqual:
+        return GL_LEQUAL;
+    case CompareFunction::Greater:
+        return GL_GREATER;
+    case CompareFunction::NotEqual:
+        return GL_NOTEQUAL;
+    case CompareFunction::GreaterOrEqual:
+        return GL_GEQUAL;
+    case CompareFunction::Always:
+        return GL_ALWAYS;
+    }
+    return GL_ALWAYS;
+}
+
+GLenum blendFactor(BlendFactor factor) {
+    switch (factor) {
+    case BlendFactor::Zero:
+        return GL_ZERO;
+    case BlendFactor::One:
+        return GL_ONE;
+    case BlendFactor::SrcColor:
+        return GL_SRC_COLOR;
+    case BlendFactor::OneMinusSrcColor:
+        return GL_ONE_MINUS_SRC_COLOR;
+    case BlendFactor::DstColor:
+        return GL_DST_COLOR;
+    case BlendFactor::OneMinusDstColor:
+        return GL_ONE_MINUS_DST_COLOR;
+    case BlendFactor::SrcAlpha:
+        return GL_SRC_ALPHA;
+    case BlendFactor::OneMinusSrcAlpha:
+        return GL_ONE_MINUS_SRC_ALPHA;
+    case BlendFactor::DstAlpha:
+        return GL_DST_ALPHA;
+    case BlendFactor::OneMinusDstAlpha:
+        return GL_ONE_MINUS_DST_ALPHA;
+    case BlendFactor::ConstantColor:
+        return GL_CONSTANT_COLOR;
+    case BlendFactor::OneMinusConstantColor:
+        return GL_ONE_MINUS_CONSTANT_COLOR;
+    }
+    return GL_ONE;
+}
+
+// The engine's projection maps depth to [0, 1]; GL's clip space wants [-1, 1]: z' = 2z - w.
+glm::mat4 glProjection(const Camera& camera, float aspect) {
+    glm::mat4 depthToGl(1.0f);
+    depthToGl[2][2] = 2.0f;
+    depthToGl[3][2] = -1.0f;
+    return depthToGl * camera.projection(aspect);
+}
+
+// GL lighting set to compute reference_lighting's formula, per vertex: the engine's ambient term is the
+// material's diffuse times light.ambient (so the scene ambient is light.ambient, the light's own ambient 0
+// and the material ambient its diffuse), the viewer is local, and the direction towards the light is given
+// in world space under the view matrix. The diffuse-only and specular-only colours zero the other term; the
+// specular term alone has alpha 1, which GL takes from the material's diffuse alpha.
+void applyLighting(const Technique& technique, const GlScene& scene) {
+    const PrimaryColorInfo terms = primaryColorInfo(technique.primary);
+    const bool diffuse = terms.diffuseWeight > 0.0, specular = terms.specularWeight > 0.0;
+    const glm::vec4 black(0.0f, 0.0f, 0.0f, 1.0f);
+    const glm::vec4 materialDiffuse =
+        diffuse ? technique.material.diffuse : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    const glm::vec4 materialSpecular = specular ? glm::vec4(technique.material.specular, 1.0f) : black;
+    const glm::vec4 sceneAmbient = diffuse ? glm::vec4(scene.light.ambient, 1.0f) : black;
+    const glm::vec4 lightColor(scene.light.color, 1.0f);
+    const glm::vec4 towardsLight(glm::normalize(scene.light.towardsLight), 0.0f);
+
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixf(glm::value_ptr(scene.camera.view()));
+    glLightfv(GL_LIGHT0, GL_POSITION, glm::value_ptr(towardsLight));
+    glLightfv(GL_LIGHT0, GL_AMBIENT, glm::value_ptr(black));
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, glm::value_ptr(lightColor));
+    glLightfv(GL_LIGHT0, GL_SPECULAR, glm::value_ptr(lightColor));
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, glm::value_ptr(sceneAmbient));
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, glm::value_ptr(materialDiffuse));
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, glm::value_ptr(materialDiffuse));
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, glm::value_ptr(materialSpecular));
+    glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, glm::value_ptr(glm::vec4(0.0f)));
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, technique.material.shininess);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_LIGHTING);
+}
+
+void applyFragmentOperations(const Technique& technique) {
+    if (technique.alphaTest.function != CompareFunction::Always) {
+        glEnable(GL_ALPHA_TEST);
+        glAlphaFunc(compareFunction(technique.alphaTest.function), technique.alphaTest.reference);
+    }
+    if (technique.blending.enable) {
+        glEnable(GL_BLEND);
+        glBlendFunc(blendFactor(technique.blending.source), blendFactor(technique.blending.destination));
+        const glm::vec4& c = technique.blending.constant;
+        glBlendColor(c.r, c.g, c.b, c.a);
+    }
+    if (technique.depth.test) {
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(compareFunction(technique.depth.function));
+    }
+    glDepthMask(technique.depth.write ? GL_TRUE : GL_FALSE);
+}
+
+// The draw's geometry state: the engine culls back faces of counter-clockwise front faces.
+void applyGeometryState(const GlScene& scene) {
+    glViewport(0, 0, static_cast<GLsizei>(scene.width), static_cast<GLsizei>(scene.height));
+    glMatrixMode(GL_PROJECTION);
+    const float aspect = static_cast<float>(scene.width) / static_cast<float>(scene.height);
+    glLoadMatrixf(glm::value_ptr(glProjection(scene.camera, aspect)));
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixf(glm::value_ptr(scene.camera.view() * scene.model));
+    glEnable(GL_NORMALIZE); // texgen and lighting use the unit eye-space normal, as the engine does
+    glFrontFace(GL_CCW);
+    glCullFace(GL_BACK);
+    glEnable(GL_CULL_FACE);
+}
+
+// Immediate mode, vertex by vertex: each unit gets the coordinate its stage reads (texgen units (0,0,0,1),
+// so that what GL does not generate is texgraph's r = 0, q = 1).
+void drawMesh(const Technique& technique, const MeshData& mesh, bool textured, bool vertexColor,
+              const glm::vec4& flatColor) {
+    glBegin(GL_TRIANGLES);
+    for (const std::uint32_t index : mesh.indices) {
+        const Vertex& v = mesh.vertices.at(index);
+        if (textured)
+            for (std::size_t unit = 0; unit < technique.stages.size(); ++unit) {
+                const GLenum target = GL_TEXTURE0 + static_cast<GLenum>(unit);
+                const TexCoordSource source = technique.stages[unit].texCoord.source;
+                if (source == TexCoordSource::Uv0)
+                    glMultiTexCoord4f(target, v.uv0.x, v.uv0.y, 0.0f, 1.0f);
+                else if (source == TexCoordSource::Uv1)
+                    glMultiTexCoord4f(target, v.uv1.x, v.uv1.y, 0.0f, 1.0f);
+                else
+                    glMultiTexCoord4f(target, 0.0f, 0.0f, 0.0f, 1.0f);
+            }
+        glColor4fv(glm::value_ptr(vertexColor ? v.color : flatColor));
+        glNormal3fv(glm::value_ptr(v.normal));
+        glVertex3fv(glm::value_ptr(v.position));
+    }
+    glEnd();
+}
+
+Image imageFromBytes(const std::vector<std::uint8_t>& bytes, std::uint32_t width, std::uint32_t height) {
+    Image image(static_cast<int>(width), static_cast<int>(height), 4, ColorSpace::Linear, Precision::U8);
+    for (std::size_t i = 0; i < bytes.size(); ++i)
+        image.pixels[i] = static_cast<float>(bytes[i]) / 255.0f;
+    return image;
+}
+
+} // namespace
+
+bool glOracleAvailable() {
+    return true;
+}
+
+GlRender renderWithGl(const Technique& technique, const GlScene& scene) {
+    if (auto refusal = glRefusal(technique)) throw Error(*refusal);
+    if (scene.mesh == nullptr) throw Error("OpenGL oracle: the scene has no mesh");
+    OsMesaTarget target(scene.width, scene.height);
+    glClearColor(scene.clearColor.r, scene.clearColor.g, scene.clearColor.b, scene.clearColor.a);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    std::vector<GLuint> textures;
+    for (std::size_t unit = 0; unit < technique.stages.size(); ++unit) {
+        const Stage& stage = technique.stages[unit];
+        glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+        textures.push_back(gl::uploadStageTexture(stage, scene.baseDir));
+        glEnable(GL_TEXTURE_2D);
+        gl::applyTextureEnvironment(stage);
+        gl::applyTexgen(stage.texCoord);
+        glMatrixMode(GL_TEXTURE);
+        glLoadMatrixf(glm::value_ptr(stage.textureMatrix));
+    }
+    checkGlErrors("setting the texture units");
+    const bool lit = primaryColorInfo(technique.primary).lit;
+    if (lit) applyLighting(technique, scene);
+    applyGeometryState(scene);
+    applyFragmentOperations(technique);
+    checkGlErrors("setting the draw state");
+    drawMesh(technique, *scene.mesh, true, technique.primary == PrimaryColor::VertexColor,
+             technique.material.diffuse);
+    glFinish();
+    checkGlErrors("drawing");
+    GlRender render{.image = imageFromBytes(target.readTopRowFirst(), scene.width, scene.height),
+                    .covered = {}};
+
+    // Coverage: the same triangles, culling and depth test, drawn flat white over black.
+    for (std::size_t unit = 0; unit < technique.stages.size(); ++unit) {
+        glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+        glDisable(GL_TEXTURE_2D);
+    }
+    glDisable(GL_LIGHTING);
+    glDisable(GL_ALPHA_TEST);
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    drawMesh(technique, *scene.mesh, false, false, glm::vec4(1.0f));
+    glFinish();
+    const std::vector<std::uint8_t> coverage = target.readTopRowFirst();
+    render.covered.resize(coverage.size() / 4);
+    for (std::size_t pixel = 0; pixel < render.covered.size(); ++pixel)
+        render.covered[pixel] = coverage[pixel * 4] > 127 ? 1 : 0;
+    glDeleteTextures(static_cast<GLsizei>(textures.size()), textures.data());
+    checkGlErrors("reading back");
+    return render;
+}
+
+} // namespace texgraph::testing
