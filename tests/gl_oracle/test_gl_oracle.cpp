@@ -44,6 +44,7 @@ struct OracleCase {
     OracleBounds bounds;
     glm::vec4 clearColor{0.0f, 0.0f, 0.0f, 1.0f};
     std::function<void(MeshData&)> prepareMesh; // e.g. vertex colours
+    bool varies = true;                         // false where the image is one colour by design
 };
 
 OracleScene sceneFor(const OracleCase& c) {
@@ -70,11 +71,16 @@ OracleScene sceneFor(const OracleCase& c) {
     return scene;
 }
 
+// Parameters print as their names in gtest's messages.
+void PrintTo(const OracleCase& c, std::ostream* out) {
+    *out << c.name;
+}
+
 class Compare : public GlOracle, public ::testing::WithParamInterface<OracleCase> {};
 
 TEST_P(Compare, TexgraphMatchesOpenGl) {
     const OracleCase& c = GetParam();
-    expectEngineMatchesGl(context(), shaders(), c.name, c.make(), sceneFor(c), c.bounds);
+    expectEngineMatchesGl(context(), shaders(), c.name, c.make(), sceneFor(c), c.bounds, c.varies);
 }
 
 std::string caseName(const ::testing::TestParamInfo<OracleCase>& info) {
@@ -161,8 +167,11 @@ Technique combineTechnique(CombineFunction f, int rgbScale, int alphaScale,
                             .scale = alphaScale};
     Stage third = textured(checkerSource(8, 1, {0.45f, 0.65f, 0.85f, 0.55f}, {0.45f, 0.65f, 0.85f, 0.55f}));
     third.mode = EnvMode::Combine;
-    third.combine.rgb = {.function = f,
-                         .sources = {unit(0), kPrimary, kTexture},
+    // After a DOT3 stage a second DOT3 would flatten the image (the dot of near-constant vectors): the last
+    // stage then modulates the DOT3 result by TEXTURE0, so that the DOT3 stage's values show.
+    third.combine.rgb = {.function = dot3 ? CombineFunction::Modulate : f,
+                         .sources = dot3 ? std::array{kPrevious, unit(0), kTexture}
+                                         : std::array{unit(0), kPrimary, kTexture},
                          .operands = {rgbOperands[2], rgbOperands[0], rgbOperands[1]},
                          .scale = 1};
     third.combine.alpha = {.function = alphaFunction,
@@ -375,11 +384,12 @@ std::vector<OracleCase> filterCases() {
                              t.name = "filter";
                              t.material.diffuse = kDiffuse;
                              TextureSource source;
-                             source.procedural = {.kind = ProceduralKind::Bricks,
+                             // 16-texel squares when minified: still visible at the levels read.
+                             source.procedural = {.kind = ProceduralKind::Checker,
                                                   .size = minified ? 64 : 16,
                                                   .cells = 4,
                                                   .colorA = {0.8f, 0.3f, 0.2f, 0.9f},
-                                                  .colorB = {0.9f, 0.9f, 0.8f, 0.3f}};
+                                                  .colorB = {0.2f, 0.9f, 0.7f, 0.3f}};
                              source.baseFormat = format;
                              source.colorSpace = space;
                              source.mipmaps = minified;
@@ -552,7 +562,9 @@ std::vector<OracleCase> fragmentCases() {
                                  t.alphaTest = {.function = f, .reference = 0.4f};
                                  return t;
                              },
-                         .clearColor = {0.1f, 0.2f, 0.3f, 1.0f}});
+                         .clearColor = {0.1f, 0.2f, 0.3f, 1.0f},
+                         // NEVER, and LESS (no texel alpha is below 0.4), leave only the clear colour.
+                         .varies = f != CompareFunction::Never && f != CompareFunction::Less});
     struct BlendCase {
         const char* name;
         BlendFactor source, destination;
@@ -620,6 +632,10 @@ struct Refusal {
     std::function<void(Technique&)> change;
     std::string reason; // a part of the message
 };
+
+void PrintTo(const Refusal& r, std::ostream* out) {
+    *out << r.name;
+}
 
 class Refuses : public GlOracle, public ::testing::WithParamInterface<Refusal> {};
 
