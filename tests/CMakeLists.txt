@@ -67,13 +67,9 @@ target_include_directories(texgraph_gl_oracle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(texgraph_gl_oracle PUBLIC texgraph::engine)
 target_precompile_headers(texgraph_gl_oracle PRIVATE <vulkan/vulkan_raii.hpp>)
 
-add_executable(texgraph_gl_oracle_tests gl_oracle/test_gl_oracle.cpp gl_oracle/oracle_compare.cpp
-               ${CMAKE_CURRENT_SOURCE_DIR}/render/main.cpp)
-target_link_libraries(texgraph_gl_oracle_tests PRIVATE texgraph_gl_oracle texgraph_test_support)
-target_precompile_headers(texgraph_gl_oracle_tests PRIVATE <vulkan/vulkan_raii.hpp> <gtest/gtest.h>)
-# Label "gl" (ctest -L gl) besides "validation": the engine side renders with the validation layers on.
-gtest_discover_tests(texgraph_gl_oracle_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 300
-                     LABELS "validation;gl")
+# Its tests are registered in gl_oracle/, whose directory adds the label "gl" to them (ctest -L gl) besides
+# "validation": gtest_discover_tests cannot pass a list of labels through to the tests it discovers.
+add_subdirectory(gl_oracle)
 
 # The core subset (ctest -L "unit|fuzz"): every test that needs no Vulkan device, which includes all the
 # parsing of files from strangers. ./texgraph test --sanitize --core builds only this target (the unit tests
