@@ -8,10 +8,6 @@ namespace {
 // GL_MAX_TEXTURE_UNITS of Mesa's fixed-function pipeline.
 constexpr std::size_t kGlTextureUnits = 8;
 
-bool isTexgen(TexCoordSource source) {
-    return source != TexCoordSource::Uv0 && source != TexCoordSource::Uv1;
-}
-
 bool isEnvironmentSource(TexCoordSource source) {
     switch (source) {
     case TexCoordSource::EnvironmentCube:
@@ -33,7 +29,7 @@ std::optional<std::string> stageRefusal(const Stage& stage, std::size_t index) {
         return where + "a stage reading an extra pass's result is not drawn by the oracle";
     if (isEnvironmentSource(stage.texCoord.source))
         return where + "ENV_* coordinate sources have no glTexGen equivalent";
-    if (isTexgen(stage.texCoord.source) && stage.texCoord.evaluation == Evaluation::PerPixel)
+    if (generatesCoordinates(stage.texCoord) && stage.texCoord.evaluation == Evaluation::PerPixel)
         return where + "GL evaluates texgen per vertex; per-pixel texgen has no fixed-function equivalent";
     if (stage.sampler.maxAnisotropy > 1.0f)
         return where + "anisotropic filtering is an extension the oracle does not compare";
@@ -63,20 +59,34 @@ std::optional<std::string> primaryRefusal(PrimaryColor primary) {
     return "unknown primary colour";
 }
 
+
+// One chain GL draws in one pass: its stages on the texture units, its primary colour.
+std::optional<std::string> chainRefusal(const Technique& technique, const std::vector<Stage>& stages,
+                                        PrimaryColor primary) {
+    if (stages.size() > kGlTextureUnits)
+        return std::to_string(stages.size()) + " stages, but GL has " + std::to_string(kGlTextureUnits) +
+               " texture units";
+    for (std::size_t i = 0; i < stages.size(); ++i)
+        if (auto reason = stageRefusal(stages[i], i)) return reason;
+    if (auto reason = primaryRefusal(primary)) return reason;
+    const PrimaryColorInfo info = primaryColorInfo(primary);
+    if (info.lit && technique.material.shininess > 128.0f) return "GL_SHININESS is limited to 128";
+    if (info.lit && technique.material.colorMaterial && info.diffuseWeight == 0.0)
+        return "COLOR_MATERIAL sets the diffuse colour, which the specular term alone must leave out";
+    return std::nullopt;
+}
+
 } // namespace
 
 std::optional<std::string> glRefusal(const Technique& technique) {
     const std::string prefix = "OpenGL oracle refuses technique \"" + technique.name + "\": ";
-    if (technique.stages.size() > kGlTextureUnits)
-        return prefix + std::to_string(technique.stages.size()) + " stages, but GL has " +
-               std::to_string(kGlTextureUnits) + " texture units";
-    for (std::size_t i = 0; i < technique.stages.size(); ++i)
-        if (auto reason = stageRefusal(technique.stages[i], i)) return prefix + *reason;
-    if (auto reason = primaryRefusal(technique.primary)) return prefix + *reason;
-    if (primaryColorInfo(technique.primary).lit && technique.material.shininess > 128.0f)
-        return prefix + "GL_SHININESS is limited to 128";
-    if (!technique.passes.empty())
-        return prefix + "extra passes (same-fragment or cube-map) are not drawn by the oracle";
+    if (auto reason = chainRefusal(technique, technique.stages, technique.primary)) return prefix + *reason;
+    for (const ExtraPass& pass : technique.passes) {
+        if (pass.target != PassTarget::Framebuffer)
+            return prefix + "extra passes read by a stage (same-fragment or cube-map) are not drawn by the oracle";
+        if (auto reason = chainRefusal(technique, pass.stages, pass.primary))
+            return prefix + "FRAMEBUFFER pass \"" + pass.name + "\": " + *reason;
+    }
     if (technique.bump.variant != BumpVariant::None)
         return prefix + "bump mapping has no fixed-function equivalent";
     if (technique.displacement.tessellationLevel > 0)

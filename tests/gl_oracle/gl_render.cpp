@@ -114,59 +114,79 @@ glm::mat4 glProjection(const Camera& camera, float aspect) {
 }
 
 // GL lighting set to compute reference_lighting's formula, per vertex: the engine's ambient term is the
-// material's diffuse times light.ambient (so the scene ambient is light.ambient, the light's own ambient 0
-// and the material ambient its diffuse), the viewer is local, and the direction towards the light is given
-// in world space under the view matrix. The diffuse-only and specular-only colours zero the other term; the
-// specular term alone has alpha 1, which GL takes from the material's diffuse alpha.
-void applyLighting(const Technique& technique, const GlScene& scene) {
-    const PrimaryColorInfo terms = primaryColorInfo(technique.primary);
+// diffuse colour times light.ambient (so the scene ambient is light.ambient, the light's own ambient 0 and
+// the material ambient its diffuse), the viewer is local, and the light (the technique's own, or the
+// scene's) is positioned in world space under the view matrix. The diffuse-only and specular-only colours
+// zero the other term; the specular term alone has alpha 1, which GL takes from the material's diffuse
+// alpha. COLOR_MATERIAL (AMBIENT_AND_DIFFUSE) takes both from glColor, as the engine takes them from the
+// vertex colour; two-sided lighting is GL_LIGHT_MODEL_TWO_SIDE.
+void applyLighting(const Technique& technique, PrimaryColor primary, const GlScene& scene) {
+    const PrimaryColorInfo terms = primaryColorInfo(primary);
     const bool diffuse = terms.diffuseWeight > 0.0, specular = terms.specularWeight > 0.0;
+    const Light light = techniqueLight(technique, scene.light);
     const glm::vec4 black(0.0f, 0.0f, 0.0f, 1.0f);
     const glm::vec4 materialDiffuse =
         diffuse ? technique.material.diffuse : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
     const glm::vec4 materialSpecular = specular ? glm::vec4(technique.material.specular, 1.0f) : black;
-    const glm::vec4 sceneAmbient = diffuse ? glm::vec4(scene.light.ambient, 1.0f) : black;
-    const glm::vec4 lightColor(scene.light.color, 1.0f);
-    const glm::vec4 towardsLight(glm::normalize(scene.light.towardsLight), 0.0f);
+    const glm::vec4 sceneAmbient = diffuse ? glm::vec4(light.ambient, 1.0f) : black;
+    const glm::vec4 position = light.position.w == 0.0f
+                                   ? glm::vec4(glm::normalize(glm::vec3(light.position)), 0.0f)
+                                   : glm::vec4(glm::vec3(light.position), 1.0f);
 
     glMatrixMode(GL_MODELVIEW);
     glLoadMatrixf(glm::value_ptr(scene.camera.view()));
-    glLightfv(GL_LIGHT0, GL_POSITION, glm::value_ptr(towardsLight));
+    glLightfv(GL_LIGHT0, GL_POSITION, glm::value_ptr(position));
     glLightfv(GL_LIGHT0, GL_AMBIENT, glm::value_ptr(black));
-    glLightfv(GL_LIGHT0, GL_DIFFUSE, glm::value_ptr(lightColor));
-    glLightfv(GL_LIGHT0, GL_SPECULAR, glm::value_ptr(lightColor));
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, glm::value_ptr(glm::vec4(light.diffuse, 1.0f)));
+    glLightfv(GL_LIGHT0, GL_SPECULAR, glm::value_ptr(glm::vec4(light.specular, 1.0f)));
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, glm::value_ptr(sceneAmbient));
     glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
-    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, technique.lightModel.twoSide ? GL_TRUE : GL_FALSE);
     glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, glm::value_ptr(materialDiffuse));
     glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, glm::value_ptr(materialDiffuse));
     glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, glm::value_ptr(materialSpecular));
     glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, glm::value_ptr(glm::vec4(0.0f)));
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, technique.material.shininess);
+    if (technique.material.colorMaterial) {
+        glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+        glEnable(GL_COLOR_MATERIAL);
+    } else {
+        glDisable(GL_COLOR_MATERIAL);
+    }
     glEnable(GL_LIGHT0);
     glEnable(GL_LIGHTING);
 }
 
-void applyFragmentOperations(const Technique& technique) {
-    if (technique.alphaTest.function != CompareFunction::Always) {
+// The alpha test and blending of one drawn chain: the technique's for its own, a FRAMEBUFFER pass's own.
+void applyFragmentOperations(const AlphaTest& alphaTest, const Blending& blending) {
+    if (alphaTest.function != CompareFunction::Always) {
         glEnable(GL_ALPHA_TEST);
-        glAlphaFunc(compareFunction(technique.alphaTest.function), technique.alphaTest.reference);
+        glAlphaFunc(compareFunction(alphaTest.function), alphaTest.reference);
+    } else {
+        glDisable(GL_ALPHA_TEST);
     }
-    if (technique.blending.enable) {
+    if (blending.enable) {
         glEnable(GL_BLEND);
-        glBlendFunc(blendFactor(technique.blending.source), blendFactor(technique.blending.destination));
-        const glm::vec4& c = technique.blending.constant;
+        glBlendFunc(blendFactor(blending.source), blendFactor(blending.destination));
+        const glm::vec4& c = blending.constant;
         glBlendColor(c.r, c.g, c.b, c.a);
+    } else {
+        glDisable(GL_BLEND);
     }
-    if (technique.depth.test) {
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(compareFunction(technique.depth.function));
-    }
-    glDepthMask(technique.depth.write ? GL_TRUE : GL_FALSE);
 }
 
-// The draw's geometry state: the engine culls back faces of counter-clockwise front faces.
-void applyGeometryState(const GlScene& scene) {
+void applyDepth(const DepthTest& depth) {
+    if (depth.test) {
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(compareFunction(depth.function));
+    } else {
+        glDisable(GL_DEPTH_TEST);
+    }
+    glDepthMask(depth.write ? GL_TRUE : GL_FALSE);
+}
+
+// The draw's geometry state: counter-clockwise front faces, culled as the technique says (glCullFace).
+void applyGeometryState(const Technique& technique, const GlScene& scene) {
     glViewport(0, 0, static_cast<GLsizei>(scene.width), static_cast<GLsizei>(scene.height));
     glMatrixMode(GL_PROJECTION);
     const float aspect = static_cast<float>(scene.width) / static_cast<float>(scene.height);
@@ -175,21 +195,25 @@ void applyGeometryState(const GlScene& scene) {
     glLoadMatrixf(glm::value_ptr(scene.camera.view() * scene.model));
     glEnable(GL_NORMALIZE); // texgen and lighting use the unit eye-space normal, as the engine does
     glFrontFace(GL_CCW);
-    glCullFace(GL_BACK);
-    glEnable(GL_CULL_FACE);
+    if (technique.cull == CullMode::None) {
+        glDisable(GL_CULL_FACE);
+    } else {
+        glCullFace(technique.cull == CullMode::Back ? GL_BACK : GL_FRONT);
+        glEnable(GL_CULL_FACE);
+    }
 }
 
 // Immediate mode, vertex by vertex: each unit gets the coordinate its stage reads (texgen units (0,0,0,1),
 // so that what GL does not generate is texgraph's r = 0, q = 1).
-void drawMesh(const Technique& technique, const MeshData& mesh, bool textured, bool vertexColor,
+void drawMesh(const std::vector<Stage>& stages, const MeshData& mesh, bool textured, bool vertexColor,
               const glm::vec4& flatColor) {
     glBegin(GL_TRIANGLES);
     for (const std::uint32_t index : mesh.indices) {
         const Vertex& v = mesh.vertices.at(index);
         if (textured)
-            for (std::size_t unit = 0; unit < technique.stages.size(); ++unit) {
+            for (std::size_t unit = 0; unit < stages.size(); ++unit) {
                 const GLenum target = GL_TEXTURE0 + static_cast<GLenum>(unit);
-                const TexCoordSource source = technique.stages[unit].texCoord.source;
+                const TexCoordSource source = stages[unit].texCoord.source;
                 if (source == TexCoordSource::Uv0)
                     glMultiTexCoord4f(target, v.uv0.x, v.uv0.y, 0.0f, 1.0f);
                 else if (source == TexCoordSource::Uv1)
@@ -204,11 +228,43 @@ void drawMesh(const Technique& technique, const MeshData& mesh, bool textured, b
     glEnd();
 }
 
+// The texture units any chain may use (Mesa's fixed-function GL_MAX_TEXTURE_UNITS).
+constexpr std::size_t kUnitsInUse = 8;
+
 Image imageFromBytes(const std::vector<std::uint8_t>& bytes, std::uint32_t width, std::uint32_t height) {
     Image image(static_cast<int>(width), static_cast<int>(height), 4, ColorSpace::Linear, Precision::U8);
     for (std::size_t i = 0; i < bytes.size(); ++i)
         image.pixels[i] = static_cast<float>(bytes[i]) / 255.0f;
     return image;
+}
+
+// One chain drawn as GL draws one pass: its stages on units 0.., the others off, its primary colour.
+void drawChain(const Technique& technique, const std::vector<Stage>& stages, PrimaryColor primary,
+               const GlScene& scene, std::vector<GLuint>& textures) {
+    for (std::size_t unit = 0; unit < kUnitsInUse; ++unit) {
+        glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+        glDisable(GL_TEXTURE_2D);
+    }
+    for (std::size_t unit = 0; unit < stages.size(); ++unit) {
+        const Stage& stage = stages[unit];
+        glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+        textures.push_back(gl::uploadStageTexture(stage, scene.baseDir));
+        glEnable(GL_TEXTURE_2D);
+        gl::applyTextureEnvironment(stage);
+        gl::applyTexgen(stage.texCoord);
+        glMatrixMode(GL_TEXTURE);
+        glLoadMatrixf(glm::value_ptr(stage.textureMatrix));
+    }
+    checkGlErrors("setting the texture units");
+    if (primaryColorInfo(primary).lit)
+        applyLighting(technique, primary, scene);
+    else
+        glDisable(GL_LIGHTING);
+    applyGeometryState(technique, scene);
+    checkGlErrors("setting the draw state");
+    const bool vertexColor = primary == PrimaryColor::VertexColor ||
+                             (primaryColorInfo(primary).lit && technique.material.colorMaterial);
+    drawMesh(stages, *scene.mesh, true, vertexColor, technique.material.diffuse);
 }
 
 } // namespace
@@ -226,41 +282,35 @@ GlRender renderWithGl(const Technique& technique, const GlScene& scene) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     std::vector<GLuint> textures;
-    for (std::size_t unit = 0; unit < technique.stages.size(); ++unit) {
-        const Stage& stage = technique.stages[unit];
-        glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
-        textures.push_back(gl::uploadStageTexture(stage, scene.baseDir));
-        glEnable(GL_TEXTURE_2D);
-        gl::applyTextureEnvironment(stage);
-        gl::applyTexgen(stage.texCoord);
-        glMatrixMode(GL_TEXTURE);
-        glLoadMatrixf(glm::value_ptr(stage.textureMatrix));
+    applyFragmentOperations(technique.alphaTest, technique.blending);
+    applyDepth(technique.depth);
+    drawChain(technique, technique.stages, technique.primary, scene, textures);
+    // GL's multi-pass rendering: each FRAMEBUFFER pass over the same geometry, depth EQUAL without writes,
+    // with its own alpha test and blending.
+    for (const ExtraPass& pass : technique.passes) {
+        applyFragmentOperations(pass.alphaTest, pass.blending);
+        applyDepth({.test = true, .write = false, .function = CompareFunction::Equal});
+        drawChain(technique, pass.stages, pass.primary, scene, textures);
     }
-    checkGlErrors("setting the texture units");
-    const bool lit = primaryColorInfo(technique.primary).lit;
-    if (lit) applyLighting(technique, scene);
-    applyGeometryState(scene);
-    applyFragmentOperations(technique);
-    checkGlErrors("setting the draw state");
-    drawMesh(technique, *scene.mesh, true, technique.primary == PrimaryColor::VertexColor,
-             technique.material.diffuse);
     glFinish();
     checkGlErrors("drawing");
     GlRender render{.image = imageFromBytes(target.readTopRowFirst(), scene.width, scene.height),
                     .covered = {}};
 
     // Coverage: the same triangles, culling and depth test, drawn flat white over black.
-    for (std::size_t unit = 0; unit < technique.stages.size(); ++unit) {
+    for (std::size_t unit = 0; unit < kUnitsInUse; ++unit) {
         glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
         glDisable(GL_TEXTURE_2D);
     }
     glDisable(GL_LIGHTING);
     glDisable(GL_ALPHA_TEST);
     glDisable(GL_BLEND);
+    applyDepth(technique.depth);
     glDepthMask(GL_TRUE);
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    drawMesh(technique, *scene.mesh, false, false, glm::vec4(1.0f));
+    applyGeometryState(technique, scene);
+    drawMesh({}, *scene.mesh, false, false, glm::vec4(1.0f));
     glFinish();
     const std::vector<std::uint8_t> coverage = target.readTopRowFirst();
     render.covered.resize(coverage.size() / 4);

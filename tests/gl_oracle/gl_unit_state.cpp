@@ -247,9 +247,39 @@ void applyTextureEnvironment(const Stage& stage) {
     if (stage.mode == EnvMode::Combine) applyCombine(stage.combine);
 }
 
+// glTexGen set for each coordinate on its own, as texgraph's `perCoordinate` says; an OFF coordinate keeps
+// the vertex's (u, v, 0, 1).
+void perCoordinateTexgen(const TexCoordDesc& texCoord) {
+    for (std::size_t i = 0; i < 4; ++i) {
+        const TexGenMode mode = texCoord.perCoordinate[i];
+        if (mode == TexGenMode::Off) continue;
+        const bool linear = mode == TexGenMode::ObjectLinear || mode == TexGenMode::EyeLinear;
+        if (linear && i == 3 && texCoord.planes[3] == glm::vec4(0.0f)) continue; // texgraph: q = 1
+        if (mode == TexGenMode::EyeLinear) {
+            glMatrixMode(GL_MODELVIEW);
+            glLoadMatrixf(glm::value_ptr(texCoord.eyePlaneModelView));
+        }
+        const GLint glMode = mode == TexGenMode::ObjectLinear  ? GL_OBJECT_LINEAR
+                             : mode == TexGenMode::EyeLinear   ? GL_EYE_LINEAR
+                             : mode == TexGenMode::SphereMap   ? GL_SPHERE_MAP
+                             : mode == TexGenMode::ReflectionMap ? GL_REFLECTION_MAP
+                                                                 : GL_NORMAL_MAP;
+        glTexGeni(kCoordinates[i], GL_TEXTURE_GEN_MODE, glMode);
+        if (linear)
+            glTexGenfv(kCoordinates[i], mode == TexGenMode::ObjectLinear ? GL_OBJECT_PLANE : GL_EYE_PLANE,
+                       glm::value_ptr(texCoord.planes[i]));
+        glEnable(kCoordinateEnables[i]);
+    }
+}
+
 void applyTexgen(const TexCoordDesc& texCoord) {
     for (GLenum enable : kCoordinateEnables)
         glDisable(enable);
+    if (generatesCoordinates(texCoord) &&
+        (texCoord.source == TexCoordSource::Uv0 || texCoord.source == TexCoordSource::Uv1)) {
+        perCoordinateTexgen(texCoord);
+        return;
+    }
     switch (texCoord.source) {
     case TexCoordSource::ObjectLinear:
         linearTexgen(GL_OBJECT_LINEAR, GL_OBJECT_PLANE, texCoord);

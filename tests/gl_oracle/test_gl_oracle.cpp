@@ -542,6 +542,124 @@ std::vector<OracleCase> lightingCases() {
     return cases;
 }
 
+// ---- State a technique sets as GL does ------------------------------------------------------------------
+// Face culling with two-sided lighting on an alpha-tested sphere whose holes show its inside; the technique's
+// own light (coloured, directional or a point); COLOR_MATERIAL; texgen set per coordinate; FRAMEBUFFER
+// passes with their own alpha test and blend factors. Per-vertex lighting as in the group above (2/255; 3
+// through RGBA8); nearest texels elsewhere (1/255). Through the holes the far inside is drawn by both.
+std::vector<OracleCase> stateCases() {
+    std::vector<OracleCase> cases;
+    const OracleBounds lit{.multitexture = 2, .multipass32 = 2, .multipass16 = 2, .multipass8 = 3};
+    auto holes = [] {
+        Stage s = textured(checkerSource(16, 8, {0.95f, 0.6f, 0.2f, 1.0f}, {0.2f, 0.4f, 0.9f, 0.0f}));
+        s.textureMatrix = textureMatrixFrom({0.0f, 0.0f}, {2.0f, 1.0f}, 0.0f);
+        return s;
+    };
+    for (CullMode cull : {CullMode::None, CullMode::Front, CullMode::Back})
+        for (bool twoSide : {false, true}) {
+            if (cull == CullMode::Back && twoSide) continue; // no back face is drawn
+            cases.push_back({.name = "State_Cull_" + identifier(cullModeName(cull)) +
+                                     (twoSide ? "_TwoSide" : "_OneSide"),
+                             .make =
+                                 [=] {
+                                     Technique t;
+                                     t.name = "cull";
+                                     t.cull = cull;
+                                     t.lightModel.twoSide = twoSide;
+                                     t.primary = PrimaryColor::LightingPerVertex;
+                                     t.material = {.diffuse = {0.9f, 0.85f, 0.8f, 1.0f},
+                                                   .specular = {0.4f, 0.4f, 0.4f},
+                                                   .shininess = 16.0f};
+                                     t.alphaTest = {.function = CompareFunction::Greater, .reference = 0.5f};
+                                     t.stages = {holes()};
+                                     return t;
+                                 },
+                             .scene = SceneKind::Sphere,
+                             .bounds = lit});
+        }
+    struct LightCase {
+        const char* name;
+        Light light;
+        bool colorMaterial;
+    };
+    for (const LightCase& given :
+         {LightCase{"Directional_Coloured",
+                    {.position = {-0.4f, -0.6f, 0.7f, 0.0f},
+                     .diffuse = {1.0f, 0.7f, 0.4f},
+                     .specular = {0.3f, 0.6f, 1.0f},
+                     .ambient = {0.05f, 0.1f, 0.2f}},
+                    false},
+          LightCase{"Point", {.position = {0.3f, -2.0f, 1.5f, 1.0f}}, false},
+          LightCase{"ColorMaterial", {}, true}})
+        cases.push_back({.name = std::string("State_Light_") + given.name,
+                         .make =
+                             [given] {
+                                 Technique t;
+                                 t.name = "light";
+                                 t.light = given.light;
+                                 t.primary = PrimaryColor::LightingPerVertex;
+                                 t.material = {.diffuse = {0.8f, 0.75f, 0.7f, 1.0f},
+                                               .specular = {0.6f, 0.6f, 0.6f},
+                                               .shininess = 20.0f,
+                                               .colorMaterial = given.colorMaterial};
+                                 t.stages = {textured(twoColours(BaseFormat::Rgb, 8))};
+                                 return t;
+                             },
+                         .scene = SceneKind::Sphere,
+                         .bounds = lit,
+                         .prepareMesh =
+                             [](MeshData& mesh) {
+                                 for (Vertex& v : mesh.vertices)
+                                     v.color = glm::vec4(0.5f * v.normal + 0.5f, 0.9f);
+                             }});
+    cases.push_back({.name = "State_TexgenPerCoordinate",
+                     .make =
+                         [] {
+                             Technique t;
+                             t.name = "texgen-per-coordinate";
+                             Stage s = textured(twoColours(BaseFormat::Rgb, 8), SamplerDesc::nearest());
+                             s.mode = EnvMode::Replace;
+                             s.texCoord.evaluation = Evaluation::PerVertex;
+                             s.texCoord.perCoordinate = {TexGenMode::ObjectLinear, TexGenMode::Off,
+                                                         TexGenMode::Off, TexGenMode::EyeLinear};
+                             s.texCoord.planes = {glm::vec4(0.35f, 0.2f, 0.0f, 0.5f), glm::vec4(0.0f),
+                                                  glm::vec4(0.0f), glm::vec4(0.0f, 0.0f, -0.08f, 0.6f)};
+                             t.stages = {s};
+                             return t;
+                         },
+                     .scene = SceneKind::Sphere,
+                     .bounds = {.fraction = 0.01, .hardFail = 255.0}}); // texel edges under projective q
+    cases.push_back({.name = "State_FramebufferPasses",
+                     .make =
+                         [] {
+                             Technique t;
+                             t.name = "framebuffer-passes";
+                             t.material.diffuse = {0.9f, 0.8f, 0.7f, 1.0f};
+                             t.stages = {textured(twoColours(BaseFormat::Rgb, 8))};
+                             Stage lightMap = textured(checkerSource(8, 2, {1.0f, 0.8f, 0.6f, 1.0f},
+                                                                     {0.4f, 0.6f, 0.8f, 1.0f}));
+                             lightMap.mode = EnvMode::Replace;
+                             Stage decal = textured(twoColours(BaseFormat::Rgba, 4));
+                             decal.mode = EnvMode::Replace;
+                             decal.textureMatrix = textureMatrixFrom({0.0f, 0.0f}, {1.0f, 1.0f}, 30.0f);
+                             t.passes = {ExtraPass{.name = "light_map",
+                                                   .stages = {lightMap},
+                                                   .target = PassTarget::Framebuffer,
+                                                   .blending = {.enable = true,
+                                                                .source = BlendFactor::DstColor,
+                                                                .destination = BlendFactor::Zero}},
+                                         ExtraPass{.name = "decal",
+                                                   .stages = {decal},
+                                                   .target = PassTarget::Framebuffer,
+                                                   .alphaTest = {.function = CompareFunction::Greater,
+                                                                 .reference = 0.5f},
+                                                   .blending = {.enable = true}}};
+                             return t;
+                         },
+                     .bounds = {.multipass8 = 2}});
+    return cases;
+}
+
 // ---- Alpha test, blending, depth test -------------------------------------------------------------------
 // REPLACE of an RGBA texture with alphas 204/255 and 102/255 against the reference 0.4 (= 102/255 exactly):
 // every function has texels on both sides, or equal, and both compare 8-bit values.
@@ -625,6 +743,7 @@ INSTANTIATE_TEST_SUITE_P(TextureMatrix, Compare, ::testing::ValuesIn(textureMatr
 INSTANTIATE_TEST_SUITE_P(Texgen, Compare, ::testing::ValuesIn(texgenCases()), caseName);
 INSTANTIATE_TEST_SUITE_P(Lighting, Compare, ::testing::ValuesIn(lightingCases()), caseName);
 INSTANTIATE_TEST_SUITE_P(Fragment, Compare, ::testing::ValuesIn(fragmentCases()), caseName);
+INSTANTIATE_TEST_SUITE_P(State, Compare, ::testing::ValuesIn(stateCases()), caseName);
 
 // ---- What the oracle refuses ----------------------------------------------------------------------------
 struct Refusal {
@@ -671,7 +790,7 @@ std::vector<Refusal> refusals() {
         {"Displacement", [](Technique& t) { t.displacement.tessellationLevel = 4; }, "displacement"},
         {"CubePass",
          [](Technique& t) { t.passes.push_back({.name = "cube", .target = PassTarget::CubeMap}); },
-         "extra passes"},
+         "extra passes read by a stage"},
         {"PassTexture",
          [](Technique& t) {
              t.stages[0].texture.kind = TextureSource::Kind::Pass;
