@@ -213,11 +213,9 @@ void drawMesh(const std::vector<Stage>& stages, const MeshData& mesh, bool textu
         if (textured)
             for (std::size_t unit = 0; unit < stages.size(); ++unit) {
                 const GLenum target = GL_TEXTURE0 + static_cast<GLenum>(unit);
-                const TexCoordSource source = stages[unit].texCoord.source;
-                if (source == TexCoordSource::Uv0)
-                    glMultiTexCoord4f(target, v.uv0.x, v.uv0.y, 0.0f, 1.0f);
-                else if (source == TexCoordSource::Uv1)
-                    glMultiTexCoord4f(target, v.uv1.x, v.uv1.y, 0.0f, 1.0f);
+                const int set = uvSetOf(stages[unit].texCoord.source);
+                if (set >= 0)
+                    glMultiTexCoord4f(target, uvSet(v, set).x, uvSet(v, set).y, 0.0f, 1.0f);
                 else
                     glMultiTexCoord4f(target, 0.0f, 0.0f, 0.0f, 1.0f);
             }

@@ -259,9 +259,9 @@ void perCoordinateTexgen(const TexCoordDesc& texCoord) {
             glMatrixMode(GL_MODELVIEW);
             glLoadMatrixf(glm::value_ptr(texCoord.eyePlaneModelView));
         }
-        const GLint glMode = mode == TexGenMode::ObjectLinear  ? GL_OBJECT_LINEAR
-                             : mode == TexGenMode::EyeLinear   ? GL_EYE_LINEAR
-                             : mode == TexGenMode::SphereMap   ? GL_SPHERE_MAP
+        const GLint glMode = mode == TexGenMode::ObjectLinear    ? GL_OBJECT_LINEAR
+                             : mode == TexGenMode::EyeLinear     ? GL_EYE_LINEAR
+                             : mode == TexGenMode::SphereMap     ? GL_SPHERE_MAP
                              : mode == TexGenMode::ReflectionMap ? GL_REFLECTION_MAP
                                                                  : GL_NORMAL_MAP;
         glTexGeni(kCoordinates[i], GL_TEXTURE_GEN_MODE, glMode);
@@ -275,8 +275,7 @@ void perCoordinateTexgen(const TexCoordDesc& texCoord) {
 void applyTexgen(const TexCoordDesc& texCoord) {
     for (GLenum enable : kCoordinateEnables)
         glDisable(enable);
-    if (generatesCoordinates(texCoord) &&
-        (texCoord.source == TexCoordSource::Uv0 || texCoord.source == TexCoordSource::Uv1)) {
+    if (generatesCoordinates(texCoord) && uvSetOf(texCoord.source) >= 0) {
         perCoordinateTexgen(texCoord);
         return;
     }
@@ -300,7 +299,7 @@ void applyTexgen(const TexCoordDesc& texCoord) {
         directionTexgen(GL_NORMAL_MAP, 3);
         break;
     default:
-        break; // UV0 / UV1: the vertex's coordinate (glRefusal turned the others away)
+        break; // UV0 .. UV3: the vertex's coordinate (glRefusal turned the others away)
     }
 }
 

@@ -558,39 +558,38 @@ std::vector<OracleCase> stateCases() {
     for (CullMode cull : {CullMode::None, CullMode::Front, CullMode::Back})
         for (bool twoSide : {false, true}) {
             if (cull == CullMode::Back && twoSide) continue; // no back face is drawn
-            cases.push_back({.name = "State_Cull_" + identifier(cullModeName(cull)) +
-                                     (twoSide ? "_TwoSide" : "_OneSide"),
-                             .make =
-                                 [=] {
-                                     Technique t;
-                                     t.name = "cull";
-                                     t.cull = cull;
-                                     t.lightModel.twoSide = twoSide;
-                                     t.primary = PrimaryColor::LightingPerVertex;
-                                     t.material = {.diffuse = {0.9f, 0.85f, 0.8f, 1.0f},
-                                                   .specular = {0.4f, 0.4f, 0.4f},
-                                                   .shininess = 16.0f};
-                                     t.alphaTest = {.function = CompareFunction::Greater, .reference = 0.5f};
-                                     t.stages = {holes()};
-                                     return t;
-                                 },
-                             .scene = SceneKind::Sphere,
-                             .bounds = lit});
+            cases.push_back(
+                {.name = "State_Cull_" + identifier(cullModeName(cull)) + (twoSide ? "_TwoSide" : "_OneSide"),
+                 .make =
+                     [=] {
+                         Technique t;
+                         t.name = "cull";
+                         t.cull = cull;
+                         t.lightModel.twoSide = twoSide;
+                         t.primary = PrimaryColor::LightingPerVertex;
+                         t.material = {.diffuse = {0.9f, 0.85f, 0.8f, 1.0f},
+                                       .specular = {0.4f, 0.4f, 0.4f},
+                                       .shininess = 16.0f};
+                         t.alphaTest = {.function = CompareFunction::Greater, .reference = 0.5f};
+                         t.stages = {holes()};
+                         return t;
+                     },
+                 .scene = SceneKind::Sphere,
+                 .bounds = lit});
         }
     struct LightCase {
         const char* name;
         Light light;
         bool colorMaterial;
     };
-    for (const LightCase& given :
-         {LightCase{"Directional_Coloured",
-                    {.position = {-0.4f, -0.6f, 0.7f, 0.0f},
-                     .diffuse = {1.0f, 0.7f, 0.4f},
-                     .specular = {0.3f, 0.6f, 1.0f},
-                     .ambient = {0.05f, 0.1f, 0.2f}},
-                    false},
-          LightCase{"Point", {.position = {0.3f, -2.0f, 1.5f, 1.0f}}, false},
-          LightCase{"ColorMaterial", {}, true}})
+    for (const LightCase& given : {LightCase{"Directional_Coloured",
+                                             {.position = {-0.4f, -0.6f, 0.7f, 0.0f},
+                                             .diffuse = {1.0f, 0.7f, 0.4f},
+                                             .specular = {0.3f, 0.6f, 1.0f},
+                                             .ambient = {0.05f, 0.1f, 0.2f}},
+                                             false},
+                                   LightCase{"Point", {.position = {0.3f, -2.0f, 1.5f, 1.0f}}, false},
+                                   LightCase{"ColorMaterial", {}, true}})
         cases.push_back({.name = std::string("State_Light_") + given.name,
                          .make =
                              [given] {
@@ -629,34 +628,58 @@ std::vector<OracleCase> stateCases() {
                          },
                      .scene = SceneKind::Sphere,
                      .bounds = {.fraction = 0.01, .hardFail = 255.0}}); // texel edges under projective q
-    cases.push_back({.name = "State_FramebufferPasses",
+    cases.push_back({.name = "State_FourUvSets",
                      .make =
                          [] {
                              Technique t;
-                             t.name = "framebuffer-passes";
-                             t.material.diffuse = {0.9f, 0.8f, 0.7f, 1.0f};
-                             t.stages = {textured(twoColours(BaseFormat::Rgb, 8))};
-                             Stage lightMap = textured(checkerSource(8, 2, {1.0f, 0.8f, 0.6f, 1.0f},
-                                                                     {0.4f, 0.6f, 0.8f, 1.0f}));
-                             lightMap.mode = EnvMode::Replace;
-                             Stage decal = textured(twoColours(BaseFormat::Rgba, 4));
-                             decal.mode = EnvMode::Replace;
-                             decal.textureMatrix = textureMatrixFrom({0.0f, 0.0f}, {1.0f, 1.0f}, 30.0f);
-                             t.passes = {ExtraPass{.name = "light_map",
-                                                   .stages = {lightMap},
-                                                   .target = PassTarget::Framebuffer,
-                                                   .blending = {.enable = true,
-                                                                .source = BlendFactor::DstColor,
-                                                                .destination = BlendFactor::Zero}},
-                                         ExtraPass{.name = "decal",
-                                                   .stages = {decal},
-                                                   .target = PassTarget::Framebuffer,
-                                                   .alphaTest = {.function = CompareFunction::Greater,
-                                                                 .reference = 0.5f},
-                                                   .blending = {.enable = true}}};
+                             t.name = "four-uv-sets";
+                             for (int set = 0; set < kUvSets; ++set) {
+                                 Stage s = textured(twoColours(BaseFormat::Rgb, 2 + 2 * set));
+                                 s.texCoord.source = set == 0   ? TexCoordSource::Uv0
+                                                     : set == 1 ? TexCoordSource::Uv1
+                                                     : set == 2 ? TexCoordSource::Uv2
+                                                                : TexCoordSource::Uv3;
+                                 s.mode = set == 0 ? EnvMode::Replace : EnvMode::Modulate;
+                                 t.stages.push_back(s);
+                             }
                              return t;
                          },
-                     .bounds = {.multipass8 = 2}});
+                     .bounds = {.multipass8 = 4},
+                     .prepareMesh =
+                         [](MeshData& mesh) {
+                             for (Vertex& v : mesh.vertices) {
+                                 v.uv2 = {2.0f * v.uv0.y, 1.5f * v.uv0.x};
+                                 v.uv3 = {0.25f + 3.0f * v.uv0.x, 0.5f - v.uv0.y};
+                             }
+                         }});
+    cases.push_back(
+        {.name = "State_FramebufferPasses",
+         .make =
+             [] {
+                 Technique t;
+                 t.name = "framebuffer-passes";
+                 t.material.diffuse = {0.9f, 0.8f, 0.7f, 1.0f};
+                 t.stages = {textured(twoColours(BaseFormat::Rgb, 8))};
+                 Stage lightMap =
+                     textured(checkerSource(8, 2, {1.0f, 0.8f, 0.6f, 1.0f}, {0.4f, 0.6f, 0.8f, 1.0f}));
+                 lightMap.mode = EnvMode::Replace;
+                 Stage decal = textured(twoColours(BaseFormat::Rgba, 4));
+                 decal.mode = EnvMode::Replace;
+                 decal.textureMatrix = textureMatrixFrom({0.0f, 0.0f}, {1.0f, 1.0f}, 30.0f);
+                 t.passes = {ExtraPass{.name = "light_map",
+                                       .stages = {lightMap},
+                                       .target = PassTarget::Framebuffer,
+                                       .blending = {.enable = true,
+                                                    .source = BlendFactor::DstColor,
+                                                    .destination = BlendFactor::Zero}},
+                             ExtraPass{.name = "decal",
+                                       .stages = {decal},
+                                       .target = PassTarget::Framebuffer,
+                                       .alphaTest = {.function = CompareFunction::Greater, .reference = 0.5f},
+                                       .blending = {.enable = true}}};
+                 return t;
+             },
+         .bounds = {.multipass8 = 2}});
     return cases;
 }
 

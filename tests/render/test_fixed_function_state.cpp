@@ -191,6 +191,75 @@ TEST_F(GpuTest, TexgenPerCoordinateMatchesTheReference) {
     }
 }
 
+// More than two coordinate sets: four units on UV0 .. UV3 (glMultiTexCoord for units 2 and 3), each set laid
+// out differently over the plane, so that a unit reading the wrong set shows.
+MeshData planeWithFourUvSets() {
+    MeshData plane = makePlane(1.0f, {0.0f, 0.0f}, {1.0f, 1.0f});
+    for (Vertex& v : plane.vertices) {
+        v.uv2 = {2.0f * v.uv0.y, 1.5f * v.uv0.x}; // swapped and stretched
+        v.uv3 = {0.25f + 3.0f * v.uv0.x, 0.5f - v.uv0.y};
+    }
+    return plane;
+}
+
+Technique fourUvSetTechnique() {
+    Technique technique;
+    technique.name = "four-uv-sets";
+    const glm::vec4 colours[4][2] = {{{0.9f, 0.9f, 0.6f, 1}, {0.5f, 0.7f, 0.9f, 1}},
+                                     {{1, 0.8f, 0.8f, 1}, {0.6f, 0.9f, 0.6f, 1}},
+                                     {{1, 1, 1, 1}, {0.5f, 0.5f, 0.9f, 1}},
+                                     {{1, 1, 1, 1}, {0.8f, 0.6f, 0.4f, 1}}};
+    for (int set = 0; set < kUvSets; ++set) {
+        Stage stage;
+        stage.texture = checkerSource(8, 2 + 2 * set, colours[set][0], colours[set][1]);
+        stage.sampler = SamplerDesc::nearest(Wrap::Repeat);
+        stage.texCoord.source = set == 0   ? TexCoordSource::Uv0
+                                : set == 1 ? TexCoordSource::Uv1
+                                : set == 2 ? TexCoordSource::Uv2
+                                           : TexCoordSource::Uv3;
+        technique.stages.push_back(stage);
+    }
+    return technique;
+}
+
+TEST_F(GpuTest, FourUvSetsMatchTheReference) {
+    expectFormsMatchReference(context(), shaders(), "four-uv-sets", fourUvSetTechnique(),
+                              planeWithFourUvSets(), quadMeshView({.size = 48}), nearestBounds(), 2000);
+}
+
+// Through the tessellator too: a displaced plane whose stage reads UV2 (a copy of UV0) draws what the same
+// stage on UV0 draws.
+TEST_F(GpuTest, UvSetsTwoAndThreePassThroughTheTessellator) {
+    MeshData plane = makePlane(1.0f, {0.0f, 0.0f}, {1.0f, 1.0f});
+    computeSurfaceDerivatives(plane);
+    for (Vertex& v : plane.vertices)
+        v.uv2 = v.uv0;
+    Technique technique;
+    technique.displacement = {
+        .tessellationLevel = 4,
+        .height = {.procedural = {.kind = ProceduralKind::SineBumps, .size = 32, .cells = 1},
+                   .colorSpace = ColorSpace::Linear,
+                   .mipmaps = false},
+        .scale = 0.1f};
+    Stage stage;
+    stage.texture = checkerSource(8, 4, kOpaque, {0.2f, 0.4f, 0.9f, 1.0f});
+    stage.sampler = SamplerDesc::nearest(Wrap::Repeat);
+    technique.stages = {stage};
+    const MeshView view{
+        .camera = {.eye = {0.3f, -2.4f, 1.8f}, .target = {0.0f, 0.0f, 0.0f}}, .width = 48, .height = 48};
+    const Image onUv0 = renderTechniqueMesh(context(), shaders(), technique, Form::MultiTexture,
+                                            IntermediatePrecision::Rgba16F, plane, view);
+    technique.stages[0].texCoord.source = TexCoordSource::Uv2;
+    const Image onUv2 = renderTechniqueMesh(context(), shaders(), technique, Form::MultiTexture,
+                                            IntermediatePrecision::Rgba16F, plane, view);
+    EXPECT_EQ(onUv0.pixels, onUv2.pixels);
+    std::size_t lit = 0;
+    for (int y = 0; y < onUv0.height; ++y)
+        for (int x = 0; x < onUv0.width; ++x)
+            lit += onUv0.at(x, y, 2) > 0.3f;
+    EXPECT_GT(lit, 100u) << "the checker's blue squares show";
+}
+
 // FRAMEBUFFER passes: a light map multiplied in (DST_COLOR, ZERO), then an alpha-tested decal laid over
 // it (SRC_ALPHA, ONE_MINUS_SRC_ALPHA): folded into the fused shader, and drawn as passes of their own in
 // the multi-pass form and where the technique's depth state keeps them apart.

@@ -240,3 +240,49 @@ TEST(LightmapGltf, OutputsNeverReplaceTheirInput) {
 
 } // namespace
 } // namespace texgraph::lightmap
+
+namespace texgraph::lightmap {
+namespace {
+
+// TEXCOORD_0 .. TEXCOORD_3 of a primitive reach the mesh's four UV sets.
+TEST(LightmapGltf, FourTexcoordSetsReachTheFourUvSets) {
+    const fs::path folder = outputFolder("four-uv-sets");
+    fs::create_directories(folder);
+    const float positions[] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    float uvs[4][6];
+    for (int set = 0; set < 4; ++set)
+        for (int i = 0; i < 6; ++i)
+            uvs[set][i] = static_cast<float>(10 * set + i) / 64.0f;
+    std::ofstream bin(folder / "uv.bin", std::ios::binary);
+    bin.write(reinterpret_cast<const char*>(positions), sizeof positions);
+    bin.write(reinterpret_cast<const char*>(uvs), sizeof uvs);
+    bin.close();
+    std::string accessors = R"({"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                                "min": [0, 0, 0], "max": [1, 1, 0]})";
+    std::string views = R"({"buffer": 0, "byteOffset": 0, "byteLength": 36})";
+    std::string attributes = R"("POSITION": 0)";
+    for (int set = 0; set < 4; ++set) {
+        accessors += ",{\"bufferView\": " + std::to_string(set + 1) +
+                     ", \"componentType\": 5126, \"count\": 3, \"type\": \"VEC2\"}";
+        views +=
+            ",{\"buffer\": 0, \"byteOffset\": " + std::to_string(36 + 24 * set) + ", \"byteLength\": 24}";
+        attributes += ",\"TEXCOORD_" + std::to_string(set) + "\": " + std::to_string(set + 1);
+    }
+    std::ofstream(folder / "uv.gltf")
+        << R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+  "nodes": [{"mesh": 0}], "meshes": [{"primitives": [{"attributes": {)" +
+               attributes + R"(}}]}],
+  "accessors": [)" +
+               accessors + R"(], "bufferViews": [)" + views + R"(],
+  "buffers": [{"byteLength": 132, "uri": "uv.bin"}]})";
+    const auto meshes = GltfDocument::load(folder / "uv.gltf").sceneMeshes();
+    ASSERT_EQ(meshes.size(), 1u);
+    for (int set = 0; set < kUvSets; ++set)
+        for (int v = 0; v < 3; ++v)
+            EXPECT_EQ(uvSet(meshes[0].geometry.vertices[static_cast<std::size_t>(v)], set),
+                      glm::vec2(uvs[set][2 * v], uvs[set][2 * v + 1]))
+                << "TEXCOORD_" << set << " vertex " << v;
+}
+
+} // namespace
+} // namespace texgraph::lightmap

@@ -477,7 +477,7 @@ TEST(TechniqueJsonErrors, TexgenPerCoordinateIsChecked) {
         "REFLECTION_MAP and NORMAL_MAP: s, t and r)");
     EXPECT_EQ(
         errorOf(R"({"stages":[{"texCoord":{"source":"SPHERE_MAP","generate":{"s":"OBJECT_LINEAR"}}}]})"),
-        "wall.json: stages[0].texCoord.source: must be UV0 or UV1 with texgen per coordinate (the "
+        "wall.json: stages[0].texCoord.source: must be a UV set with texgen per coordinate (the "
         "coordinates left OFF come from it), got SPHERE_MAP");
     EXPECT_EQ(errorOf(R"({"stages":[{"texCoord":{"generate":{"u":"OBJECT_LINEAR"}}}]})"),
               "wall.json: stages[0].texCoord.generate: unknown key \"u\"");

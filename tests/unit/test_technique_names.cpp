@@ -41,6 +41,8 @@ void expectTable(const std::vector<std::pair<Enum, std::string>>& expected, std:
 TEST(TechniqueNames, TexCoordSource) {
     expectTable<TexCoordSource>({{TexCoordSource::Uv0, "UV0"},
                                  {TexCoordSource::Uv1, "UV1"},
+                                 {TexCoordSource::Uv2, "UV2"},
+                                 {TexCoordSource::Uv3, "UV3"},
                                  {TexCoordSource::ObjectLinear, "OBJECT_LINEAR"},
                                  {TexCoordSource::EyeLinear, "EYE_LINEAR"},
                                  {TexCoordSource::SphereMap, "SPHERE_MAP"},

@@ -22,7 +22,7 @@
 namespace texgraph {
 
 struct CoordinateRebase {
-    std::array<glm::dvec2, 2> uvShift{}; // subtracted from uv0 and uv1
+    std::array<glm::dvec2, kUvSets> uvShift{}; // subtracted from uv0 .. uv3
     // Per stage of the main chain: subtracted from the texture matrix's (s, t) translation after it has
     // taken the UV shift in.
     std::vector<glm::dvec2> translationDropped;

@@ -46,7 +46,8 @@ public:
     const std::filesystem::path& path() const; // empty for fromMeshes
     // Every triangle primitive of the scene once per node that draws it, in world space: positions by the
     // node's world matrix, normals by its inverse transpose, triangles reordered where the matrix mirrors so
-    // that they stay counter-clockwise. TEXCOORD_0 goes to uv0, TEXCOORD_1 (when present) to uv1.
+    // that they stay counter-clockwise. TEXCOORD_0 goes to uv0, TEXCOORD_1 .. TEXCOORD_3 (when present) to
+    // uv1 .. uv3.
     std::vector<lightmap::SceneMesh> sceneMeshes() const;
     // The KHR_lights_punctual lights of the scene's nodes, in world space (glTF's candela and lux read as
     // intensity and irradiance; `range` is ignored).

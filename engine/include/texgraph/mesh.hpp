@@ -24,7 +24,20 @@ struct Vertex {
     // bump mapping's geometry terms are made of. Zero where unknown (bump mapping then leaves the normal).
     glm::vec3 dPdu{0.0f};
     glm::vec3 dPdv{0.0f};
+    // Two more texture-coordinate sets (glTF's TEXCOORD_2 and TEXCOORD_3, GL's glMultiTexCoord for further
+    // units), after the others so that their offsets stay.
+    glm::vec2 uv2{0.0f};
+    glm::vec2 uv3{0.0f};
 };
+
+// The mesh's UV sets: 0 to 3 (kUvSets).
+inline constexpr int kUvSets = 4;
+inline glm::vec2& uvSet(Vertex& vertex, int set) {
+    return set == 0 ? vertex.uv0 : set == 1 ? vertex.uv1 : set == 2 ? vertex.uv2 : vertex.uv3;
+}
+inline const glm::vec2& uvSet(const Vertex& vertex, int set) {
+    return uvSet(const_cast<Vertex&>(vertex), set);
+}
 
 struct MeshData {
     std::vector<Vertex> vertices;
@@ -54,8 +67,8 @@ MeshData makeTorus(float majorRadius, float minorRadius, int majorSegments, int 
 // without derivatives keeps its tangent.
 void computeSurfaceDerivatives(MeshData& mesh, bool keepTangents = true);
 
-// The vertex input description matching Vertex: locations 0..7 = position, normal, tangent, uv0, uv1, color,
-// dPdu, dPdv.
+// The vertex input description matching Vertex: locations 0..9 = position, normal, tangent, uv0, uv1, color,
+// dPdu, dPdv, uv2, uv3.
 struct VertexLayout {
     vk::VertexInputBindingDescription binding;
     std::vector<vk::VertexInputAttributeDescription> attributes;

@@ -25,11 +25,13 @@ struct ReferenceVertex {
     glm::dvec3 eyeNormal{0.0, 0.0, 1.0}; // unit length
     glm::dvec2 uv0{0.0};
     glm::dvec2 uv1{0.0};
+    glm::dvec2 uv2{0.0};
+    glm::dvec2 uv3{0.0};
     glm::dmat3 eyeToWorld{1.0}; // the view's rotation undone: the ENV_ sources index in world space
 };
 
 // The (s, t, r, q) a stage's coordinate source gives at `vertex`, before the texture matrix:
-//   UV0 / UV1 (u, v, 0, 1) · OBJECT_LINEAR plane · object position · EYE_LINEAR (plane · M^-1) · eye
+//   UV0 .. UV3 (u, v, 0, 1) · OBJECT_LINEAR plane · object position · EYE_LINEAR (plane · M^-1) · eye
 //   position, M = eyePlaneModelView · SPHERE_MAP (s, t, 0, 1) · REFLECTION_MAP (r, 1) · NORMAL_MAP (n, 1).
 // SPHERE_MAP is NaN in the one direction r = (0, 0, -1) where m = 0 (the page: the whole rim is that
 // direction). Throws texgraph::Error for EYE_LINEAR with a singular eyePlaneModelView.

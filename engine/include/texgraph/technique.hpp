@@ -22,14 +22,17 @@
 namespace texgraph {
 
 // ---- Texture coordinates --------------------------------------------------------------------------------
-// UV0 .. NORMAL_MAP are GL's (the reflection and normal in eye space). The ENV_ sources index an environment
-// map in world space, with R = 2 (N . V) N - V (V towards the eye) and environment_map.hpp's formulas:
-// ENV_CUBE gives (R, 1) for a cube map; ENV_SPHERE, ENV_LAT_LONG give (s, t, 0, 1); ENV_PARABOLOID_FRONT and
-// _BACK give one paraboloid's (s, t, 0, 1) whatever the side of R (outside its disc where R faces the other
-// map).
+// UV0 .. UV3 are the mesh's texture-coordinate sets (glMultiTexCoord; glTF's TEXCOORD_n); the next five are
+// GL's texgen modes; UV0 .. NORMAL_MAP are GL's (the reflection and normal in eye space). The ENV_ sources
+// index an environment map in world space, with R = 2 (N . V) N - V (V towards the eye) and
+// environment_map.hpp's formulas: ENV_CUBE gives (R, 1) for a cube map; ENV_SPHERE, ENV_LAT_LONG give (s, t,
+// 0, 1); ENV_PARABOLOID_FRONT and _BACK give one paraboloid's (s, t, 0, 1) whatever the side of R (outside
+// its disc where R faces the other map).
 enum class TexCoordSource {
     Uv0,
     Uv1,
+    Uv2,
+    Uv3,
     ObjectLinear,
     EyeLinear,
     SphereMap,
@@ -373,13 +376,18 @@ struct Technique {
     bool operator==(const Technique&) const = default;
 };
 
-// The light a technique is lit by: its own, or else the frame's directional light (towards the light, one
-// colour for diffuse and specular, its ambient).
+// A frame's directional light as a Light: towards the light, one colour for diffuse and specular, its
+// ambient.
+Light lightFrom(const DirectionalLight& frameLight);
+// The light a technique is lit by: its own, or else the frame's.
 Light techniqueLight(const Technique& technique, const DirectionalLight& frameLight);
 
 // The texgen source whose formula a per-coordinate mode uses (of its four coordinates, one is taken).
 // Throws texgraph::Error for OFF, which generates nothing.
 TexCoordSource texGenModeSource(TexGenMode mode);
+
+// The UV set (0 to 3) a source reads as it is, or -1 for texgen and the environment sources.
+int uvSetOf(TexCoordSource source);
 
 // Whether a stage's coordinates are generated (texgen of any coordinate), rather than a UV set read as is.
 bool generatesCoordinates(const TexCoordDesc& texCoord);

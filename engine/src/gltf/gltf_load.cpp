@@ -6,6 +6,7 @@
 #include "texgraph/error.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <numeric>
 #include <sstream>
@@ -79,14 +80,14 @@ lightmap::SceneMesh worldMesh(const GltfDocument::Impl& impl, const GltfInstance
         normals = readVec3(impl.model, a, what + " NORMAL");
         sameCount(normals.size(), "NORMAL");
     }
-    std::vector<glm::vec2> uv0, uv1;
-    if (const int a = attribute(primitive, "TEXCOORD_0"); a >= 0) {
-        uv0 = readTexCoords(impl.model, a, what + " TEXCOORD_0");
-        sameCount(uv0.size(), "TEXCOORD_0");
-    }
-    if (const int a = attribute(primitive, "TEXCOORD_1"); a >= 0) {
-        uv1 = readTexCoords(impl.model, a, what + " TEXCOORD_1");
-        sameCount(uv1.size(), "TEXCOORD_1");
+    // TEXCOORD_0 .. TEXCOORD_3 into the mesh's four UV sets.
+    std::array<std::vector<glm::vec2>, kUvSets> uvs;
+    for (int set = 0; set < kUvSets; ++set) {
+        const std::string name = "TEXCOORD_" + std::to_string(set);
+        if (const int a = attribute(primitive, name); a >= 0) {
+            uvs[static_cast<std::size_t>(set)] = readTexCoords(impl.model, a, what + " " + name);
+            sameCount(uvs[static_cast<std::size_t>(set)].size(), name.c_str());
+        }
     }
     std::vector<std::uint32_t> indices;
     if (primitive.indices >= 0) {
@@ -116,15 +117,16 @@ lightmap::SceneMesh worldMesh(const GltfDocument::Impl& impl, const GltfInstance
             const double length = glm::length(n);
             if (length > 0.0) vertex.normal = glm::vec3(n / length);
         }
-        if (!uv0.empty()) vertex.uv0 = uv0[v];
-        if (!uv1.empty()) vertex.uv1 = uv1[v];
+        for (int set = 0; set < kUvSets; ++set)
+            if (!uvs[static_cast<std::size_t>(set)].empty())
+                uvSet(vertex, set) = uvs[static_cast<std::size_t>(set)][v];
     }
     mesh.geometry.indices = std::move(indices);
     if (instance.mirrored) // keep triangles counter-clockwise about their front side in world space
         for (std::size_t t = 0; t + 2 < mesh.geometry.indices.size(); t += 3)
             std::swap(mesh.geometry.indices[t + 1], mesh.geometry.indices[t + 2]);
     // The surface's derivatives by uv0 and a tangent frame from them (glTF files often carry no TANGENT).
-    if (!uv0.empty()) computeSurfaceDerivatives(mesh.geometry, false);
+    if (!uvs[0].empty()) computeSurfaceDerivatives(mesh.geometry, false);
     if (primitive.material >= 0 && primitive.material < static_cast<int>(impl.model.materials.size())) {
         const auto& material = impl.model.materials[static_cast<std::size_t>(primitive.material)];
         mesh.baseColorTexture = textureFile(impl, material.pbrMetallicRoughness.baseColorTexture.index);

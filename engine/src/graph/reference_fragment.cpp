@@ -34,6 +34,8 @@ ShadedVertex interpolate(const FragmentSite& site, const glm::dvec3& weights) {
     result.surface.eyeNormal = ofSurface(&ReferenceVertex::eyeNormal);
     result.surface.uv0 = ofSurface(&ReferenceVertex::uv0);
     result.surface.uv1 = ofSurface(&ReferenceVertex::uv1);
+    result.surface.uv2 = ofSurface(&ReferenceVertex::uv2);
+    result.surface.uv3 = ofSurface(&ReferenceVertex::uv3);
     result.surface.eyeToWorld = v[0]->surface.eyeToWorld; // one view for the whole triangle
     result.worldPosition = of(&ShadedVertex::worldPosition);
     result.worldNormal = of(&ShadedVertex::worldNormal);
@@ -85,6 +87,8 @@ ShadedVertex shadeVertex(const Vertex& vertex, const glm::dmat4& model, const gl
     shaded.surface.eyeNormal = glm::dmat3(view) * worldNormal;
     shaded.surface.uv0 = glm::dvec2(vertex.uv0);
     shaded.surface.uv1 = glm::dvec2(vertex.uv1);
+    shaded.surface.uv2 = glm::dvec2(vertex.uv2);
+    shaded.surface.uv3 = glm::dvec2(vertex.uv3);
     shaded.surface.eyeToWorld = glm::transpose(glm::dmat3(view));
     shaded.worldPosition = glm::dvec3(world);
     shaded.worldNormal = worldNormal;

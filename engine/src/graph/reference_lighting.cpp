@@ -35,8 +35,8 @@ glm::dvec4 referenceLitColor(const Material& material, const Light& light, const
 glm::dvec4 referenceLitColor(const Material& material, const DirectionalLight& light, const glm::dvec3& eye,
                              const glm::dvec3& worldPosition, const glm::dvec3& worldNormal,
                              const PrimaryColorInfo& terms) {
-    return referenceLitColor(material, techniqueLight(Technique{}, light), eye, worldPosition, worldNormal,
-                             terms, glm::dvec4(material.diffuse));
+    return referenceLitColor(material, lightFrom(light), eye, worldPosition, worldNormal, terms,
+                             glm::dvec4(material.diffuse));
 }
 
 } // namespace texgraph

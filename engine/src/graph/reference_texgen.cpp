@@ -61,6 +61,10 @@ glm::dvec4 sourceCoordinate(TexCoordSource source, const TexCoordDesc& texCoord,
         return {vertex.uv0, 0.0, 1.0};
     case TexCoordSource::Uv1:
         return {vertex.uv1, 0.0, 1.0};
+    case TexCoordSource::Uv2:
+        return {vertex.uv2, 0.0, 1.0};
+    case TexCoordSource::Uv3:
+        return {vertex.uv3, 0.0, 1.0};
     case TexCoordSource::ObjectLinear:
         return linearTexGen(texCoord.planes, glm::dmat4(1.0), vertex.objectPosition);
     case TexCoordSource::EyeLinear:

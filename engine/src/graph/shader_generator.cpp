@@ -31,6 +31,13 @@ bool isPerVertexTexgen(const TexCoordDesc& texCoord) {
 
 std::string compareGlsl(CompareFunction function); // the alpha test's comparison of a with r
 
+// What the vertex shader hands the tessellator per control point (the mesh's vertices): the vertex inputs,
+// in location order. The control shader passes them on, the evaluation shader interpolates them.
+struct ControlPointAttribute {
+    const char* type;
+    const char* name;
+};
+
 // Everything one pass's shaders need, gathered before any code is written.
 class PassBuilder {
 public:
@@ -66,6 +73,9 @@ private:
     std::vector<PrimaryColor> perVertexLighting_; // lit primaries evaluated in the vertex shader: vLit<i>
     int litVarying(PrimaryColor primary);
     std::string perVertexDeclarations(const char* direction) const;
+    bool readsUvSet(int set) const;
+    std::vector<ControlPointAttribute> controlPoints() const;
+    std::string controlPointDeclarations(const char* direction, const char* prefix, bool array) const;
     bool usesCubeUnits_ = false;
     bool usesShadingNormal_ = false; // a primary colour of this pass reads shadingNormal()
     // Whether this pass samples the technique's bump map: it bumps, and a primary needs the normal.
@@ -175,6 +185,10 @@ std::string sourceExpression(TexCoordSource source, const std::string& planes) {
         return "vec4(vUv0, 0.0, 1.0)";
     case TexCoordSource::Uv1:
         return "vec4(vUv1, 0.0, 1.0)";
+    case TexCoordSource::Uv2:
+        return "vec4(vUv2, 0.0, 1.0)";
+    case TexCoordSource::Uv3:
+        return "vec4(vUv3, 0.0, 1.0)";
     case TexCoordSource::ObjectLinear:
         return "texgenLinear(" + allPlanes + ", vec4(vObjectPosition, 1.0))";
     case TexCoordSource::EyeLinear:
@@ -363,7 +377,8 @@ vec3 faceNormal() {
     return out.str();
 }
 
-// Per-vertex outputs after the shared varyings: lit colours from location 8, then texgen coordinates.
+// Per-vertex outputs after the shared varyings: from location 8 the bump terms, lit colours, texgen
+// coordinates, then the UV sets 2 and 3 where a stage reads them.
 std::string PassBuilder::perVertexDeclarations(const char* direction) const {
     std::ostringstream out;
     int location = 8;
@@ -382,6 +397,9 @@ std::string PassBuilder::perVertexDeclarations(const char* direction) const {
     }
     for (int slot : perVertexSlots_)
         out << "layout(location = " << location++ << ") " << direction << " vec4 vTexCoord" << slot << ";\n";
+    for (int set : {2, 3})
+        if (readsUvSet(set))
+            out << "layout(location = " << location++ << ") " << direction << " vec2 vUv" << set << ";\n";
     return out.str();
 }
 
@@ -544,24 +562,36 @@ constexpr const char* kVertexStageIncludes =
     "#include \"include/technique_lighting.glsl\"\n#include \"include/bump_terms.glsl\"\n"
     "#include \"include/environment.glsl\"\n\n";
 
-// What the vertex shader hands the tessellator per control point (the mesh's vertices): the vertex inputs,
-// in location order. The control shader passes them on, the evaluation shader interpolates them.
-struct ControlPointAttribute {
-    const char* type;
-    const char* name;
-};
 constexpr ControlPointAttribute kControlPointAttributes[] = {
     {"vec3", "Position"}, {"vec3", "Normal"}, {"vec2", "Uv0"}, {"vec2", "Uv1"},
     {"vec4", "Color"},    {"vec3", "DpDu"},   {"vec3", "DpDv"}};
 
+// The mesh's attributes the pass reads: the base ones, and UV2 and UV3 where a stage reads them.
+std::vector<ControlPointAttribute> PassBuilder::controlPoints() const {
+    std::vector<ControlPointAttribute> attributes(std::begin(kControlPointAttributes),
+                                                  std::end(kControlPointAttributes));
+    if (readsUvSet(2)) attributes.push_back({"vec2", "Uv2"});
+    if (readsUvSet(3)) attributes.push_back({"vec2", "Uv3"});
+    return attributes;
+}
+
 // The declarations of every control-point attribute as `prefix`Name (arrays where `array`).
-std::string controlPointDeclarations(const char* direction, const char* prefix, bool array) {
+std::string PassBuilder::controlPointDeclarations(const char* direction, const char* prefix,
+                                                  bool array) const {
     std::ostringstream out;
     int location = 0;
-    for (const auto& attribute : kControlPointAttributes)
+    for (const auto& attribute : controlPoints())
         out << "layout(location = " << location++ << ") " << direction << " " << attribute.type << " "
             << prefix << attribute.name << (array ? "[]" : "") << ";\n";
     return out.str();
+}
+
+// Whether a stage of the pass reads UV set `set` (as its source, or under texgen per coordinate).
+bool PassBuilder::readsUvSet(int set) const {
+    for (const auto& [chain, stage] : slots_)
+        if (uvSetOf(chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texCoord.source) == set)
+            return true;
+    return false;
 }
 
 constexpr const char* kVaryings = R"(layout(location = 0) VARYING vec3 vWorldPosition;
@@ -584,11 +614,12 @@ std::string PassBuilder::vertexShader() const {
         << (bumps() || tessellates()
                 ? "layout(location = 6) in vec3 inDpDu;\nlayout(location = 7) in vec3 inDpDv;\n"
                 : "")
-        << "\n";
+        << (readsUvSet(2) ? "layout(location = 8) in vec2 inUv2;\n" : "")
+        << (readsUvSet(3) ? "layout(location = 9) in vec2 inUv3;\n" : "") << "\n";
     if (tessellates()) {
         // The mesh's own vertices are the patches' control points; the evaluation shader does the rest.
         out << controlPointDeclarations("out", "cp", false) << "\nvoid main() {\n";
-        for (const auto& attribute : kControlPointAttributes)
+        for (const auto& attribute : controlPoints())
             out << "    cp" << attribute.name << " = in" << attribute.name << ";\n";
         out << "}\n";
         return out.str();
@@ -612,7 +643,8 @@ std::string PassBuilder::vertexBody() const {
         << "    vWorldNormal = transpose(inverse(mat3(draw.model))) * inNormal;\n"
         << "    vEyePosition = (frame.view * world).xyz;\n"
         << "    vEyeNormal = mat3(frame.view) * vWorldNormal;\n"
-        << "    vObjectPosition = inPosition;\n    vUv0 = inUv0;\n    vUv1 = inUv1;\n    vColor = inColor;\n";
+        << "    vObjectPosition = inPosition;\n    vUv0 = inUv0;\n    vUv1 = inUv1;\n    vColor = inColor;\n"
+        << (readsUvSet(2) ? "    vUv2 = inUv2;\n" : "") << (readsUvSet(3) ? "    vUv3 = inUv3;\n" : "");
     for (std::size_t i = 0; i < perVertexLighting_.size(); ++i) {
         const std::string arguments =
             lightingWeights(perVertexLighting_[i]) + ", " + diffuseColorOf(technique_) + ");\n";
@@ -648,7 +680,7 @@ std::string PassBuilder::tessControlShader() const {
         << "#include \"include/technique_interface.glsl\"\n\nlayout(vertices = 3) out;\n";
     out << controlPointDeclarations("in", "cp", true) << controlPointDeclarations("out", "tc", true)
         << "\nvoid main() {\n";
-    for (const auto& attribute : kControlPointAttributes)
+    for (const auto& attribute : controlPoints())
         out << "    tc" << attribute.name << "[gl_InvocationID] = cp" << attribute.name
             << "[gl_InvocationID];\n";
     out << "    if (gl_InvocationID == 0) {\n        float level = pass.displacement.y;\n"
@@ -663,7 +695,7 @@ std::string PassBuilder::tessControlShader() const {
 std::string PassBuilder::tessellatedInputs() const {
     std::ostringstream out;
     out << "    vec3 w = gl_TessCoord;\n";
-    for (const auto& attribute : kControlPointAttributes)
+    for (const auto& attribute : controlPoints())
         out << "    " << attribute.type << " in" << attribute.name << " = w.x * tc" << attribute.name
             << "[0] + w.y * tc" << attribute.name << "[1] + w.z * tc" << attribute.name << "[2];\n";
     out << R"(    float scale = pass.displacement.x;
@@ -814,7 +846,11 @@ GeneratedPass PassBuilder::build() {
                             .tessControlSource = tessellates() ? tessControlShader() : std::string(),
                             .tessEvaluationSource = tessellates() ? tessEvaluationShader() : std::string(),
                             .readsDisplacementMap = tessellates(),
+                            .vertexLocations = {0, 1, 3, 4, 5},
                             .key = {}};
+    if (bumps() || tessellates()) generated.vertexLocations.insert(generated.vertexLocations.end(), {6, 7});
+    for (std::uint32_t set : {2u, 3u})
+        if (readsUvSet(static_cast<int>(set))) generated.vertexLocations.push_back(6 + set); // 8, 9
     generated.key = generated.vertexSource + "\n----\n" + generated.tessControlSource + "\n----\n" +
                     generated.tessEvaluationSource + "\n----\n" + generated.fragmentSource;
     return generated;

@@ -43,12 +43,15 @@ glm::mat4 textureMatrixFrom(glm::vec2 offset, glm::vec2 scale, float rotationDeg
     return glm::translate(matrix, -centre);
 }
 
-Light techniqueLight(const Technique& technique, const DirectionalLight& frameLight) {
-    if (technique.light) return *technique.light;
+Light lightFrom(const DirectionalLight& frameLight) {
     return Light{.position = glm::vec4(frameLight.towardsLight, 0.0f),
                  .diffuse = frameLight.color,
                  .specular = frameLight.color,
                  .ambient = frameLight.ambient};
+}
+
+Light techniqueLight(const Technique& technique, const DirectionalLight& frameLight) {
+    return technique.light.value_or(lightFrom(frameLight));
 }
 
 TexCoordSource texGenModeSource(TexGenMode mode) {
@@ -69,10 +72,25 @@ TexCoordSource texGenModeSource(TexGenMode mode) {
     throw Error("texgen mode OFF generates no coordinate");
 }
 
+int uvSetOf(TexCoordSource source) {
+    switch (source) {
+    case TexCoordSource::Uv0:
+        return 0;
+    case TexCoordSource::Uv1:
+        return 1;
+    case TexCoordSource::Uv2:
+        return 2;
+    case TexCoordSource::Uv3:
+        return 3;
+    default:
+        return -1;
+    }
+}
+
 bool generatesCoordinates(const TexCoordDesc& texCoord) {
     for (TexGenMode mode : texCoord.perCoordinate)
         if (mode != TexGenMode::Off) return true;
-    return texCoord.source != TexCoordSource::Uv0 && texCoord.source != TexCoordSource::Uv1;
+    return uvSetOf(texCoord.source) < 0;
 }
 
 } // namespace texgraph

@@ -9,6 +9,8 @@ namespace {
 constexpr EnumName<TexCoordSource> kTexCoordSourceNames[] = {
     {TexCoordSource::Uv0, "UV0"},
     {TexCoordSource::Uv1, "UV1"},
+    {TexCoordSource::Uv2, "UV2"},
+    {TexCoordSource::Uv3, "UV3"},
     {TexCoordSource::ObjectLinear, "OBJECT_LINEAR"},
     {TexCoordSource::EyeLinear, "EYE_LINEAR"},
     {TexCoordSource::SphereMap, "SPHERE_MAP"},

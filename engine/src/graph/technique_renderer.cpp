@@ -335,9 +335,7 @@ const GraphicsPipeline& TechniqueRenderer::pipelineFor(const Variant& variant, c
         .alphaToCoverage = pass.alphaToCoverage,
         .bindings = bindings,
         .pushConstantBytes = sizeof(TechniqueDrawBlock),
-        .vertexLocations = generated.readsBumpMap || tessellates
-                               ? std::vector<std::uint32_t>{0, 1, 3, 4, 5, 6, 7}
-                               : std::vector<std::uint32_t>{0, 1, 3, 4, 5},
+        .vertexLocations = generated.vertexLocations,
         .dynamicBlendConstants = pass.blend.usesConstant};
     auto pipeline = std::make_unique<GraphicsPipeline>(*context_, desc, pipelineCache_);
     return *pipelines_.emplace(key, std::move(pipeline)).first->second;

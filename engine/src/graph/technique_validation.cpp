@@ -129,9 +129,9 @@ void checkTexCoord(const Checker& checker, const TexCoordDesc& texCoord, const s
                          std::string(texGenModeName(mode)) + " does not generate " + kCoordinates[i] +
                              " (SPHERE_MAP: s and t; REFLECTION_MAP and NORMAL_MAP: s, t and r)");
     }
-    if (generates && texCoord.source != TexCoordSource::Uv0 && texCoord.source != TexCoordSource::Uv1)
+    if (generates && uvSetOf(texCoord.source) < 0)
         checker.fail(memberPath(path, "source"),
-                     "must be UV0 or UV1 with texgen per coordinate (the coordinates left OFF come from it), "
+                     "must be a UV set with texgen per coordinate (the coordinates left OFF come from it), "
                      "got " +
                          std::string(texCoordSourceName(texCoord.source)));
 }

@@ -19,8 +19,7 @@ double evenIntegerNear(double x) {
 
 // The UV set a stage reads as it is, or -1 where any of its coordinates is generated.
 int uvSetOf(const TexCoordDesc& texCoord) {
-    if (generatesCoordinates(texCoord)) return -1;
-    return texCoord.source == TexCoordSource::Uv0 ? 0 : 1;
+    return generatesCoordinates(texCoord) ? -1 : uvSetOf(texCoord.source);
 }
 
 bool readsCoordinates(const TextureSource& texture) {
@@ -42,7 +41,8 @@ std::vector<std::vector<Stage>*> meshChains(Technique& technique) {
 } // namespace
 
 bool CoordinateRebase::changesAnything() const {
-    const bool uvMoves = uvShift[0] != glm::dvec2(0.0) || uvShift[1] != glm::dvec2(0.0);
+    const bool uvMoves =
+        std::any_of(uvShift.begin(), uvShift.end(), [](const glm::dvec2& k) { return k != glm::dvec2(0.0); });
     return uvMoves || std::any_of(translationDropped.begin(), translationDropped.end(),
                                   [](const glm::dvec2& d) { return d != glm::dvec2(0.0); });
 }
@@ -50,11 +50,11 @@ bool CoordinateRebase::changesAnything() const {
 CoordinateRebase planCoordinateRebase(const Technique& technique, const MeshData& mesh) {
     CoordinateRebase plan;
     // The middle of each UV set's range, in double.
-    for (int set = 0; set < 2; ++set) {
+    for (int set = 0; set < kUvSets; ++set) {
         glm::dvec2 low(std::numeric_limits<double>::infinity()),
             high(-std::numeric_limits<double>::infinity());
         for (const Vertex& v : mesh.vertices) {
-            const glm::dvec2 uv(set == 0 ? v.uv0 : v.uv1);
+            const glm::dvec2 uv(uvSet(v, set));
             if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) continue;
             low = glm::min(low, uv);
             high = glm::max(high, uv);
@@ -78,7 +78,7 @@ CoordinateRebase planCoordinateRebase(const Technique& technique, const MeshData
     if (technique.bump.variant != BumpVariant::None) keepAxes(technique.bump.sampler, "bump");
     if (technique.displacement.tessellationLevel > 0)
         keepAxes(technique.displacement.sampler, "displacement");
-    for (int set = 0; set < 2; ++set)
+    for (int set = 0; set < kUvSets; ++set)
         if (plan.uvShift[static_cast<std::size_t>(set)] != glm::dvec2(0.0))
             plan.notes.push_back("uv" + std::to_string(set) + " moves by (" +
                                  std::to_string(plan.uvShift[static_cast<std::size_t>(set)].x) + ", " +
@@ -113,10 +113,10 @@ RebasedDraw rebaseCoordinates(const Technique& technique, const MeshData& mesh) 
     RebasedDraw result{.technique = technique, .mesh = mesh, .rebase = planCoordinateRebase(technique, mesh)};
     const CoordinateRebase& plan = result.rebase;
     if (!plan.changesAnything()) return result;
-    for (Vertex& v : result.mesh.vertices) {
-        v.uv0 = glm::vec2(glm::dvec2(v.uv0) - plan.uvShift[0]);
-        v.uv1 = glm::vec2(glm::dvec2(v.uv1) - plan.uvShift[1]);
-    }
+    for (Vertex& v : result.mesh.vertices)
+        for (int set = 0; set < kUvSets; ++set)
+            uvSet(v, set) =
+                glm::vec2(glm::dvec2(uvSet(v, set)) - plan.uvShift[static_cast<std::size_t>(set)]);
     std::size_t index = 0;
     for (std::vector<Stage>* chain : meshChains(result.technique))
         for (Stage& stage : *chain) {

@@ -122,7 +122,9 @@ VertexLayout vertexLayout() {
                        {4, 0, F::eR32G32Sfloat, offsetof(Vertex, uv1)},
                        {5, 0, F::eR32G32B32A32Sfloat, offsetof(Vertex, color)},
                        {6, 0, F::eR32G32B32Sfloat, offsetof(Vertex, dPdu)},
-                       {7, 0, F::eR32G32B32Sfloat, offsetof(Vertex, dPdv)}}};
+                       {7, 0, F::eR32G32B32Sfloat, offsetof(Vertex, dPdv)},
+                       {8, 0, F::eR32G32Sfloat, offsetof(Vertex, uv2)},
+                       {9, 0, F::eR32G32Sfloat, offsetof(Vertex, uv3)}}};
 }
 
 void computeSurfaceDerivatives(MeshData& mesh, bool keepTangents) {
