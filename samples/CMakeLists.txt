@@ -46,6 +46,12 @@ texgraph_benchmark(texgraph-bench-envmap bench_envmap/main.cpp)
 texgraph_benchmark(texgraph-bench-coordinates bench_coordinates/main.cpp)
 texgraph_benchmark(texgraph-bench-filtering bench_filtering/main.cpp)
 texgraph_benchmark(texgraph-bench-texview bench_texview/main.cpp)
+# texgraph against OpenGL fixed function on the same rasterizer: draws GL through the OSMesa oracle of
+# tests/gl_oracle (built with the tests).
+if(TEXGRAPH_BUILD_TESTS AND NOT TEXGRAPH_FUZZ)
+  texgraph_benchmark(texgraph-bench-gl bench_gl/main.cpp)
+  target_link_libraries(texgraph-bench-gl PRIVATE texgraph_gl_oracle)
+endif()
 
 # texbench runs the benchmarks above as child processes and gathers their ledgers.
 texgraph_sample(texbench texbench/main.cpp texbench/ledger.cpp texbench/plot.cpp texbench/child_process.cpp)

@@ -48,4 +48,12 @@ struct GlRender {
 // reason for techniques it cannot draw, and when OSMesa is missing or fails.
 GlRender renderWithGl(const Technique& technique, const GlScene& scene);
 
+// For benchmarks: the textures uploaded once, then `warmUpFrames` + `frames` frames drawn (cleared, every
+// chain, glFinish), each timed on the host's clock; the warm-up frames are not counted.
+struct GlTimedRender {
+    Image image; // the last frame, as GlRender::image
+    std::vector<double> frameMs;
+};
+GlTimedRender timeWithGl(const Technique& technique, const GlScene& scene, int warmUpFrames, int frames);
+
 } // namespace texgraph::testing

@@ -12,4 +12,8 @@ GlRender renderWithGl(const Technique&, const GlScene&) {
     throw Error(kGlOracleMissing);
 }
 
+GlTimedRender timeWithGl(const Technique&, const GlScene&, int, int) {
+    throw Error(kGlOracleMissing);
+}
+
 } // namespace texgraph::testing

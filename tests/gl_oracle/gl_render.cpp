@@ -5,6 +5,7 @@
 #include "texgraph/error.hpp"
 
 #include <GL/osmesa.h>
+#include <chrono>
 #include <glm/gtc/type_ptr.hpp>
 #include <string>
 #include <vector>
@@ -236,9 +237,26 @@ Image imageFromBytes(const std::vector<std::uint8_t>& bytes, std::uint32_t width
     return image;
 }
 
+// Every chain's textures, uploaded once: the main chain's, then each FRAMEBUFFER pass's, unit by unit.
+std::vector<std::vector<GLuint>> uploadTextures(const Technique& technique, const GlScene& scene) {
+    std::vector<std::vector<GLuint>> chains;
+    auto upload = [&](const std::vector<Stage>& stages) {
+        std::vector<GLuint>& names = chains.emplace_back();
+        for (std::size_t unit = 0; unit < stages.size(); ++unit) {
+            glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+            names.push_back(gl::uploadStageTexture(stages[unit], scene.baseDir));
+        }
+    };
+    upload(technique.stages);
+    for (const ExtraPass& pass : technique.passes)
+        upload(pass.stages);
+    checkGlErrors("uploading the textures");
+    return chains;
+}
+
 // One chain drawn as GL draws one pass: its stages on units 0.., the others off, its primary colour.
 void drawChain(const Technique& technique, const std::vector<Stage>& stages, PrimaryColor primary,
-               const GlScene& scene, std::vector<GLuint>& textures) {
+               const GlScene& scene, const std::vector<GLuint>& textures) {
     for (std::size_t unit = 0; unit < kUnitsInUse; ++unit) {
         glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
         glDisable(GL_TEXTURE_2D);
@@ -246,7 +264,7 @@ void drawChain(const Technique& technique, const std::vector<Stage>& stages, Pri
     for (std::size_t unit = 0; unit < stages.size(); ++unit) {
         const Stage& stage = stages[unit];
         glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
-        textures.push_back(gl::uploadStageTexture(stage, scene.baseDir));
+        glBindTexture(GL_TEXTURE_2D, textures[unit]);
         glEnable(GL_TEXTURE_2D);
         gl::applyTextureEnvironment(stage);
         gl::applyTexgen(stage.texCoord);
@@ -265,33 +283,64 @@ void drawChain(const Technique& technique, const std::vector<Stage>& stages, Pri
     drawMesh(stages, *scene.mesh, true, vertexColor, technique.material.diffuse);
 }
 
+// One frame: cleared, the technique's chain, then GL's multi-pass rendering (each FRAMEBUFFER pass over the
+// same geometry, depth EQUAL without writes, with its own alpha test and blending), finished.
+void drawFrame(const Technique& technique, const GlScene& scene,
+               const std::vector<std::vector<GLuint>>& textures) {
+    glClearColor(scene.clearColor.r, scene.clearColor.g, scene.clearColor.b, scene.clearColor.a);
+    glClearDepth(1.0);
+    glDepthMask(GL_TRUE);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    applyFragmentOperations(technique.alphaTest, technique.blending);
+    applyDepth(technique.depth);
+    drawChain(technique, technique.stages, technique.primary, scene, textures[0]);
+    for (std::size_t i = 0; i < technique.passes.size(); ++i) {
+        const ExtraPass& pass = technique.passes[i];
+        applyFragmentOperations(pass.alphaTest, pass.blending);
+        applyDepth({.test = true, .write = false, .function = CompareFunction::Equal});
+        drawChain(technique, pass.stages, pass.primary, scene, textures[i + 1]);
+    }
+    glFinish();
+    checkGlErrors("drawing");
+}
+
+void deleteTextures(const std::vector<std::vector<GLuint>>& textures) {
+    for (const auto& names : textures)
+        glDeleteTextures(static_cast<GLsizei>(names.size()), names.data());
+}
+
+void checkDrawable(const Technique& technique, const GlScene& scene) {
+    if (auto refusal = glRefusal(technique)) throw Error(*refusal);
+    if (scene.mesh == nullptr) throw Error("OpenGL oracle: the scene has no mesh");
+}
+
 } // namespace
 
 bool glOracleAvailable() {
     return true;
 }
 
-GlRender renderWithGl(const Technique& technique, const GlScene& scene) {
-    if (auto refusal = glRefusal(technique)) throw Error(*refusal);
-    if (scene.mesh == nullptr) throw Error("OpenGL oracle: the scene has no mesh");
+GlTimedRender timeWithGl(const Technique& technique, const GlScene& scene, int warmUpFrames, int frames) {
+    checkDrawable(technique, scene);
     OsMesaTarget target(scene.width, scene.height);
-    glClearColor(scene.clearColor.r, scene.clearColor.g, scene.clearColor.b, scene.clearColor.a);
-    glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-
-    std::vector<GLuint> textures;
-    applyFragmentOperations(technique.alphaTest, technique.blending);
-    applyDepth(technique.depth);
-    drawChain(technique, technique.stages, technique.primary, scene, textures);
-    // GL's multi-pass rendering: each FRAMEBUFFER pass over the same geometry, depth EQUAL without writes,
-    // with its own alpha test and blending.
-    for (const ExtraPass& pass : technique.passes) {
-        applyFragmentOperations(pass.alphaTest, pass.blending);
-        applyDepth({.test = true, .write = false, .function = CompareFunction::Equal});
-        drawChain(technique, pass.stages, pass.primary, scene, textures);
+    const auto textures = uploadTextures(technique, scene);
+    GlTimedRender timed;
+    for (int frame = 0; frame < warmUpFrames + frames; ++frame) {
+        const auto start = std::chrono::steady_clock::now();
+        drawFrame(technique, scene, textures);
+        const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
+        if (frame >= warmUpFrames) timed.frameMs.push_back(elapsed.count());
     }
-    glFinish();
-    checkGlErrors("drawing");
+    timed.image = imageFromBytes(target.readTopRowFirst(), scene.width, scene.height);
+    deleteTextures(textures);
+    return timed;
+}
+
+GlRender renderWithGl(const Technique& technique, const GlScene& scene) {
+    checkDrawable(technique, scene);
+    OsMesaTarget target(scene.width, scene.height);
+    const auto textures = uploadTextures(technique, scene);
+    drawFrame(technique, scene, textures);
     GlRender render{.image = imageFromBytes(target.readTopRowFirst(), scene.width, scene.height),
                     .covered = {}};
 
@@ -314,7 +363,7 @@ GlRender renderWithGl(const Technique& technique, const GlScene& scene) {
     render.covered.resize(coverage.size() / 4);
     for (std::size_t pixel = 0; pixel < render.covered.size(); ++pixel)
         render.covered[pixel] = coverage[pixel * 4] > 127 ? 1 : 0;
-    glDeleteTextures(static_cast<GLsizei>(textures.size()), textures.data());
+    deleteTextures(textures);
     checkGlErrors("reading back");
     return render;
 }

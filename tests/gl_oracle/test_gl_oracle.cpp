@@ -9,7 +9,12 @@
 #include "texgraph/error.hpp"
 #include "texgraph/technique_names.hpp"
 
+#include "run_program.hpp"
+
+#include <filesystem>
+#include <fstream>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 #include <string>
@@ -767,6 +772,30 @@ INSTANTIATE_TEST_SUITE_P(Texgen, Compare, ::testing::ValuesIn(texgenCases()), ca
 INSTANTIATE_TEST_SUITE_P(Lighting, Compare, ::testing::ValuesIn(lightingCases()), caseName);
 INSTANTIATE_TEST_SUITE_P(Fragment, Compare, ::testing::ValuesIn(fragmentCases()), caseName);
 INSTANTIATE_TEST_SUITE_P(State, Compare, ::testing::ValuesIn(stateCases()), caseName);
+
+// ---- The benchmark against GL ---------------------------------------------------------------------------
+// texgraph-bench-gl runs each scene in the three forms and writes a ledger whose times are positive and whose
+// texgraph forms draw what GL draws (trilinear minification: within the filter group's steps, and 4/255
+// through the RGBA8 intermediate of a four-stage chain).
+TEST_F(GlOracle, BenchmarkTimesEverySceneInEveryForm) {
+    const auto dir = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / "bench-gl";
+    std::filesystem::create_directories(dir);
+    const auto json = dir / "bench-gl.json";
+    const auto result = runProgram("texgraph-bench-gl",
+                                   {"--size", "64x64", "--frames", "2", "--rounds", "1", "--json", json.string()});
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    std::ifstream in(json);
+    const auto ledger = nlohmann::json::parse(in);
+    ASSERT_EQ(ledger["results"].size(), 9u) << ledger.dump(2);
+    for (const auto& entry : ledger["results"]) {
+        EXPECT_GT(entry["wall_median_ms"].get<double>(), 0.0) << entry.dump();
+        if (entry["form"] != "gl") {
+            EXPECT_GT(entry["gpu_median_ms"].get<double>(), 0.0) << entry.dump();
+            EXPECT_LE(entry["max_error_vs_gl_255"].get<double>(), 4.0) << entry.dump();
+        }
+    }
+    EXPECT_NE(result.output.find("wall / GL"), std::string::npos) << result.output;
+}
 
 // ---- What the oracle refuses ----------------------------------------------------------------------------
 struct Refusal {
