@@ -76,6 +76,10 @@ add_subdirectory(gl_oracle)
 # here, the fuzz replays in fuzz/), in about two fifths of the whole suite's build time.
 add_custom_target(texgraph_core_tests)
 add_dependencies(texgraph_core_tests texgraph_unit_tests)
+# The unit tests include texbake run as a user runs it (it reads glTF files, and needs no device).
+if(TARGET texbake)
+  add_dependencies(texgraph_core_tests texbake)
+endif()
 
 add_subdirectory(install_consumer)
 add_subdirectory(fuzz)

@@ -500,7 +500,7 @@ void PassBuilder::emitFramebufferPass(std::ostringstream& out, const std::string
     const ExtraPass& extra = extraPass(technique_, name);
     out << "    { // FRAMEBUFFER pass " << name << "\n        vec4 src = chain_" << name
         << "();\n        vec4 dst = previous;\n";
-    bool tested = extra.alphaTest.function != CompareFunction::Always;
+    const bool tested = extra.alphaTest.function != CompareFunction::Always;
     if (tested)
         out << "        float a = round(clamp(src.a, 0.0, 1.0) * 255.0);\n        float r = "
             << number(
