@@ -16,20 +16,12 @@ namespace {
 // Stage 0 gives a varying PREVIOUS; stage 1 REPLACEs with a checker of the format under test sampled over uv
 // [-0.5, 1.5], so a ring of border pixels surrounds the texture.
 Technique borderTechnique(BaseFormat format, glm::vec4 border) {
-    Technique technique;
+    Technique technique = baseFormatTechnique(EnvMode::Replace, format);
     technique.name = "border-" + std::string(baseFormatInfo(format).name);
-    technique.material.diffuse = {0.6f, 0.5f, 0.4f, 0.7f};
-    Stage first;
-    first.texture = checkerSource(8, 2, {0.9f, 0.9f, 0.5f, 0.8f}, {0.3f, 0.8f, 0.6f, 0.4f});
-    first.sampler = SamplerDesc::nearest();
-    first.mode = EnvMode::Modulate;
-    Stage second;
-    second.texture = checkerSource(8, 4, {1.0f, 0.5f, 0.25f, 0.9f}, {0.2f, 0.7f, 0.9f, 0.3f}, format);
-    second.sampler = SamplerDesc::nearest(Wrap::ClampToBorder);
-    second.sampler.borderColor = {border.r, border.g, border.b, border.a};
-    second.mode = EnvMode::Replace;
-    second.textureMatrix = textureMatrixFrom({0.0f, 0.0f}, {2.0f, 2.0f}, 0.0f); // uv [0,1] -> [-0.5, 1.5]
-    technique.stages = {first, second};
+    Stage& bordered = technique.stages[1];
+    bordered.sampler = SamplerDesc::nearest(Wrap::ClampToBorder);
+    bordered.sampler.borderColor = {border.r, border.g, border.b, border.a};
+    bordered.textureMatrix = textureMatrixFrom({0.0f, 0.0f}, {2.0f, 2.0f}, 0.0f); // uv [0,1] -> [-0.5, 1.5]
     return technique;
 }
 

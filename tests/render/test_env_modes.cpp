@@ -11,25 +11,6 @@
 namespace texgraph::testing {
 namespace {
 
-// Stage 0 modulates the material colour by a translucent checker, so PREVIOUS differs from pixel to pixel;
-// stage 1 is the mode under test on a texture of the base format under test.
-Technique envModeTechnique(EnvMode mode, BaseFormat format) {
-    Technique technique;
-    technique.name = std::string(envModeName(mode)) + "-" + std::string(baseFormatInfo(format).name);
-    technique.material.diffuse = {0.8f, 0.6f, 0.4f, 0.7f};
-    Stage first;
-    first.texture = checkerSource(8, 2, {0.9f, 0.9f, 0.5f, 0.8f}, {0.3f, 0.8f, 0.6f, 0.4f});
-    first.sampler = SamplerDesc::nearest();
-    first.mode = EnvMode::Modulate;
-    Stage second;
-    second.texture = checkerSource(8, 4, {1.0f, 0.5f, 0.25f, 0.9f}, {0.2f, 0.7f, 0.9f, 0.3f}, format);
-    second.sampler = SamplerDesc::nearest();
-    second.mode = mode;
-    second.constant = {0.3f, 0.6f, 0.9f, 0.5f};
-    technique.stages = {first, second};
-    return technique;
-}
-
 bool undefinedCell(EnvMode mode, BaseFormat format) {
     return !envModeAsCombine(mode, format);
 }
@@ -40,7 +21,7 @@ TEST_P(EnvModes, EveryBaseFormatMatchesTheReferenceInEveryForm) {
     const QuadView quad{.size = 16}; // 2 pixels per texel: nearest sampling reads exact texels
     for (BaseFormat format : {BaseFormat::Alpha, BaseFormat::Luminance, BaseFormat::LuminanceAlpha,
                               BaseFormat::Intensity, BaseFormat::Rgb, BaseFormat::Rgba}) {
-        const Technique technique = envModeTechnique(GetParam(), format);
+        const Technique technique = baseFormatTechnique(GetParam(), format);
         if (undefinedCell(GetParam(), format)) {
             try {
                 compile(technique, {}, context().capabilities());

@@ -3,6 +3,7 @@
 #include "golden.hpp"
 #include "texgraph/auto_form.hpp"
 #include "texgraph/image_io.hpp"
+#include "texgraph/technique_names.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -159,6 +160,23 @@ void expectFormsMatchReference(const Context& context, ShaderCompiler& shaders, 
     const auto sheet = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / "mesh-reference" / (name + ".png");
     std::filesystem::create_directories(sheet.parent_path());
     writeImage(sheet, referenceSheet(fused, reference));
+}
+
+Technique baseFormatTechnique(EnvMode mode, BaseFormat format) {
+    Technique technique;
+    technique.name = std::string(envModeName(mode)) + "-" + std::string(baseFormatInfo(format).name);
+    technique.material.diffuse = {0.8f, 0.6f, 0.4f, 0.7f};
+    Stage first;
+    first.texture = checkerSource(8, 2, {0.9f, 0.9f, 0.5f, 0.8f}, {0.3f, 0.8f, 0.6f, 0.4f});
+    first.sampler = SamplerDesc::nearest();
+    first.mode = EnvMode::Modulate;
+    Stage second;
+    second.texture = checkerSource(8, 4, {1.0f, 0.5f, 0.25f, 0.9f}, {0.2f, 0.7f, 0.9f, 0.3f}, format);
+    second.sampler = SamplerDesc::nearest();
+    second.mode = mode;
+    second.constant = {0.3f, 0.6f, 0.9f, 0.5f};
+    technique.stages = {first, second};
+    return technique;
 }
 
 TextureSource checkerSource(int size, int cells, glm::vec4 a, glm::vec4 b, BaseFormat format) {

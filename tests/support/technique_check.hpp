@@ -39,6 +39,11 @@ void expectFormsMatchReference(const Context& context, ShaderCompiler& shaders, 
                                const Technique& technique, const MeshData& mesh, const MeshView& view,
                                const FormBounds& bounds, std::size_t minimumCovered);
 
+// Two stages for the base-format tests: stage 0 modulates the material colour by a translucent checker, so
+// PREVIOUS differs from pixel to pixel; stage 1 applies `mode` (nearest, constant (0.3, 0.6, 0.9, 0.5)) to a
+// checker of `format` whose channels all differ.
+Technique baseFormatTechnique(EnvMode mode, BaseFormat format);
+
 // A procedural checker texture source with two colours, linear, nearest-sampled, without mips.
 TextureSource checkerSource(int size, int cells, glm::vec4 a, glm::vec4 b,
                             BaseFormat format = BaseFormat::Rgba);
