@@ -73,6 +73,11 @@ double stored(double value, IntermediatePrecision precision) {
     return value;
 }
 
+// Two-sided lighting lights a back-facing fragment with its normals turned around (-1); otherwise +1.
+double normalSide(const Technique& technique, const FragmentSite& site) {
+    return technique.lightModel.twoSide && !site.frontFacing ? -1.0 : 1.0;
+}
+
 } // namespace
 
 ShadedVertex shadeVertex(const Vertex& vertex, const glm::dmat4& model, const glm::dmat4& view) {
@@ -138,7 +143,7 @@ glm::dvec4 ReferenceFragmentShader::primaryColor(PrimaryColor primary, const Fra
         return glm::dvec4(interpolate(site, site.centre).worldPosition, 1.0);
     if (!info.lit) return glm::dvec4(technique_.material.diffuse);
     if (info.perVertex) { // Gouraud: lit at the vertices (on the fragment's side), the colours interpolated
-        const double side = technique_.lightModel.twoSide && !site.frontFacing ? -1.0 : 1.0;
+        const double side = normalSide(technique_, site);
         const auto& v = site.vertices;
         return interpolate(std::array{lit(*v[0], side * v[0]->worldNormal),
                                       lit(*v[1], side * v[1]->worldNormal),
@@ -152,8 +157,7 @@ glm::dvec4 ReferenceFragmentShader::primaryColor(PrimaryColor primary, const Fra
 // The shader's shadingNormal() unbumped: the interpolated normal, or where it has no usable length the
 // triangle's own normal on the viewer's side.
 glm::dvec3 ReferenceFragmentShader::shadingNormal(const FragmentSite& site) const {
-    const double side = technique_.lightModel.twoSide && !site.frontFacing ? -1.0 : 1.0;
-    const glm::dvec3 normal = side * interpolate(site, site.centre).worldNormal;
+    const glm::dvec3 normal = normalSide(technique_, site) * interpolate(site, site.centre).worldNormal;
     const double lengthSquared = glm::dot(normal, normal);
     if (lengthSquared > 1e-30 && lengthSquared < 1e30) return normal / std::sqrt(lengthSquared);
     const auto& v = site.vertices;
