@@ -13,5 +13,5 @@ find_package(TinyGLTF REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
 # OpenImageIO's CMake config in Debian 12 names /usr/include/opencv4 even when OpenCV is absent; pkg-config works.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
-# texview's window: GLFW 3.3 (X11 in Debian), target `glfw`.
+# texgraph-view's window: GLFW 3.3 (X11 in Debian), target `glfw`.
 find_package(glfw3 3.3 REQUIRED CONFIG)

@@ -1,15 +1,16 @@
-# `cmake --install` puts the headers, the engine library, the shaders and a CMake package under the prefix, so
-# that other programs can use find_package(texgraph) and link texgraph::engine.
+# `cmake --install` puts the headers, the two libraries, the shaders and a CMake package under the prefix, so
+# that other programs can use find_package(texgraph) and link texgraph::engine (the device) or texgraph::core
+# (what needs no device, and no Vulkan headers).
 include(CMakePackageConfigHelpers)
 set(TEXGRAPH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/texgraph)
 
-install(TARGETS texgraph_engine EXPORT texgraphTargets
+install(TARGETS texgraph_core texgraph_engine EXPORT texgraphTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY engine/include/texgraph DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-# The engine finds its shaders at <libdir>/../share/texgraph/shaders relative to its own library file.
+# The core finds its shaders at <libdir>/../share/texgraph/shaders relative to its own library file.
 install(DIRECTORY shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/texgraph/shaders)
 install(EXPORT texgraphTargets NAMESPACE texgraph:: DESTINATION ${TEXGRAPH_CMAKE_DIR})
 

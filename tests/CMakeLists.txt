@@ -4,39 +4,51 @@ find_package(GTest REQUIRED CONFIG)
 # Tests that need shared/ (real models and environment maps) skip with a message when it is absent.
 set(TEXGRAPH_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)
 
-add_library(texgraph_test_support STATIC
-  support/test_environment.cpp
+# Test programs and fuzz replays live in build/tests/, not beside the user programs of build/bin.
+unset(CMAKE_RUNTIME_OUTPUT_DIRECTORY)
+
+# What every test shares, without a device: image comparison, goldens, running programs, scratch scenes.
+# Tests may include the engine's private headers (engine/src), as well as the public ones.
+add_library(texgraph_test_support_core STATIC
   support/image_compare.cpp
   support/golden.cpp
-  support/filter_bounds.cpp
-  support/quad_render.cpp
-  support/mesh_render.cpp
   support/run_program.cpp
-  support/technique_check.cpp
-  support/bump_check.cpp
   support/quad_scene.cpp)
-target_precompile_headers(texgraph_test_support PRIVATE <vulkan/vulkan_raii.hpp> <gtest/gtest.h>)
-target_include_directories(texgraph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(texgraph_test_support PUBLIC texgraph::engine GTest::gtest nlohmann_json::nlohmann_json
+texgraph_forbid_vulkan(texgraph_test_support_core)
+target_precompile_headers(texgraph_test_support_core PRIVATE <gtest/gtest.h>)
+target_include_directories(texgraph_test_support_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support
+                           ${PROJECT_SOURCE_DIR}/engine/src)
+target_link_libraries(texgraph_test_support_core PUBLIC texgraph::core GTest::gtest nlohmann_json::nlohmann_json
                       PRIVATE PkgConfig::OIIO)
-target_compile_definitions(texgraph_test_support PUBLIC
+target_compile_definitions(texgraph_test_support_core PUBLIC
   TEXGRAPH_SHARED_DIR="${TEXGRAPH_SHARED_DIR}"
   TEXGRAPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TEXGRAPH_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   TEXGRAPH_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output"
   TEXGRAPH_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders"
   TEXGRAPH_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
-  TEXGRAPH_TECHNIQUE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples/techniques"
-  VULKAN_HPP_NO_CONSTRUCTORS)
+  TEXGRAPH_TECHNIQUE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples/techniques")
 
-# CPU-only tests: no Vulkan device needed.
+# What the device tests share: the GpuTest fixture (an Engine with validation on) and rendering helpers.
+add_library(texgraph_test_support STATIC
+  support/test_environment.cpp
+  support/filter_bounds.cpp
+  support/quad_render.cpp
+  support/mesh_render.cpp
+  support/technique_check.cpp
+  support/bump_check.cpp)
+target_precompile_headers(texgraph_test_support PRIVATE <vulkan/vulkan_raii.hpp> <gtest/gtest.h>)
+target_link_libraries(texgraph_test_support PUBLIC texgraph_test_support_core texgraph::engine
+                      PRIVATE PkgConfig::OIIO)
+
+# CPU-only tests: no Vulkan device needed, and they link only the core, where no Vulkan header compiles.
 file(GLOB TEXGRAPH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(texgraph_unit_tests ${TEXGRAPH_UNIT_TESTS})
-# TinyGLTF: the light-map tests reload the glTF files texbake writes with a reader other than the engine's.
-target_link_libraries(texgraph_unit_tests PRIVATE texgraph_test_support GTest::gtest_main PkgConfig::OIIO
+texgraph_forbid_vulkan(texgraph_unit_tests)
+# TinyGLTF: the light-map tests reload the glTF files texgraph-bake writes with a reader other than the engine's.
+target_link_libraries(texgraph_unit_tests PRIVATE texgraph_test_support_core GTest::gtest_main PkgConfig::OIIO
                       nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
-# The public headers bring in vulkan_raii.hpp: one precompiled header per test program keeps the build short.
-target_precompile_headers(texgraph_unit_tests PRIVATE <vulkan/vulkan_raii.hpp> <gtest/gtest.h>)
+target_precompile_headers(texgraph_unit_tests PRIVATE <gtest/gtest.h> <glm/glm.hpp>)
 gtest_discover_tests(texgraph_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS unit)
 
 # Tests that render on the Vulkan device (lavapipe), with validation on.
@@ -76,9 +88,9 @@ add_subdirectory(gl_oracle)
 # here, the fuzz replays in fuzz/), in about two fifths of the whole suite's build time.
 add_custom_target(texgraph_core_tests)
 add_dependencies(texgraph_core_tests texgraph_unit_tests)
-# The unit tests include texbake run as a user runs it (it reads glTF files, and needs no device).
-if(TARGET texbake)
-  add_dependencies(texgraph_core_tests texbake)
+# The unit tests include texgraph-bake run as a user runs it (it reads glTF files, and needs no device).
+if(TARGET texgraph-bake)
+  add_dependencies(texgraph_core_tests texgraph-bake)
 endif()
 
 add_subdirectory(install_consumer)

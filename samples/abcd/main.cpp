@@ -1,17 +1,17 @@
-// sample_abcd: the lecture's question "can multi-pass rendering implement A*B + C*D using the framebuffer as
-// intermediate storage?" answered by rendering it. The framebuffer alone cannot hold both products (blending
-// combines one incoming term with one stored value), so the technique names an extra pass "cd" (C MODULATE
-// D) whose result goes to an intermediate target, and the main chain is A (REPLACE), MODULATE B, ADD
+// texgraph-abcd: the lecture's question "can multi-pass rendering implement A*B + C*D using the framebuffer
+// as intermediate storage?" answered by rendering it. The framebuffer alone cannot hold both products
+// (blending combines one incoming term with one stored value), so the technique names an extra pass "cd" (C
+// MODULATE D) whose result goes to an intermediate target, and the main chain is A (REPLACE), MODULATE B, ADD
 // {pass: cd} - the structure of samples/techniques/extra_pass_ab_plus_cd.json, built here in C++.
 // Three tiles side by side: the MULTIPASS render (always, whatever --form says, accumulating at the
 // --intermediate precision), the MULTITEXTURE render (one fused pass), and |multipass - multitexture| x 16,
 // so quantization is visible. Prints the largest difference (in 1/255 of the 8-bit sRGB output) and both
 // plans, which name the intermediate targets and why each pass exists.
 #include "technique_sample.hpp"
+#include "texgraph/gpu/render_target.hpp"
+#include "texgraph/gpu/sampler_cache.hpp"
+#include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/image_io.hpp"
-#include "texgraph/render_target.hpp"
-#include "texgraph/sampler_cache.hpp"
-#include "texgraph/technique_renderer.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -61,7 +61,7 @@ void paste(Image& sheet, const Image& tile, int x0) {
 
 int main(int argc, char** argv) {
     CLI::App app("A*B + C*D by multi-pass (with an extra pass) and by multi-texture, and their difference",
-                 "sample_abcd");
+                 "texgraph-abcd");
     program::TechniqueSampleOptions options;
     options.size = "768x256";
     program::addTechniqueSampleOptions(app, options, "out/abcd.png");
@@ -72,14 +72,13 @@ int main(int argc, char** argv) {
         const auto height = static_cast<std::uint32_t>(std::stoul(options.size.substr(x + 1)));
         if (width < 3) throw Error("--size: the width must hold three tiles, got " + options.size);
         if (options.form != "multitexture")
-            std::cout << "sample_abcd: --form " << options.form << " ignored: both forms are rendered\n";
+            std::cout << "texgraph-abcd: --form " << options.form << " ignored: both forms are rendered\n";
         const auto intermediate = *intermediateFromName(options.intermediate);
         const Technique technique = abPlusCd();
 
         auto engine = program::createEngine(options.engine);
-        const auto& context = engine->context;
-        SamplerCache samplers(context);
-        TechniqueRenderer renderer(context, engine->shaders, samplers, engine->pipelineCache.get());
+        const auto& context = engine->context();
+        TechniqueRenderer renderer = engine->techniqueRenderer();
         const std::uint32_t tileWidth = width / 3;
         const RenderTarget target(context,
                                   {.width = tileWidth, .height = height, .format = TargetFormat::Rgba8Srgb});
@@ -117,10 +116,10 @@ int main(int argc, char** argv) {
             paste(sheet, i < 2 ? renders[static_cast<std::size_t>(i)] : difference,
                   i * static_cast<int>(tileWidth));
         writeImage(options.out, sheet);
-        std::cout << "sample_abcd: max difference multipass vs multitexture: "
+        std::cout << "texgraph-abcd: max difference multipass vs multitexture: "
                   << std::lround(largest * 255.0f) << "/255 (at pixel " << atX << ", " << atY
                   << "; intermediate " << options.intermediate << ")\n"
-                  << "sample_abcd: wrote " << options.out << " (" << options.size
+                  << "texgraph-abcd: wrote " << options.out << " (" << options.size
                   << "): MULTIPASS | MULTITEXTURE | difference x16\n";
     });
 }

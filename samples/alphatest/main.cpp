@@ -1,4 +1,4 @@
-// sample_alphatest: alpha mapping, the lecture's "what if we only want the interesting part of it? Say, a
+// texgraph-alphatest: alpha mapping, the lecture's "what if we only want the interesting part of it? Say, a
 // tree?", and its question "but what about the order?". Eight overlapping trees at different depths are
 // drawn twice, once in a shuffled order and once sorted back to front, with the tree's alpha used as --mode
 // says: `test` discards fragments whose alpha fails GREATER 0.5 (order-independent: the renders are the
@@ -13,10 +13,10 @@
 // both modes.
 #include "alpha_forest.hpp"
 #include "technique_sample.hpp"
-#include "texgraph/draw_order.hpp"
+#include "texgraph/gpu/draw_order.hpp"
+#include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/image_io.hpp"
 #include "texgraph/mipmap.hpp"
-#include "texgraph/technique_renderer.hpp"
 
 #include <cstdio>
 #include <iostream>
@@ -64,7 +64,7 @@ void printCoveragePerLevel() {
 int main(int argc, char** argv) {
     CLI::App app("Trees on quads: alpha test, blending and alpha-to-coverage in a shuffled and a sorted draw "
                  "order, with plain or coverage-preserving mip maps",
-                 "sample_alphatest");
+                 "texgraph-alphatest");
     program::TechniqueSampleOptions options;
     options.size = "768x256";
     program::addTechniqueSampleOptions(app, options, "out/alphatest.png");
@@ -112,14 +112,14 @@ int main(int argc, char** argv) {
 
         const Plan plan = compile(
             technique, {.form = form == Form::Auto ? Form::MultiTexture : form, .intermediate = intermediate},
-            engine->context.capabilities());
+            engine->context().capabilities());
         std::cout << plan.text() << "draw order shuffled: " << orderText(shuffled)
                   << "; sorted back to front: " << orderText(sorted) << "\n";
         printCoveragePerLevel();
-        std::cout << "sample_alphatest: mode " << mode << ", mips " << mips
+        std::cout << "texgraph-alphatest: mode " << mode << ", mips " << mips
                   << ": shuffled vs sorted: max difference " << difference.largest255 << "/255 over "
                   << difference.pixels << " pixels\n"
-                  << "sample_alphatest: wrote " << options.out << " (" << options.size
+                  << "texgraph-alphatest: wrote " << options.out << " (" << options.size
                   << "): shuffled | sorted | difference x4\n";
     });
 }

@@ -1,4 +1,4 @@
-// The bumped brick material of sample_bump and the demo: lit bricks (LIGHTING_PER_PIXEL) whose shading
+// The bumped brick material of texgraph-bump and the demo: lit bricks (LIGHTING_PER_PIXEL) whose shading
 // normal is bumped by SINE_BUMPS, and the same surface's shading normals as colour.
 #pragma once
 

@@ -1,4 +1,4 @@
-// sample_bump: the lecture's bump mapping (after Blinn) on a plane, a sphere and a torus, from one
+// texgraph-bump: the lecture's bump mapping (after Blinn) on a plane, a sphere and a torus, from one
 // description per variant: --variant precomputed (a map of the height's slopes Bu, Bv made on the CPU),
 // forward or central (slopes from the height map in the shader, one texel apart) or normalmap (a
 // tangent-space normal map derived from the height), with --height-format rg8|rg16f|rg32f for what the
@@ -15,7 +15,7 @@
 using namespace texgraph;
 
 int main(int argc, char** argv) {
-    CLI::App app("Bump mapping variants on a plane, a sphere and a torus", "sample_bump");
+    CLI::App app("Bump mapping variants on a plane, a sphere and a torus", "texgraph-bump");
     program::TechniqueSampleOptions options;
     options.size = "768x512";
     program::addTechniqueSampleOptions(app, options, "out/bump.png");
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
         const auto result = program::renderSheet(options, sheet, 3);
         for (const auto& marked : result.marked)
             std::cout << "not drawn: " << marked << "\n";
-        std::cout << result.plans.front() << "sample_bump: wrote " << options.out << " (" << variant << ", "
+        std::cout << result.plans.front() << "texgraph-bump: wrote " << options.out << " (" << variant << ", "
                   << bumpStorageName(lit.bump.storage) << ", scale " << scale << ")\n";
     });
 }

@@ -1,16 +1,16 @@
-// sample_combine: GL_COMBINE (ARB_texture_env_combine / dot3) made visible, one tile per setting, 8 columns.
-// Row 1, the functions: stage 0 REPLACEs with a checker; stage 1 combines with Arg0 = TEXTURE (bricks),
-// Arg1 = PREVIOUS, Arg2 = CONSTANT (alpha 0.5, INTERPOLATE's weight): REPLACE, MODULATE, ADD, ADD_SIGNED,
-// INTERPOLATE, SUBTRACT, then DOT3_RGB / DOT3_RGBA of a normal map with the light vector in CONSTANT,
-// modulated by TEXTURE0 in a third stage (bump lighting). The normal map is procedural: bricks whose faces
-// face out and whose mortar is tilted (a stand-in for a real one; grey noise would be no normal at all).
-// Row 2, MODULATE with Arg0's operand SRC_COLOR, ONE_MINUS_SRC_COLOR, SRC_ALPHA, ONE_MINUS_SRC_ALPHA (the
-// bricks' mortar has alpha 0.2), then RGB_SCALE 1, 2, 4, and ADD_SIGNED with scale 2.
-// Row 3, the sources: a three-stage chain (checker, MODULATE bricks, then noise) whose stage 2 REPLACEs with
-// Arg0 = TEXTURE, TEXTURE0, TEXTURE1 (the crossbar), CONSTANT, PRIMARY_COLOR (the material) or PREVIOUS;
-// then INTERPOLATE(TEXTURE0, TEXTURE1, TEXTURE) and MODULATE(PREVIOUS, CONSTANT).
-// Alpha is kept at 1 (COMBINE_ALPHA REPLACE of PREVIOUS) except in DOT3_RGBA, whose alpha is the dot
-// product: the image is shown over a grey backdrop checker there.
+// texgraph-combine: GL_COMBINE (ARB_texture_env_combine / dot3) made visible, one tile per setting, 8
+// columns. Row 1, the functions: stage 0 REPLACEs with a checker; stage 1 combines with Arg0 = TEXTURE
+// (bricks), Arg1 = PREVIOUS, Arg2 = CONSTANT (alpha 0.5, INTERPOLATE's weight): REPLACE, MODULATE, ADD,
+// ADD_SIGNED, INTERPOLATE, SUBTRACT, then DOT3_RGB / DOT3_RGBA of a normal map with the light vector in
+// CONSTANT, modulated by TEXTURE0 in a third stage (bump lighting). The normal map is procedural: bricks
+// whose faces face out and whose mortar is tilted (a stand-in for a real one; grey noise would be no normal
+// at all). Row 2, MODULATE with Arg0's operand SRC_COLOR, ONE_MINUS_SRC_COLOR, SRC_ALPHA, ONE_MINUS_SRC_ALPHA
+// (the bricks' mortar has alpha 0.2), then RGB_SCALE 1, 2, 4, and ADD_SIGNED with scale 2. Row 3, the
+// sources: a three-stage chain (checker, MODULATE bricks, then noise) whose stage 2 REPLACEs with Arg0 =
+// TEXTURE, TEXTURE0, TEXTURE1 (the crossbar), CONSTANT, PRIMARY_COLOR (the material) or PREVIOUS; then
+// INTERPOLATE(TEXTURE0, TEXTURE1, TEXTURE) and MODULATE(PREVIOUS, CONSTANT). Alpha is kept at 1
+// (COMBINE_ALPHA REPLACE of PREVIOUS) except in DOT3_RGBA, whose alpha is the dot product: the image is shown
+// over a grey backdrop checker there.
 #include "technique_sample.hpp"
 #include "texgraph/image_io.hpp"
 #include "texgraph/technique_names.hpp"
@@ -76,7 +76,7 @@ void showAlpha(const std::string& path) {
 } // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app("COMBINE functions, operands, scales and sources, one tile each", "sample_combine");
+    CLI::App app("COMBINE functions, operands, scales and sources, one tile each", "texgraph-combine");
     program::TechniqueSampleOptions options;
     options.size = "1024x384";
     program::addTechniqueSampleOptions(app, options, "out/combine.png");
@@ -126,12 +126,12 @@ int main(int argc, char** argv) {
                  {kChecker, combined(kBricks, F::Modulate, standard),
                   combined(kNoise, F::Modulate, {{{S::Previous}, {S::Constant}, {S::Constant}}})}));
 
-        std::cout << "sample_combine: tiles, left to right, top to bottom (8 per row):\n";
+        std::cout << "texgraph-combine: tiles, left to right, top to bottom (8 per row):\n";
         for (std::size_t i = 0; i < tiles.size(); ++i)
             std::cout << "  row " << i / 8 + 1 << ", column " << i % 8 + 1 << ": " << tiles[i].label << "\n";
         const auto result = program::renderSheet(options, tiles, 8);
         showAlpha(options.out);
-        std::cout << "sample_combine: wrote " << options.out << " (" << options.size << ", "
+        std::cout << "texgraph-combine: wrote " << options.out << " (" << options.size << ", "
                   << result.plans.size() << " tiles; DOT3_RGBA's alpha shown over a grey checker)\n";
     });
 }

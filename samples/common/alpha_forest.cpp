@@ -1,10 +1,10 @@
 #include "alpha_forest.hpp"
 
-#include "texgraph/auto_form.hpp"
-#include "texgraph/draw_order.hpp"
-#include "texgraph/render_target.hpp"
-#include "texgraph/sampler_cache.hpp"
-#include "texgraph/technique_renderer.hpp"
+#include "texgraph/gpu/auto_form.hpp"
+#include "texgraph/gpu/draw_order.hpp"
+#include "texgraph/gpu/render_target.hpp"
+#include "texgraph/gpu/sampler_cache.hpp"
+#include "texgraph/gpu/technique_renderer.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -72,9 +72,8 @@ Forest makeForest() {
 Image renderForest(Engine& engine, const Technique& technique, AlphaUse use, const Forest& forest,
                    const std::vector<std::size_t>& order, Form form, IntermediatePrecision intermediate,
                    std::uint32_t width, std::uint32_t height) {
-    const auto& context = engine.context;
-    SamplerCache samplers(context);
-    TechniqueRenderer renderer(context, engine.shaders, samplers, engine.pipelineCache.get());
+    const auto& context = engine.context();
+    TechniqueRenderer renderer = engine.techniqueRenderer();
     const RenderTarget target(context,
                               {.width = width,
                                .height = height,

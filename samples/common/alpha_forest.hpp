@@ -1,6 +1,6 @@
 // Trees on quads, for alpha mapping (the lecture's "what if we only want the interesting part of it? Say, a
 // tree"): the tree technique in each way of using its alpha, a row of overlapping trees at different depths,
-// rendered in a given draw order, and the difference of two renders. Shared by sample_alphatest and the
+// rendered in a given draw order, and the difference of two renders. Shared by texgraph-alphatest and the
 // demo's tile.
 #pragma once
 

@@ -2,7 +2,7 @@
 
 #include "sample_stages.hpp"
 #include "texgraph/error.hpp"
-#include "texgraph/gpu_timer.hpp"
+#include "texgraph/gpu/gpu_timer.hpp"
 #include "texgraph/image_io.hpp"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
-// The built-in room baked by texbake's engine (lightmap_bake.hpp) and made ready to draw: its meshes merged
-// into one, with their light-map coordinates, and its light map written as a linear EXR scaled by an
-// exposure, so that MODULATE keeps it in [0, 1]. Shared by sample_lightmap --bake and
+// The built-in room baked by texgraph-bake's engine (lightmap_bake.hpp) and made ready to draw: its meshes
+// merged into one, with their light-map coordinates, and its light map written as a linear EXR scaled by an
+// exposure, so that MODULATE keeps it in [0, 1]. Shared by texgraph-lightmap --bake and
 // texgraph-bench-lightmap.
 #pragma once
 

@@ -1,8 +1,8 @@
 #include "bench_support.hpp"
 
 #include "texgraph/atomic_file.hpp"
-#include "texgraph/context.hpp"
 #include "texgraph/error.hpp"
+#include "texgraph/gpu/context.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -24,7 +24,7 @@ void addBenchOptions(CLI::App& app, BenchOptions& options) {
         ->capture_default_str()
         ->check(CLI::Range(1, 100000));
     app.add_option("--json", options.json, "Also write the ledger as JSON to this file");
-    addEngineOptions(app, options.engine);
+    addEngineFlags(app, options.engine);
 }
 
 void addRenderSizeOptions(CLI::App& app, RenderSizes& sizes, const std::string& errorRender) {

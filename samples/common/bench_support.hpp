@@ -4,7 +4,7 @@
 #pragma once
 
 #include "program.hpp"
-#include "texgraph/gpu_timer.hpp"
+#include "texgraph/gpu/gpu_timer.hpp"
 #include "texgraph/image.hpp"
 
 #include <cstdint>
@@ -25,7 +25,7 @@ namespace texgraph::program {
 struct BenchOptions {
     int frames = 20;
     std::string json; // empty: no ledger file
-    EngineOptions engine;
+    EngineFlags engine;
 };
 void addBenchOptions(CLI::App& app, BenchOptions& options);
 

@@ -6,7 +6,7 @@
 
 namespace texgraph::program {
 
-void addEngineOptions(CLI::App& app, EngineOptions& options) {
+void addEngineFlags(CLI::App& app, EngineFlags& options) {
     app.add_option("--device", options.deviceName,
                    "Vulkan device to use (substring of its name); default lavapipe");
     app.add_flag("--validation", options.validation,
@@ -23,25 +23,14 @@ void addEngineOptions(CLI::App& app, EngineOptions& options) {
         "Print the Vulkan devices available and exit");
 }
 
-std::unique_ptr<Engine> createEngine(const EngineOptions& options) {
-    ContextOptions contextOptions{.deviceName = options.deviceName,
-                                  .instanceExtensions = options.instanceExtensions,
-                                  .presentation = options.presentation};
-    if (options.validation) contextOptions.validation = true;
-    Context context(contextOptions);
-    const std::filesystem::path cacheDir =
-        options.cacheDir.empty() ? defaultCacheDirectory() : std::filesystem::path(options.cacheDir);
-    ShaderCompiler shaders({.cacheDir = cacheDir, .useCache = !options.noCache});
-    auto engine = std::unique_ptr<Engine>(new Engine{std::move(context), std::move(shaders), nullptr});
-    // One pipeline cache file per device and driver: the driver would reject another's data anyway.
-    const auto& caps = engine->context.capabilities();
-    std::string tag = caps.deviceName + "-" + caps.driverInfo;
-    for (char& c : tag)
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    engine->pipelineCache = std::make_unique<PipelineCache>(
-        engine->context,
-        options.noCache ? std::filesystem::path() : cacheDir / ("pipelines-" + tag + ".bin"));
-    return engine;
+std::unique_ptr<Engine> createEngine(const EngineFlags& flags) {
+    EngineOptions options{.context = {.deviceName = flags.deviceName,
+                                      .instanceExtensions = flags.instanceExtensions,
+                                      .presentation = flags.presentation},
+                          .cacheDir = flags.cacheDir,
+                          .useCache = !flags.noCache};
+    if (flags.validation) options.context.validation = true;
+    return std::make_unique<Engine>(options);
 }
 
 int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body) {

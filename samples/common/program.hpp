@@ -2,10 +2,8 @@
 // exit 0 on success, 2 on a usage error (with the usage text), 1 on any other error (with its message).
 #pragma once
 
-#include "texgraph/context.hpp"
 #include "texgraph/error.hpp"
-#include "texgraph/pipeline.hpp"
-#include "texgraph/shader_compiler.hpp"
+#include "texgraph/gpu/engine.hpp"
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
@@ -17,7 +15,8 @@
 
 namespace texgraph::program {
 
-struct EngineOptions {
+// The command-line flags every program takes for its engine.
+struct EngineFlags {
     std::string deviceName;
     bool validation = false;
     bool noCache = false;
@@ -27,15 +26,10 @@ struct EngineOptions {
     bool presentation = false;
 };
 
-void addEngineOptions(CLI::App& app, EngineOptions& options);
+void addEngineFlags(CLI::App& app, EngineFlags& flags);
 
-// The engine objects a program needs, made from its options.
-struct Engine {
-    Context context;
-    ShaderCompiler shaders;
-    std::unique_ptr<PipelineCache> pipelineCache; // declared last: destroyed (and saved) first
-};
-std::unique_ptr<Engine> createEngine(const EngineOptions& options);
+// The engine a program's flags ask for.
+std::unique_ptr<Engine> createEngine(const EngineFlags& flags);
 
 // An image size "WxH" (1 to 16384 each); throws CLI::ValidationError naming `option` otherwise.
 std::pair<std::uint32_t, std::uint32_t> parseSize(const std::string& text,

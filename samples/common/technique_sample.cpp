@@ -1,11 +1,11 @@
 #include "technique_sample.hpp"
 
-#include "texgraph/auto_form.hpp"
 #include "texgraph/coordinate_rebase.hpp"
+#include "texgraph/gpu/auto_form.hpp"
+#include "texgraph/gpu/render_target.hpp"
+#include "texgraph/gpu/sampler_cache.hpp"
+#include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/image_io.hpp"
-#include "texgraph/render_target.hpp"
-#include "texgraph/sampler_cache.hpp"
-#include "texgraph/technique_renderer.hpp"
 
 #include <iostream>
 
@@ -48,7 +48,7 @@ void addTechniqueSampleOptions(CLI::App& app, TechniqueSampleOptions& options, c
         ->check(CLI::IsMember({"rgba8", "rgba16f", "rgba32f"}));
     app.add_flag("!--no-rebase", options.rebase,
                  "Draw texture coordinates as given, without moving them next to the origin first");
-    addEngineOptions(app, options.engine);
+    addEngineFlags(app, options.engine);
 }
 
 void addLightAndTargetOptions(CLI::App& app, TechniqueSampleOptions& options) {
@@ -78,9 +78,8 @@ Image renderTiles(Engine& engine, const std::vector<Tile>& tiles, int columns, s
     const int rows = (static_cast<int>(tiles.size()) + columns - 1) / columns;
     const auto tileWidth = static_cast<std::uint32_t>(width / static_cast<std::uint32_t>(columns));
     const auto tileHeight = static_cast<std::uint32_t>(height / static_cast<std::uint32_t>(rows));
-    const auto& context = engine.context;
-    SamplerCache samplers(context);
-    TechniqueRenderer renderer(context, engine.shaders, samplers, engine.pipelineCache.get());
+    const auto& context = engine.context();
+    TechniqueRenderer renderer = engine.techniqueRenderer();
     const RenderTarget target(context, {.width = tileWidth, .height = tileHeight, .format = targetFormat});
     Image sheet(static_cast<int>(width), static_cast<int>(height), 4, ColorSpace::Srgb, Precision::U8);
     for (std::size_t i = 0; i < tiles.size(); ++i) {
@@ -109,9 +108,9 @@ Image renderTiles(Engine& engine, const std::vector<Tile>& tiles, int columns, s
                 const auto choice = chooseFormByMeasurement(
                     context, renderer, tile.technique, std::span(&draw, 1), frame, target,
                     {.intermediate = intermediate,
-                     .cacheFile = engine.shaders.cacheDirectory().empty()
+                     .cacheFile = engine.shaders().cacheDirectory().empty()
                                       ? std::filesystem::path()
-                                      : engine.shaders.cacheDirectory() / "auto-forms.json",
+                                      : engine.shaders().cacheDirectory() / "auto-forms.json",
                      .baseDir = baseDir});
                 tileForm = choice.form;
                 std::cout << tile.label << ": AUTO chose " << formName(choice.form) << ": " << choice.why

@@ -5,9 +5,9 @@
 
 #include "program.hpp"
 #include "texgraph/camera.hpp"
+#include "texgraph/gpu/render_target.hpp"
 #include "texgraph/mesh.hpp"
 #include "texgraph/plan.hpp"
-#include "texgraph/render_target.hpp"
 #include "texgraph/technique.hpp"
 
 #include <filesystem>
@@ -23,7 +23,7 @@ struct TechniqueSampleOptions {
     std::string form = "multitexture";
     std::string intermediate = "rgba16f";
     bool rebase = true; // --no-rebase: draw texture coordinates as given, however far from the origin
-    EngineOptions engine;
+    EngineFlags engine;
     // What techniques without a light of their own are lit by, and what the tiles render into: RGBA8 sRGB
     // (decoded for display) or RGBA8 UNORM (the values as an OpenGL 1.x framebuffer holds them).
     DirectionalLight light;
@@ -34,7 +34,7 @@ struct TechniqueSampleOptions {
 // technique a user gives.
 void addLightAndTargetOptions(CLI::App& app, TechniqueSampleOptions& options);
 
-// `extraForms`: forms a sample offers beyond multitexture, multipass and auto (e.g. sample_lightmap's
+// `extraForms`: forms a sample offers beyond multitexture, multipass and auto (e.g. texgraph-lightmap's
 // prelit).
 void addTechniqueSampleOptions(CLI::App& app, TechniqueSampleOptions& options, const std::string& defaultOut,
                                const std::vector<std::string>& extraForms = {});

@@ -36,7 +36,7 @@ Technique named(std::string name, std::vector<Stage> stages) {
 std::vector<program::Tile> techniqueTiles() {
     const glm::vec4 cream{0.95f, 0.9f, 0.8f, 1.0f}, blue{0.15f, 0.25f, 0.6f, 0.3f};
     std::vector<program::Tile> tiles;
-    // sample_texenv: BLEND of a luminance-alpha texture towards the constant colour.
+    // texgraph-texenv: BLEND of a luminance-alpha texture towards the constant colour.
     Stage blend =
         stage(procedural(ProceduralKind::Noise, 4, {}, {}, BaseFormat::LuminanceAlpha), EnvMode::Blend);
     blend.constant = {0.1f, 0.7f, 0.4f, 1.0f};
@@ -44,7 +44,7 @@ std::vector<program::Tile> techniqueTiles() {
         {"texenv: BLEND on LUMINANCE_ALPHA",
          named("texenv",
                {stage(procedural(ProceduralKind::Checker, 4, cream, blue), EnvMode::Replace), blend})});
-    // sample_combine: DOT3_RGB of the bricks as normals against a constant light direction.
+    // texgraph-combine: DOT3_RGB of the bricks as normals against a constant light direction.
     Stage dot3 =
         stage(procedural(ProceduralKind::Bricks, 6, {0.5f, 0.5f, 1.0f, 1.0f}, {0.8f, 0.5f, 0.7f, 1.0f}),
               EnvMode::Combine);
@@ -54,20 +54,20 @@ std::vector<program::Tile> techniqueTiles() {
                         .sources = {CombineSource{SourceKind::Texture}, CombineSource{SourceKind::Constant},
                                     CombineSource{SourceKind::Constant}}};
     tiles.push_back({"combine: DOT3_RGB", named("combine", {dot3})});
-    // sample_wrap: MIRRORED_REPEAT over [-1, 2].
+    // texgraph-wrap: MIRRORED_REPEAT over [-1, 2].
     Stage mirrored =
         stage(procedural(ProceduralKind::Checker, 3, cream, {0.7f, 0.2f, 0.1f, 1.0f}), EnvMode::Replace);
     mirrored.sampler = SamplerDesc::nearest(Wrap::MirroredRepeat);
     mirrored.textureMatrix = textureMatrixFrom({0.1f, 0.0f}, {1.0f, 1.0f}, 15.0f);
     tiles.push_back({"wrap: MIRRORED_REPEAT", named("wrap", {mirrored}), {-1.0f, -1.0f}, {2.0f, 2.0f}});
-    // sample_texgen: a per-pixel sphere map on a torus.
+    // texgraph-texgen: a per-pixel sphere map on a torus.
     Stage sphere =
         stage(procedural(ProceduralKind::Checker, 7, cream, {0.1f, 0.3f, 0.7f, 1.0f}), EnvMode::Modulate);
     sphere.texCoord.source = TexCoordSource::SphereMap;
     Technique texgen = named("texgen", {sphere});
     texgen.primary = PrimaryColor::LightingPerPixel;
     tiles.push_back({"texgen: SPHERE_MAP on a torus", texgen, {}, {}, makeTorus(1.0f, 0.4f, 48, 24)});
-    // sample_multitexture: colour times a light map on UV1.
+    // texgraph-multitexture: colour times a light map on UV1.
     Stage lightMap =
         stage(procedural(ProceduralKind::Noise, 3, {}, {}, BaseFormat::Luminance), EnvMode::Modulate);
     lightMap.texCoord.source = TexCoordSource::Uv1;
@@ -76,7 +76,7 @@ std::vector<program::Tile> techniqueTiles() {
          named("lightmap",
                {stage(procedural(ProceduralKind::Bricks, 8, {0.7f, 0.3f, 0.2f, 1}, cream), EnvMode::Replace),
                 lightMap})});
-    // sample_abcd: A*B + C*D with C*D in an extra pass.
+    // texgraph-abcd: A*B + C*D with C*D in an extra pass.
     Technique abcd =
         named("abcd",
               {stage(procedural(ProceduralKind::Checker, 4, {0.8f, 0.2f, 0.2f, 1}, {0.2f, 0.2f, 0.8f, 1}),
@@ -90,7 +90,8 @@ std::vector<program::Tile> techniqueTiles() {
                    EnvMode::Replace),
              stage(procedural(ProceduralKind::Noise, 2, {}, {}, BaseFormat::Luminance), EnvMode::Modulate)}});
     tiles.push_back({"abcd: A*B + C*D", abcd});
-    // sample_multitexture with a cube-map pass: the sky box rendered into a cube map, reflected by a sphere.
+    // texgraph-multitexture with a cube-map pass: the sky box rendered into a cube map, reflected by a
+    // sphere.
     Stage sky =
         stage(procedural(ProceduralKind::Checker, 4, cream, {0.3f, 0.35f, 0.4f, 1}), EnvMode::Replace);
     Stage tint =
@@ -107,24 +108,24 @@ std::vector<program::Tile> techniqueTiles() {
     reflection.passes.push_back(
         {.name = "sky", .stages = {sky, tint}, .target = PassTarget::CubeMap, .cube = {.size = 128}});
     tiles.push_back({"cube-map pass: the sky reflected", reflection, {}, {}, makeUvSphere(1.2f, 64, 32)});
-    // sample_gloss: the worn tile floor, its highlight broken up by the gloss map.
+    // texgraph-gloss: the worn tile floor, its highlight broken up by the gloss map.
     tiles.push_back({"gloss: worn tiles",
                      samples::glossTechnique(samples::wornTiles(), true),
                      {},
                      {},
                      samples::tiltedSquare(samples::glintNormal())});
-    // sample_quake3: the many-stage material.
+    // texgraph-quake3: the many-stage material.
     tiles.push_back({"quake3: base, light map, specular, glow, fog, flash", samples::quake3Material()});
-    // sample_alphatest: a tree on a quad, cut out by the alpha test, its mips keeping the tree's coverage.
+    // texgraph-alphatest: a tree on a quad, cut out by the alpha test, its mips keeping the tree's coverage.
     tiles.push_back({"alphatest: a tree cut out by GREATER 0.5",
                      program::treeTechnique(program::AlphaUse::Test, MipAlpha::PreserveCoverage)});
-    // sample_bump: bricks on a torus, bumped by a precomputed slope map.
+    // texgraph-bump: bricks on a torus, bumped by a precomputed slope map.
     tiles.push_back({"bump: precomputed slopes on a torus",
                      samples::bumpedBricks(BumpVariant::Precomputed, BumpStorage::Rg16F, 0.03f),
                      {},
                      {},
                      makeTorus(1.2f, 0.5f, 96, 48)});
-    // sample_displacement: the same bricks and height, the torus cut and displaced by the tessellation
+    // texgraph-displacement: the same bricks and height, the torus cut and displaced by the tessellation
     // shaders (level 4).
     Technique displacedBricks = samples::bumpedBricks(BumpVariant::None, BumpStorage::Rg16F, 0.08f, 8);
     displacedBricks.displacement = {.tessellationLevel = 4,
@@ -136,7 +137,7 @@ std::vector<program::Tile> techniqueTiles() {
                      {},
                      {},
                      makeTorus(1.2f, 0.5f, 48, 24)});
-    // sample_envmap: the closed-form sky reflected by a mirror torus through each representation.
+    // texgraph-envmap: the closed-form sky reflected by a mirror torus through each representation.
     for (const EnvironmentMapKind kind : kEnvironmentMapKinds)
         tiles.push_back({"envmap: " + std::string(environmentMapKindName(kind)) + " mirror",
                          reflectiveTechnique("envmap", {.map = kind, .size = 64}),

@@ -6,8 +6,8 @@
 #include "demo_tiles.hpp"
 #include "program.hpp"
 #include "technique_sample.hpp"
-#include "texgraph/demo_scene.hpp"
-#include "texgraph/gpu_timer.hpp"
+#include "texgraph/gpu/demo_scene.hpp"
+#include "texgraph/gpu/gpu_timer.hpp"
 #include "texgraph/image_io.hpp"
 
 #include <iostream>
@@ -16,14 +16,14 @@ int main(int argc, char** argv) {
     CLI::App app("Render texgraph's demo contact sheet", "texgraph-demo");
     std::string out = "out/demo.png";
     std::uint32_t width = 1024, height = 768, samples = 4;
-    texgraph::program::EngineOptions engineOptions;
+    texgraph::program::EngineFlags engineOptions;
     app.add_option("--out", out, "Output image (.png or .exr)")->capture_default_str();
     app.add_option("--width", width, "Image width")->capture_default_str()->check(CLI::Range(64u, 16384u));
     app.add_option("--height", height, "Image height")->capture_default_str()->check(CLI::Range(64u, 16384u));
     app.add_option("--samples", samples, "MSAA samples of the scene (1 or 4)")
         ->capture_default_str()
         ->check(CLI::IsMember({1u, 4u}));
-    texgraph::program::addEngineOptions(app, engineOptions);
+    texgraph::program::addEngineFlags(app, engineOptions);
 
     return texgraph::program::run(app, argc, argv, [&] {
         using namespace texgraph;
@@ -31,9 +31,8 @@ int main(int argc, char** argv) {
         auto engine = program::createEngine(engineOptions);
         // The scene takes three quarters of the height, the technique tiles the strip below.
         const std::uint32_t sceneHeight = height * 3 / 4, stripHeight = height - sceneHeight;
-        const auto scene = renderDemoScene(engine->context, engine->shaders,
-                                           {.width = width, .height = sceneHeight, .samples = samples},
-                                           engine->pipelineCache.get());
+        const auto scene =
+            renderDemoScene(*engine, {.width = width, .height = sceneHeight, .samples = samples});
         const auto tiles = demo::techniqueTiles();
         program::SheetResult result;
         // Two rows of tiles.
@@ -47,7 +46,7 @@ int main(int argc, char** argv) {
                   sheet.pixels.begin() + static_cast<long>(scene.image.pixels.size()));
         writeImage(out, sheet);
         std::cout << "texgraph-demo: wrote " << out << " (" << width << "x" << height << ") on "
-                  << engine->context.capabilities().deviceName << ": scene pass " << scene.gpuMilliseconds
+                  << engine->context().capabilities().deviceName << ": scene pass " << scene.gpuMilliseconds
                   << " ms GPU, " << clock.elapsedMs() << " ms in all; tiles, left to right:\n";
         for (const auto& tile : tiles)
             std::cout << "  " << tile.label << "\n";

@@ -1,6 +1,7 @@
-// sample_displacement: the lecture's displacement mapping ("actually go and modify the surface geometry, and
-// re-calculate the normals") against bump mapping on the same torus and the same height: left, bump mapping
-// (a precomputed slope map: lighting only); middle, displacement at --level N, by the tessellation shaders
+// texgraph-displacement: the lecture's displacement mapping ("actually go and modify the surface geometry,
+// and re-calculate the normals") against bump mapping on the same torus and the same height: left, bump
+// mapping (a precomputed slope map: lighting only); middle, displacement at --level N, by the tessellation
+// shaders
 // (--displacement tessellation: the technique's own displacement, every triangle cut on the GPU) or on the
 // CPU (--displacement cpu: displaceMesh pre-tessellates the mesh); either way each new vertex moves along
 // its normal and its normal is recomputed; right, their silhouettes: white where both cover the pixel, red
@@ -29,7 +30,7 @@ bool covered(const Image& sheet, int x, int y) {
 } // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app("Displacement mapping against bump mapping on a torus", "sample_displacement");
+    CLI::App app("Displacement mapping against bump mapping on a torus", "texgraph-displacement");
     program::TechniqueSampleOptions options;
     options.size = "768x256";
     program::addTechniqueSampleOptions(app, options, "out/displacement.png");
@@ -93,7 +94,7 @@ int main(int argc, char** argv) {
         writeImage(options.out, sheet);
         std::cout << "silhouettes: " << onlyDisplaced << " pixels covered only by the displaced torus, "
                   << onlyBumped << " only by the bump-mapped one\n"
-                  << "sample_displacement: wrote " << options.out << " (" << options.size
+                  << "texgraph-displacement: wrote " << options.out << " (" << options.size
                   << "): bump | displaced | silhouettes\n";
     });
 }

@@ -1,4 +1,4 @@
-// sample_envmap: environment mapping (the lecture's "Environment Mapping" to "Partially Reflective
+// texgraph-envmap: environment mapping (the lecture's "Environment Mapping" to "Partially Reflective
 // Objects"). A reflective torus among a checkered floor and three coloured balls reflects an environment
 // map of --map kind: the closed-form sky (--source procedural), a file (cube faces in a folder, a 4:3 cross,
 // or a lat/long image), or the scene itself (--source scene: a cube map rendered from the torus's centre
@@ -6,10 +6,10 @@
 // balls circle). --eval vertex computes the reflection only at the vertices, --eval pixel at every pixel;
 // --reflectivity below 1 mixes in the torus's own bricks.
 #include "technique_sample.hpp"
-#include "texgraph/environment_capture.hpp"
 #include "texgraph/environment_technique.hpp"
+#include "texgraph/gpu/environment_capture.hpp"
+#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/image_io.hpp"
-#include "texgraph/sampler_cache.hpp"
 #include "texgraph/technique_names.hpp"
 
 #include <chrono>
@@ -44,7 +44,7 @@ std::pair<EnvironmentOrigin, std::string> originOf(const std::string& source) {
 
 int main(int argc, char** argv) {
     CLI::App app("A reflective torus with cube, sphere, lat/long or dual-paraboloid environment maps",
-                 "sample_envmap");
+                 "texgraph-envmap");
     program::TechniqueSampleOptions options;
     program::addTechniqueSampleOptions(app, options, "out/envmap.png");
     std::string map = "cube", source = "procedural", eval = "pixel";
@@ -96,10 +96,10 @@ int main(int argc, char** argv) {
                                                        .colorB = glm::vec4(glm::vec3(colour) * 0.5f, 1.0f)}));
 
         auto engine = program::createEngine(options.engine);
-        const Context& context = engine->context;
-        SamplerCache samplers(context);
-        TechniqueRenderer renderer(context, engine->shaders, samplers, engine->pipelineCache.get());
-        EnvironmentConverter converter(context, engine->shaders, samplers);
+        const Context& context = engine->context();
+        SamplerCache& samplers = engine->samplers();
+        TechniqueRenderer renderer = engine->techniqueRenderer();
+        EnvironmentConverter converter(context, engine->shaders(), samplers);
         const GpuMesh torus(context, makeTorus(0.8f, 0.32f, 64, 32)),
             ball(context, makeUvSphere(0.35f, 32, 16));
         const GpuMesh floor(context, makePlane(4.0f, {0.0f, 0.0f}, {4.0f, 4.0f}));
@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
             renderScene(renderer, scene, frame, output);
         }
         writeImage(options.out, readback(context, output));
-        std::cout << "sample_envmap: " << map << " map (" << size << " texels a side) from " << source
+        std::cout << "texgraph-envmap: " << map << " map (" << size << " texels a side) from " << source
                   << ", reflection per " << eval << ", reflectivity " << reflectivity << ", "
                   << plans[0].passes.size() << " pass(es) for the torus (" << formName(plans[0].form)
                   << ")\n";
@@ -155,6 +155,6 @@ int main(int argc, char** argv) {
             std::cout << "captured the scene without the torus " << frames
                       << " time(s): " << captureMs / frames << " ms a frame (six faces"
                       << (kind == EnvironmentMapKind::Cube ? "" : " and the conversion") << ")\n";
-        std::cout << "sample_envmap: wrote " << options.out << "\n";
+        std::cout << "texgraph-envmap: wrote " << options.out << "\n";
     });
 }

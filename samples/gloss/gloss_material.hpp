@@ -1,6 +1,6 @@
-// Gloss-mapped materials (shared by sample_gloss and the demo): the diffuse term times a colour texture, plus
-// the specular term alone scaled per texel by a gloss map in an extra pass, added. In the MULTIPASS form the
-// specular pass is added in the framebuffer (ONE, ONE); in MULTITEXTURE it is one shader.
+// Gloss-mapped materials (shared by texgraph-gloss and the demo): the diffuse term times a colour texture,
+// plus the specular term alone scaled per texel by a gloss map in an extra pass, added. In the MULTIPASS form
+// the specular pass is added in the framebuffer (ONE, ONE); in MULTITEXTURE it is one shader.
 #pragma once
 
 #include "texgraph/camera.hpp"

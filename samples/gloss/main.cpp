@@ -1,4 +1,4 @@
-// sample_gloss: gloss mapping, the lecture's "control the specular component of the lighting equation". A
+// texgraph-gloss: gloss mapping, the lecture's "control the specular component of the lighting equation". A
 // worn tile floor and rusty steel panels, each with the same specular term everywhere (left) and scaled
 // per texel by a gloss map (right), tilted so that the light glints off them: the worn patches and the rust
 // stay dull. One description per material: --form multipass adds the specular pass in the framebuffer.
@@ -9,7 +9,7 @@
 
 int main(int argc, char** argv) {
     using namespace texgraph;
-    CLI::App app("Gloss maps: the specular term scaled per texel", "sample_gloss");
+    CLI::App app("Gloss maps: the specular term scaled per texel", "texgraph-gloss");
     program::TechniqueSampleOptions options;
     options.size = "1024x512";
     program::addTechniqueSampleOptions(app, options, "out/gloss.png");
@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
                 tiles.push_back({.label = label, .technique = technique, .mesh = square});
             }
         program::renderSheet(options, tiles, 4);
-        std::cout << "sample_gloss: wrote " << options.out
+        std::cout << "texgraph-gloss: wrote " << options.out
                   << ": worn tiles and rusty steel panels, each uniform gloss then gloss mapped\n";
     });
 }

@@ -1,16 +1,16 @@
-// sample_lightmap: the lecture's three ways of applying a light map, from one description (colour bricks on
+// texgraph-lightmap: the lecture's three ways of applying a light map, from one description (colour bricks on
 // UV0, a light map on UV1): --form multitexture (stage 1 MODULATEs in the shader), multipass (the light
 // map modulated in the framebuffer, DST_COLOR x ZERO) and prelit (colour x light map baked into one texture
 // over UV1 as a preprocess, then one stage). Without --bake, a procedural light map on two walls: left, the
 // bricks used once; right, the bricks tiled --tiles times, where pre-lighting is less appealing, and the
 // sample says why (and refuses where the texture it would need exceeds the device). With --bake, the
-// built-in room is baked first (texbake's charts, packing and ray-cast shadows) and drawn with its own light
-// map, which is written next to --out.
+// built-in room is baked first (texgraph-bake's charts, packing and ray-cast shadows) and drawn with its own
+// light map, which is written next to --out.
 #include "baked_room.hpp"
 #include "sample_stages.hpp"
 #include "technique_sample.hpp"
+#include "texgraph/gpu/prelight_render.hpp"
 #include "texgraph/image_io.hpp"
-#include "texgraph/prelight.hpp"
 
 #include <iostream>
 
@@ -20,17 +20,17 @@ namespace {
 
 // Replaces the tile's technique by its pre-lit form over `drawn`'s UV1, or drops the tile (returns false)
 // when refused. `surfaces` are the surfaces that use the colour texture, as the check needs to see them.
-bool prelight(program::Engine& engine, program::Tile& tile, std::span<const MeshData* const> surfaces,
+bool prelight(Engine& engine, program::Tile& tile, std::span<const MeshData* const> surfaces,
               const MeshData& drawn, std::uint32_t size, const std::string& file) {
     const auto check =
-        checkPrelighting(tile.technique, surfaces, engine.context.capabilities().maxImageDimension2D);
+        checkPrelighting(tile.technique, surfaces, engine.context().capabilities().maxImageDimension2D);
     std::cout << tile.label << ": pre-lighting "
               << (check.verdict == PrelightCheck::Verdict::Appealing       ? "is appealing"
                   : check.verdict == PrelightCheck::Verdict::LessAppealing ? "is less appealing: "
                                                                            : "refused: ")
               << check.reason << "\n";
     if (check.verdict == PrelightCheck::Verdict::Refused) return false;
-    writeImage(file, renderPrelitTexture(engine.context, engine.shaders, tile.technique, drawn, size));
+    writeImage(file, renderPrelitTexture(engine, tile.technique, drawn, size));
     tile.technique = prelitTechnique(tile.technique, file);
     return true;
 }
@@ -38,7 +38,7 @@ bool prelight(program::Engine& engine, program::Tile& tile, std::span<const Mesh
 } // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app("Light maps applied by multi-texture, multi-pass or pre-lighting", "sample_lightmap");
+    CLI::App app("Light maps applied by multi-texture, multi-pass or pre-lighting", "texgraph-lightmap");
     program::TechniqueSampleOptions options;
     options.size = "1024x512";
     program::addTechniqueSampleOptions(app, options, "out/lightmap.png", {"prelit"});
@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
     return program::run(app, argc, argv, [&] {
         const bool prelit = options.form == "prelit";
         const std::string stem = std::filesystem::path(options.out).replace_extension("").string();
-        std::unique_ptr<program::Engine> engine = prelit ? program::createEngine(options.engine) : nullptr;
+        std::unique_ptr<Engine> engine = prelit ? program::createEngine(options.engine) : nullptr;
         std::vector<program::Tile> sheet;
         if (bake) {
             // The 95th percentile of the texels maps to 1: the lit patches under the lights may saturate.
@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
         engine.reset();                            // renderSheet makes its own
         if (prelit) options.form = "multitexture"; // the pre-lit technique is one stage
         program::renderSheet(options, sheet, bake ? 1 : 2);
-        std::cout << "sample_lightmap: wrote " << options.out << " (" << (prelit ? "prelit" : options.form)
+        std::cout << "texgraph-lightmap: wrote " << options.out << " (" << (prelit ? "prelit" : options.form)
                   << ")\n";
     });
 }

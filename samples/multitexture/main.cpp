@@ -1,4 +1,4 @@
-// sample_multitexture: a technique drawn as a user sets it up, in the form --form asks for, and its plan
+// texgraph-multitexture: a technique drawn as a user sets it up, in the form --form asks for, and its plan
 // printed. The technique is --graph FILE.json (file textures relative to the JSON file's folder) or, by
 // default, the light-map idea: a brick colour texture on UV0 (REPLACE) times a value-noise light map on UV1
 // (LUMINANCE, linear, MODULATE) on two texture units. Several --graph files render as a grid of tiles in one
@@ -46,7 +46,7 @@ std::optional<MeshData> geometryMesh(const std::string& geometry) {
 
 int main(int argc, char** argv) {
     CLI::App app("Render one technique (a JSON file, or a built-in light-mapped wall) on a quad",
-                 "sample_multitexture");
+                 "texgraph-multitexture");
     program::TechniqueSampleOptions options;
     std::vector<std::string> graphs;
     app.add_option("--graph", graphs,
@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
         const auto result = program::renderSheet(options, tiles, columns, baseDir);
         for (const auto& plan : result.plans)
             std::cout << plan;
-        std::cout << "sample_multitexture: wrote " << options.out << " (" << tiles.size() << " technique"
+        std::cout << "texgraph-multitexture: wrote " << options.out << " (" << tiles.size() << " technique"
                   << (tiles.size() == 1 ? "" : "s") << ", " << options.form << ")\n";
     });
 }

@@ -1,13 +1,13 @@
-// sample_quake3: a Quake III-style material as one technique of six stages and one extra pass (bricks, a
+// texgraph-quake3: a Quake III-style material as one technique of six stages and one extra pass (bricks, a
 // light map on UV1, specular = gloss map x constant added, a small emissive glow added, fog interpolated
 // towards a constant colour by a texture's alpha, a screen flash added), rendered on the quad in both forms
 // side by side: MULTITEXTURE (left), MULTIPASS through the --intermediate precision (middle, default RGBA8 as
 // the hardware of the day) and their difference x16 (right). Prints both plans and the largest difference.
 #include "quake3_material.hpp"
 #include "technique_sample.hpp"
+#include "texgraph/gpu/sampler_cache.hpp"
+#include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/image_io.hpp"
-#include "texgraph/sampler_cache.hpp"
-#include "texgraph/technique_renderer.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +17,7 @@
 int main(int argc, char** argv) {
     using namespace texgraph;
     CLI::App app("A Quake III-style many-stage material in both forms, with their difference",
-                 "sample_quake3");
+                 "texgraph-quake3");
     program::TechniqueSampleOptions options;
     options.size = "1536x512";
     options.intermediate = "rgba8";
@@ -31,12 +31,11 @@ int main(int argc, char** argv) {
         const IntermediatePrecision intermediate = *intermediateFromName(options.intermediate);
         const Technique technique = samples::quake3Material();
         if (options.form != "multitexture")
-            std::cout << "sample_quake3: draws both forms side by side; --form " << options.form << " only names one\n";
+            std::cout << "texgraph-quake3: draws both forms side by side; --form " << options.form << " only names one\n";
 
         auto engine = program::createEngine(options.engine);
-        const auto& context = engine->context;
-        SamplerCache samplers(context);
-        TechniqueRenderer renderer(context, engine->shaders, samplers, engine->pipelineCache.get());
+        const auto& context = engine->context();
+        TechniqueRenderer renderer = engine->techniqueRenderer();
         const RenderTarget target(context, {.width = tile, .height = tile, .format = TargetFormat::Rgba32F});
         const GpuMesh quad(context, makePlane(1.0f, {0.0f, 0.0f}, {1.0f, 1.0f}));
         const TechniqueDraw draw{.mesh = &quad};
@@ -75,7 +74,7 @@ int main(int argc, char** argv) {
                 }
             }
         writeImage(options.out, sheet);
-        std::cout << "sample_quake3: wrote " << options.out << " (" << tile << "x" << tile
+        std::cout << "texgraph-quake3: wrote " << options.out << " (" << tile << "x" << tile
                   << " each: multitexture | multipass " << options.intermediate << " | difference x16)\n"
                   << "max difference multitexture vs multipass " << options.intermediate << ": "
                   << maxDifference * 255.0 << "/255 at (" << maxX << ", " << maxY << "), mean "

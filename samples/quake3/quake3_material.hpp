@@ -1,5 +1,6 @@
-// A many-stage material in the spirit of Quake III's shader stages, as one technique (shared by sample_quake3
-// and texgraph-bench-techniques): base texture, light map, specular, emissive glow, fog and a screen flash.
+// A many-stage material in the spirit of Quake III's shader stages, as one technique (shared by
+// texgraph-quake3 and texgraph-bench-techniques): base texture, light map, specular, emissive glow, fog and a
+// screen flash.
 #pragma once
 
 #include "sample_stages.hpp"

@@ -1,4 +1,4 @@
-// sample_texenv: the glTexEnv table made visible. Every TEXTURE_ENV_MODE (rows: REPLACE, MODULATE, DECAL,
+// texgraph-texenv: the glTexEnv table made visible. Every TEXTURE_ENV_MODE (rows: REPLACE, MODULATE, DECAL,
 // BLEND, ADD) meets every base format (columns: ALPHA, LUMINANCE, LUMINANCE_ALPHA, INTENSITY, RGB, RGBA).
 // Stage 0 REPLACEs with a colourful checker whose blue squares are translucent (alpha 0.3); stage 1 applies
 // the mode under test with a coarser, rotated checker of that base format whose purple squares have alpha
@@ -54,7 +54,7 @@ void showAlpha(const std::string& path) {
 } // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app("Every TEXTURE_ENV_MODE on every base format, as a 5x6 contact sheet", "sample_texenv");
+    CLI::App app("Every TEXTURE_ENV_MODE on every base format, as a 5x6 contact sheet", "texgraph-texenv");
     texgraph::program::TechniqueSampleOptions options;
     options.size = "768x640";
     texgraph::program::addTechniqueSampleOptions(app, options, "out/texenv.png");
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
                 tiles.push_back({.label = technique.name, .technique = std::move(technique)});
             }
 
-        std::cout << "sample_texenv: rows (stage 1 TEXTURE_ENV_MODE):";
+        std::cout << "texgraph-texenv: rows (stage 1 TEXTURE_ENV_MODE):";
         for (const auto mode : modes)
             std::cout << " " << envModeName(mode);
         std::cout << "\nsample_texenv: columns (stage 1 base format):";
@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
 
         const auto result = texgraph::program::renderSheet(options, tiles, 6);
         showAlpha(options.out);
-        std::cout << "sample_texenv: wrote " << options.out << " (" << options.size << ", "
+        std::cout << "texgraph-texenv: wrote " << options.out << " (" << options.size << ", "
                   << result.plans.size() << " cells drawn, " << result.marked.size()
                   << " undefined), shown over a grey checker where alpha < 1\n";
     });

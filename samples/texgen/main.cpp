@@ -1,4 +1,4 @@
-// sample_texgen: the five glTexGen modes on a coarse torus (24 x 12 quads), each evaluated per vertex (top
+// texgraph-texgen: the five glTexGen modes on a coarse torus (24 x 12 quads), each evaluated per vertex (top
 // row, interpolated as classic OpenGL did) and per pixel (bottom row). Columns: OBJECT_LINEAR (s, t from the
 // object's x and y: a checker projected from above), EYE_LINEAR (from the eye-space x and y: the checker is
 // fixed to the screen), SPHERE_MAP, REFLECTION_MAP and NORMAL_MAP (s, t from r's or n's x and y, mapped from
@@ -51,7 +51,7 @@ Technique texgenTechnique(TexCoordSource source, Evaluation evaluation) {
 } // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app("glTexGen modes on a torus, evaluated per vertex and per pixel", "sample_texgen");
+    CLI::App app("glTexGen modes on a torus, evaluated per vertex and per pixel", "texgraph-texgen");
     program::TechniqueSampleOptions options;
     options.size = "1280x512";
     program::addTechniqueSampleOptions(app, options, "out/texgen.png");
@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
                 tiles.push_back({.label = label, .technique = technique, .mesh = torus});
             }
         program::renderSheet(options, tiles, 5);
-        std::cout << "sample_texgen: wrote " << options.out
+        std::cout << "texgraph-texgen: wrote " << options.out
                   << ": columns OBJECT_LINEAR, EYE_LINEAR, SPHERE_MAP, "
                   << "REFLECTION_MAP, NORMAL_MAP; top row per vertex, bottom row per pixel\n";
     });

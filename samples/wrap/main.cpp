@@ -1,4 +1,4 @@
-// sample_wrap: the lecture's "what happens outside the 0-1 range?" for the four wrap modes, as a 2x2 grid
+// texgraph-wrap: the lecture's "what happens outside the 0-1 range?" for the four wrap modes, as a 2x2 grid
 // (REPEAT, MIRRORED_REPEAT / CLAMP_TO_EDGE, CLAMP_TO_BORDER) over texture coordinates in [-1, 2], so the
 // texture's own square is the middle ninth of each tile. The texture is a 4x4 checker (cream and blue)
 // modulated by value noise: the noise has no symmetry, so MIRRORED_REPEAT's flips are plain to see (and the
@@ -40,7 +40,7 @@ Technique wrapTechnique(Wrap wrap) {
 } // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app("The four wrap modes over texture coordinates in [-1, 2]", "sample_wrap");
+    CLI::App app("The four wrap modes over texture coordinates in [-1, 2]", "texgraph-wrap");
     program::TechniqueSampleOptions options;
     program::addTechniqueSampleOptions(app, options, "out/wrap.png");
     double uvOffset = 0.0;
@@ -58,11 +58,11 @@ int main(int argc, char** argv) {
                              .uvMax = glm::vec2(static_cast<float>(uvOffset + 2.0))});
 
         std::cout
-            << "sample_wrap: uv from -1 (top left) to 2 (bottom right); filter NEAREST, no mipmaps;"
+            << "texgraph-wrap: uv from -1 (top left) to 2 (bottom right); filter NEAREST, no mipmaps;"
                " CLAMP_TO_BORDER border colour orange (linear 1, 0.25, 0, 1)\n"
-               "sample_wrap: top row REPEAT, MIRRORED_REPEAT; bottom row CLAMP_TO_EDGE, CLAMP_TO_BORDER\n";
+               "texgraph-wrap: top row REPEAT, MIRRORED_REPEAT; bottom row CLAMP_TO_EDGE, CLAMP_TO_BORDER\n";
         const auto result = program::renderSheet(options, tiles, 2);
-        std::cout << "sample_wrap: wrote " << options.out << " (" << options.size << ", "
+        std::cout << "texgraph-wrap: wrote " << options.out << " (" << options.size << ", "
                   << result.plans.size() << " tiles)\n";
     });
 }

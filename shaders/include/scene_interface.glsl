@@ -1,5 +1,5 @@
 // The interface between the engine and its mesh shaders: one scene uniform block (binding 0), a per-draw push
-// constant block, and the texture at binding 1. The C++ mirror is engine/src/render/scene_interface.hpp;
+// constant block, and the texture at binding 1. The C++ mirror is engine/src/execution/scene_interface.hpp;
 // both use std140/std430-compatible layouts of vec4 and mat4 only, so no padding rules can differ.
 #ifndef TEXGRAPH_SCENE_INTERFACE_GLSL
 #define TEXGRAPH_SCENE_INTERFACE_GLSL

@@ -1,6 +1,6 @@
 // The interface between the technique renderer and the shaders it generates: frame uniforms (binding 0), the
 // per-pass stage uniforms (binding 1), per-draw push constants, and the varyings every technique pass shares.
-// The C++ mirror is engine/src/graph/technique_interface.hpp (vec4/mat4 only, so std140 needs no padding).
+// The C++ mirror is engine/src/shaders/technique_interface.hpp (vec4/mat4 only, so std140 needs no padding).
 #ifndef TEXGRAPH_TECHNIQUE_INTERFACE_GLSL
 #define TEXGRAPH_TECHNIQUE_INTERFACE_GLSL
 

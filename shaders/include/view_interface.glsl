@@ -1,6 +1,6 @@
 // The interface between the glTF viewer and its shaders (shaders/view.vert, view.frag): the frame's block
 // (binding 0), the material's block (binding 1, one slice of a buffer of all materials per draw) and the
-// model matrix as a push constant. The C++ mirror is engine/src/render/view_interface.hpp; only vec4 and
+// model matrix as a push constant. The C++ mirror is engine/src/view/view_interface.hpp; only vec4 and
 // mat4 members, so std140 and the C++ layout agree without padding.
 #ifndef TEXGRAPH_VIEW_INTERFACE_GLSL
 #define TEXGRAPH_VIEW_INTERFACE_GLSL

@@ -64,10 +64,10 @@ TEST_F(GpuTest, RgbScale4OverflowClampsAfterTheStage) {
         combining({0.8f, 0.7f, 0.8f, 0.9f}, {0.1f, 0.1f, 0.1f, 0.1f}, CombineFunction::Modulate, 4),
         textured({0.5f, 0.5f, 0.5f, 0.5f}, {0.5f, 0.5f, 0.5f, 0.5f}, EnvMode::Modulate)};
     const QuadView quad{.size = 16};
-    expectFormsMatchReference(context(), shaders(), technique.name, technique, quad);
+    expectFormsMatchReference(engine(), technique.name, technique, quad);
 
     // Without the second stage's clamp the halved bright squares would be 0.84 and more.
-    const Image fused = renderTechniqueQuad(context(), shaders(), technique, Form::MultiTexture,
+    const Image fused = renderTechniqueQuad(engine(), technique, Form::MultiTexture,
                                             IntermediatePrecision::Rgba32F, quad);
     const auto [low, high] = colourRange(fused);
     std::cout << "RGB_SCALE 4 then x0.5: values in [" << low << ", " << high << "]\n";
@@ -85,9 +85,9 @@ TEST_F(GpuTest, NegativeSubtractClampsToZeroAfterTheStage) {
         combining({0.2f, 0.2f, 0.2f, 0.2f}, {0.2f, 0.2f, 0.2f, 0.2f}, CombineFunction::Subtract, 1),
         textured({0.5f, 0.5f, 0.5f, 0.5f}, {0.5f, 0.5f, 0.5f, 0.5f}, EnvMode::Add)};
     const QuadView quad{.size = 16};
-    expectFormsMatchReference(context(), shaders(), technique.name, technique, quad);
+    expectFormsMatchReference(engine(), technique.name, technique, quad);
 
-    const Image fused = renderTechniqueQuad(context(), shaders(), technique, Form::MultiTexture,
+    const Image fused = renderTechniqueQuad(engine(), technique, Form::MultiTexture,
                                             IntermediatePrecision::Rgba32F, quad);
     const auto [low, high] = colourRange(fused);
     std::cout << "SUBTRACT below 0 then +0.5: values in [" << low << ", " << high << "]\n";
@@ -133,7 +133,7 @@ TEST_F(GpuTest, AlphaExactlyAtTheTestReference) {
                     textured({0.8f, 0.4f, 0.2f, alpha}, {0.8f, 0.4f, 0.2f, alpha}, EnvMode::Replace)};
                 technique.alphaTest = {.function = expected.function, .reference = reference};
                 for (const Form form : {Form::MultiTexture, Form::MultiPass}) {
-                    const Image image = renderTechniqueQuad(context(), shaders(), technique, form,
+                    const Image image = renderTechniqueQuad(engine(), technique, form,
                                                             IntermediatePrecision::Rgba16F, quad);
                     EXPECT_EQ(countNonFinite(image), 0u);
                     EXPECT_EQ(keptFraction(image), keeps[step] ? 1.0 : 0.0)

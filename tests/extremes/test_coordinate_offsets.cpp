@@ -32,7 +32,7 @@ Technique checkerTechnique(Wrap wrap, double matrixOffset) {
 }
 
 // A quarter of the texture across a 256-pixel square: each texel covers 4 x 4 pixels.
-Image renderAt(const Context& context, ShaderCompiler& shaders, Wrap wrap, OffsetIn where, double offset,
+Image renderAt(Engine& engine, Wrap wrap, OffsetIn where, double offset,
                bool rebase) {
     const float start = where == OffsetIn::MeshUvs ? static_cast<float>(offset) : 0.0f;
     MeshData square = makePlane(1.0f, {start + 0.25f, start + 0.25f}, {start + 0.5f, start + 0.5f});
@@ -42,7 +42,7 @@ Image renderAt(const Context& context, ShaderCompiler& shaders, Wrap wrap, Offse
         technique = std::move(rebased.technique);
         square = std::move(rebased.mesh);
     }
-    return renderTechniqueMesh(context, shaders, technique, Form::MultiTexture,
+    return renderTechniqueMesh(engine, technique, Form::MultiTexture,
                                IntermediatePrecision::Rgba32F, square, glm::mat4(1.0f),
                                Camera::orthographicOverSquare(), 256, 256);
 }
@@ -50,8 +50,8 @@ Image renderAt(const Context& context, ShaderCompiler& shaders, Wrap wrap, Offse
 TEST_F(GpuTest, LargeCoordinatesRenderAsSmallOnesOnceRebased) {
     for (const Wrap wrap : {Wrap::Repeat, Wrap::MirroredRepeat})
         for (const OffsetIn where : {OffsetIn::MeshUvs, OffsetIn::TextureMatrix}) {
-            const Image atZero = renderAt(context(), shaders(), wrap, where, 0.0, false);
-            const Image atOne = renderAt(context(), shaders(), wrap, where, 1.0, false);
+            const Image atZero = renderAt(engine(), wrap, where, 0.0, false);
+            const Image atOne = renderAt(engine(), wrap, where, 1.0, false);
             for (const double offset : {0.0, 1.0, 256.0, 4096.0, 1e5}) {
                 const Image& expected = std::fmod(offset, 2.0) == 0.0 ? atZero : atOne;
                 const std::string name = std::string(wrap == Wrap::Repeat ? "REPEAT" : "MIRRORED_REPEAT") +
@@ -59,7 +59,7 @@ TEST_F(GpuTest, LargeCoordinatesRenderAsSmallOnesOnceRebased) {
                                          std::to_string(static_cast<long>(offset));
                 double errors[2] = {0.0, 0.0};
                 for (const bool rebase : {false, true}) {
-                    const Image image = renderAt(context(), shaders(), wrap, where, offset, rebase);
+                    const Image image = renderAt(engine(), wrap, where, offset, rebase);
                     EXPECT_EQ(countNonFinite(image), 0u) << name;
                     errors[rebase] = compareImages(image, expected, {}).max * 255.0;
                 }

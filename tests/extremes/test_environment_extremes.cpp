@@ -9,12 +9,12 @@
 #include "gpu_test.hpp"
 #include "image_compare.hpp"
 #include "mesh_render.hpp"
+#include "reference/reference_sampling.hpp"
 #include "technique_check.hpp"
 #include "texgraph/environment_map.hpp"
 #include "texgraph/environment_technique.hpp"
-#include "texgraph/reference_sampling.hpp"
+#include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/technique_names.hpp"
-#include "texgraph/technique_renderer.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -196,9 +196,9 @@ TEST_P(SingularDirections, MirrorsSweepingThroughThemMatchTheReference) {
         bounds.multipass16 = 2.5;
         bounds.fraction = 3.0 / 1089.0;
         bounds.hardFail = 255.0;
-        expectFormsMatchReference(context(), shaders(), "singular-" + technique.name, technique, square, view,
+        expectFormsMatchReference(engine(), "singular-" + technique.name, technique, square, view,
                                   bounds, 900);
-        const Image image = renderTechniqueMesh(context(), shaders(), technique, Form::MultiTexture,
+        const Image image = renderTechniqueMesh(engine(), technique, Form::MultiTexture,
                                                 IntermediatePrecision::Rgba32F, square, view);
         EXPECT_EQ(countNonFinite(image), 0u) << technique.name;
         if (evaluation == Evaluation::PerPixel) {

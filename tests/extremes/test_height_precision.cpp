@@ -78,7 +78,7 @@ TEST_F(GpuTest, EightBitHeightRampTerracesWithinOneStepAndFloatDoesNot) {
         NormalError errors[2];
         for (const bool quantized : {false, true}) {
             const Technique technique = rampNormals(variant, quantized ? eightBit : floating);
-            const Image image = renderTechniqueMesh(context(), shaders(), technique, Form::MultiTexture,
+            const Image image = renderTechniqueMesh(engine(), technique, Form::MultiTexture,
                                                     IntermediatePrecision::Rgba32F, mesh, view);
             saveForViewing(image, "extremes",
                            "ramp-" + std::string(bumpVariantName(variant)) +

@@ -68,11 +68,11 @@ TEST_F(GpuTest, NormalsOfAnyLengthShadeAsUnitNormals) {
         technique.stages = {checkerStage(TexCoordSource::SphereMap, evaluation)};
         for (const float length : {300.0f, 1e-4f}) {
             const MeshData mesh = scaledNormals(sphere, length);
-            expectFormsMatchReference(context(), shaders(), technique.name + "-" + std::to_string(length),
+            expectFormsMatchReference(engine(), technique.name + "-" + std::to_string(length),
                                       technique, mesh, kSphereView, nearestBounds(), 900);
-            const Image image = renderTechniqueMesh(context(), shaders(), technique, Form::MultiPass,
+            const Image image = renderTechniqueMesh(engine(), technique, Form::MultiPass,
                                                     IntermediatePrecision::Rgba16F, mesh, kSphereView);
-            const Image unit = renderTechniqueMesh(context(), shaders(), technique, Form::MultiPass,
+            const Image unit = renderTechniqueMesh(engine(), technique, Form::MultiPass,
                                                    IntermediatePrecision::Rgba16F, sphere, kSphereView);
             EXPECT_EQ(countNonFinite(image), 0u);
             const ImageStats stats =
@@ -105,14 +105,14 @@ TEST_F(GpuTest, ZeroNormalsFaceTheViewer) {
             // The normals all face one way per vertex, so magnify the small range they cover.
             stage.textureMatrix = stage.textureMatrix * textureMatrixFrom({0.0f, 0.0f}, {8.0f, 8.0f}, 0.0f);
             technique.stages = {stage};
-            expectFormsMatchReference(context(), shaders(), technique.name, technique, plane, view,
+            expectFormsMatchReference(engine(), technique.name, technique, plane, view,
                                       nearestBounds(), 2000);
         }
     // Lit per vertex: each vertex's normal faces the viewer, as the reference draws it.
     const Technique litPerVertex{.name = "zero-normals-lit-per-vertex",
                                  .stages = {primaryColorStage()},
                                  .primary = PrimaryColor::LightingPerVertex};
-    expectFormsMatchReference(context(), shaders(), litPerVertex.name, litPerVertex, plane, view,
+    expectFormsMatchReference(engine(), litPerVertex.name, litPerVertex, plane, view,
                               nearestBounds(), 2000);
     // Lit per pixel: the face's normal, (0, 0, 1), exactly as if the vertices had it.
     MeshData faced = plane;
@@ -121,9 +121,9 @@ TEST_F(GpuTest, ZeroNormalsFaceTheViewer) {
     const Technique lit{.name = "zero-normals-lit",
                         .stages = {primaryColorStage()},
                         .primary = PrimaryColor::LightingPerPixel};
-    const Image zero = renderTechniqueMesh(context(), shaders(), lit, Form::MultiTexture,
+    const Image zero = renderTechniqueMesh(engine(), lit, Form::MultiTexture,
                                            IntermediatePrecision::Rgba32F, plane, view);
-    const Image withFace = renderTechniqueMesh(context(), shaders(), lit, Form::MultiTexture,
+    const Image withFace = renderTechniqueMesh(engine(), lit, Form::MultiTexture,
                                                IntermediatePrecision::Rgba32F, faced, view);
     saveForViewing(zero, "extremes", "zero-normals-lit");
     saveForViewing(withFace, "extremes", "face-normals-lit");
@@ -153,14 +153,14 @@ TEST_F(GpuTest, EyeLinearUnderANearSingularModelview) {
         FormBounds bounds;
         bounds.fraction = 0.02; // as the texgen tests: texel edges within float rounding of pixel centres
         bounds.hardFail = 255.0;
-        expectFormsMatchReference(context(), shaders(), technique.name, technique, QuadView{.size = 32},
+        expectFormsMatchReference(engine(), technique.name, technique, QuadView{.size = 32},
                                   bounds);
     }
 
     stage.texCoord.eyePlaneModelView = glm::scale(glm::mat4(1.0f), {1.0f, 1.0f, 0.0f});
     const Technique singular{.name = "eye-linear-singular", .stages = {stage}};
     try {
-        renderTechniqueQuad(context(), shaders(), singular, Form::MultiTexture,
+        renderTechniqueQuad(engine(), singular, Form::MultiTexture,
                             IntermediatePrecision::Rgba32F, QuadView{.size = 8});
         ADD_FAILURE() << "a singular eye-plane modelview must be an error";
     } catch (const Error& e) {

@@ -1,4 +1,4 @@
-// Rebasing as a user meets it: sample_wrap draws its four wrap modes over uv in [-1, 2] moved by 1e5, and
+// Rebasing as a user meets it: texgraph-wrap draws its four wrap modes over uv in [-1, 2] moved by 1e5, and
 // the samples' shared path rebases each tile's coordinates by itself, so REPEAT and MIRRORED_REPEAT (the top
 // row) draw what they draw at offset 0 (1e5 is even, MIRRORED_REPEAT's period). With --no-rebase the same
 // coordinates lose their fraction on the device, which the comparison must see. The clamping modes (bottom
@@ -27,7 +27,7 @@ TEST(SampleRebasing, FarCoordinatesDrawAsNearOnesUnlessAskedNotTo) {
     auto render = [&](const std::string& name, std::vector<std::string> arguments) {
         const auto out = dir / (name + ".png");
         arguments.insert(arguments.end(), {"--size", "256x256", "--out", out.string()});
-        const auto result = runProgram("sample_wrap", arguments);
+        const auto result = runProgram("texgraph-wrap", arguments);
         EXPECT_EQ(result.exitCode, 0) << result.output;
         return topRow(readImage(out, ColorSpace::Srgb));
     };

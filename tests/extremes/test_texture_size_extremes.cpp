@@ -40,10 +40,11 @@ Image exactQuad(std::span<const Image> levels, const SamplerDesc& sampler, const
     return exact;
 }
 
-void expectMatches(const Context& context, ShaderCompiler& shaders, const std::string& name,
+void expectMatches(Engine& engine, const std::string& name,
                    std::span<const Image> levels, const SamplerDesc& sampler, const QuadRender& quad) {
+    const Context& context = engine.context();
     const Texture texture = Texture::create2DFromLevels(context, levels, {.name = name});
-    const Image actual = renderTexturedQuad(context, shaders, texture, sampler, quad);
+    const Image actual = renderTexturedQuad(engine, texture, sampler, quad);
     EXPECT_EQ(countNonFinite(actual), 0u) << name;
     // Footprints here are axis-aligned, where every approximation of rho the specification allows is exact.
     const auto range = referenceQuadRange(levels, sampler, quad, filterPrecisionOf(context), 1e-4);
@@ -64,10 +65,10 @@ TEST_F(GpuTest, OneByOneTextureReadsItsTexelEverywhere) {
                 .uvMin = glm::vec2(-3.0f * reach), .uvMax = glm::vec2(5.0f * reach), .size = 16};
             const std::string name =
                 std::string("1x1-") + std::string(wrapName(wrap)) + (minify ? "-min" : "-mag");
-            expectMatches(context(), shaders(), name, levels, trilinear(wrap), quad);
+            expectMatches(engine(), name, levels, trilinear(wrap), quad);
             // Every weight of every filter falls on the one texel: the 8-bit output is that texel exactly.
             const Texture texture = Texture::create2DFromLevels(context(), levels, {.name = name});
-            const Image actual = renderTexturedQuad(context(), shaders(), texture, trilinear(wrap), quad);
+            const Image actual = renderTexturedQuad(engine(), texture, trilinear(wrap), quad);
             for (int y = 0; y < actual.height; ++y)
                 for (int x = 0; x < actual.width; ++x)
                     for (int c = 0; c < 4; ++c)
@@ -93,11 +94,11 @@ TEST_F(GpuTest, SixteenThousandTexelWideTextureAndItsChain) {
     EXPECT_EQ(levels.back().width, 1);
     EXPECT_EQ(levels.back().height, 1);
     // The whole width over 64 pixels: 256 texels a pixel, level 8 (64 x 1).
-    expectMatches(context(), shaders(), "16384x1-minified", levels, trilinear(Wrap::Repeat),
+    expectMatches(engine(), "16384x1-minified", levels, trilinear(Wrap::Repeat),
                   {.uvMin = {0.0f, 0.0f}, .uvMax = {1.0f, 1.0f}, .size = 64});
     // 32 texels from the middle over 64 pixels: level 0 magnified, 2 pixels a texel.
     const float start = 8192.0f / 16384.0f;
-    expectMatches(context(), shaders(), "16384x1-magnified", levels, trilinear(Wrap::ClampToEdge),
+    expectMatches(engine(), "16384x1-magnified", levels, trilinear(Wrap::ClampToEdge),
                   {.uvMin = {start, 0.0f}, .uvMax = {start + 32.0f / 16384.0f, 1.0f}, .size = 64});
 }
 

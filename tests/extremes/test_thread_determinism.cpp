@@ -4,7 +4,7 @@
 // (blending across tiles, a race in the accumulation) would differ here.
 #include "golden.hpp"
 #include "run_program.hpp"
-#include "texgraph/context.hpp"
+#include "texgraph/gpu/context.hpp"
 #include "texgraph/image_io.hpp"
 
 #include <fstream>

@@ -4,6 +4,8 @@
 #     fixed number of mutations of them (replay_main.cpp);
 #   - with -DTEXGRAPH_FUZZ=ON and clang (./texgraph fuzz), against libFuzzer, coverage-guided, with
 #     AddressSanitizer and UndefinedBehaviorSanitizer, into build-fuzz/.
+# They link only the core, where no Vulkan header compiles, and land in build/tests/fuzz/.
+unset(CMAKE_RUNTIME_OUTPUT_DIRECTORY)
 set(TEXGRAPH_FUZZ_TARGETS gltf glb image technique)
 function(texgraph_fuzz_sources target out)
   if(target STREQUAL "glb")
@@ -26,7 +28,8 @@ foreach(target ${TEXGRAPH_FUZZ_TARGETS})
       add_dependencies(texgraph_core_tests ${name})
     endif()
   endif()
-  target_link_libraries(${name} PRIVATE texgraph::engine)
+  target_link_libraries(${name} PRIVATE texgraph::core)
+  texgraph_forbid_vulkan(${name})
   if(target STREQUAL "glb")
     target_compile_definitions(${name} PRIVATE TEXGRAPH_FUZZ_GLB=1)
   endif()

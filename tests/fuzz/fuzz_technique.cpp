@@ -1,5 +1,5 @@
-// Fuzz target: technique JSON (parseTechnique), as sample programs and texbench read it. A texgraph::Error
-// is the expected answer to a bad document; anything else is a finding.
+// Fuzz target: technique JSON (parseTechnique), as sample programs and texgraph-bench read it. A
+// texgraph::Error is the expected answer to a bad document; anything else is a finding.
 #include "texgraph/error.hpp"
 #include "texgraph/technique_json.hpp"
 

@@ -1,8 +1,8 @@
 #include "gl_unit_state.hpp"
 
 #include "texgraph/error.hpp"
+#include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/mipmap.hpp"
-#include "texgraph/technique_renderer.hpp"
 
 #include <GL/osmesa.h>
 #include <algorithm>

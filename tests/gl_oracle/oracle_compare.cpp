@@ -1,10 +1,10 @@
 #include "oracle_compare.hpp"
 
 #include "image_compare.hpp"
+#include "texgraph/gpu/render_target.hpp"
+#include "texgraph/gpu/sampler_cache.hpp"
+#include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/plan.hpp"
-#include "texgraph/render_target.hpp"
-#include "texgraph/sampler_cache.hpp"
-#include "texgraph/technique_renderer.hpp"
 
 #include <algorithm>
 #include <gtest/gtest.h>
@@ -17,13 +17,13 @@ namespace {
 constexpr const char* kOutputFolder = "gl-oracle";
 
 // The technique as the engine draws it, into an RGBA8 UNORM target with depth: GL's framebuffer format.
-Image renderEngine(const Context& context, ShaderCompiler& shaders, const Technique& technique, Form form,
+Image renderEngine(Engine& engine, const Technique& technique, Form form,
                    IntermediatePrecision intermediate, const OracleScene& scene) {
+    const Context& context = engine.context();
     const Plan plan =
         compile(technique, {.form = form, .intermediate = intermediate}, context.capabilities());
     const GpuMesh mesh(context, scene.mesh);
-    SamplerCache samplers(context);
-    TechniqueRenderer renderer(context, shaders, samplers);
+    TechniqueRenderer renderer = engine.techniqueRenderer();
     const RenderTarget target(
         context,
         {.width = scene.width, .height = scene.height, .format = TargetFormat::Rgba8Unorm, .depth = true});
@@ -128,7 +128,7 @@ OracleScene torusScene(std::uint32_t size) {
             .silhouettes = true};
 }
 
-void expectEngineMatchesGl(const Context& context, ShaderCompiler& shaders, const std::string& name,
+void expectEngineMatchesGl(Engine& engine, const std::string& name,
                            const Technique& technique, const OracleScene& scene, const OracleBounds& bounds,
                            bool varies) {
     const GlRender gl = renderWithGl(technique, GlScene{.mesh = &scene.mesh,
@@ -157,8 +157,8 @@ void expectEngineMatchesGl(const Context& context, ShaderCompiler& shaders, cons
           FormCase{Form::MultiPass, IntermediatePrecision::Rgba32F, bounds.multipass32, "multipass-rgba32f"},
           FormCase{Form::MultiPass, IntermediatePrecision::Rgba16F, bounds.multipass16, "multipass-rgba16f"},
           FormCase{Form::MultiPass, IntermediatePrecision::Rgba8, bounds.multipass8, "multipass-rgba8"}}) {
-        const Image engine = renderEngine(context, shaders, technique, form.form, form.precision, scene);
-        expectWithin(name + "-" + form.label, engine, gl, mask, form.bound, bounds);
+        const Image rendered = renderEngine(engine, technique, form.form, form.precision, scene);
+        expectWithin(name + "-" + form.label, rendered, gl, mask, form.bound, bounds);
     }
 }
 

@@ -3,7 +3,8 @@
 #pragma once
 
 #include "gl_oracle.hpp"
-#include "texgraph/context.hpp"
+#include "texgraph/gpu/context.hpp"
+#include "texgraph/gpu/engine.hpp"
 #include "texgraph/reference_quad.hpp"
 #include "texgraph/shader_compiler.hpp"
 
@@ -41,7 +42,7 @@ struct OracleBounds {
 // prints every comparison's figures, expects each within its bound, and writes the GL image (and, on a
 // failure, texgraph | GL | difference) under <test output>/gl-oracle/. With `varies`, the GL image must not
 // be one flat colour over the compared pixels.
-void expectEngineMatchesGl(const Context& context, ShaderCompiler& shaders, const std::string& name,
+void expectEngineMatchesGl(Engine& engine, const std::string& name,
                            const Technique& technique, const OracleScene& scene, const OracleBounds& bounds,
                            bool varies = true);
 

@@ -85,7 +85,7 @@ class Compare : public GlOracle, public ::testing::WithParamInterface<OracleCase
 
 TEST_P(Compare, TexgraphMatchesOpenGl) {
     const OracleCase& c = GetParam();
-    expectEngineMatchesGl(context(), shaders(), c.name, c.make(), sceneFor(c), c.bounds, c.varies);
+    expectEngineMatchesGl(engine(), c.name, c.make(), sceneFor(c), c.bounds, c.varies);
 }
 
 std::string caseName(const ::testing::TestParamInfo<OracleCase>& info) {

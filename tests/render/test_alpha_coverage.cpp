@@ -12,11 +12,11 @@
 // coverage, and the pixels that pass are exactly what the CPU chain predicts.
 #include "gpu_test.hpp"
 #include "technique_check.hpp"
+#include "texgraph/gpu/render_target.hpp"
+#include "texgraph/gpu/sampler_cache.hpp"
+#include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/image_io.hpp"
 #include "texgraph/procedural.hpp"
-#include "texgraph/render_target.hpp"
-#include "texgraph/sampler_cache.hpp"
-#include "texgraph/technique_renderer.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -53,14 +53,14 @@ Technique gradient(bool alphaToCoverage) {
     return technique;
 }
 
-Image renderGradient(const Context& context, ShaderCompiler& shaders, const Technique& technique, Form form,
+Image renderGradient(Engine& engine, const Technique& technique, Form form,
                      IntermediatePrecision intermediate) {
+    const Context& context = engine.context();
     MeshData mesh = makePlane(1.0f, glm::vec2(0.0f), glm::vec2(1.0f));
     for (auto& vertex : mesh.vertices)
         vertex.color = glm::vec4(kColour, vertex.position.x < 0.0f ? -0.25f : 1.25f);
     const GpuMesh quad(context, mesh);
-    SamplerCache samplers(context);
-    TechniqueRenderer renderer(context, shaders, samplers);
+    TechniqueRenderer renderer = engine.techniqueRenderer();
     const RenderTarget target(context,
                               {.width = kSize, .height = 16, .format = TargetFormat::Rgba32F, .samples = 4});
     const Plan plan =
@@ -115,7 +115,7 @@ TEST_F(GpuTest, AlphaToCoverageQuantizesAlphaToFourSamples) {
                                              Case{Form::MultiPass, IntermediatePrecision::Rgba16F}}) {
         const std::string label =
             std::string(formName(form)) + "-" + std::string(intermediateName(intermediate));
-        const Image image = renderGradient(context(), shaders(), gradient(true), form, intermediate);
+        const Image image = renderGradient(engine(), gradient(true), form, intermediate);
         writeImage(outputFile("gradient-" + label + ".png"), asViewable(image));
         const auto samples = coveredSamples(image);
         std::string levels;
@@ -142,7 +142,7 @@ TEST_F(GpuTest, AlphaToCoverageQuantizesAlphaToFourSamples) {
     }
     // Without alpha-to-coverage every covered pixel takes all four samples: the quantization above is the
     // alpha's doing, not the target's.
-    const auto all = coveredSamples(renderGradient(context(), shaders(), gradient(false), Form::MultiTexture,
+    const auto all = coveredSamples(renderGradient(engine(), gradient(false), Form::MultiTexture,
                                                    IntermediatePrecision::Rgba16F));
     for (int k : all)
         EXPECT_EQ(k, 4);
@@ -163,7 +163,7 @@ TEST_F(GpuTest, SharpenedCoverageIsTheAlphaTestAntialiased) {
         EXPECT_NE(plan.text().find("coverage sharpened at the alpha test's reference"), std::string::npos)
             << plan.text();
         const Image image =
-            renderGradient(context(), shaders(), technique, form, IntermediatePrecision::Rgba32F);
+            renderGradient(engine(), technique, form, IntermediatePrecision::Rgba32F);
         writeImage(outputFile("gradient-" + label + ".png"), asViewable(image));
         const auto samples = coveredSamples(image);
         int partial = 0;
@@ -199,8 +199,9 @@ TextureSource foliage(MipAlpha mips) {
 }
 
 // The fraction of each tile's pixels the alpha-tested tree covers (not the magenta clear colour).
-std::vector<double> renderedCoverage(const Context& context, ShaderCompiler& shaders, MipAlpha mips,
+std::vector<double> renderedCoverage(Engine& engine, MipAlpha mips,
                                      const std::string& name) {
+    const Context& context = engine.context();
     Stage stage{.texture = foliage(mips), .sampler = SamplerDesc::trilinear(Wrap::ClampToEdge)};
     stage.mode = EnvMode::Replace;
     Technique technique{.name = "distant-trees", .stages = {stage}};
@@ -216,8 +217,7 @@ std::vector<double> renderedCoverage(const Context& context, ShaderCompiler& sha
                          .model = glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(centre, 0.0f)),
                                              glm::vec3(half, half, 1.0f))});
     }
-    SamplerCache samplers(context);
-    TechniqueRenderer renderer(context, shaders, samplers);
+    TechniqueRenderer renderer = engine.techniqueRenderer();
     const RenderTarget target(context, {.width = kSize, .height = kSize, .format = TargetFormat::Rgba8Srgb});
     const Plan plan = compile(technique, {}, context.capabilities());
     renderer.render(plan, technique, draws,
@@ -243,7 +243,7 @@ TEST_F(GpuTest, CoveragePreservingMipsKeepDistantFoliageFromDissolving) {
     for (const MipAlpha mips : {MipAlpha::Plain, MipAlpha::PreserveCoverage}) {
         const std::string name(mipAlphaName(mips));
         const auto predicted = alphaCoveragePerLevel(generateMipChain(base, foliage(mips).mipOptions), 0.5f);
-        const auto rendered = renderedCoverage(context(), shaders(), mips, "trees-" + name);
+        const auto rendered = renderedCoverage(engine(), mips, "trees-" + name);
         for (std::size_t i = 0; i < std::size(kTiles); ++i) {
             const auto& tile = kTiles[i];
             const double expected = predicted[static_cast<std::size_t>(tile.level)];

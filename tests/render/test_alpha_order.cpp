@@ -3,10 +3,10 @@
 // for byte, in both forms; blending does not (a tree drawn after a nearer one is hidden by the nearer quad's
 // transparent texels, which wrote depth, and blended edges take the wrong colour behind them).
 #include "gpu_test.hpp"
-#include "texgraph/draw_order.hpp"
+#include "texgraph/gpu/draw_order.hpp"
+#include "texgraph/gpu/render_target.hpp"
+#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/image_io.hpp"
-#include "texgraph/render_target.hpp"
-#include "texgraph/sampler_cache.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -62,8 +62,7 @@ protected:
         const Technique technique = tree(use);
         const GpuMesh quad(context(), makePlane(1.0f, glm::vec2(0.0f), glm::vec2(1.0f)));
         const Forest scene = forest(quad);
-        SamplerCache samplers(context());
-        TechniqueRenderer renderer(context(), shaders(), samplers);
+        TechniqueRenderer renderer = engine().techniqueRenderer();
         const RenderTarget target(context(), {.width = 128,
                                               .height = 96,
                                               .format = TargetFormat::Rgba8Srgb,

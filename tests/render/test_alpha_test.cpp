@@ -22,7 +22,7 @@ TEST_P(AlphaTests, DiscardExactlyWhereTheReferenceDoes) {
     stage.mode = EnvMode::Replace;
     technique.stages = {stage};
     technique.alphaTest = {.function = GetParam(), .reference = 200.0f / 255.0f};
-    expectFormsMatchReference(context(), shaders(), technique.name, technique, {.size = 16});
+    expectFormsMatchReference(engine(), technique.name, technique, {.size = 16});
 }
 
 // Alphas one 8-bit step below and above the reference (199/255 and 201/255 against 200/255): with the test
@@ -37,7 +37,7 @@ TEST_P(AlphaTests, DiscardOneStepEitherSideOfTheReference) {
     stage.mode = EnvMode::Replace;
     technique.stages = {stage};
     technique.alphaTest = {.function = GetParam(), .reference = 200.0f / 255.0f};
-    expectFormsMatchReference(context(), shaders(), technique.name, technique, {.size = 16});
+    expectFormsMatchReference(engine(), technique.name, technique, {.size = 16});
 }
 
 INSTANTIATE_TEST_SUITE_P(AllFunctions, AlphaTests,
@@ -73,11 +73,11 @@ TEST_F(GpuTest, TreeCutOutByTheAlphaTestMatchesTheReference) {
     technique.stages = {stage};
     technique.alphaTest = {.function = CompareFunction::Greater, .reference = 0.5f};
     technique.stages[0].sampler.mipMode = MipMode::None;
-    expectFormsMatchReference(context(), shaders(), "tree-level0", technique, {.size = 128});
+    expectFormsMatchReference(engine(), "tree-level0", technique, {.size = 128});
     technique.stages[0].sampler.mipMode = MipMode::Nearest;
-    expectFormsMatchReference(context(), shaders(), "tree-plain-mips", technique, {.size = 32});
+    expectFormsMatchReference(engine(), "tree-plain-mips", technique, {.size = 32});
     technique.stages[0].texture.mipOptions = {.alpha = MipAlpha::PreserveCoverage, .coverageCutoff = 0.5f};
-    expectFormsMatchReference(context(), shaders(), "tree-coverage-mips", technique, {.size = 32});
+    expectFormsMatchReference(engine(), "tree-coverage-mips", technique, {.size = 32});
 }
 
 class PrimaryColors : public GpuTest, public ::testing::WithParamInterface<PrimaryColor> {};
@@ -97,7 +97,7 @@ TEST_P(PrimaryColors, MatchTheReference) {
     technique.stages = {stage};
     FormBounds bounds;
     bounds.fused = bounds.multipass32 = 0.5; // pow() and normalize() in float on the device
-    expectFormsMatchReference(context(), shaders(), technique.name, technique, {.size = 16}, bounds);
+    expectFormsMatchReference(engine(), technique.name, technique, {.size = 16}, bounds);
 }
 
 INSTANTIATE_TEST_SUITE_P(All, PrimaryColors,
@@ -122,15 +122,15 @@ TEST_F(GpuTest, TechniqueBlendingOverTheTarget) {
     stage.sampler = SamplerDesc::nearest();
     stage.mode = EnvMode::Replace;
     technique.stages = {stage};
-    expectFormsMatchReference(context(), shaders(), "blending-src-alpha", technique, {.size = 16});
+    expectFormsMatchReference(engine(), "blending-src-alpha", technique, {.size = 16});
     technique.blending = {.enable = true, .source = BlendFactor::One, .destination = BlendFactor::One};
-    expectFormsMatchReference(context(), shaders(), "blending-additive", technique, {.size = 16});
+    expectFormsMatchReference(engine(), "blending-additive", technique, {.size = 16});
     // glBlendColor: the technique's own constant, distinct per channel so a swapped channel shows.
     technique.blending = {.enable = true,
                           .source = BlendFactor::ConstantColor,
                           .destination = BlendFactor::OneMinusConstantColor,
                           .constant = {0.25f, 0.5f, 0.75f, 0.4f}};
-    expectFormsMatchReference(context(), shaders(), "blending-constant", technique, {.size = 16});
+    expectFormsMatchReference(engine(), "blending-constant", technique, {.size = 16});
 }
 
 } // namespace

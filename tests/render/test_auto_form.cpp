@@ -1,14 +1,13 @@
 // Form::Auto: the choice is measured on the device, limited by the accuracy asked, and remembered.
-#include <filesystem>
-#include <fstream>
-
-#include <gtest/gtest.h>
-
 #include "gpu_test.hpp"
 #include "run_program.hpp"
 #include "technique_check.hpp"
-#include "texgraph/auto_form.hpp"
-#include "texgraph/sampler_cache.hpp"
+#include "texgraph/gpu/auto_form.hpp"
+#include "texgraph/gpu/sampler_cache.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
 
 namespace texgraph::testing {
 namespace {
@@ -30,8 +29,7 @@ TEST_F(GpuTest, AutoMeasuresBothFormsAndRemembersTheChoice) {
     std::filesystem::remove(cacheFile);
     const Technique technique = twoUnits();
     const GpuMesh plane(context(), makePlane(1.0f, {0, 0}, {1, 1}));
-    SamplerCache samplers(context());
-    TechniqueRenderer renderer(context(), shaders(), samplers);
+    TechniqueRenderer renderer = engine().techniqueRenderer();
     const RenderTarget target(context(), {.width = 64, .height = 64, .format = TargetFormat::Rgba8Srgb});
     const TechniqueDraw draw{.mesh = &plane};
     const TechniqueFrame frame{.camera = Camera::orthographicOverSquare()};
@@ -63,7 +61,7 @@ TEST(GraphPrograms, UndefinedCombinationInAGraphIsAnErrorNamingTheStage) {
     std::filesystem::create_directories(dir);
     const auto graph = dir / "decal-alpha.json";
     std::ofstream(graph) << R"({"stages": [{}, {"texture": {"procedural": {}, "baseFormat": "ALPHA"}, "mode": "DECAL"}]})";
-    const auto result = runProgram("sample_multitexture", {"--graph", graph.string(), "--out", (dir / "x.png").string()});
+    const auto result = runProgram("texgraph-multitexture", {"--graph", graph.string(), "--out", (dir / "x.png").string()});
     EXPECT_EQ(result.exitCode, 1) << result.output;
     EXPECT_NE(result.output.find("stages[1]"), std::string::npos) << result.output;
     EXPECT_NE(result.output.find("decal-alpha.json"), std::string::npos) << result.output;

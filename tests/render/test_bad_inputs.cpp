@@ -1,6 +1,6 @@
 // The bad-input corpus (tests/bad_inputs/, written for texgraph) and the glTF validator's malformed files
 // (../shared/bad-inputs/), each given to the programs that read that kind of file as a user would: glTF to
-// texbake and texview, images to texgraph-texture, technique JSON to sample_multitexture. Every one must end with exit 1
+// texgraph-bake and texgraph-view, images to texgraph-texture, technique JSON to texgraph-multitexture. Every one must end with exit 1
 // and an error that names the file and what is wrong with it (the JSON path where there is one), with
 // validation on and no validation message, no crash or sanitizer report, and no output written.
 #include "run_program.hpp"
@@ -64,8 +64,8 @@ void expectCleanRefusal(const ProgramResult& result, const fs::path& input, cons
     EXPECT_EQ(filesIn(out), 0u) << "nothing written";
 }
 
-// Runs the readers of `input`'s kind with their output in the empty folder `out` (glTF goes to both texbake
-// and texview); `expected` is part of the message, or per program for the glTF validator's files.
+// Runs the readers of `input`'s kind with their output in the empty folder `out` (glTF goes to both texgraph-bake
+// and texgraph-view); `expected` is part of the message, or per program for the glTF validator's files.
 void expectRefused(const fs::path& input, const fs::path& out, const std::string& expected,
                    const std::string& texviewExpected = "") {
     SCOPED_TRACE(input.string());
@@ -74,9 +74,9 @@ void expectRefused(const fs::path& input, const fs::path& out, const std::string
     const std::map<std::string, std::string> validation{{"TEXGRAPH_VALIDATION", "1"}};
     if (extension == ".gltf" || extension == ".glb") {
         expectCleanRefusal(
-            runProgram("texbake", {input.string(), "--out", out.string(), "--atlas-size", "64"}, validation),
+            runProgram("texgraph-bake", {input.string(), "--out", out.string(), "--atlas-size", "64"}, validation),
             input, out, expected);
-        expectCleanRefusal(runProgram("texview", {input.string(), "--out", (out / "view.png").string(),
+        expectCleanRefusal(runProgram("texgraph-view", {input.string(), "--out", (out / "view.png").string(),
                                                   "--size", "32x32", "--env-size", "8"},
                                       validation),
                            input, out, texviewExpected.empty() ? expected : texviewExpected);
@@ -85,7 +85,7 @@ void expectRefused(const fs::path& input, const fs::path& out, const std::string
             runProgram("texgraph-texture", {input.string(), "--out", (out / "image.png").string()}, validation),
             input, out, expected);
     } else {
-        expectCleanRefusal(runProgram("sample_multitexture",
+        expectCleanRefusal(runProgram("texgraph-multitexture",
                                       {"--graph", input.string(), "--size", "32x32", "--out",
                                        (out / "image.png").string()},
                                       validation),
@@ -130,7 +130,7 @@ TEST(BadInputs, TheGltfValidatorsMalformedFilesAreRefusedClearly) {
         const std::string extension = entry.path().extension().string();
         if (extension != ".gltf" && extension != ".glb") continue;
         // The error names the file; what is wrong differs per file, and is checked by the message's form.
-        expectRefused(entry.path(), dir / std::to_string(checked), "texbake: error: ", "texview: error: ");
+        expectRefused(entry.path(), dir / std::to_string(checked), "texgraph-bake: error: ", "texgraph-view: error: ");
         ++checked;
     }
     std::cout << checked << " malformed glTF files refused\n";

@@ -50,7 +50,7 @@ TEST_P(BaseFormats, ShaderSeesFixedFunctionValues) {
     // A float target keeps the sampled values unquantized; pixel (x, y) is texel (x, y) with nearest
     // sampling.
     const Image actual =
-        renderTexturedQuad(context(), shaders(), texture, SamplerDesc::nearest(Wrap::ClampToEdge),
+        renderTexturedQuad(engine(), texture, SamplerDesc::nearest(Wrap::ClampToEdge),
                            {.size = 2, .format = TargetFormat::Rgba32F});
     for (int y = 0; y < 2; ++y)
         for (int x = 0; x < 2; ++x) {
@@ -74,7 +74,7 @@ TEST_F(GpuTest, SrgbLuminanceAlphaDecodesLuminanceButNotAlpha) {
     const Texture texture =
         Texture::create2D(context(), image, {.baseFormat = BaseFormat::LuminanceAlpha, .mipmaps = false});
     const Image actual =
-        renderTexturedQuad(context(), shaders(), texture, SamplerDesc::nearest(Wrap::ClampToEdge),
+        renderTexturedQuad(engine(), texture, SamplerDesc::nearest(Wrap::ClampToEdge),
                            {.size = 2, .format = TargetFormat::Rgba32F});
     for (int y = 0; y < 2; ++y)
         for (int x = 0; x < 2; ++x) {

@@ -1,4 +1,4 @@
-// texgraph-bench-texview on a scene written here: it runs clean with validation on and its ledger holds
+// texgraph-bench-view on a scene written here: it runs clean with validation on and its ledger holds
 // every measurement for the scene, each a positive time, with the scene's variant and image counts.
 #include "quad_scene.hpp"
 #include "run_program.hpp"
@@ -18,7 +18,7 @@ TEST(BenchTexview, LedgerHasEveryMeasurementPerScene) {
                        {{"alphaMode", "MASK"}}};
     scene.quads = {{0, {-1.5f, 0, 0}}, {1, {1.5f, 0, 0}}};
     const auto file = writeQuadScene(dir, scene);
-    const auto ledger = runBenchmark("texgraph-bench-texview", {file.string(), "--size", "128x128"});
+    const auto ledger = runBenchmark("texgraph-bench-view", {file.string(), "--size", "128x128"});
     ASSERT_TRUE(ledger.contains("scenes")) << ledger.dump(1);
     ASSERT_EQ(ledger["scenes"].size(), 1u);
     const auto& entry = ledger["scenes"][0];

@@ -4,8 +4,8 @@
 // R8 / R8G8 behind a view swizzle, which the device applies to the border as well, so the engine must hand
 // the sampler the border in the stored channels (Texture::borderColorForView).
 #include "gpu_test.hpp"
+#include "reference/reference_sampling.hpp"
 #include "technique_check.hpp"
-#include "texgraph/reference_sampling.hpp"
 #include "texgraph/technique_names.hpp"
 
 #include <gtest/gtest.h>
@@ -38,10 +38,10 @@ TEST_P(BorderColors, AreConvertedToTheBaseFormatInEveryForm) {
         const std::string name = technique.name + "-" + std::to_string(static_cast<int>(border.r * 10)) +
                                  std::to_string(static_cast<int>(border.a * 10));
         SCOPED_TRACE(name);
-        expectFormsMatchReference(context(), shaders(), name, technique, quad);
+        expectFormsMatchReference(engine(), name, technique, quad);
         // The corner pixel lies in the border; its value is GL's conversion, worked out here from the table
         // rather than by the reference: (Cs, As) of the base format with the border as the texel.
-        const Image fused = renderTechniqueQuad(context(), shaders(), technique, Form::MultiTexture,
+        const Image fused = renderTechniqueQuad(engine(), technique, Form::MultiTexture,
                                                 IntermediatePrecision::Rgba32F, quad);
         const auto seen = applyBaseFormat(format, {border.r, border.g, border.b, border.a});
         const bool keepsColor = format != BaseFormat::Alpha; // REPLACE on ALPHA keeps PREVIOUS's colour

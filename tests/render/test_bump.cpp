@@ -34,13 +34,13 @@ MeshView viewOf(const SurfaceShape& shape, std::uint32_t size) {
     return bumpView(shape, size);
 }
 
-Measured measure(const Context& context, ShaderCompiler& shaders, const SurfaceShape& shape,
+Measured measure(Engine& engine, const SurfaceShape& shape,
                  const Technique& technique, Form form = Form::MultiTexture, std::uint32_t size = 128) {
     const MeshData mesh = surfaceMesh(shape);
     const MeshView view = viewOf(shape, size);
     Measured result;
     result.image =
-        renderTechniqueMesh(context, shaders, technique, form, IntermediatePrecision::Rgba32F, mesh, view);
+        renderTechniqueMesh(engine, technique, form, IntermediatePrecision::Rgba32F, mesh, view);
     const double scale = technique.bump.scale;
     result.error = compareNormals(result.image, mesh, view, [&](double u, double v) {
         return displacedNormal(
@@ -68,7 +68,7 @@ TEST_F(GpuTest, BumpVariantsMatchTheAnalyticNormalOnAPlane) {
             const std::string label =
                 std::string(bumpVariantName(variant)) + "-" + std::string(bumpStorageName(storage));
             const auto result =
-                measure(context(), shaders(), kPlane, bumpedNormals(variant, storage, 0.05f, 2.0f));
+                measure(engine(), kPlane, bumpedNormals(variant, storage, 0.05f, 2.0f));
             save(result.image, "plane-" + label);
             std::cout << "plane " << label << ": max " << result.error.maxDegrees << " deg, mean "
                       << result.error.meanDegrees << ", rms " << result.error.rmsDegrees << " over "
@@ -107,7 +107,7 @@ TEST_F(GpuTest, SurfaceNormalPrimaryMatchesTheMeshReference) {
     const MeshView view = viewOf(kSphere, 96);
     const MeshReference reference = referenceTechniqueMesh(plain, mesh, view);
     for (const Form form : {Form::MultiTexture, Form::MultiPass}) {
-        const Image image = renderTechniqueMesh(context(), shaders(), plain, form,
+        const Image image = renderTechniqueMesh(engine(), plain, form,
                                                 IntermediatePrecision::Rgba32F, mesh, view);
         double largest = 0.0;
         for (int y = 0; y < image.height; ++y)
@@ -126,10 +126,10 @@ TEST_F(GpuTest, BumpOnASphereAndATorusAgainstTheDisplacedSurface) {
     for (const SurfaceShape& shape : {kSphere, kTorus}) {
         const std::string name(analyticSurfaceName(shape.kind));
         const auto precomputed =
-            measure(context(), shaders(), shape,
+            measure(engine(), shape,
                     bumpedNormals(BumpVariant::Precomputed, BumpStorage::Rg16F, 0.01f, 1.0f));
         const auto normalMap =
-            measure(context(), shaders(), shape,
+            measure(engine(), shape,
                     bumpedNormals(BumpVariant::NormalMap, BumpStorage::Rg16F, 0.01f, 4.0f));
         save(precomputed.image, name + "-precomputed");
         save(normalMap.image, name + "-normal-map");
@@ -148,7 +148,7 @@ TEST_F(GpuTest, BumpOnASphereAndATorusAgainstTheDisplacedSurface) {
 // (O'u x O'v = N + Bu (N x Ov) - Bv (N x Ou)). With the lecture's sign a bump would light as a dent: the
 // normal of -B, which the test tells apart.
 TEST_F(GpuTest, BumpsLightAsBumpsNotDents) {
-    const auto result = measure(context(), shaders(), kPlane,
+    const auto result = measure(engine(), kPlane,
                                 bumpedNormals(BumpVariant::Precomputed, BumpStorage::Rg32F, 0.05f, 2.0f));
     const MeshData mesh = surfaceMesh(kPlane);
     const NormalError dent = compareNormals(result.image, mesh, viewOf(kPlane, 128), [&](double u, double v) {
@@ -172,9 +172,9 @@ TEST_F(GpuTest, LitBumpedSurfaceIsTheSameInBothForms) {
     lit.stages = {bricks};
     const MeshData mesh = surfaceMesh(kTorus);
     const MeshView view = viewOf(kTorus, 128);
-    const Image fused = renderTechniqueMesh(context(), shaders(), lit, Form::MultiTexture,
+    const Image fused = renderTechniqueMesh(engine(), lit, Form::MultiTexture,
                                             IntermediatePrecision::Rgba32F, mesh, view);
-    const Image passes = renderTechniqueMesh(context(), shaders(), lit, Form::MultiPass,
+    const Image passes = renderTechniqueMesh(engine(), lit, Form::MultiPass,
                                              IntermediatePrecision::Rgba32F, mesh, view);
     save(fused, "torus-lit");
     double largest = 0.0;
@@ -187,7 +187,7 @@ TEST_F(GpuTest, LitBumpedSurfaceIsTheSameInBothForms) {
         t.bump.variant = BumpVariant::None;
         return t;
     }();
-    const Image unbumped = renderTechniqueMesh(context(), shaders(), flat, Form::MultiTexture,
+    const Image unbumped = renderTechniqueMesh(engine(), flat, Form::MultiTexture,
                                                IntermediatePrecision::Rgba32F, mesh, view);
     double changed = 0.0;
     for (std::size_t i = 0; i < fused.pixels.size(); ++i)
@@ -212,7 +212,7 @@ TEST_F(GpuTest, DisplacedTorusMatchesTheMeshReferenceInBothForms) {
     const MeshView view = viewOf(kTorus, 128);
     const MeshReference reference = referenceTechniqueMesh(lit, displaced, view);
     for (const Form form : {Form::MultiTexture, Form::MultiPass}) {
-        const Image image = renderTechniqueMesh(context(), shaders(), lit, form,
+        const Image image = renderTechniqueMesh(engine(), lit, form,
                                                 IntermediatePrecision::Rgba32F, displaced, view);
         save(image, std::string("torus-displaced-") + std::string(formName(form)));
         double largest = 0.0;
@@ -235,7 +235,7 @@ TEST_F(GpuTest, DisplacedTorusMatchesTheMeshReferenceInBothForms) {
 TEST_F(GpuTest, BumpBreaksDownForLargeHeightsAndSaysByHowMuch) {
     double previous = 0.0;
     for (const float scale : {0.002f, 0.02f, 0.2f, 2.0f}) {
-        const auto result = measure(context(), shaders(), kSphere,
+        const auto result = measure(engine(), kSphere,
                                     bumpedNormals(BumpVariant::Precomputed, BumpStorage::Rg32F, scale, 1.0f));
         std::cout << "sphere, height scale " << scale << ": rms " << result.error.rmsDegrees << " deg, max "
                   << result.error.maxDegrees << "\n";

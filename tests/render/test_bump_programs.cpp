@@ -1,6 +1,6 @@
-// sample_bump, sample_displacement, texgraph-bench-bump and texgraph-bench-displacement as a user runs them,
-// with validation on: every variant and height draws in both forms, a bad variant is a usage error, and the
-// benchmark's ledger has an entry per surface x variant x storage with finite figures that say what the
+// texgraph-bump, texgraph-displacement, texgraph-bench-bump and texgraph-bench-displacement as a user runs
+// them, with validation on: every variant and height draws in both forms, a bad variant is a usage error, and
+// the benchmark's ledger has an entry per surface x variant x storage with finite figures that say what the
 // variants are known to do.
 #include "image_compare.hpp"
 #include "run_program.hpp"
@@ -28,7 +28,7 @@ TEST(SampleBump, EveryVariantDrawsTheSameInBothForms) {
         std::vector<Image> images;
         for (const std::string form : {"multitexture", "multipass"}) {
             const auto out = dir / (variant + "-" + format + "-" + form + ".png");
-            const auto result = runProgram("sample_bump",
+            const auto result = runProgram("texgraph-bump",
                                            {"--variant", variant, "--height-format", format, "--form", form,
                                             "--size", "180x120", "--out", out.string()},
                                            kValidation);
@@ -40,7 +40,7 @@ TEST(SampleBump, EveryVariantDrawsTheSameInBothForms) {
         const auto stats = compareImages(images[1], images[0], sameImage);
         EXPECT_TRUE(judge(stats, sameImage).pass) << variant << " " << format << ": " << stats.describe();
     }
-    const auto bad = runProgram("sample_bump", {"--variant", "blinn"}, kValidation);
+    const auto bad = runProgram("texgraph-bump", {"--variant", "blinn"}, kValidation);
     EXPECT_EQ(bad.exitCode, 2) << bad.output;
 }
 
@@ -52,7 +52,7 @@ TEST(SampleDisplacement, TheDisplacedSilhouetteContainsTheBumpedOne) {
     for (const std::string form : {"tessellation", "cpu"}) {
         const auto out = dir / (form + ".png");
         const auto result =
-            runProgram("sample_displacement",
+            runProgram("texgraph-displacement",
                        {"--displacement", form, "--level", "4", "--size", "384x128", "--out", out.string()},
                        kValidation);
         ASSERT_EQ(result.exitCode, 0) << result.output;

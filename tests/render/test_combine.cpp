@@ -67,7 +67,7 @@ TEST_P(CombineFunctions, MatchTheReferenceInEveryForm) {
          {std::array{Operand::SrcColor, Operand::SrcColor, Operand::SrcAlpha},
           std::array{Operand::OneMinusSrcColor, Operand::SrcAlpha, Operand::OneMinusSrcAlpha}}) {
         const Technique technique = combineTechnique(function, scale, operands);
-        expectFormsMatchReference(context(), shaders(), "combine-" + technique.name, technique, quad);
+        expectFormsMatchReference(engine(), "combine-" + technique.name, technique, quad);
     }
 }
 
@@ -97,7 +97,7 @@ TEST_F(GpuTest, Dot3RgbaScalesAlphaByAlphaScaleInEveryForm) {
             "DOT3_RGBA-rgb-x" + std::to_string(rgbScale) + "-alpha-x" + std::to_string(alphaScale);
         technique.stages.pop_back();
         technique.stages[1].combine.alpha.scale = alphaScale;
-        expectFormsMatchReference(context(), shaders(), "combine-" + technique.name, technique,
+        expectFormsMatchReference(engine(), "combine-" + technique.name, technique,
                                   QuadView{.size = 16});
     }
 }

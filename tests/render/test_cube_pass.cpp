@@ -71,7 +71,7 @@ TEST_F(GpuTest, CubeMapPassMatchesTheReferenceOnTheQuad) {
     const QuadView quad{.size = 64};
     for (const auto& c : kForms) {
         const Image reference = referenceTechniqueQuad(technique, quad, referenceOptions(c));
-        const Image render = renderTechniqueQuad(context(), shaders(), technique, c.form, c.precision, quad);
+        const Image render = renderTechniqueQuad(engine(), technique, c.form, c.precision, quad);
         const Tolerance tolerance{.maxDiff = storageBound(c),
                                   .fraction = 0.01,
                                   .hardFail = 0.9 * 0.9 * 255.0 - 0.3 * 0.2 * 255.0 + 1.0};
@@ -100,7 +100,7 @@ TEST_F(GpuTest, CubeMapPassReflectedByASphereMatchesTheReference) {
         const MeshReference reference = referenceTechniqueMesh(technique, sphere, view, referenceOptions(c));
         ASSERT_GT(reference.reliableCoveredCount(), 900u);
         const Image render =
-            renderTechniqueMesh(context(), shaders(), technique, c.form, c.precision, sphere, view);
+            renderTechniqueMesh(engine(), technique, c.form, c.precision, sphere, view);
         // Bilinear weights come in steps of 2^-subTexelPrecisionBits: the largest texel difference (the
         // checker contrast, 0.6 before the tint) times two steps, plus the stored precision's rounding.
         const double steps =

@@ -2,16 +2,18 @@
 // surviving a restart.
 #include "golden.hpp"
 #include "gpu_test.hpp"
-#include "texgraph/demo_scene.hpp"
-#include "texgraph/pipeline.hpp"
+#include "texgraph/gpu/demo_scene.hpp"
+#include "texgraph/gpu/engine.hpp"
 
+#include <filesystem>
 #include <gtest/gtest.h>
+#include <vector>
 
 namespace texgraph::testing {
 namespace {
 
 TEST_F(GpuTest, DemoSceneMatchesGolden) {
-    const auto result = renderDemoScene(context(), shaders(), {});
+    const auto result = renderDemoScene(engine());
     ASSERT_EQ(result.image.width, 1024);
     ASSERT_EQ(result.image.height, 768);
     // Not a blank or single-colour frame: the scene has sky, bricks, two spheres and a wall.
@@ -25,19 +27,24 @@ TEST_F(GpuTest, DemoSceneMatchesGolden) {
     expectMatchesGolden("demo", result.image, context().capabilities().driverInfo);
 }
 
+// Through the Engine, as a program keeps it: its pipeline cache file in the cache folder it was given.
 TEST_F(GpuTest, PipelineCacheIsSavedAndReloaded) {
-    const auto file = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / "pipeline-cache-test.bin";
-    std::filesystem::remove(file);
+    const auto dir = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / "pipeline-cache-test";
+    std::filesystem::remove_all(dir);
+    const EngineOptions options{.context = {.validation = true}, .cacheDir = dir};
     {
-        PipelineCache cache(context(), file);
-        EXPECT_FALSE(cache.loadedFromDisk());
-        renderDemoScene(context(), shaders(), {.width = 64, .height = 48}, &cache);
+        Engine first(options);
+        EXPECT_FALSE(first.pipelineCache().loadedFromDisk());
+        renderDemoScene(first, {.width = 64, .height = 48});
     } // saved here
-    ASSERT_TRUE(std::filesystem::exists(file));
+    std::vector<std::filesystem::path> files;
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+        if (entry.path().filename().string().starts_with("pipelines-")) files.push_back(entry.path());
+    ASSERT_EQ(files.size(), 1u);
     // At least the header (length, version, vendor, device, cache UUID); lavapipe stores nothing more.
-    EXPECT_GE(std::filesystem::file_size(file), 32u);
-    PipelineCache reloaded(context(), file);
-    EXPECT_TRUE(reloaded.loadedFromDisk());
+    EXPECT_GE(std::filesystem::file_size(files[0]), 32u);
+    Engine reloaded(options);
+    EXPECT_TRUE(reloaded.pipelineCache().loadedFromDisk());
 }
 
 } // namespace

@@ -9,10 +9,10 @@
 #include "mesh_render.hpp"
 #include "texgraph/bump.hpp"
 #include "texgraph/displacement.hpp"
+#include "texgraph/gpu/sampler_cache.hpp"
+#include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/image_io.hpp"
 #include "texgraph/reference_bump.hpp"
-#include "texgraph/sampler_cache.hpp"
-#include "texgraph/technique_renderer.hpp"
 
 #include <filesystem>
 #include <gtest/gtest.h>
@@ -109,13 +109,13 @@ void save(const Image& image, const std::string& name) {
 }
 
 // Renders with a renderer of its own, so that a test can change how it splits tessellated draws.
-Image renderWith(const Context& context, ShaderCompiler& shaders, const Technique& technique, Form form,
+Image renderWith(Engine& engine, const Technique& technique, Form form,
                  const MeshData& mesh, const MeshView& view = kView, std::uint32_t patchesPerDraw = 0) {
+    const Context& context = engine.context();
     const Plan plan = compile(technique, {.form = form, .intermediate = IntermediatePrecision::Rgba32F},
                               context.capabilities());
     const GpuMesh gpuMesh(context, mesh);
-    SamplerCache samplers(context);
-    TechniqueRenderer renderer(context, shaders, samplers);
+    TechniqueRenderer renderer = engine.techniqueRenderer();
     renderer.setTessellatedPatchesPerDraw(patchesPerDraw);
     const RenderTarget target(
         context,
@@ -126,7 +126,7 @@ Image renderWith(const Context& context, ShaderCompiler& shaders, const Techniqu
     return readback(context, target);
 }
 
-Comparison tessellatedAgainstCpu(const Context& context, ShaderCompiler& shaders, int segments, int level,
+Comparison tessellatedAgainstCpu(Engine& engine, int segments, int level,
                                  Form form, const std::string& name, std::uint32_t patchesPerDraw = 0) {
     const MeshData torus = makeTorus(1.2f, 0.5f, segments, segments / 2);
     const Technique tessellated = displacedChecker(level);
@@ -135,8 +135,8 @@ Comparison tessellatedAgainstCpu(const Context& context, ShaderCompiler& shaders
     const MeshData displaced =
         displaceMesh(torus, bilinearHeight(makeSineBumps(256, kCells), Wrap::Repeat, Wrap::Repeat),
                      {.level = level, .scale = kScale});
-    const Image gpu = renderWith(context, shaders, tessellated, form, torus, kView, patchesPerDraw);
-    const Image cpu = renderWith(context, shaders, plain, form, displaced);
+    const Image gpu = renderWith(engine, tessellated, form, torus, kView, patchesPerDraw);
+    const Image cpu = renderWith(engine, plain, form, displaced);
     save(gpu, name + "-tessellated");
     save(cpu, name + "-cpu");
     const Comparison result = compare(gpu, cpu);
@@ -156,7 +156,7 @@ protected:
 TEST_F(Displacement, TessellatedIsTheCpuFormsSurfaceInBothForms) {
     for (const Form form : {Form::MultiTexture, Form::MultiPass}) {
         const auto result =
-            tessellatedAgainstCpu(context(), shaders(), 24, 4, form, std::string(formName(form)));
+            tessellatedAgainstCpu(engine(), 24, 4, form, std::string(formName(form)));
         EXPECT_GT(result.covered, 3000u);
         EXPECT_LT(static_cast<double>(result.differing), 0.03 * static_cast<double>(result.covered))
             << "only along the silhouette";
@@ -178,11 +178,11 @@ TEST_F(Displacement, PatchCountsFollowTheTessellatorsRings) {
 // draws of 428 (the split a barycentric-grid count would give) lavapipe loses patches, and the same
 // comparison sees the missing triangles.
 TEST_F(Displacement, DrawsAreSplitSoNoPatchIsDropped) {
-    const auto split = tessellatedAgainstCpu(context(), shaders(), 32, 16, Form::MultiTexture, "level-16");
+    const auto split = tessellatedAgainstCpu(engine(), 32, 16, Form::MultiTexture, "level-16");
     EXPECT_NEAR(split.coverageRatio, 1.0, 0.01);
     EXPECT_LT(static_cast<double>(split.differing), 0.01 * static_cast<double>(split.covered));
     const auto tooLarge =
-        tessellatedAgainstCpu(context(), shaders(), 32, 16, Form::MultiTexture, "level-16-unsplit", 428);
+        tessellatedAgainstCpu(engine(), 32, 16, Form::MultiTexture, "level-16-unsplit", 428);
     std::cout << "in draws of 428 patches: coverage ratio " << tooLarge.coverageRatio << "\n";
     if (context().capabilities().deviceName.find("llvmpipe") != std::string::npos)
         EXPECT_LT(tooLarge.coverageRatio, 0.99) << "lavapipe drops patches past 65,536 vertices per draw";
@@ -194,7 +194,7 @@ TEST_F(Displacement, DrawsAreSplitSoNoPatchIsDropped) {
 TEST_F(Displacement, SharedEdgesMeetWithoutCracks) {
     const MeshData torus = makeTorus(1.2f, 0.5f, 24, 12);
     const Image smooth =
-        renderWith(context(), shaders(), displacedChecker(6), Form::MultiTexture, torus, kSeamCloseUp);
+        renderWith(engine(), displacedChecker(6), Form::MultiTexture, torus, kSeamCloseUp);
     save(smooth, "cracks-smooth");
     MeshData faceted;
     for (std::size_t t = 0; t + 2 < torus.indices.size(); t += 3) {
@@ -210,7 +210,7 @@ TEST_F(Displacement, SharedEdgesMeetWithoutCracks) {
     }
     Technique strong = displacedChecker(6);
     strong.displacement.scale = 0.2f;
-    const Image split = renderWith(context(), shaders(), strong, Form::MultiTexture, faceted, kSeamCloseUp);
+    const Image split = renderWith(engine(), strong, Form::MultiTexture, faceted, kSeamCloseUp);
     save(split, "cracks-faceted");
     const std::size_t smoothCracks = uncoveredPixels(smooth), facetedCracks = uncoveredPixels(split);
     std::cout << "crack pixels: smooth torus " << smoothCracks << ", faceted torus " << facetedCracks << "\n";
@@ -234,14 +234,14 @@ TEST_F(Displacement, DrawnSurfaceApproachesTheExactOneWithTheLevel) {
     const MeshView view = unitCubeView(kView, 2.0f);
     Technique undisplaced = showingPrimary(displacedChecker(0), PrimaryColor::SurfacePosition);
     const SurfaceDistance floor = renderedSurfaceDistance(
-        renderWith(context(), shaders(), undisplaced, Form::MultiTexture, torus, view), torus, view, shape,
+        renderWith(engine(), undisplaced, Form::MultiTexture, torus, view), torus, view, shape,
         [](double, double) { return 0.0; });
     std::cout << "the base mesh against the undisplaced torus: max " << floor.max << " rms " << floor.rms
               << "\n";
     double previous = std::numeric_limits<double>::infinity(), first = 0.0;
     for (const int level : {1, 2, 4, 8}) {
         const Technique positions = showingPrimary(displacedChecker(level), PrimaryColor::SurfacePosition);
-        const Image gpu = renderWith(context(), shaders(), positions, Form::MultiTexture, torus, view);
+        const Image gpu = renderWith(engine(), positions, Form::MultiTexture, torus, view);
         const SurfaceDistance drawn = renderedSurfaceDistance(gpu, proxy, view, shape, height);
         Technique plain = positions;
         plain.displacement.tessellationLevel = 0;
@@ -249,7 +249,7 @@ TEST_F(Displacement, DrawnSurfaceApproachesTheExactOneWithTheLevel) {
             displaceMesh(torus, [](double u, double v) { return sineBumpsHeight(kCells, u, v); },
                          {.level = level, .scale = kScale});
         const SurfaceDistance cpu = renderedSurfaceDistance(
-            renderWith(context(), shaders(), plain, Form::MultiTexture, displaced, view), proxy, view, shape,
+            renderWith(engine(), plain, Form::MultiTexture, displaced, view), proxy, view, shape,
             height);
         std::cout << "level " << level << ": tessellated max " << drawn.max << " rms " << drawn.rms
                   << "; cpu max " << cpu.max << " rms " << cpu.rms << " (" << drawn.compared << " pixels)\n";
@@ -271,11 +271,11 @@ TEST_F(Displacement, NaNHeightsAndZeroNormalsGiveNoNaN) {
     Technique nan = showingPrimary(displacedChecker(4), PrimaryColor::SurfaceNormal);
     nan.displacement.height = heightWithNaNRow("displacement", kCells);
     const MeshData torus = makeTorus(1.2f, 0.5f, 24, 12);
-    const Image withNaN = renderWith(context(), shaders(), nan, Form::MultiTexture, torus);
+    const Image withNaN = renderWith(engine(), nan, Form::MultiTexture, torus);
     EXPECT_EQ(countNonFinite(withNaN), 0u);
     Technique flat = nan;
     flat.displacement.tessellationLevel = 0;
-    const Image undisplaced = renderWith(context(), shaders(), flat, Form::MultiTexture, torus);
+    const Image undisplaced = renderWith(engine(), flat, Form::MultiTexture, torus);
     EXPECT_GT(compare(withNaN, undisplaced).differing, 1000u) << "displaced where the height is a number";
 
     MeshData noNormals = torus;
@@ -284,9 +284,9 @@ TEST_F(Displacement, NaNHeightsAndZeroNormalsGiveNoNaN) {
     const Technique positions = showingPrimary(displacedChecker(4), PrimaryColor::SurfacePosition);
     Technique flatPositions = positions;
     flatPositions.displacement.tessellationLevel = 0;
-    const Image zeroNormals = renderWith(context(), shaders(), positions, Form::MultiTexture, noNormals);
+    const Image zeroNormals = renderWith(engine(), positions, Form::MultiTexture, noNormals);
     EXPECT_EQ(countNonFinite(zeroNormals), 0u);
-    const Image base = renderWith(context(), shaders(), flatPositions, Form::MultiTexture, noNormals);
+    const Image base = renderWith(engine(), flatPositions, Form::MultiTexture, noNormals);
     EXPECT_LT(compare(zeroNormals, base).differing, 20u) << "without a normal the points stay where they are";
 }
 

@@ -32,7 +32,7 @@ TEST_P(EnvModes, EveryBaseFormatMatchesTheReferenceInEveryForm) {
             }
             continue;
         }
-        expectFormsMatchReference(context(), shaders(), "envmode-" + technique.name, technique, quad);
+        expectFormsMatchReference(engine(), "envmode-" + technique.name, technique, quad);
     }
 }
 

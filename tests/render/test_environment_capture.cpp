@@ -6,11 +6,11 @@
 #include "gpu_test.hpp"
 #include "image_compare.hpp"
 #include "texgraph/cube_faces.hpp"
-#include "texgraph/environment_capture.hpp"
 #include "texgraph/environment_sources.hpp"
 #include "texgraph/error.hpp"
+#include "texgraph/gpu/environment_capture.hpp"
+#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/reference_environment.hpp"
-#include "texgraph/sampler_cache.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>

@@ -4,8 +4,8 @@
 #include "gpu_test.hpp"
 #include "texgraph/environment_sources.hpp"
 #include "texgraph/error.hpp"
-#include "texgraph/gpu_environment.hpp"
-#include "texgraph/sampler_cache.hpp"
+#include "texgraph/gpu/gpu_environment.hpp"
+#include "texgraph/gpu/sampler_cache.hpp"
 
 #include <gtest/gtest.h>
 #include <iostream>
@@ -33,7 +33,7 @@ protected:
 };
 
 TEST_F(EnvironmentConversionTest, EveryKindBecomesEveryOtherAsOnTheCpu) {
-    SamplerCache samplers(context());
+    SamplerCache& samplers = engine().samplers();
     EnvironmentConverter converter(context(), shaders(), samplers);
     for (const EnvironmentMapKind from : kEnvironmentMapKinds) {
         const EnvironmentImages source = makeEnvironmentImages(from, 64, environment);
@@ -62,7 +62,7 @@ TEST_F(EnvironmentConversionTest, EveryKindBecomesEveryOtherAsOnTheCpu) {
 }
 
 TEST_F(EnvironmentConversionTest, RoundTripsComeBackCloserAtHigherResolution) {
-    SamplerCache samplers(context());
+    SamplerCache& samplers = engine().samplers();
     EnvironmentConverter converter(context(), shaders(), samplers);
     for (const EnvironmentMapKind from : kEnvironmentMapKinds)
         for (const EnvironmentMapKind via : kEnvironmentMapKinds) {
@@ -85,7 +85,7 @@ TEST_F(EnvironmentConversionTest, RoundTripsComeBackCloserAtHigherResolution) {
 }
 
 TEST_F(EnvironmentConversionTest, BadBlendsAreRefused) {
-    SamplerCache samplers(context());
+    SamplerCache& samplers = engine().samplers();
     EnvironmentConverter converter(context(), shaders(), samplers);
     const EnvironmentTextures cube(context(),
                                    makeEnvironmentImages(EnvironmentMapKind::Cube, 8, environment));

@@ -95,7 +95,7 @@ TEST_F(GpuTest, EachEnvironmentMapReflectsTheExactEnvironmentPerPixel) {
         for (const int size : {64, 128, 256}) {
             const Technique technique = mirror(kind, size, Evaluation::PerPixel);
             for (const Form form : {Form::MultiTexture, Form::MultiPass}) {
-                const Image image = renderTechniqueMesh(context(), shaders(), technique, form,
+                const Image image = renderTechniqueMesh(engine(), technique, form,
                                                         IntermediatePrecision::Rgba32F, sphere, kView);
                 const MirrorError error = compareWithExact(image, sphere, kView);
                 const std::string name = std::string(environmentMapKindName(kind)) + "-" +
@@ -133,7 +133,7 @@ TEST_F(GpuTest, AnEnvironmentCubeMapReflectsTheExactEnvironment) {
         stage.mode = EnvMode::Replace;
         const Technique technique{.name = "cube mirror", .stages = {stage}};
         for (const Form form : {Form::MultiTexture, Form::MultiPass}) {
-            const Image image = renderTechniqueMesh(context(), shaders(), technique, form,
+            const Image image = renderTechniqueMesh(engine(), technique, form,
                                                     IntermediatePrecision::Rgba32F, sphere, kView);
             const MirrorError error = compareWithExact(image, sphere, kView);
             const std::string name = "CUBE-" + std::to_string(size) + "-" + std::string(formName(form));
@@ -163,7 +163,7 @@ TEST_F(GpuTest, PerVertexEnvironmentCoordinatesBreakAcrossSeams) {
         MirrorError error[2];
         for (const Evaluation evaluation : {Evaluation::PerPixel, Evaluation::PerVertex}) {
             const Image image =
-                renderTechniqueMesh(context(), shaders(), mirror(kind, 128, evaluation), Form::MultiTexture,
+                renderTechniqueMesh(engine(), mirror(kind, 128, evaluation), Form::MultiTexture,
                                     IntermediatePrecision::Rgba32F, sphere, kView);
             saveForViewing(image, "environment-indexing",
                            std::string(environmentMapKindName(kind)) + "-" +
@@ -189,7 +189,7 @@ TEST_F(GpuTest, LatLongMipLevelsStayRightAcrossTheSeamAndAtThePoles) {
         .width = 160,
         .height = 160};
     const Technique technique = mirror(EnvironmentMapKind::LatLong, 256, Evaluation::PerPixel, true);
-    const Image image = renderTechniqueMesh(context(), shaders(), technique, Form::MultiTexture,
+    const Image image = renderTechniqueMesh(engine(), technique, Form::MultiTexture,
                                             IntermediatePrecision::Rgba32F, sphere, view);
     saveForViewing(image, "environment-indexing", "LAT_LONG-mipmapped-seam");
     // The seam is also one of the environment's dark meridians (every 30 degrees), so it is compared with

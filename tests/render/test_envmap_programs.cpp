@@ -1,4 +1,4 @@
-// sample_envmap and texgraph-bench-envmap as a user runs them, with validation on: every map kind from the
+// texgraph-envmap and texgraph-bench-envmap as a user runs them, with validation on: every map kind from the
 // closed-form sky and from the scene, per vertex and per pixel, partially reflective; bad arguments and
 // files exit as documented and write nothing; the ledger has an entry per map x size x evaluation with finite
 // figures that fall with the map's size.
@@ -48,7 +48,7 @@ TEST(SampleEnvmap, EveryMapAndSourceDraws) {
         for (const std::string extra : {"--size", "192x144", "--map-size", "32", "--out"})
             arguments.push_back(extra);
         arguments.push_back(out.string());
-        const auto result = runProgram("sample_envmap", arguments, kValidation);
+        const auto result = runProgram("texgraph-envmap", arguments, kValidation);
         ASSERT_EQ(result.exitCode, 0) << result.output;
         EXPECT_EQ(result.output.find("validation"), std::string::npos) << result.output;
         images[name] = readImage(out, ColorSpace::Srgb);
@@ -58,11 +58,11 @@ TEST(SampleEnvmap, EveryMapAndSourceDraws) {
     EXPECT_LT(middleDifference(images["cube-"], images["paraboloid-multipass-"]), 10.0);
     EXPECT_GT(middleDifference(images["cube-"], images["latlong-0.5-"]), 5.0) << "the bricks show through";
 
-    const auto usage = runProgram("sample_envmap", {"--map", "octahedral"}, kValidation);
+    const auto usage = runProgram("texgraph-envmap", {"--map", "octahedral"}, kValidation);
     EXPECT_EQ(usage.exitCode, 2) << usage.output;
     const auto missing = dir / "missing.png";
     const auto bad =
-        runProgram("sample_envmap", {"--source", (dir / "no-such.hdr").string(), "--out", missing.string()},
+        runProgram("texgraph-envmap", {"--source", (dir / "no-such.hdr").string(), "--out", missing.string()},
                    kValidation);
     EXPECT_EQ(bad.exitCode, 1) << bad.output;
     EXPECT_NE(bad.output.find("no-such.hdr"), std::string::npos) << bad.output;

@@ -23,7 +23,7 @@ TEST_F(GpuTest, AbPlusCdMatchesTheReferenceInEveryForm) {
     // decode (measured), so the float forms get 0.5/255 here instead of float rounding alone.
     FormBounds bounds;
     bounds.fused = bounds.multipass32 = 0.5;
-    expectFormsMatchReference(context(), shaders(), "abcd", technique, {.size = 16}, bounds);
+    expectFormsMatchReference(engine(), "abcd", technique, {.size = 16}, bounds);
 }
 
 TEST_F(GpuTest, EveryExampleTechniqueCompilesInBothForms) {

@@ -32,7 +32,7 @@ TEST_P(Minification, StaysWithinTheFilteringPrecisionOfTheReference) {
                               .wrapV = Wrap::Repeat,
                               .wrapW = Wrap::Repeat};
     const QuadRender quad{.uvMin = {0.0f, 0.0f}, .uvMax = {uvSpan, uvSpan}, .size = 48};
-    const Image actual = renderTexturedQuad(context(), shaders(), texture, sampler, quad);
+    const Image actual = renderTexturedQuad(engine(), texture, sampler, quad);
 
     Image exact(48, 48, 4, ColorSpace::Linear, Precision::F32);
     const double perPixel = static_cast<double>(uvSpan) / 48.0;

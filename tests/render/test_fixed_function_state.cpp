@@ -75,7 +75,7 @@ TEST_P(CullAndTwoSidedLighting, MatchTheReferenceOnAClosedMeshWithHoles) {
         .diffuse = {0.9f, 0.85f, 0.8f, 1.0f}, .specular = {0.4f, 0.4f, 0.4f}, .shininess = 16};
     technique.alphaTest = {.function = CompareFunction::Greater, .reference = 0.5f};
     technique.stages = {holesStage()};
-    expectFormsMatchReference(context(), shaders(), technique.name, technique, makeUvSphere(1.0f, 32, 16),
+    expectFormsMatchReference(engine(), technique.name, technique, makeUvSphere(1.0f, 32, 16),
                               sphereView(), nearestBounds(), 400);
 }
 
@@ -102,7 +102,7 @@ TEST_F(GpuTest, CullModesDrawTheFacesTheySay) {
     for (CullMode cull : {CullMode::None, CullMode::Back, CullMode::Front}) {
         technique.cull = cull;
         const Image image =
-            renderTechniqueMesh(context(), shaders(), technique, Form::MultiTexture,
+            renderTechniqueMesh(engine(), technique, Form::MultiTexture,
                                 IntermediatePrecision::Rgba16F, makeUvSphere(1.0f, 32, 16), sphereView());
         std::size_t count = 0;
         for (int y = 0; y < image.height; ++y)
@@ -142,7 +142,7 @@ TEST_P(TechniqueLight, MatchesTheReference) {
     bounds.fused = 0.1;
     bounds.multipass32 = 0.1;
     bounds.fraction = 0.0;
-    expectFormsMatchReference(context(), shaders(), technique.name, technique, coloredSphere(), sphereView(),
+    expectFormsMatchReference(engine(), technique.name, technique, coloredSphere(), sphereView(),
                               bounds, 900);
 }
 
@@ -186,7 +186,7 @@ TEST_F(GpuTest, TexgenPerCoordinateMatchesTheReference) {
         Technique technique;
         technique.name = "texgen-per-coordinate-" + std::string(evaluationName(evaluation));
         technique.stages = {stage};
-        expectFormsMatchReference(context(), shaders(), technique.name, technique, makeUvSphere(1.0f, 32, 16),
+        expectFormsMatchReference(engine(), technique.name, technique, makeUvSphere(1.0f, 32, 16),
                                   sphereView(), nearestBounds(), 900);
     }
 }
@@ -223,7 +223,7 @@ Technique fourUvSetTechnique() {
 }
 
 TEST_F(GpuTest, FourUvSetsMatchTheReference) {
-    expectFormsMatchReference(context(), shaders(), "four-uv-sets", fourUvSetTechnique(),
+    expectFormsMatchReference(engine(), "four-uv-sets", fourUvSetTechnique(),
                               planeWithFourUvSets(), quadMeshView({.size = 48}), nearestBounds(), 2000);
 }
 
@@ -247,10 +247,10 @@ TEST_F(GpuTest, UvSetsTwoAndThreePassThroughTheTessellator) {
     technique.stages = {stage};
     const MeshView view{
         .camera = {.eye = {0.3f, -2.4f, 1.8f}, .target = {0.0f, 0.0f, 0.0f}}, .width = 48, .height = 48};
-    const Image onUv0 = renderTechniqueMesh(context(), shaders(), technique, Form::MultiTexture,
+    const Image onUv0 = renderTechniqueMesh(engine(), technique, Form::MultiTexture,
                                             IntermediatePrecision::Rgba16F, plane, view);
     technique.stages[0].texCoord.source = TexCoordSource::Uv2;
-    const Image onUv2 = renderTechniqueMesh(context(), shaders(), technique, Form::MultiTexture,
+    const Image onUv2 = renderTechniqueMesh(engine(), technique, Form::MultiTexture,
                                             IntermediatePrecision::Rgba16F, plane, view);
     EXPECT_EQ(onUv0.pixels, onUv2.pixels);
     std::size_t lit = 0;
@@ -301,7 +301,7 @@ TEST_F(GpuTest, FramebufferPassesFoldedOrApartMatchTheReference) {
     const Plan multipass = compile(technique, {.form = Form::MultiPass}, context().capabilities());
     EXPECT_EQ(multipass.passes.back().name, "framebuffer decal") << multipass.text();
     EXPECT_EQ(multipass.passes.back().depth.function, CompareFunction::Equal);
-    expectFormsMatchReference(context(), shaders(), technique.name, technique, QuadView{.size = 32});
+    expectFormsMatchReference(engine(), technique.name, technique, QuadView{.size = 32});
     // LEQUAL without depth writes keeps them apart in the fused form too: still the same image.
     technique.name = "framebuffer-passes-apart";
     technique.depth.write = false;
@@ -319,7 +319,7 @@ TEST_F(GpuTest, FramebufferPassBlendConstantIsThePasses) {
                                     .destination = BlendFactor::OneMinusConstantColor,
                                     .constant = {0.25f, 0.5f, 0.75f, 0.5f}};
     technique.name = "framebuffer-pass-constant";
-    expectFormsMatchReference(context(), shaders(), technique.name, technique, QuadView{.size = 32});
+    expectFormsMatchReference(engine(), technique.name, technique, QuadView{.size = 32});
 }
 
 } // namespace

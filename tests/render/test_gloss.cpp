@@ -50,7 +50,7 @@ FormBounds bilinearBounds(const Context& context) {
 
 TEST_F(GpuTest, GlossMappedFloorMatchesTheReferenceInBothForms) {
     const MeshData floor = makePlane(1.0f, {0.0f, 0.0f}, {2.0f, 2.0f});
-    expectFormsMatchReference(context(), shaders(), "gloss-floor", glossExample(), floor, floorView(),
+    expectFormsMatchReference(engine(), "gloss-floor", glossExample(), floor, floorView(),
                               bilinearBounds(context()), 2400); // the floor covers about 2600 pixels
 }
 
@@ -69,7 +69,7 @@ TEST_F(GpuTest, GlossMapChangesTheHighlight) {
             largest = std::max(
                 largest, static_cast<double>(std::abs(mapped.image.at(x, y, 1) - plain.image.at(x, y, 1))));
     EXPECT_GT(largest * 255.0, 40.0);
-    const Image render = renderTechniqueMesh(context(), shaders(), glossy, Form::MultiPass,
+    const Image render = renderTechniqueMesh(engine(), glossy, Form::MultiPass,
                                              IntermediatePrecision::Rgba16F, floor, floorView());
     double fromPlain = 0.0;
     for (int y = 0; y < 64; ++y)

@@ -1,6 +1,6 @@
-// Outputs survive a killed run: texbench and texbake write each file atomically (a temporary file, then a
-// rename), so a run killed in the middle (SIGKILL to it and its children, as a power cut or the OOM killer
-// would end it) leaves the previous run's files byte for byte, and a complete set.
+// Outputs survive a killed run: texgraph-bench and texgraph-bake write each file atomically (a temporary
+// file, then a rename), so a run killed in the middle (SIGKILL to it and its children, as a power cut or the
+// OOM killer would end it) leaves the previous run's files byte for byte, and a complete set.
 #include "run_program.hpp"
 
 #include <chrono>
@@ -42,13 +42,13 @@ TEST(KilledRuns, TexbenchKilledWhileMeasuringLeavesThePreviousLedger) {
     const auto dir = freshOutputDirectory("killed-texbench");
     const fs::path out = dir / "ledger";
     const auto first =
-        runProgram("texbench", {"--quick", "--only", "large_coordinates", "--out", out.string()});
+        runProgram("texgraph-bench", {"--quick", "--only", "large_coordinates", "--out", out.string()});
     ASSERT_EQ(first.exitCode, 0) << first.output;
     const auto before = contents(out);
     ASSERT_TRUE(before.count("ledger.json") && before.count("ledger.csv") && before.count("ledger.png"));
 
     // The full run this time; killed a second after its first benchmark started (its log is created then).
-    StartedProgram second("texbench", {"--out", out.string()}, dir / "second.log");
+    StartedProgram second("texgraph-bench", {"--out", out.string()}, dir / "second.log");
     const fs::path childLog = out / "logs" / "texgraph-bench-techniques.log";
     ASSERT_TRUE(waitFor([&] { return fs::exists(childLog); }, 60.0))
         << "the second run never started measuring";
@@ -62,13 +62,13 @@ TEST(KilledRuns, TexbakeKilledWhileBakingLeavesThePreviousLightMaps) {
     const auto dir = freshOutputDirectory("killed-texbake");
     const fs::path out = dir / "room";
     const auto first =
-        runProgram("texbake", {"--builtin", "room", "--out", out.string(), "--texels-per-unit", "4"});
+        runProgram("texgraph-bake", {"--builtin", "room", "--out", out.string(), "--texels-per-unit", "4"});
     ASSERT_EQ(first.exitCode, 0) << first.output;
     const auto before = contents(out);
     ASSERT_GE(before.size(), 3u);
 
     // A bake of many seconds (2048-texel atlas, 64 occlusion rays a texel), killed while it traces.
-    StartedProgram second("texbake",
+    StartedProgram second("texgraph-bake",
                           {"--builtin", "room", "--out", out.string(), "--atlas-size", "2048",
                            "--texels-per-unit", "64", "--ao", "64"},
                           dir / "second.log");

@@ -87,7 +87,7 @@ Stage uv0Stage() {
 }
 
 TEST_F(GpuTest, SphereWithANearestCheckerOnUv0) {
-    expectFormsMatchReference(context(), shaders(), "mesh-sphere-uv0", oneStage("sphere-uv0", uv0Stage()),
+    expectFormsMatchReference(engine(), "mesh-sphere-uv0", oneStage("sphere-uv0", uv0Stage()),
                               sphere(), sphereView(), nearestBounds(), kSphereMinimum);
 }
 
@@ -96,7 +96,7 @@ TEST_F(GpuTest, SphereWithANearestCheckerOnUv0) {
 TEST_F(GpuTest, SphereTurnedByOneDegreeDoesNotMatch) {
     const Technique technique = oneStage("sphere-uv0", uv0Stage());
     const MeshReference reference = referenceTechniqueMesh(technique, sphere(), sphereView(31.0f));
-    const Image render = renderTechniqueMesh(context(), shaders(), technique, Form::MultiTexture,
+    const Image render = renderTechniqueMesh(engine(), technique, Form::MultiTexture,
                                              IntermediatePrecision::Rgba16F, sphere(), sphereView());
     const FormBounds bounds = nearestBounds();
     const Tolerance tolerance{
@@ -130,7 +130,7 @@ TEST_P(MeshTexGen, SphereMatchesTheReference) {
         stage.textureMatrix = textureMatrixFrom({0.25f, 0.25f}, {0.5f, 0.5f}, 0.0f);
     const std::string name =
         std::string(texCoordSourceName(source)) + "-" + std::string(evaluationName(evaluation));
-    expectFormsMatchReference(context(), shaders(), "mesh-sphere-texgen-" + name, oneStage(name, stage),
+    expectFormsMatchReference(engine(), "mesh-sphere-texgen-" + name, oneStage(name, stage),
                               sphere(), sphereView(), nearestBounds(), kSphereMinimum);
 }
 
@@ -186,7 +186,7 @@ TEST_P(PartialReflection, MixesColourAndEnvironmentByTheReflectivity) {
     const std::string name = "partial-reflection-" + std::to_string(static_cast<int>(reflectivity * 100));
     FormBounds bounds = nearestBounds();
     bounds.hardFail = 255.0; // nearest lookups of the environment's texels flip at texel edges
-    expectFormsMatchReference(context(), shaders(), name, technique, sphere(), sphereView(), bounds,
+    expectFormsMatchReference(engine(), name, technique, sphere(), sphereView(), bounds,
                               kSphereMinimum);
 }
 
@@ -214,7 +214,7 @@ TEST_P(MeshLighting, ModulatesABilinearTextureOnTheSphere) {
     bounds.multipass32 = filtering + 0.1;
     bounds.multipass16 = filtering + 0.6;
     bounds.multipass8 = filtering + 1.01;
-    expectFormsMatchReference(context(), shaders(), "mesh-sphere-lit-" + technique.name, technique, sphere(),
+    expectFormsMatchReference(engine(), "mesh-sphere-lit-" + technique.name, technique, sphere(),
                               sphereView(), bounds, kSphereMinimum);
 }
 
@@ -241,7 +241,7 @@ TEST_F(GpuTest, SphereWithTwoStages) {
     FormBounds bounds = nearestBounds();
     // A texel read across an edge in either stage moves the result by at most both contrasts.
     bounds.hardFail = contrast255(kWarm, kCool) + contrast255({1, 1, 1, 0.6f}, {0.2f, 0.9f, 0.3f, 0.3f});
-    expectFormsMatchReference(context(), shaders(), "mesh-sphere-two-stages", technique, sphere(),
+    expectFormsMatchReference(engine(), "mesh-sphere-two-stages", technique, sphere(),
                               sphereView(), bounds, kSphereMinimum);
 }
 
@@ -259,7 +259,7 @@ TEST_F(GpuTest, TorusWithALitCheckerOnUv0) {
         .camera = {.eye = {0.375f, -3.75f, 1.0f}, .target = {0.0f, 0.0f, -0.1f}, .fovYDegrees = 45.0f},
         .width = kSize,
         .height = kSize};
-    expectFormsMatchReference(context(), shaders(), "mesh-torus-lit-uv0", technique,
+    expectFormsMatchReference(engine(), "mesh-torus-lit-uv0", technique,
                               makeTorus(1.0f, 0.4f, 48, 24), view, nearestBounds(), 1000);
 }
 

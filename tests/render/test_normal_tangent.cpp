@@ -98,7 +98,7 @@ TEST_F(GpuTest, NormalTangentTestMatchesItsGeometryAndCatchesAFlippedGreenChanne
                         .width = 384,
                         .height = 384};
     auto render = [&](const fs::path& normalMap) {
-        return renderTechniqueMesh(context(), shaders(), normals(normalMap), Form::MultiTexture,
+        return renderTechniqueMesh(engine(), normals(normalMap), Form::MultiTexture,
                                    IntermediatePrecision::Rgba32F, model.geometry, view);
     };
     const Image geometry = render({});

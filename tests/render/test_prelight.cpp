@@ -3,8 +3,8 @@
 #include "gpu_test.hpp"
 #include "image_compare.hpp"
 #include "quad_render.hpp"
+#include "texgraph/gpu/prelight_render.hpp"
 #include "texgraph/image_io.hpp"
-#include "texgraph/prelight.hpp"
 #include "texgraph/technique_json.hpp"
 
 #include <gtest/gtest.h>
@@ -20,15 +20,15 @@ TEST_F(GpuTest, PrelitTextureShowsWhatTheMultiTextureFormShows) {
     // On the reference quad uv1 spans [0, 1] over the image: a 64 x 64 pre-lit texture has one texel per
     // pixel, sampled at its centre.
     const MeshData plane = makePlane(1.0f, quad.uvMin, quad.uvMax);
-    const Image prelit = renderPrelitTexture(context(), shaders(), technique, plane, 64);
+    const Image prelit = renderPrelitTexture(engine(), technique, plane, 64);
     const auto dir = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / "prelight";
     std::filesystem::create_directories(dir);
     const auto file = dir / "prelit.exr";
     writeImage(file, prelit);
 
-    const Image multitexture = renderTechniqueQuad(context(), shaders(), technique, Form::MultiTexture,
+    const Image multitexture = renderTechniqueQuad(engine(), technique, Form::MultiTexture,
                                                    IntermediatePrecision::Rgba16F, quad);
-    const Image shown = renderTechniqueQuad(context(), shaders(), prelitTechnique(technique, file),
+    const Image shown = renderTechniqueQuad(engine(), prelitTechnique(technique, file),
                                             Form::MultiTexture, IntermediatePrecision::Rgba16F, quad);
     // The pre-lit texture is stored as the EXR's half floats: 0.13/255 below 1.
     const Tolerance tolerance{.maxDiff = 0.15, .fraction = 0.0, .hardFail = 0.15};

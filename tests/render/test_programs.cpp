@@ -1,6 +1,6 @@
 // The programs as a user meets them: exit codes, error messages that name the file, no partial output.
 #include "run_program.hpp"
-#include "texgraph/context.hpp"
+#include "texgraph/gpu/context.hpp"
 #include "texgraph/image_io.hpp"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
-// The technique samples (sample_texenv, sample_combine, sample_wrap, sample_abcd, sample_alphatest,
-// sample_bump) as a user runs them: each writes a non-blank image with validation on and clean, follows the
+// The technique samples (texgraph-texenv, texgraph-combine, texgraph-wrap, texgraph-abcd, texgraph-alphatest,
+// texgraph-bump) as a user runs them: each writes a non-blank image with validation on and clean, follows the
 // exit-code conventions (0, 2 for usage errors), and prints what it promises (the undefined texenv cells; A*B
 // + C*D's multipass-vs-multitexture difference; the alpha sample's order difference).
 #include "run_program.hpp"
@@ -40,7 +40,7 @@ std::size_t distinctValues(const Image& image, int channel) {
     return values.size();
 }
 
-// The "max difference ...: N/255" that sample_abcd prints; -1 when absent.
+// The "max difference ...: N/255" that texgraph-abcd prints; -1 when absent.
 int printedMaxDifference(const std::string& output) {
     std::smatch match;
     static const std::regex pattern("max difference multipass vs multitexture: ([0-9]+)/255");
@@ -90,13 +90,17 @@ TEST_P(SampleBasicEach, ZeroSizeExitsTwo) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SampleBasic, SampleBasicEach,
-                         ::testing::Values("sample_texenv", "sample_combine", "sample_wrap", "sample_abcd",
-                                           "sample_alphatest", "sample_bump", "sample_displacement"),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+                         ::testing::Values("texgraph-texenv", "texgraph-combine", "texgraph-wrap",
+                                           "texgraph-abcd", "texgraph-alphatest", "texgraph-bump",
+                                           "texgraph-displacement"),
+                         // Named by the program's folder: a test name cannot hold the hyphen.
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                             return info.param.substr(std::string("texgraph-").size());
+                         });
 
 TEST(SampleBasic, TexenvNamesTheFourUndefinedCells) {
     const auto out = freshDirectory() / "texenv.png";
-    const auto result = runSample("sample_texenv", {"--out", out.string(), "--size", "240x200"});
+    const auto result = runSample("texgraph-texenv", {"--out", out.string(), "--size", "240x200"});
     ASSERT_EQ(result.exitCode, 0) << result.output;
     // OpenGL defines DECAL for RGB and RGBA textures only.
     for (const char* undefined :
@@ -115,8 +119,8 @@ TEST(SampleBasic, TexenvNamesTheFourUndefinedCells) {
 TEST(SampleBasic, AbcdMultipassMatchesMultitextureAtRgba32f) {
     const auto dir = freshDirectory();
     // --form is ignored: both forms are always rendered.
-    const auto result = runSample("sample_abcd", {"--out", (dir / "abcd.png").string(), "--size", "240x200",
-                                                  "--intermediate", "rgba32f", "--form", "multitexture"});
+    const auto result = runSample("texgraph-abcd", {"--out", (dir / "abcd.png").string(), "--size", "240x200",
+                                                    "--intermediate", "rgba32f", "--form", "multitexture"});
     ASSERT_EQ(result.exitCode, 0) << result.output;
     const int difference = printedMaxDifference(result.output);
     ASSERT_GE(difference, 0) << "no max difference printed: " << result.output;
@@ -132,14 +136,14 @@ TEST(SampleBasic, AbcdMultipassMatchesMultitextureAtRgba32f) {
 
 TEST(SampleBasic, AbcdPrintsTheDifferenceAtRgba8) {
     const auto dir = freshDirectory();
-    const auto result = runSample("sample_abcd", {"--out", (dir / "abcd.png").string(), "--size", "240x200",
-                                                  "--intermediate", "rgba8"});
+    const auto result = runSample("texgraph-abcd", {"--out", (dir / "abcd.png").string(), "--size", "240x200",
+                                                    "--intermediate", "rgba8"});
     ASSERT_EQ(result.exitCode, 0) << result.output;
     EXPECT_GE(printedMaxDifference(result.output), 0) << "no max difference printed: " << result.output;
     EXPECT_NE(result.output.find("intermediate rgba8"), std::string::npos) << result.output;
 }
 
-// "shuffled vs sorted: max difference N/255 over M pixels", as sample_alphatest prints it; {-1, -1} when
+// "shuffled vs sorted: max difference N/255 over M pixels", as texgraph-alphatest prints it; {-1, -1} when
 // absent.
 std::pair<int, int> printedOrderDifference(const std::string& output) {
     std::smatch match;
@@ -154,9 +158,9 @@ TEST(SampleBasic, AlphatestOrderMattersOnlyForBlending) {
     const auto dir = freshDirectory();
     for (const auto& [mode, form] : {std::pair{"test", "multipass"}, std::pair{"coverage", "multitexture"},
                                      std::pair{"blend", "multitexture"}}) {
-        const auto result =
-            runSample("sample_alphatest", {"--out", (dir / (std::string(mode) + ".png")).string(), "--size",
-                                           "384x128", "--mode", mode, "--form", form, "--mips", "coverage"});
+        const auto result = runSample("texgraph-alphatest",
+                                      {"--out", (dir / (std::string(mode) + ".png")).string(), "--size",
+                                       "384x128", "--mode", mode, "--form", form, "--mips", "coverage"});
         ASSERT_EQ(result.exitCode, 0) << result.output;
         const auto [largest, pixels] = printedOrderDifference(result.output);
         ASSERT_GE(largest, 0) << "no order difference printed: " << result.output;
@@ -171,7 +175,7 @@ TEST(SampleBasic, AlphatestOrderMattersOnlyForBlending) {
         if (std::string(mode) == "coverage")
             EXPECT_NE(result.output.find("coverage: alpha to coverage"), std::string::npos) << result.output;
     }
-    const auto bad = runSample("sample_alphatest", {"--mode", "sorted", "--out", (dir / "x.png").string()});
+    const auto bad = runSample("texgraph-alphatest", {"--mode", "sorted", "--out", (dir / "x.png").string()});
     EXPECT_EQ(bad.exitCode, 2) << bad.output;
     EXPECT_FALSE(std::filesystem::exists(dir / "x.png"));
 }

@@ -1,6 +1,6 @@
-// sample_gloss and sample_lightmap, validation-clean in every form they offer: sample_gloss's specular pass
-// added in the framebuffer is the fused shader's sum; sample_lightmap's three forms agree where the bricks
-// are used once, and its pre-lit form says why tiling makes pre-lighting less appealing.
+// texgraph-gloss and texgraph-lightmap, validation-clean in every form they offer: texgraph-gloss's specular
+// pass added in the framebuffer is the fused shader's sum; texgraph-lightmap's three forms agree where the
+// bricks are used once, and its pre-lit form says why tiling makes pre-lighting less appealing.
 #include "image_compare.hpp"
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
@@ -22,7 +22,7 @@ TEST(SampleGloss, BothFormsDrawTheSameSheet) {
     for (const std::string form : {"multitexture", "multipass"}) {
         const auto out = dir / (form + ".png");
         const auto result = runProgram(
-            "sample_gloss", {"--size", "256x64", "--form", form, "--out", out.string()}, validation);
+            "texgraph-gloss", {"--size", "256x64", "--form", form, "--out", out.string()}, validation);
         ASSERT_EQ(result.exitCode, 0) << result.output;
         EXPECT_EQ(result.output.find("validation"), std::string::npos) << result.output;
         images.push_back(readImage(out, ColorSpace::Srgb));
@@ -30,7 +30,7 @@ TEST(SampleGloss, BothFormsDrawTheSameSheet) {
     // RGBA16F accumulation, then 8-bit sRGB output: at most one step apart.
     const Tolerance tolerance{.maxDiff = 1.0, .fraction = 0.0, .hardFail = 1.0};
     const auto stats = compareImages(images[1], images[0], tolerance);
-    std::cout << "sample_gloss multipass vs multitexture: " << stats.describe() << "\n";
+    std::cout << "texgraph-gloss multipass vs multitexture: " << stats.describe() << "\n";
     EXPECT_TRUE(judge(stats, tolerance).pass) << stats.describe();
     // Not a flat image: the tiles, the seams and the highlight make many values.
     std::set<float> values;
@@ -48,7 +48,7 @@ TEST(SampleLightmap, ThreeFormsAgreeWhereTheColourIsUsedOnce) {
     for (const std::string form : {"multitexture", "multipass", "prelit"}) {
         const auto out = dir / (form + ".png");
         const auto result = runProgram(
-            "sample_lightmap", {"--size", "512x256", "--form", form, "--out", out.string()}, validation);
+            "texgraph-lightmap", {"--size", "512x256", "--form", form, "--out", out.string()}, validation);
         ASSERT_EQ(result.exitCode, 0) << result.output;
         EXPECT_EQ(result.output.find("validation"), std::string::npos) << result.output;
         if (form == "prelit")
@@ -67,15 +67,15 @@ TEST(SampleLightmap, ThreeFormsAgreeWhereTheColourIsUsedOnce) {
                 for (int c = 0; c < 3; ++c)
                     largest = std::max(largest, std::abs(static_cast<double>(images[i].at(x, y, c) -
                                                                              images[0].at(x, y, c))));
-        std::cout << "sample_lightmap form " << i << " vs multitexture, left half: max " << largest * 255.0
+        std::cout << "texgraph-lightmap form " << i << " vs multitexture, left half: max " << largest * 255.0
                   << "/255\n";
         EXPECT_LE(largest * 255.0, 2.01);
     }
-    const auto badForm = runProgram("sample_lightmap", {"--form", "baked"}, validation);
+    const auto badForm = runProgram("texgraph-lightmap", {"--form", "baked"}, validation);
     EXPECT_EQ(badForm.exitCode, 2) << badForm.output;
 }
 
-// --bake: the room baked by texbake's engine and drawn with its own light map. Multi-texture and
+// --bake: the room baked by texgraph-bake's engine and drawn with its own light map. Multi-texture and
 // multi-pass give the same picture; pre-lighting warns that one colour texture is shared by the room's
 // surfaces, and its picture differs only where one pre-lit texel spans several bricks' texels.
 TEST(SampleLightmap, BakedRoomInEveryForm) {
@@ -87,7 +87,7 @@ TEST(SampleLightmap, BakedRoomInEveryForm) {
     for (const std::string form : {"multitexture", "multipass", "prelit"}) {
         const auto out = dir / (form + ".png");
         const auto result = runProgram(
-            "sample_lightmap",
+            "texgraph-lightmap",
             {"--bake", "--texels-per-unit", "4", "--size", "192x128", "--form", form, "--out", out.string()},
             validation);
         ASSERT_EQ(result.exitCode, 0) << result.output;
@@ -107,10 +107,10 @@ TEST(SampleLightmap, BakedRoomInEveryForm) {
     EXPECT_GT(levels.size(), 60u);
     const Tolerance sameImage{.maxDiff = 2.0, .fraction = 0.0, .hardFail = 2.0};
     const auto multipass = compareImages(images[1], images[0], sameImage);
-    std::cout << "sample_lightmap --bake multipass vs multitexture: " << multipass.describe() << "\n";
+    std::cout << "texgraph-lightmap --bake multipass vs multitexture: " << multipass.describe() << "\n";
     EXPECT_TRUE(judge(multipass, sameImage).pass) << multipass.describe();
     const auto prelit = compareImages(images[2], images[0], sameImage);
-    std::cout << "sample_lightmap --bake prelit vs multitexture: " << prelit.describe() << "\n";
+    std::cout << "texgraph-lightmap --bake prelit vs multitexture: " << prelit.describe() << "\n";
     EXPECT_LT(prelit.rms, 12.0 / 255.0) << "the same room, with coarser bricks";
 }
 

@@ -1,7 +1,7 @@
 // The technique samples and the benchmark as a user runs them, with validation on: they exit 0, write an
-// image that is not blank and report no validation message; sample_multitexture renders every procedural
+// image that is not blank and report no validation message; texgraph-multitexture renders every procedural
 // example technique and names a missing or malformed file; the benchmark writes JSON with an entry per
-// technique and form; sample_quake3's two forms agree within 1/255 through an RGBA32F intermediate.
+// technique and form; texgraph-quake3's two forms agree within 1/255 through an RGBA32F intermediate.
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
 #include "texgraph/technique_json.hpp"
@@ -64,13 +64,13 @@ bool usesOnlyProceduralTextures(const Technique& technique) {
 
 TEST_F(SamplesMore, TexgenDrawsTheTorusSheet) {
     const auto out = dir_ / "texgen.png";
-    runClean("sample_texgen", {"--size", "320x128", "--out", out.string()});
+    runClean("texgraph-texgen", {"--size", "320x128", "--out", out.string()});
     expectNotBlank(out);
 }
 
 TEST_F(SamplesMore, MultitextureDrawsTheBuiltInTechniqueAndPrintsItsPlan) {
     const auto out = dir_ / "multitexture.png";
-    const auto result = runClean("sample_multitexture", {"--size", "64x64", "--out", out.string()});
+    const auto result = runClean("texgraph-multitexture", {"--size", "64x64", "--out", out.string()});
     expectNotBlank(out);
     EXPECT_NE(result.output.find("plan \""), std::string::npos) << result.output;
     EXPECT_NE(result.output.find("main stages 0 1"), std::string::npos) << "two stages: " << result.output;
@@ -88,7 +88,7 @@ TEST_F(SamplesMore, MultitextureRendersEveryProceduralExample) {
         ++examples;
     }
     ASSERT_GT(examples, 20);
-    const auto result = runClean("sample_multitexture", arguments);
+    const auto result = runClean("texgraph-multitexture", arguments);
     EXPECT_EQ(result.output.find("marked, not drawn"), std::string::npos)
         << "no example asks for an undefined combination: " << result.output;
     EXPECT_NE(result.output.find("(" + std::to_string(examples) + " techniques"), std::string::npos)
@@ -116,10 +116,10 @@ TEST_F(SamplesMore, MultitextureSetsUpGeometryCameraLightAndTarget) {
                                          "--light", "-1,-1,1", "--ambient",  "0.3"};
     auto arguments = scene;
     arguments.insert(arguments.end(), {"--out", srgb.string()});
-    runClean("sample_multitexture", arguments);
+    runClean("texgraph-multitexture", arguments);
     arguments = scene;
     arguments.insert(arguments.end(), {"--target", "unorm", "--out", unorm.string()});
-    runClean("sample_multitexture", arguments);
+    runClean("texgraph-multitexture", arguments);
     expectNotBlank(srgb);
     expectNotBlank(unorm);
     // The same linear colours stored without the sRGB encoding read darker.
@@ -129,26 +129,27 @@ TEST_F(SamplesMore, MultitextureSetsUpGeometryCameraLightAndTarget) {
     arguments = scene;
     arguments[scene.size() - 3] = "1,1,-1";
     arguments.insert(arguments.end(), {"--out", behind.string()});
-    runClean("sample_multitexture", arguments);
+    runClean("texgraph-multitexture", arguments);
     EXPECT_LT(meanRed(behind), meanRed(srgb) - 0.02);
     const auto torus = dir_ / "torus.png";
-    runClean("sample_multitexture", {"--size", "96x96", "--geometry", "torus", "--out", torus.string()});
+    runClean("texgraph-multitexture", {"--size", "96x96", "--geometry", "torus", "--out", torus.string()});
     expectNotBlank(torus);
     const auto refused =
-        runProgram("sample_multitexture", {"--geometry", "cube", "--out", (dir_ / "x.png").string()});
+        runProgram("texgraph-multitexture", {"--geometry", "cube", "--out", (dir_ / "x.png").string()});
     EXPECT_EQ(refused.exitCode, 2) << refused.output;
 }
 
 TEST_F(SamplesMore, MultitextureNamesAMissingOrMalformedGraph) {
     const auto missing = (dir_ / "no-such-technique.json").string();
     const auto out = dir_ / "out.png";
-    auto result = runProgram("sample_multitexture", {"--graph", missing, "--out", out.string()}, kValidation);
+    auto result =
+        runProgram("texgraph-multitexture", {"--graph", missing, "--out", out.string()}, kValidation);
     EXPECT_EQ(result.exitCode, 1) << result.output;
     EXPECT_NE(result.output.find(missing), std::string::npos) << result.output;
 
     const auto malformed = dir_ / "malformed.json";
     std::ofstream(malformed) << R"({"stages": [{"mode": "MODULTE"}]})";
-    result = runProgram("sample_multitexture", {"--graph", malformed.string(), "--out", out.string()},
+    result = runProgram("texgraph-multitexture", {"--graph", malformed.string(), "--out", out.string()},
                         kValidation);
     EXPECT_EQ(result.exitCode, 1) << result.output;
     EXPECT_NE(result.output.find(malformed.string()), std::string::npos) << result.output;
@@ -158,12 +159,12 @@ TEST_F(SamplesMore, MultitextureNamesAMissingOrMalformedGraph) {
 
 TEST_F(SamplesMore, Quake3BothFormsAgreeThroughRgba32f) {
     const auto rgba8 = dir_ / "quake3-rgba8.png";
-    auto result = runClean("sample_quake3", {"--size", "192x64", "--out", rgba8.string()});
+    auto result = runClean("texgraph-quake3", {"--size", "192x64", "--out", rgba8.string()});
     expectNotBlank(rgba8);
     EXPECT_NE(result.output.find("multipass (requested multipass)"), std::string::npos) << result.output;
 
     const auto rgba32f = dir_ / "quake3-rgba32f.png";
-    result = runClean("sample_quake3",
+    result = runClean("texgraph-quake3",
                       {"--size", "192x64", "--intermediate", "rgba32f", "--out", rgba32f.string()});
     expectNotBlank(rgba32f);
     std::smatch match;

@@ -3,10 +3,10 @@
 #include "gpu_test.hpp"
 #include "quad_render.hpp"
 #include "texgraph/error.hpp"
+#include "texgraph/gpu/sampler_cache.hpp"
+#include "texgraph/gpu/textured_renderer.hpp"
 #include "texgraph/mesh.hpp"
 #include "texgraph/procedural.hpp"
-#include "texgraph/sampler_cache.hpp"
-#include "texgraph/textured_renderer.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -76,8 +76,7 @@ TEST_F(GpuTest, MsaaResolvesPartialCoverage) {
     const Image white = makeChecker(4, 1, {1, 1, 1, 1}, {1, 1, 1, 1});
     const Texture texture = Texture::create2D(context(), white, {.mipmaps = false});
     const GpuMesh plane(context(), makePlane(1.0f, {0, 0}, {1, 1}));
-    SamplerCache samplers(context());
-    TexturedRenderer renderer(context(), shaders(), samplers);
+    TexturedRenderer renderer = engine().texturedRenderer();
     for (std::uint32_t samples : {1u, 4u}) {
         const RenderTarget target(context(), {.width = 32,
                                               .height = 32,

@@ -1,4 +1,4 @@
-// texbench --quick as a user runs it, with validation on in every benchmark it starts: the ledger holds
+// texgraph-bench --quick as a user runs it, with validation on in every benchmark it starts: the ledger holds
 // every benchmark's techniques with finite times and errors, each technique has a Pareto front, the CSV has
 // a line per row, and the plot is a real image. Never a time: the machines are noisy.
 #include "run_program.hpp"
@@ -16,9 +16,9 @@ namespace texgraph::testing {
 namespace {
 
 TEST(Texbench, QuickLedgerIsCompleteAndFinite) {
-    const auto dir = freshOutputDirectory("texbench");
+    const auto dir = freshOutputDirectory("texgraph-bench");
     const auto result =
-        runProgram("texbench", {"--quick", "--out", dir.string()}, {{"TEXGRAPH_VALIDATION", "1"}});
+        runProgram("texgraph-bench", {"--quick", "--out", dir.string()}, {{"TEXGRAPH_VALIDATION", "1"}});
     ASSERT_EQ(result.exitCode, 0) << result.output;
     std::ifstream in(dir / "ledger.json");
     const auto ledger = nlohmann::json::parse(in);
@@ -80,7 +80,7 @@ TEST(Texbench, QuickLedgerIsCompleteAndFinite) {
     // One technique: only the benchmarks that measure it run, and only its rows are kept.
     const auto one = freshOutputDirectory("texbench-one");
     const auto single =
-        runProgram("texbench", {"--quick", "--only", "large_coordinates", "--out", one.string()},
+        runProgram("texgraph-bench", {"--quick", "--only", "large_coordinates", "--out", one.string()},
                    {{"TEXGRAPH_VALIDATION", "1"}});
     ASSERT_EQ(single.exitCode, 0) << single.output;
     std::ifstream oneIn(one / "ledger.json");
@@ -92,11 +92,11 @@ TEST(Texbench, QuickLedgerIsCompleteAndFinite) {
         << "only its benchmark ran";
 
     const auto unknown =
-        runProgram("texbench", {"--quick", "--only", "teapot", "--out", (dir / "none").string()});
+        runProgram("texgraph-bench", {"--quick", "--only", "teapot", "--out", (dir / "none").string()});
     EXPECT_EQ(unknown.exitCode, 1) << unknown.output;
     EXPECT_NE(unknown.output.find("teapot"), std::string::npos) << unknown.output;
     EXPECT_FALSE(std::filesystem::exists(dir / "none")) << "nothing written";
-    EXPECT_EQ(runProgram("texbench", {"--quick"}).exitCode, 2) << "--out is required";
+    EXPECT_EQ(runProgram("texgraph-bench", {"--quick"}).exitCode, 2) << "--out is required";
 }
 
 } // namespace

@@ -4,9 +4,9 @@
 #include "gpu_test.hpp"
 #include "technique_check.hpp"
 #include "texgraph/error.hpp"
-#include "texgraph/sampler_cache.hpp"
+#include "texgraph/gpu/sampler_cache.hpp"
+#include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/technique_names.hpp"
-#include "texgraph/technique_renderer.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -58,7 +58,7 @@ TEST_P(TexGen, MatchesTheReference) {
     FormBounds bounds;
     bounds.fraction = 0.02;
     bounds.hardFail = 255.0;
-    expectFormsMatchReference(context(), shaders(), "texgen-" + technique.name, technique, {.size = 32},
+    expectFormsMatchReference(engine(), "texgen-" + technique.name, technique, {.size = 32},
                               bounds);
 }
 
@@ -82,13 +82,13 @@ TEST_F(GpuTest, TextureMatrixOffsetScaleRotationAndProjection) {
     FormBounds bounds;
     bounds.fraction = 0.02;
     bounds.hardFail = 255.0;
-    expectFormsMatchReference(context(), shaders(), "texmatrix-transform", singleStage("transform", stage),
+    expectFormsMatchReference(engine(), "texmatrix-transform", singleStage("transform", stage),
                               {.size = 32}, bounds);
     // A projective matrix: q = 1 + 0.5 s, so the checker shrinks towards +s.
     glm::mat4 projective(1.0f);
     projective[0][3] = 0.5f;
     stage.textureMatrix = projective;
-    expectFormsMatchReference(context(), shaders(), "texmatrix-projective", singleStage("projective", stage),
+    expectFormsMatchReference(engine(), "texmatrix-projective", singleStage("projective", stage),
                               {.size = 32}, bounds);
 }
 
@@ -110,8 +110,8 @@ TEST_F(GpuTest, SamplerLimitSplitsTheFusedForm) {
     EXPECT_NE(plan.text().find("exceed the device limit"), std::string::npos) << plan.text();
     const QuadView quad{.size = 16};
     const GpuMesh plane(context(), makePlane(1.0f, quad.uvMin, quad.uvMax));
-    SamplerCache samplers(context());
-    TechniqueRenderer renderer(context(), shaders(), samplers);
+    SamplerCache& samplers = engine().samplers();
+    TechniqueRenderer renderer = engine().techniqueRenderer();
     const RenderTarget target(context(), {.width = 16, .height = 16, .format = TargetFormat::Rgba32F});
     const TechniqueDraw draw{.mesh = &plane};
     renderer.render(plan, technique, std::span(&draw, 1), {.camera = Camera::orthographicOverSquare()},
@@ -126,8 +126,7 @@ TEST_F(GpuTest, VariantsAreCompiledOncePerStructure) {
     Technique technique = singleStage("variants", checkerStage());
     const QuadView quad{.size = 8};
     const GpuMesh plane(context(), makePlane(1.0f, quad.uvMin, quad.uvMax));
-    SamplerCache samplers(context());
-    TechniqueRenderer renderer(context(), shaders(), samplers);
+    TechniqueRenderer renderer = engine().techniqueRenderer();
     const RenderTarget target(context(), {.width = 8, .height = 8, .format = TargetFormat::Rgba32F});
     const TechniqueDraw draw{.mesh = &plane};
     const Plan plan = compile(technique, {}, context().capabilities());
@@ -157,7 +156,7 @@ TEST_F(GpuTest, SrgbTexturesAreDecodedBeforeFilteringAndBordersAreLinear) {
     FormBounds bounds;
     // Bilinear weights are 8-bit on lavapipe (about 1.7/255 at most), and sRGB decoding is within 0.33/255.
     bounds.fused = bounds.multipass32 = bounds.multipass16 = 2.5;
-    expectFormsMatchReference(context(), shaders(), "srgb-bilinear-border", singleStage("srgb", stage),
+    expectFormsMatchReference(engine(), "srgb-bilinear-border", singleStage("srgb", stage),
                               {.size = 32}, bounds);
 }
 
@@ -167,7 +166,7 @@ TEST_F(GpuTest, MissingTextureFileNamesIt) {
     stage.texture.path = "no-such-texture.png";
     const Technique technique = singleStage("missing", stage);
     try {
-        renderTechniqueQuad(context(), shaders(), technique, Form::MultiTexture,
+        renderTechniqueQuad(engine(), technique, Form::MultiTexture,
                             IntermediatePrecision::Rgba16F, {.size = 8});
         FAIL() << "expected an error";
     } catch (const Error& e) {

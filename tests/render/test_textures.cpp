@@ -1,10 +1,10 @@
 // Textures and samplers: oversize images, sampler caching and limits, cube maps, GPU timestamps.
 #include "gpu_test.hpp"
 #include "texgraph/error.hpp"
-#include "texgraph/gpu_timer.hpp"
+#include "texgraph/gpu/gpu_timer.hpp"
+#include "texgraph/gpu/sampler_cache.hpp"
+#include "texgraph/gpu/texture.hpp"
 #include "texgraph/procedural.hpp"
-#include "texgraph/sampler_cache.hpp"
-#include "texgraph/texture.hpp"
 
 #include <gtest/gtest.h>
 #include <iostream>

@@ -1,8 +1,8 @@
-// texview as a user runs it, on the shared glTF sample models: every model renders with the validation
+// texgraph-view as a user runs it, on the shared glTF sample models: every model renders with the validation
 // layers on and no message, with no NaN or infinite value in its linear output, matches its golden of our
 // own, and passes the model's own test at known pixels (wrap modes, texture orientation, alpha cutoffs, the
 // second UV set). The scene analysis's counts are checked per model. Tests that need ../shared skip where it
-// is absent; the core texview tests (test_texview_core.cpp) do not need it.
+// is absent; the core texgraph-view tests (test_texview_core.cpp) do not need it.
 #include "golden.hpp"
 #include "gpu_test.hpp"
 #include "image_compare.hpp"
@@ -75,7 +75,7 @@ Render renderModel(const std::string& name, const std::vector<std::string>& extr
         std::to_string(kWidth) + "x" + std::to_string(kHeight), "--explain"};
     arguments.insert(arguments.end(), extra.begin(), extra.end());
     Render render;
-    render.run = runProgram("texview", arguments, {{"TEXGRAPH_VALIDATION", "1"}});
+    render.run = runProgram("texgraph-view", arguments, {{"TEXGRAPH_VALIDATION", "1"}});
     if (render.run.exitCode == 0 && fs::exists(out)) {
         render.linear = readImage(out, ColorSpace::Linear);
         render.srgb = toSrgb8(render.linear);

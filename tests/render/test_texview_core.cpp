@@ -1,4 +1,5 @@
-// texview on small glTF scenes written here, so that none of this needs ../shared: the scene analysis as
+// texgraph-view on small glTF scenes written here, so that none of this needs ../shared: the scene analysis
+// as
 // --explain reports it (dropped features, unused images never decoded), closed-form shading results under a
 // uniform sky, blending order, the file's cameras, extensions and usage errors.
 #include "quad_scene.hpp"
@@ -42,7 +43,7 @@ Result view(const fs::path& scene, std::vector<std::string> arguments, const std
     fs::remove(out);
     arguments.insert(arguments.begin(), {scene.string(), "--out", out.string(), "--size", size});
     Result result;
-    result.run = runProgram("texview", arguments, {{"TEXGRAPH_VALIDATION", "1"}});
+    result.run = runProgram("texgraph-view", arguments, {{"TEXGRAPH_VALIDATION", "1"}});
     if (result.run.exitCode == 0) result.image = readImage(out, ColorSpace::Linear);
     for (const char* bad : {"Validation Error", "Validation Warning", "VUID-"})
         EXPECT_EQ(result.run.output.find(bad), std::string::npos) << result.run.output;
@@ -285,7 +286,7 @@ TEST(TexviewCore, UsageErrorsExitTwo) {
                                                       {file, "--out", (dir / "x.jpg").string()},
                                                       {file, "--camera", "0", "--orbit", "0,0,0"},
                                                       {}}) {
-        const auto result = runProgram("texview", arguments);
+        const auto result = runProgram("texgraph-view", arguments);
         EXPECT_EQ(result.exitCode, 2) << result.output;
     }
     EXPECT_FALSE(fs::exists(dir / "x.jpg"));

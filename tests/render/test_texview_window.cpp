@@ -1,7 +1,7 @@
-// texview --window on a virtual X display (Xvfb), driven by xdotool as a user would: the window appears,
-// F12 writes what it shows, which is the image a headless run writes; dragging orbits, a key switches the
-// debug view, resizing makes the images anew at the new size, Escape closes it cleanly. Skips, saying why,
-// where Xvfb or xdotool is not installed.
+// texgraph-view --window on a virtual X display (Xvfb), driven by xdotool as a user would: the window
+// appears, F12 writes what it shows, which is the image a headless run writes; dragging orbits, a key
+// switches the debug view, resizing makes the images anew at the new size, Escape closes it cleanly. Skips,
+// saying why, where Xvfb or xdotool is not installed.
 #include "quad_scene.hpp"
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
@@ -110,9 +110,9 @@ TEST(TexviewWindow, OpensDrawsFollowsInputResizesAndCloses) {
     const fs::path file = writeQuadScene(dir, scene);
 
     // What a headless run writes at the window's size.
-    const auto headless =
-        runProgram("texview", {file.string(), "--size", "320x240", "--out", (dir / "headless.png").string()},
-                   {{"TEXGRAPH_VALIDATION", "1"}});
+    const auto headless = runProgram(
+        "texgraph-view", {file.string(), "--size", "320x240", "--out", (dir / "headless.png").string()},
+        {{"TEXGRAPH_VALIDATION", "1"}});
     ASSERT_EQ(headless.exitCode, 0) << headless.output;
 
     const VirtualDisplay display(dir / "xvfb.log");
@@ -120,10 +120,11 @@ TEST(TexviewWindow, OpensDrawsFollowsInputResizesAndCloses) {
     setenv("DISPLAY", display.name().c_str(), 1);
     setenv("TEXGRAPH_VALIDATION", "1", 1);
     const fs::path shot = dir / "shot.png", log = dir / "texview.log";
-    StartedProgram viewer(
-        "texview", {file.string(), "--window", "--size", "320x240", "--screenshot", shot.string()}, log);
+    StartedProgram viewer("texgraph-view",
+                          {file.string(), "--window", "--size", "320x240", "--screenshot", shot.string()},
+                          log);
     // Without a window manager there is no "active window": the window is named by its id throughout.
-    const std::string window = xdotoolOutput("search --sync --name '^texview - scene.gltf$'");
+    const std::string window = xdotoolOutput("search --sync --name '^texgraph-view - scene.gltf$'");
     ASSERT_FALSE(window.empty()) << "the window did not appear";
     ASSERT_EQ(xdotool("windowfocus --sync " + window), 0);
 

@@ -1,7 +1,7 @@
 // The validation counter: deliberate misuse is counted, a leaked object is reported when the device is
 // destroyed, and a whole demo render followed by teardown reports nothing.
 #include "gpu_test.hpp"
-#include "texgraph/demo_scene.hpp"
+#include "texgraph/gpu/demo_scene.hpp"
 
 #include <gtest/gtest.h>
 
@@ -40,12 +40,12 @@ TEST_F(GpuTest, LeakedObjectIsReportedWhenTheDeviceIsDestroyed) {
         context().device().getDispatcher()->vkCreateBuffer(*context().device(), &info, nullptr, &leaked),
         VK_SUCCESS);
     const auto before = context().validation()->snapshot();
-    context().destroyDevice(); // the buffer was never destroyed
+    engine().destroyDevice(); // the buffer was never destroyed
     EXPECT_GE(context().validation()->snapshot().errors, before.errors + 1);
 }
 
 TEST_F(GpuTest, DemoRenderAndTeardownAreValidationClean) {
-    const auto result = renderDemoScene(context(), shaders(), {.width = 128, .height = 96, .samples = 4});
+    const auto result = renderDemoScene(engine(), {.width = 128, .height = 96, .samples = 4});
     EXPECT_EQ(result.image.width, 128);
     // The fixture's TearDown destroys the device and fails on any message, leaks included.
 }

@@ -4,7 +4,7 @@
 #include "golden.hpp"
 #include "gpu_test.hpp"
 #include "quad_render.hpp"
-#include "texgraph/reference_sampling.hpp"
+#include "reference/reference_sampling.hpp"
 
 #include <gtest/gtest.h>
 
@@ -59,7 +59,7 @@ TEST_P(WrapModes, MatchReferenceOutsideUnitSquare) {
                         .borderColor = {0.2f, 0.4f, 0.6f, 0.8f}}; // not one of Vulkan's built-in borders
     // uv in [-2, 3]: five periods, pixel centres never on a texel edge (8 pixels per texel).
     const QuadRender quad{.uvMin = {-2.0f, -2.0f}, .uvMax = {3.0f, 3.0f}, .size = 160};
-    const Image actual = renderTexturedQuad(context(), shaders(), texture, sampler, quad);
+    const Image actual = renderTexturedQuad(engine(), texture, sampler, quad);
     const Image expected = referenceQuad(image, sampler, quad);
     const std::string name =
         std::string("wrap-") + std::string(wrapName(wrap)) + "-" + std::string(filterName(filter));
@@ -115,7 +115,7 @@ TEST_F(GpuTest, WrapModesArePerAxis) {
     SamplerDesc sampler = SamplerDesc::nearest(Wrap::Repeat);
     sampler.wrapV = Wrap::ClampToEdge;
     const QuadRender quad{.uvMin = {-2.0f, -2.0f}, .uvMax = {3.0f, 3.0f}, .size = 160};
-    const Image actual = renderTexturedQuad(context(), shaders(), texture, sampler, quad);
+    const Image actual = renderTexturedQuad(engine(), texture, sampler, quad);
     expectWithinBounds("wrap-per-axis", actual, referenceQuad(image, sampler, quad), 0.0);
     // Bottom row (v = 2.98, clamped to the last texel row 3) and top row (v < 0: row 0) differ in green.
     EXPECT_NEAR(actual.at(80, 0, 1), image.at(0, 0, 1), 0.5f / 255);

@@ -4,8 +4,8 @@
 #pragma once
 
 #include "quad_render.hpp"
-#include "texgraph/context.hpp"
-#include "texgraph/reference_sampling.hpp"
+#include "reference/reference_sampling.hpp"
+#include "texgraph/gpu/context.hpp"
 
 #include <span>
 #include <string>

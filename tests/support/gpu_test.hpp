@@ -1,10 +1,9 @@
-// The base of every test that uses the Vulkan device: a fresh Context with validation on, a shader compiler
-// with a test-local cache, and a check after the test that no validation message was reported, including
+// The base of every test that uses the Vulkan device: a fresh Engine with validation on and its caches in the
+// test-local cache folder, and a check after the test that no validation message was reported, including
 // the leaked-object reports that destroying the device produces.
 #pragma once
 
-#include "texgraph/context.hpp"
-#include "texgraph/shader_compiler.hpp"
+#include "texgraph/gpu/engine.hpp"
 
 #include <gtest/gtest.h>
 #include <memory>
@@ -20,15 +19,15 @@ protected:
     void SetUp() override;
     void TearDown() override;
 
-    Context& context() { return *context_; }
-    ShaderCompiler& shaders();
+    Engine& engine() { return *engine_; }
+    Context& context() { return engine_->context(); }
+    ShaderCompiler& shaders() { return engine_->shaders(); }
     // For tests that provoke validation messages on purpose: they are expected, not failures.
     void allowValidationMessages() { allowMessages_ = true; }
     ValidationCounter::Snapshot validationAtStart() const { return start_; }
 
 private:
-    std::unique_ptr<Context> context_;
-    std::unique_ptr<ShaderCompiler> shaders_;
+    std::unique_ptr<Engine> engine_;
     ValidationCounter::Snapshot start_;
     bool allowMessages_ = false;
 };

@@ -1,22 +1,22 @@
 #include "mesh_render.hpp"
 
-#include "texgraph/render_target.hpp"
-#include "texgraph/sampler_cache.hpp"
-#include "texgraph/technique_renderer.hpp"
+#include "texgraph/gpu/render_target.hpp"
+#include "texgraph/gpu/sampler_cache.hpp"
+#include "texgraph/gpu/technique_renderer.hpp"
 
 #include <algorithm>
 
 namespace texgraph::testing {
 
-Image renderTechniqueMesh(const Context& context, ShaderCompiler& shaders, const Technique& technique,
+Image renderTechniqueMesh(Engine& engine, const Technique& technique,
                           Form form, IntermediatePrecision intermediate, const MeshData& mesh,
                           const glm::mat4& model, const Camera& camera, std::uint32_t width,
                           std::uint32_t height) {
+    const Context& context = engine.context();
     const Plan plan =
         compile(technique, {.form = form, .intermediate = intermediate}, context.capabilities());
     const GpuMesh gpuMesh(context, mesh);
-    SamplerCache samplers(context);
-    TechniqueRenderer renderer(context, shaders, samplers);
+    TechniqueRenderer renderer = engine.techniqueRenderer();
     const RenderTarget target(
         context, {.width = width, .height = height, .format = TargetFormat::Rgba32F, .depth = true});
     const TechniqueDraw draw{.mesh = &gpuMesh, .model = model};
@@ -25,10 +25,10 @@ Image renderTechniqueMesh(const Context& context, ShaderCompiler& shaders, const
     return readback(context, target);
 }
 
-Image renderTechniqueMesh(const Context& context, ShaderCompiler& shaders, const Technique& technique,
+Image renderTechniqueMesh(Engine& engine, const Technique& technique,
                           Form form, IntermediatePrecision intermediate, const MeshData& mesh,
                           const MeshView& view) {
-    return renderTechniqueMesh(context, shaders, technique, form, intermediate, mesh, view.model, view.camera,
+    return renderTechniqueMesh(engine, technique, form, intermediate, mesh, view.model, view.camera,
                                view.width, view.height);
 }
 

@@ -3,7 +3,8 @@
 #pragma once
 
 #include "texgraph/camera.hpp"
-#include "texgraph/context.hpp"
+#include "texgraph/gpu/context.hpp"
+#include "texgraph/gpu/engine.hpp"
 #include "texgraph/image.hpp"
 #include "texgraph/mesh.hpp"
 #include "texgraph/plan.hpp"
@@ -18,13 +19,13 @@ namespace texgraph::testing {
 
 // The technique on `mesh` in `form` into an RGBA32F target with depth (so nothing is quantized there),
 // cleared to opaque black as the reference's default clear colour.
-Image renderTechniqueMesh(const Context& context, ShaderCompiler& shaders, const Technique& technique,
+Image renderTechniqueMesh(Engine& engine, const Technique& technique,
                           Form form, IntermediatePrecision intermediate, const MeshData& mesh,
                           const glm::mat4& model, const Camera& camera, std::uint32_t width,
                           std::uint32_t height);
 
 // The same, with the model matrix, camera and size of a reference's view.
-Image renderTechniqueMesh(const Context& context, ShaderCompiler& shaders, const Technique& technique,
+Image renderTechniqueMesh(Engine& engine, const Technique& technique,
                           Form form, IntermediatePrecision intermediate, const MeshData& mesh,
                           const MeshView& view);
 

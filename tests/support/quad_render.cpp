@@ -1,17 +1,17 @@
 #include "quad_render.hpp"
 
+#include "texgraph/gpu/sampler_cache.hpp"
+#include "texgraph/gpu/technique_renderer.hpp"
+#include "texgraph/gpu/textured_renderer.hpp"
 #include "texgraph/mesh.hpp"
-#include "texgraph/sampler_cache.hpp"
-#include "texgraph/technique_renderer.hpp"
-#include "texgraph/textured_renderer.hpp"
 
 namespace texgraph::testing {
 
-Image renderTexturedQuad(const Context& context, ShaderCompiler& shaders, const Texture& texture,
+Image renderTexturedQuad(Engine& engine, const Texture& texture,
                          const SamplerDesc& sampler, const QuadRender& quad) {
+    const Context& context = engine.context();
     const GpuMesh plane(context, makePlane(1.0f, quad.uvMin, quad.uvMax));
-    SamplerCache samplers(context);
-    TexturedRenderer renderer(context, shaders, samplers);
+    TexturedRenderer renderer = engine.texturedRenderer();
     const RenderTarget target(
         context, {.width = quad.size, .height = quad.size, .format = quad.format, .depth = false});
     const TexturedDraw draw{.mesh = &plane, .texture = &texture, .sampler = sampler, .lit = false};
@@ -20,13 +20,13 @@ Image renderTexturedQuad(const Context& context, ShaderCompiler& shaders, const 
     return readback(context, target);
 }
 
-Image renderTechniqueQuad(const Context& context, ShaderCompiler& shaders, const Technique& technique,
+Image renderTechniqueQuad(Engine& engine, const Technique& technique,
                           Form form, IntermediatePrecision intermediate, const QuadView& quad) {
+    const Context& context = engine.context();
     const Plan plan =
         compile(technique, {.form = form, .intermediate = intermediate}, context.capabilities());
     const GpuMesh plane(context, makePlane(1.0f, quad.uvMin, quad.uvMax));
-    SamplerCache samplers(context);
-    TechniqueRenderer renderer(context, shaders, samplers);
+    TechniqueRenderer renderer = engine.techniqueRenderer();
     const RenderTarget target(context,
                               {.width = quad.size, .height = quad.size, .format = TargetFormat::Rgba32F});
     const TechniqueDraw draw{.mesh = &plane};

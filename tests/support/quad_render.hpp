@@ -2,15 +2,16 @@
 // compare with the CPU reference at known texture coordinates.
 #pragma once
 
-#include "texgraph/context.hpp"
+#include "texgraph/gpu/context.hpp"
+#include "texgraph/gpu/engine.hpp"
+#include "texgraph/gpu/render_target.hpp"
+#include "texgraph/gpu/texture.hpp"
 #include "texgraph/image.hpp"
 #include "texgraph/plan.hpp"
 #include "texgraph/reference_quad.hpp"
-#include "texgraph/render_target.hpp"
 #include "texgraph/sampler_desc.hpp"
 #include "texgraph/shader_compiler.hpp"
 #include "texgraph/technique.hpp"
-#include "texgraph/texture.hpp"
 
 namespace texgraph::testing {
 
@@ -23,11 +24,11 @@ struct QuadRender {
     operator QuadView() const { return {uvMin, uvMax, size}; }
 };
 
-Image renderTexturedQuad(const Context& context, ShaderCompiler& shaders, const Texture& texture,
+Image renderTexturedQuad(Engine& engine, const Texture& texture,
                          const SamplerDesc& sampler, const QuadRender& quad);
 
 // The technique on the quad in `form` (RGBA32F output, so nothing is quantized there).
-Image renderTechniqueQuad(const Context& context, ShaderCompiler& shaders, const Technique& technique,
+Image renderTechniqueQuad(Engine& engine, const Technique& technique,
                           Form form, IntermediatePrecision intermediate, const QuadView& quad);
 
 } // namespace texgraph::testing

@@ -1,7 +1,7 @@
 #include "technique_check.hpp"
 
 #include "golden.hpp"
-#include "texgraph/auto_form.hpp"
+#include "texgraph/gpu/auto_form.hpp"
 #include "texgraph/image_io.hpp"
 #include "texgraph/technique_names.hpp"
 
@@ -117,12 +117,12 @@ MeshView withDeviceTolerance(const Context& context, MeshView view) {
 
 } // namespace
 
-void expectFormsMatchReference(const Context& context, ShaderCompiler& shaders, const std::string& name,
+void expectFormsMatchReference(Engine& engine, const std::string& name,
                                const Technique& technique, const QuadView& quad, const FormBounds& bounds) {
     const Subject subject{
         .render =
             [&](Form form, IntermediatePrecision precision) {
-                return renderTechniqueQuad(context, shaders, technique, form, precision, quad);
+                return renderTechniqueQuad(engine, technique, form, precision, quad);
             },
         .reference =
             [&](std::optional<int> quantizeBits) {
@@ -135,17 +135,18 @@ void expectFormsMatchReference(const Context& context, ShaderCompiler& shaders, 
     expectFormsMatch(name, technique, bounds, subject);
 }
 
-void expectFormsMatchReference(const Context& context, ShaderCompiler& shaders, const std::string& name,
+void expectFormsMatchReference(Engine& engine, const std::string& name,
                                const Technique& technique, const MeshData& mesh,
                                const MeshView& requestedView, const FormBounds& bounds,
                                std::size_t minimumCovered) {
+    const Context& context = engine.context();
     const MeshView view = withDeviceTolerance(context, requestedView);
     const MeshReference reference = referenceTechniqueMesh(technique, mesh, view);
     expectEnoughToCompare(name, reference, minimumCovered);
     const Subject subject{
         .render =
             [&](Form form, IntermediatePrecision precision) {
-                return renderTechniqueMesh(context, shaders, technique, form, precision, mesh, view);
+                return renderTechniqueMesh(engine, technique, form, precision, mesh, view);
             },
         .reference =
             [&](std::optional<int> quantizeBits) {

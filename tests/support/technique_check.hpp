@@ -25,7 +25,7 @@ struct FormBounds {
 
 // Every form against the reference and MULTITEXTURE against MULTIPASS at each precision (RGBA16F/32F at most
 // 1/255 apart; RGBA8 at most the quantization the reference predicts).
-void expectFormsMatchReference(const Context& context, ShaderCompiler& shaders, const std::string& name,
+void expectFormsMatchReference(Engine& engine, const std::string& name,
                                const Technique& technique, const QuadView& quad,
                                const FormBounds& bounds = {});
 
@@ -35,7 +35,7 @@ void expectFormsMatchReference(const Context& context, ShaderCompiler& shaders, 
 // the mask: white compared and covered, grey compared background, red skipped). So that a view that misses
 // the mesh, or a flat image, cannot pass, the reference must have at least `minimumCovered` reliable covered
 // pixels, and they must not all show one colour.
-void expectFormsMatchReference(const Context& context, ShaderCompiler& shaders, const std::string& name,
+void expectFormsMatchReference(Engine& engine, const std::string& name,
                                const Technique& technique, const MeshData& mesh, const MeshView& view,
                                const FormBounds& bounds, std::size_t minimumCovered);
 

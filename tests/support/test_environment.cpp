@@ -21,25 +21,19 @@ void configureRenderTestEnvironment() {
 }
 
 void GpuTest::SetUp() {
-    context_ = std::make_unique<Context>(ContextOptions{.validation = true});
-    start_ = context_->validation()->snapshot();
-}
-
-ShaderCompiler& GpuTest::shaders() {
-    if (!shaders_) shaders_ = std::make_unique<ShaderCompiler>();
-    return *shaders_;
+    engine_ = std::make_unique<Engine>(EngineOptions{.context = {.validation = true}});
+    start_ = engine_->context().validation()->snapshot();
 }
 
 void GpuTest::TearDown() {
-    shaders_.reset();
     // Destroying the device makes the layer report every object still alive: a leak fails the test.
-    context_->destroyDevice();
+    engine_->destroyDevice();
     if (!allowMessages_) {
-        const auto messages = context_->validation()->messagesSince(start_);
+        const auto messages = engine_->context().validation()->messagesSince(start_);
         EXPECT_TRUE(messages.empty())
             << messages.size() << " validation message(s), the first: " << messages.front();
     }
-    context_.reset();
+    engine_.reset();
 }
 
 } // namespace texgraph::testing

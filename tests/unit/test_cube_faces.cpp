@@ -1,8 +1,8 @@
 // The cube-face table and the seamless cube-sampling reference: face selection round trips, the face
 // matrices put each box point on the pixel its face coordinate names, and filtering is continuous across
 // every edge.
+#include "reference/reference_cube_sampling.hpp"
 #include "texgraph/cube_faces.hpp"
-#include "texgraph/reference_cube_sampling.hpp"
 
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>

@@ -2,8 +2,8 @@
 // direction round trip, its sampling uniformity in numbers, and a map made from the closed-form environment
 // converging to it as the resolution grows. Its extremes are in tests/extremes/.
 #include "directions.hpp"
+#include "reference/reference_sampling.hpp"
 #include "texgraph/environment_map.hpp"
-#include "texgraph/reference_sampling.hpp"
 
 #include <cmath>
 #include <glm/gtc/constants.hpp>

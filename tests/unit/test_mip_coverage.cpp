@@ -23,7 +23,7 @@ Image alphaImage(int width, int height, const std::vector<float>& alphas) {
     return image;
 }
 
-// The tree sample_alphatest draws.
+// The tree texgraph-alphatest draws.
 Image tree() {
     return makeFoliage(128, 8, {0.25f, 0.55f, 0.2f, 1.0f}, {0.4f, 0.26f, 0.13f, 1.0f}, 3);
 }

@@ -3,7 +3,7 @@
 // pass.
 #include "golden.hpp"
 #include "texgraph/atomic_file.hpp"
-#include "texgraph/context.hpp"
+#include "texgraph/device_capabilities.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/plan.hpp"
 #include "texgraph/technique_json.hpp"

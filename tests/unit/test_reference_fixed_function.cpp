@@ -1,10 +1,10 @@
 // The reference's fixed-function state worked out by hand: face culling and facing in the rasterizer,
 // two-sided lighting, a technique's own light (coloured, a point), COLOR_MATERIAL, texgen per coordinate,
 // DOT3_RGBA's ALPHA_SCALE and FRAMEBUFFER passes with their own alpha test and blending.
+#include "reference/reference_technique.hpp"
 #include "texgraph/reference_mesh.hpp"
 #include "texgraph/reference_quad.hpp"
 #include "texgraph/reference_raster.hpp"
-#include "texgraph/reference_technique.hpp"
 
 #include <cmath>
 #include <glm/gtc/constants.hpp>

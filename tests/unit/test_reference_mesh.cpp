@@ -2,12 +2,12 @@
 // extent, perspective-correct weights against a ray cast written out here, a triangle crossing the eye
 // plane, the reliability mask on silhouettes, seams and intersections, depth order, the alpha test and
 // blending in draw order, and the quad reference built on it.
+#include "reference/reference_sampling.hpp"
+#include "reference/reference_technique.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/reference_mesh.hpp"
 #include "texgraph/reference_quad.hpp"
-#include "texgraph/reference_sampling.hpp"
-#include "texgraph/reference_technique.hpp"
-#include "texgraph/technique_renderer.hpp"
+#include "texgraph/texture_source_images.hpp"
 
 #include <cmath>
 #include <functional>

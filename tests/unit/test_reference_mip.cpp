@@ -1,7 +1,7 @@
 // The mip-level selection of the CPU sampling reference, its level of detail, sRGB decoding and base-format
 // swizzle, checked against values worked out by hand from the Vulkan specification and the reference page.
+#include "reference/reference_sampling.hpp"
 #include "texgraph/error.hpp"
-#include "texgraph/reference_sampling.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // The CPU sampling reference, checked against values worked out by hand from the Vulkan specification.
-#include "texgraph/reference_sampling.hpp"
+#include "reference/reference_sampling.hpp"
 
 #include <gtest/gtest.h>
 

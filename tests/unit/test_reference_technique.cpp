@@ -1,8 +1,8 @@
 // The CPU reference of texgen, the combine chain and the alpha test. Every expectation is written out by
 // hand from the reference page's formulas (docs: glTexEnv, ARB_texture_env_combine/dot3, glTexGen,
 // glAlphaFunc), never computed through combine_table, so these tests check the table as well.
+#include "reference/reference_technique.hpp"
 #include "texgraph/error.hpp"
-#include "texgraph/reference_technique.hpp"
 
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>

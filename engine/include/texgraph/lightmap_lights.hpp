@@ -58,7 +58,7 @@ struct LightSet {
     AmbientOcclusion ambientOcclusion;
 };
 
-// Parses the lights file format (samples/texbake/README.md). Errors name `sourceName` and the JSON path:
+// Parses the lights file format (samples/bake/README.md). Errors name `sourceName` and the JSON path:
 // `lights.json: lights[1].intensity: expected a number, got a string`.
 LightSet parseLights(std::string_view json, const std::string& sourceName);
 LightSet readLightsFile(const std::filesystem::path& path);

@@ -1,17 +1,13 @@
-// Triangle meshes: the CPU form every generator and importer produces, and its device copy. One vertex
-// layout for everything keeps pipelines interchangeable between meshes; unused attributes cost a few bytes.
+// Triangle meshes: the CPU form every generator and importer produces; gpu/gpu_mesh.hpp holds its device
+// copy. One vertex layout for everything keeps pipelines interchangeable between meshes; unused attributes
+// cost a few bytes.
 #pragma once
-
-#include "texgraph/gpu_memory.hpp"
 
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <vector>
-#include <vulkan/vulkan_raii.hpp>
 
 namespace texgraph {
-
-class Context;
 
 struct Vertex {
     glm::vec3 position{0.0f};
@@ -66,26 +62,5 @@ MeshData makeTorus(float majorRadius, float minorRadius, int majorSegments, int 
 // to the normal, w = +1 or -1 as dPdv lies on the side of n x t or the other (glTF's handedness); a vertex
 // without derivatives keeps its tangent.
 void computeSurfaceDerivatives(MeshData& mesh, bool keepTangents = true);
-
-// The vertex input description matching Vertex: locations 0..9 = position, normal, tangent, uv0, uv1, color,
-// dPdu, dPdv, uv2, uv3.
-struct VertexLayout {
-    vk::VertexInputBindingDescription binding;
-    std::vector<vk::VertexInputAttributeDescription> attributes;
-};
-VertexLayout vertexLayout();
-
-class GpuMesh {
-public:
-    GpuMesh(const Context& context, const MeshData& mesh);
-    // All triangles in one draw, or, with trianglesPerDraw > 0, in draws of at most that many.
-    void draw(const vk::raii::CommandBuffer& cmd, std::uint32_t trianglesPerDraw = 0) const;
-    std::uint32_t indexCount() const { return indexCount_; }
-
-private:
-    GpuBuffer vertices_;
-    GpuBuffer indices_;
-    std::uint32_t indexCount_ = 0;
-};
 
 } // namespace texgraph

@@ -97,6 +97,9 @@ struct CompileOptions {
     std::uint32_t maxSamplers = 0; // 0: the device's maxPerStageDescriptorSamplers
 };
 
+// The worst error the multi-pass form can add to the fused one: every stage stored in the intermediate.
+double multiPassErrorBound255(const Technique& technique, IntermediatePrecision intermediate);
+
 // Lowers `technique` into passes for the device. Throws texgraph::Error naming the stage or pass for a
 // technique that cannot be rendered as written. Form::Auto is resolved by the renderer (it measures); here it
 // lowers to MultiTexture with a note.

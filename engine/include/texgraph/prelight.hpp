@@ -1,9 +1,9 @@
 // Pre-lighting (the lecture's "apply the light map to the texture maps as a pre-process"): a light-mapped
 // technique's colour x light map baked into one texture over the light-map coordinates (UV1), so that the
-// surface then needs a single stage. The lecture asks when this is less appealing; checkPrelighting answers
-// for a given scene: when the colour texture is tiled (its detail repeats, but a pre-lit texture must be
-// unique over UV1, so keeping the detail needs a far larger texture) or shared between surfaces (each
-// surface needs its own pre-lit copy).
+// surface then needs a single stage (gpu/prelight_render.hpp renders it). The lecture asks when this is less
+// appealing; checkPrelighting answers for a given scene: when the colour texture is tiled (its detail
+// repeats, but a pre-lit texture must be unique over UV1, so keeping the detail needs a far larger texture)
+// or shared between surfaces (each surface needs its own pre-lit copy).
 #pragma once
 
 #include "texgraph/image.hpp"
@@ -16,9 +16,6 @@
 #include <string>
 
 namespace texgraph {
-
-class Context;
-class ShaderCompiler;
 
 struct PrelightCheck {
     enum class Verdict { Appealing, LessAppealing, Refused } verdict = Verdict::Appealing;
@@ -35,14 +32,6 @@ struct PrelightCheck {
 // `maxDimension`.
 PrelightCheck checkPrelighting(const Technique& technique, std::span<const MeshData* const> surfaces,
                                std::uint32_t maxDimension);
-
-// The pre-lit texture of one surface, `size` x `size` over UV1, rendered on the device: the surface drawn
-// at its UV1 coordinates with the technique's two stages, then every texel outside the surface's UV1
-// triangles filled from its nearest covered neighbours (dilation), so bilinear filtering at chart edges
-// does not bleed the clear colour. Linear values (an RGBA32F target). Throws texgraph::Error when
-// checkPrelighting refuses the technique.
-Image renderPrelitTexture(const Context& context, ShaderCompiler& shaders, const Technique& technique,
-                          const MeshData& surface, std::uint32_t size);
 
 // The single-stage technique that shows a pre-lit texture (stored at `file`, linear) on UV1.
 Technique prelitTechnique(const Technique& lightMapped, const std::filesystem::path& file);

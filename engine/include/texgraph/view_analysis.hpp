@@ -2,7 +2,7 @@
 // material asks for, intersected with what its mesh supplies (a normal map on a mesh without the texture
 // coordinates it reads is dropped, vertex colours count only where the mesh has COLOR_0). Only these
 // variants are compiled, and only the textures they read are decoded and uploaded. Every decision carries
-// its reason, which `texview --explain` prints.
+// its reason, which `texgraph-view --explain` prints.
 #pragma once
 
 #include "texgraph/shader_compiler.hpp"

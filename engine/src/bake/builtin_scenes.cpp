@@ -1,4 +1,5 @@
-// The scenes texbake knows by name: small enough to bake in a moment, and each shows what a light map holds.
+// The scenes texgraph-bake knows by name: small enough to bake in a moment, and each shows what a light map
+// holds.
 #include "texgraph/error.hpp"
 #include "texgraph/lightmap_scene.hpp"
 

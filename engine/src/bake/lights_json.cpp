@@ -1,8 +1,8 @@
 // The lights file: a list of point, spot and directional lights and the ambient-occlusion settings, read
 // with the same checked JSON access as technique files, so every mistake names its path.
-#include "graph/json_node.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/lightmap_lights.hpp"
+#include "util/json_node.hpp"
 
 #include <fstream>
 #include <limits>

@@ -2,7 +2,7 @@
 // rescaled per level to keep its alpha-test coverage (mip_coverage.cpp).
 #include "texgraph/mipmap.hpp"
 
-#include "core/enum_names.hpp"
+#include "util/enum_names.hpp"
 
 #include <algorithm>
 #include <stdexcept>

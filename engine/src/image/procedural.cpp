@@ -2,7 +2,7 @@
 // sampled with REPEAT shows no seam.
 #include "texgraph/procedural.hpp"
 
-#include "core/mix_bits.hpp"
+#include "util/mix_bits.hpp"
 
 #include <algorithm>
 #include <cmath>

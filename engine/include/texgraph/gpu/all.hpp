@@ -1,0 +1,25 @@
+// Everything a program using texgraph needs, in one include: every public header, the Vulkan-typed ones
+// (the Engine, renderers, textures, targets) and texgraph.hpp's Vulkan-free ones.
+#pragma once
+
+#include "texgraph/gpu/auto_form.hpp"
+#include "texgraph/gpu/context.hpp"
+#include "texgraph/gpu/demo_scene.hpp"
+#include "texgraph/gpu/draw_order.hpp"
+#include "texgraph/gpu/engine.hpp"
+#include "texgraph/gpu/environment_capture.hpp"
+#include "texgraph/gpu/gpu_environment.hpp"
+#include "texgraph/gpu/gpu_memory.hpp"
+#include "texgraph/gpu/gpu_mesh.hpp"
+#include "texgraph/gpu/gpu_timer.hpp"
+#include "texgraph/gpu/pipeline.hpp"
+#include "texgraph/gpu/prelight_render.hpp"
+#include "texgraph/gpu/render_target.hpp"
+#include "texgraph/gpu/sampler_cache.hpp"
+#include "texgraph/gpu/swapchain.hpp"
+#include "texgraph/gpu/technique_renderer.hpp"
+#include "texgraph/gpu/texture.hpp"
+#include "texgraph/gpu/textured_renderer.hpp"
+#include "texgraph/gpu/validation.hpp"
+#include "texgraph/gpu/view_renderer.hpp"
+#include "texgraph/texgraph.hpp"

@@ -1,0 +1,865 @@
+#include "shaders/shader_generator.hpp"
+
+#include "lowering/blend_lowering.hpp"
+#include "shaders/technique_interface.hpp"
+#include "texgraph/combine_table.hpp"
+#include "texgraph/error.hpp"
+#include "texgraph/technique_names.hpp"
+#include "util/json_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace texgraph {
+namespace {
+
+std::string replaceAll(std::string text, std::string_view from, const std::string& to) {
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+        text.replace(at, from.size(), to);
+    return text;
+}
+
+std::string number(int value) {
+    return std::to_string(value);
+}
+
+bool isPerVertexTexgen(const TexCoordDesc& texCoord) {
+    return generatesCoordinates(texCoord) && texCoord.evaluation == Evaluation::PerVertex;
+}
+
+std::string compareGlsl(CompareFunction function); // the alpha test's comparison of a with r
+
+// What the vertex shader hands the tessellator per control point (the mesh's vertices): the vertex inputs,
+// in location order. The control shader passes them on, the evaluation shader interpolates them.
+struct ControlPointAttribute {
+    const char* type;
+    const char* name;
+};
+
+// Everything one pass's shaders need, gathered before any code is written.
+class PassBuilder {
+public:
+    PassBuilder(const Technique& technique, const Plan& plan, const PlanPass& pass)
+        : technique_(technique), plan_(plan), pass_(pass) {}
+
+    GeneratedPass build();
+
+private:
+    int slotOf(const std::string& chain, int stage);
+    void collectSlots(const std::string& chain, const std::vector<int>& stages, bool inlinePasses);
+    std::string textureValue(int slot);
+    std::string texelValue(int slot); // textureValue clamped to [0, 1]
+    std::string coordinate(int slot);
+    std::string primaryExpression(PrimaryColor primary);
+    std::string sourceValue(const CombineSource& source, const std::string& chain, int stage);
+    std::string argument(const CombineChannel& channel, int index, bool alpha, const std::string& chain,
+                         int stage);
+    void emitStage(std::ostringstream& out, const std::string& chain, int stage, bool writesBlendSource);
+    void emitChainFunction(std::ostringstream& out, const std::string& chain);
+    void emitFramebufferPass(std::ostringstream& out, const std::string& name);
+    std::string vertexShader() const;
+    std::string fragmentShader();
+
+    const Technique& technique_;
+    const Plan& plan_;
+    const PlanPass& pass_;
+    std::vector<StageSlot> slots_;
+    std::vector<int> unitSlots_;
+    std::vector<std::string> reads_;
+    std::vector<std::string> inlineChains_;       // extra passes evaluated as functions, in dependency order
+    std::vector<int> perVertexSlots_;             // texgen evaluated in the vertex shader
+    std::vector<PrimaryColor> perVertexLighting_; // lit primaries evaluated in the vertex shader: vLit<i>
+    int litVarying(PrimaryColor primary);
+    std::string perVertexDeclarations(const char* direction) const;
+    bool readsUvSet(int set) const;
+    std::vector<ControlPointAttribute> controlPoints() const;
+    std::string controlPointDeclarations(const char* direction, const char* prefix, bool array) const;
+    bool usesCubeUnits_ = false;
+    bool usesShadingNormal_ = false; // a primary colour of this pass reads shadingNormal()
+    // Whether this pass samples the technique's bump map: it bumps, and a primary needs the normal.
+    bool bumps() const { return usesShadingNormal_ && technique_.bump.variant != BumpVariant::None; }
+    std::string shadingNormalFunctions() const;
+    // Whether this pass draws the technique's meshes through the tessellator (displacement mapping). Every
+    // pass that draws them does, the present pass included: its depth test and coverage must be those of the
+    // displaced surface. Cube-map passes draw their own box.
+    bool tessellates() const {
+        return technique_.displacement.tessellationLevel > 0 && pass_.target != PlanPass::Target::CubeMap;
+    }
+    std::string vertexBody() const;
+    std::string tessellatedInputs() const;
+    std::string tessControlShader() const;
+    std::string tessEvaluationShader() const;
+    int displacementBinding() const {
+        return kFirstUnitBinding + static_cast<int>(unitSlots_.size() + reads_.size()) + (bumps() ? 1 : 0);
+    }
+};
+
+const ExtraPass& extraPass(const Technique& technique, const std::string& name) {
+    for (const auto& pass : technique.passes)
+        if (pass.name == name) return pass;
+    throw Error("no extra pass \"" + name + "\"");
+}
+
+} // namespace
+
+bool readsCubeMap(const Technique& technique, const TextureSource& texture) {
+    return texture.kind == TextureSource::Kind::Pass &&
+           extraPass(technique, texture.pass).target == PassTarget::CubeMap;
+}
+
+// Whether a stage samples a cube: a cube-map pass's result or an environment cube map.
+bool samplesCube(const Technique& technique, const TextureSource& texture) {
+    return readsCubeMap(technique, texture) || (texture.kind == TextureSource::Kind::Environment &&
+                                                texture.environment.map == EnvironmentMapKind::Cube);
+}
+
+const std::vector<Stage>& chainStages(const Technique& technique, const std::string& chain) {
+    return chain == "main" ? technique.stages : extraPass(technique, chain).stages;
+}
+
+PrimaryColor chainPrimary(const Technique& technique, const std::string& chain) {
+    return chain == "main" ? technique.primary : extraPass(technique, chain).primary;
+}
+
+const AlphaTest& chainAlphaTest(const Technique& technique, const std::string& chain) {
+    if (chain == "main") return technique.alphaTest;
+    const ExtraPass& pass = extraPass(technique, chain);
+    return pass.target == PassTarget::Framebuffer ? pass.alphaTest : technique.alphaTest;
+}
+
+const Blending& chainBlending(const Technique& technique, const std::string& chain) {
+    if (chain == "main") return technique.blending;
+    const ExtraPass& pass = extraPass(technique, chain);
+    return pass.target == PassTarget::Framebuffer ? pass.blending : technique.blending;
+}
+
+namespace {
+
+int PassBuilder::slotOf(const std::string& chain, int stage) {
+    const StageSlot wanted{chain, stage};
+    const auto found = std::find(slots_.begin(), slots_.end(), wanted);
+    if (found != slots_.end()) return static_cast<int>(found - slots_.begin());
+    if (static_cast<int>(slots_.size()) >= kMaxStageSlots)
+        throw Error("technique \"" + technique_.name + "\": more than " + number(kMaxStageSlots) +
+                    " stages in one pass");
+    slots_.push_back(wanted);
+    const int slot = static_cast<int>(slots_.size()) - 1;
+    const auto& stageDesc = chainStages(technique_, chain)[static_cast<std::size_t>(stage)];
+    if (isPerVertexTexgen(stageDesc.texCoord)) perVertexSlots_.push_back(slot);
+    return slot;
+}
+
+// Registers every stage the pass evaluates, the units they reference and (fused) the extra passes they read.
+void PassBuilder::collectSlots(const std::string& chain, const std::vector<int>& stages, bool inlinePasses) {
+    const auto& chainList = chainStages(technique_, chain);
+    if (const PrimaryColor primary = chainPrimary(technique_, chain); primaryColorInfo(primary).perVertex)
+        litVarying(primary);
+    for (int stage : stages) {
+        const auto& desc = chainList[static_cast<std::size_t>(stage)];
+        if (desc.texture.kind == TextureSource::Kind::Pass && inlinePasses &&
+            !readsCubeMap(technique_, desc.texture) &&
+            std::find(inlineChains_.begin(), inlineChains_.end(), desc.texture.pass) == inlineChains_.end()) {
+            const auto& extra = extraPass(technique_, desc.texture.pass);
+            std::vector<int> all(extra.stages.size());
+            for (std::size_t i = 0; i < all.size(); ++i)
+                all[i] = static_cast<int>(i);
+            collectSlots(extra.name, all, true);
+            inlineChains_.push_back(extra.name); // after the chains it reads: functions are defined in order
+        }
+        slotOf(chain, stage);
+        const Combine combine = effectiveCombine(desc, stage);
+        for (const auto* channel : {&combine.rgb, &combine.alpha})
+            for (const auto& source : channel->sources)
+                if (source.kind == SourceKind::TextureUnit) slotOf(chain, source.unit);
+    }
+}
+
+// The GLSL of a coordinate source, from the varyings both stages have (the vertex shader sets them from its
+// inputs first), so per-vertex and per-pixel texgen are the same expression evaluated in different stages.
+std::string sourceExpression(TexCoordSource source, const std::string& planes) {
+    const std::string allPlanes = planes + "[0], " + planes + "[1], " + planes + "[2], " + planes + "[3]";
+    switch (source) {
+    case TexCoordSource::Uv0:
+        return "vec4(vUv0, 0.0, 1.0)";
+    case TexCoordSource::Uv1:
+        return "vec4(vUv1, 0.0, 1.0)";
+    case TexCoordSource::Uv2:
+        return "vec4(vUv2, 0.0, 1.0)";
+    case TexCoordSource::Uv3:
+        return "vec4(vUv3, 0.0, 1.0)";
+    case TexCoordSource::ObjectLinear:
+        return "texgenLinear(" + allPlanes + ", vec4(vObjectPosition, 1.0))";
+    case TexCoordSource::EyeLinear:
+        return "texgenLinear(" + allPlanes + ", vec4(vEyePosition, 1.0))";
+    case TexCoordSource::SphereMap:
+        return "texgenSphereMap(vEyePosition, vEyeNormal)";
+    case TexCoordSource::ReflectionMap:
+        return "texgenReflectionMap(vEyePosition, vEyeNormal)";
+    case TexCoordSource::NormalMap:
+        return "texgenNormalMap(vEyePosition, vEyeNormal)";
+    case TexCoordSource::EnvironmentCube:
+        return "environmentCube(environmentReflection(vEyePosition, vEyeNormal))";
+    case TexCoordSource::EnvironmentSphere:
+        return "environmentSphere(environmentReflection(vEyePosition, vEyeNormal))";
+    case TexCoordSource::EnvironmentLatLong:
+        return "environmentLatLong(environmentReflection(vEyePosition, vEyeNormal))";
+    case TexCoordSource::EnvironmentParaboloidFront:
+        return "environmentParaboloid(environmentReflection(vEyePosition, vEyeNormal), 0)";
+    case TexCoordSource::EnvironmentParaboloidBack:
+        return "environmentParaboloid(environmentReflection(vEyePosition, vEyeNormal), 1)";
+    }
+    return "vec4(0.0)";
+}
+
+// A stage's (s, t, r, q): its source's, or with texgen per coordinate, each generated coordinate from its
+// mode's expression and the others from the source.
+std::string coordinateExpression(const TexCoordDesc& texCoord, const std::string& planes) {
+    const std::string base = sourceExpression(texCoord.source, planes);
+    bool perCoordinate = false;
+    for (TexGenMode mode : texCoord.perCoordinate)
+        perCoordinate = perCoordinate || mode != TexGenMode::Off;
+    if (!perCoordinate) return base;
+    std::string expression = "vec4(";
+    constexpr const char* kComponents[] = {".x", ".y", ".z", ".w"};
+    for (std::size_t i = 0; i < 4; ++i) {
+        const TexGenMode mode = texCoord.perCoordinate[i];
+        expression += (i ? ", " : "") +
+                      (mode == TexGenMode::Off ? base : sourceExpression(texGenModeSource(mode), planes)) +
+                      kComponents[i];
+    }
+    return expression + ")";
+}
+
+std::string PassBuilder::coordinate(int slot) {
+    const auto& [chain, stage] = slots_[static_cast<std::size_t>(slot)];
+    const auto& texCoord = chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texCoord;
+    if (isPerVertexTexgen(texCoord)) return "vTexCoord" + number(slot);
+    return coordinateExpression(texCoord, "pass.stages[" + number(slot) + "].planes");
+}
+
+// Texel values enter the stages clamped to [0, 1], as a fixed-point texture unit holds them: float textures
+// (HDR environment maps) saturate, and every form computes the same (a blended pass's source would otherwise
+// carry values that the fused shader's clamped result does not).
+std::string PassBuilder::texelValue(int slot) {
+    return "clamp(" + textureValue(slot) + ", 0.0, 1.0)";
+}
+
+std::string PassBuilder::textureValue(int slot) {
+    const auto& [chain, stage] = slots_[static_cast<std::size_t>(slot)];
+    const auto& texture = chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texture;
+    if (texture.kind == TextureSource::Kind::Pass && !readsCubeMap(technique_, texture)) {
+        if (pass_.program.fusesExtraPasses) return "chain_" + texture.pass + "()";
+        const auto read = std::find(reads_.begin(), reads_.end(), texture.pass);
+        const int index = static_cast<int>(read - reads_.begin());
+        if (read == reads_.end()) reads_.push_back(texture.pass);
+        return "texelFetch(targetRead" + number(index) + ", ivec2(gl_FragCoord.xy), 0)";
+    }
+    int unit = static_cast<int>(std::find(unitSlots_.begin(), unitSlots_.end(), slot) - unitSlots_.begin());
+    if (unit == static_cast<int>(unitSlots_.size())) unitSlots_.push_back(slot);
+    if (samplesCube(technique_, texture)) {
+        usesCubeUnits_ = true;
+        return "sampleCubeUnit(textureUnit" + number(unit) + ", pass.stages[" + number(slot) +
+               "].textureMatrix * " + coordinate(slot) + ")";
+    }
+    // Lat/long maps are sampled with gradients of their own (environment_lookup.glsl).
+    if (chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texCoord.source ==
+        TexCoordSource::EnvironmentLatLong)
+        return "sampleLatLongUnit(textureUnit" + number(unit) + ", pass.stages[" + number(slot) +
+               "].textureMatrix * " + coordinate(slot) + ")";
+    // The texture matrix applies to (s, t, r, q); the divide by q makes it projective.
+    return "sampleUnit(textureUnit" + number(unit) + ", pass.stages[" + number(slot) + "].textureMatrix * " +
+           coordinate(slot) + ")";
+}
+
+int PassBuilder::litVarying(PrimaryColor primary) {
+    const auto found = std::find(perVertexLighting_.begin(), perVertexLighting_.end(), primary);
+    if (found != perVertexLighting_.end()) return static_cast<int>(found - perVertexLighting_.begin());
+    perVertexLighting_.push_back(primary);
+    return static_cast<int>(perVertexLighting_.size()) - 1;
+}
+
+// What litColor reflects as its diffuse and ambient colour: the material's, or with COLOR_MATERIAL the
+// vertex colour (interpolated for per-pixel lighting, the vertex's own per vertex).
+std::string diffuseColorOf(const Technique& technique) {
+    return technique.material.colorMaterial ? "vColor" : "pass.materialDiffuse";
+}
+
+// litColor's weights for a lit primary: which of the diffuse and specular terms it keeps.
+std::string lightingWeights(PrimaryColor primary) {
+    const PrimaryColorInfo info = primaryColorInfo(primary);
+    return "vec2(" + std::string(info.diffuseWeight > 0.0 ? "1.0" : "0.0") + ", " +
+           (info.specularWeight > 0.0 ? "1.0" : "0.0") + ")";
+}
+
+std::string PassBuilder::primaryExpression(PrimaryColor primary) {
+    const PrimaryColorInfo info = primaryColorInfo(primary);
+    if (primary == PrimaryColor::VertexColor) return "vColor";
+    if (primary == PrimaryColor::SurfaceNormal) {
+        usesShadingNormal_ = true;
+        return "vec4(0.5 * shadingNormal() + 0.5, 1.0)";
+    }
+    if (primary == PrimaryColor::SurfacePosition) return "vec4(vWorldPosition, 1.0)";
+    if (!info.lit) return "pass.materialDiffuse";
+    if (info.perVertex) {
+        const std::string index = number(litVarying(primary));
+        // Two-sided lighting: each vertex is lit on both sides and the fragment takes its face's colour.
+        return technique_.lightModel.twoSide ? "(gl_FrontFacing ? vLit" + index + " : vLitBack" + index + ")"
+                                             : "vLit" + index;
+    }
+    // Per pixel through the shading normal, bumped or not: its fallback for a normal without length is the
+    // triangle's own.
+    usesShadingNormal_ = true;
+    return "litColor(vWorldPosition, shadingNormal(), " + lightingWeights(primary) + ", " +
+           diffuseColorOf(technique_) + ")";
+}
+
+// The shading normal: the interpolated vertex normal (the face's own where it has no length), perturbed by
+// the bump variant. Every step has a fallback, so no input (a NaN height, zero tangents, degenerate uv)
+// makes a NaN normal.
+std::string PassBuilder::shadingNormalFunctions() const {
+    std::ostringstream out;
+    out << R"(vec3 safeNormalize(vec3 v, vec3 fallback) {
+    float lengthSquared = dot(v, v);
+    return lengthSquared > 1e-30 && lengthSquared < 1e30 ? v * inversesqrt(lengthSquared) : fallback;
+}
+
+// The triangle's own normal, on the viewer's side.
+vec3 faceNormal() {
+    vec3 n = safeNormalize(cross(dFdx(vWorldPosition), dFdy(vWorldPosition)), vec3(0.0, 0.0, 1.0));
+    return dot(n, frame.eyePosition.xyz - vWorldPosition) < 0.0 ? -n : n;
+}
+
+)";
+    const BumpVariant variant = technique_.bump.variant;
+    // Two-sided lighting turns the normal of back-facing fragments around, as GL_LIGHT_MODEL_TWO_SIDE does.
+    out << "vec3 shadingNormal() {\n    vec3 n = safeNormalize("
+        << (technique_.lightModel.twoSide ? "gl_FrontFacing ? vWorldNormal : -vWorldNormal" : "vWorldNormal")
+        << ", faceNormal());\n";
+    if (!bumps()) {
+        out << "    return n;\n}\n\n";
+        return out.str();
+    }
+    out << "    // " << bumpVariantName(variant) << " (" << bumpStorageName(technique_.bump.storage) << ")\n";
+    switch (variant) {
+    case BumpVariant::Precomputed:
+        out << "    vec2 slope = texture(bumpMap, vUv0).ra * pass.bump.x;\n";
+        break;
+    case BumpVariant::ForwardDifference:
+        out << "    vec2 d = 1.0 / vec2(textureSize(bumpMap, 0));\n"
+               "    float h = texture(bumpMap, vUv0).r;\n"
+               "    vec2 slope = pass.bump.x * vec2(texture(bumpMap, vUv0 + vec2(d.x, 0.0)).r - h,\n"
+               "                                    texture(bumpMap, vUv0 + vec2(0.0, d.y)).r - h) / d;\n";
+        break;
+    case BumpVariant::CentralDifference:
+        out << "    vec2 d = 1.0 / vec2(textureSize(bumpMap, 0));\n"
+               "    vec2 slope = pass.bump.x *\n"
+               "        vec2(texture(bumpMap, vUv0 + vec2(d.x, 0.0)).r - texture(bumpMap, vUv0 - vec2(d.x, "
+               "0.0)).r,\n"
+               "             texture(bumpMap, vUv0 + vec2(0.0, d.y)).r - texture(bumpMap, vUv0 - vec2(0.0, "
+               "d.y)).r) /\n"
+               "        (2.0 * d);\n";
+        break;
+    case BumpVariant::NormalMap:
+    case BumpVariant::SuppliedNormalMap:
+        out << "    vec2 xy = texture(bumpMap, vUv0).ra * pass.bump.x;\n"
+               "    if (!(abs(xy.x) <= 1.0 && abs(xy.y) <= 1.0)) xy = vec2(0.0); // NaN or out of range\n"
+               "    float z = sqrt(max(0.0, 1.0 - dot(xy, xy)));\n"
+               "    vec3 t = safeNormalize(vBumpU, vec3(0.0)), b = safeNormalize(vBumpV, vec3(0.0));\n"
+               "    return safeNormalize(xy.x * t + xy.y * b + z * n, n);\n}\n\n";
+        return out.str();
+    case BumpVariant::None:
+        break;
+    }
+    out << "    if (!(abs(slope.x) < 1e30 && abs(slope.y) < 1e30)) slope = vec2(0.0); // NaN or infinite\n"
+           "    return safeNormalize(n + slope.x * vBumpU - slope.y * vBumpV, n);\n}\n\n";
+    return out.str();
+}
+
+// Per-vertex outputs after the shared varyings: from location 8 the bump terms, lit colours, texgen
+// coordinates, then the UV sets 2 and 3 where a stage reads them.
+std::string PassBuilder::perVertexDeclarations(const char* direction) const {
+    std::ostringstream out;
+    int location = 8;
+    if (bumps()) {
+        // Precomputed and differences: s (n x Ov) / |Ou x Ov| and s (n x Ou) / |Ou x Ov| (s: the uv
+        // orientation, so mirrored uv bump outwards too); NormalMap: Ou and Ov, the tangent frame.
+        out << "layout(location = " << location++ << ") " << direction << " vec3 vBumpU;\n";
+        out << "layout(location = " << location++ << ") " << direction << " vec3 vBumpV;\n";
+    }
+    for (std::size_t i = 0; i < perVertexLighting_.size(); ++i) {
+        out << "layout(location = " << location++ << ") " << direction << " vec4 vLit" << i << "; // "
+            << primaryColorName(perVertexLighting_[i]) << "\n";
+        if (technique_.lightModel.twoSide)
+            out << "layout(location = " << location++ << ") " << direction << " vec4 vLitBack" << i
+                << "; // the back face's\n";
+    }
+    for (int slot : perVertexSlots_)
+        out << "layout(location = " << location++ << ") " << direction << " vec4 vTexCoord" << slot << ";\n";
+    for (int set : {2, 3})
+        if (readsUvSet(set))
+            out << "layout(location = " << location++ << ") " << direction << " vec2 vUv" << set << ";\n";
+    return out.str();
+}
+
+std::string PassBuilder::sourceValue(const CombineSource& source, const std::string& chain, int stage) {
+    switch (source.kind) {
+    case SourceKind::Texture:
+        return "texel" + number(slotOf(chain, stage));
+    case SourceKind::TextureUnit:
+        return "texel" + number(slotOf(chain, source.unit));
+    case SourceKind::Constant:
+        return "pass.stages[" + number(slotOf(chain, stage)) + "].constant";
+    case SourceKind::PrimaryColor:
+        return "primary";
+    case SourceKind::Previous:
+        return "previous";
+    }
+    return "vec4(0.0)";
+}
+
+std::string PassBuilder::argument(const CombineChannel& channel, int index, bool alpha,
+                                  const std::string& chain, int stage) {
+    const auto i = static_cast<std::size_t>(index);
+    return replaceAll(std::string(operandGlsl(channel.operands[i], alpha)), "{}",
+                      sourceValue(channel.sources[i], chain, stage));
+}
+
+void PassBuilder::emitStage(std::ostringstream& out, const std::string& chain, int stage,
+                            bool writesBlendSource) {
+    const auto& desc = chainStages(technique_, chain)[static_cast<std::size_t>(stage)];
+    const Combine combine = effectiveCombine(desc, stage);
+    const auto& rgbInfo = combineFunctionInfo(combine.rgb.function);
+    const auto& alphaInfo = combineFunctionInfo(combine.alpha.function);
+    out << "    { // " << chain << " stage " << stage << ": " << envModeName(desc.mode) << " "
+        << combineFunctionName(combine.rgb.function) << " / " << combineFunctionName(combine.alpha.function)
+        << "\n";
+    for (int a = 0; a < 3; ++a)
+        out << "        vec3 a" << a << " = "
+            << (a < rgbInfo.arguments ? argument(combine.rgb, a, false, chain, stage) : "vec3(0.0)") << ";\n";
+    const bool dot3Rgba = combine.rgb.function == CombineFunction::Dot3Rgba;
+    if (dot3Rgba) // its alpha is the same dot product, at ALPHA_SCALE: keep it before the RGB scale
+        out << "        float dotProduct = (" << rgbInfo.glsl << ").r;\n"
+            << "        vec3 rgb = vec3(clamp(dotProduct * " << combine.rgb.scale << ".0, 0.0, 1.0));\n";
+    else
+        out << "        vec3 rgb = clamp((" << rgbInfo.glsl << ") * " << combine.rgb.scale
+            << ".0, 0.0, 1.0);\n";
+    out << "        float alpha;\n        {\n";
+    for (int a = 0; a < 3; ++a)
+        out << "            float a" << a << " = "
+            << (a < alphaInfo.arguments && !dot3Rgba ? argument(combine.alpha, a, true, chain, stage) : "0.0")
+            << ";\n";
+    if (dot3Rgba)
+        out << "            alpha = clamp(dotProduct * " << combine.alpha.scale
+            << ".0, 0.0, 1.0); // DOT3_RGBA: the alpha function is ignored, ALPHA_SCALE is not\n";
+    else if (alphaInfo.rgbOnly)
+        throw Error(chain + " stages[" + number(stage) + "]: DOT3 is not an alpha function");
+    else
+        out << "            alpha = clamp((" << alphaInfo.glsl << ") * " << combine.alpha.scale
+            << ".0, 0.0, 1.0);\n";
+    out << "        }\n";
+    if (!writesBlendSource) {
+        out << "        previous = vec4(rgb, alpha);\n    }\n";
+        return;
+    }
+    // A blended multi-pass stage writes the term that blending multiplies; the framebuffer holds PREVIOUS.
+    const auto lowering =
+        lowerStageToBlend(combine, stage, plan_.intermediate == IntermediatePrecision::Rgba8);
+    if (!lowering.stage)
+        throw Error("internal: stage " + number(stage) + " is not blendable: " + lowering.why);
+    const auto& [blend, rgbOut, alphaOut] = *lowering.stage;
+    auto channelValue = [](const BlendOutput& output, const char* whole, const char* argumentPrefix) {
+        switch (output.kind) {
+        case BlendOutput::Kind::WholeResult:
+            return std::string(whole);
+        case BlendOutput::Kind::Argument:
+            return std::string(argumentPrefix) + number(output.argument);
+        case BlendOutput::Kind::Nothing:
+            return std::string("ZERO");
+        }
+        return std::string("ZERO");
+    };
+    std::string rgbValue = channelValue(rgbOut, "rgb", "a");
+    if (rgbValue == "ZERO") rgbValue = "vec3(0.0)";
+    // Alpha arguments live in the inner block: re-evaluate the one the blend needs.
+    std::string alphaValue = "0.0";
+    if (alphaOut.kind == BlendOutput::Kind::WholeResult)
+        alphaValue = "alpha";
+    else if (alphaOut.kind == BlendOutput::Kind::Argument)
+        alphaValue = argument(combine.alpha, alphaOut.argument, true, chain, stage);
+    else if (rgbOut.weightArgument >= 0)
+        alphaValue = "a" + number(rgbOut.weightArgument) + ".r";
+    out << "        blendSource = vec4(" << rgbValue << ", " << alphaValue << ");\n    }\n";
+}
+
+// A FRAMEBUFFER pass folded into this shader: what GL's pass would do to the pixel this fragment left, with
+// the pass's alpha test (a reference known when the shader is made) and blend factors, clamped as a
+// fixed-point framebuffer stores the blend.
+void PassBuilder::emitFramebufferPass(std::ostringstream& out, const std::string& name) {
+    const ExtraPass& extra = extraPass(technique_, name);
+    out << "    { // FRAMEBUFFER pass " << name << "\n        vec4 src = chain_" << name
+        << "();\n        vec4 dst = previous;\n";
+    const bool tested = extra.alphaTest.function != CompareFunction::Always;
+    if (tested)
+        out << "        float a = round(clamp(src.a, 0.0, 1.0) * 255.0);\n        float r = "
+            << number(
+                   static_cast<int>(std::lround(std::clamp(extra.alphaTest.reference, 0.0f, 1.0f) * 255.0f)))
+            << ".0;\n        if (" << compareGlsl(extra.alphaTest.function) << ") {\n";
+    const auto& blending = extra.blending;
+    if (!blending.enable) {
+        out << "        previous = src;\n";
+    } else {
+        const glm::vec4 constant = glm::clamp(blending.constant, 0.0f, 1.0f);
+        out << "        vec4 constant = vec4(" << formatNumber(constant.r) << ", " << formatNumber(constant.g)
+            << ", " << formatNumber(constant.b) << ", " << formatNumber(constant.a) << ");\n"
+            << "        previous = clamp(src * " << blendFactorInfo(blending.source).glsl << " + dst * "
+            << blendFactorInfo(blending.destination).glsl << ", 0.0, 1.0);\n";
+    }
+    if (tested) out << "        }\n";
+    out << "    }\n";
+}
+
+void PassBuilder::emitChainFunction(std::ostringstream& out, const std::string& chain) {
+    const auto& stages = chainStages(technique_, chain);
+    out << "vec4 chain_" << chain
+        << "() {\n    vec4 primary = " << primaryExpression(chainPrimary(technique_, chain))
+        << ";\n    vec4 previous = primary;\n";
+    for (int stage = 0; stage < static_cast<int>(stages.size()); ++stage) {
+        const int slot = slotOf(chain, stage);
+        out << "    vec4 texel" << slot << " = " << texelValue(slot) << ";\n";
+    }
+    for (int stage = 0; stage < static_cast<int>(stages.size()); ++stage)
+        emitStage(out, chain, stage, false);
+    out << "    return previous;\n}\n\n";
+}
+
+std::string compareGlsl(CompareFunction function) {
+    switch (function) {
+    case CompareFunction::Never:
+        return "false";
+    case CompareFunction::Less:
+        return "a < r";
+    case CompareFunction::Equal:
+        return "a == r";
+    case CompareFunction::LessOrEqual:
+        return "a <= r";
+    case CompareFunction::Greater:
+        return "a > r";
+    case CompareFunction::NotEqual:
+        return "a != r";
+    case CompareFunction::GreaterOrEqual:
+        return "a >= r";
+    case CompareFunction::Always:
+        return "true";
+    }
+    return "true";
+}
+
+// The vertex shader's includes, and the evaluation shader's, which ends with the vertex shader's work.
+constexpr const char* kVertexStageIncludes =
+    "#include \"include/technique_interface.glsl\"\n#include \"include/texgen.glsl\"\n"
+    "#include \"include/technique_lighting.glsl\"\n#include \"include/bump_terms.glsl\"\n"
+    "#include \"include/environment.glsl\"\n\n";
+
+constexpr ControlPointAttribute kControlPointAttributes[] = {
+    {"vec3", "Position"}, {"vec3", "Normal"}, {"vec2", "Uv0"}, {"vec2", "Uv1"},
+    {"vec4", "Color"},    {"vec3", "DpDu"},   {"vec3", "DpDv"}};
+
+// The mesh's attributes the pass reads: the base ones, and UV2 and UV3 where a stage reads them.
+std::vector<ControlPointAttribute> PassBuilder::controlPoints() const {
+    std::vector<ControlPointAttribute> attributes(std::begin(kControlPointAttributes),
+                                                  std::end(kControlPointAttributes));
+    if (readsUvSet(2)) attributes.push_back({"vec2", "Uv2"});
+    if (readsUvSet(3)) attributes.push_back({"vec2", "Uv3"});
+    return attributes;
+}
+
+// The declarations of every control-point attribute as `prefix`Name (arrays where `array`).
+std::string PassBuilder::controlPointDeclarations(const char* direction, const char* prefix,
+                                                  bool array) const {
+    std::ostringstream out;
+    int location = 0;
+    for (const auto& attribute : controlPoints())
+        out << "layout(location = " << location++ << ") " << direction << " " << attribute.type << " "
+            << prefix << attribute.name << (array ? "[]" : "") << ";\n";
+    return out.str();
+}
+
+// Whether a stage of the pass reads UV set `set` (as its source, or under texgen per coordinate).
+bool PassBuilder::readsUvSet(int set) const {
+    for (const auto& [chain, stage] : slots_)
+        if (uvSetOf(chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texCoord.source) == set)
+            return true;
+    return false;
+}
+
+constexpr const char* kVaryings = R"(layout(location = 0) VARYING vec3 vWorldPosition;
+layout(location = 1) VARYING vec3 vWorldNormal;
+layout(location = 2) VARYING vec3 vEyePosition;
+layout(location = 3) VARYING vec3 vEyeNormal;
+layout(location = 4) VARYING vec3 vObjectPosition;
+layout(location = 5) VARYING vec2 vUv0;
+layout(location = 6) VARYING vec2 vUv1;
+layout(location = 7) VARYING vec4 vColor;
+)";
+
+std::string PassBuilder::vertexShader() const {
+    std::ostringstream out;
+    out << "#version 460\n// Generated: " << pass_.name << " of technique \"" << technique_.name << "\"\n"
+        << kVertexStageIncludes
+        << "layout(location = 0) in vec3 inPosition;\nlayout(location = 1) in vec3 inNormal;\n"
+        << "layout(location = 3) in vec2 inUv0;\nlayout(location = 4) in vec2 inUv1;\n"
+        << "layout(location = 5) in vec4 inColor;\n"
+        << (bumps() || tessellates()
+                ? "layout(location = 6) in vec3 inDpDu;\nlayout(location = 7) in vec3 inDpDv;\n"
+                : "")
+        << (readsUvSet(2) ? "layout(location = 8) in vec2 inUv2;\n" : "")
+        << (readsUvSet(3) ? "layout(location = 9) in vec2 inUv3;\n" : "") << "\n";
+    if (tessellates()) {
+        // The mesh's own vertices are the patches' control points; the evaluation shader does the rest.
+        out << controlPointDeclarations("out", "cp", false) << "\nvoid main() {\n";
+        for (const auto& attribute : controlPoints())
+            out << "    cp" << attribute.name << " = in" << attribute.name << ";\n";
+        out << "}\n";
+        return out.str();
+    }
+    out << replaceAll(kVaryings, "VARYING", "out");
+    out << perVertexDeclarations("out");
+    out << vertexBody();
+    return out.str();
+}
+
+// The work of a vertex on the inputs inPosition .. inDpDv, ending with gl_Position: the vertex shader's
+// main, or, when the pass tessellates, the end of the evaluation shader's.
+std::string PassBuilder::vertexBody() const {
+    std::ostringstream out;
+    // Every pass of a technique computes gl_Position with the same expression, and invariant makes the
+    // compiler keep it bit-identical, which depth EQUAL in later passes relies on.
+    out << "invariant gl_Position;\n\nvoid main() {\n"
+        << (tessellates() ? tessellatedInputs() : "")
+        << "    vec4 world = draw.model * vec4(inPosition, 1.0);\n"
+        << "    vWorldPosition = world.xyz;\n"
+        << "    vWorldNormal = transpose(inverse(mat3(draw.model))) * inNormal;\n"
+        << "    vEyePosition = (frame.view * world).xyz;\n"
+        << "    vEyeNormal = mat3(frame.view) * vWorldNormal;\n"
+        << "    vObjectPosition = inPosition;\n    vUv0 = inUv0;\n    vUv1 = inUv1;\n    vColor = inColor;\n"
+        << (readsUvSet(2) ? "    vUv2 = inUv2;\n" : "") << (readsUvSet(3) ? "    vUv3 = inUv3;\n" : "");
+    for (std::size_t i = 0; i < perVertexLighting_.size(); ++i) {
+        const std::string arguments =
+            lightingWeights(perVertexLighting_[i]) + ", " + diffuseColorOf(technique_) + ");\n";
+        out << "    vLit" << i << " = litColor(vWorldPosition, vWorldNormal, " << arguments;
+        if (technique_.lightModel.twoSide)
+            out << "    vLitBack" << i << " = litColor(vWorldPosition, -vWorldNormal, " << arguments;
+    }
+    for (int slot : perVertexSlots_) {
+        const auto& [chain, stage] = slots_[static_cast<std::size_t>(slot)];
+        const auto& texCoord = chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texCoord;
+        const std::string value = coordinateExpression(texCoord, "pass.stages[" + number(slot) + "].planes");
+        out << "    vTexCoord" << slot << " = " << value << ";\n";
+    }
+    if (bumps()) {
+        out << "    vec3 worldDu = mat3(draw.model) * inDpDu, worldDv = mat3(draw.model) * inDpDv;\n";
+        if (technique_.bump.variant == BumpVariant::NormalMap ||
+            technique_.bump.variant == BumpVariant::SuppliedNormalMap)
+            out << "    vBumpU = worldDu;\n    vBumpV = worldDv;\n";
+        else
+            out << "    float nn = dot(vWorldNormal, vWorldNormal);\n"
+                   "    vec3 n = nn > 1e-30 ? vWorldNormal * inversesqrt(nn) : vec3(0.0);\n"
+                   "    bumpGeometryTerms(n, worldDu, worldDv, vBumpU, vBumpV);\n";
+    }
+    out << "    gl_Position = frame.viewProjection * world;\n}\n";
+    return out.str();
+}
+
+// Uniform levels on every edge and inside: a shared edge gets the same level from both triangles, so the
+// tessellated surface has no cracks.
+std::string PassBuilder::tessControlShader() const {
+    std::ostringstream out;
+    out << "#version 460\n// Generated: " << pass_.name << " of technique \"" << technique_.name << "\"\n"
+        << "#include \"include/technique_interface.glsl\"\n\nlayout(vertices = 3) out;\n";
+    out << controlPointDeclarations("in", "cp", true) << controlPointDeclarations("out", "tc", true)
+        << "\nvoid main() {\n";
+    for (const auto& attribute : controlPoints())
+        out << "    tc" << attribute.name << "[gl_InvocationID] = cp" << attribute.name
+            << "[gl_InvocationID];\n";
+    out << "    if (gl_InvocationID == 0) {\n        float level = pass.displacement.y;\n"
+           "        gl_TessLevelOuter[0] = level;\n        gl_TessLevelOuter[1] = level;\n"
+           "        gl_TessLevelOuter[2] = level;\n        gl_TessLevelInner[0] = level;\n    }\n}\n";
+    return out.str();
+}
+
+// Inputs for vertexBody(): the control points interpolated at gl_TessCoord, then moved along the normal by
+// scale x height, with the normal recomputed from the height's slopes (the bump-mapping formula, now for
+// geometry that really moved).
+std::string PassBuilder::tessellatedInputs() const {
+    std::ostringstream out;
+    out << "    vec3 w = gl_TessCoord;\n";
+    for (const auto& attribute : controlPoints())
+        out << "    " << attribute.type << " in" << attribute.name << " = w.x * tc" << attribute.name
+            << "[0] + w.y * tc" << attribute.name << "[1] + w.z * tc" << attribute.name << "[2];\n";
+    out << R"(    float scale = pass.displacement.x;
+    vec3 baseNormal = inNormal;
+    float nn = dot(baseNormal, baseNormal);
+    if (nn > 1e-30 && nn < 1e30) {
+        vec3 n = baseNormal * inversesqrt(nn);
+        float height = textureLod(displacementMap, inUv0, 0.0).r;
+        if (abs(height) < 1e30) inPosition += scale * height * n; // NaN: the point stays
+        vec2 d = 1.0 / vec2(textureSize(displacementMap, 0));
+        vec2 slope = vec2(textureLod(displacementMap, inUv0 + vec2(d.x, 0.0), 0.0).r -
+                              textureLod(displacementMap, inUv0 - vec2(d.x, 0.0), 0.0).r,
+                          textureLod(displacementMap, inUv0 + vec2(0.0, d.y), 0.0).r -
+                              textureLod(displacementMap, inUv0 - vec2(0.0, d.y), 0.0).r) / (2.0 * d);
+        if (!(abs(slope.x) < 1e30 && abs(slope.y) < 1e30)) slope = vec2(0.0);
+        vec3 termU, termV;
+        bumpGeometryTerms(n, inDpDu, inDpDv, termU, termV);
+        inNormal = n + scale * (slope.x * termU - slope.y * termV);
+    }
+)";
+    return out.str();
+}
+
+std::string PassBuilder::tessEvaluationShader() const {
+    std::ostringstream out;
+    out << "#version 460\n// Generated: " << pass_.name << " of technique \"" << technique_.name << "\"\n"
+        << kVertexStageIncludes << "layout(triangles, equal_spacing, cw) in;\n";
+    out << controlPointDeclarations("in", "tc", true);
+    out << "layout(set = 0, binding = " << displacementBinding() << ") uniform sampler2D displacementMap;\n\n"
+        << replaceAll(kVaryings, "VARYING", "out") << perVertexDeclarations("out") << vertexBody();
+    return out.str();
+}
+
+std::string PassBuilder::fragmentShader() {
+    const auto& program = pass_.program;
+    std::ostringstream body;
+    for (const auto& chain : inlineChains_)
+        emitChainFunction(body, chain);
+
+    std::ostringstream main;
+    main << "void main() {\n";
+    if (program.readsAccumulationOnly) {
+        const int index = static_cast<int>(reads_.size());
+        reads_.push_back("accumulation");
+        main << "    vec4 previous = texelFetch(targetRead" << index << ", ivec2(gl_FragCoord.xy), 0);\n";
+    } else {
+        main << "    vec4 primary = " << primaryExpression(chainPrimary(technique_, program.chain)) << ";\n";
+        if (program.start == PassProgram::Start::ReadAccumulation) {
+            const int index = static_cast<int>(reads_.size());
+            reads_.push_back(pass_.reads.empty() ? "accumulation" : pass_.reads.back());
+            main << "    vec4 previous = texelFetch(targetRead" << index << ", ivec2(gl_FragCoord.xy), 0);\n";
+        } else {
+            main << "    vec4 previous = primary;\n";
+        }
+        if (program.writesBlendSource) main << "    vec4 blendSource = vec4(0.0);\n";
+        std::vector<int> textured;
+        for (int stage : program.stages)
+            textured.push_back(slotOf(program.chain, stage));
+        for (std::size_t s = 0; s < slots_.size(); ++s)
+            if (slots_[s].chain == program.chain) {
+                const int slot = static_cast<int>(s);
+                main << "    vec4 texel" << slot << " = " << texelValue(slot) << ";\n";
+            }
+        for (int stage : program.stages)
+            emitStage(main, program.chain, stage, program.writesBlendSource);
+        if (program.writesBlendSource) main << "    previous = blendSource;\n";
+    }
+    const AlphaTest& alphaTest = chainAlphaTest(technique_, program.chain);
+    if (program.alphaTest && pass_.alphaToCoverage && alphaTest.sharpenCoverage)
+        // The antialiased alpha test: alpha's distance past the reference in pixels (fwidth is its change
+        // across one), so the samples covered are the share of the pixel beyond the edge.
+        main << "    previous.a = clamp((previous.a - pass.alphaTest.x) / max(fwidth(previous.a), 1.0 / "
+                "1024.0) + "
+                "0.5, 0.0, 1.0);\n";
+    else if (program.alphaTest && alphaTest.function != CompareFunction::Always)
+        // Compared in 8-bit steps, as GL compares at the framebuffer's fixed-point alpha precision (and as
+        // the reference does): EQUAL then means the same stored alpha whatever the intermediate held.
+        main << "    {\n        float a = round(clamp("
+             << (program.alphaTestsWholeChain ? "chain_main().a" : "previous.a")
+             << ", 0.0, 1.0) * 255.0);\n"
+                "        float r = round(clamp(pass.alphaTest.x, 0.0, 1.0) * 255.0);\n        if (!("
+             << compareGlsl(alphaTest.function) << ")) discard;\n    }\n";
+    for (const auto& name : program.framebufferPasses)
+        emitFramebufferPass(main, name);
+    main << "    outColor = previous;\n}\n";
+
+    std::ostringstream out;
+    out << "#version 460\n// Generated: " << pass_.name << " of technique \"" << technique_.name << "\"\n"
+        << "#include \"include/technique_interface.glsl\"\n#include \"include/texgen.glsl\"\n"
+        << "#include \"include/technique_lighting.glsl\"\n#include \"include/environment.glsl\"\n\n"
+        << replaceAll(kVaryings, "VARYING", "in");
+    out << perVertexDeclarations("in");
+    for (std::size_t unit = 0; unit < unitSlots_.size(); ++unit) {
+        const auto& [chain, stage] = slots_[static_cast<std::size_t>(unitSlots_[unit])];
+        const bool cube =
+            samplesCube(technique_, chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texture);
+        out << "layout(set = 0, binding = " << kFirstUnitBinding + static_cast<int>(unit) << ") uniform "
+            << (cube ? "samplerCube" : "sampler2D") << " textureUnit" << unit << ";\n";
+    }
+    for (std::size_t read = 0; read < reads_.size(); ++read)
+        out << "layout(set = 0, binding = " << kFirstUnitBinding + static_cast<int>(unitSlots_.size() + read)
+            << ") uniform sampler2D targetRead" << read << "; // " << reads_[read] << "\n";
+    if (bumps())
+        out << "layout(set = 0, binding = "
+            << kFirstUnitBinding + static_cast<int>(unitSlots_.size() + reads_.size())
+            << ") uniform sampler2D bumpMap;\n";
+    out << "layout(location = 0) out vec4 outColor;\n\n"
+        << "vec4 sampleUnit(sampler2D unit, vec4 coordinate) {\n    return texture(unit, coordinate.xy / "
+           "coordinate.w);\n}\n\n"
+        << "vec4 sampleLatLongUnit(sampler2D unit, vec4 coordinate) {\n    vec2 st = coordinate.xy / "
+           "coordinate.w;\n    return textureGrad(unit, st, latLongGradients(st, dFdx(st)), "
+           "latLongGradients(st, dFdy(st)));\n}\n\n";
+    if (usesCubeUnits_)
+        // A cube map is indexed by the direction (s, t, r); q only scales it (the GL specification).
+        out << "vec4 sampleCubeUnit(samplerCube unit, vec4 coordinate) {\n    return texture(unit, "
+               "coordinate.xyz);\n}\n\n";
+    if (usesShadingNormal_) out << shadingNormalFunctions();
+    out << body.str() << main.str();
+    return out.str();
+}
+
+GeneratedPass PassBuilder::build() {
+    const auto& program = pass_.program;
+    if (!program.readsAccumulationOnly) collectSlots(program.chain, program.stages, program.fusesExtraPasses);
+    if (program.alphaTestsWholeChain) { // the chain evaluated as a function, for its alpha
+        std::vector<int> all(technique_.stages.size());
+        for (std::size_t i = 0; i < all.size(); ++i)
+            all[i] = static_cast<int>(i);
+        collectSlots("main", all, program.fusesExtraPasses);
+        inlineChains_.push_back("main");
+    }
+    for (const auto& name : program.framebufferPasses) {
+        const auto& stages = extraPass(technique_, name).stages;
+        std::vector<int> all(stages.size());
+        for (std::size_t i = 0; i < all.size(); ++i)
+            all[i] = static_cast<int>(i);
+        collectSlots(name, all, true);
+        inlineChains_.push_back(name);
+    }
+    // The fragment shader is written first: writing it settles the units and reads, which declarations list.
+    std::string fragment = fragmentShader();
+    GeneratedPass generated{.vertexSource = vertexShader(),
+                            .fragmentSource = std::move(fragment),
+                            .slots = slots_,
+                            .unitSlots = unitSlots_,
+                            .reads = reads_,
+                            .readsBumpMap = bumps(),
+                            .tessControlSource = tessellates() ? tessControlShader() : std::string(),
+                            .tessEvaluationSource = tessellates() ? tessEvaluationShader() : std::string(),
+                            .readsDisplacementMap = tessellates(),
+                            .vertexLocations = {0, 1, 3, 4, 5},
+                            .key = {}};
+    if (bumps() || tessellates()) generated.vertexLocations.insert(generated.vertexLocations.end(), {6, 7});
+    for (std::uint32_t set : {2u, 3u})
+        if (readsUvSet(static_cast<int>(set))) generated.vertexLocations.push_back(6 + set); // 8, 9
+    generated.key = generated.vertexSource + "\n----\n" + generated.tessControlSource + "\n----\n" +
+                    generated.tessEvaluationSource + "\n----\n" + generated.fragmentSource;
+    return generated;
+}
+
+} // namespace
+
+GeneratedPass generatePass(const Technique& technique, const Plan& plan, const PlanPass& pass) {
+    return PassBuilder(technique, plan, pass).build();
+}
+
+} // namespace texgraph

@@ -1,0 +1,178 @@
+// The scene analysis: material features intersected with mesh attributes, one variant per distinct result.
+#include "texgraph/view_analysis.hpp"
+
+#include <map>
+#include <sstream>
+
+namespace texgraph {
+namespace {
+
+// The shader define of each slot, in MaterialSlot order.
+constexpr const char* kSlotDefines[kMaterialSlotCount] = {
+    "TEXGRAPH_BASE_COLOR_TEXTURE", "TEXGRAPH_METALLIC_ROUGHNESS_TEXTURE", "TEXGRAPH_NORMAL_TEXTURE",
+    "TEXGRAPH_OCCLUSION_TEXTURE", "TEXGRAPH_EMISSIVE_TEXTURE"};
+
+std::string plural(std::size_t count, const std::string& noun) {
+    return std::to_string(count) + " " + noun + (count == 1 ? "" : "s");
+}
+
+// Decides one primitive's variant; `notes` receives why it is not simply its material's.
+ViewVariantKey keyOf(const ViewScene& scene, const ViewPrimitive& primitive, ViewShading shading,
+                     std::vector<std::string>& notes) {
+    const ViewMaterial& material = scene.materialOf(primitive);
+    ViewVariantKey key;
+    key.shading = shading;
+    key.alphaMode = material.alphaMode;
+    key.doubleSided = material.doubleSided;
+    key.unlit = material.unlit;
+    key.vertexColor = primitive.hasColors;
+    if (!primitive.hasNormals && !material.unlit) notes.push_back("flat normals: the mesh has no NORMAL");
+    for (int s = 0; s < kMaterialSlotCount; ++s) {
+        const auto slot = static_cast<MaterialSlot>(s);
+        const MaterialTexture& texture = material.slot(slot);
+        if (!texture.present()) continue;
+        const std::string name = std::string(materialSlotName(slot)) + "Texture";
+        if (material.unlit && slot != MaterialSlot::BaseColor) {
+            notes.push_back(name + " not read: the material is unlit (KHR_materials_unlit)");
+            continue;
+        }
+        if (texture.texCoord >= primitive.texCoordSets) {
+            notes.push_back(name + " dropped: it reads TEXCOORD_" + std::to_string(texture.texCoord) +
+                            ", which the mesh does not have");
+            continue;
+        }
+        if (texture.texCoord > 1) {
+            notes.push_back(name + " dropped: it reads TEXCOORD_" + std::to_string(texture.texCoord) +
+                            "; texgraph-view draws sets 0 and 1 only");
+            continue;
+        }
+        key.textures[static_cast<std::size_t>(s)] = true;
+        key.secondTexCoord = key.secondTexCoord || texture.texCoord == 1;
+        key.textureTransform = key.textureTransform || texture.transformed;
+        if (slot == MaterialSlot::Normal && !primitive.hasTangents)
+            notes.push_back("tangents generated from TEXCOORD_0: the mesh has none");
+    }
+    return key;
+}
+
+// A message's "<file>: " prefix dropped: the explanation names the file once, on its first line.
+std::string withoutFile(const ViewScene& scene, const std::string& text) {
+    const std::string prefix = scene.path.string() + ": ";
+    return text.rfind(prefix, 0) == 0 ? text.substr(prefix.size()) : text;
+}
+
+} // namespace
+
+std::string_view viewShadingName(ViewShading shading) {
+    return shading == ViewShading::Pbr ? "pbr" : "classic";
+}
+
+std::string viewVariantName(const ViewVariantKey& key) {
+    std::string name;
+    auto add = [&](std::string_view part) { name += (name.empty() ? "" : "+") + std::string(part); };
+    for (int s = 0; s < kMaterialSlotCount; ++s)
+        if (key.textures[static_cast<std::size_t>(s)]) add(materialSlotName(static_cast<MaterialSlot>(s)));
+    if (name.empty()) add("untextured");
+    if (key.secondTexCoord) add("uv1");
+    if (key.textureTransform) add("textureTransform");
+    if (key.vertexColor) add("vertexColor");
+    if (key.alphaMode != AlphaMode::Opaque) add(alphaModeName(key.alphaMode));
+    if (key.doubleSided) add("doubleSided");
+    if (key.unlit) add("unlit");
+    return std::string(viewShadingName(key.shading)) + " " + name;
+}
+
+std::vector<ShaderDefine> viewVariantDefines(const ViewVariantKey& key) {
+    auto flag = [](bool on) { return std::string(on ? "1" : "0"); };
+    std::vector<ShaderDefine> defines;
+    for (int s = 0; s < kMaterialSlotCount; ++s)
+        defines.push_back({kSlotDefines[s], flag(key.textures[static_cast<std::size_t>(s)])});
+    defines.push_back({"TEXGRAPH_SECOND_TEXCOORD", flag(key.secondTexCoord)});
+    defines.push_back({"TEXGRAPH_TEXTURE_TRANSFORM", flag(key.textureTransform)});
+    defines.push_back({"TEXGRAPH_VERTEX_COLOR", flag(key.vertexColor)});
+    defines.push_back({"TEXGRAPH_ALPHA_MODE", std::to_string(static_cast<int>(key.alphaMode))});
+    defines.push_back({"TEXGRAPH_DOUBLE_SIDED", flag(key.doubleSided)});
+    defines.push_back({"TEXGRAPH_UNLIT", flag(key.unlit)});
+    defines.push_back({"TEXGRAPH_CLASSIC", flag(key.shading == ViewShading::Classic)});
+    return defines;
+}
+
+ViewAnalysis analyseViewScene(const ViewScene& scene, ViewShading shading) {
+    ViewAnalysis analysis;
+    analysis.texturesUsed.assign(scene.textures.size(), false);
+    analysis.imagesUsed.assign(scene.images.size(), false);
+    analysis.imagesAsColor.assign(scene.images.size(), false);
+    analysis.imagesAsData.assign(scene.images.size(), false);
+    std::map<ViewVariantKey, int> variantOf;
+    for (std::size_t p = 0; p < scene.primitives.size(); ++p) {
+        const ViewPrimitive& primitive = scene.primitives[p];
+        analysis.notes.emplace_back();
+        const ViewVariantKey key = keyOf(scene, primitive, shading, analysis.notes.back());
+        auto [found, inserted] = variantOf.try_emplace(key, static_cast<int>(analysis.variants.size()));
+        if (inserted) analysis.variants.push_back({.key = key, .primitives = {}});
+        analysis.variants[static_cast<std::size_t>(found->second)].primitives.push_back(static_cast<int>(p));
+        analysis.primitiveVariant.push_back(found->second);
+        analysis.needsBlendPass = analysis.needsBlendPass || key.alphaMode == AlphaMode::Blend;
+        const ViewMaterial& material = scene.materialOf(primitive);
+        for (int s = 0; s < kMaterialSlotCount; ++s) {
+            if (!key.textures[static_cast<std::size_t>(s)]) continue;
+            const auto texture =
+                static_cast<std::size_t>(material.textures[static_cast<std::size_t>(s)].texture);
+            analysis.texturesUsed[texture] = true;
+            const auto image = static_cast<std::size_t>(scene.textures[texture].image);
+            analysis.imagesUsed[image] = true;
+            (materialSlotColorSpace(static_cast<MaterialSlot>(s)) == ColorSpace::Srgb
+                 ? analysis.imagesAsColor
+                 : analysis.imagesAsData)[image] = true;
+        }
+    }
+    return analysis;
+}
+
+std::string explainViewAnalysis(const ViewScene& scene, const ViewAnalysis& analysis) {
+    std::ostringstream out;
+    out << scene.path.filename().string() << ": " << plural(scene.primitives.size(), "primitive")
+        << " drawn, " << plural(scene.materials.size(), "material") << ", "
+        << plural(scene.textures.size(), "texture") << ", " << plural(scene.images.size(), "image") << "\n";
+    for (std::size_t v = 0; v < analysis.variants.size(); ++v) {
+        const ViewVariant& variant = analysis.variants[v];
+        out << "variant " << v << ": " << viewVariantName(variant.key) << ", "
+            << plural(variant.primitives.size(), "primitive") << "\n";
+        for (const int p : variant.primitives) {
+            const ViewPrimitive& primitive = scene.primitives[static_cast<std::size_t>(p)];
+            const ViewMaterial& material = scene.materialOf(primitive);
+            out << "  " << withoutFile(scene, primitive.name) << ", material \""
+                << material.name << "\"\n";
+            for (const auto& note : analysis.notes[static_cast<std::size_t>(p)])
+                out << "    " << note << "\n";
+        }
+    }
+    std::size_t blended = 0;
+    for (std::size_t p = 0; p < scene.primitives.size(); ++p)
+        if (analysis.variants[static_cast<std::size_t>(analysis.primitiveVariant[p])].key.alphaMode ==
+            AlphaMode::Blend)
+            ++blended;
+    out << "pass 0: opaque and masked, " << plural(scene.primitives.size() - blended, "primitive")
+        << ", depth written\n";
+    if (analysis.needsBlendPass)
+        out << "pass 1: blended, " << plural(blended, "primitive")
+            << " sorted back to front, depth tested and not written: the scene has BLEND materials\n";
+    for (std::size_t t = 0; t < scene.textures.size(); ++t)
+        out << "texture " << t << " (image " << scene.textures[t].image
+            << "): " << (analysis.texturesUsed[t] ? "loaded" : "not loaded, no drawn variant reads it")
+            << "\n";
+    std::size_t used = 0;
+    for (std::size_t i = 0; i < scene.images.size(); ++i) {
+        if (!analysis.imagesUsed[i]) continue;
+        ++used;
+        out << withoutFile(scene, scene.images[i].label) << ": decoded once, as "
+            << (analysis.imagesAsColor[i] && analysis.imagesAsData[i] ? "sRGB colour and linear data"
+                : analysis.imagesAsColor[i]                           ? "sRGB colour"
+                                                                      : "linear data")
+            << "\n";
+    }
+    out << plural(used, "image") << " of " << scene.images.size() << " decoded\n";
+    return out.str();
+}
+
+} // namespace texgraph

@@ -1,0 +1,98 @@
+// texgraph-bake: bakes light maps for a glTF model or a built-in scene, as the lecture's "Light Mapping"
+// describes: charts of near co-planar triangles, projected onto their planes and packed into atlases; every
+// texel mapped back to the surface and lit by point, spot and directional lights with ray-cast shadows (and,
+// optionally, ambient occlusion). Writes the light map (EXR), a preview (PNG) and the model with its
+// light-map UV set (glTF).
+#include "program.hpp"
+#include "progress_bar.hpp"
+#include "texgraph/gltf_mesh_io.hpp"
+#include "texgraph/lightmap_bake.hpp"
+#include "texgraph/lightmap_outputs.hpp"
+
+#include <iostream>
+#include <optional>
+
+namespace lm = texgraph::lightmap;
+
+int main(int argc, char** argv) {
+    CLI::App app("Bake light maps for a glTF model or a built-in scene", "texgraph-bake");
+    std::string model, builtin, out, lightsFile;
+    lm::BakeOptions options;
+    int aoSamples = -1;
+    app.add_option("model", model, "glTF model (.gltf or .glb)");
+    app.add_option("--builtin", builtin, "Built-in scene instead of a model: plane-point or room");
+    app.add_option("--out", out, "Output folder")->required();
+    app.add_option("--lights", lightsFile,
+                   "Lights file (JSON); default: the model's KHR_lights_punctual lights");
+    app.add_option("--texels-per-unit", options.packing.texelsPerUnit, "Light-map texels per world unit")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    app.add_option("--angle", options.charting.maxAngleDegrees,
+                   "Largest angle between a chart's normals, degrees")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 89.0));
+    app.add_option("--padding", options.packing.padding, "Texels between charts")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 64));
+    app.add_option("--atlas-size", options.packing.atlasSize, "Width and height of each atlas, texels")
+        ->capture_default_str()
+        ->check(CLI::Range(8, 16384));
+    app.add_option("--ao", aoSamples, "Ambient-occlusion samples per texel (overrides the lights file)")
+        ->check(CLI::Range(0, 4096));
+    app.add_option("--threads", options.threads, "Worker threads (0: one per hardware thread)")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 256));
+    app.callback([&] {
+        if (model.empty() == builtin.empty())
+            throw CLI::ValidationError("give either a MODEL or --builtin NAME");
+    });
+
+    return texgraph::program::run(app, argc, argv, [&] {
+        // Everything is read and checked before the bake starts, and nothing is written until it is done.
+        std::optional<lm::LightSet> lights;
+        if (!lightsFile.empty()) lights = lm::readLightsFile(lightsFile);
+        lm::Scene scene;
+        std::optional<texgraph::GltfDocument> document;
+        std::string stem = builtin;
+        if (!builtin.empty()) {
+            scene = lm::builtinScene(builtin);
+            document = texgraph::GltfDocument::fromMeshes(scene.meshes, builtin);
+        } else {
+            std::vector<std::string> warnings;
+            document = texgraph::GltfDocument::load(model, &warnings);
+            for (const auto& warning : warnings)
+                std::cerr << "texgraph-bake: warning: " << warning << "\n";
+            scene.meshes = document->sceneMeshes();
+            if (scene.meshes.empty())
+                throw texgraph::Error(model + ": its scene draws no mesh: nothing to bake");
+            scene.lights = document->lights();
+            stem = std::filesystem::path(model).stem().string();
+        }
+        if (lights) scene.lights = *lights;
+        if (aoSamples >= 0) options.aoSamples = aoSamples;
+        if (scene.lights.lights.empty() &&
+            options.aoSamples.value_or(scene.lights.ambientOcclusion.samples) == 0)
+            std::cerr
+                << "texgraph-bake: warning: no lights and no ambient occlusion: the light map is black\n";
+
+        texgraph::program::ProgressBar bar("texgraph-bake");
+        options.progress = [&bar](std::string_view stage, double fraction) { bar.update(stage, fraction); };
+        const lm::BakeResult result = lm::bake(scene, options);
+        const auto written = lm::writeBakeOutputs(out, stem, result, *document);
+
+        const auto& stats = result.stats;
+        std::cout << "texgraph-bake: " << stem << ": " << scene.meshes.size() << " meshes, "
+                  << result.packed.charts.size() << " charts (" << result.packed.splitCount << " split) in "
+                  << result.packed.atlasCount << " " << options.packing.atlasSize << "x"
+                  << options.packing.atlasSize << " atlas(es), "
+                  << static_cast<int>(100.0 * result.packed.coverage + 0.5) << "% used\n"
+                  << "texgraph-bake: " << stats.coveredTexels << " texels baked (" << stats.fallbackTexels
+                  << " at sliver centroids), " << stats.dilatedTexels << " dilated, "
+                  << stats.skippedTriangles << " degenerate triangles skipped; " << stats.shadowRays
+                  << " shadow rays, " << stats.occlusionRays << " occlusion rays\n"
+                  << "texgraph-bake: charting " << stats.chartingSeconds << " s, baking "
+                  << stats.bakingSeconds << " s, dilation " << stats.dilationSeconds << " s\n";
+        for (const auto& path : written)
+            std::cout << "texgraph-bake: wrote " << path.string() << "\n";
+    });
+}

@@ -1,0 +1,122 @@
+// texgraph-bench-view: what viewing a glTF scene costs, per scene, in one run: loading (parse, checks and
+// decoding the used images), upload (meshes, textures with their mip chains), compiling the scene's
+// variants cold (empty shader and pipeline caches) and warm (both caches from the cold run, as a second run
+// of texgraph-view finds them), and the frame's GPU and wall time at --size (1024x1024). Scenes: the files given,
+// or every model under ../shared/assets/models. --json writes the ledger.
+#include "bench_support.hpp"
+#include "texgraph/environment_sources.hpp"
+#include "texgraph/gpu/sampler_cache.hpp"
+#include "texgraph/gpu/view_renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <unistd.h>
+
+using namespace texgraph;
+
+namespace {
+
+double msSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::vector<std::filesystem::path> sharedModels() {
+    std::vector<std::filesystem::path> files;
+    const std::filesystem::path root = "../shared/assets/models";
+    if (!std::filesystem::exists(root))
+        throw Error(root.string() + ": no models here; name scene files instead");
+    for (const auto& entry : std::filesystem::directory_iterator(root)) {
+        const auto file = entry.path() / "glTF" / (entry.path().filename().string() + ".gltf");
+        if (std::filesystem::exists(file)) files.push_back(file);
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+// A compiler and pipeline cache in `folder`: empty the first time, filled by it for the second.
+struct Caches {
+    ShaderCompiler shaders;
+    PipelineCache pipelines;
+    Caches(const Context& context, const std::filesystem::path& folder)
+        : shaders({.cacheDir = folder}), pipelines(context, folder / "pipelines.bin") {}
+};
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app("Load, upload, cold and warm compile, and frame time of glTF scenes in texgraph-view's renderer",
+                 "texgraph-bench-view");
+    program::RenderSizes sizes{.size = "1024x1024", .errorSize = "1024x1024"};
+    program::BenchOptions bench;
+    std::vector<std::string> scenes;
+    app.add_option("scenes", scenes, "glTF files (default: every model under ../shared/assets/models)");
+    app.add_option("--size", sizes.size, "Frame size WxH")
+        ->capture_default_str()
+        ->check(program::sizeCheck());
+    program::addBenchOptions(app, bench);
+
+    return program::run(app, argc, argv, [&] {
+        const auto [width, height] = program::parseSize(sizes.size);
+        const auto files = scenes.empty() ? sharedModels()
+                                          : std::vector<std::filesystem::path>(scenes.begin(), scenes.end());
+        auto engine = program::createEngine(bench.engine);
+        const Context& context = engine->context();
+        auto start = std::chrono::steady_clock::now();
+        const auto environment = prefilterEnvironment(
+            makeEnvironment(EnvironmentMapKind::Cube, 128, EnvironmentOrigin::Procedural, {}), 128);
+        const double prefilterMs = msSince(start);
+        const RenderTarget target(context, {.width = width, .height = height});
+        SamplerCache& samplers = engine->samplers();
+        const auto cacheRoot =
+            std::filesystem::temp_directory_path() / ("texgraph-bench-view-" + std::to_string(getpid()));
+        // glslang's process-wide set-up happens on the first compile; it is no scene's cost.
+        (void)ShaderCompiler({.useCache = false}).compile({.file = "view.vert", .stage = ShaderStage::Vertex});
+        nlohmann::json entries = nlohmann::json::array();
+        std::printf("%-24s %8s %8s %8s %8s %8s %8s %3s\n", "scene", "load ms", "upload", "cold", "warm",
+                    "GPU ms", "wall ms", "var");
+        for (const auto& file : files) {
+            start = std::chrono::steady_clock::now();
+            const ViewScene scene = loadViewScene(file);
+            const double loadMs = msSince(start);
+            const auto folder = cacheRoot / file.stem();
+            std::filesystem::remove_all(folder);
+            double coldMs = 0, warmMs = 0, uploadMs = 0;
+            {
+                Caches cold(context, folder);
+                start = std::chrono::steady_clock::now();
+                ViewRenderer renderer(context, cold.shaders, samplers, scene, environment, &cold.pipelines);
+                uploadMs = msSince(start);
+                start = std::chrono::steady_clock::now();
+                renderer.prepare(target, ViewShading::Pbr);
+                coldMs = msSince(start);
+                cold.pipelines.save();
+            }
+            Caches warm(context, folder);
+            ViewRenderer renderer(context, warm.shaders, samplers, scene, environment, &warm.pipelines);
+            start = std::chrono::steady_clock::now();
+            renderer.prepare(target, ViewShading::Pbr);
+            warmMs = msSince(start);
+            const auto frame = orbitFrame(scene, static_cast<float>(width) / static_cast<float>(height));
+            const auto times = program::timeFrames(context, 1, bench.frames, [&](GpuTimer& timer) {
+                renderer.render(target, frame, {}, &timer);
+            });
+            const auto variants = renderer.analysis(ViewShading::Pbr).variants.size();
+            std::printf("%-24s %8.1f %8.1f %8.1f %8.1f %8.2f %8.2f %3zu\n", file.stem().string().c_str(),
+                        loadMs, uploadMs, coldMs, warmMs, times.medianMs, times.wallMedianMs, variants);
+            entries.push_back({{"scene", file.stem().string()},
+                               {"load_ms", loadMs},
+                               {"upload_ms", uploadMs},
+                               {"cold_compile_ms", coldMs},
+                               {"warm_compile_ms", warmMs},
+                               {"gpu_median_ms", times.medianMs},
+                               {"wall_median_ms", times.wallMedianMs},
+                               {"variants", variants},
+                               {"images_decoded", scene.decodedImages},
+                               {"images", scene.images.size()}});
+        }
+        std::filesystem::remove_all(cacheRoot);
+        std::printf("environment prefiltered in %.0f ms (128^2 cube, once)\n", prefilterMs);
+        program::writeLedger(bench, context, sizes, {{"prefilter_ms", prefilterMs}, {"scenes", entries}});
+    });
+}

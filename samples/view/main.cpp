@@ -1,0 +1,76 @@
+// texgraph-view: renders a glTF 2.0 scene (.gltf or .glb) with its metallic-roughness materials, lit by an
+// environment map, or with the lecture's classic techniques on the same materials, to an image or in a
+// window; --explain prints which shader variants and passes the scene needs and why, and which images were
+// decoded.
+#include "options.hpp"
+#include "program.hpp"
+#include "texgraph/gpu/render_target.hpp"
+#include "texgraph/gpu/sampler_cache.hpp"
+#include "texgraph/gpu/view_renderer.hpp"
+#include "texgraph/image_io.hpp"
+#include "view_window.hpp"
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+    CLI::App app("Render a glTF scene with texgraph", "texgraph-view");
+    texview::Options o;
+    texgraph::program::EngineFlags engineOptions;
+    texview::addOptions(app, o);
+    texgraph::program::addEngineFlags(app, engineOptions);
+
+    return texgraph::program::run(app, argc, argv, [&] {
+        const auto [width, height] = texgraph::program::parseSize(o.size);
+        const auto orbit = o.orbit.empty() ? std::array<float, 3>{0, 0, 0} : *texview::parseOrbit(o.orbit);
+        // Everything from files first: a bad scene or environment fails before the device is touched and
+        // leaves nothing written.
+        const texgraph::ViewScene scene = texgraph::loadViewScene(o.scenePath);
+        for (const auto& warning : scene.warnings)
+            std::cerr << "texgraph-view: warning: " << warning << "\n";
+        if (o.cameraIndex >= static_cast<int>(scene.cameras.size()))
+            throw texgraph::Error(o.scenePath + ": has " + std::to_string(scene.cameras.size()) +
+                                  " cameras; --camera " + std::to_string(o.cameraIndex) + " does not exist");
+        const auto environment =
+            texgraph::prefilterEnvironment(texview::loadEnvironment(o.env, o.envSize), o.envSize);
+        const texgraph::ViewSettings settings{.shading = o.shading == "pbr" ? texgraph::ViewShading::Pbr
+                                                                            : texgraph::ViewShading::Classic,
+                                              .debug = *texgraph::viewDebugFromName(o.debugView),
+                                              .exposure = o.exposure};
+        if (o.explain) std::cout << explainViewAnalysis(scene, analyseViewScene(scene, settings.shading));
+
+        if (o.window) {
+            const texview::WindowSystem windows; // before the device: the instance needs its extensions
+            engineOptions.instanceExtensions = windows.instanceExtensions();
+            engineOptions.presentation = true;
+            auto engine = texgraph::program::createEngine(engineOptions);
+            texview::runWindow(windows, *engine, scene, environment, settings,
+                               {.width = width,
+                                .height = height,
+                                .title = "texgraph-view - " + scene.path.filename().string(),
+                                .orbit = orbit,
+                                .screenshot = o.screenshot});
+            return;
+        }
+
+        const std::filesystem::path output = o.out.empty()
+                                                 ? std::filesystem::path(scene.path.stem().string() + ".png")
+                                                 : std::filesystem::path(o.out);
+        auto engine = texgraph::program::createEngine(engineOptions);
+        texgraph::ViewRenderer renderer = engine->viewRenderer(scene, environment);
+        const float aspect = static_cast<float>(width) / static_cast<float>(height);
+        const auto frame =
+            o.cameraIndex >= 0
+                ? texgraph::cameraFrame(scene.cameras[static_cast<std::size_t>(o.cameraIndex)], aspect)
+                : texgraph::orbitFrame(scene, aspect, orbit[0], orbit[1], orbit[2]);
+        const texgraph::RenderTarget target(
+            engine->context(), {.width = width,
+                                .height = height,
+                                .format = output.extension() == ".exr" ? texgraph::TargetFormat::Rgba32F
+                                                                       : texgraph::TargetFormat::Rgba8Srgb});
+        renderer.render(target, frame, settings);
+        texgraph::writeImage(output, texgraph::readback(engine->context(), target));
+        std::cout << "texgraph-view: wrote " << output.string() << " (" << renderer.stats().pipelinesBuilt
+                  << " pipelines, " << renderer.stats().texturesUploaded << " textures, "
+                  << scene.decodedImages << " of " << scene.images.size() << " images decoded)\n";
+    });
+}

@@ -1,0 +1,96 @@
+#include "options.hpp"
+
+#include "program.hpp"
+#include "texgraph/environment_sources.hpp"
+#include "texgraph/gpu/view_renderer.hpp"
+#include "texgraph/image_io.hpp"
+
+#include <cmath>
+#include <functional>
+#include <sstream>
+
+namespace texview {
+namespace {
+
+// Usage errors are found while parsing, so that they exit 2 like every other usage error.
+CLI::Validator checkedBy(std::function<bool(const std::string&)> valid, std::string message) {
+    return CLI::Validator(
+        [valid = std::move(valid), message = std::move(message)](std::string& text) {
+            return valid(text) ? std::string() : message + ", got \"" + text + "\"";
+        },
+        "");
+}
+
+} // namespace
+
+texgraph::EnvironmentImages loadEnvironment(const std::string& spec, int size) {
+    using texgraph::EnvironmentOrigin;
+    if (spec == "procedural")
+        return texgraph::makeEnvironment(texgraph::EnvironmentMapKind::Cube, size,
+                                         EnvironmentOrigin::Procedural, {});
+    const std::filesystem::path path(spec);
+    if (std::filesystem::is_directory(path))
+        return texgraph::makeEnvironment(texgraph::EnvironmentMapKind::Cube, size,
+                                         EnvironmentOrigin::CubeFaces, path);
+    const auto probe = texgraph::readImage(path, texgraph::ColorSpace::Linear);
+    const auto origin =
+        probe.width == 2 * probe.height ? EnvironmentOrigin::Equirectangular : EnvironmentOrigin::CubeCross;
+    return texgraph::makeEnvironment(texgraph::EnvironmentMapKind::Cube, size, origin, path);
+}
+
+std::optional<std::array<float, 3>> parseOrbit(const std::string& text) {
+    std::array<float, 3> values{};
+    char comma1 = 0, comma2 = 0;
+    std::istringstream in(text);
+    if (!(in >> values[0] >> comma1 >> values[1] >> comma2 >> values[2]) || comma1 != ',' || comma2 != ',' ||
+        !in.eof() || !std::isfinite(values[0]) || !std::isfinite(values[1]) || !std::isfinite(values[2]) ||
+        values[2] < 0.0f)
+        return std::nullopt;
+    return values;
+}
+
+void addOptions(CLI::App& app, Options& o) {
+    app.add_option("scene", o.scenePath, "A .gltf or .glb file")->required();
+    app.add_option("--out", o.out, "Output image, .png or .exr (linear); default: <scene name>.png here")
+        ->check(checkedBy(
+            [](const std::string& text) {
+                const auto extension = std::filesystem::path(text).extension();
+                return extension == ".png" || extension == ".exr";
+            },
+            "expected a .png or .exr file"));
+    app.add_option("--size", o.size, "Image size WxH")
+        ->capture_default_str()
+        ->check(texgraph::program::sizeCheck());
+    auto* camera = app.add_option("--camera", o.cameraIndex, "Use the file's camera N (in scene order)")
+                       ->check(CLI::NonNegativeNumber);
+    app.add_option("--orbit", o.orbit,
+                   "Orbit camera YAW,PITCH,DIST (degrees, degrees, scene units; DIST 0 frames)")
+        ->excludes(camera)
+        ->check(checkedBy([](const std::string& text) { return parseOrbit(text).has_value(); },
+                          "expected YAW,PITCH,DIST (numbers, DIST not negative)"));
+    app.add_option("--env", o.env, "procedural, a folder of cube faces (px, nx, ...), or an image file")
+        ->capture_default_str();
+    app.add_option("--env-size", o.envSize, "Cube face size the environment is prefiltered at")
+        ->capture_default_str()
+        ->check(CLI::IsMember({8, 16, 32, 64, 128, 256, 512}));
+    app.add_option("--shading", o.shading, "pbr or classic")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"pbr", "classic"}));
+    app.add_option("--debug-view", o.debugView,
+                   "none, base-color, normal, metallic, roughness, occlusion, emissive, uv0 or uv1")
+        ->capture_default_str()
+        ->check(
+            checkedBy([](const std::string& text) { return texgraph::viewDebugFromName(text).has_value(); },
+                      "unknown debug view"));
+    app.add_option("--exposure", o.exposure, "Scale of the linear colour before it is stored")
+        ->capture_default_str()
+        ->check(CLI::Range(1e-6f, 1e6f));
+    app.add_flag("--explain", o.explain, "Print the variants, passes and images the scene needs, and why");
+    app.add_flag("--window", o.window,
+                 "Open a window instead of writing an image (drag, scroll, keys: see README)")
+        ->excludes(app.get_option("--out"))
+        ->excludes(app.get_option("--camera"));
+    app.add_option("--screenshot", o.screenshot, "With --window: where F12 writes what is shown (.png)");
+}
+
+} // namespace texview

@@ -1,0 +1,33 @@
+// texgraph-view's command line: the options, their checks (usage errors exit 2 before anything runs), and the
+// environment they name.
+#pragma once
+
+#include "texgraph/environment_map.hpp"
+
+#include <CLI/CLI.hpp>
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace texview {
+
+struct Options {
+    std::string scenePath, out, size = "1024x768", orbit, env = "procedural", shading = "pbr",
+                                debugView = "none";
+    std::string screenshot;
+    int cameraIndex = -1, envSize = 128;
+    float exposure = 1.0f;
+    bool explain = false, window = false;
+};
+
+void addOptions(CLI::App& app, Options& o);
+
+// YAW,PITCH,DIST; nothing when the text is not that.
+std::optional<std::array<float, 3>> parseOrbit(const std::string& text);
+
+// The environment a scene is lit by: the closed-form sky, a folder of cube faces, or an image file (2:1
+// equirectangular, else a 4:3 horizontal cross), as a cube of `size`.
+texgraph::EnvironmentImages loadEnvironment(const std::string& spec, int size);
+
+} // namespace texview

@@ -1,0 +1,189 @@
+// The interactive loop: GLFW events become orbit, pan and zoom, debug-view and shading changes; every frame
+// is rendered into a RenderTarget of the window's size and presented through the Swapchain.
+#include "view_window.hpp"
+
+#include "texgraph/gpu/render_target.hpp"
+#include "texgraph/gpu/sampler_cache.hpp"
+#include "texgraph/gpu/swapchain.hpp"
+#include "texgraph/image_io.hpp"
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+#include <cmath>
+#include <iostream>
+
+namespace texview {
+namespace {
+
+// What the input has done to the view since the window opened; GLFW's callbacks write it.
+struct Controls {
+    float yaw = 0, pitch = 0, distance = 0; // distance 0: framed
+    glm::vec3 pan{0.0f};
+    int debug = 0;
+    bool classic = false, screenshot = false, resized = false;
+    bool dragging = false, panning = false;
+    double lastX = 0, lastY = 0;
+    std::array<float, 3> initial{};
+    float framedDistance = 1.0f;
+    glm::vec3 right{1, 0, 0}, up{0, 1, 0};
+};
+
+Controls& controlsOf(GLFWwindow* window) {
+    return *static_cast<Controls*>(glfwGetWindowUserPointer(window));
+}
+
+void onKey(GLFWwindow* window, int key, int, int action, int mods) {
+    if (action != GLFW_PRESS) return;
+    Controls& c = controlsOf(window);
+    const int views = static_cast<int>(std::size(texgraph::kViewDebugViews));
+    switch (key) {
+    case GLFW_KEY_ESCAPE:
+    case GLFW_KEY_Q:
+        glfwSetWindowShouldClose(window, GLFW_TRUE);
+        break;
+    case GLFW_KEY_D:
+        c.debug = (c.debug + ((mods & GLFW_MOD_SHIFT) ? views - 1 : 1)) % views;
+        break;
+    case GLFW_KEY_S:
+        c.classic = !c.classic;
+        break;
+    case GLFW_KEY_R:
+        c.yaw = c.initial[0], c.pitch = c.initial[1], c.distance = c.initial[2], c.pan = glm::vec3(0.0f);
+        break;
+    case GLFW_KEY_F12:
+        c.screenshot = true;
+        break;
+    default:
+        break;
+    }
+}
+
+void onButton(GLFWwindow* window, int button, int action, int) {
+    Controls& c = controlsOf(window);
+    glfwGetCursorPos(window, &c.lastX, &c.lastY);
+    const bool pressed = action == GLFW_PRESS;
+    if (button == GLFW_MOUSE_BUTTON_LEFT) c.dragging = pressed;
+    if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE) c.panning = pressed;
+}
+
+void onCursor(GLFWwindow* window, double x, double y) {
+    Controls& c = controlsOf(window);
+    const auto dx = static_cast<float>(x - c.lastX), dy = static_cast<float>(y - c.lastY);
+    c.lastX = x, c.lastY = y;
+    if (c.dragging) c.yaw -= 0.3f * dx, c.pitch = std::clamp(c.pitch + 0.3f * dy, -89.0f, 89.0f);
+    const float distance = c.distance > 0 ? c.distance : c.framedDistance;
+    if (c.panning) c.pan += (-dx * c.right + dy * c.up) * (distance * 0.002f);
+}
+
+void onScroll(GLFWwindow* window, double, double amount) {
+    Controls& c = controlsOf(window);
+    c.distance =
+        (c.distance > 0 ? c.distance : c.framedDistance) * std::pow(0.9f, static_cast<float>(amount));
+}
+
+void onResize(GLFWwindow* window, int, int) {
+    controlsOf(window).resized = true;
+}
+
+vk::Extent2D framebufferSize(GLFWwindow* window) {
+    int width = 0, height = 0;
+    glfwGetFramebufferSize(window, &width, &height);
+    return {static_cast<std::uint32_t>(width), static_cast<std::uint32_t>(height)};
+}
+
+} // namespace
+
+WindowSystem::WindowSystem() {
+    if (!glfwInit())
+        throw texgraph::Error("texgraph-view --window: cannot open the display (is DISPLAY set?)");
+    if (!glfwVulkanSupported()) {
+        glfwTerminate();
+        throw texgraph::Error("texgraph-view --window: GLFW finds no Vulkan loader");
+    }
+}
+
+WindowSystem::~WindowSystem() {
+    glfwTerminate();
+}
+
+std::vector<std::string> WindowSystem::instanceExtensions() const {
+    std::uint32_t count = 0;
+    const char** names = glfwGetRequiredInstanceExtensions(&count);
+    return {names, names + count};
+}
+
+void runWindow(const WindowSystem&, texgraph::Engine& engine, const texgraph::ViewScene& scene,
+               const texgraph::PrefilteredEnvironment& environment, texgraph::ViewSettings settings,
+               const WindowOptions& options) {
+    glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+    std::unique_ptr<GLFWwindow, void (*)(GLFWwindow*)> window(
+        glfwCreateWindow(static_cast<int>(options.width), static_cast<int>(options.height),
+                         options.title.c_str(), nullptr, nullptr),
+        glfwDestroyWindow);
+    if (!window) throw texgraph::Error("texgraph-view --window: cannot create a window");
+    Controls controls{.yaw = options.orbit[0],
+                      .pitch = options.orbit[1],
+                      .distance = options.orbit[2],
+                      .initial = options.orbit};
+    glfwSetWindowUserPointer(window.get(), &controls);
+    glfwSetKeyCallback(window.get(), onKey);
+    glfwSetMouseButtonCallback(window.get(), onButton);
+    glfwSetCursorPosCallback(window.get(), onCursor);
+    glfwSetScrollCallback(window.get(), onScroll);
+    glfwSetFramebufferSizeCallback(window.get(), onResize);
+
+    const auto& context = engine.context();
+    VkSurfaceKHR surface = VK_NULL_HANDLE;
+    if (glfwCreateWindowSurface(*context.instance(), window.get(), nullptr, &surface) != VK_SUCCESS)
+        throw texgraph::Error("texgraph-view --window: cannot make a Vulkan surface for the window");
+    texgraph::Swapchain swapchain(context, surface, framebufferSize(window.get()));
+    texgraph::ViewRenderer renderer = engine.viewRenderer(scene, environment);
+    auto makeTarget = [&] {
+        return std::make_unique<texgraph::RenderTarget>(
+            context, texgraph::RenderTargetDesc{.width = swapchain.extent().width,
+                                                .height = swapchain.extent().height});
+    };
+    auto target = makeTarget();
+    const std::filesystem::path screenshotFile =
+        options.screenshot.empty() ? std::filesystem::path(scene.path.stem().string() + "-screenshot.png")
+                                   : options.screenshot;
+    while (!glfwWindowShouldClose(window.get())) {
+        glfwPollEvents();
+        if (controls.resized) {
+            controls.resized = false;
+            swapchain.recreate(framebufferSize(window.get()));
+            target = makeTarget();
+        }
+        const float aspect =
+            static_cast<float>(swapchain.extent().width) / static_cast<float>(swapchain.extent().height);
+        const auto framed =
+            texgraph::orbitFrame(scene, aspect, controls.yaw, controls.pitch, 0.0f, controls.pan);
+        controls.framedDistance =
+            glm::length(framed.eye - (0.5f * (scene.boundsMin + scene.boundsMax) + controls.pan));
+        const auto frame = texgraph::orbitFrame(scene, aspect, controls.yaw, controls.pitch,
+                                                controls.distance, controls.pan);
+        controls.right = glm::vec3(glm::transpose(frame.view)[0]),
+        controls.up = glm::vec3(glm::transpose(frame.view)[1]);
+        settings.debug = texgraph::kViewDebugViews[controls.debug];
+        settings.shading = controls.classic ? texgraph::ViewShading::Classic : texgraph::ViewShading::Pbr;
+        renderer.prepare(*target, settings.shading); // compiles a newly chosen shading before recording
+        texgraph::Image shot;
+        const bool wantShot = controls.screenshot;
+        const bool shown = swapchain.present(
+            *target,
+            [&](const vk::raii::CommandBuffer& cmd) { renderer.record(cmd, *target, frame, settings); },
+            wantShot ? &shot : nullptr);
+        if (!shown) {
+            controls.resized = true; // out of date: make the images anew and draw again
+            continue;
+        }
+        if (wantShot) {
+            controls.screenshot = false;
+            texgraph::writeImage(screenshotFile, shot);
+            std::cout << "texgraph-view: wrote " << screenshotFile.string() << " (" << shot.width << "x"
+                      << shot.height << ")" << std::endl;
+        }
+    }
+}
+
+} // namespace texview

@@ -1,0 +1,43 @@
+// texgraph-view's window: GLFW with a Vulkan swapchain, the same renderer as headless. Drag with the left
+// button to orbit, with the right or middle one to pan, scroll to zoom; D and Shift+D step through the debug
+// views, S switches between pbr and classic shading, R resets the camera, F12 writes a screenshot of what is
+// shown, Escape or Q closes.
+#pragma once
+
+#include "program.hpp"
+#include "texgraph/gpu/view_renderer.hpp"
+#include "texgraph/image_lighting.hpp"
+
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace texview {
+
+// GLFW, initialized for Vulkan windows; terminated when destroyed. Throws texgraph::Error when there is no
+// display or no Vulkan loader.
+class WindowSystem {
+public:
+    WindowSystem();
+    ~WindowSystem();
+    WindowSystem(const WindowSystem&) = delete;
+    WindowSystem& operator=(const WindowSystem&) = delete;
+    // What the Vulkan instance needs for this system's surfaces.
+    std::vector<std::string> instanceExtensions() const;
+};
+
+struct WindowOptions {
+    std::uint32_t width = 1024, height = 768;
+    std::string title;
+    std::array<float, 3> orbit{0.0f, 0.0f, 0.0f}; // yaw, pitch, distance (0: framed)
+    std::filesystem::path screenshot; // where F12 writes; empty: next to the scene, <name>-screenshot.png
+};
+
+// Opens the window and draws the scene until it is closed.
+void runWindow(const WindowSystem& system, texgraph::Engine& engine, const texgraph::ViewScene& scene,
+               const texgraph::PrefilteredEnvironment& environment, texgraph::ViewSettings settings,
+               const WindowOptions& options);
+
+} // namespace texview
