@@ -89,7 +89,7 @@ TEST(LightmapLightsJson, AMissingFileIsNamed) {
 
 TEST(LightmapLightsJson, TheSampleLightsFileParses) {
     const auto sample =
-        std::filesystem::path(TEXGRAPH_TECHNIQUE_EXAMPLES_DIR) / ".." / "texgraph-bake" / "box_lights.json";
+        std::filesystem::path(TEXGRAPH_TECHNIQUE_EXAMPLES_DIR) / ".." / "bake" / "box_lights.json";
     const LightSet set = readLightsFile(sample);
     EXPECT_FALSE(set.lights.empty());
 }
