@@ -41,6 +41,12 @@ endif()
 
 include(cmake/Dependencies.cmake)
 
+# The programs and the tests are thin drivers over the two libraries, where the work is: they build at -O1,
+# which compiles them about a third faster than -O3 (measured on the samples and the unit tests); the
+# libraries keep the build type's optimization. IEEE arithmetic is the same at every level without
+# -ffast-math, so no result changes (the demo's golden is compared byte for byte).
+set(TEXGRAPH_DRIVER_COMPILE_OPTIONS $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+
 add_subdirectory(engine)
 if(TEXGRAPH_BUILD_SAMPLES)
   add_subdirectory(samples)

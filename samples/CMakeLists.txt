@@ -1,4 +1,5 @@
 # Every program is texgraph-<folder>, built from the .cpp files of samples/<folder>/.
+add_compile_options(${TEXGRAPH_DRIVER_COMPILE_OPTIONS})
 #
 # What every texgraph program shares: engine flags (device, validation, caches), exit codes, error printing.
 add_library(texgraph_program STATIC common/program.cpp common/technique_sample.cpp common/alpha_forest.cpp

@@ -1,4 +1,5 @@
 include(GoogleTest)
+add_compile_options(${TEXGRAPH_DRIVER_COMPILE_OPTIONS})
 find_package(GTest REQUIRED CONFIG)
 
 # Tests that need shared/ (real models and environment maps) skip with a message when it is absent.
@@ -15,7 +16,8 @@ add_library(texgraph_test_support_core STATIC
   support/run_program.cpp
   support/quad_scene.cpp)
 texgraph_forbid_vulkan(texgraph_test_support_core)
-target_precompile_headers(texgraph_test_support_core PRIVATE <gtest/gtest.h>)
+# One precompiled header per layer, shared: this one by the unit tests, the device one by every device test.
+target_precompile_headers(texgraph_test_support_core PRIVATE <gtest/gtest.h> <glm/glm.hpp>)
 target_include_directories(texgraph_test_support_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support
                            ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(texgraph_test_support_core PUBLIC texgraph::core GTest::gtest nlohmann_json::nlohmann_json
@@ -48,7 +50,7 @@ texgraph_forbid_vulkan(texgraph_unit_tests)
 # TinyGLTF: the light-map tests reload the glTF files texgraph-bake writes with a reader other than the engine's.
 target_link_libraries(texgraph_unit_tests PRIVATE texgraph_test_support_core GTest::gtest_main PkgConfig::OIIO
                       nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
-target_precompile_headers(texgraph_unit_tests PRIVATE <gtest/gtest.h> <glm/glm.hpp>)
+target_precompile_headers(texgraph_unit_tests REUSE_FROM texgraph_test_support_core)
 gtest_discover_tests(texgraph_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS unit)
 
 # Tests that render on the Vulkan device (lavapipe), with validation on.
@@ -57,7 +59,7 @@ file(GLOB TEXGRAPH_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/re
      ${CMAKE_CURRENT_SOURCE_DIR}/extremes/*.cpp)
 add_executable(texgraph_render_tests ${TEXGRAPH_RENDER_TESTS})
 target_link_libraries(texgraph_render_tests PRIVATE texgraph_test_support PkgConfig::OIIO)
-target_precompile_headers(texgraph_render_tests PRIVATE <vulkan/vulkan_raii.hpp> <gtest/gtest.h>)
+target_precompile_headers(texgraph_render_tests REUSE_FROM texgraph_test_support)
 # Label "validation": every render test runs with the validation layers on and fails on any message, and the
 # program tests run every sample and benchmark that way (ctest -L validation).
 gtest_discover_tests(texgraph_render_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 300
@@ -77,7 +79,7 @@ else()
 endif()
 target_include_directories(texgraph_gl_oracle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gl_oracle)
 target_link_libraries(texgraph_gl_oracle PUBLIC texgraph::engine)
-target_precompile_headers(texgraph_gl_oracle PRIVATE <vulkan/vulkan_raii.hpp>)
+target_precompile_headers(texgraph_gl_oracle REUSE_FROM texgraph_test_support)
 
 # Its tests are registered in gl_oracle/, whose directory adds the label "gl" to them (ctest -L gl) besides
 # "validation": gtest_discover_tests cannot pass a list of labels through to the tests it discovers.

@@ -3,6 +3,6 @@
 set_property(DIRECTORY PROPERTY LABELS gl)
 add_executable(texgraph_gl_oracle_tests test_gl_oracle.cpp oracle_compare.cpp ${PROJECT_SOURCE_DIR}/tests/render/main.cpp)
 target_link_libraries(texgraph_gl_oracle_tests PRIVATE texgraph_gl_oracle texgraph_test_support)
-target_precompile_headers(texgraph_gl_oracle_tests PRIVATE <vulkan/vulkan_raii.hpp> <gtest/gtest.h>)
+target_precompile_headers(texgraph_gl_oracle_tests REUSE_FROM texgraph_test_support)
 gtest_discover_tests(texgraph_gl_oracle_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES TIMEOUT 300
                      LABELS validation)

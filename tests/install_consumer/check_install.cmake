@@ -1,5 +1,6 @@
 # Installs texgraph into a scratch prefix, builds tests/install_consumer/app against it with find_package, runs
-# the program with validation on, and checks that it wrote a real image and reported no validation message.
+# the program with validation on, and checks that it wrote a real image and reported no validation message;
+# then runs the program that links only texgraph::core and checks that it lowered both forms.
 foreach(var BUILD_DIR APP_DIR WORK_DIR)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "${var} is not set")
@@ -40,4 +41,9 @@ file(SIZE ${WORK_DIR}/sphere.png size)
 if(size LESS 8000)
   message(FATAL_ERROR "sphere.png is only ${size} bytes: nothing was rendered")
 endif()
-message(STATUS "installed package works: sphere.png is ${size} bytes")
+# texgraph::core alone: both forms of a light-mapped surface lowered for a device described in the program.
+run_step(${CMAKE_COMMAND} -E chdir ${WORK_DIR} ${WORK_DIR}/build/plan)
+if(NOT step_output MATCHES "multitexture" OR NOT step_output MATCHES "multipass")
+  message(FATAL_ERROR "the installed core's plan program printed no plans:\n${step_output}")
+endif()
+message(STATUS "installed package works: sphere.png is ${size} bytes; the core alone lowers both forms")

@@ -5,3 +5,6 @@ set(CMAKE_CXX_STANDARD 20)
 find_package(texgraph REQUIRED CONFIG)
 add_executable(sphere main.cpp)
 target_link_libraries(sphere PRIVATE texgraph::engine)
+# The core alone: lowering needs neither a device nor Vulkan's headers.
+add_executable(plan plan.cpp)
+target_link_libraries(plan PRIVATE texgraph::core)
