@@ -4,7 +4,7 @@
 #   texgraph_engine (texgraph::engine) the device: Vulkan objects, running plans, the techniques built on that,
 #                                     the glTF viewer's renderer, and the Engine that hands renderers out.
 # The core cannot reach the device by mistake: it compiles where every Vulkan header is an #error, and it
-# links with --no-undefined, so a call into the engine library fails its link.
+# links with --no-undefined (in the plain build), so a call into the engine library fails its link.
 set(TEXGRAPH_CORE_STAGES util image geometry technique lowering shaders reference bake gltf)
 set(TEXGRAPH_ENGINE_STAGES gpu execution techniques view)
 
@@ -43,7 +43,10 @@ target_include_directories(texgraph_core
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 texgraph_forbid_vulkan(texgraph_core)
-target_link_options(texgraph_core PRIVATE -Wl,--no-undefined)
+# Not under the sanitizers: clang leaves their runtime out of shared libraries, for the program to bring.
+if(NOT TEXGRAPH_SANITIZE AND NOT TEXGRAPH_FUZZ)
+  target_link_options(texgraph_core PRIVATE -Wl,--no-undefined)
+endif()
 # Plan structs are built with designated initializers that name only what differs from the members'
 # defaults; GCC's -Wextra would flag every such initializer as missing fields.
 target_compile_options(texgraph_core PRIVATE ${TEXGRAPH_WARNINGS})
