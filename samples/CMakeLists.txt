@@ -10,7 +10,7 @@ target_link_libraries(texgraph_program PUBLIC texgraph::engine CLI11::CLI11)
 # most of what each program compiles.
 target_precompile_headers(texgraph_program PRIVATE <CLI/CLI.hpp> <texgraph/gpu/all.hpp> <iostream>)
 
-function(texgraph_program folder)
+function(texgraph_add_program folder)
   set(name texgraph-${folder})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   add_executable(${name} ${sources})
@@ -21,14 +21,14 @@ endfunction()
 # The demo, then the lecture's techniques, one sample each.
 foreach(folder demo texture texenv combine wrap abcd texgen multitexture quake3 gloss lightmap alphatest bump
                displacement envmap)
-  texgraph_program(${folder})
+  texgraph_add_program(${folder})
 endforeach()
 
 # The tools: the light-map baker, the glTF viewer, the benchmark runner.
-texgraph_program(bake)
-texgraph_program(view)
+texgraph_add_program(bake)
+texgraph_add_program(view)
 target_link_libraries(texgraph-view PRIVATE glfw)
-texgraph_program(bench)
+texgraph_add_program(bench)
 target_link_libraries(texgraph-bench PRIVATE nlohmann_json::nlohmann_json)
 
 # What the benchmark programs share: timing, error statistics and the ledger's shape.
@@ -36,7 +36,7 @@ add_library(texgraph_bench STATIC common/bench_support.cpp)
 target_link_libraries(texgraph_bench PUBLIC texgraph_program nlohmann_json::nlohmann_json)
 target_precompile_headers(texgraph_bench REUSE_FROM texgraph_program)
 function(texgraph_benchmark folder)
-  texgraph_program(${folder})
+  texgraph_add_program(${folder})
   target_link_libraries(texgraph-${folder} PRIVATE texgraph_bench)
 endfunction()
 

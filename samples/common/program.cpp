@@ -6,13 +6,13 @@
 
 namespace texgraph::program {
 
-void addEngineFlags(CLI::App& app, EngineFlags& options) {
-    app.add_option("--device", options.deviceName,
+void addEngineFlags(CLI::App& app, EngineFlags& flags) {
+    app.add_option("--device", flags.deviceName,
                    "Vulkan device to use (substring of its name); default lavapipe");
-    app.add_flag("--validation", options.validation,
+    app.add_flag("--validation", flags.validation,
                  "Enable the Vulkan validation layer (also TEXGRAPH_VALIDATION=1)");
-    app.add_flag("--no-cache", options.noCache, "Bypass the on-disk shader and pipeline caches");
-    app.add_option("--cache-dir", options.cacheDir, "Cache directory (default $XDG_CACHE_HOME/texgraph)");
+    app.add_flag("--no-cache", flags.noCache, "Bypass the on-disk shader and pipeline caches");
+    app.add_option("--cache-dir", flags.cacheDir, "Cache directory (default $XDG_CACHE_HOME/texgraph)");
     app.add_flag_callback(
         "--list-devices",
         [] {

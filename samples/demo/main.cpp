@@ -16,19 +16,19 @@ int main(int argc, char** argv) {
     CLI::App app("Render texgraph's demo contact sheet", "texgraph-demo");
     std::string out = "out/demo.png";
     std::uint32_t width = 1024, height = 768, samples = 4;
-    texgraph::program::EngineFlags engineOptions;
+    texgraph::program::EngineFlags engineFlags;
     app.add_option("--out", out, "Output image (.png or .exr)")->capture_default_str();
     app.add_option("--width", width, "Image width")->capture_default_str()->check(CLI::Range(64u, 16384u));
     app.add_option("--height", height, "Image height")->capture_default_str()->check(CLI::Range(64u, 16384u));
     app.add_option("--samples", samples, "MSAA samples of the scene (1 or 4)")
         ->capture_default_str()
         ->check(CLI::IsMember({1u, 4u}));
-    texgraph::program::addEngineFlags(app, engineOptions);
+    texgraph::program::addEngineFlags(app, engineFlags);
 
     return texgraph::program::run(app, argc, argv, [&] {
         using namespace texgraph;
         const WallClock clock;
-        auto engine = program::createEngine(engineOptions);
+        auto engine = program::createEngine(engineFlags);
         // The scene takes three quarters of the height, the technique tiles the strip below.
         const std::uint32_t sceneHeight = height * 3 / 4, stripHeight = height - sceneHeight;
         const auto scene =

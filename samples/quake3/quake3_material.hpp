@@ -28,8 +28,7 @@ inline Technique quake3Material() {
     // 1. Light map: value noise on UV1, linear luminance, MODULATE.
     const Stage lightMap = program::noiseLightMapStage();
     // 2. Specular: a gloss map (bright bricks, dull mortar) times a constant highlight colour, made by
-    // COMBINE
-    //    MODULATE in an extra pass and ADDed here.
+    //    COMBINE MODULATE in an extra pass and ADDed here.
     Stage gloss;
     gloss.texture.procedural = {.kind = ProceduralKind::Bricks,
                                 .size = 256,

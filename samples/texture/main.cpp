@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
     std::string input, out = "texture.png", wrap = "REPEAT", filter = "LINEAR", colorSpace = "srgb";
     float uvMin = -1.0f, uvMax = 2.0f;
     std::uint32_t size = 512;
-    texgraph::program::EngineFlags engineOptions;
+    texgraph::program::EngineFlags engineFlags;
     app.add_option("image", input, "Image file (PNG, JPEG, HDR, EXR, TIFF, ...)")->required();
     app.add_option("--out", out, "Output image (.png or .exr)")->capture_default_str();
     app.add_option("--wrap", wrap, "REPEAT, MIRRORED_REPEAT, CLAMP_TO_EDGE or CLAMP_TO_BORDER")
@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
     app.add_option("--size", size, "Output size in pixels (square)")
         ->capture_default_str()
         ->check(CLI::Range(1u, 8192u));
-    texgraph::program::addEngineFlags(app, engineOptions);
+    texgraph::program::addEngineFlags(app, engineFlags);
 
     return texgraph::program::run(app, argc, argv, [&] {
         const auto wrapMode = texgraph::wrapFromName(wrap);
@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
         // Read the input before touching the device: a bad file fails fast and writes nothing.
         const auto image = texgraph::readImage(input, colorSpace == "srgb" ? texgraph::ColorSpace::Srgb
                                                                            : texgraph::ColorSpace::Linear);
-        auto engine = texgraph::program::createEngine(engineOptions);
+        auto engine = texgraph::program::createEngine(engineFlags);
         const auto& context = engine->context();
         const auto texture = texgraph::Texture::create2D(context, image, {.name = input});
         texgraph::SamplerDesc sampler = texgraph::SamplerDesc::trilinear(*wrapMode);

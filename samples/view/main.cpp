@@ -15,9 +15,9 @@
 int main(int argc, char** argv) {
     CLI::App app("Render a glTF scene with texgraph", "texgraph-view");
     texview::Options o;
-    texgraph::program::EngineFlags engineOptions;
+    texgraph::program::EngineFlags engineFlags;
     texview::addOptions(app, o);
-    texgraph::program::addEngineFlags(app, engineOptions);
+    texgraph::program::addEngineFlags(app, engineFlags);
 
     return texgraph::program::run(app, argc, argv, [&] {
         const auto [width, height] = texgraph::program::parseSize(o.size);
@@ -40,9 +40,9 @@ int main(int argc, char** argv) {
 
         if (o.window) {
             const texview::WindowSystem windows; // before the device: the instance needs its extensions
-            engineOptions.instanceExtensions = windows.instanceExtensions();
-            engineOptions.presentation = true;
-            auto engine = texgraph::program::createEngine(engineOptions);
+            engineFlags.instanceExtensions = windows.instanceExtensions();
+            engineFlags.presentation = true;
+            auto engine = texgraph::program::createEngine(engineFlags);
             texview::runWindow(windows, *engine, scene, environment, settings,
                                {.width = width,
                                 .height = height,
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
         const std::filesystem::path output = o.out.empty()
                                                  ? std::filesystem::path(scene.path.stem().string() + ".png")
                                                  : std::filesystem::path(o.out);
-        auto engine = texgraph::program::createEngine(engineOptions);
+        auto engine = texgraph::program::createEngine(engineFlags);
         texgraph::ViewRenderer renderer = engine->viewRenderer(scene, environment);
         const float aspect = static_cast<float>(width) / static_cast<float>(height);
         const auto frame =

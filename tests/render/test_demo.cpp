@@ -32,11 +32,19 @@ TEST_F(GpuTest, PipelineCacheIsSavedAndReloaded) {
     const auto dir = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / "pipeline-cache-test";
     std::filesystem::remove_all(dir);
     const EngineOptions options{.context = {.validation = true}, .cacheDir = dir};
+    // These engines have their own instances, which the fixture's check does not see: each is checked here.
+    auto expectNoValidationMessage = [](Engine& engine) {
+        engine.destroyDevice(); // saves the pipeline cache, then reports any object left alive
+        const auto messages = engine.context().validation()->messagesSince({});
+        EXPECT_TRUE(messages.empty())
+            << messages.size() << " validation message(s), the first: " << messages.front();
+    };
     {
         Engine first(options);
         EXPECT_FALSE(first.pipelineCache().loadedFromDisk());
         renderDemoScene(first, {.width = 64, .height = 48});
-    } // saved here
+        expectNoValidationMessage(first); // saved here
+    }
     std::vector<std::filesystem::path> files;
     for (const auto& entry : std::filesystem::directory_iterator(dir))
         if (entry.path().filename().string().starts_with("pipelines-")) files.push_back(entry.path());
@@ -45,6 +53,7 @@ TEST_F(GpuTest, PipelineCacheIsSavedAndReloaded) {
     EXPECT_GE(std::filesystem::file_size(files[0]), 32u);
     Engine reloaded(options);
     EXPECT_TRUE(reloaded.pipelineCache().loadedFromDisk());
+    expectNoValidationMessage(reloaded);
 }
 
 } // namespace

@@ -33,8 +33,7 @@ protected:
 };
 
 TEST_F(EnvironmentConversionTest, EveryKindBecomesEveryOtherAsOnTheCpu) {
-    SamplerCache& samplers = engine().samplers();
-    EnvironmentConverter converter(context(), shaders(), samplers);
+    EnvironmentConverter converter(context(), shaders(), engine().samplers());
     for (const EnvironmentMapKind from : kEnvironmentMapKinds) {
         const EnvironmentImages source = makeEnvironmentImages(from, 64, environment);
         for (const EnvironmentMapKind to : kEnvironmentMapKinds) {
@@ -62,8 +61,7 @@ TEST_F(EnvironmentConversionTest, EveryKindBecomesEveryOtherAsOnTheCpu) {
 }
 
 TEST_F(EnvironmentConversionTest, RoundTripsComeBackCloserAtHigherResolution) {
-    SamplerCache& samplers = engine().samplers();
-    EnvironmentConverter converter(context(), shaders(), samplers);
+    EnvironmentConverter converter(context(), shaders(), engine().samplers());
     for (const EnvironmentMapKind from : kEnvironmentMapKinds)
         for (const EnvironmentMapKind via : kEnvironmentMapKinds) {
             if (via == from) continue;
@@ -85,8 +83,7 @@ TEST_F(EnvironmentConversionTest, RoundTripsComeBackCloserAtHigherResolution) {
 }
 
 TEST_F(EnvironmentConversionTest, BadBlendsAreRefused) {
-    SamplerCache& samplers = engine().samplers();
-    EnvironmentConverter converter(context(), shaders(), samplers);
+    EnvironmentConverter converter(context(), shaders(), engine().samplers());
     const EnvironmentTextures cube(context(),
                                    makeEnvironmentImages(EnvironmentMapKind::Cube, 8, environment));
     const EnvironmentTextures sphere(context(),

@@ -110,7 +110,6 @@ TEST_F(GpuTest, SamplerLimitSplitsTheFusedForm) {
     EXPECT_NE(plan.text().find("exceed the device limit"), std::string::npos) << plan.text();
     const QuadView quad{.size = 16};
     const GpuMesh plane(context(), makePlane(1.0f, quad.uvMin, quad.uvMax));
-    SamplerCache& samplers = engine().samplers();
     TechniqueRenderer renderer = engine().techniqueRenderer();
     const RenderTarget target(context(), {.width = 16, .height = 16, .format = TargetFormat::Rgba32F});
     const TechniqueDraw draw{.mesh = &plane};

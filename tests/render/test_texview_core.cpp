@@ -1,7 +1,6 @@
 // texgraph-view on small glTF scenes written here, so that none of this needs ../shared: the scene analysis
-// as
-// --explain reports it (dropped features, unused images never decoded), closed-form shading results under a
-// uniform sky, blending order, the file's cameras, extensions and usage errors.
+// as --explain reports it (dropped features, unused images never decoded), closed-form shading results under
+// a uniform sky, blending order, the file's cameras, extensions and usage errors.
 #include "quad_scene.hpp"
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"

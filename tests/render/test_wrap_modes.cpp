@@ -1,5 +1,5 @@
 // Every wrap mode, sampled by the GPU at texture coordinates far outside [0,1], against the double-precision
-// CPU reference (texgraph/reference_sampling.hpp).
+// CPU reference (reference/reference_sampling.hpp).
 #include "filter_bounds.hpp"
 #include "golden.hpp"
 #include "gpu_test.hpp"

@@ -40,15 +40,15 @@ int expectUmbrellaIncludesFolder(const std::filesystem::path& umbrella, const st
 const std::filesystem::path kInclude = std::filesystem::path(TEXGRAPH_SOURCE_DIR) / "engine" / "include";
 
 TEST(PublicHeaders, TheVulkanFreeUmbrellaIncludesEveryVulkanFreeHeader) {
-    EXPECT_GT(expectUmbrellaIncludesFolder(kInclude / "texgraph" / "texgraph.hpp", kInclude / "texgraph",
+    EXPECT_GE(expectUmbrellaIncludesFolder(kInclude / "texgraph" / "texgraph.hpp", kInclude / "texgraph",
                                            "texgraph"),
-              30);
+              40);
 }
 
 TEST(PublicHeaders, TheGpuUmbrellaIncludesTheOtherAndEveryGpuHeader) {
     const auto umbrella = kInclude / "texgraph" / "gpu" / "all.hpp";
     EXPECT_NE(readFile(umbrella).find("#include \"texgraph/texgraph.hpp\""), std::string::npos);
-    EXPECT_GT(expectUmbrellaIncludesFolder(umbrella, kInclude / "texgraph" / "gpu", "texgraph/gpu"), 15);
+    EXPECT_GE(expectUmbrellaIncludesFolder(umbrella, kInclude / "texgraph" / "gpu", "texgraph/gpu"), 20);
 }
 
 // No Vulkan-free header names a Vulkan-typed one: the Vulkan-free API stays usable without a Vulkan SDK.

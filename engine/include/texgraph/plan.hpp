@@ -3,6 +3,7 @@
 // exists. compile() makes it; a renderer runs it. It prints as stable text and as Graphviz.
 #pragma once
 
+#include "texgraph/device_capabilities.hpp"
 #include "texgraph/technique.hpp"
 
 #include <cstdint>
@@ -12,7 +13,6 @@
 
 namespace texgraph {
 
-struct DeviceCapabilities;
 
 enum class Form {
     MultiTexture, // every stage fused into one generated fragment shader

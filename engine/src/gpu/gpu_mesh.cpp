@@ -2,6 +2,7 @@
 
 #include "texgraph/gpu/context.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <span>
 

@@ -29,7 +29,7 @@ struct GeneratedPass {
     std::string tessControlSource;
     std::string tessEvaluationSource;
     bool readsDisplacementMap = false;
-    std::vector<std::uint32_t> vertexLocations; // the vertex inputs (mesh.hpp's vertexLayout locations) read
+    std::vector<std::uint32_t> vertexLocations; // the vertex inputs (gpu_mesh.hpp's vertexLayout locations) read
     std::string key; // what the shaders depend on, in words: equal keys, equal shaders
 };
 
