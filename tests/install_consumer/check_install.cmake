@@ -43,9 +43,9 @@ if(size LESS 8000)
 endif()
 # texgraph::core alone: both forms of a light-mapped surface lowered for a device described in the program.
 run_step(${CMAKE_COMMAND} -E chdir ${WORK_DIR} ${WORK_DIR}/build/plan)
-# The two stages fuse into one pass, or take a pass each.
+# The two stages fuse into one pass, or take a pass each, and one more presents the accumulated result.
 if(NOT step_output MATCHES "multitexture \\(requested multitexture\\)[^\n]*, 1 pass\n" OR
-   NOT step_output MATCHES "multipass \\(requested multipass\\)[^\n]*, 2 passes\n")
+   NOT step_output MATCHES "multipass \\(requested multipass\\)[^\n]*, 3 passes\n")
   message(FATAL_ERROR "the installed core's plan program printed no plans:\n${step_output}")
 endif()
 message(STATUS "installed package works: sphere.png is ${size} bytes; the core alone lowers both forms")
