@@ -9,7 +9,6 @@
 // plans, which name the intermediate targets and why each pass exists.
 #include "technique_sample.hpp"
 #include "texgraph/gpu/render_target.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/image_io.hpp"
 

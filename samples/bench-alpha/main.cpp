@@ -8,7 +8,6 @@
 #include "alpha_forest.hpp"
 #include "bench_support.hpp"
 #include "texgraph/gpu/draw_order.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/mipmap.hpp"
 

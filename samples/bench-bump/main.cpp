@@ -9,7 +9,6 @@
 #include "bench_support.hpp"
 #include "program.hpp"
 #include "texgraph/bump.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/reference_bump.hpp"
 #include "texgraph/technique_names.hpp"

@@ -6,7 +6,6 @@
 #include "bench_support.hpp"
 #include "program.hpp"
 #include "texgraph/coordinate_rebase.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 
 #include <cmath>

@@ -10,7 +10,6 @@
 #include "program.hpp"
 #include "texgraph/bump.hpp"
 #include "texgraph/displacement.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/reference_bump.hpp"
 

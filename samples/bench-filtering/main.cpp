@@ -8,7 +8,6 @@
 // averaged over each 4x4 block. Error in 1/255 of linear values (max, RMS; texgraph-bench adds PSNR), time
 // the GPU median of --frames frames and the wall clock around them. --json writes the ledger.
 #include "bench_support.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 
 #include <cstdio>

@@ -8,7 +8,6 @@
 // same.
 #include "bench_support.hpp"
 #include "gl_oracle.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 
 #include <algorithm>

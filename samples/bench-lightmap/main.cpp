@@ -11,7 +11,6 @@
 #include "bench_support.hpp"
 #include "program.hpp"
 #include "texgraph/gpu/prelight_render.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/image_io.hpp"
 #include "texgraph/lightmap_irradiance.hpp"

@@ -9,7 +9,6 @@
 #include "../quake3/quake3_material.hpp"
 #include "bench_support.hpp"
 #include "program.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/reference_quad.hpp"
 

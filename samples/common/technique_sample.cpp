@@ -3,7 +3,6 @@
 #include "texgraph/coordinate_rebase.hpp"
 #include "texgraph/gpu/auto_form.hpp"
 #include "texgraph/gpu/render_target.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/image_io.hpp"
 

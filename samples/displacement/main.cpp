@@ -2,9 +2,9 @@
 // and re-calculate the normals") against bump mapping on the same torus and the same height: left, bump
 // mapping (a precomputed slope map: lighting only); middle, displacement at --level N, by the tessellation
 // shaders (--displacement tessellation: the technique's own displacement, every triangle cut on the GPU)
-// or on the CPU (--displacement cpu: displaceMesh pre-tessellates the mesh); either way each new vertex moves along
-// its normal and its normal is recomputed; right, their silhouettes: white where both cover the pixel, red
-// where only the displaced torus does (the bumps the outline gains), blue where only the bump-mapped one
+// or on the CPU (--displacement cpu: displaceMesh pre-tessellates the mesh); either way each new vertex moves
+// along its normal and its normal is recomputed; right, their silhouettes: white where both cover the pixel,
+// red where only the displaced torus does (the bumps the outline gains), blue where only the bump-mapped one
 // does.
 #include "../bump/bump_material.hpp"
 #include "technique_sample.hpp"

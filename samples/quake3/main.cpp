@@ -5,7 +5,6 @@
 // the hardware of the day) and their difference x16 (right). Prints both plans and the largest difference.
 #include "quake3_material.hpp"
 #include "technique_sample.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/image_io.hpp"
 

@@ -2,7 +2,6 @@
 // "what happens outside the 0-1 range?" made visible: --uv-min -1 --uv-max 2 tiles it three times across.
 #include "program.hpp"
 #include "texgraph/gpu/render_target.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/textured_renderer.hpp"
 #include "texgraph/image_io.hpp"
 #include "texgraph/mesh.hpp"

@@ -5,7 +5,6 @@
 #include "options.hpp"
 #include "program.hpp"
 #include "texgraph/gpu/render_target.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/view_renderer.hpp"
 #include "texgraph/image_io.hpp"
 #include "view_window.hpp"

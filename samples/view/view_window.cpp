@@ -3,7 +3,6 @@
 #include "view_window.hpp"
 
 #include "texgraph/gpu/render_target.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/swapchain.hpp"
 #include "texgraph/image_io.hpp"
 

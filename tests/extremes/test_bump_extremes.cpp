@@ -33,8 +33,8 @@ TEST_F(GpuTest, BumpExtremesGiveNoNaNAndFallBackToTheGeometricNormal) {
     const Technique plain = normalsTechnique();
     const MeshView view = bumpView(kPlane, 64);
     auto render = [&](const Technique& technique, const MeshData& mesh) {
-        return renderTechniqueMesh(engine(), technique, Form::MultiTexture,
-                                   IntermediatePrecision::Rgba32F, mesh, view);
+        return renderTechniqueMesh(engine(), technique, Form::MultiTexture, IntermediatePrecision::Rgba32F,
+                                   mesh, view);
     };
     const MeshData plane = surfaceMesh(kPlane);
     const Image unbumpedPlane = render(plain, plane);

@@ -67,8 +67,8 @@ TEST_F(GpuTest, RgbScale4OverflowClampsAfterTheStage) {
     expectFormsMatchReference(engine(), technique.name, technique, quad);
 
     // Without the second stage's clamp the halved bright squares would be 0.84 and more.
-    const Image fused = renderTechniqueQuad(engine(), technique, Form::MultiTexture,
-                                            IntermediatePrecision::Rgba32F, quad);
+    const Image fused =
+        renderTechniqueQuad(engine(), technique, Form::MultiTexture, IntermediatePrecision::Rgba32F, quad);
     const auto [low, high] = colourRange(fused);
     std::cout << "RGB_SCALE 4 then x0.5: values in [" << low << ", " << high << "]\n";
     EXPECT_EQ(countNonFinite(fused), 0u);
@@ -87,8 +87,8 @@ TEST_F(GpuTest, NegativeSubtractClampsToZeroAfterTheStage) {
     const QuadView quad{.size = 16};
     expectFormsMatchReference(engine(), technique.name, technique, quad);
 
-    const Image fused = renderTechniqueQuad(engine(), technique, Form::MultiTexture,
-                                            IntermediatePrecision::Rgba32F, quad);
+    const Image fused =
+        renderTechniqueQuad(engine(), technique, Form::MultiTexture, IntermediatePrecision::Rgba32F, quad);
     const auto [low, high] = colourRange(fused);
     std::cout << "SUBTRACT below 0 then +0.5: values in [" << low << ", " << high << "]\n";
     EXPECT_EQ(countNonFinite(fused), 0u);
@@ -133,8 +133,8 @@ TEST_F(GpuTest, AlphaExactlyAtTheTestReference) {
                     textured({0.8f, 0.4f, 0.2f, alpha}, {0.8f, 0.4f, 0.2f, alpha}, EnvMode::Replace)};
                 technique.alphaTest = {.function = expected.function, .reference = reference};
                 for (const Form form : {Form::MultiTexture, Form::MultiPass}) {
-                    const Image image = renderTechniqueQuad(engine(), technique, form,
-                                                            IntermediatePrecision::Rgba16F, quad);
+                    const Image image =
+                        renderTechniqueQuad(engine(), technique, form, IntermediatePrecision::Rgba16F, quad);
                     EXPECT_EQ(countNonFinite(image), 0u);
                     EXPECT_EQ(keptFraction(image), keeps[step] ? 1.0 : 0.0)
                         << technique.name << " against " << reference << " in " << formName(form);

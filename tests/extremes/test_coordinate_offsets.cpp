@@ -32,8 +32,7 @@ Technique checkerTechnique(Wrap wrap, double matrixOffset) {
 }
 
 // A quarter of the texture across a 256-pixel square: each texel covers 4 x 4 pixels.
-Image renderAt(Engine& engine, Wrap wrap, OffsetIn where, double offset,
-               bool rebase) {
+Image renderAt(Engine& engine, Wrap wrap, OffsetIn where, double offset, bool rebase) {
     const float start = where == OffsetIn::MeshUvs ? static_cast<float>(offset) : 0.0f;
     MeshData square = makePlane(1.0f, {start + 0.25f, start + 0.25f}, {start + 0.5f, start + 0.5f});
     Technique technique = checkerTechnique(wrap, where == OffsetIn::TextureMatrix ? offset : 0.0);
@@ -42,9 +41,8 @@ Image renderAt(Engine& engine, Wrap wrap, OffsetIn where, double offset,
         technique = std::move(rebased.technique);
         square = std::move(rebased.mesh);
     }
-    return renderTechniqueMesh(engine, technique, Form::MultiTexture,
-                               IntermediatePrecision::Rgba32F, square, glm::mat4(1.0f),
-                               Camera::orthographicOverSquare(), 256, 256);
+    return renderTechniqueMesh(engine, technique, Form::MultiTexture, IntermediatePrecision::Rgba32F, square,
+                               glm::mat4(1.0f), Camera::orthographicOverSquare(), 256, 256);
 }
 
 TEST_F(GpuTest, LargeCoordinatesRenderAsSmallOnesOnceRebased) {

@@ -196,8 +196,8 @@ TEST_P(SingularDirections, MirrorsSweepingThroughThemMatchTheReference) {
         bounds.multipass16 = 2.5;
         bounds.fraction = 3.0 / 1089.0;
         bounds.hardFail = 255.0;
-        expectFormsMatchReference(engine(), "singular-" + technique.name, technique, square, view,
-                                  bounds, 900);
+        expectFormsMatchReference(engine(), "singular-" + technique.name, technique, square, view, bounds,
+                                  900);
         const Image image = renderTechniqueMesh(engine(), technique, Form::MultiTexture,
                                                 IntermediatePrecision::Rgba32F, square, view);
         EXPECT_EQ(countNonFinite(image), 0u) << technique.name;

@@ -68,8 +68,8 @@ TEST_F(GpuTest, NormalsOfAnyLengthShadeAsUnitNormals) {
         technique.stages = {checkerStage(TexCoordSource::SphereMap, evaluation)};
         for (const float length : {300.0f, 1e-4f}) {
             const MeshData mesh = scaledNormals(sphere, length);
-            expectFormsMatchReference(engine(), technique.name + "-" + std::to_string(length),
-                                      technique, mesh, kSphereView, nearestBounds(), 900);
+            expectFormsMatchReference(engine(), technique.name + "-" + std::to_string(length), technique,
+                                      mesh, kSphereView, nearestBounds(), 900);
             const Image image = renderTechniqueMesh(engine(), technique, Form::MultiPass,
                                                     IntermediatePrecision::Rgba16F, mesh, kSphereView);
             const Image unit = renderTechniqueMesh(engine(), technique, Form::MultiPass,
@@ -105,15 +105,14 @@ TEST_F(GpuTest, ZeroNormalsFaceTheViewer) {
             // The normals all face one way per vertex, so magnify the small range they cover.
             stage.textureMatrix = stage.textureMatrix * textureMatrixFrom({0.0f, 0.0f}, {8.0f, 8.0f}, 0.0f);
             technique.stages = {stage};
-            expectFormsMatchReference(engine(), technique.name, technique, plane, view,
-                                      nearestBounds(), 2000);
+            expectFormsMatchReference(engine(), technique.name, technique, plane, view, nearestBounds(),
+                                      2000);
         }
     // Lit per vertex: each vertex's normal faces the viewer, as the reference draws it.
     const Technique litPerVertex{.name = "zero-normals-lit-per-vertex",
                                  .stages = {primaryColorStage()},
                                  .primary = PrimaryColor::LightingPerVertex};
-    expectFormsMatchReference(engine(), litPerVertex.name, litPerVertex, plane, view,
-                              nearestBounds(), 2000);
+    expectFormsMatchReference(engine(), litPerVertex.name, litPerVertex, plane, view, nearestBounds(), 2000);
     // Lit per pixel: the face's normal, (0, 0, 1), exactly as if the vertices had it.
     MeshData faced = plane;
     for (auto& vertex : faced.vertices)
@@ -121,10 +120,10 @@ TEST_F(GpuTest, ZeroNormalsFaceTheViewer) {
     const Technique lit{.name = "zero-normals-lit",
                         .stages = {primaryColorStage()},
                         .primary = PrimaryColor::LightingPerPixel};
-    const Image zero = renderTechniqueMesh(engine(), lit, Form::MultiTexture,
-                                           IntermediatePrecision::Rgba32F, plane, view);
-    const Image withFace = renderTechniqueMesh(engine(), lit, Form::MultiTexture,
-                                               IntermediatePrecision::Rgba32F, faced, view);
+    const Image zero =
+        renderTechniqueMesh(engine(), lit, Form::MultiTexture, IntermediatePrecision::Rgba32F, plane, view);
+    const Image withFace =
+        renderTechniqueMesh(engine(), lit, Form::MultiTexture, IntermediatePrecision::Rgba32F, faced, view);
     saveForViewing(zero, "extremes", "zero-normals-lit");
     saveForViewing(withFace, "extremes", "face-normals-lit");
     EXPECT_EQ(countNonFinite(zero), 0u);
@@ -153,15 +152,14 @@ TEST_F(GpuTest, EyeLinearUnderANearSingularModelview) {
         FormBounds bounds;
         bounds.fraction = 0.02; // as the texgen tests: texel edges within float rounding of pixel centres
         bounds.hardFail = 255.0;
-        expectFormsMatchReference(engine(), technique.name, technique, QuadView{.size = 32},
-                                  bounds);
+        expectFormsMatchReference(engine(), technique.name, technique, QuadView{.size = 32}, bounds);
     }
 
     stage.texCoord.eyePlaneModelView = glm::scale(glm::mat4(1.0f), {1.0f, 1.0f, 0.0f});
     const Technique singular{.name = "eye-linear-singular", .stages = {stage}};
     try {
-        renderTechniqueQuad(engine(), singular, Form::MultiTexture,
-                            IntermediatePrecision::Rgba32F, QuadView{.size = 8});
+        renderTechniqueQuad(engine(), singular, Form::MultiTexture, IntermediatePrecision::Rgba32F,
+                            QuadView{.size = 8});
         ADD_FAILURE() << "a singular eye-plane modelview must be an error";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("singular"), std::string::npos) << e.what();

@@ -40,8 +40,8 @@ Image exactQuad(std::span<const Image> levels, const SamplerDesc& sampler, const
     return exact;
 }
 
-void expectMatches(Engine& engine, const std::string& name,
-                   std::span<const Image> levels, const SamplerDesc& sampler, const QuadRender& quad) {
+void expectMatches(Engine& engine, const std::string& name, std::span<const Image> levels,
+                   const SamplerDesc& sampler, const QuadRender& quad) {
     const Context& context = engine.context();
     const Texture texture = Texture::create2DFromLevels(context, levels, {.name = name});
     const Image actual = renderTexturedQuad(engine, texture, sampler, quad);

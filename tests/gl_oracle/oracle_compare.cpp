@@ -2,7 +2,6 @@
 
 #include "image_compare.hpp"
 #include "texgraph/gpu/render_target.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/plan.hpp"
 
@@ -17,8 +16,8 @@ namespace {
 constexpr const char* kOutputFolder = "gl-oracle";
 
 // The technique as the engine draws it, into an RGBA8 UNORM target with depth: GL's framebuffer format.
-Image renderEngine(Engine& engine, const Technique& technique, Form form,
-                   IntermediatePrecision intermediate, const OracleScene& scene) {
+Image renderEngine(Engine& engine, const Technique& technique, Form form, IntermediatePrecision intermediate,
+                   const OracleScene& scene) {
     const Context& context = engine.context();
     const Plan plan =
         compile(technique, {.form = form, .intermediate = intermediate}, context.capabilities());
@@ -128,9 +127,8 @@ OracleScene torusScene(std::uint32_t size) {
             .silhouettes = true};
 }
 
-void expectEngineMatchesGl(Engine& engine, const std::string& name,
-                           const Technique& technique, const OracleScene& scene, const OracleBounds& bounds,
-                           bool varies) {
+void expectEngineMatchesGl(Engine& engine, const std::string& name, const Technique& technique,
+                           const OracleScene& scene, const OracleBounds& bounds, bool varies) {
     const GlRender gl = renderWithGl(technique, GlScene{.mesh = &scene.mesh,
                                                         .model = scene.model,
                                                         .camera = scene.camera,

@@ -42,8 +42,7 @@ struct OracleBounds {
 // prints every comparison's figures, expects each within its bound, and writes the GL image (and, on a
 // failure, texgraph | GL | difference) under <test output>/gl-oracle/. With `varies`, the GL image must not
 // be one flat colour over the compared pixels.
-void expectEngineMatchesGl(Engine& engine, const std::string& name,
-                           const Technique& technique, const OracleScene& scene, const OracleBounds& bounds,
-                           bool varies = true);
+void expectEngineMatchesGl(Engine& engine, const std::string& name, const Technique& technique,
+                           const OracleScene& scene, const OracleBounds& bounds, bool varies = true);
 
 } // namespace texgraph::testing

@@ -13,7 +13,6 @@
 #include "gpu_test.hpp"
 #include "technique_check.hpp"
 #include "texgraph/gpu/render_target.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/image_io.hpp"
 #include "texgraph/procedural.hpp"
@@ -142,8 +141,8 @@ TEST_F(GpuTest, AlphaToCoverageQuantizesAlphaToFourSamples) {
     }
     // Without alpha-to-coverage every covered pixel takes all four samples: the quantization above is the
     // alpha's doing, not the target's.
-    const auto all = coveredSamples(renderGradient(engine(), gradient(false), Form::MultiTexture,
-                                                   IntermediatePrecision::Rgba16F));
+    const auto all = coveredSamples(
+        renderGradient(engine(), gradient(false), Form::MultiTexture, IntermediatePrecision::Rgba16F));
     for (int k : all)
         EXPECT_EQ(k, 4);
 }
@@ -162,8 +161,7 @@ TEST_F(GpuTest, SharpenedCoverageIsTheAlphaTestAntialiased) {
         const Plan plan = compile(technique, {.form = form}, context().capabilities());
         EXPECT_NE(plan.text().find("coverage sharpened at the alpha test's reference"), std::string::npos)
             << plan.text();
-        const Image image =
-            renderGradient(engine(), technique, form, IntermediatePrecision::Rgba32F);
+        const Image image = renderGradient(engine(), technique, form, IntermediatePrecision::Rgba32F);
         writeImage(outputFile("gradient-" + label + ".png"), asViewable(image));
         const auto samples = coveredSamples(image);
         int partial = 0;
@@ -199,8 +197,7 @@ TextureSource foliage(MipAlpha mips) {
 }
 
 // The fraction of each tile's pixels the alpha-tested tree covers (not the magenta clear colour).
-std::vector<double> renderedCoverage(Engine& engine, MipAlpha mips,
-                                     const std::string& name) {
+std::vector<double> renderedCoverage(Engine& engine, MipAlpha mips, const std::string& name) {
     const Context& context = engine.context();
     Stage stage{.texture = foliage(mips), .sampler = SamplerDesc::trilinear(Wrap::ClampToEdge)};
     stage.mode = EnvMode::Replace;

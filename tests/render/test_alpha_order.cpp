@@ -5,7 +5,6 @@
 #include "gpu_test.hpp"
 #include "texgraph/gpu/draw_order.hpp"
 #include "texgraph/gpu/render_target.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/image_io.hpp"
 
 #include <algorithm>

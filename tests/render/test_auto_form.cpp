@@ -3,7 +3,6 @@
 #include "run_program.hpp"
 #include "technique_check.hpp"
 #include "texgraph/gpu/auto_form.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 
 #include <filesystem>
 #include <fstream>

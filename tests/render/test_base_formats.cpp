@@ -49,9 +49,8 @@ TEST_P(BaseFormats, ShaderSeesFixedFunctionValues) {
     const Texture texture = Texture::create2D(context(), image, {.baseFormat = format, .mipmaps = false});
     // A float target keeps the sampled values unquantized; pixel (x, y) is texel (x, y) with nearest
     // sampling.
-    const Image actual =
-        renderTexturedQuad(engine(), texture, SamplerDesc::nearest(Wrap::ClampToEdge),
-                           {.size = 2, .format = TargetFormat::Rgba32F});
+    const Image actual = renderTexturedQuad(engine(), texture, SamplerDesc::nearest(Wrap::ClampToEdge),
+                                            {.size = 2, .format = TargetFormat::Rgba32F});
     for (int y = 0; y < 2; ++y)
         for (int x = 0; x < 2; ++x) {
             const auto expected = expectedSample(format, image, x, y);
@@ -73,9 +72,8 @@ TEST_F(GpuTest, SrgbLuminanceAlphaDecodesLuminanceButNotAlpha) {
     const Image image = sourceImage(ColorSpace::Srgb);
     const Texture texture =
         Texture::create2D(context(), image, {.baseFormat = BaseFormat::LuminanceAlpha, .mipmaps = false});
-    const Image actual =
-        renderTexturedQuad(engine(), texture, SamplerDesc::nearest(Wrap::ClampToEdge),
-                           {.size = 2, .format = TargetFormat::Rgba32F});
+    const Image actual = renderTexturedQuad(engine(), texture, SamplerDesc::nearest(Wrap::ClampToEdge),
+                                            {.size = 2, .format = TargetFormat::Rgba32F});
     for (int y = 0; y < 2; ++y)
         for (int x = 0; x < 2; ++x) {
             const float luminance = srgbToLinear(image.at(x, y, 0));

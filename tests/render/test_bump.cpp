@@ -34,13 +34,12 @@ MeshView viewOf(const SurfaceShape& shape, std::uint32_t size) {
     return bumpView(shape, size);
 }
 
-Measured measure(Engine& engine, const SurfaceShape& shape,
-                 const Technique& technique, Form form = Form::MultiTexture, std::uint32_t size = 128) {
+Measured measure(Engine& engine, const SurfaceShape& shape, const Technique& technique,
+                 Form form = Form::MultiTexture, std::uint32_t size = 128) {
     const MeshData mesh = surfaceMesh(shape);
     const MeshView view = viewOf(shape, size);
     Measured result;
-    result.image =
-        renderTechniqueMesh(engine, technique, form, IntermediatePrecision::Rgba32F, mesh, view);
+    result.image = renderTechniqueMesh(engine, technique, form, IntermediatePrecision::Rgba32F, mesh, view);
     const double scale = technique.bump.scale;
     result.error = compareNormals(result.image, mesh, view, [&](double u, double v) {
         return displacedNormal(
@@ -67,8 +66,7 @@ TEST_F(GpuTest, BumpVariantsMatchTheAnalyticNormalOnAPlane) {
         for (const BumpStorage storage : {BumpStorage::Rg8, BumpStorage::Rg16F, BumpStorage::Rg32F}) {
             const std::string label =
                 std::string(bumpVariantName(variant)) + "-" + std::string(bumpStorageName(storage));
-            const auto result =
-                measure(engine(), kPlane, bumpedNormals(variant, storage, 0.05f, 2.0f));
+            const auto result = measure(engine(), kPlane, bumpedNormals(variant, storage, 0.05f, 2.0f));
             save(result.image, "plane-" + label);
             std::cout << "plane " << label << ": max " << result.error.maxDegrees << " deg, mean "
                       << result.error.meanDegrees << ", rms " << result.error.rmsDegrees << " over "
@@ -107,8 +105,8 @@ TEST_F(GpuTest, SurfaceNormalPrimaryMatchesTheMeshReference) {
     const MeshView view = viewOf(kSphere, 96);
     const MeshReference reference = referenceTechniqueMesh(plain, mesh, view);
     for (const Form form : {Form::MultiTexture, Form::MultiPass}) {
-        const Image image = renderTechniqueMesh(engine(), plain, form,
-                                                IntermediatePrecision::Rgba32F, mesh, view);
+        const Image image =
+            renderTechniqueMesh(engine(), plain, form, IntermediatePrecision::Rgba32F, mesh, view);
         double largest = 0.0;
         for (int y = 0; y < image.height; ++y)
             for (int x = 0; x < image.width; ++x)
@@ -125,12 +123,10 @@ TEST_F(GpuTest, SurfaceNormalPrimaryMatchesTheMeshReference) {
 TEST_F(GpuTest, BumpOnASphereAndATorusAgainstTheDisplacedSurface) {
     for (const SurfaceShape& shape : {kSphere, kTorus}) {
         const std::string name(analyticSurfaceName(shape.kind));
-        const auto precomputed =
-            measure(engine(), shape,
-                    bumpedNormals(BumpVariant::Precomputed, BumpStorage::Rg16F, 0.01f, 1.0f));
+        const auto precomputed = measure(
+            engine(), shape, bumpedNormals(BumpVariant::Precomputed, BumpStorage::Rg16F, 0.01f, 1.0f));
         const auto normalMap =
-            measure(engine(), shape,
-                    bumpedNormals(BumpVariant::NormalMap, BumpStorage::Rg16F, 0.01f, 4.0f));
+            measure(engine(), shape, bumpedNormals(BumpVariant::NormalMap, BumpStorage::Rg16F, 0.01f, 4.0f));
         save(precomputed.image, name + "-precomputed");
         save(normalMap.image, name + "-normal-map");
         std::cout << name << " precomputed: max " << precomputed.error.maxDegrees << " rms "
@@ -148,8 +144,8 @@ TEST_F(GpuTest, BumpOnASphereAndATorusAgainstTheDisplacedSurface) {
 // (O'u x O'v = N + Bu (N x Ov) - Bv (N x Ou)). With the lecture's sign a bump would light as a dent: the
 // normal of -B, which the test tells apart.
 TEST_F(GpuTest, BumpsLightAsBumpsNotDents) {
-    const auto result = measure(engine(), kPlane,
-                                bumpedNormals(BumpVariant::Precomputed, BumpStorage::Rg32F, 0.05f, 2.0f));
+    const auto result =
+        measure(engine(), kPlane, bumpedNormals(BumpVariant::Precomputed, BumpStorage::Rg32F, 0.05f, 2.0f));
     const MeshData mesh = surfaceMesh(kPlane);
     const NormalError dent = compareNormals(result.image, mesh, viewOf(kPlane, 128), [&](double u, double v) {
         return displacedNormal(
@@ -172,10 +168,10 @@ TEST_F(GpuTest, LitBumpedSurfaceIsTheSameInBothForms) {
     lit.stages = {bricks};
     const MeshData mesh = surfaceMesh(kTorus);
     const MeshView view = viewOf(kTorus, 128);
-    const Image fused = renderTechniqueMesh(engine(), lit, Form::MultiTexture,
-                                            IntermediatePrecision::Rgba32F, mesh, view);
-    const Image passes = renderTechniqueMesh(engine(), lit, Form::MultiPass,
-                                             IntermediatePrecision::Rgba32F, mesh, view);
+    const Image fused =
+        renderTechniqueMesh(engine(), lit, Form::MultiTexture, IntermediatePrecision::Rgba32F, mesh, view);
+    const Image passes =
+        renderTechniqueMesh(engine(), lit, Form::MultiPass, IntermediatePrecision::Rgba32F, mesh, view);
     save(fused, "torus-lit");
     double largest = 0.0;
     for (std::size_t i = 0; i < fused.pixels.size(); ++i)
@@ -187,8 +183,8 @@ TEST_F(GpuTest, LitBumpedSurfaceIsTheSameInBothForms) {
         t.bump.variant = BumpVariant::None;
         return t;
     }();
-    const Image unbumped = renderTechniqueMesh(engine(), flat, Form::MultiTexture,
-                                               IntermediatePrecision::Rgba32F, mesh, view);
+    const Image unbumped =
+        renderTechniqueMesh(engine(), flat, Form::MultiTexture, IntermediatePrecision::Rgba32F, mesh, view);
     double changed = 0.0;
     for (std::size_t i = 0; i < fused.pixels.size(); ++i)
         changed = std::max(changed, std::abs(static_cast<double>(fused.pixels[i]) - unbumped.pixels[i]));
@@ -212,8 +208,8 @@ TEST_F(GpuTest, DisplacedTorusMatchesTheMeshReferenceInBothForms) {
     const MeshView view = viewOf(kTorus, 128);
     const MeshReference reference = referenceTechniqueMesh(lit, displaced, view);
     for (const Form form : {Form::MultiTexture, Form::MultiPass}) {
-        const Image image = renderTechniqueMesh(engine(), lit, form,
-                                                IntermediatePrecision::Rgba32F, displaced, view);
+        const Image image =
+            renderTechniqueMesh(engine(), lit, form, IntermediatePrecision::Rgba32F, displaced, view);
         save(image, std::string("torus-displaced-") + std::string(formName(form)));
         double largest = 0.0;
         for (int y = 0; y < image.height; ++y)

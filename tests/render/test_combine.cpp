@@ -97,8 +97,7 @@ TEST_F(GpuTest, Dot3RgbaScalesAlphaByAlphaScaleInEveryForm) {
             "DOT3_RGBA-rgb-x" + std::to_string(rgbScale) + "-alpha-x" + std::to_string(alphaScale);
         technique.stages.pop_back();
         technique.stages[1].combine.alpha.scale = alphaScale;
-        expectFormsMatchReference(engine(), "combine-" + technique.name, technique,
-                                  QuadView{.size = 16});
+        expectFormsMatchReference(engine(), "combine-" + technique.name, technique, QuadView{.size = 16});
     }
 }
 

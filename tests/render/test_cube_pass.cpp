@@ -99,8 +99,7 @@ TEST_F(GpuTest, CubeMapPassReflectedByASphereMatchesTheReference) {
     for (const auto& c : kForms) {
         const MeshReference reference = referenceTechniqueMesh(technique, sphere, view, referenceOptions(c));
         ASSERT_GT(reference.reliableCoveredCount(), 900u);
-        const Image render =
-            renderTechniqueMesh(engine(), technique, c.form, c.precision, sphere, view);
+        const Image render = renderTechniqueMesh(engine(), technique, c.form, c.precision, sphere, view);
         // Bilinear weights come in steps of 2^-subTexelPrecisionBits: the largest texel difference (the
         // checker contrast, 0.6 before the tint) times two steps, plus the stored precision's rounding.
         const double steps =

@@ -9,7 +9,6 @@
 #include "mesh_render.hpp"
 #include "texgraph/bump.hpp"
 #include "texgraph/displacement.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/image_io.hpp"
 #include "texgraph/reference_bump.hpp"
@@ -109,8 +108,8 @@ void save(const Image& image, const std::string& name) {
 }
 
 // Renders with a renderer of its own, so that a test can change how it splits tessellated draws.
-Image renderWith(Engine& engine, const Technique& technique, Form form,
-                 const MeshData& mesh, const MeshView& view = kView, std::uint32_t patchesPerDraw = 0) {
+Image renderWith(Engine& engine, const Technique& technique, Form form, const MeshData& mesh,
+                 const MeshView& view = kView, std::uint32_t patchesPerDraw = 0) {
     const Context& context = engine.context();
     const Plan plan = compile(technique, {.form = form, .intermediate = IntermediatePrecision::Rgba32F},
                               context.capabilities());
@@ -126,8 +125,8 @@ Image renderWith(Engine& engine, const Technique& technique, Form form,
     return readback(context, target);
 }
 
-Comparison tessellatedAgainstCpu(Engine& engine, int segments, int level,
-                                 Form form, const std::string& name, std::uint32_t patchesPerDraw = 0) {
+Comparison tessellatedAgainstCpu(Engine& engine, int segments, int level, Form form, const std::string& name,
+                                 std::uint32_t patchesPerDraw = 0) {
     const MeshData torus = makeTorus(1.2f, 0.5f, segments, segments / 2);
     const Technique tessellated = displacedChecker(level);
     Technique plain = tessellated;
@@ -155,8 +154,7 @@ protected:
 
 TEST_F(Displacement, TessellatedIsTheCpuFormsSurfaceInBothForms) {
     for (const Form form : {Form::MultiTexture, Form::MultiPass}) {
-        const auto result =
-            tessellatedAgainstCpu(engine(), 24, 4, form, std::string(formName(form)));
+        const auto result = tessellatedAgainstCpu(engine(), 24, 4, form, std::string(formName(form)));
         EXPECT_GT(result.covered, 3000u);
         EXPECT_LT(static_cast<double>(result.differing), 0.03 * static_cast<double>(result.covered))
             << "only along the silhouette";
@@ -193,8 +191,7 @@ TEST_F(Displacement, DrawsAreSplitSoNoPatchIsDropped) {
 // normal) moves the two copies of an edge in different directions, in both forms: the check finds those.
 TEST_F(Displacement, SharedEdgesMeetWithoutCracks) {
     const MeshData torus = makeTorus(1.2f, 0.5f, 24, 12);
-    const Image smooth =
-        renderWith(engine(), displacedChecker(6), Form::MultiTexture, torus, kSeamCloseUp);
+    const Image smooth = renderWith(engine(), displacedChecker(6), Form::MultiTexture, torus, kSeamCloseUp);
     save(smooth, "cracks-smooth");
     MeshData faceted;
     for (std::size_t t = 0; t + 2 < torus.indices.size(); t += 3) {
@@ -233,9 +230,9 @@ TEST_F(Displacement, DrawnSurfaceApproachesTheExactOneWithTheLevel) {
                      {.level = 8, .scale = kScale});
     const MeshView view = unitCubeView(kView, 2.0f);
     Technique undisplaced = showingPrimary(displacedChecker(0), PrimaryColor::SurfacePosition);
-    const SurfaceDistance floor = renderedSurfaceDistance(
-        renderWith(engine(), undisplaced, Form::MultiTexture, torus, view), torus, view, shape,
-        [](double, double) { return 0.0; });
+    const SurfaceDistance floor =
+        renderedSurfaceDistance(renderWith(engine(), undisplaced, Form::MultiTexture, torus, view), torus,
+                                view, shape, [](double, double) { return 0.0; });
     std::cout << "the base mesh against the undisplaced torus: max " << floor.max << " rms " << floor.rms
               << "\n";
     double previous = std::numeric_limits<double>::infinity(), first = 0.0;
@@ -249,8 +246,7 @@ TEST_F(Displacement, DrawnSurfaceApproachesTheExactOneWithTheLevel) {
             displaceMesh(torus, [](double u, double v) { return sineBumpsHeight(kCells, u, v); },
                          {.level = level, .scale = kScale});
         const SurfaceDistance cpu = renderedSurfaceDistance(
-            renderWith(engine(), plain, Form::MultiTexture, displaced, view), proxy, view, shape,
-            height);
+            renderWith(engine(), plain, Form::MultiTexture, displaced, view), proxy, view, shape, height);
         std::cout << "level " << level << ": tessellated max " << drawn.max << " rms " << drawn.rms
                   << "; cpu max " << cpu.max << " rms " << cpu.rms << " (" << drawn.compared << " pixels)\n";
         EXPECT_GT(drawn.compared, 3000u);

@@ -133,8 +133,8 @@ TEST_F(GpuTest, AnEnvironmentCubeMapReflectsTheExactEnvironment) {
         stage.mode = EnvMode::Replace;
         const Technique technique{.name = "cube mirror", .stages = {stage}};
         for (const Form form : {Form::MultiTexture, Form::MultiPass}) {
-            const Image image = renderTechniqueMesh(engine(), technique, form,
-                                                    IntermediatePrecision::Rgba32F, sphere, kView);
+            const Image image =
+                renderTechniqueMesh(engine(), technique, form, IntermediatePrecision::Rgba32F, sphere, kView);
             const MirrorError error = compareWithExact(image, sphere, kView);
             const std::string name = "CUBE-" + std::to_string(size) + "-" + std::string(formName(form));
             saveForViewing(image, "environment-indexing", name);

@@ -75,8 +75,8 @@ TEST_P(CullAndTwoSidedLighting, MatchTheReferenceOnAClosedMeshWithHoles) {
         .diffuse = {0.9f, 0.85f, 0.8f, 1.0f}, .specular = {0.4f, 0.4f, 0.4f}, .shininess = 16};
     technique.alphaTest = {.function = CompareFunction::Greater, .reference = 0.5f};
     technique.stages = {holesStage()};
-    expectFormsMatchReference(engine(), technique.name, technique, makeUvSphere(1.0f, 32, 16),
-                              sphereView(), nearestBounds(), 400);
+    expectFormsMatchReference(engine(), technique.name, technique, makeUvSphere(1.0f, 32, 16), sphereView(),
+                              nearestBounds(), 400);
 }
 
 INSTANTIATE_TEST_SUITE_P(Faces, CullAndTwoSidedLighting,
@@ -102,8 +102,8 @@ TEST_F(GpuTest, CullModesDrawTheFacesTheySay) {
     for (CullMode cull : {CullMode::None, CullMode::Back, CullMode::Front}) {
         technique.cull = cull;
         const Image image =
-            renderTechniqueMesh(engine(), technique, Form::MultiTexture,
-                                IntermediatePrecision::Rgba16F, makeUvSphere(1.0f, 32, 16), sphereView());
+            renderTechniqueMesh(engine(), technique, Form::MultiTexture, IntermediatePrecision::Rgba16F,
+                                makeUvSphere(1.0f, 32, 16), sphereView());
         std::size_t count = 0;
         for (int y = 0; y < image.height; ++y)
             for (int x = 0; x < image.width; ++x)
@@ -142,8 +142,8 @@ TEST_P(TechniqueLight, MatchesTheReference) {
     bounds.fused = 0.1;
     bounds.multipass32 = 0.1;
     bounds.fraction = 0.0;
-    expectFormsMatchReference(engine(), technique.name, technique, coloredSphere(), sphereView(),
-                              bounds, 900);
+    expectFormsMatchReference(engine(), technique.name, technique, coloredSphere(), sphereView(), bounds,
+                              900);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -223,8 +223,8 @@ Technique fourUvSetTechnique() {
 }
 
 TEST_F(GpuTest, FourUvSetsMatchTheReference) {
-    expectFormsMatchReference(engine(), "four-uv-sets", fourUvSetTechnique(),
-                              planeWithFourUvSets(), quadMeshView({.size = 48}), nearestBounds(), 2000);
+    expectFormsMatchReference(engine(), "four-uv-sets", fourUvSetTechnique(), planeWithFourUvSets(),
+                              quadMeshView({.size = 48}), nearestBounds(), 2000);
 }
 
 // Through the tessellator too: a displaced plane whose stage reads UV2 (a copy of UV0) draws what the same

@@ -87,8 +87,8 @@ Stage uv0Stage() {
 }
 
 TEST_F(GpuTest, SphereWithANearestCheckerOnUv0) {
-    expectFormsMatchReference(engine(), "mesh-sphere-uv0", oneStage("sphere-uv0", uv0Stage()),
-                              sphere(), sphereView(), nearestBounds(), kSphereMinimum);
+    expectFormsMatchReference(engine(), "mesh-sphere-uv0", oneStage("sphere-uv0", uv0Stage()), sphere(),
+                              sphereView(), nearestBounds(), kSphereMinimum);
 }
 
 // The comparison must see a geometric error: the sphere turned by one degree against its reference (one
@@ -130,8 +130,8 @@ TEST_P(MeshTexGen, SphereMatchesTheReference) {
         stage.textureMatrix = textureMatrixFrom({0.25f, 0.25f}, {0.5f, 0.5f}, 0.0f);
     const std::string name =
         std::string(texCoordSourceName(source)) + "-" + std::string(evaluationName(evaluation));
-    expectFormsMatchReference(engine(), "mesh-sphere-texgen-" + name, oneStage(name, stage),
-                              sphere(), sphereView(), nearestBounds(), kSphereMinimum);
+    expectFormsMatchReference(engine(), "mesh-sphere-texgen-" + name, oneStage(name, stage), sphere(),
+                              sphereView(), nearestBounds(), kSphereMinimum);
 }
 
 std::vector<TexGenCase> texGenCases() {
@@ -186,8 +186,7 @@ TEST_P(PartialReflection, MixesColourAndEnvironmentByTheReflectivity) {
     const std::string name = "partial-reflection-" + std::to_string(static_cast<int>(reflectivity * 100));
     FormBounds bounds = nearestBounds();
     bounds.hardFail = 255.0; // nearest lookups of the environment's texels flip at texel edges
-    expectFormsMatchReference(engine(), name, technique, sphere(), sphereView(), bounds,
-                              kSphereMinimum);
+    expectFormsMatchReference(engine(), name, technique, sphere(), sphereView(), bounds, kSphereMinimum);
 }
 
 INSTANTIATE_TEST_SUITE_P(Reflectivities, PartialReflection, ::testing::Values(0.0f, 0.3f, 0.7f, 1.0f),
@@ -241,8 +240,8 @@ TEST_F(GpuTest, SphereWithTwoStages) {
     FormBounds bounds = nearestBounds();
     // A texel read across an edge in either stage moves the result by at most both contrasts.
     bounds.hardFail = contrast255(kWarm, kCool) + contrast255({1, 1, 1, 0.6f}, {0.2f, 0.9f, 0.3f, 0.3f});
-    expectFormsMatchReference(engine(), "mesh-sphere-two-stages", technique, sphere(),
-                              sphereView(), bounds, kSphereMinimum);
+    expectFormsMatchReference(engine(), "mesh-sphere-two-stages", technique, sphere(), sphereView(), bounds,
+                              kSphereMinimum);
 }
 
 // A torus seen from low down: above its near side the inside of its far side shows, and where the near
@@ -259,8 +258,8 @@ TEST_F(GpuTest, TorusWithALitCheckerOnUv0) {
         .camera = {.eye = {0.375f, -3.75f, 1.0f}, .target = {0.0f, 0.0f, -0.1f}, .fovYDegrees = 45.0f},
         .width = kSize,
         .height = kSize};
-    expectFormsMatchReference(engine(), "mesh-torus-lit-uv0", technique,
-                              makeTorus(1.0f, 0.4f, 48, 24), view, nearestBounds(), 1000);
+    expectFormsMatchReference(engine(), "mesh-torus-lit-uv0", technique, makeTorus(1.0f, 0.4f, 48, 24), view,
+                              nearestBounds(), 1000);
 }
 
 } // namespace

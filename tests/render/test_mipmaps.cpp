@@ -26,8 +26,7 @@ Image sampleLevelOne(Engine& engine, const Image& image) {
     EXPECT_EQ(texture.mipLevels(), 2u);
     SamplerDesc sampler = SamplerDesc::nearest(Wrap::Repeat);
     sampler.mipMode = MipMode::Nearest;
-    return renderTexturedQuad(engine, texture, sampler,
-                              {.size = 1, .format = TargetFormat::Rgba32F});
+    return renderTexturedQuad(engine, texture, sampler, {.size = 1, .format = TargetFormat::Rgba32F});
 }
 
 TEST_F(GpuTest, LinearMipIsTheAverage) {

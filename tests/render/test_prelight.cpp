@@ -26,10 +26,10 @@ TEST_F(GpuTest, PrelitTextureShowsWhatTheMultiTextureFormShows) {
     const auto file = dir / "prelit.exr";
     writeImage(file, prelit);
 
-    const Image multitexture = renderTechniqueQuad(engine(), technique, Form::MultiTexture,
-                                                   IntermediatePrecision::Rgba16F, quad);
-    const Image shown = renderTechniqueQuad(engine(), prelitTechnique(technique, file),
-                                            Form::MultiTexture, IntermediatePrecision::Rgba16F, quad);
+    const Image multitexture =
+        renderTechniqueQuad(engine(), technique, Form::MultiTexture, IntermediatePrecision::Rgba16F, quad);
+    const Image shown = renderTechniqueQuad(engine(), prelitTechnique(technique, file), Form::MultiTexture,
+                                            IntermediatePrecision::Rgba16F, quad);
     // The pre-lit texture is stored as the EXR's half floats: 0.13/255 below 1.
     const Tolerance tolerance{.maxDiff = 0.15, .fraction = 0.0, .hardFail = 0.15};
     const auto stats = compareImages(shown, multitexture, tolerance);

@@ -3,7 +3,6 @@
 #include "gpu_test.hpp"
 #include "quad_render.hpp"
 #include "texgraph/error.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/textured_renderer.hpp"
 #include "texgraph/mesh.hpp"
 #include "texgraph/procedural.hpp"

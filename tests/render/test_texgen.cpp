@@ -4,7 +4,6 @@
 #include "gpu_test.hpp"
 #include "technique_check.hpp"
 #include "texgraph/error.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/technique_names.hpp"
 
@@ -58,8 +57,7 @@ TEST_P(TexGen, MatchesTheReference) {
     FormBounds bounds;
     bounds.fraction = 0.02;
     bounds.hardFail = 255.0;
-    expectFormsMatchReference(engine(), "texgen-" + technique.name, technique, {.size = 32},
-                              bounds);
+    expectFormsMatchReference(engine(), "texgen-" + technique.name, technique, {.size = 32}, bounds);
 }
 
 std::vector<TexGenCase> texGenCases() {
@@ -82,8 +80,8 @@ TEST_F(GpuTest, TextureMatrixOffsetScaleRotationAndProjection) {
     FormBounds bounds;
     bounds.fraction = 0.02;
     bounds.hardFail = 255.0;
-    expectFormsMatchReference(engine(), "texmatrix-transform", singleStage("transform", stage),
-                              {.size = 32}, bounds);
+    expectFormsMatchReference(engine(), "texmatrix-transform", singleStage("transform", stage), {.size = 32},
+                              bounds);
     // A projective matrix: q = 1 + 0.5 s, so the checker shrinks towards +s.
     glm::mat4 projective(1.0f);
     projective[0][3] = 0.5f;
@@ -155,8 +153,8 @@ TEST_F(GpuTest, SrgbTexturesAreDecodedBeforeFilteringAndBordersAreLinear) {
     FormBounds bounds;
     // Bilinear weights are 8-bit on lavapipe (about 1.7/255 at most), and sRGB decoding is within 0.33/255.
     bounds.fused = bounds.multipass32 = bounds.multipass16 = 2.5;
-    expectFormsMatchReference(engine(), "srgb-bilinear-border", singleStage("srgb", stage),
-                              {.size = 32}, bounds);
+    expectFormsMatchReference(engine(), "srgb-bilinear-border", singleStage("srgb", stage), {.size = 32},
+                              bounds);
 }
 
 TEST_F(GpuTest, MissingTextureFileNamesIt) {
@@ -165,8 +163,8 @@ TEST_F(GpuTest, MissingTextureFileNamesIt) {
     stage.texture.path = "no-such-texture.png";
     const Technique technique = singleStage("missing", stage);
     try {
-        renderTechniqueQuad(engine(), technique, Form::MultiTexture,
-                            IntermediatePrecision::Rgba16F, {.size = 8});
+        renderTechniqueQuad(engine(), technique, Form::MultiTexture, IntermediatePrecision::Rgba16F,
+                            {.size = 8});
         FAIL() << "expected an error";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("no-such-texture.png"), std::string::npos) << e.what();

@@ -1,17 +1,15 @@
 #include "mesh_render.hpp"
 
 #include "texgraph/gpu/render_target.hpp"
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 
 #include <algorithm>
 
 namespace texgraph::testing {
 
-Image renderTechniqueMesh(Engine& engine, const Technique& technique,
-                          Form form, IntermediatePrecision intermediate, const MeshData& mesh,
-                          const glm::mat4& model, const Camera& camera, std::uint32_t width,
-                          std::uint32_t height) {
+Image renderTechniqueMesh(Engine& engine, const Technique& technique, Form form,
+                          IntermediatePrecision intermediate, const MeshData& mesh, const glm::mat4& model,
+                          const Camera& camera, std::uint32_t width, std::uint32_t height) {
     const Context& context = engine.context();
     const Plan plan =
         compile(technique, {.form = form, .intermediate = intermediate}, context.capabilities());
@@ -25,9 +23,8 @@ Image renderTechniqueMesh(Engine& engine, const Technique& technique,
     return readback(context, target);
 }
 
-Image renderTechniqueMesh(Engine& engine, const Technique& technique,
-                          Form form, IntermediatePrecision intermediate, const MeshData& mesh,
-                          const MeshView& view) {
+Image renderTechniqueMesh(Engine& engine, const Technique& technique, Form form,
+                          IntermediatePrecision intermediate, const MeshData& mesh, const MeshView& view) {
     return renderTechniqueMesh(engine, technique, form, intermediate, mesh, view.model, view.camera,
                                view.width, view.height);
 }

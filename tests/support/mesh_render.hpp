@@ -19,15 +19,13 @@ namespace texgraph::testing {
 
 // The technique on `mesh` in `form` into an RGBA32F target with depth (so nothing is quantized there),
 // cleared to opaque black as the reference's default clear colour.
-Image renderTechniqueMesh(Engine& engine, const Technique& technique,
-                          Form form, IntermediatePrecision intermediate, const MeshData& mesh,
-                          const glm::mat4& model, const Camera& camera, std::uint32_t width,
-                          std::uint32_t height);
+Image renderTechniqueMesh(Engine& engine, const Technique& technique, Form form,
+                          IntermediatePrecision intermediate, const MeshData& mesh, const glm::mat4& model,
+                          const Camera& camera, std::uint32_t width, std::uint32_t height);
 
 // The same, with the model matrix, camera and size of a reference's view.
-Image renderTechniqueMesh(Engine& engine, const Technique& technique,
-                          Form form, IntermediatePrecision intermediate, const MeshData& mesh,
-                          const MeshView& view);
+Image renderTechniqueMesh(Engine& engine, const Technique& technique, Form form,
+                          IntermediatePrecision intermediate, const MeshData& mesh, const MeshView& view);
 
 // A picture to look at: `render` beside the reference image and its mask (white: compared and covered, grey:
 // compared background, red: skipped), as one sRGB 8-bit image.

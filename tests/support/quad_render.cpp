@@ -1,14 +1,13 @@
 #include "quad_render.hpp"
 
-#include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/gpu/textured_renderer.hpp"
 #include "texgraph/mesh.hpp"
 
 namespace texgraph::testing {
 
-Image renderTexturedQuad(Engine& engine, const Texture& texture,
-                         const SamplerDesc& sampler, const QuadRender& quad) {
+Image renderTexturedQuad(Engine& engine, const Texture& texture, const SamplerDesc& sampler,
+                         const QuadRender& quad) {
     const Context& context = engine.context();
     const GpuMesh plane(context, makePlane(1.0f, quad.uvMin, quad.uvMax));
     TexturedRenderer renderer = engine.texturedRenderer();
@@ -20,8 +19,8 @@ Image renderTexturedQuad(Engine& engine, const Texture& texture,
     return readback(context, target);
 }
 
-Image renderTechniqueQuad(Engine& engine, const Technique& technique,
-                          Form form, IntermediatePrecision intermediate, const QuadView& quad) {
+Image renderTechniqueQuad(Engine& engine, const Technique& technique, Form form,
+                          IntermediatePrecision intermediate, const QuadView& quad) {
     const Context& context = engine.context();
     const Plan plan =
         compile(technique, {.form = form, .intermediate = intermediate}, context.capabilities());

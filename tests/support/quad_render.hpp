@@ -24,11 +24,11 @@ struct QuadRender {
     operator QuadView() const { return {uvMin, uvMax, size}; }
 };
 
-Image renderTexturedQuad(Engine& engine, const Texture& texture,
-                         const SamplerDesc& sampler, const QuadRender& quad);
+Image renderTexturedQuad(Engine& engine, const Texture& texture, const SamplerDesc& sampler,
+                         const QuadRender& quad);
 
 // The technique on the quad in `form` (RGBA32F output, so nothing is quantized there).
-Image renderTechniqueQuad(Engine& engine, const Technique& technique,
-                          Form form, IntermediatePrecision intermediate, const QuadView& quad);
+Image renderTechniqueQuad(Engine& engine, const Technique& technique, Form form,
+                          IntermediatePrecision intermediate, const QuadView& quad);
 
 } // namespace texgraph::testing

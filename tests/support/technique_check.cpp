@@ -117,8 +117,8 @@ MeshView withDeviceTolerance(const Context& context, MeshView view) {
 
 } // namespace
 
-void expectFormsMatchReference(Engine& engine, const std::string& name,
-                               const Technique& technique, const QuadView& quad, const FormBounds& bounds) {
+void expectFormsMatchReference(Engine& engine, const std::string& name, const Technique& technique,
+                               const QuadView& quad, const FormBounds& bounds) {
     const Subject subject{
         .render =
             [&](Form form, IntermediatePrecision precision) {
@@ -135,9 +135,8 @@ void expectFormsMatchReference(Engine& engine, const std::string& name,
     expectFormsMatch(name, technique, bounds, subject);
 }
 
-void expectFormsMatchReference(Engine& engine, const std::string& name,
-                               const Technique& technique, const MeshData& mesh,
-                               const MeshView& requestedView, const FormBounds& bounds,
+void expectFormsMatchReference(Engine& engine, const std::string& name, const Technique& technique,
+                               const MeshData& mesh, const MeshView& requestedView, const FormBounds& bounds,
                                std::size_t minimumCovered) {
     const Context& context = engine.context();
     const MeshView view = withDeviceTolerance(context, requestedView);

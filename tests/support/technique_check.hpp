@@ -25,9 +25,8 @@ struct FormBounds {
 
 // Every form against the reference and MULTITEXTURE against MULTIPASS at each precision (RGBA16F/32F at most
 // 1/255 apart; RGBA8 at most the quantization the reference predicts).
-void expectFormsMatchReference(Engine& engine, const std::string& name,
-                               const Technique& technique, const QuadView& quad,
-                               const FormBounds& bounds = {});
+void expectFormsMatchReference(Engine& engine, const std::string& name, const Technique& technique,
+                               const QuadView& quad, const FormBounds& bounds = {});
 
 // The same on `mesh` seen through `view`, over the reference's reliable pixels (covered or not, so the
 // background is checked too); `bounds.fraction` is of the pixels compared. Prints the figures of every
@@ -35,9 +34,9 @@ void expectFormsMatchReference(Engine& engine, const std::string& name,
 // the mask: white compared and covered, grey compared background, red skipped). So that a view that misses
 // the mesh, or a flat image, cannot pass, the reference must have at least `minimumCovered` reliable covered
 // pixels, and they must not all show one colour.
-void expectFormsMatchReference(Engine& engine, const std::string& name,
-                               const Technique& technique, const MeshData& mesh, const MeshView& view,
-                               const FormBounds& bounds, std::size_t minimumCovered);
+void expectFormsMatchReference(Engine& engine, const std::string& name, const Technique& technique,
+                               const MeshData& mesh, const MeshView& view, const FormBounds& bounds,
+                               std::size_t minimumCovered);
 
 // Two stages for the base-format tests: stage 0 modulates the material colour by a translucent checker, so
 // PREVIOUS differs from pixel to pixel; stage 1 applies `mode` (nearest, constant (0.3, 0.6, 0.9, 0.5)) to a

@@ -74,8 +74,8 @@ void expectUv1OnEveryVertex(const fs::path& gltf, const std::string& lightmapNam
 TEST(LightmapGltf, BoxTexturedBakesIntoTheThreeOutputsAndReloadsWithUv1) {
     const fs::path models = fs::path(TEXGRAPH_SHARED_DIR) / "assets" / "models" / "BoxTextured";
     if (!fs::exists(models)) GTEST_SKIP() << models.string() << ": ../shared is absent";
-    const LightSet lights = readLightsFile(fs::path(TEXGRAPH_TECHNIQUE_EXAMPLES_DIR) / ".." /
-                                           "bake" / "box_lights.json");
+    const LightSet lights =
+        readLightsFile(fs::path(TEXGRAPH_TECHNIQUE_EXAMPLES_DIR) / ".." / "bake" / "box_lights.json");
     for (const char* variant :
          {"glTF/BoxTextured.gltf", "glTF-Binary/BoxTextured.glb", "glTF-Embedded/BoxTextured.gltf"}) {
         SCOPED_TRACE(variant);

@@ -42,8 +42,7 @@ TEST_F(Texbake, BuiltinRoomWritesItsOutputs) {
 TEST_F(Texbake, BoxTexturedWritesItsOutputs) {
     const fs::path model = fs::path(TEXGRAPH_SHARED_DIR) / "assets/models/BoxTextured/glTF/BoxTextured.gltf";
     if (!fs::exists(model)) GTEST_SKIP() << model.string() << ": ../shared is absent";
-    const auto lights =
-        fs::path(TEXGRAPH_TECHNIQUE_EXAMPLES_DIR) / ".." / "bake" / "box_lights.json";
+    const auto lights = fs::path(TEXGRAPH_TECHNIQUE_EXAMPLES_DIR) / ".." / "bake" / "box_lights.json";
     const auto out = dir_ / "box";
     const auto result = runProgram("texgraph-bake", {model.string(), "--out", out.string(), "--lights",
                                                      lights.string(), "--atlas-size", "64"});

@@ -4,21 +4,18 @@
 //
 // This file also includes texgraph/texgraph.hpp, and the unit tests compile where any Vulkan header is an
 // #error (tests/CMakeLists.txt): a Vulkan-free header that reached Vulkan would fail this build.
+#include "shaders/read_file.hpp"
 #include "texgraph/texgraph.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <gtest/gtest.h>
-#include <sstream>
 #include <string>
 
 namespace {
 
+// A header that cannot be read throws (bad_optional_access), failing the test.
 std::string readFile(const std::filesystem::path& file) {
-    std::ifstream in(file);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
+    return texgraph::shader::readWholeFile(file).value();
 }
 
 // Counts the headers of `folder` (other than `umbrella`) and expects `umbrella` to include each as

@@ -13,7 +13,6 @@
 
 namespace texgraph {
 
-
 enum class Form {
     MultiTexture, // every stage fused into one generated fragment shader
     MultiPass,    // one pass per stage, combined in the framebuffer by blend state

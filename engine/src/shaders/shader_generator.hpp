@@ -29,7 +29,8 @@ struct GeneratedPass {
     std::string tessControlSource;
     std::string tessEvaluationSource;
     bool readsDisplacementMap = false;
-    std::vector<std::uint32_t> vertexLocations; // the vertex inputs (gpu_mesh.hpp's vertexLayout locations) read
+    // The vertex inputs read (locations of gpu_mesh.hpp's vertexLayout).
+    std::vector<std::uint32_t> vertexLocations;
     std::string key; // what the shaders depend on, in words: equal keys, equal shaders
 };
 

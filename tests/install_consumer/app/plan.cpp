@@ -12,7 +12,8 @@ int main() {
             {"texture": {"procedural": {"kind": "NOISE", "cells": 2, "seed": 13}, "baseFormat": "LUMINANCE"},
              "texCoord": {"source": "UV1"}, "mode": "MODULATE"}
         ]
-    })", "plan.cpp");
+    })",
+                                                                   "plan.cpp");
     texgraph::DeviceCapabilities device;
     device.maxPerStageSamplers = 16;
     device.maxImageDimension2D = 4096;
