@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
                     const bool usesIntermediate =
                         plan.passes.size() > 1 ||
                         std::any_of(plan.passes.begin(), plan.passes.end(), [](const auto& p) {
-                            return p.target != PlanPass::Target::Output || !p.reads.empty();
+                            return p.target != kOutputTarget || !p.reads.empty();
                         });
                     if (!usesIntermediate && intermediate != IntermediatePrecision::Rgba8)
                         continue; // measured

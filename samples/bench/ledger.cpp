@@ -57,6 +57,10 @@ const std::map<std::string, std::vector<std::string>> kDefaults{
     {"lightmap_form", {"form=multitexture"}},
     {"large_coordinates", {"wrap=REPEAT", "offset=100000.0", "rebased=false"}},
     {"filtering_ground", {"filter=trilinear", "mips=linear", "anisotropy=1.0", "msaa_samples=1"}},
+    {"vs_gl_stage1", {"renderer=texgraph", "form=multitexture"}},
+    {"vs_gl_modulate2", {"renderer=texgraph", "form=multitexture"}},
+    {"vs_gl_chain4", {"renderer=texgraph", "form=multitexture"}},
+    {"vs_gl_ab_plus_cd", {"renderer=texgraph", "form=multitexture"}},
 };
 
 // Keys whose values are measurements, whatever the benchmark calls them.

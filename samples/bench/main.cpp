@@ -30,7 +30,12 @@ struct Benchmark {
     // A knob only the environment sets (lavapipe's float sampling path), and the tag its rows' settings get.
     std::map<std::string, std::string> environment = {};
     std::string tag = {};
+    // Needs the OpenGL oracle (OSMesa, built with the tests): skipped, and said so, where it is absent.
+    bool needsOpenGl = false;
 };
+
+// What a benchmark program exits with where what it measures against is not installed.
+constexpr int kSkippedExit = 77;
 
 // Every benchmark with the arguments of a full run and of a quick one.
 const std::vector<Benchmark> kBenchmarks{
@@ -81,6 +86,14 @@ const std::vector<Benchmark> kBenchmarks{
      {"--frames", "3", "--size", "96x48", "--error-size", "64x32"},
      {{"GALLIVM_PERF", "no_aos_sampling"}},
      "gallivm=no_aos_sampling"},
+    // texgraph's forms against OpenGL fixed function's on the same rasterizer, interleaved in one run.
+    {"texgraph-bench-gl",
+     {"vs_gl_stage1", "vs_gl_modulate2", "vs_gl_chain4", "vs_gl_ab_plus_cd"},
+     {},
+     {"--frames", "2", "--rounds", "1", "--size", "64x64"},
+     {},
+     {},
+     true},
 };
 
 // The processor's name as the kernel reports it (x86 and most others: "model name").
@@ -150,8 +163,15 @@ int main(int argc, char** argv) {
             const fs::path part = logs / (label + ".json"), log = logs / (label + ".log");
             std::vector<std::string> arguments = quick ? benchmark.quick : benchmark.full;
             arguments.insert(arguments.end(), {"--json", part.string()});
+            const bool built = fs::exists(ownFolder() / benchmark.name);
             const int status =
-                texbench::runChild(ownFolder() / benchmark.name, arguments, benchmark.environment, log);
+                built ? texbench::runChild(ownFolder() / benchmark.name, arguments, benchmark.environment, log)
+                      : kSkippedExit;
+            if (benchmark.needsOpenGl && status == kSkippedExit) {
+                std::cout << "texgraph-bench: skipped " << benchmark.name
+                          << ": the OpenGL oracle (OSMesa, built with the tests) is not here\n";
+                continue;
+            }
             if (status != 0)
                 throw texgraph::Error(benchmark.name + " failed (exit " + std::to_string(status) + "), see " +
                                       log.string());

@@ -48,12 +48,22 @@ struct GlRender {
 // reason for techniques it cannot draw, and when OSMesa is missing or fails.
 GlRender renderWithGl(const Technique& technique, const GlScene& scene);
 
+// How GL draws the main chain. MultiTexture: every stage on its own unit in one pass. MultiPass: one pass per
+// stage on unit 0, combined in the framebuffer as engines without enough units did (Quake III's blendFunc
+// shorthands): stage 0 as its env mode says, then REPLACE unblended, MODULATE as DST_COLOR, ZERO, ADD as
+// ONE, ONE and DECAL as SRC_ALPHA, ONE_MINUS_SRC_ALPHA, each later pass at depth EQUAL without writes.
+// Other env modes have no such form (an Error says which stage). FRAMEBUFFER passes are drawn as they are in
+// both.
+enum class GlForm { MultiTexture, MultiPass };
+
 // For benchmarks: the textures uploaded once, then `warmUpFrames` + `frames` frames drawn (cleared, every
 // chain, glFinish), each timed on the host's clock; the warm-up frames are not counted.
 struct GlTimedRender {
     Image image; // the last frame, as GlRender::image
     std::vector<double> frameMs;
+    std::size_t passes = 0; // draws per frame
 };
-GlTimedRender timeWithGl(const Technique& technique, const GlScene& scene, int warmUpFrames, int frames);
+GlTimedRender timeWithGl(const Technique& technique, const GlScene& scene, int warmUpFrames, int frames,
+                         GlForm form = GlForm::MultiTexture);
 
 } // namespace texgraph::testing

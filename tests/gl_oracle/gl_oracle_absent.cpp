@@ -12,7 +12,7 @@ GlRender renderWithGl(const Technique&, const GlScene&) {
     throw Error(kGlOracleMissing);
 }
 
-GlTimedRender timeWithGl(const Technique&, const GlScene&, int, int) {
+GlTimedRender timeWithGl(const Technique&, const GlScene&, int, int, GlForm) {
     throw Error(kGlOracleMissing);
 }
 

@@ -1,8 +1,10 @@
 // The oracle's drawing: an OSMesa compatibility context over a client RGBA8 buffer, the technique's state
 // unit by unit, the lighting set so that GL computes the engine's formula, and the mesh in immediate mode.
+#define GL_GLEXT_PROTOTYPES // glBlendFuncSeparate (GL 1.4), which OSMesa exports
 #include "gl_oracle.hpp"
 #include "gl_unit_state.hpp"
 #include "texgraph/error.hpp"
+#include "texgraph/technique_names.hpp"
 
 #include <GL/osmesa.h>
 #include <chrono>
@@ -283,25 +285,74 @@ void drawChain(const Technique& technique, const std::vector<Stage>& stages, Pri
     drawMesh(stages, *scene.mesh, true, vertexColor, technique.material.diffuse);
 }
 
+// The main chain one stage per pass on unit 0 (GlForm::MultiPass), each later stage blended by the factors
+// its env mode has in the framebuffer. Returns the passes drawn.
+std::size_t drawChainPerStage(const Technique& technique, const GlScene& scene, const std::vector<GLuint>& textures) {
+    for (std::size_t i = 0; i < technique.stages.size(); ++i) {
+        Stage stage = technique.stages[i];
+        if (i > 0) {
+            // Colour and alpha factors apart (glBlendFuncSeparate): GL's ADD multiplies alpha, DECAL keeps it.
+            struct Factors {
+                bool blend;
+                GLenum color, colorDestination, alpha, alphaDestination;
+            };
+            Factors factors{};
+            switch (stage.mode) {
+            case EnvMode::Replace:
+                factors = {false, GL_ONE, GL_ZERO, GL_ONE, GL_ZERO};
+                break;
+            case EnvMode::Modulate:
+                factors = {true, GL_DST_COLOR, GL_ZERO, GL_DST_ALPHA, GL_ZERO};
+                break;
+            case EnvMode::Add:
+                factors = {true, GL_ONE, GL_ONE, GL_DST_ALPHA, GL_ZERO};
+                break;
+            case EnvMode::Decal:
+                factors = {true, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE};
+                break;
+            default:
+                throw Error("OpenGL oracle: stage " + std::to_string(i) + " (" + std::string(envModeName(stage.mode)) +
+                            ") has no blend-function form for GL's multi-pass form");
+            }
+            stage.mode = EnvMode::Replace; // the texel is the pass's colour; the blend does the combining
+            if (factors.blend) {
+                glEnable(GL_BLEND);
+                glBlendFuncSeparate(factors.color, factors.colorDestination, factors.alpha, factors.alphaDestination);
+            } else {
+                glDisable(GL_BLEND);
+            }
+            applyDepth({.test = true, .write = false, .function = CompareFunction::Equal});
+        }
+        drawChain(technique, {stage}, technique.primary, scene, {textures[i]});
+    }
+    return technique.stages.size();
+}
+
 // One frame: cleared, the technique's chain, then GL's multi-pass rendering (each FRAMEBUFFER pass over the
 // same geometry, depth EQUAL without writes, with its own alpha test and blending), finished.
-void drawFrame(const Technique& technique, const GlScene& scene,
-               const std::vector<std::vector<GLuint>>& textures) {
+std::size_t drawFrame(const Technique& technique, const GlScene& scene,
+                      const std::vector<std::vector<GLuint>>& textures, GlForm form = GlForm::MultiTexture) {
     glClearColor(scene.clearColor.r, scene.clearColor.g, scene.clearColor.b, scene.clearColor.a);
     glClearDepth(1.0);
     glDepthMask(GL_TRUE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     applyFragmentOperations(technique.alphaTest, technique.blending);
     applyDepth(technique.depth);
-    drawChain(technique, technique.stages, technique.primary, scene, textures[0]);
+    std::size_t passes = 1;
+    if (form == GlForm::MultiPass)
+        passes = drawChainPerStage(technique, scene, textures[0]);
+    else
+        drawChain(technique, technique.stages, technique.primary, scene, textures[0]);
     for (std::size_t i = 0; i < technique.passes.size(); ++i) {
         const ExtraPass& pass = technique.passes[i];
         applyFragmentOperations(pass.alphaTest, pass.blending);
         applyDepth({.test = true, .write = false, .function = CompareFunction::Equal});
         drawChain(technique, pass.stages, pass.primary, scene, textures[i + 1]);
+        ++passes;
     }
     glFinish();
     checkGlErrors("drawing");
+    return passes;
 }
 
 void deleteTextures(const std::vector<std::vector<GLuint>>& textures) {
@@ -320,14 +371,15 @@ bool glOracleAvailable() {
     return true;
 }
 
-GlTimedRender timeWithGl(const Technique& technique, const GlScene& scene, int warmUpFrames, int frames) {
+GlTimedRender timeWithGl(const Technique& technique, const GlScene& scene, int warmUpFrames, int frames,
+                         GlForm form) {
     checkDrawable(technique, scene);
     OsMesaTarget target(scene.width, scene.height);
     const auto textures = uploadTextures(technique, scene);
     GlTimedRender timed;
     for (int frame = 0; frame < warmUpFrames + frames; ++frame) {
         const auto start = std::chrono::steady_clock::now();
-        drawFrame(technique, scene, textures);
+        timed.passes = drawFrame(technique, scene, textures, form);
         const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
         if (frame >= warmUpFrames) timed.frameMs.push_back(elapsed.count());
     }

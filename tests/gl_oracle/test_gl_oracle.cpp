@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -774,9 +775,10 @@ INSTANTIATE_TEST_SUITE_P(Fragment, Compare, ::testing::ValuesIn(fragmentCases())
 INSTANTIATE_TEST_SUITE_P(State, Compare, ::testing::ValuesIn(stateCases()), caseName);
 
 // ---- The benchmark against GL ---------------------------------------------------------------------------
-// texgraph-bench-gl runs each scene in the three forms and writes a ledger whose times are positive and whose
-// texgraph forms draw what GL draws (trilinear minification: within the filter group's steps, and 4/255
-// through the RGBA8 intermediate of a four-stage chain).
+// texgraph-bench-gl runs each scene in texgraph's three forms and GL's two, and writes a ledger whose times
+// are positive and whose every form draws what GL's multi-texture pass draws (trilinear minification: within
+// the filter group's steps, and 4/255 through the RGBA8 targets of a four-stage chain). GL's multi-pass form
+// (stages blended by their classic blend functions, written apart from texgraph's lowering) agrees too.
 TEST_F(GlOracle, BenchmarkTimesEverySceneInEveryForm) {
     const auto dir = std::filesystem::path(TEXGRAPH_TEST_OUTPUT_DIR) / "bench-gl";
     std::filesystem::create_directories(dir);
@@ -786,15 +788,25 @@ TEST_F(GlOracle, BenchmarkTimesEverySceneInEveryForm) {
     ASSERT_EQ(result.exitCode, 0) << result.output;
     std::ifstream in(json);
     const auto ledger = nlohmann::json::parse(in);
-    ASSERT_EQ(ledger["results"].size(), 9u) << ledger.dump(2);
+    ASSERT_EQ(ledger["results"].size(), 4u * 5u) << ledger.dump(2);
+    const auto passesOf = [&](const nlohmann::json& technique, const char* form) {
+        for (const auto& entry : ledger["results"])
+            if (entry["technique"] == technique && entry["form"] == form) return entry["passes"].get<int>();
+        return -1;
+    };
+    std::map<std::string, int> forms;
     for (const auto& entry : ledger["results"]) {
+        ++forms[entry["form"].get<std::string>()];
         EXPECT_GT(entry["wall_median_ms"].get<double>(), 0.0) << entry.dump();
-        if (entry["form"] != "gl") {
-            EXPECT_GT(entry["gpu_median_ms"].get<double>(), 0.0) << entry.dump();
-            EXPECT_LE(entry["max_error_vs_gl_255"].get<double>(), 4.0) << entry.dump();
-        }
+        EXPECT_GT(entry["median_ms"].get<double>(), 0.0) << entry.dump();
+        EXPECT_LE(entry["max_error_255"].get<double>(), 4.0) << entry.dump();
+        if (entry["form"] == "multipass_in_output")
+            EXPECT_EQ(entry["passes"].get<int>() + 1, passesOf(entry["technique"], "multipass"))
+                << "combining in the output saves the present pass: " << entry.dump();
     }
-    EXPECT_NE(result.output.find("wall / GL"), std::string::npos) << result.output;
+    EXPECT_EQ(forms.size(), 5u);
+    EXPECT_NE(result.output.find("wall-time ratios texgraph / GL"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("per texture stage"), std::string::npos) << result.output;
 }
 
 // ---- What the oracle refuses ----------------------------------------------------------------------------

@@ -53,8 +53,11 @@ TEST(Texbench, QuickLedgerIsCompleteAndFinite) {
                             : row.at("max_error").get<double>() > 20.0)
                 << setting;
     }
-    EXPECT_EQ(benchmarks.size(), 10u)
+    // texgraph-bench-gl contributes where the OpenGL oracle is built (OSMesa), and is skipped, saying so, where not.
+    const bool againstGl = benchmarks.count("texgraph-bench-gl") > 0;
+    EXPECT_EQ(benchmarks.size(), againstGl ? 11u : 10u)
         << "every benchmark program contributes, the combiners and the filters twice";
+    if (againstGl) EXPECT_TRUE(withDefault.count("vs_gl_modulate2")) << "texgraph's fused form is the default";
     EXPECT_TRUE(benchmarks.count("texgraph-bench-techniques-gallivm=no_aos_sampling")) << "the sampling path";
     EXPECT_TRUE(benchmarks.count("texgraph-bench-filtering-gallivm=no_aos_sampling")) << "the sampling path";
     EXPECT_EQ(withFront, techniques) << "every technique has a Pareto front";

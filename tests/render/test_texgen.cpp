@@ -118,27 +118,32 @@ TEST_F(GpuTest, SamplerLimitSplitsTheFusedForm) {
                        referenceTechniqueQuad(technique, quad), 0.6);
 }
 
-// Variants are keyed by what the shaders do, not by values: new constants reuse the compiled variant.
+// Variants are keyed by what the shaders do, not by values: new constants and matrices reuse the compiled
+// variant. The identity texture matrix is the exception: it is generated away, so it is a variant of its own.
 TEST_F(GpuTest, VariantsAreCompiledOncePerStructure) {
     Technique technique = singleStage("variants", checkerStage());
+    technique.stages[0].textureMatrix = textureMatrixFrom({0.25f, 0.0f}, {1.0f, 1.0f}, 0.0f);
     const QuadView quad{.size = 8};
     const GpuMesh plane(context(), makePlane(1.0f, quad.uvMin, quad.uvMax));
     TechniqueRenderer renderer = engine().techniqueRenderer();
     const RenderTarget target(context(), {.width = 8, .height = 8, .format = TargetFormat::Rgba32F});
     const TechniqueDraw draw{.mesh = &plane};
     const Plan plan = compile(technique, {}, context().capabilities());
-    renderer.render(plan, technique, std::span(&draw, 1), {.camera = Camera::orthographicOverSquare()},
-                    target);
+    const auto render = [&](const Plan& p) {
+        renderer.render(p, technique, std::span(&draw, 1), {.camera = Camera::orthographicOverSquare()}, target);
+    };
+    render(plan);
     EXPECT_EQ(renderer.variantCount(), 1u);
     technique.stages[0].constant = {0.5f, 0.5f, 0.5f, 0.5f};
     technique.stages[0].textureMatrix = textureMatrixFrom({0.5f, 0.0f}, {2.0f, 2.0f}, 10.0f);
-    renderer.render(plan, technique, std::span(&draw, 1), {.camera = Camera::orthographicOverSquare()},
-                    target);
+    render(plan);
     EXPECT_EQ(renderer.variantCount(), 1u);
-    technique.stages[0].texCoord.source = TexCoordSource::SphereMap;
-    renderer.render(compile(technique, {}, context().capabilities()), technique, std::span(&draw, 1),
-                    {.camera = Camera::orthographicOverSquare()}, target);
+    technique.stages[0].textureMatrix = glm::mat4(1.0f);
+    render(plan);
     EXPECT_EQ(renderer.variantCount(), 2u);
+    technique.stages[0].texCoord.source = TexCoordSource::SphereMap;
+    render(compile(technique, {}, context().capabilities()));
+    EXPECT_EQ(renderer.variantCount(), 3u);
 }
 
 // Vulkan decodes sRGB texels before filtering, and uses the border colour as given (linear): a bilinear,

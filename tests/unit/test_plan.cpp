@@ -94,12 +94,13 @@ TEST(Plan, CubeMapPassesRunFirstInBothFormsAndAreSampledNotInlined) {
     for (Form form : {Form::MultiTexture, Form::MultiPass}) {
         const Plan plan = compile(example("extra_pass_cube_map.json"), {.form = form}, lavapipeLimits());
         ASSERT_GE(plan.passes.size(), 2u);
-        EXPECT_EQ(plan.passes[0].target, PlanPass::Target::CubeMap);
-        EXPECT_EQ(plan.passes[0].targetName, "sky");
+        EXPECT_EQ(plan.kindOf(plan.passes[0]), PlanTarget::Kind::CubeMap);
+        EXPECT_EQ(plan.targetOf(plan.passes[0]).pass, "sky");
+        EXPECT_EQ(plan.targetOf(plan.passes[0]).cubeSize, 32u);
         EXPECT_FALSE(plan.passes[0].depth.test); // the box is convex and seen from inside
         for (std::size_t i = 1; i < plan.passes.size(); ++i)
             EXPECT_FALSE(plan.passes[i].program.fusesExtraPasses) << i; // a cube map is never inlined
-        EXPECT_EQ(plan.passes[1].reads, std::vector<std::string>{"sky"});
+        EXPECT_EQ(plan.passes[1].reads, std::vector<TargetId>{plan.passes[0].target});
         const std::string dot = plan.dot();
         EXPECT_NE(dot.find("\"cube:sky (6 faces)\" -> p1"), std::string::npos) << dot;
     }
@@ -111,7 +112,7 @@ TEST(Plan, PassesNoStageReadsAreNotRenderedAndSaySo) {
     for (Form form : {Form::MultiTexture, Form::MultiPass}) {
         const Plan plan = compile(technique, {.form = form}, lavapipeLimits());
         for (const auto& pass : plan.passes)
-            EXPECT_NE(pass.target, PlanPass::Target::CubeMap);
+            EXPECT_NE(plan.kindOf(pass), PlanTarget::Kind::CubeMap);
         ASSERT_FALSE(plan.notes.empty());
         EXPECT_NE(plan.notes[0].find("\"sky\" is read by no stage"), std::string::npos) << plan.notes[0];
     }
@@ -123,10 +124,40 @@ TEST(Plan, ASameFragmentPassReadOnlyByACubePassIsInlinedThere) {
     technique.passes.push_back(tint);
     technique.passes[0].stages[1].texture = TextureSource{.kind = TextureSource::Kind::Pass, .pass = "tint"};
     const Plan plan = compile(technique, {.form = Form::MultiPass}, lavapipeLimits());
-    ASSERT_EQ(plan.passes[0].target, PlanPass::Target::CubeMap);
+    ASSERT_EQ(plan.kindOf(plan.passes[0]), PlanTarget::Kind::CubeMap);
     EXPECT_TRUE(plan.passes[0].program.fusesExtraPasses);
     for (const auto& pass : plan.passes)
-        EXPECT_NE(pass.target, PlanPass::Target::ExtraPass) << pass.name;
+        EXPECT_NE(plan.kindOf(pass), PlanTarget::Kind::PassResult) << pass.name;
+}
+
+TEST(Plan, TargetsAreTypedDescriptionsThatPassesReferByIndex) {
+    // A split multi-pass technique: the accumulation owns the depth its scratch and pass results share, and
+    // every index a pass holds names a target of the right kind.
+    const Plan plan = compile(example("extra_pass_ab_plus_cd.json"), {.form = Form::MultiPass}, lavapipeLimits());
+    ASSERT_EQ(plan.targets[kOutputTarget].kind, PlanTarget::Kind::Output);
+    const auto accumulation = plan.findTarget(PlanTarget::Kind::Accumulation);
+    ASSERT_TRUE(accumulation);
+    EXPECT_FALSE(plan.targets[*accumulation].depthFrom);
+    for (std::size_t t = 0; t < plan.targets.size(); ++t) {
+        const PlanTarget& target = plan.targets[t];
+        const bool sharesDepth =
+            target.kind == PlanTarget::Kind::Scratch || target.kind == PlanTarget::Kind::PassResult;
+        EXPECT_EQ(target.depthFrom.has_value(), sharesDepth) << t;
+        if (sharesDepth) EXPECT_EQ(*target.depthFrom, *accumulation) << t;
+        EXPECT_EQ(plan.findTarget(target.kind, target.pass), static_cast<TargetId>(t)) << "one target each";
+    }
+    for (const PlanPass& pass : plan.passes) {
+        EXPECT_LT(pass.target, plan.targets.size()) << pass.name;
+        for (const TargetId read : pass.reads) {
+            EXPECT_LT(read, plan.targets.size()) << pass.name;
+            EXPECT_NE(read, pass.target) << pass.name << " reads what it draws into";
+        }
+    }
+    const PlanPass& present = plan.passes.back();
+    EXPECT_EQ(present.target, kOutputTarget);
+    EXPECT_EQ(present.reads, std::vector<TargetId>{*accumulation});
+    // Equal techniques lower to equal plans: the renderer's prepared state is cached by that equality.
+    EXPECT_EQ(plan, compile(example("extra_pass_ab_plus_cd.json"), {.form = Form::MultiPass}, lavapipeLimits()));
 }
 
 TEST(Plan, MultiPassUsesEqualDepthAfterTheFirstPass) {
@@ -150,7 +181,7 @@ TEST(Plan, AlphaToCoverageIsLoweredOntoThePassThatWritesTheOutput) {
         const Plan plan = compile(technique, {.form = form, .maxSamplers = maxSamplers}, lavapipeLimits());
         int covering = 0;
         for (const auto& pass : plan.passes) {
-            EXPECT_EQ(pass.alphaToCoverage, pass.target == PlanPass::Target::Output) << pass.name;
+            EXPECT_EQ(pass.alphaToCoverage, pass.target == kOutputTarget) << pass.name;
             covering += pass.alphaToCoverage;
         }
         EXPECT_EQ(covering, 1) << plan.text();

@@ -59,23 +59,50 @@ struct PassProgram {
     bool operator==(const PassProgram&) const = default;
 };
 
+// What a pass renders into or samples, by index into Plan::targets. Target 0 is always the output.
+using TargetId = std::uint32_t;
+inline constexpr TargetId kOutputTarget = 0;
+
+// A target the plan's passes share: what it holds, its size and format, and whose depth buffer it tests
+// against. A renderer makes each one once and keeps it from frame to frame.
+struct PlanTarget {
+    enum class Kind {
+        Output,       // the renderer's target, in its own format and size
+        Accumulation, // multi-pass stages combine here; owns the depth buffer the other intermediates share
+        Scratch,      // a stage that cannot blend computes here, reading the accumulation as PREVIOUS
+        PassResult,   // a same-fragment extra pass's result, read at the fragment
+        CubeMap,      // a cube-map extra pass's result: six faces, sampled by direction
+    };
+    Kind kind = Kind::Output;
+    std::string pass;           // PassResult and CubeMap: the extra pass whose result it holds
+    std::uint32_t cubeSize = 0; // CubeMap: each face's width and height; the others are the output's size
+    // Intermediates are in the plan's intermediate precision. Depth: the accumulation owns a buffer, the
+    // scratch and pass results test against it (every multi-pass target draws the same geometry), cube maps
+    // and the output have their own.
+    std::optional<TargetId> depthFrom;
+    bool operator==(const PlanTarget&) const = default;
+};
+
+// How the plan's text names a target: "output", "accumulation", "scratch", or the extra pass's name.
+std::string_view targetName(const PlanTarget& target);
+
 struct PlanPass {
     std::string name;
-    // CubeMap: the pass draws its box six times, once into each face of the cube map named targetName.
-    enum class Target { Output, Accumulation, Scratch, ExtraPass, CubeMap } target = Target::Output;
-    std::string targetName; // for ExtraPass and CubeMap targets: the pass name
+    // A CubeMap target is drawn six times, its box once into each face.
+    TargetId target = kOutputTarget;
     bool clear = false;
     PassProgram program;
     PassBlend blend;
     DepthTest depth;
     // Intermediate targets this pass samples: same-fragment results and the accumulation are read at the
     // fragment; cube maps are sampled by direction through a texture unit.
-    std::vector<std::string> reads;
-    std::string copyScratchTo; // after the pass, the scratch target is copied here: it becomes PREVIOUS
+    std::vector<TargetId> reads;
+    std::optional<TargetId> copyScratchTo; // after the pass, the scratch target is copied here: PREVIOUS
     std::string why;
     // The pass's alpha also masks the output's samples (the technique's alphaTest.alphaToCoverage); set on
     // the pass that writes the output, since coverage is a property of the multisampled output.
     bool alphaToCoverage = false;
+    bool operator==(const PlanPass&) const = default;
 };
 
 struct Plan {
@@ -83,8 +110,15 @@ struct Plan {
     Form form = Form::MultiTexture;      // the form the passes are in (never Auto)
     Form requested = Form::MultiTexture; // what was asked for
     IntermediatePrecision intermediate = IntermediatePrecision::Rgba16F;
+    std::vector<PlanTarget> targets{PlanTarget{}}; // [kOutputTarget] is the output
     std::vector<PlanPass> passes;
     std::vector<std::string> notes; // decisions worth reading: splits, fallbacks, the AUTO choice
+
+    const PlanTarget& targetOf(const PlanPass& pass) const { return targets.at(pass.target); }
+    PlanTarget::Kind kindOf(const PlanPass& pass) const { return targetOf(pass).kind; }
+    // The target of that kind (and extra pass, for PassResult and CubeMap), if the plan has one.
+    std::optional<TargetId> findTarget(PlanTarget::Kind kind, std::string_view pass = {}) const;
+    bool operator==(const Plan&) const = default;
 
     std::string text() const; // stable, line-oriented: golden-tested
     std::string dot() const;  // Graphviz
@@ -94,6 +128,12 @@ struct CompileOptions {
     Form form = Form::MultiTexture;
     IntermediatePrecision intermediate = IntermediatePrecision::Rgba16F;
     std::uint32_t maxSamplers = 0; // 0: the device's maxPerStageDescriptorSamplers
+    // What the output stores, where the caller knows it: a single-sample target holding exactly the
+    // intermediate precision lets the multi-pass form combine in the output itself, as OpenGL's multi-pass
+    // rendering does, with no accumulation target and no present pass, where the technique allows it (every
+    // stage blends, no blending into the target, a depth test that keeps the nearest fragment, no alpha to
+    // coverage); a note says why not otherwise.
+    std::optional<IntermediatePrecision> outputStorage;
 };
 
 // The worst error the multi-pass form can add to the fused one: every stage stored in the intermediate.

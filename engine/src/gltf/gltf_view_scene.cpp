@@ -6,6 +6,7 @@
 #include "texgraph/view_analysis.hpp"
 
 #include <algorithm>
+#include <future>
 #include <limits>
 
 namespace texgraph {
@@ -100,12 +101,19 @@ ViewScene loadViewScene(const std::filesystem::path& path) {
         if (analysis.variants[static_cast<std::size_t>(analysis.primitiveVariant[p])].key.has(
                 MaterialSlot::Normal))
             ensureTangents(scene.primitives[p]);
+    // The used images decoded on every core at once; each result lands in its own slot.
+    std::vector<std::pair<std::size_t, std::future<Image>>> decoding;
     for (std::size_t i = 0; i < scene.images.size(); ++i) {
         if (!analysis.imagesUsed[i]) continue;
         const auto& bytes = document->encodedImages[i];
         if (bytes.empty()) throw Error(scene.images[i].label + ": no image data");
-        scene.images[i].pixels =
-            decodeGltfImage(model.images[i], bytes.data(), bytes.size(), scene.images[i].label);
+        decoding.emplace_back(i, std::async(std::launch::async, [&image = model.images[i], data = bytes.data(),
+                                                                 size = bytes.size(), &label = scene.images[i].label] {
+                                  return decodeGltfImage(image, data, size, label);
+                              }));
+    }
+    for (auto& [i, image] : decoding) {
+        scene.images[i].pixels = image.get(); // rethrows the decoder's error, the first in image order
         ++scene.decodedImages;
     }
     return scene;

@@ -156,12 +156,15 @@ void upload(const Context& context, const GpuImage& image, const std::vector<std
 
 } // namespace
 
-Texture Texture::create2D(const Context& context, const Image& image, const TextureDesc& desc) {
+std::vector<Image> Texture::levels2D(const Context& context, const Image& image, const TextureDesc& desc) {
     if (image.empty()) throw Error((desc.name.empty() ? "texture" : desc.name) + ": the image is empty");
-    const Image fitted = fitToDevice(image, context.capabilities().maxImageDimension2D, desc);
-    if (!desc.mipmaps) return create2DFromLevels(context, std::span(&fitted, 1), desc);
-    const auto levels = generateMipChain(fitted, desc.mipOptions);
-    return create2DFromLevels(context, levels, desc);
+    Image fitted = fitToDevice(image, context.capabilities().maxImageDimension2D, desc);
+    if (!desc.mipmaps) return {std::move(fitted)};
+    return generateMipChain(fitted, desc.mipOptions);
+}
+
+Texture Texture::create2D(const Context& context, const Image& image, const TextureDesc& desc) {
+    return create2DFromLevels(context, levels2D(context, image, desc), desc);
 }
 
 Texture Texture::create2DFromLevels(const Context& context, std::span<const Image> levels,

@@ -90,6 +90,36 @@ bool readsCube(const Technique& technique, const Stage& stage) {
     return pass && pass->target == PassTarget::CubeMap;
 }
 
+// The plan's target of `target`'s kind and pass, added if it has none yet.
+TargetId addTarget(Plan& plan, PlanTarget target) {
+    if (auto found = plan.findTarget(target.kind, target.pass)) return *found;
+    plan.targets.push_back(std::move(target));
+    return static_cast<TargetId>(plan.targets.size() - 1);
+}
+
+TargetId accumulationTarget(Plan& plan) {
+    return addTarget(plan, PlanTarget{.kind = PlanTarget::Kind::Accumulation});
+}
+
+TargetId scratchTarget(Plan& plan) {
+    const TargetId depth = accumulationTarget(plan);
+    return addTarget(plan, PlanTarget{.kind = PlanTarget::Kind::Scratch, .depthFrom = depth});
+}
+
+// The target that holds extra pass `name`'s result: a cube map, or a same-fragment pass's own target.
+TargetId passResultTarget(const Technique& technique, Plan& plan, const std::string& name) {
+    const ExtraPass* extra = findPass(technique, name);
+    if (extra->target == PassTarget::CubeMap)
+        return addTarget(plan,
+                         PlanTarget{.kind = PlanTarget::Kind::CubeMap, .pass = name, .cubeSize = extra->cube.size});
+    const TargetId depth = accumulationTarget(plan);
+    return addTarget(plan, PlanTarget{.kind = PlanTarget::Kind::PassResult, .pass = name, .depthFrom = depth});
+}
+
+void addRead(std::vector<TargetId>& reads, TargetId target) {
+    if (std::find(reads.begin(), reads.end(), target) == reads.end()) reads.push_back(target);
+}
+
 // Samplers a fused evaluation of `stages` binds: one per texture (a cube map is one), same-fragment extra
 // passes' stages counted inline.
 int fusedSamplerCount(const Technique& technique, const std::vector<Stage>& stages,
@@ -107,15 +137,14 @@ int fusedSamplerCount(const Technique& technique, const std::vector<Stage>& stag
 }
 
 // The cube maps a fused evaluation of `stages` samples, through the same-fragment passes it inlines.
-void fusedCubeReads(const Technique& technique, const std::vector<Stage>& stages,
-                    std::vector<std::string>& reads) {
+void fusedCubeReads(const Technique& technique, const std::vector<Stage>& stages, Plan& plan,
+                    std::vector<TargetId>& reads) {
     for (const auto& stage : stages) {
         if (stage.texture.kind != TextureSource::Kind::Pass) continue;
-        if (std::find(reads.begin(), reads.end(), stage.texture.pass) != reads.end()) continue;
         if (readsCube(technique, stage))
-            reads.push_back(stage.texture.pass);
+            addRead(reads, passResultTarget(technique, plan, stage.texture.pass));
         else
-            fusedCubeReads(technique, findPass(technique, stage.texture.pass)->stages, reads);
+            fusedCubeReads(technique, findPass(technique, stage.texture.pass)->stages, plan, reads);
     }
 }
 
@@ -139,15 +168,14 @@ void lowerCubePass(const Technique& technique, const ExtraPass& extra, int limit
         throw Error("pass \"" + extra.name + "\": " + std::to_string(samplers) +
                     " samplers in a cube-map pass exceed the device limit of " + std::to_string(limit));
     PlanPass pass{.name = "cube " + extra.name,
-                  .target = PlanPass::Target::CubeMap,
-                  .targetName = extra.name,
+                  .target = passResultTarget(technique, plan, extra.name),
                   .clear = true,
                   .program = {.chain = extra.name,
                               .fusesExtraPasses = inlinesSameFragmentPasses(technique, extra.stages)},
                   .depth = DepthTest{.test = false, .write = false, .function = CompareFunction::Always}};
     for (int i = 0; i < static_cast<int>(extra.stages.size()); ++i)
         pass.program.stages.push_back(i);
-    fusedCubeReads(technique, extra.stages, pass.reads);
+    fusedCubeReads(technique, extra.stages, plan, pass.reads);
     const auto& c = extra.cube.center;
     pass.why = "rendered from (" + formatNumber(c.x) + ", " + formatNumber(c.y) + ", " + formatNumber(c.z) +
                ") into the six faces of a " + std::to_string(extra.cube.size) + "x" +
@@ -220,9 +248,9 @@ PassBlend techniqueBlend(const Technique& technique) {
 
 // A FRAMEBUFFER pass as OpenGL draws it: its whole chain over the same geometry into the output, on the
 // fragments the technique left there (depth EQUAL), with its own alpha test and blending.
-PlanPass framebufferPlanPass(const Technique& technique, const ExtraPass& extra) {
+PlanPass framebufferPlanPass(const Technique& technique, const ExtraPass& extra, Plan& plan) {
     PlanPass pass{.name = "framebuffer " + extra.name,
-                  .target = PlanPass::Target::Output,
+                  .target = kOutputTarget,
                   .program = {.chain = extra.name,
                               .fusesExtraPasses = inlinesSameFragmentPasses(technique, extra.stages),
                               .alphaTest = true},
@@ -230,7 +258,7 @@ PlanPass framebufferPlanPass(const Technique& technique, const ExtraPass& extra)
                   .depth = laterPassDepth()};
     for (int i = 0; i < static_cast<int>(extra.stages.size()); ++i)
         pass.program.stages.push_back(i);
-    fusedCubeReads(technique, extra.stages, pass.reads);
+    fusedCubeReads(technique, extra.stages, plan, pass.reads);
     pass.why =
         "FRAMEBUFFER pass: drawn again over the technique's fragments (depth EQUAL) with its own alpha "
         "test and blending";
@@ -239,7 +267,7 @@ PlanPass framebufferPlanPass(const Technique& technique, const ExtraPass& extra)
 
 void appendFramebufferPasses(const Technique& technique, Plan& plan) {
     for (const auto* extra : framebufferPasses(technique))
-        plan.passes.push_back(framebufferPlanPass(technique, *extra));
+        plan.passes.push_back(framebufferPlanPass(technique, *extra, plan));
 }
 
 // Why FRAMEBUFFER passes cannot be folded into the fused shader ("" when they can). Folding blends each
@@ -277,7 +305,7 @@ void lowerMultiTexture(const Technique& technique, int limit, Plan& plan) {
                                  : "FRAMEBUFFER passes drawn as passes of their own: " + apart);
     if (samplers <= limit) {
         PlanPass pass{.name = "fused",
-                      .target = PlanPass::Target::Output,
+                      .target = kOutputTarget,
                       .clear = false,
                       .program = {.chain = "main",
                                   .fusesExtraPasses = inlinesSameFragmentPasses(technique, technique.stages),
@@ -286,14 +314,14 @@ void lowerMultiTexture(const Technique& technique, int limit, Plan& plan) {
                       .depth = technique.depth};
         for (int i = 0; i < stageCount; ++i)
             pass.program.stages.push_back(i);
-        fusedCubeReads(technique, technique.stages, pass.reads);
+        fusedCubeReads(technique, technique.stages, plan, pass.reads);
         pass.why = "all " + std::to_string(stageCount) + " stages in one fragment shader (" +
                    std::to_string(foldOverlays ? samplersWithOverlays : samplers) +
                    " samplers, device limit " + std::to_string(limit) + ")";
         if (foldOverlays) {
             for (const auto* overlay : overlays) {
                 pass.program.framebufferPasses.push_back(overlay->name);
-                fusedCubeReads(technique, overlay->stages, pass.reads);
+                fusedCubeReads(technique, overlay->stages, plan, pass.reads);
             }
             pass.program.fusesExtraPasses = true; // the FRAMEBUFFER passes' chains are functions too
         }
@@ -315,7 +343,7 @@ void lowerMultiTexture(const Technique& technique, int limit, Plan& plan) {
     while (next < stageCount) {
         const int size = run == 0 ? firstRun : laterRun;
         PlanPass pass{.name = "fused run " + std::to_string(run),
-                      .target = run == 0 ? PlanPass::Target::Accumulation : PlanPass::Target::Scratch,
+                      .target = run == 0 ? accumulationTarget(plan) : scratchTarget(plan),
                       .clear = run == 0,
                       .program = {.chain = "main",
                                   .start = run == 0 ? PassProgram::Start::Primary
@@ -324,11 +352,11 @@ void lowerMultiTexture(const Technique& technique, int limit, Plan& plan) {
         for (int i = next; i < std::min(stageCount, next + size); ++i) {
             pass.program.stages.push_back(i);
             const auto& stage = technique.stages[static_cast<std::size_t>(i)];
-            if (readsCube(technique, stage)) pass.reads.push_back(stage.texture.pass);
+            if (readsCube(technique, stage)) pass.reads.push_back(passResultTarget(technique, plan, stage.texture.pass));
         }
         if (run > 0) {
-            pass.reads.push_back("accumulation"); // last: the shader's PREVIOUS comes from the last read
-            pass.copyScratchTo = "accumulation";
+            pass.reads.push_back(accumulationTarget(plan)); // last: the shader's PREVIOUS comes from the last read
+            pass.copyScratchTo = accumulationTarget(plan);
         }
         pass.why = "stages " + std::to_string(next) + ".." + std::to_string(pass.program.stages.back()) +
                    (run == 0 ? " fused" : " fused, continuing from the accumulation");
@@ -342,15 +370,16 @@ bool clamps(IntermediatePrecision precision) {
     return precision == IntermediatePrecision::Rgba8;
 }
 
-void lowerChainMultiPass(const std::string& chain, const std::vector<Stage>& stages, PlanPass::Target target,
-                         const std::string& targetName, IntermediatePrecision precision, Plan& plan) {
-    const std::string readsName = target == PlanPass::Target::ExtraPass ? targetName : "accumulation";
+// `chain`'s stages one pass each into `target` (the accumulation, or a same-fragment pass's result).
+void lowerChainMultiPass(const Technique& technique, const std::string& chain, const std::vector<Stage>& stages,
+                         TargetId target, IntermediatePrecision precision, Plan& plan) {
+    const std::string readsName(targetName(plan.targets.at(target)));
     for (int i = 0; i < static_cast<int>(stages.size()); ++i) {
         const auto& stage = stages[static_cast<std::size_t>(i)];
-        PlanPass pass{
-            .name = chain + " stage " + std::to_string(i), .target = target, .targetName = targetName};
+        PlanPass pass{.name = chain + " stage " + std::to_string(i), .target = target};
         pass.program = {.chain = chain, .stages = {i}};
-        if (stage.texture.kind == TextureSource::Kind::Pass) pass.reads.push_back(stage.texture.pass);
+        if (stage.texture.kind == TextureSource::Kind::Pass)
+            pass.reads.push_back(passResultTarget(technique, plan, stage.texture.pass));
         if (i == 0) {
             pass.clear = true;
             pass.depth = DepthTest{};
@@ -365,10 +394,10 @@ void lowerChainMultiPass(const std::string& chain, const std::vector<Stage>& sta
             pass.blend = lowering.stage->blend;
             pass.why = lowering.why;
         } else {
-            pass.target = PlanPass::Target::Scratch;
+            pass.target = scratchTarget(plan);
             pass.program.start = PassProgram::Start::ReadAccumulation;
-            pass.reads.push_back(readsName);
-            pass.copyScratchTo = readsName;
+            pass.reads.push_back(target);
+            pass.copyScratchTo = target;
             pass.why =
                 lowering.why + ": computed in a scratch target that reads the " + readsName + " as PREVIOUS";
         }
@@ -390,23 +419,61 @@ std::set<std::string> sameFragmentTargetsNeeded(const Technique& technique) {
     return needed;
 }
 
-void lowerMultiPass(const Technique& technique, IntermediatePrecision precision, int limit, Plan& plan) {
+// Why the main chain's multi-pass form cannot combine in the output itself ("" when it can): the output
+// must hold what the accumulation would, bit for bit, and the present pass must have nothing to add.
+std::string whyMultiPassNeedsAccumulation(const Technique& technique, const CompileOptions& options) {
+    if (options.outputStorage != options.intermediate)
+        return options.outputStorage ? "the output stores " + std::string(intermediateName(*options.outputStorage)) +
+                                           ", not the intermediate precision"
+                                     : "";
+    if (technique.blending.enable) return "the technique blends its result into the target";
+    if (technique.alphaTest.alphaToCoverage) return "alpha to coverage needs the present pass's samples";
+    const DepthTest& depth = technique.depth;
+    if (!depth.test || !depth.write ||
+        (depth.function != CompareFunction::Less && depth.function != CompareFunction::LessOrEqual))
+        return "the depth state does not keep only the nearest fragment (LESS or LEQUAL with writes)";
+    for (int i = 1; i < static_cast<int>(technique.stages.size()); ++i)
+        if (!lowerStageToBlend(effectiveCombine(technique.stages[static_cast<std::size_t>(i)], i),
+                               i, clamps(options.intermediate))
+                 .stage)
+            return "main stage " + std::to_string(i) + " has no blend form and reads PREVIOUS from a target";
+    return "";
+}
+
+void lowerMultiPass(const Technique& technique, const CompileOptions& options, int limit, Plan& plan) {
+    const IntermediatePrecision precision = options.intermediate;
     const auto needed = sameFragmentTargetsNeeded(technique);
     const auto read = passesRead(technique);
     for (const auto* extra : orderExtraPasses(technique))
         if (extra->target == PassTarget::CubeMap) {
             if (read.count(extra->name)) lowerCubePass(technique, *extra, limit, plan);
         } else if (extra->target == PassTarget::SameFragment && needed.count(extra->name))
-            lowerChainMultiPass(extra->name, extra->stages, PlanPass::Target::ExtraPass, extra->name,
-                                precision, plan);
-    lowerChainMultiPass("main", technique.stages, PlanPass::Target::Accumulation, "", precision, plan);
+            lowerChainMultiPass(technique, extra->name, extra->stages,
+                                passResultTarget(technique, plan, extra->name), precision, plan);
+    const std::string needsAccumulation = whyMultiPassNeedsAccumulation(technique, options);
+    if (options.outputStorage && needsAccumulation.empty()) {
+        const std::size_t first = plan.passes.size();
+        lowerChainMultiPass(technique, "main", technique.stages, kOutputTarget, precision, plan);
+        plan.passes[first].depth = technique.depth;
+        plan.notes.push_back("the main chain combines in the output, which stores " +
+                             std::string(intermediateName(precision)) +
+                             " as the accumulation would: no accumulation target and no present pass");
+        if (!framebufferPasses(technique).empty())
+            plan.notes.push_back("FRAMEBUFFER passes drawn after the main chain, each with its own alpha test "
+                                 "and blending");
+        appendFramebufferPasses(technique, plan);
+        return;
+    }
+    if (options.outputStorage)
+        plan.notes.push_back("the main chain combines in an accumulation target: " + needsAccumulation);
+    lowerChainMultiPass(technique, "main", technique.stages, accumulationTarget(plan), precision, plan);
     plan.passes.push_back(
         PlanPass{.name = "present",
-                 .target = PlanPass::Target::Output,
+                 .target = kOutputTarget,
                  .program = {.chain = "main", .alphaTest = true, .readsAccumulationOnly = true},
                  .blend = techniqueBlend(technique),
                  .depth = technique.depth,
-                 .reads = {"accumulation"},
+                 .reads = {accumulationTarget(plan)},
                  .why = "the accumulated colour into the output, with the technique's alpha test, "
                         "blending and depth state"});
     if (!framebufferPasses(technique).empty())
@@ -422,7 +489,7 @@ void lowerMultiPass(const Technique& technique, IntermediatePrecision precision,
 void lowerAlphaToCoverage(const Technique& technique, Plan& plan) {
     if (!technique.alphaTest.alphaToCoverage) return;
     for (auto& pass : plan.passes)
-        if (pass.target == PlanPass::Target::Output && pass.program.alphaTest && pass.program.chain == "main")
+        if (pass.target == kOutputTarget && pass.program.alphaTest && pass.program.chain == "main")
             pass.alphaToCoverage = true;
     plan.notes.push_back(
         "alpha to coverage in the pass that writes the output: with a 4x MSAA output, alpha covers 0 to 4 of "
@@ -445,7 +512,11 @@ void lowerWholeChainAlphaTest(const Technique& technique, Plan& plan) {
     bool split = false;
     for (auto& pass : plan.passes) {
         if (pass.program.chain != "main") continue;
-        const bool firstDepthWrite = pass.target == PlanPass::Target::Accumulation && pass.clear;
+        // The accumulation's first pass, or the output's where the chain combines there (the fused and
+        // framebuffer passes are never marked cleared).
+        const PlanTarget::Kind kind = plan.kindOf(pass);
+        const bool firstDepthWrite =
+            pass.clear && (kind == PlanTarget::Kind::Accumulation || kind == PlanTarget::Kind::Output);
         if (!firstDepthWrite && !pass.program.readsAccumulationOnly) continue;
         pass.program.alphaTest = true;
         pass.program.alphaTestsWholeChain = true;
@@ -483,18 +554,18 @@ Plan compile(const Technique& technique, const CompileOptions& options, const De
     if (plan.form == Form::MultiTexture)
         lowerMultiTexture(technique, limit, plan);
     else
-        lowerMultiPass(technique, options.intermediate, limit, plan);
-    const bool usesAccumulation =
-        std::any_of(plan.passes.begin(), plan.passes.end(),
-                    [](const PlanPass& pass) { return pass.target == PlanPass::Target::Accumulation; });
+        lowerMultiPass(technique, options, limit, plan);
+    const bool usesAccumulation = std::any_of(plan.passes.begin(), plan.passes.end(), [&](const PlanPass& pass) {
+        return plan.kindOf(pass) == PlanTarget::Kind::Accumulation;
+    });
     if (usesAccumulation && plan.form == Form::MultiTexture) {
         plan.passes.push_back(
             PlanPass{.name = "present",
-                     .target = PlanPass::Target::Output,
+                     .target = kOutputTarget,
                      .program = {.chain = "main", .alphaTest = true, .readsAccumulationOnly = true},
                      .blend = techniqueBlend(technique),
                      .depth = technique.depth,
-                     .reads = {"accumulation"},
+                     .reads = {accumulationTarget(plan)},
                      .why = "the split runs' result into the output"});
         appendFramebufferPasses(technique, plan);
     }

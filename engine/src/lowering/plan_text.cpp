@@ -27,28 +27,19 @@ std::string_view opName(BlendOp op) {
     return "?";
 }
 
-std::string targetText(const PlanPass& pass) {
-    switch (pass.target) {
-    case PlanPass::Target::Output:
-        return "output";
-    case PlanPass::Target::Accumulation:
-        return "accumulation";
-    case PlanPass::Target::Scratch:
-        return "scratch";
-    case PlanPass::Target::ExtraPass:
-        return "pass:" + pass.targetName;
-    case PlanPass::Target::CubeMap:
-        return "cube:" + pass.targetName + " (6 faces)";
+// The target as a pass's arrow points at it (and as Graphviz names its node).
+std::string targetText(const PlanTarget& target) {
+    switch (target.kind) {
+    case PlanTarget::Kind::Output:
+    case PlanTarget::Kind::Accumulation:
+    case PlanTarget::Kind::Scratch:
+        return std::string(targetName(target));
+    case PlanTarget::Kind::PassResult:
+        return "pass:" + target.pass;
+    case PlanTarget::Kind::CubeMap:
+        return "cube:" + target.pass + " (6 faces)";
     }
     return "?";
-}
-
-// The Graphviz node of a target a pass reads by name: the node its producing pass draws into.
-std::string readNode(const Plan& plan, const std::string& read) {
-    if (read == "accumulation") return read;
-    for (const auto& pass : plan.passes)
-        if (pass.targetName == read && pass.target == PlanPass::Target::CubeMap) return targetText(pass);
-    return "pass:" + read;
 }
 
 std::string blendText(const PassBlend& blend) {
@@ -80,6 +71,27 @@ std::string programText(const PassProgram& program) {
 
 } // namespace
 
+std::string_view targetName(const PlanTarget& target) {
+    switch (target.kind) {
+    case PlanTarget::Kind::Output:
+        return "output";
+    case PlanTarget::Kind::Accumulation:
+        return "accumulation";
+    case PlanTarget::Kind::Scratch:
+        return "scratch";
+    case PlanTarget::Kind::PassResult:
+    case PlanTarget::Kind::CubeMap:
+        return target.pass;
+    }
+    return "?";
+}
+
+std::optional<TargetId> Plan::findTarget(PlanTarget::Kind kind, std::string_view pass) const {
+    for (std::size_t i = 0; i < targets.size(); ++i)
+        if (targets[i].kind == kind && targets[i].pass == pass) return static_cast<TargetId>(i);
+    return std::nullopt;
+}
+
 std::string_view formName(Form form) {
     return nameOf(kFormNames, form);
 }
@@ -102,7 +114,7 @@ std::string Plan::text() const {
         out << "note: " << note << "\n";
     for (std::size_t i = 0; i < passes.size(); ++i) {
         const auto& pass = passes[i];
-        out << "pass " << i << " \"" << pass.name << "\" -> " << targetText(pass)
+        out << "pass " << i << " \"" << pass.name << "\" -> " << targetText(targetOf(pass))
             << (pass.clear ? " (cleared)" : "") << "\n";
         out << "  computes: " << programText(pass.program)
             << (pass.program.alphaTestsWholeChain ? ", alpha test by the whole chain's alpha"
@@ -116,11 +128,12 @@ std::string Plan::text() const {
             << (pass.depth.write ? ", writes" : ", no writes") << "\n";
         if (!pass.reads.empty()) {
             out << "  reads:";
-            for (const auto& read : pass.reads)
-                out << " " << read;
+            for (const TargetId read : pass.reads)
+                out << " " << targetName(targets.at(read));
             out << "\n";
         }
-        if (!pass.copyScratchTo.empty()) out << "  then: copy scratch to " << pass.copyScratchTo << "\n";
+        if (pass.copyScratchTo)
+            out << "  then: copy scratch to " << targetName(targets.at(*pass.copyScratchTo)) << "\n";
         out << "  why: " << pass.why << "\n";
     }
     return out.str();
@@ -135,14 +148,12 @@ std::string Plan::dot() const {
         out << "  p" << i << " [label=\"" << pass.name << "\\n"
             << programText(pass.program) << (pass.alphaToCoverage ? ", alpha to coverage" : "") << "\\nblend "
             << blendText(pass.blend) << "\"];\n";
-        const std::string target = targetText(pass);
+        const std::string target = targetText(targetOf(pass));
         out << "  \"" << target << "\" [shape=ellipse];\n  p" << i << " -> \"" << target << "\";\n";
-        for (const auto& read : pass.reads)
-            out << "  \"" << readNode(*this, read) << "\" -> p" << i << " [style=dashed];\n";
-        if (!pass.copyScratchTo.empty())
-            out << "  \"scratch\" -> \""
-                << (pass.copyScratchTo == "accumulation" ? pass.copyScratchTo : "pass:" + pass.copyScratchTo)
-                << "\" [label=\"copy\"];\n";
+        for (const TargetId read : pass.reads)
+            out << "  \"" << targetText(targets.at(read)) << "\" -> p" << i << " [style=dashed];\n";
+        if (pass.copyScratchTo)
+            out << "  \"scratch\" -> \"" << targetText(targets.at(*pass.copyScratchTo)) << "\" [label=\"copy\"];\n";
         if (i > 0) out << "  p" << i - 1 << " -> p" << i << " [style=dotted, arrowhead=none];\n";
     }
     out << "}\n";

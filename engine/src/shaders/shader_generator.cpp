@@ -67,7 +67,9 @@ private:
     const PlanPass& pass_;
     std::vector<StageSlot> slots_;
     std::vector<int> unitSlots_;
-    std::vector<std::string> reads_;
+    std::vector<TargetId> reads_;
+    std::vector<int> identityMatrixSlots_;
+    TargetId planTarget(PlanTarget::Kind kind, const std::string& pass = {}) const;
     std::vector<std::string> inlineChains_;       // extra passes evaluated as functions, in dependency order
     std::vector<int> perVertexSlots_;             // texgen evaluated in the vertex shader
     std::vector<PrimaryColor> perVertexLighting_; // lit primaries evaluated in the vertex shader: vLit<i>
@@ -85,7 +87,7 @@ private:
     // pass that draws them does, the present pass included: its depth test and coverage must be those of the
     // displaced surface. Cube-map passes draw their own box.
     bool tessellates() const {
-        return technique_.displacement.tessellationLevel > 0 && pass_.target != PlanPass::Target::CubeMap;
+        return technique_.displacement.tessellationLevel > 0 && plan_.kindOf(pass_) != PlanTarget::Kind::CubeMap;
     }
     std::string vertexBody() const;
     std::string tessellatedInputs() const;
@@ -95,6 +97,12 @@ private:
         return kFirstUnitBinding + static_cast<int>(unitSlots_.size() + reads_.size()) + (bumps() ? 1 : 0);
     }
 };
+
+TargetId PassBuilder::planTarget(PlanTarget::Kind kind, const std::string& pass) const {
+    if (auto target = plan_.findTarget(kind, pass)) return *target;
+    throw Error("plan \"" + plan_.technique + "\": pass \"" + pass_.name + "\" reads " +
+                (pass.empty() ? "the accumulation" : "pass \"" + pass + "\"") + ", which the plan has no target for");
+}
 
 const ExtraPass& extraPass(const Technique& technique, const std::string& name) {
     for (const auto& pass : technique.passes)
@@ -232,6 +240,24 @@ std::string coordinateExpression(const TexCoordDesc& texCoord, const std::string
     return expression + ")";
 }
 
+// The varying of a coordinate that is a UV set as is (q = 1), or nullptr.
+const char* plainUvVarying(const TexCoordDesc& texCoord) {
+    for (TexGenMode mode : texCoord.perCoordinate)
+        if (mode != TexGenMode::Off) return nullptr;
+    switch (texCoord.source) {
+    case TexCoordSource::Uv0:
+        return "vUv0";
+    case TexCoordSource::Uv1:
+        return "vUv1";
+    case TexCoordSource::Uv2:
+        return "vUv2";
+    case TexCoordSource::Uv3:
+        return "vUv3";
+    default:
+        return nullptr;
+    }
+}
+
 std::string PassBuilder::coordinate(int slot) {
     const auto& [chain, stage] = slots_[static_cast<std::size_t>(slot)];
     const auto& texCoord = chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texCoord;
@@ -251,9 +277,10 @@ std::string PassBuilder::textureValue(int slot) {
     const auto& texture = chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texture;
     if (texture.kind == TextureSource::Kind::Pass && !readsCubeMap(technique_, texture)) {
         if (pass_.program.fusesExtraPasses) return "chain_" + texture.pass + "()";
-        const auto read = std::find(reads_.begin(), reads_.end(), texture.pass);
+        const TargetId target = planTarget(PlanTarget::Kind::PassResult, texture.pass);
+        const auto read = std::find(reads_.begin(), reads_.end(), target);
         const int index = static_cast<int>(read - reads_.begin());
-        if (read == reads_.end()) reads_.push_back(texture.pass);
+        if (read == reads_.end()) reads_.push_back(target);
         return "texelFetch(targetRead" + number(index) + ", ivec2(gl_FragCoord.xy), 0)";
     }
     int unit = static_cast<int>(std::find(unitSlots_.begin(), unitSlots_.end(), slot) - unitSlots_.begin());
@@ -268,6 +295,14 @@ std::string PassBuilder::textureValue(int slot) {
         TexCoordSource::EnvironmentLatLong)
         return "sampleLatLongUnit(textureUnit" + number(unit) + ", pass.stages[" + number(slot) +
                "].textureMatrix * " + coordinate(slot) + ")";
+    // A UV set under the identity matrix is sampled at the UV itself: the matrix product and the divide by
+    // q = 1 would compute the same coordinate, exactly, at a mat4 product and a divide per stage and
+    // fragment. The matrix is then part of the shader, so the frame's must stay the identity.
+    const Stage& stageDesc = chainStages(technique_, chain)[static_cast<std::size_t>(stage)];
+    if (const char* uv = plainUvVarying(stageDesc.texCoord); uv && stageDesc.textureMatrix == glm::mat4(1.0f)) {
+        identityMatrixSlots_.push_back(slot);
+        return "texture(textureUnit" + number(unit) + ", " + uv + ")";
+    }
     // The texture matrix applies to (s, t, r, q); the divide by q makes it projective.
     return "sampleUnit(textureUnit" + number(unit) + ", pass.stages[" + number(slot) + "].textureMatrix * " +
            coordinate(slot) + ")";
@@ -739,13 +774,13 @@ std::string PassBuilder::fragmentShader() {
     main << "void main() {\n";
     if (program.readsAccumulationOnly) {
         const int index = static_cast<int>(reads_.size());
-        reads_.push_back("accumulation");
+        reads_.push_back(planTarget(PlanTarget::Kind::Accumulation));
         main << "    vec4 previous = texelFetch(targetRead" << index << ", ivec2(gl_FragCoord.xy), 0);\n";
     } else {
         main << "    vec4 primary = " << primaryExpression(chainPrimary(technique_, program.chain)) << ";\n";
         if (program.start == PassProgram::Start::ReadAccumulation) {
             const int index = static_cast<int>(reads_.size());
-            reads_.push_back(pass_.reads.empty() ? "accumulation" : pass_.reads.back());
+            reads_.push_back(pass_.reads.empty() ? planTarget(PlanTarget::Kind::Accumulation) : pass_.reads.back());
             main << "    vec4 previous = texelFetch(targetRead" << index << ", ivec2(gl_FragCoord.xy), 0);\n";
         } else {
             main << "    vec4 previous = primary;\n";
@@ -797,7 +832,8 @@ std::string PassBuilder::fragmentShader() {
     }
     for (std::size_t read = 0; read < reads_.size(); ++read)
         out << "layout(set = 0, binding = " << kFirstUnitBinding + static_cast<int>(unitSlots_.size() + read)
-            << ") uniform sampler2D targetRead" << read << "; // " << reads_[read] << "\n";
+            << ") uniform sampler2D targetRead" << read << "; // " << targetName(plan_.targets.at(reads_[read]))
+            << "\n";
     if (bumps())
         out << "layout(set = 0, binding = "
             << kFirstUnitBinding + static_cast<int>(unitSlots_.size() + reads_.size())
@@ -842,6 +878,7 @@ GeneratedPass PassBuilder::build() {
                             .slots = slots_,
                             .unitSlots = unitSlots_,
                             .reads = reads_,
+                            .identityMatrixSlots = identityMatrixSlots_,
                             .readsBumpMap = bumps(),
                             .tessControlSource = tessellates() ? tessControlShader() : std::string(),
                             .tessEvaluationSource = tessellates() ? tessEvaluationShader() : std::string(),

@@ -22,8 +22,9 @@ struct GeneratedPass {
     std::string fragmentSource;
     std::vector<StageSlot> slots; // uniform slot i of the pass block
     std::vector<int> unitSlots; // sampler binding kFirstUnitBinding + j samples slots[unitSlots[j]]'s texture
-    std::vector<std::string>
-        reads;                 // binding kFirstUnitBinding + units + j: this target, read at the fragment
+    std::vector<TargetId> reads; // binding kFirstUnitBinding + units + j: this target, read at the fragment
+    // Slots whose texture matrix was the identity and is generated away: a frame must keep it so.
+    std::vector<int> identityMatrixSlots;
     bool readsBumpMap = false; // binding kFirstUnitBinding + units + reads: the technique's bump map
     // Displacement by tessellation: both sources non-empty, and the height at the binding after the bump map.
     std::string tessControlSource;

@@ -8,6 +8,7 @@
 #include "view/view_interface.hpp"
 
 #include <algorithm>
+#include <future>
 #include <cstring>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -118,19 +119,29 @@ ViewRenderer::ViewRenderer(const Context& context, ShaderCompiler& shaders, Samp
         meshes_.push_back(std::make_unique<GpuMesh>(context, primitive.mesh));
         ++stats_.meshesUploaded;
     }
-    // Each image once per colour space a drawn variant reads it in.
-    for (std::size_t i = 0; i < scene.images.size(); ++i) {
+    // Each image once per colour space a drawn variant reads it in. The mip chains (most of a large
+    // texture's load) are made on every core at once, then uploaded one by one in a fixed order.
+    struct Wanted {
+        std::size_t image;
+        ColorSpace space;
+        std::future<std::vector<Image>> levels;
+    };
+    std::vector<Wanted> wanted;
+    for (std::size_t i = 0; i < scene.images.size(); ++i)
         for (const ColorSpace space : {ColorSpace::Srgb, ColorSpace::Linear}) {
-            const bool wanted =
-                space == ColorSpace::Srgb ? analysis.imagesAsColor[i] : analysis.imagesAsData[i];
-            if (!wanted) continue;
-            Image pixels = scene.images[i].pixels;
-            if (pixels.empty()) throw Error(scene.images[i].label + ": used, but not decoded");
-            pixels.colorSpace = space;
-            images_.emplace(std::pair(static_cast<int>(i), space),
-                            Texture::create2D(context, pixels, {.name = scene.images[i].label}));
-            ++stats_.texturesUploaded;
+            if (!(space == ColorSpace::Srgb ? analysis.imagesAsColor[i] : analysis.imagesAsData[i])) continue;
+            if (scene.images[i].pixels.empty()) throw Error(scene.images[i].label + ": used, but not decoded");
+            wanted.push_back({i, space, std::async(std::launch::async, [&context, &scene, i, space] {
+                                  Image pixels = scene.images[i].pixels;
+                                  pixels.colorSpace = space;
+                                  return Texture::levels2D(context, pixels, {.name = scene.images[i].label});
+                              })});
         }
+    for (Wanted& texture : wanted) {
+        const std::vector<Image> levels = texture.levels.get(); // rethrows what the chain threw
+        images_.emplace(std::pair(static_cast<int>(texture.image), texture.space),
+                        Texture::create2DFromLevels(context, levels, {.name = scene.images[texture.image].label}));
+        ++stats_.texturesUploaded;
     }
     environment_ = Texture::createCubeFromLevels(
         context, std::span<const std::vector<Image>, 6>(environment.faces.data(), 6),

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 #include <vulkan/vulkan_raii.hpp>
 
@@ -18,8 +19,9 @@ public:
 
     // Call once per command buffer before the first scope.
     void reset(const vk::raii::CommandBuffer& cmd);
-    // Opens a named scope; record the pass, then call end. Returns the scope index.
-    std::uint32_t begin(const vk::raii::CommandBuffer& cmd, std::string name);
+    // Opens a named scope; record the pass, then call end. Returns the scope index. The names' storage is
+    // reused from frame to frame.
+    std::uint32_t begin(const vk::raii::CommandBuffer& cmd, std::string_view name);
     void end(const vk::raii::CommandBuffer& cmd, std::uint32_t scope);
 
     struct Scope {
@@ -33,7 +35,8 @@ private:
     const Context* context_;
     vk::raii::QueryPool pool_{nullptr};
     std::uint32_t capacity_;
-    std::vector<std::string> names_;
+    std::vector<std::string> names_; // [0, scopes_) are this command buffer's
+    std::uint32_t scopes_ = 0;
     double periodNs_;
 };
 

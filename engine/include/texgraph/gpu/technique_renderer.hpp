@@ -1,5 +1,6 @@
-// Runs a plan: loads the textures its technique names (once), generates and compiles the shaders of each pass
-// (once per distinct variant), makes the intermediate targets the plan asks for, and records every pass.
+// Runs a plan the way a frame graph does: prepared once (the textures its technique names, the shaders and
+// pipelines of each pass, the intermediate targets the plan describes, uniform and descriptor storage), then
+// recorded per frame, writing only uniforms and commands.
 #pragma once
 
 #include "texgraph/camera.hpp"
@@ -14,7 +15,6 @@
 
 #include <filesystem>
 #include <glm/glm.hpp>
-#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -59,13 +59,63 @@ std::uint32_t tessellatedVerticesPerPatch(int level);
 // and 303 lose some; at 32, 80 and 81; at 64, 20 and 21).
 std::uint32_t tessellatedPatchesPerDraw(int level);
 
+class TechniqueRenderer;
+
+// Everything a frame of one plan needs, made once by TechniqueRenderer::prepare: the shader variants and
+// pipelines of its passes, its textures, its intermediate targets, its uniform storage and the descriptors
+// of every pass. A frame then only writes uniforms and records commands. Move-only; valid while the renderer
+// that made it lives (its textures, pipelines and targets are the renderer's, shared with other plans).
+class PreparedTechnique {
+public:
+    PreparedTechnique(PreparedTechnique&&) noexcept;
+    PreparedTechnique& operator=(PreparedTechnique&&) noexcept;
+    ~PreparedTechnique();
+
+    const Plan& plan() const;
+    // The output this was prepared for: a frame must render into a target of this description.
+    const RenderTargetDesc& output() const;
+
+private:
+    friend class TechniqueRenderer;
+    struct State;
+    explicit PreparedTechnique(std::unique_ptr<State> state);
+    std::unique_ptr<State> state_;
+};
+
+// What a renderer has made so far: in steady state, rendering the same plans again adds nothing.
+struct TechniqueRendererCounters {
+    std::size_t preparations = 0;    // plans prepared (each generates its passes' shaders once)
+    std::size_t variants = 0;        // distinct shader variants compiled
+    std::size_t pipelines = 0;       // graphics pipelines made
+    std::size_t intermediates = 0;   // intermediate targets made (shared by every plan that fits them)
+    std::size_t textures = 0;        // textures, bump maps and displacement heights uploaded
+    std::size_t uniformBuffers = 0;  // uniform buffers made (by preparations only)
+    bool operator==(const TechniqueRendererCounters&) const = default;
+};
+
 class TechniqueRenderer {
 public:
     TechniqueRenderer(const Context& context, ShaderCompiler& shaders, SamplerCache& samplers,
                       const PipelineCache* pipelineCache = nullptr);
     ~TechniqueRenderer();
+    TechniqueRenderer(TechniqueRenderer&&) noexcept;
+    TechniqueRenderer& operator=(TechniqueRenderer&&) = delete;
 
-    // Renders `technique` as lowered in `plan` into `output`. With a timer, every pass is one scope.
+    // Prepares `plan` of `technique` for outputs described by `output`. Everything that can fail (files,
+    // shaders, pipelines, device limits) fails here, with a texgraph::Error.
+    PreparedTechnique prepare(const Plan& plan, const Technique& technique, const RenderTargetDesc& output,
+                              const std::filesystem::path& baseDir = {});
+
+    // One frame of a prepared plan into `output` (of the prepared description). The uniforms come from
+    // `technique`, which must be the prepared one or differ from it only in values the shaders read as
+    // uniforms (texture matrices, constants, texgen planes, material, alpha reference, blend constants);
+    // anything else needs a new preparation. With a timer, every pass is one scope.
+    void render(PreparedTechnique& prepared, const Technique& technique, std::span<const TechniqueDraw> draws,
+                const TechniqueFrame& frame, const RenderTarget& output, GpuTimer* timer = nullptr);
+
+    // The same through a cache of preparations, found by equal plan, technique, output description and base
+    // directory (a comparison, no allocation): the first frame of a plan prepares it, later ones only record.
+    // A technique whose values change every frame should be prepared once and rendered as above.
     void render(const Plan& plan, const Technique& technique, std::span<const TechniqueDraw> draws,
                 const TechniqueFrame& frame, const RenderTarget& output, GpuTimer* timer = nullptr,
                 const std::filesystem::path& baseDir = {});
@@ -75,32 +125,14 @@ public:
     void setTessellatedPatchesPerDraw(std::uint32_t patches) { tessellatedPatchesPerDraw_ = patches; }
 
     // Distinct shader variants (vertex + fragment pairs) this renderer has compiled.
-    std::size_t variantCount() const { return variants_.size(); }
+    std::size_t variantCount() const;
+    TechniqueRendererCounters counters() const;
+
+    struct Resources; // what every preparation shares; defined by the renderer's sources
 
 private:
-    struct Variant;
-    struct Intermediates;
-    struct BumpTexture {
-        Texture texture;
-        float range = 1.0f;
-    };
-    const Texture& textureFor(const TextureSource& source, const std::filesystem::path& baseDir);
-    const BumpTexture& bumpTextureFor(const BumpMapping& bump, const std::filesystem::path& baseDir);
-    const Variant& variantFor(const struct GeneratedPass& generated);
-    const GraphicsPipeline& pipelineFor(const Variant& variant, const struct GeneratedPass& generated,
-                                        const PlanPass& pass, const RenderTarget& target, bool mirrored,
-                                        CullMode cull);
-
-    const Context* context_;
-    ShaderCompiler* shaders_;
-    SamplerCache* samplers_;
-    const PipelineCache* pipelineCache_;
+    std::unique_ptr<Resources> resources_;
     std::uint32_t tessellatedPatchesPerDraw_ = 0;
-    std::map<std::string, std::unique_ptr<Texture>> textures_;
-    std::map<std::string, std::unique_ptr<BumpTexture>> bumpTextures_;
-    std::map<std::string, std::unique_ptr<Variant>> variants_;
-    std::map<std::string, std::unique_ptr<GraphicsPipeline>> pipelines_;
-    std::unique_ptr<GpuMesh> cubeBox_; // what cube-map passes draw, made on first use
 };
 
 } // namespace texgraph

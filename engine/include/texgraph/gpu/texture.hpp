@@ -35,8 +35,11 @@ struct TextureDesc {
 
 class Texture {
 public:
-    // A 2D texture from one image.
+    // A 2D texture from one image: levels2D's levels, uploaded.
     static Texture create2D(const Context& context, const Image& image, const TextureDesc& desc);
+    // The levels create2D uploads for `image`: fitted to the device's limit as `desc` says, then its mip
+    // chain. CPU work only, safe to run for several images at once (a scene's textures in parallel).
+    static std::vector<Image> levels2D(const Context& context, const Image& image, const TextureDesc& desc);
     // A 2D texture whose levels are given (level 0 first); each level must halve the previous one.
     static Texture create2DFromLevels(const Context& context, std::span<const Image> levels,
                                       const TextureDesc& desc);

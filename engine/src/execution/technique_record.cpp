@@ -1,0 +1,209 @@
+// TechniqueRenderer::render of a prepared plan: the frame's uniforms written into the prepared storage, then
+// every pass recorded into the renderer's one command buffer. No shader, pipeline (past a first cube-face
+// frame), target, buffer or descriptor is made here.
+#include "prepared_technique.hpp"
+#include "shaders/technique_interface.hpp"
+#include "technique/eye_planes.hpp"
+#include "texgraph/cube_faces.hpp"
+#include "texgraph/error.hpp"
+#include "texgraph/gpu/context.hpp"
+#include "texgraph/gpu/gpu_timer.hpp"
+#include "texgraph/technique_names.hpp"
+
+#include <cstring>
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace texgraph {
+namespace {
+
+// Texgen planes as the shader uses them: EYE_LINEAR planes are given under `eyePlaneModelView`.
+std::array<glm::vec4, 4> shaderPlanes(const TexCoordDesc& texCoord) {
+    std::array<glm::vec4, 4> planes = texCoord.planes;
+    if (texCoord.source != TexCoordSource::EyeLinear) return planes;
+    const glm::dmat4 inverse = eyePlaneTransform(texCoord.eyePlaneModelView);
+    for (auto& plane : planes)
+        plane = glm::vec4(glm::dvec4(plane) * inverse); // row vector times matrix
+    return planes;
+}
+
+// The frame's scene environment for a stage that reads it, checked against what the stage asks for.
+vk::ImageView sceneEnvironmentView(const Technique& technique, const TextureSource& source,
+                                   const TechniqueFrame& frame) {
+    const EnvironmentSource& wanted = source.environment;
+    if (!frame.sceneEnvironment || frame.sceneEnvironment->kind != wanted.map ||
+        (wanted.map == EnvironmentMapKind::Cube ? 0 : static_cast<std::size_t>(wanted.layer)) >=
+            frame.sceneEnvironment->layers.size()) {
+        const std::string what = "technique \"" + technique.name + "\": a stage reads the scene's " +
+                                 std::string(environmentMapKindName(wanted.map)) + " environment map";
+        if (!frame.sceneEnvironment) throw Error(what + ", and the frame supplies none");
+        if (frame.sceneEnvironment->kind != wanted.map)
+            throw Error(what + ", and the frame supplies a " +
+                        std::string(environmentMapKindName(frame.sceneEnvironment->kind)) + " map");
+        throw Error(what + ", and the frame's map lacks that layer");
+    }
+    return frame.sceneEnvironment->layers[wanted.map == EnvironmentMapKind::Cube ? 0 : wanted.layer];
+}
+
+void write(const GpuBuffer& buffer, const void* bytes, std::size_t size) {
+    std::memcpy(buffer.mapped, bytes, size);
+}
+
+// Whether the frame's technique has the prepared one's shape: the same chains, so that every slot the
+// prepared passes read exists. Values may differ; what they mean to the shaders is the caller's promise.
+bool sameShape(const Technique& prepared, const Technique& frame) {
+    if (prepared.stages.size() != frame.stages.size() || prepared.passes.size() != frame.passes.size())
+        return false;
+    for (std::size_t i = 0; i < prepared.passes.size(); ++i)
+        if (prepared.passes[i].stages.size() != frame.passes[i].stages.size()) return false;
+    return true;
+}
+
+bool sameOutput(const RenderTargetDesc& a, const RenderTargetDesc& b) {
+    return a.width == b.width && a.height == b.height && a.format == b.format && a.depth == b.depth &&
+           a.samples == b.samples && a.cube == b.cube;
+}
+
+PassBlock passBlock(const Technique& technique, const PreparedPass& prepared) {
+    PassBlock block;
+    const GeneratedPass& generated = prepared.generated;
+    for (const int slot : generated.identityMatrixSlots) {
+        const auto& [chain, stage] = generated.slots[static_cast<std::size_t>(slot)];
+        if (chainStages(technique, chain)[static_cast<std::size_t>(stage)].textureMatrix != glm::mat4(1.0f))
+            throw Error("technique \"" + technique.name + "\": " + chain + " stage " + std::to_string(stage) +
+                        " was prepared with the identity texture matrix, which its shader assumes; prepare it "
+                        "again for another matrix");
+    }
+    for (std::size_t s = 0; s < generated.slots.size(); ++s) {
+        const auto& slot = generated.slots[s];
+        const auto& stage = chainStages(technique, slot.chain)[static_cast<std::size_t>(slot.stage)];
+        block.stages[s] = StageUniforms{.textureMatrix = stage.textureMatrix,
+                                        .constant = glm::clamp(stage.constant, 0.0f, 1.0f),
+                                        .planes = shaderPlanes(stage.texCoord)};
+    }
+    block.materialDiffuse = technique.material.diffuse;
+    block.materialSpecular = glm::vec4(technique.material.specular, technique.material.shininess);
+    block.alphaTest = glm::vec4(chainAlphaTest(technique, prepared.pass->program.chain).reference, 0, 0, 0);
+    if (generated.readsBumpMap) block.bump = glm::vec4(prepared.bumpRange, 0, 0, 0);
+    if (generated.readsDisplacementMap)
+        block.displacement = glm::vec4(technique.displacement.scale,
+                                       static_cast<float>(technique.displacement.tessellationLevel), 0, 0);
+    return block;
+}
+
+glm::vec4 blendConstant(const Technique& technique, const PlanPass& pass) {
+    const std::string& chain = pass.program.chain;
+    return glm::clamp(pass.blend.constantStage < 0
+                          ? chainBlending(technique, chain).constant
+                          : chainStages(technique, chain)[static_cast<std::size_t>(pass.blend.constantStage)].constant,
+                      0.0f, 1.0f);
+}
+
+} // namespace
+
+void TechniqueRenderer::render(PreparedTechnique& preparedTechnique, const Technique& technique,
+                               std::span<const TechniqueDraw> draws, const TechniqueFrame& frame,
+                               const RenderTarget& output, GpuTimer* timer) {
+    Resources& resources = *resources_;
+    const Context& context = *resources.context;
+    PreparedTechnique::State& state = *preparedTechnique.state_;
+    const RenderTargetDesc& outDesc = output.desc();
+    if (!sameOutput(outDesc, state.output))
+        throw Error("technique \"" + technique.name + "\": rendered into a target unlike the one it was prepared for");
+    if (!sameShape(state.technique, technique))
+        throw Error("technique \"" + technique.name + "\": its stages or passes differ from the prepared technique's");
+    if (frame.cubeFace && (!outDesc.cube || frame.cubeFace->face < 0 || frame.cubeFace->face > 5))
+        throw Error("technique \"" + technique.name + "\": a cube-face frame needs a cube output and a face 0 to 5");
+
+    // Uniforms: the frame's blocks, then each pass's, written where the prepared descriptors point.
+    const Light light = techniqueLight(technique, frame.light);
+    // A direction is normalized once here; a position stays as given (w = 1).
+    const glm::vec4 lightPosition = light.position.w == 0.0f
+                                        ? glm::vec4(glm::normalize(glm::vec3(light.position)), 0.0f)
+                                        : glm::vec4(glm::vec3(light.position), 1.0f);
+    auto writeFrame = [&](std::size_t index, const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye) {
+        const FrameBlock block{.viewProjection = projection * view,
+                               .view = view,
+                               .eyePosition = glm::vec4(eye, 1.0f),
+                               .lightDirection = lightPosition,
+                               .lightColor = glm::vec4(light.diffuse, 1.0f),
+                               .ambientColor = glm::vec4(light.ambient, 1.0f),
+                               .lightSpecular = glm::vec4(light.specular, 1.0f)};
+        write(state.frameBlocks[index], &block, sizeof(block));
+    };
+    if (frame.cubeFace)
+        writeFrame(0, cubeFaceView(frame.cubeFace->face, frame.cubeFace->center),
+                   cubeFaceProjection(frame.cubeFace->nearPlane, frame.cubeFace->farPlane), frame.cubeFace->center);
+    else
+        writeFrame(0, frame.camera.view(),
+                   frame.camera.projection(static_cast<float>(outDesc.width) / static_cast<float>(outDesc.height)),
+                   frame.camera.eye);
+    const bool mirroredFrame = frame.cubeFace.has_value();
+    for (PreparedPass& prepared : state.passes) {
+        const PassBlock block = passBlock(technique, prepared);
+        write(prepared.uniforms, &block, sizeof(block));
+        if (prepared.cube)
+            for (int face = 0; face < 6; ++face)
+                writeFrame(static_cast<std::size_t>(prepared.cubeFrames + face),
+                           cubeFaceView(face, prepared.cubeCenter), cubeFaceProjection(), prepared.cubeCenter);
+        for (const auto& [index, source] : prepared.sceneImages)
+            prepared.images[index].imageView = sceneEnvironmentView(technique, *source, frame);
+        const int mirrored = prepared.cube || mirroredFrame ? 1 : 0;
+        if (!prepared.pipelines[mirrored]) {
+            PipelineKey key = prepared.pipelineKey;
+            key.mirrored = mirrored == 1;
+            prepared.pipelines[mirrored] = &resources.pipelineFor(key, prepared.generated);
+        }
+    }
+    const std::uint32_t patchesPerDraw = tessellatedPatchesPerDraw_ > 0
+                                             ? tessellatedPatchesPerDraw_
+                                             : tessellatedPatchesPerDraw(technique.displacement.tessellationLevel);
+
+    const vk::raii::CommandBuffer& cmd = resources.commands.begin(context);
+    if (timer) timer->reset(cmd);
+    bool outputCleared = !frame.clearOutput;
+    for (PreparedPass& prepared : state.passes) {
+        const PlanPass& pass = *prepared.pass;
+        const RenderTarget& target = prepared.target ? *prepared.target : output;
+        const std::uint32_t scope = timer ? timer->begin(cmd, pass.name) : 0;
+        bool clearColor = pass.clear, clearDepth = pass.clear;
+        if (!prepared.target) {
+            clearColor = clearDepth = !outputCleared;
+            outputCleared = true;
+        }
+        const GraphicsPipeline& pipeline = *prepared.pipelines[prepared.cube || mirroredFrame ? 1 : 0];
+        const glm::mat4 boxModel =
+            prepared.cube ? glm::translate(glm::mat4(1.0f), prepared.cubeCenter) : glm::mat4(1.0f);
+        // A cube-map pass draws all six faces; the output of a cube-face frame only its face.
+        const bool outputFace = frame.cubeFace && !prepared.target;
+        const std::uint32_t firstLayer = outputFace ? static_cast<std::uint32_t>(frame.cubeFace->face) : 0u;
+        const std::uint32_t endLayer = prepared.cube ? target.layerCount() : firstLayer + 1;
+        // Tessellated draws are split so that none makes more than 65,536 vertices: lavapipe drops patches
+        // past about that, silently.
+        const std::uint32_t patches = prepared.generated.readsDisplacementMap ? patchesPerDraw : 0;
+        for (std::uint32_t layer = firstLayer; layer < endLayer; ++layer) {
+            target.beginRendering(cmd, layer, frame.clearColor, clearColor, clearDepth);
+            pipeline.bind(cmd);
+            prepared.writes[0].pBufferInfo = &prepared.frameInfos[prepared.cube ? layer : 0];
+            cmd.pushDescriptorSetKHR(vk::PipelineBindPoint::eGraphics, *pipeline.layout(), 0, prepared.writes);
+            if (pass.blend.usesConstant) {
+                const glm::vec4 constant = blendConstant(technique, pass);
+                cmd.setBlendConstants(std::array<float, 4>{constant.r, constant.g, constant.b, constant.a}.data());
+            }
+            auto drawMesh = [&](const GpuMesh& mesh, const glm::mat4& model) {
+                cmd.pushConstants<TechniqueDrawBlock>(*pipeline.layout(), vk::ShaderStageFlagBits::eAllGraphics, 0,
+                                                      TechniqueDrawBlock{model});
+                mesh.draw(cmd, patches);
+            };
+            if (prepared.cube)
+                drawMesh(resources.cubeCaptureBox(), boxModel);
+            else
+                for (const auto& draw : draws)
+                    drawMesh(*draw.mesh, draw.model);
+            target.endRendering(cmd, layer);
+        }
+        if (timer) timer->end(cmd, scope);
+    }
+    resources.commands.submitAndWait(context);
+}
+
+} // namespace texgraph
