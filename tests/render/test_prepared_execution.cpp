@@ -85,7 +85,8 @@ TEST_F(PreparedExecution, APreparedTechniqueTakesNewValuesButRefusesAnotherShape
     technique.stages[0].mode = EnvMode::Modulate; // by the primary colour, the material's diffuse
     TechniqueRenderer renderer = engine().techniqueRenderer();
     const Plan plan = compile(technique, {.form = Form::MultiPass}, context().capabilities());
-    PreparedTechnique prepared = renderer.prepare(plan, technique, target().desc(), TEXGRAPH_TECHNIQUE_EXAMPLES_DIR);
+    PreparedTechnique prepared =
+        renderer.prepare(plan, technique, target().desc(), TEXGRAPH_TECHNIQUE_EXAMPLES_DIR);
     const TechniqueRendererCounters made = renderer.counters();
     renderer.render(prepared, technique, std::span(&draw, 1), frame, target());
     const Image before = readback(context(), target());
@@ -96,10 +97,11 @@ TEST_F(PreparedExecution, APreparedTechniqueTakesNewValuesButRefusesAnotherShape
     const Image after = readback(context(), target());
     EXPECT_EQ(renderer.counters(), made);
     EXPECT_GT(maxDifference255(before, after), 1.0) << "the new material did not reach the shader";
-    EXPECT_EQ(maxDifference255(after, render(renderer, compile(brighter, {.form = Form::MultiPass},
-                                                               context().capabilities()),
-                                             brighter)),
-              0.0)
+    EXPECT_EQ(
+        maxDifference255(after, render(renderer,
+                                       compile(brighter, {.form = Form::MultiPass}, context().capabilities()),
+                                       brighter)),
+        0.0)
         << "a prepared frame with new values differs from a preparation of them";
 
     Technique longer = technique;
@@ -126,11 +128,12 @@ TEST_F(PreparedExecution, IntermediatesAreSharedByPlansOfOneSize) {
 
 TEST_F(PreparedExecution, MultiPassInTheOutputDrawsWhatThePresentPassDraws) {
     TechniqueRenderer renderer = engine().techniqueRenderer();
-    for (const char* file : {"combine_modulate.json", "combine_add.json", "alpha_test.json", "light_map_uv1.json",
-                             "framebuffer_passes.json"}) {
+    for (const char* file : {"combine_modulate.json", "combine_add.json", "alpha_test.json",
+                             "light_map_uv1.json", "framebuffer_passes.json"}) {
         SCOPED_TRACE(file);
         const Technique technique = example(file);
-        const CompileOptions viaAccumulation{.form = Form::MultiPass, .intermediate = IntermediatePrecision::Rgba8};
+        const CompileOptions viaAccumulation{.form = Form::MultiPass,
+                                             .intermediate = IntermediatePrecision::Rgba8};
         CompileOptions inOutput = viaAccumulation;
         inOutput.outputStorage = IntermediatePrecision::Rgba8;
         const Plan present = compile(technique, viaAccumulation, context().capabilities());
@@ -148,7 +151,8 @@ TEST_F(PreparedExecution, MultiPassInTheOutputDrawsWhatThePresentPassDraws) {
                                .outputStorage = IntermediatePrecision::Rgba8},
                               context().capabilities());
     EXPECT_TRUE(plan.findTarget(PlanTarget::Kind::Accumulation));
-    EXPECT_NE(plan.text().find("the technique blends its result into the target"), std::string::npos) << plan.text();
+    EXPECT_NE(plan.text().find("the technique blends its result into the target"), std::string::npos)
+        << plan.text();
 }
 
 } // namespace

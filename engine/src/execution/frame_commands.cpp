@@ -11,10 +11,10 @@ const vk::raii::CommandBuffer& FrameCommands::begin(const Context& context) {
         pool_ = vk::raii::CommandPool(
             device, vk::CommandPoolCreateInfo{.flags = vk::CommandPoolCreateFlagBits::eResetCommandBuffer,
                                               .queueFamilyIndex = context.queueFamily()});
-        vk::raii::CommandBuffers buffers(device,
-                                         vk::CommandBufferAllocateInfo{.commandPool = *pool_,
-                                                                       .level = vk::CommandBufferLevel::ePrimary,
-                                                                       .commandBufferCount = 1});
+        vk::raii::CommandBuffers buffers(
+            device, vk::CommandBufferAllocateInfo{.commandPool = *pool_,
+                                                  .level = vk::CommandBufferLevel::ePrimary,
+                                                  .commandBufferCount = 1});
         buffer_ = std::move(buffers.front());
         fence_ = vk::raii::Fence(device, vk::FenceCreateInfo{});
     }

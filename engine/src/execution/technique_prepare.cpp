@@ -12,13 +12,15 @@ namespace texgraph {
 namespace {
 
 bool readsSceneEnvironment(const TextureSource& source) {
-    return source.kind == TextureSource::Kind::Environment && source.environment.from == EnvironmentOrigin::Scene;
+    return source.kind == TextureSource::Kind::Environment &&
+           source.environment.from == EnvironmentOrigin::Scene;
 }
 
 const CubeCapture& cubeCapture(const Technique& technique, const PlanTarget& target) {
     for (const auto& extra : technique.passes)
         if (extra.name == target.pass && extra.target == PassTarget::CubeMap) return extra.cube;
-    throw Error("plan: \"" + target.pass + "\" is not a cube-map pass of technique \"" + technique.name + "\"");
+    throw Error("plan: \"" + target.pass + "\" is not a cube-map pass of technique \"" + technique.name +
+                "\"");
 }
 
 // The pool target of each plan target (nullptr for the output). Output-sized intermediates share slot 0's
@@ -62,7 +64,8 @@ std::vector<const RenderTarget*> poolTargets(const Plan& plan, const RenderTarge
 } // namespace
 
 PreparedTechnique TechniqueRenderer::prepare(const Plan& plan, const Technique& technique,
-                                             const RenderTargetDesc& output, const std::filesystem::path& baseDir) {
+                                             const RenderTargetDesc& output,
+                                             const std::filesystem::path& baseDir) {
     Resources& resources = *resources_;
     const Context& context = *resources.context;
     auto state = std::make_unique<PreparedTechnique::State>(
@@ -121,7 +124,8 @@ PreparedTechnique TechniqueRenderer::prepare(const Plan& plan, const Technique& 
             vk::ImageView view;
             if (readsCubeMap(t, stage.texture)) {
                 const auto cube = p.findTarget(PlanTarget::Kind::CubeMap, stage.texture.pass);
-                if (!cube) throw Error("plan: cube map \"" + stage.texture.pass + "\" is read before it is made");
+                if (!cube)
+                    throw Error("plan: cube map \"" + stage.texture.pass + "\" is read before it is made");
                 view = *physical.at(*cube)->sampledView();
             } else if (readsSceneEnvironment(stage.texture)) {
                 prepared.sceneImages.emplace_back(prepared.images.size(), &stage.texture);
@@ -156,14 +160,17 @@ PreparedTechnique TechniqueRenderer::prepare(const Plan& plan, const Technique& 
     // Descriptor writes point into the passes' own storage, which no longer moves.
     for (PreparedPass& prepared : state->passes) {
         const auto frameBlock = [&](std::size_t index) {
-            return vk::DescriptorBufferInfo{.buffer = *state->frameBlocks[index].buffer, .range = sizeof(FrameBlock)};
+            return vk::DescriptorBufferInfo{.buffer = *state->frameBlocks[index].buffer,
+                                            .range = sizeof(FrameBlock)};
         };
         if (prepared.cube)
             for (int face = 0; face < 6; ++face)
-                prepared.frameInfos.push_back(frameBlock(static_cast<std::size_t>(prepared.cubeFrames + face)));
+                prepared.frameInfos.push_back(
+                    frameBlock(static_cast<std::size_t>(prepared.cubeFrames + face)));
         else
             prepared.frameInfos.push_back(frameBlock(0));
-        prepared.passInfo = vk::DescriptorBufferInfo{.buffer = *prepared.uniforms.buffer, .range = sizeof(PassBlock)};
+        prepared.passInfo =
+            vk::DescriptorBufferInfo{.buffer = *prepared.uniforms.buffer, .range = sizeof(PassBlock)};
         prepared.writes.push_back({.dstBinding = 0,
                                    .descriptorCount = 1,
                                    .descriptorType = vk::DescriptorType::eUniformBuffer,

@@ -69,9 +69,10 @@ PassBlock passBlock(const Technique& technique, const PreparedPass& prepared) {
     for (const int slot : generated.identityMatrixSlots) {
         const auto& [chain, stage] = generated.slots[static_cast<std::size_t>(slot)];
         if (chainStages(technique, chain)[static_cast<std::size_t>(stage)].textureMatrix != glm::mat4(1.0f))
-            throw Error("technique \"" + technique.name + "\": " + chain + " stage " + std::to_string(stage) +
-                        " was prepared with the identity texture matrix, which its shader assumes; prepare it "
-                        "again for another matrix");
+            throw Error(
+                "technique \"" + technique.name + "\": " + chain + " stage " + std::to_string(stage) +
+                " was prepared with the identity texture matrix, which its shader assumes; prepare it "
+                "again for another matrix");
     }
     for (std::size_t s = 0; s < generated.slots.size(); ++s) {
         const auto& slot = generated.slots[s];
@@ -92,10 +93,11 @@ PassBlock passBlock(const Technique& technique, const PreparedPass& prepared) {
 
 glm::vec4 blendConstant(const Technique& technique, const PlanPass& pass) {
     const std::string& chain = pass.program.chain;
-    return glm::clamp(pass.blend.constantStage < 0
-                          ? chainBlending(technique, chain).constant
-                          : chainStages(technique, chain)[static_cast<std::size_t>(pass.blend.constantStage)].constant,
-                      0.0f, 1.0f);
+    return glm::clamp(
+        pass.blend.constantStage < 0
+            ? chainBlending(technique, chain).constant
+            : chainStages(technique, chain)[static_cast<std::size_t>(pass.blend.constantStage)].constant,
+        0.0f, 1.0f);
 }
 
 } // namespace
@@ -108,11 +110,14 @@ void TechniqueRenderer::render(PreparedTechnique& preparedTechnique, const Techn
     PreparedTechnique::State& state = *preparedTechnique.state_;
     const RenderTargetDesc& outDesc = output.desc();
     if (!sameOutput(outDesc, state.output))
-        throw Error("technique \"" + technique.name + "\": rendered into a target unlike the one it was prepared for");
+        throw Error("technique \"" + technique.name +
+                    "\": rendered into a target unlike the one it was prepared for");
     if (!sameShape(state.technique, technique))
-        throw Error("technique \"" + technique.name + "\": its stages or passes differ from the prepared technique's");
+        throw Error("technique \"" + technique.name +
+                    "\": its stages or passes differ from the prepared technique's");
     if (frame.cubeFace && (!outDesc.cube || frame.cubeFace->face < 0 || frame.cubeFace->face > 5))
-        throw Error("technique \"" + technique.name + "\": a cube-face frame needs a cube output and a face 0 to 5");
+        throw Error("technique \"" + technique.name +
+                    "\": a cube-face frame needs a cube output and a face 0 to 5");
 
     // Uniforms: the frame's blocks, then each pass's, written where the prepared descriptors point.
     const Light light = techniqueLight(technique, frame.light);
@@ -120,7 +125,8 @@ void TechniqueRenderer::render(PreparedTechnique& preparedTechnique, const Techn
     const glm::vec4 lightPosition = light.position.w == 0.0f
                                         ? glm::vec4(glm::normalize(glm::vec3(light.position)), 0.0f)
                                         : glm::vec4(glm::vec3(light.position), 1.0f);
-    auto writeFrame = [&](std::size_t index, const glm::mat4& view, const glm::mat4& projection, const glm::vec3& eye) {
+    auto writeFrame = [&](std::size_t index, const glm::mat4& view, const glm::mat4& projection,
+                          const glm::vec3& eye) {
         const FrameBlock block{.viewProjection = projection * view,
                                .view = view,
                                .eyePosition = glm::vec4(eye, 1.0f),
@@ -132,11 +138,13 @@ void TechniqueRenderer::render(PreparedTechnique& preparedTechnique, const Techn
     };
     if (frame.cubeFace)
         writeFrame(0, cubeFaceView(frame.cubeFace->face, frame.cubeFace->center),
-                   cubeFaceProjection(frame.cubeFace->nearPlane, frame.cubeFace->farPlane), frame.cubeFace->center);
+                   cubeFaceProjection(frame.cubeFace->nearPlane, frame.cubeFace->farPlane),
+                   frame.cubeFace->center);
     else
-        writeFrame(0, frame.camera.view(),
-                   frame.camera.projection(static_cast<float>(outDesc.width) / static_cast<float>(outDesc.height)),
-                   frame.camera.eye);
+        writeFrame(
+            0, frame.camera.view(),
+            frame.camera.projection(static_cast<float>(outDesc.width) / static_cast<float>(outDesc.height)),
+            frame.camera.eye);
     const bool mirroredFrame = frame.cubeFace.has_value();
     for (PreparedPass& prepared : state.passes) {
         const PassBlock block = passBlock(technique, prepared);
@@ -144,7 +152,8 @@ void TechniqueRenderer::render(PreparedTechnique& preparedTechnique, const Techn
         if (prepared.cube)
             for (int face = 0; face < 6; ++face)
                 writeFrame(static_cast<std::size_t>(prepared.cubeFrames + face),
-                           cubeFaceView(face, prepared.cubeCenter), cubeFaceProjection(), prepared.cubeCenter);
+                           cubeFaceView(face, prepared.cubeCenter), cubeFaceProjection(),
+                           prepared.cubeCenter);
         for (const auto& [index, source] : prepared.sceneImages)
             prepared.images[index].imageView = sceneEnvironmentView(technique, *source, frame);
         const int mirrored = prepared.cube || mirroredFrame ? 1 : 0;
@@ -154,9 +163,9 @@ void TechniqueRenderer::render(PreparedTechnique& preparedTechnique, const Techn
             prepared.pipelines[mirrored] = &resources.pipelineFor(key, prepared.generated);
         }
     }
-    const std::uint32_t patchesPerDraw = tessellatedPatchesPerDraw_ > 0
-                                             ? tessellatedPatchesPerDraw_
-                                             : tessellatedPatchesPerDraw(technique.displacement.tessellationLevel);
+    const std::uint32_t patchesPerDraw =
+        tessellatedPatchesPerDraw_ > 0 ? tessellatedPatchesPerDraw_
+                                       : tessellatedPatchesPerDraw(technique.displacement.tessellationLevel);
 
     const vk::raii::CommandBuffer& cmd = resources.commands.begin(context);
     if (timer) timer->reset(cmd);
@@ -184,14 +193,16 @@ void TechniqueRenderer::render(PreparedTechnique& preparedTechnique, const Techn
             target.beginRendering(cmd, layer, frame.clearColor, clearColor, clearDepth);
             pipeline.bind(cmd);
             prepared.writes[0].pBufferInfo = &prepared.frameInfos[prepared.cube ? layer : 0];
-            cmd.pushDescriptorSetKHR(vk::PipelineBindPoint::eGraphics, *pipeline.layout(), 0, prepared.writes);
+            cmd.pushDescriptorSetKHR(vk::PipelineBindPoint::eGraphics, *pipeline.layout(), 0,
+                                     prepared.writes);
             if (pass.blend.usesConstant) {
                 const glm::vec4 constant = blendConstant(technique, pass);
-                cmd.setBlendConstants(std::array<float, 4>{constant.r, constant.g, constant.b, constant.a}.data());
+                cmd.setBlendConstants(
+                    std::array<float, 4>{constant.r, constant.g, constant.b, constant.a}.data());
             }
             auto drawMesh = [&](const GpuMesh& mesh, const glm::mat4& model) {
-                cmd.pushConstants<TechniqueDrawBlock>(*pipeline.layout(), vk::ShaderStageFlagBits::eAllGraphics, 0,
-                                                      TechniqueDrawBlock{model});
+                cmd.pushConstants<TechniqueDrawBlock>(
+                    *pipeline.layout(), vk::ShaderStageFlagBits::eAllGraphics, 0, TechniqueDrawBlock{model});
                 mesh.draw(cmd, patches);
             };
             if (prepared.cube)

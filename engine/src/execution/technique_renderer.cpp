@@ -29,7 +29,8 @@ const RenderTargetDesc& PreparedTechnique::output() const {
 TechniqueRenderer::TechniqueRenderer(const Context& context, ShaderCompiler& shaders, SamplerCache& samplers,
                                      const PipelineCache* pipelineCache)
     : resources_(std::make_unique<Resources>(Resources{
-          .context = &context, .shaders = &shaders, .samplers = &samplers, .pipelineCache = pipelineCache})) {}
+          .context = &context, .shaders = &shaders, .samplers = &samplers, .pipelineCache = pipelineCache})) {
+}
 
 TechniqueRenderer::~TechniqueRenderer() {
     // The preparations first: they point into the renderer's textures and targets.
@@ -38,8 +39,9 @@ TechniqueRenderer::~TechniqueRenderer() {
 
 TechniqueRenderer::TechniqueRenderer(TechniqueRenderer&&) noexcept = default;
 
-void TechniqueRenderer::render(const Plan& plan, const Technique& technique, std::span<const TechniqueDraw> draws,
-                               const TechniqueFrame& frame, const RenderTarget& output, GpuTimer* timer,
+void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
+                               std::span<const TechniqueDraw> draws, const TechniqueFrame& frame,
+                               const RenderTarget& output, GpuTimer* timer,
                                const std::filesystem::path& baseDir) {
     auto& cache = resources_->prepared;
     const RenderTargetDesc& desc = output.desc();

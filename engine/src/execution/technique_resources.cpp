@@ -30,14 +30,17 @@ std::string_view textureName(const TextureSource& source, std::string_view other
 std::size_t PipelineKeyHash::operator()(const PipelineKey& key) const {
     // The fields that differ most between a renderer's pipelines; equal keys still compare whole.
     std::size_t hash = std::hash<const void*>{}(key.variant);
-    const auto mix = [&](std::size_t value) { hash ^= value + 0x9e3779b97f4a7c15ull + (hash << 6) + (hash >> 2); };
+    const auto mix = [&](std::size_t value) {
+        hash ^= value + 0x9e3779b97f4a7c15ull + (hash << 6) + (hash >> 2);
+    };
     mix(static_cast<std::size_t>(key.colorFormat));
     mix(key.samples);
     mix(static_cast<std::size_t>(key.blend.enable) << 8 | static_cast<std::size_t>(key.blend.srcColor) << 4 |
         static_cast<std::size_t>(key.blend.dstColor));
     mix(static_cast<std::size_t>(key.depthTest.function) << 2 | std::size_t{key.depthTest.test} << 1 |
         std::size_t{key.depthTest.write});
-    mix(std::size_t{key.mirrored} << 3 | std::size_t{key.alphaToCoverage} << 2 | static_cast<std::size_t>(key.cull));
+    mix(std::size_t{key.mirrored} << 3 | std::size_t{key.alphaToCoverage} << 2 |
+        static_cast<std::size_t>(key.cull));
     return hash;
 }
 
@@ -46,7 +49,8 @@ const Texture& TechniqueRenderer::Resources::textureFor(const TextureSource& sou
     const TextureKey key{source, baseDir};
     if (Texture* found = findByKey(textures, key)) return *found;
     std::unique_ptr<Texture> texture;
-    if (source.kind == TextureSource::Kind::Environment && source.environment.map == EnvironmentMapKind::Cube) {
+    if (source.kind == TextureSource::Kind::Environment &&
+        source.environment.map == EnvironmentMapKind::Cube) {
         const EnvironmentImages cube = environmentImagesOf(source, baseDir);
         texture = std::make_unique<Texture>(Texture::createCube(
             *context, std::span<const Image, 6>(cube.layers.data(), 6),
@@ -65,8 +69,9 @@ const Texture& TechniqueRenderer::Resources::textureFor(const TextureSource& sou
 }
 
 const BumpTexture& TechniqueRenderer::Resources::bumpTextureFor(const BumpMapping& bump,
-                                                               const std::filesystem::path& baseDir) {
-    const TextureSource& source = bump.variant == BumpVariant::SuppliedNormalMap ? bump.normalMap : bump.height;
+                                                                const std::filesystem::path& baseDir) {
+    const TextureSource& source =
+        bump.variant == BumpVariant::SuppliedNormalMap ? bump.normalMap : bump.height;
     const BumpKey key{.source = {source, baseDir},
                       .variant = bump.variant,
                       .storage = bump.storage,
@@ -75,12 +80,12 @@ const BumpTexture& TechniqueRenderer::Resources::bumpTextureFor(const BumpMappin
                       .sampler = bump.sampler};
     if (BumpTexture* found = findByKey(bumpTextures, key)) return *found;
     const BumpMap map = makeBumpMap(bump, loadTextureSourceImage(source, baseDir));
-    auto texture = std::make_unique<BumpTexture>(BumpTexture{
-        .texture = Texture::create2D(*context, map.image,
-                                     {.baseFormat = map.baseFormat,
-                                      .mipmaps = source.mipmaps,
-                                      .name = std::string(textureName(source, "bump map"))}),
-        .range = map.range});
+    auto texture = std::make_unique<BumpTexture>(
+        BumpTexture{.texture = Texture::create2D(*context, map.image,
+                                                 {.baseFormat = map.baseFormat,
+                                                  .mipmaps = source.mipmaps,
+                                                  .name = std::string(textureName(source, "bump map"))}),
+                    .range = map.range});
     ++counters.textures;
     return *bumpTextures.emplace_back(key, std::move(texture)).second;
 }
@@ -97,7 +102,8 @@ const ShaderVariant& TechniqueRenderer::Resources::variantFor(const GeneratedPas
     variant->vertex = compile(".vert", ShaderStage::Vertex, generated.vertexSource);
     if (!generated.tessEvaluationSource.empty()) {
         variant->tessControl = compile(".tesc", ShaderStage::TessControl, generated.tessControlSource);
-        variant->tessEvaluation = compile(".tese", ShaderStage::TessEvaluation, generated.tessEvaluationSource);
+        variant->tessEvaluation =
+            compile(".tese", ShaderStage::TessEvaluation, generated.tessEvaluationSource);
     }
     variant->fragment = compile(".frag", ShaderStage::Fragment, generated.fragmentSource);
     ++counters.variants;
@@ -105,7 +111,7 @@ const ShaderVariant& TechniqueRenderer::Resources::variantFor(const GeneratedPas
 }
 
 const GraphicsPipeline& TechniqueRenderer::Resources::pipelineFor(const PipelineKey& key,
-                                                                 const GeneratedPass& generated) {
+                                                                  const GeneratedPass& generated) {
     if (auto found = pipelines.find(key); found != pipelines.end()) return *found->second;
     const ShaderVariant& variant = *key.variant;
     std::vector<vk::DescriptorSetLayoutBinding> bindings;
@@ -139,7 +145,9 @@ const GraphicsPipeline& TechniqueRenderer::Resources::pipelineFor(const Pipeline
         // A cube face's eye space mirrors world space (cube_faces.hpp), which flips front faces; otherwise
         // the technique's choice, OpenGL's glCullFace.
         .cull = key.mirrored ? vk::CullModeFlags{} : toVk(key.cull),
-        .depth = {.test = key.depthTest.test, .write = key.depthTest.write, .compare = toVk(key.depthTest.function)},
+        .depth = {.test = key.depthTest.test,
+                  .write = key.depthTest.write,
+                  .compare = toVk(key.depthTest.function)},
         .blend = {.enable = blend.enable,
                   .srcColor = toVk(blend.srcColor),
                   .dstColor = toVk(blend.dstColor),
