@@ -97,7 +97,9 @@ struct PlanPass {
     // Intermediate targets this pass samples: same-fragment results and the accumulation are read at the
     // fragment; cube maps are sampled by direction through a texture unit.
     std::vector<TargetId> reads;
-    std::optional<TargetId> copyScratchTo; // after the pass, the scratch target is copied here: PREVIOUS
+    // After the pass, this target holds what the scratch target holds (the new PREVIOUS): a renderer may copy
+    // it there or, as texgraph's does, swap the two targets' roles from here on.
+    std::optional<TargetId> copyScratchTo;
     std::string why;
     // The pass's alpha also masks the output's samples (the technique's alphaTest.alphaToCoverage); set on
     // the pass that writes the output, since coverage is a property of the multisampled output.

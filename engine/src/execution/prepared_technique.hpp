@@ -19,9 +19,7 @@ struct PreparedPass {
     PipelineKey pipelineKey;                            // mirrored or not is the frame's
     std::array<const GraphicsPipeline*, 2> pipelines{}; // [mirrored], made on the first frame that needs it
     const RenderTarget* target = nullptr;               // nullptr: the frame's output
-    const RenderTarget* copyFrom = nullptr;             // after the pass, copyFrom is copied to copyTo
-    const RenderTarget* copyTo = nullptr;
-    GpuBuffer uniforms; // the pass block, host-visible and mapped
+    GpuBuffer uniforms;                                 // the pass block, host-visible and mapped
     float bumpRange = 1.0f;
     std::vector<vk::DescriptorImageInfo> images; // units, reads, bump map, displacement height
     std::vector<std::pair<std::size_t, const TextureSource*>>
@@ -32,7 +30,6 @@ struct PreparedPass {
     bool cube = false;                          // draws the capture box into six faces
     int cubeFrames = -1;                        // first of its six face frame blocks in State
     glm::vec3 cubeCenter{0.0f};
-    std::uint32_t patchesPerDraw = 0; // tessellated draws: patches per draw call
 };
 
 struct PreparedTechnique::State {

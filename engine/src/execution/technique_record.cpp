@@ -26,22 +26,23 @@ std::array<glm::vec4, 4> shaderPlanes(const TexCoordDesc& texCoord) {
     return planes;
 }
 
-// The frame's scene environment for a stage that reads it, checked against what the stage asks for.
+// The frame's scene environment for a stage that reads it, checked against what the stage asks for. The
+// message is only made when it is thrown: a frame allocates nothing.
 vk::ImageView sceneEnvironmentView(const Technique& technique, const TextureSource& source,
                                    const TechniqueFrame& frame) {
     const EnvironmentSource& wanted = source.environment;
-    if (!frame.sceneEnvironment || frame.sceneEnvironment->kind != wanted.map ||
-        (wanted.map == EnvironmentMapKind::Cube ? 0 : static_cast<std::size_t>(wanted.layer)) >=
-            frame.sceneEnvironment->layers.size()) {
-        const std::string what = "technique \"" + technique.name + "\": a stage reads the scene's " +
-                                 std::string(environmentMapKindName(wanted.map)) + " environment map";
-        if (!frame.sceneEnvironment) throw Error(what + ", and the frame supplies none");
-        if (frame.sceneEnvironment->kind != wanted.map)
-            throw Error(what + ", and the frame supplies a " +
-                        std::string(environmentMapKindName(frame.sceneEnvironment->kind)) + " map");
-        throw Error(what + ", and the frame's map lacks that layer");
-    }
-    return frame.sceneEnvironment->layers[wanted.map == EnvironmentMapKind::Cube ? 0 : wanted.layer];
+    const auto fail = [&](const std::string& why) {
+        return Error("technique \"" + technique.name + "\": a stage reads the scene's " +
+                     std::string(environmentMapKindName(wanted.map)) + " environment map, and " + why);
+    };
+    if (!frame.sceneEnvironment) throw fail("the frame supplies none");
+    const EnvironmentView& supplied = *frame.sceneEnvironment;
+    if (supplied.kind != wanted.map)
+        throw fail("the frame supplies a " + std::string(environmentMapKindName(supplied.kind)) + " map");
+    const std::size_t layer =
+        wanted.map == EnvironmentMapKind::Cube ? 0 : static_cast<std::size_t>(wanted.layer);
+    if (layer >= supplied.layers.size()) throw fail("the frame's map lacks that layer");
+    return supplied.layers[layer];
 }
 
 void write(const GpuBuffer& buffer, const void* bytes, std::size_t size) {
@@ -56,11 +57,6 @@ bool sameShape(const Technique& prepared, const Technique& frame) {
     for (std::size_t i = 0; i < prepared.passes.size(); ++i)
         if (prepared.passes[i].stages.size() != frame.passes[i].stages.size()) return false;
     return true;
-}
-
-bool sameOutput(const RenderTargetDesc& a, const RenderTargetDesc& b) {
-    return a.width == b.width && a.height == b.height && a.format == b.format && a.depth == b.depth &&
-           a.samples == b.samples && a.cube == b.cube;
 }
 
 PassBlock passBlock(const Technique& technique, const PreparedPass& prepared) {
@@ -109,7 +105,7 @@ void TechniqueRenderer::render(PreparedTechnique& preparedTechnique, const Techn
     const Context& context = *resources.context;
     PreparedTechnique::State& state = *preparedTechnique.state_;
     const RenderTargetDesc& outDesc = output.desc();
-    if (!sameOutput(outDesc, state.output))
+    if (outDesc != state.output)
         throw Error("technique \"" + technique.name +
                     "\": rendered into a target unlike the one it was prepared for");
     if (!sameShape(state.technique, technique))

@@ -47,10 +47,8 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
     const RenderTargetDesc& desc = output.desc();
     const auto found = std::find_if(cache.begin(), cache.end(), [&](const auto& prepared) {
         const PreparedTechnique::State& state = *prepared->state_;
-        const RenderTargetDesc& o = state.output;
-        return o.width == desc.width && o.height == desc.height && o.format == desc.format &&
-               o.depth == desc.depth && o.samples == desc.samples && o.cube == desc.cube &&
-               state.baseDir == baseDir && state.plan == plan && state.technique == technique;
+        return state.output == desc && state.baseDir == baseDir && state.plan == plan &&
+               state.technique == technique;
     });
     if (found == cache.end()) {
         if (cache.size() == kPreparedCacheSize) cache.pop_back();

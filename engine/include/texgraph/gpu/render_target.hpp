@@ -25,6 +25,7 @@ struct RenderTargetDesc {
     bool depth = true;
     std::uint32_t samples = 1; // 1 or 4
     bool cube = false;         // 6 layers; width must equal height
+    bool operator==(const RenderTargetDesc&) const = default;
 };
 
 vk::Format vulkanFormat(TargetFormat format);
