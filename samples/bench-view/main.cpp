@@ -1,12 +1,14 @@
 // texgraph-bench-view: what viewing a glTF scene costs, per scene, in one run: loading (parse, checks and
 // decoding the used images), upload (meshes, textures with their mip chains), compiling the scene's
 // variants cold (empty shader and pipeline caches) and warm (both caches from the cold run, as a second run
-// of texgraph-view finds them), and the frame's GPU and wall time at --size (1024x1024). Scenes: the files given,
-// or every model under ../shared/assets/models. --json writes the ledger.
+// of texgraph-view finds them), the first frame, the steady frame's GPU and wall time at --size (1024x1024),
+// and texgraph-view's whole process to its first image written (cold and warm caches), timed from outside.
+// Scenes: the files given, or every model under ../shared/assets/models. --json writes the ledger.
 #include "bench_support.hpp"
 #include "texgraph/environment_sources.hpp"
 #include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/gpu/view_renderer.hpp"
+#include "view_process.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -45,8 +47,9 @@ struct Caches {
 } // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app("Load, upload, cold and warm compile, and frame time of glTF scenes in texgraph-view's renderer",
-                 "texgraph-bench-view");
+    CLI::App app(
+        "Load, upload, cold and warm compile, and frame time of glTF scenes in texgraph-view's renderer",
+        "texgraph-bench-view");
     program::RenderSizes sizes{.size = "1024x1024", .errorSize = "1024x1024"};
     program::BenchOptions bench;
     std::vector<std::string> scenes;
@@ -71,10 +74,11 @@ int main(int argc, char** argv) {
         const auto cacheRoot =
             std::filesystem::temp_directory_path() / ("texgraph-bench-view-" + std::to_string(getpid()));
         // glslang's process-wide set-up happens on the first compile; it is no scene's cost.
-        (void)ShaderCompiler({.useCache = false}).compile({.file = "view.vert", .stage = ShaderStage::Vertex});
+        (void)ShaderCompiler({.useCache = false})
+            .compile({.file = "view.vert", .stage = ShaderStage::Vertex});
         nlohmann::json entries = nlohmann::json::array();
-        std::printf("%-24s %8s %8s %8s %8s %8s %8s %3s\n", "scene", "load ms", "upload", "cold", "warm",
-                    "GPU ms", "wall ms", "var");
+        std::printf("%-24s %8s %8s %8s %8s %8s %8s %8s %9s %9s %3s\n", "scene", "load ms", "upload", "cold",
+                    "warm", "1st frame", "GPU ms", "wall ms", "process", "proc warm", "var");
         for (const auto& file : files) {
             start = std::chrono::steady_clock::now();
             const ViewScene scene = loadViewScene(file);
@@ -98,17 +102,27 @@ int main(int argc, char** argv) {
             renderer.prepare(target, ViewShading::Pbr);
             warmMs = msSince(start);
             const auto frame = orbitFrame(scene, static_cast<float>(width) / static_cast<float>(height));
+            start = std::chrono::steady_clock::now();
+            renderer.render(target, frame, {});
+            const double firstFrameMs = msSince(start);
+            const auto processFolder = folder / "process";
+            const double processColdMs = timeViewProcess(file, sizes.size, processFolder);
+            const double processWarmMs = timeViewProcess(file, sizes.size, processFolder);
             const auto times = program::timeFrames(context, 1, bench.frames, [&](GpuTimer& timer) {
                 renderer.render(target, frame, {}, &timer);
             });
             const auto variants = renderer.analysis(ViewShading::Pbr).variants.size();
-            std::printf("%-24s %8.1f %8.1f %8.1f %8.1f %8.2f %8.2f %3zu\n", file.stem().string().c_str(),
-                        loadMs, uploadMs, coldMs, warmMs, times.medianMs, times.wallMedianMs, variants);
+            std::printf("%-24s %8.1f %8.1f %8.1f %8.1f %9.1f %8.2f %8.2f %9.0f %9.0f %3zu\n",
+                        file.stem().string().c_str(), loadMs, uploadMs, coldMs, warmMs, firstFrameMs,
+                        times.medianMs, times.wallMedianMs, processColdMs, processWarmMs, variants);
             entries.push_back({{"scene", file.stem().string()},
                                {"load_ms", loadMs},
                                {"upload_ms", uploadMs},
                                {"cold_compile_ms", coldMs},
                                {"warm_compile_ms", warmMs},
+                               {"first_frame_ms", firstFrameMs},
+                               {"process_to_first_image_cold_ms", processColdMs},
+                               {"process_to_first_image_warm_ms", processWarmMs},
                                {"gpu_median_ms", times.medianMs},
                                {"wall_median_ms", times.wallMedianMs},
                                {"variants", variants},

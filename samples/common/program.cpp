@@ -1,6 +1,7 @@
 #include "program.hpp"
 
 #include "texgraph/error.hpp"
+#include "texgraph/shader_compiler.hpp"
 
 #include <iostream>
 
@@ -11,7 +12,8 @@ void addEngineFlags(CLI::App& app, EngineFlags& flags) {
                    "Vulkan device to use (substring of its name); default lavapipe");
     app.add_flag("--validation", flags.validation,
                  "Enable the Vulkan validation layer (also TEXGRAPH_VALIDATION=1)");
-    app.add_flag("--no-cache", flags.noCache, "Bypass the on-disk shader and pipeline caches");
+    app.add_flag("--no-cache", flags.noCache,
+                 "Bypass the on-disk caches (shaders, pipelines, prefiltered environments)");
     app.add_option("--cache-dir", flags.cacheDir, "Cache directory (default $XDG_CACHE_HOME/texgraph)");
     app.add_flag_callback(
         "--list-devices",
@@ -31,6 +33,11 @@ std::unique_ptr<Engine> createEngine(const EngineFlags& flags) {
                           .useCache = !flags.noCache};
     if (flags.validation) options.context.validation = true;
     return std::make_unique<Engine>(options);
+}
+
+std::optional<std::filesystem::path> cacheDirectory(const EngineFlags& flags) {
+    if (flags.noCache) return std::nullopt;
+    return flags.cacheDir.empty() ? defaultCacheDirectory() : std::filesystem::path(flags.cacheDir);
 }
 
 int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body) {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -30,6 +31,8 @@ void addEngineFlags(CLI::App& app, EngineFlags& flags);
 
 // The engine a program's flags ask for.
 std::unique_ptr<Engine> createEngine(const EngineFlags& flags);
+// The on-disk cache the flags name (--cache-dir, else the default), or nothing with --no-cache.
+std::optional<std::filesystem::path> cacheDirectory(const EngineFlags& flags);
 
 // An image size "WxH" (1 to 16384 each); throws CLI::ValidationError naming `option` otherwise.
 std::pair<std::uint32_t, std::uint32_t> parseSize(const std::string& text,

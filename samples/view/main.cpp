@@ -1,9 +1,13 @@
 // texgraph-view: renders a glTF 2.0 scene (.gltf or .glb) with its metallic-roughness materials, lit by an
 // environment map, or with the lecture's classic techniques on the same materials, to an image or in a
 // window; --explain prints which shader variants and passes the scene needs and why, and which images were
-// decoded.
+// decoded; --report what each step of getting the first image took. A load that takes longer than a second
+// shows its progress.
+#include "load_report.hpp"
 #include "options.hpp"
 #include "program.hpp"
+#include "progress_line.hpp"
+#include "texgraph/environment_cache.hpp"
 #include "texgraph/gpu/render_target.hpp"
 #include "texgraph/gpu/view_renderer.hpp"
 #include "texgraph/image_io.hpp"
@@ -12,6 +16,7 @@
 #include <iostream>
 
 int main(int argc, char** argv) {
+    texview::LoadReport report; // from here: what runs before main is the loader's, not the viewer's
     CLI::App app("Render a glTF scene with texgraph", "texgraph-view");
     texview::Options o;
     texgraph::program::EngineFlags engineFlags;
@@ -21,16 +26,22 @@ int main(int argc, char** argv) {
     return texgraph::program::run(app, argc, argv, [&] {
         const auto [width, height] = texgraph::program::parseSize(o.size);
         const auto orbit = o.orbit.empty() ? std::array<float, 3>{0, 0, 0} : *texview::parseOrbit(o.orbit);
+        texview::ProgressLine progress(std::filesystem::path(o.scenePath).filename().string(),
+                                       std::chrono::duration<double>(o.progressAfter));
         // Everything from files first: a bad scene or environment fails before the device is touched and
         // leaves nothing written.
-        const texgraph::ViewScene scene = texgraph::loadViewScene(o.scenePath);
+        const texgraph::ViewScene scene = texgraph::loadViewScene(o.scenePath, progress.callback());
+        report.step("load");
         for (const auto& warning : scene.warnings)
             std::cerr << "texgraph-view: warning: " << warning << "\n";
         if (o.cameraIndex >= static_cast<int>(scene.cameras.size()))
             throw texgraph::Error(o.scenePath + ": has " + std::to_string(scene.cameras.size()) +
                                   " cameras; --camera " + std::to_string(o.cameraIndex) + " does not exist");
+        progress.update({.step = "prefiltering the environment"});
         const auto environment =
-            texgraph::prefilterEnvironment(texview::loadEnvironment(o.env, o.envSize), o.envSize);
+            texgraph::prefilterEnvironmentCached(texview::loadEnvironment(o.env, o.envSize), o.envSize,
+                                                 texgraph::program::cacheDirectory(engineFlags));
+        report.step("environment");
         const texgraph::ViewSettings settings{.shading = o.shading == "pbr" ? texgraph::ViewShading::Pbr
                                                                             : texgraph::ViewShading::Classic,
                                               .debug = *texgraph::viewDebugFromName(o.debugView),
@@ -41,21 +52,26 @@ int main(int argc, char** argv) {
             const texview::WindowSystem windows; // before the device: the instance needs its extensions
             engineFlags.instanceExtensions = windows.instanceExtensions();
             engineFlags.presentation = true;
+            progress.update({.step = "opening the device"});
             auto engine = texgraph::program::createEngine(engineFlags);
             texview::runWindow(windows, *engine, scene, environment, settings,
                                {.width = width,
                                 .height = height,
                                 .title = "texgraph-view - " + scene.path.filename().string(),
                                 .orbit = orbit,
-                                .screenshot = o.screenshot});
+                                .screenshot = o.screenshot,
+                                .progress = &progress});
             return;
         }
 
         const std::filesystem::path output = o.out.empty()
                                                  ? std::filesystem::path(scene.path.stem().string() + ".png")
                                                  : std::filesystem::path(o.out);
+        progress.update({.step = "opening the device"});
         auto engine = texgraph::program::createEngine(engineFlags);
-        texgraph::ViewRenderer renderer = engine->viewRenderer(scene, environment);
+        report.step("device");
+        texgraph::ViewRenderer renderer = engine->viewRenderer(scene, environment, progress.callback());
+        report.step("upload");
         const float aspect = static_cast<float>(width) / static_cast<float>(height);
         const auto frame =
             o.cameraIndex >= 0
@@ -66,10 +82,21 @@ int main(int argc, char** argv) {
                                 .height = height,
                                 .format = output.extension() == ".exr" ? texgraph::TargetFormat::Rgba32F
                                                                        : texgraph::TargetFormat::Rgba8Srgb});
+        progress.update({.step = "compiling shaders"});
+        renderer.prepare(target, settings.shading);
+        report.step("compile");
+        progress.finish();
         renderer.render(target, frame, settings);
+        report.step("first frame");
         texgraph::writeImage(output, texgraph::readback(engine->context(), target));
+        report.step("write");
         std::cout << "texgraph-view: wrote " << output.string() << " (" << renderer.stats().pipelinesBuilt
-                  << " pipelines, " << renderer.stats().texturesUploaded << " textures, "
-                  << scene.decodedImages << " of " << scene.images.size() << " images decoded)\n";
+                  << " pipelines, " << renderer.stats().texturesUploaded << " textures with "
+                  << renderer.stats().levelsUploaded << " levels, " << scene.decodedImages << " of "
+                  << scene.images.size() << " images decoded)\n";
+        if (o.report) {
+            report.steadyFrame([&] { renderer.render(target, frame, settings); });
+            std::cout << report.text(scene.path.filename().string());
+        }
     });
 }

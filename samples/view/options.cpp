@@ -90,6 +90,13 @@ void addOptions(CLI::App& app, Options& o) {
                  "Open a window instead of writing an image (drag, scroll, keys: see README)")
         ->excludes(app.get_option("--out"))
         ->excludes(app.get_option("--camera"));
+    app.add_option("--progress-after", o.progressAfter,
+                   "Show the load's progress once it has taken this many seconds (0: always)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0f, 1e6f));
+    app.add_flag("--report", o.report,
+                 "Print what each step of the load took, the first frame and the steady frame's time")
+        ->excludes(app.get_option("--window"));
     app.add_option("--screenshot", o.screenshot, "With --window: where F12 writes what is shown (.png)");
 }
 

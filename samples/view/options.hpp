@@ -17,8 +17,8 @@ struct Options {
                                 debugView = "none";
     std::string screenshot;
     int cameraIndex = -1, envSize = 128;
-    float exposure = 1.0f;
-    bool explain = false, window = false;
+    float exposure = 1.0f, progressAfter = 1.0f;
+    bool explain = false, window = false, report = false;
 };
 
 void addOptions(CLI::App& app, Options& o);

@@ -136,7 +136,9 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, const texgraph::Vi
     if (glfwCreateWindowSurface(*context.instance(), window.get(), nullptr, &surface) != VK_SUCCESS)
         throw texgraph::Error("texgraph-view --window: cannot make a Vulkan surface for the window");
     texgraph::Swapchain swapchain(context, surface, framebufferSize(window.get()));
-    texgraph::ViewRenderer renderer = engine.viewRenderer(scene, environment);
+    texgraph::ViewRenderer renderer = engine.viewRenderer(
+        scene, environment,
+        options.progress ? options.progress->callback() : texgraph::LoadProgressCallback{});
     auto makeTarget = [&] {
         return std::make_unique<texgraph::RenderTarget>(
             context, texgraph::RenderTargetDesc{.width = swapchain.extent().width,
@@ -146,6 +148,7 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, const texgraph::Vi
     const std::filesystem::path screenshotFile =
         options.screenshot.empty() ? std::filesystem::path(scene.path.stem().string() + "-screenshot.png")
                                    : options.screenshot;
+    if (options.progress) options.progress->finish();
     while (!glfwWindowShouldClose(window.get())) {
         glfwPollEvents();
         if (controls.resized) {

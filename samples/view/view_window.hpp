@@ -5,6 +5,7 @@
 #pragma once
 
 #include "program.hpp"
+#include "progress_line.hpp"
 #include "texgraph/gpu/view_renderer.hpp"
 #include "texgraph/image_lighting.hpp"
 
@@ -33,6 +34,7 @@ struct WindowOptions {
     std::string title;
     std::array<float, 3> orbit{0.0f, 0.0f, 0.0f}; // yaw, pitch, distance (0: framed)
     std::filesystem::path screenshot; // where F12 writes; empty: next to the scene, <name>-screenshot.png
+    ProgressLine* progress = nullptr; // hears of the upload, and is finished before the first frame
 };
 
 // Opens the window and draws the scene until it is closed.

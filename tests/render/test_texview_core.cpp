@@ -85,12 +85,61 @@ TEST(TexviewCore, ExplainNamesVariantsDroppedFeaturesAndUndecodedImages) {
              "pass 1: blended, 1 primitive sorted back to front",
              "texture 1 (image 1): not loaded, no drawn variant reads it",
              "texture 2 (image 2): not loaded, no drawn variant reads it",
-             "image 0 (base.png): decoded once, as sRGB colour",
+             "image 0 (base.png): decoded once, as sRGB colour, with its mip chain",
              "1 image of 3 decoded",
          })
         EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;
     EXPECT_EQ(text.find("variant 2"), std::string::npos) << "the unused material makes no variant\n" << text;
-    EXPECT_NE(text.find("(2 pipelines, 1 textures, 1 of 3 images decoded)"), std::string::npos) << text;
+    EXPECT_NE(text.find("(2 pipelines, 1 textures with 4 levels, 1 of 3 images decoded)"), std::string::npos)
+        << text;
+}
+
+// A sampler whose minification filter has no mip mode reads level 0 only, so its image gets no chain; one
+// that filters between mips gets the full chain (8x8: four levels).
+TEST(TexviewCore, OnlyImagesASamplerFiltersBetweenMipsGetAChain) {
+    const auto dir = freshOutputDirectory("texview-levels");
+    writeSolidImage(dir / "flat.png", {1, 0.5f, 0, 1});
+    writeSolidImage(dir / "mipmapped.png", {0, 0.5f, 1, 1});
+    QuadScene scene;
+    scene.images = {{{"uri", "flat.png"}}, {{"uri", "mipmapped.png"}}};
+    scene.textures = {{{"source", 0}, {"sampler", 0}}, {{"source", 1}, {"sampler", 1}}};
+    scene.extra["samplers"] = {{{"magFilter", 9729}, {"minFilter", 9729}},
+                               {{"magFilter", 9729}, {"minFilter", 9987}}};
+    scene.materials = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}},
+                        {"emissiveTexture", {{"index", 1}}},
+                        {"emissiveFactor", {1, 1, 1}}}};
+    scene.quads = {{0, {0, 0, 0}}};
+    const auto result = view(writeQuadScene(dir, scene), {"--explain"});
+    ASSERT_EQ(result.run.exitCode, 0) << result.run.output;
+    const std::string& text = result.run.output;
+    for (const char* expected : {
+             "image 0 (flat.png): decoded once, as sRGB colour, level 0 only",
+             "image 1 (mipmapped.png): decoded once, as sRGB colour, with its mip chain",
+             "(1 pipelines, 2 textures with 5 levels, 2 of 2 images decoded)",
+         })
+        EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;
+}
+
+// --report names every step to the first image and the steady frame; --progress-after 0 shows the load's
+// progress however quick it is, and ends it with the time the load took.
+TEST(TexviewCore, ReportAndProgressNameEveryStep) {
+    const auto dir = freshOutputDirectory("texview-report");
+    writeSolidImage(dir / "base.png", {1, 0.5f, 0, 1});
+    QuadScene scene;
+    scene.images = {{{"uri", "base.png"}}};
+    scene.textures = {{{"source", 0}}};
+    scene.materials = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+    scene.quads = {{0, {0, 0, 0}}};
+    const auto result = view(writeQuadScene(dir, scene), {"--report", "--progress-after", "0"});
+    ASSERT_EQ(result.run.exitCode, 0) << result.run.output;
+    const std::string& text = result.run.output;
+    for (const char* expected :
+         {"scene.gltf: load ", "scene.gltf: environment ", "scene.gltf: device ", "scene.gltf: upload ",
+          "scene.gltf: compile ", "scene.gltf: first frame ", "scene.gltf: write ", "to the first image ",
+          "steady frame ", "scene.gltf: loaded in "})
+        EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;
+    EXPECT_EQ(view(writeQuadScene(dir, scene), {}).run.output.find("loaded in"), std::string::npos)
+        << "a load quicker than a second shows no progress by default";
 }
 
 // Under a sky of uniform radiance L, a white dielectric reflects exactly L whatever its roughness: its

@@ -2,8 +2,12 @@
 #include "texgraph/image.hpp"
 #include "texgraph/mipmap.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <gtest/gtest.h>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -151,4 +155,79 @@ TEST(MipChain, MalformedBaseIsRejected) {
     Image wrongSize(2, 2, 1, ColorSpace::Linear, Precision::U8);
     wrongSize.pixels.pop_back();
     EXPECT_THROW(texgraph::generateMipChain(wrongSize), std::invalid_argument);
+}
+
+// The 8-bit sRGB tables the chain uses are the transfer functions themselves: every code decodes to
+// srgbToLinear(code / 255) bit for bit, and encoding gives round(255 * linearToSrgb(v)) for every linear
+// value tried (a sweep of float bit patterns over [0, 1], the values on either side of each code's boundary,
+// and what lies outside [0, 1]).
+TEST(SrgbCodes, TablesAreTheTransferFunctions) {
+    const auto direct = [](float linear) {
+        const float encoded = texgraph::linearToSrgb(linear);
+        if (std::isnan(encoded)) return 0;
+        return static_cast<int>(std::floor(std::clamp(encoded, 0.0f, 1.0f) * 255.0f + 0.5f));
+    };
+    for (int code = 0; code < 256; ++code)
+        ASSERT_EQ(texgraph::srgbCodeToLinear(code), texgraph::srgbToLinear(static_cast<float>(code) / 255.0f))
+            << code;
+    EXPECT_THROW(texgraph::srgbCodeToLinear(256), std::invalid_argument);
+    const auto bitsOf = [](float v) {
+        std::uint32_t bits;
+        std::memcpy(&bits, &v, sizeof bits);
+        return bits;
+    };
+    const auto floatOf = [](std::uint32_t bits) {
+        float v;
+        std::memcpy(&v, &bits, sizeof v);
+        return v;
+    };
+    for (std::uint32_t bits = 0; bits <= bitsOf(1.0f); bits += 101)
+        ASSERT_EQ(texgraph::linearToSrgbCode(floatOf(bits)), direct(floatOf(bits))) << floatOf(bits);
+    for (int code = 1; code < 256; ++code) {
+        const float boundary = texgraph::srgbToLinear((code - 0.5f) / 255.0f);
+        for (int step = -300; step <= 300; ++step) {
+            const float v = floatOf(static_cast<std::uint32_t>(static_cast<int>(bitsOf(boundary)) + step));
+            ASSERT_EQ(texgraph::linearToSrgbCode(v), direct(v)) << "near code " << code << ": " << v;
+        }
+    }
+    for (const float outside : {-1.0f, -1e-30f, 1.0000001f, 7.0f, std::numeric_limits<float>::infinity(),
+                                std::numeric_limits<float>::quiet_NaN()})
+        EXPECT_EQ(texgraph::linearToSrgbCode(outside), direct(outside)) << outside;
+}
+
+// The chain of an 8-bit sRGB image with even sizes (the fast path: 2x2 blocks, table decode and encode) holds
+// exactly what the filter's definition gives: each texel the double-precision mean of its four decoded
+// source texels, summed in order, re-encoded and quantized; alpha averaged as it is. Noise, so that every
+// code and many boundaries occur.
+TEST(MipChain, EvenSrgbLevelsAreTheDefinitionBitForBit) {
+    Image base(64, 32, 4, ColorSpace::Srgb, Precision::U8);
+    std::uint32_t state = 12345;
+    for (float& v : base.pixels) {
+        state = state * 1664525u + 1013904223u;
+        v = static_cast<float>(state >> 24) / 255.0f;
+    }
+    const auto chain = texgraph::generateMipChain(base);
+    const auto below = texgraph::generateMipLevelsBelow(base);
+    ASSERT_EQ(below.size() + 1, chain.size());
+    for (std::size_t level = 1; level < chain.size(); ++level) {
+        const Image& source = chain[level - 1];
+        const Image& made = chain[level];
+        EXPECT_EQ(made.pixels, below[level - 1].pixels) << "level " << level;
+        if (source.width % 2 != 0 || source.height % 2 != 0) continue; // the general filter's case
+        for (int y = 0; y < made.height; ++y)
+            for (int x = 0; x < made.width; ++x)
+                for (int c = 0; c < 4; ++c) {
+                    double sum = 0.0;
+                    for (const auto [dx, dy] : {std::pair{0, 0}, {1, 0}, {0, 1}, {1, 1}}) {
+                        const float encoded = source.at(2 * x + dx, 2 * y + dy, c);
+                        sum += 0.25 * (c == 3 ? encoded : texgraph::srgbToLinear(encoded));
+                    }
+                    const float mean = static_cast<float>(sum);
+                    const float stored = c == 3 ? mean : texgraph::linearToSrgb(mean);
+                    const float expected =
+                        std::floor(std::clamp(stored, 0.0f, 1.0f) * 255.0f + 0.5f) / 255.0f;
+                    ASSERT_EQ(made.at(x, y, c), expected)
+                        << "level " << level << " (" << x << ", " << y << ") c" << c;
+                }
+    }
 }

@@ -42,6 +42,12 @@ struct Image {
 float srgbToLinear(float encoded);
 float linearToSrgb(float linear);
 
+// The same functions for 8-bit sRGB codes, by table (the cost of mip chains of sRGB images): the linear
+// value of code/255, exactly srgbToLinear(code / 255.0f); and the code an 8-bit image stores for a linear
+// value, exactly round(255 * linearToSrgb(linear)) clamped to 0..255 as quantizeToPrecision makes it.
+float srgbCodeToLinear(int code);
+int linearToSrgbCode(float linear);
+
 // Quantizes every value to the image's precision (U8: round(v*255)/255, ...), as a GPU upload would store it.
 void quantizeToPrecision(Image& image);
 

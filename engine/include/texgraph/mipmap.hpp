@@ -34,13 +34,16 @@ std::span<const MipAlpha> allMipAlphas();
 // Number of levels in a full chain: floor(log2(max(width, height))) + 1.
 int fullMipLevelCount(int width, int height);
 
-// Returns the full chain, level 0 first (a copy of `base`), down to 1x1. Each level halves each dimension
+// Returns the full chain, level 0 first (`base` itself: pass it moved to keep a large image from being
+// copied), down to 1x1. Each level halves each dimension
 // (rounding down, never below 1); odd sizes are filtered with an exact area-weighted box. Every level is
 // quantized to the base image's precision. Every level is filtered from the previous plain level, so
 // PreserveCoverage changes only the alpha of the levels it returns, never what later levels are made from.
 // Throws std::invalid_argument for PreserveCoverage on an image without alpha (1 or 3 channels) or a cutoff
 // outside [0, 1].
-std::vector<Image> generateMipChain(const Image& base, const MipOptions& options = {});
+std::vector<Image> generateMipChain(Image base, const MipOptions& options = {});
+// The same chain without level 0: level 1 down to 1x1 (nothing for a 1x1 base).
+std::vector<Image> generateMipLevelsBelow(const Image& base, const MipOptions& options = {});
 
 // The fraction of `image`'s texels whose alpha passes an alpha test GREATER `cutoff`, compared in 8-bit
 // steps as the alpha test compares (alpha_test in the shaders, referenceAlphaTest on the CPU). Throws

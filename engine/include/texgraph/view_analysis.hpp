@@ -53,6 +53,8 @@ struct ViewAnalysis {
     std::vector<bool> imagesUsed;      // per ViewScene::images
     std::vector<bool> imagesAsColor;   // per image: some use reads it as sRGB colour
     std::vector<bool> imagesAsData;    // per image: some use reads it as linear data
+    // Per image: some use samples it with a mip filter. The others read level 0 only, so no chain is made.
+    std::vector<bool> imagesMipmapped;
     // Per primitive, why its variant differs from what its material alone would ask for ("normalTexture
     // dropped: it reads TEXCOORD_1, which the mesh does not have"; "tangents generated: the mesh has none").
     std::vector<std::vector<std::string>> notes;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "texgraph/image.hpp"
+#include "texgraph/load_progress.hpp"
 #include "texgraph/mesh.hpp"
 #include "texgraph/sampler_desc.hpp"
 
@@ -107,7 +108,8 @@ inline constexpr std::string_view kSupportedGltfExtensions[] = {
     "KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_materials_unlit"};
 
 // Reads a .gltf or .glb. Throws texgraph::Error naming the file and what is wrong in it (the JSON path
-// where it is known, e.g. "materials[2].normalTexture.index: texture 9 does not exist").
-ViewScene loadViewScene(const std::filesystem::path& path);
+// where it is known, e.g. "materials[2].normalTexture.index: texture 9 does not exist"). `progress` hears
+// of each image decoded.
+ViewScene loadViewScene(const std::filesystem::path& path, const LoadProgressCallback& progress = {});
 
 } // namespace texgraph

@@ -46,8 +46,9 @@ void Engine::destroyDevice() {
     context_.destroyDevice();
 }
 
-ViewRenderer Engine::viewRenderer(const ViewScene& scene, const PrefilteredEnvironment& environment) {
-    return ViewRenderer(context_, shaders_, samplers_, scene, environment, pipelineCache_.get());
+ViewRenderer Engine::viewRenderer(const ViewScene& scene, const PrefilteredEnvironment& environment,
+                                  const LoadProgressCallback& progress) {
+    return ViewRenderer(context_, shaders_, samplers_, scene, environment, pipelineCache_.get(), progress);
 }
 
 } // namespace texgraph

@@ -52,12 +52,11 @@ std::string base64(const std::vector<unsigned char>& bytes) {
 } // namespace
 
 Image decodeGltfImage(const tinygltf::Image& image, const unsigned char* bytes, std::size_t size,
-                      const std::string& label) {
+                      const std::string& label, ColorSpace space) {
     const int clampedSize = static_cast<int>(std::min<std::size_t>(size, 1u << 30));
     const std::string extension = formatExtension(image, bytes, clampedSize);
     if (extension.empty()) throw Error(label + ": unknown image format");
-    return decodeImage(std::span(reinterpret_cast<const std::byte*>(bytes), size), extension, label,
-                       ColorSpace::Srgb);
+    return decodeImage(std::span(reinterpret_cast<const std::byte*>(bytes), size), extension, label, space);
 }
 
 std::string gltfImageLabel(const std::string& document, const tinygltf::Image& image, int index) {

@@ -22,10 +22,10 @@ struct GltfImageReader {
 };
 
 // Decodes one image's encoded bytes through OpenImageIO, choosing the decoder by the bytes' signature, then
-// the MIME type and the URI's extension. The values are tagged sRGB (they are not converted). Throws
+// the MIME type and the URI's extension. The values are tagged `space` (they are not converted). Throws
 // texgraph::Error naming `label`.
 Image decodeGltfImage(const tinygltf::Image& image, const unsigned char* bytes, std::size_t size,
-                      const std::string& label);
+                      const std::string& label, ColorSpace space = ColorSpace::Srgb);
 // "<document>: image 3 (file.png)", the name every message about an image uses.
 std::string gltfImageLabel(const std::string& document, const tinygltf::Image& image, int index);
 

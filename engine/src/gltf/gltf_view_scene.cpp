@@ -71,7 +71,7 @@ const ViewMaterial& ViewScene::materialOf(const ViewPrimitive& primitive) const 
                                    : defaultMaterial;
 }
 
-ViewScene loadViewScene(const std::filesystem::path& path) {
+ViewScene loadViewScene(const std::filesystem::path& path, const LoadProgressCallback& progress) {
     ViewScene scene;
     scene.path = path;
     const auto document = readGltfFile(path, &scene.warnings, false);
@@ -107,14 +107,24 @@ ViewScene loadViewScene(const std::filesystem::path& path) {
         if (!analysis.imagesUsed[i]) continue;
         const auto& bytes = document->encodedImages[i];
         if (bytes.empty()) throw Error(scene.images[i].label + ": no image data");
+        // Tagged with the colour space of its use (colour where it has one), so that the renderer can
+        // upload it as it is; the values are the file's either way.
+        const ColorSpace space = analysis.imagesAsColor[i] ? ColorSpace::Srgb : ColorSpace::Linear;
         decoding.emplace_back(i, std::async(std::launch::async, [&image = model.images[i], data = bytes.data(),
-                                                                 size = bytes.size(), &label = scene.images[i].label] {
-                                  return decodeGltfImage(image, data, size, label);
+                                                                 size = bytes.size(), &label = scene.images[i].label,
+                                                                 space] {
+                                  return decodeGltfImage(image, data, size, label, space);
                               }));
     }
+    const auto report = [&] {
+        if (progress) progress({.step = "decoding images", .done = static_cast<std::size_t>(scene.decodedImages),
+                                .total = decoding.size()});
+    };
+    report();
     for (auto& [i, image] : decoding) {
         scene.images[i].pixels = image.get(); // rethrows the decoder's error, the first in image order
         ++scene.decodedImages;
+        report();
     }
     return scene;
 }

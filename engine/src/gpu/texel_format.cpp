@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <span>
+#include <stdexcept>
 
 // Header-only half conversion (the lookup-table variant needs libImath at link time).
 #define IMATH_HALF_NO_LOOKUP_TABLE
@@ -128,22 +129,32 @@ std::optional<TexelFormat> texelFormatOf(vk::Format vkFormat) {
     return std::nullopt;
 }
 
-std::vector<std::byte> packTexels(const Image& image, const TexelFormat& format,
-                                  const std::array<int, 4>& sourceChannel) {
+void packTexelsInto(std::span<std::byte> out, const Image& image, const TexelFormat& format,
+                    const std::array<int, 4>& sourceChannel) {
     const int texelBytes = format.bytesPerTexel();
     const int channelBytes = bytesPerChannel(format.precision);
-    std::vector<std::byte> bytes(static_cast<std::size_t>(image.width) * image.height * texelBytes);
-    for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x) {
-            std::byte* texel = bytes.data() + (static_cast<std::size_t>(y) * image.width + x) * texelBytes;
-            for (int c = 0; c < format.channels; ++c) {
-                const int source = sourceChannel[static_cast<std::size_t>(c)];
-                storeChannel(texel + c * channelBytes, format.precision,
-                             source == kSourceZero  ? 0.0f
-                             : source == kSourceOne ? 1.0f
-                                                    : image.at(x, y, source));
-            }
+    if (out.size() != static_cast<std::size_t>(image.width) * image.height * texelBytes)
+        throw std::invalid_argument("packTexelsInto: the output does not hold the image's texels");
+    std::byte* texel = out.data();
+    const float* source = image.pixels.data();
+    for (std::size_t t = 0, count = static_cast<std::size_t>(image.width) * image.height; t < count; ++t) {
+        for (int c = 0; c < format.channels; ++c) {
+            const int from = sourceChannel[static_cast<std::size_t>(c)];
+            storeChannel(texel + c * channelBytes, format.precision,
+                         from == kSourceZero  ? 0.0f
+                         : from == kSourceOne ? 1.0f
+                                              : source[from]);
         }
+        texel += texelBytes;
+        source += image.channels;
+    }
+}
+
+std::vector<std::byte> packTexels(const Image& image, const TexelFormat& format,
+                                  const std::array<int, 4>& sourceChannel) {
+    std::vector<std::byte> bytes(static_cast<std::size_t>(image.width) * image.height *
+                                 format.bytesPerTexel());
+    packTexelsInto(bytes, image, format, sourceChannel);
     return bytes;
 }
 

@@ -31,6 +31,10 @@ std::optional<TexelFormat> texelFormatOf(vk::Format format);
 inline constexpr int kSourceZero = -1;
 inline constexpr int kSourceOne = -2;
 
+// Packs `image` into `out` (exactly its texels' bytes) in `format`; stored channel i takes image channel
+// sourceChannel[i], or a constant.
+void packTexelsInto(std::span<std::byte> out, const Image& image, const TexelFormat& format,
+                    const std::array<int, 4>& sourceChannel);
 // Packs `image` into `format`'s bytes; stored channel i takes image channel sourceChannel[i], or a constant.
 std::vector<std::byte> packTexels(const Image& image, const TexelFormat& format,
                                   const std::array<int, 4>& sourceChannel);

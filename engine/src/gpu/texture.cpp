@@ -6,6 +6,7 @@
 #include "texgraph/gpu/context.hpp"
 #include "texgraph/mipmap.hpp"
 
+#include <array>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -98,14 +99,14 @@ StoredLayout layoutFor(const Context& context, const Image& image, BaseFormat ba
 }
 
 // Applies the oversize policy; returns the image to use (possibly a smaller mip of the input).
-Image fitToDevice(const Image& image, std::uint32_t limit, const TextureDesc& desc) {
+Image fitToDevice(Image image, std::uint32_t limit, const TextureDesc& desc) {
     const auto largest = static_cast<std::uint32_t>(std::max(image.width, image.height));
     if (largest <= limit) return image;
     const std::string what = (desc.name.empty() ? std::string("texture") : desc.name) + " is " +
                              std::to_string(image.width) + "x" + std::to_string(image.height) +
                              ", larger than the device's maximum of " + std::to_string(limit);
     if (desc.oversize == OversizePolicy::Error) throw Error(what);
-    for (auto& level : generateMipChain(image))
+    for (auto& level : generateMipChain(std::move(image)))
         if (static_cast<std::uint32_t>(std::max(level.width, level.height)) <= limit) {
             std::cerr << "texgraph: warning: " << what << "; downscaled to " << level.width << "x"
                       << level.height << "\n";
@@ -114,37 +115,58 @@ Image fitToDevice(const Image& image, std::uint32_t limit, const TextureDesc& de
     throw Error(what); // unreachable: the 1x1 level always fits
 }
 
-void checkLevels(std::span<const Image> levels, const std::string& name) {
+// One layer's levels, level 0 first; pointers, so that a caller's large base image is never copied.
+using LevelList = std::vector<const Image*>;
+
+LevelList levelList(std::span<const Image> levels) {
+    LevelList list;
+    for (const Image& level : levels)
+        list.push_back(&level);
+    return list;
+}
+
+void checkLevels(const LevelList& levels, const std::string& name) {
     if (levels.empty()) throw Error(name + ": no image levels given");
     for (std::size_t i = 1; i < levels.size(); ++i)
-        if (levels[i].width != std::max(1, levels[i - 1].width / 2) ||
-            levels[i].height != std::max(1, levels[i - 1].height / 2) ||
-            levels[i].channels != levels[0].channels)
+        if (levels[i]->width != std::max(1, levels[i - 1]->width / 2) ||
+            levels[i]->height != std::max(1, levels[i - 1]->height / 2) ||
+            levels[i]->channels != levels[0]->channels)
             throw Error(name + ": mip level " + std::to_string(i) + " does not halve level " +
                         std::to_string(i - 1));
 }
 
-// Copies every level of every layer from one staging buffer, then leaves the image ready for sampling.
-void upload(const Context& context, const GpuImage& image, const std::vector<std::vector<Image>>& layers,
+// Copies every level of every layer from one staging buffer, packed straight into its mapped memory, then
+// leaves the image ready for sampling.
+void upload(const Context& context, const GpuImage& image, std::span<const LevelList> layers,
             const StoredLayout& layout) {
-    std::vector<std::byte> staging;
+    const auto texelBytes = static_cast<vk::DeviceSize>(layout.format.bytesPerTexel());
     std::vector<vk::BufferImageCopy> copies;
+    vk::DeviceSize size = 0;
     for (std::uint32_t layer = 0; layer < layers.size(); ++layer)
         for (std::uint32_t level = 0; level < layers[layer].size(); ++level) {
-            const Image& source = layers[layer][level];
-            const auto bytes = packTexels(source, layout.format, layout.sourceChannel);
+            const Image& source = *layers[layer][level];
             copies.push_back(
-                vk::BufferImageCopy{.bufferOffset = staging.size(),
+                vk::BufferImageCopy{.bufferOffset = size,
                                     .imageSubresource = {.aspectMask = vk::ImageAspectFlagBits::eColor,
                                                          .mipLevel = level,
                                                          .baseArrayLayer = layer,
                                                          .layerCount = 1},
                                     .imageExtent = {static_cast<std::uint32_t>(source.width),
                                                     static_cast<std::uint32_t>(source.height), 1}});
-            staging.insert(staging.end(), bytes.begin(), bytes.end());
-            staging.resize((staging.size() + 15) & ~std::size_t{15}); // keep offsets texel-aligned
+            size += static_cast<vk::DeviceSize>(source.width) * source.height * texelBytes;
+            size = (size + 15) & ~vk::DeviceSize{15}; // keep offsets texel-aligned
         }
-    const auto buffer = GpuBuffer::withData(context, staging, vk::BufferUsageFlagBits::eTransferSrc);
+    const auto buffer = GpuBuffer::create(context, size, vk::BufferUsageFlagBits::eTransferSrc, true);
+    auto* staging = static_cast<std::byte*>(buffer.mapped);
+    std::size_t copy = 0;
+    for (const auto& levels : layers)
+        for (const Image* level : levels) {
+            const Image& source = *level;
+            const vk::DeviceSize offset = copies[copy++].bufferOffset;
+            packTexelsInto(
+                {staging + offset, static_cast<std::size_t>(source.width) * source.height * texelBytes},
+                source, layout.format, layout.sourceChannel);
+        }
     context.submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
         transitionImage(cmd, *image.image, vk::ImageAspectFlagBits::eColor, vk::ImageLayout::eUndefined,
                         vk::ImageLayout::eTransferDstOptimal);
@@ -156,37 +178,54 @@ void upload(const Context& context, const GpuImage& image, const std::vector<std
 
 } // namespace
 
-std::vector<Image> Texture::levels2D(const Context& context, const Image& image, const TextureDesc& desc) {
-    if (image.empty()) throw Error((desc.name.empty() ? "texture" : desc.name) + ": the image is empty");
-    Image fitted = fitToDevice(image, context.capabilities().maxImageDimension2D, desc);
-    if (!desc.mipmaps) return {std::move(fitted)};
-    return generateMipChain(fitted, desc.mipOptions);
+std::vector<Image> Texture::levelsBelow2D(const Context& context, const Image& image,
+                                          const TextureDesc& desc) {
+    const std::string name = desc.name.empty() ? "texture" : desc.name;
+    if (image.empty()) throw Error(name + ": the image is empty");
+    const auto limit = context.capabilities().maxImageDimension2D;
+    if (static_cast<std::uint32_t>(std::max(image.width, image.height)) > limit)
+        throw Error(name + " is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                    ", larger than the device's maximum of " + std::to_string(limit));
+    return desc.mipmaps ? generateMipLevelsBelow(image, desc.mipOptions) : std::vector<Image>{};
 }
 
 Texture Texture::create2D(const Context& context, const Image& image, const TextureDesc& desc) {
-    return create2DFromLevels(context, levels2D(context, image, desc), desc);
+    if (image.empty()) throw Error((desc.name.empty() ? "texture" : desc.name) + ": the image is empty");
+    const auto limit = context.capabilities().maxImageDimension2D;
+    if (static_cast<std::uint32_t>(std::max(image.width, image.height)) <= limit)
+        return create2DFromLevels(context, image, levelsBelow2D(context, image, desc), desc);
+    const Image fitted = fitToDevice(image, limit, desc);
+    return create2DFromLevels(context, fitted, levelsBelow2D(context, fitted, desc), desc);
 }
 
 Texture Texture::create2DFromLevels(const Context& context, std::span<const Image> levels,
                                     const TextureDesc& desc) {
+    if (levels.empty()) throw Error((desc.name.empty() ? "texture" : desc.name) + ": no image levels given");
+    return create2DFromLevels(context, levels[0], levels.subspan(1), desc);
+}
+
+Texture Texture::create2DFromLevels(const Context& context, const Image& base, std::span<const Image> below,
+                                    const TextureDesc& desc) {
     const std::string name = desc.name.empty() ? "texture" : desc.name;
+    LevelList levels = levelList(below);
+    levels.insert(levels.begin(), &base);
     checkLevels(levels, name);
     const auto limit = context.capabilities().maxImageDimension2D;
-    if (static_cast<std::uint32_t>(std::max(levels[0].width, levels[0].height)) > limit)
+    if (static_cast<std::uint32_t>(std::max(base.width, base.height)) > limit)
         throw Error(name + " is larger than the device's maximum of " + std::to_string(limit));
-    const auto layout = layoutFor(context, levels[0], desc.baseFormat, name);
+    const auto layout = layoutFor(context, base, desc.baseFormat, name);
     Texture texture;
     texture.baseFormat_ = desc.baseFormat;
     texture.colorSpace_ = layout.format.colorSpace;
     texture.swizzle_ = layout.swizzleSources;
     texture.image_ =
         GpuImage::create(context, GpuImageDesc{.format = layout.format.format,
-                                               .extent = {static_cast<std::uint32_t>(levels[0].width),
-                                                          static_cast<std::uint32_t>(levels[0].height)},
+                                               .extent = {static_cast<std::uint32_t>(base.width),
+                                                          static_cast<std::uint32_t>(base.height)},
                                                .mipLevels = static_cast<std::uint32_t>(levels.size()),
                                                .usage = vk::ImageUsageFlagBits::eSampled |
                                                         vk::ImageUsageFlagBits::eTransferDst});
-    upload(context, texture.image_, {std::vector<Image>(levels.begin(), levels.end())}, layout);
+    upload(context, texture.image_, std::span(&levels, 1), layout);
     texture.view_ = createImageView(context, texture.image_, vk::ImageViewType::e2D,
                                     vk::ImageAspectFlagBits::eColor, 0, 1, layout.swizzle);
     return texture;
@@ -201,9 +240,9 @@ Texture Texture::createCube(const Context& context, std::span<const Image, 6> fa
     const auto limit = context.capabilities().maxImageDimensionCube;
     std::vector<std::vector<Image>> layers;
     for (const auto& face : faces) {
-        const Image fitted = fitToDevice(face, limit, desc);
-        layers.push_back(desc.mipmaps ? generateMipChain(fitted, desc.mipOptions)
-                                      : std::vector<Image>{fitted});
+        Image fitted = fitToDevice(face, limit, desc);
+        layers.push_back(desc.mipmaps ? generateMipChain(std::move(fitted), desc.mipOptions)
+                                      : std::vector<Image>{std::move(fitted)});
     }
     return createCubeFromLevels(context, std::span<const std::vector<Image>, 6>(layers.data(), 6), desc);
 }
@@ -212,7 +251,7 @@ Texture Texture::createCubeFromLevels(const Context& context, std::span<const st
                                       const TextureDesc& desc) {
     const std::string name = desc.name.empty() ? "cube map" : desc.name;
     for (const auto& levels : layers) {
-        checkLevels(levels, name);
+        checkLevels(levelList(levels), name);
         if (levels.size() != layers[0].size() || levels[0].width != levels[0].height ||
             levels[0].width != layers[0][0].width || levels[0].channels != layers[0][0].channels)
             throw Error(name + ": cube faces must be square, of one size, level count and channel count");
@@ -234,7 +273,10 @@ Texture Texture::createCubeFromLevels(const Context& context, std::span<const st
                                                .usage = vk::ImageUsageFlagBits::eSampled |
                                                         vk::ImageUsageFlagBits::eTransferDst,
                                                .cubeCompatible = true});
-    upload(context, texture.image_, std::vector<std::vector<Image>>(layers.begin(), layers.end()), layout);
+    std::array<LevelList, 6> faces;
+    for (std::size_t face = 0; face < 6; ++face)
+        faces[face] = levelList(layers[face]);
+    upload(context, texture.image_, faces, layout);
     texture.view_ = createImageView(context, texture.image_, vk::ImageViewType::eCube,
                                     vk::ImageAspectFlagBits::eColor, 0, 6, layout.swizzle);
     return texture;

@@ -2,7 +2,9 @@
 #include "texgraph/image.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -54,7 +56,78 @@ float quantizeToHalf(float value) {
     return rounded;
 }
 
+// The U8 code quantizeToPrecision gives linearToSrgb(linear): the definition the table below reproduces.
+int directSrgbCode(float linear) {
+    return static_cast<int>(quantizeToUnsigned(linearToSrgb(linear), 255.0f) * 255.0f + 0.5f);
+}
+
+std::uint32_t bitsOf(float value) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &value, sizeof bits);
+    return bits;
+}
+
+float floatOf(std::uint32_t bits) {
+    float value;
+    std::memcpy(&value, &bits, sizeof value);
+    return value;
+}
+
+// pow() dominates building a mip chain of an 8-bit sRGB image (four decodes and one encode per texel of the
+// next level), and every such value is one of 256 codes. Decoding is a lookup. Encoding finds the code among
+// the 255 least linear values that reach each code, found by bisection over the (ordered) bit patterns of
+// non-negative floats with directSrgbCode itself, so the table equals the function wherever that function
+// is monotone. pow() is only nearly monotone, and a wobble matters only where it crosses a boundary, i.e.
+// near one of these values, so each is checked against directSrgbCode over the 256 floats around it; if a
+// check fails the table is not used and every encode calls directSrgbCode.
+struct SrgbU8Tables {
+    std::array<float, 256> linear{};
+    std::array<float, 255>
+        leastForCode{}; // [k - 1]: the least linear value in [0, 1] whose code is k or more
+    bool encodeByTable = true;
+
+    SrgbU8Tables() {
+        for (int code = 0; code < 256; ++code)
+            linear[static_cast<std::size_t>(code)] = srgbToLinear(static_cast<float>(code) / 255.0f);
+        for (int code = 1; code < 256; ++code) {
+            std::uint32_t below = bitsOf(0.0f), atOrAbove = bitsOf(1.0f); // code(0) = 0, code(1) = 255
+            while (atOrAbove - below > 1) {
+                const std::uint32_t middle = below + (atOrAbove - below) / 2;
+                (directSrgbCode(floatOf(middle)) >= code ? atOrAbove : below) = middle;
+            }
+            leastForCode[static_cast<std::size_t>(code - 1)] = floatOf(atOrAbove);
+        }
+        for (const float least : leastForCode)
+            for (std::int64_t step = -128; step < 128 && encodeByTable; ++step) {
+                const std::int64_t bits = static_cast<std::int64_t>(bitsOf(least)) + step;
+                if (bits < 0 || bits > static_cast<std::int64_t>(bitsOf(1.0f))) continue;
+                const float value = floatOf(static_cast<std::uint32_t>(bits));
+                encodeByTable = codeByTable(value) == directSrgbCode(value);
+            }
+    }
+    int codeByTable(float value) const {
+        return static_cast<int>(std::upper_bound(leastForCode.begin(), leastForCode.end(), value) -
+                                leastForCode.begin());
+    }
+};
+
+const SrgbU8Tables& srgbU8Tables() {
+    static const SrgbU8Tables tables; // constant after construction, which C++ makes thread-safe
+    return tables;
+}
+
 } // namespace
+
+float srgbCodeToLinear(int code) {
+    if (code < 0 || code > 255) throw std::invalid_argument("srgbCodeToLinear: the code must be 0..255");
+    return srgbU8Tables().linear[static_cast<std::size_t>(code)];
+}
+
+int linearToSrgbCode(float linear) {
+    const SrgbU8Tables& tables = srgbU8Tables();
+    if (!tables.encodeByTable || !(linear >= 0.0f && linear <= 1.0f)) return directSrgbCode(linear);
+    return tables.codeByTable(linear);
+}
 
 void quantizeToPrecision(Image& image) {
     switch (image.precision) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <glm/gtc/constants.hpp>
 
 namespace texgraph {
@@ -185,27 +186,33 @@ PrefilteredEnvironment prefilterEnvironment(const EnvironmentImages& map, int si
     result.irradiance = irradianceCoefficients(cube);
     const int levels = static_cast<int>(chain.size());
     const double texelSolidAngleAtBase = 4.0 * kPi / (6.0 * size * size);
-    for (std::size_t f = 0; f < 6; ++f) {
-        result.faces[f].push_back(cube.layers[f]); // roughness 0: the mirror reflection itself
-        for (int level = 1; level < levels; ++level) {
-            const double roughness = static_cast<double>(level) / (levels - 1);
-            const double alpha = roughness * roughness;
-            const int levelSize = std::max(1, size >> level);
-            Image face(levelSize, levelSize, 4, ColorSpace::Linear, Precision::F32);
-            for (int y = 0; y < levelSize; ++y)
-                for (int x = 0; x < levelSize; ++x) {
-                    const glm::dvec2 st((x + 0.5) / levelSize, (y + 0.5) / levelSize);
-                    const glm::dvec3 direction =
-                        *environmentDirection(EnvironmentMapKind::Cube, static_cast<int>(f), st);
-                    const glm::dvec3 radiance = prefilteredRadiance(chain, glm::normalize(direction), alpha,
-                                                                    samples, texelSolidAngleAtBase);
-                    for (int c = 0; c < 3; ++c)
-                        face.at(x, y, c) = static_cast<float>(radiance[c]);
-                    face.at(x, y, 3) = 1.0f;
-                }
-            result.faces[f].push_back(std::move(face));
-        }
-    }
+    // The faces are independent (each texel reads only the shared, constant chain), so they are filtered on
+    // every core at once; each texel's sum is the same whichever thread forms it.
+    std::array<std::future<void>, 6> filtering;
+    for (std::size_t f = 0; f < 6; ++f)
+        filtering[f] = std::async(std::launch::async, [&, f] {
+            result.faces[f].push_back(cube.layers[f]); // roughness 0: the mirror reflection itself
+            for (int level = 1; level < levels; ++level) {
+                const double roughness = static_cast<double>(level) / (levels - 1);
+                const double alpha = roughness * roughness;
+                const int levelSize = std::max(1, size >> level);
+                Image face(levelSize, levelSize, 4, ColorSpace::Linear, Precision::F32);
+                for (int y = 0; y < levelSize; ++y)
+                    for (int x = 0; x < levelSize; ++x) {
+                        const glm::dvec2 st((x + 0.5) / levelSize, (y + 0.5) / levelSize);
+                        const glm::dvec3 direction =
+                            *environmentDirection(EnvironmentMapKind::Cube, static_cast<int>(f), st);
+                        const glm::dvec3 radiance = prefilteredRadiance(
+                            chain, glm::normalize(direction), alpha, samples, texelSolidAngleAtBase);
+                        for (int c = 0; c < 3; ++c)
+                            face.at(x, y, c) = static_cast<float>(radiance[c]);
+                        face.at(x, y, 3) = 1.0f;
+                    }
+                result.faces[f].push_back(std::move(face));
+            }
+        });
+    for (auto& face : filtering)
+        face.get(); // rethrows what the face's filtering threw
     return result;
 }
 

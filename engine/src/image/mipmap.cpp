@@ -5,6 +5,7 @@
 #include "util/enum_names.hpp"
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 
 namespace texgraph {
@@ -50,19 +51,73 @@ bool isEncodedColour(const Image& image, int channel) {
     return image.colorSpace == ColorSpace::Srgb && channel != alphaChannel(image.channels);
 }
 
+// An 8-bit value is code/255 (quantizeToPrecision and the image reader make it so); then the table decodes
+// it.
+float decode(float encoded, Precision precision) {
+    if (precision == Precision::U8 && encoded >= 0.0f && encoded <= 1.0f) {
+        const int code = static_cast<int>(encoded * 255.0f + 0.5f);
+        if (static_cast<float>(code) / 255.0f == encoded) return srgbCodeToLinear(code);
+    }
+    return srgbToLinear(encoded);
+}
+
 // The image's values in linear light, where averaging is physically meaningful.
 std::vector<float> toLinear(const Image& image) {
     std::vector<float> linear = image.pixels;
-    for (std::size_t i = 0; i < linear.size(); ++i) {
-        const int channel = static_cast<int>(i % static_cast<std::size_t>(image.channels));
-        if (isEncodedColour(image, channel)) linear[i] = srgbToLinear(linear[i]);
-    }
+    const auto channels = static_cast<std::size_t>(image.channels);
+    for (std::size_t c = 0; c < channels; ++c)
+        if (isEncodedColour(image, static_cast<int>(c)))
+            for (std::size_t i = c; i < linear.size(); i += channels)
+                linear[i] = decode(linear[i], image.precision);
     return linear;
+}
+
+// The stored value of a linear mean: an 8-bit sRGB code by table, otherwise encoded here and quantized with
+// the rest of the level.
+float encode(const Image& destination, int channel, float mean) {
+    if (!isEncodedColour(destination, channel)) return mean;
+    if (destination.precision == Precision::U8) return static_cast<float>(linearToSrgbCode(mean)) / 255.0f;
+    return linearToSrgb(mean);
+}
+
+// Even sizes halve exactly: each texel is the mean of a 2x2 block, each source texel weighing 1/2 * 1/2. The
+// sum is formed in the order and precision of the general filter below, so both give the same bits; the
+// source is decoded as it is read, each texel once, instead of into a copy of the whole level.
+void averageBlocks(const Image& source, Image& destination) {
+    const auto channels = static_cast<std::size_t>(source.channels);
+    const auto sourceRow = static_cast<std::size_t>(source.width) * channels;
+    std::array<bool, 4> encoded{};
+    for (std::size_t c = 0; c < channels; ++c)
+        encoded[c] = isEncodedColour(source, static_cast<int>(c));
+    const auto linear = [&](const float* texel, std::size_t c) {
+        return encoded[c] ? decode(texel[c], source.precision) : texel[c];
+    };
+    for (int y = 0; y < destination.height; ++y) {
+        const float* top = source.pixels.data() + static_cast<std::size_t>(2 * y) * sourceRow;
+        const float* bottom = top + sourceRow;
+        for (int x = 0; x < destination.width; ++x) {
+            const std::size_t left = static_cast<std::size_t>(2 * x) * channels;
+            for (std::size_t c = 0; c < channels; ++c) {
+                double sum = 0.0;
+                sum += 0.25 * linear(top + left, c);
+                sum += 0.25 * linear(top + left + channels, c);
+                sum += 0.25 * linear(bottom + left, c);
+                sum += 0.25 * linear(bottom + left + channels, c);
+                destination.at(x, y, static_cast<int>(c)) =
+                    encode(destination, static_cast<int>(c), static_cast<float>(sum));
+            }
+        }
+    }
 }
 
 Image downsample(const Image& source) {
     Image destination(std::max(1, source.width / 2), std::max(1, source.height / 2), source.channels,
                       source.colorSpace, source.precision);
+    if (source.width % 2 == 0 && source.height % 2 == 0) {
+        averageBlocks(source, destination);
+        quantizeToPrecision(destination);
+        return destination;
+    }
     const std::vector<float> linear = toLinear(source);
     const auto columnTaps = boxTaps(source.width, destination.width);
     const auto rowTaps = boxTaps(source.height, destination.height);
@@ -81,7 +136,7 @@ Image downsample(const Image& source) {
             }
             for (int c = 0; c < source.channels; ++c) {
                 const float mean = static_cast<float>(sum[static_cast<std::size_t>(c)]);
-                destination.at(x, y, c) = isEncodedColour(source, c) ? linearToSrgb(mean) : mean;
+                destination.at(x, y, c) = encode(destination, c, mean);
             }
         }
     }
@@ -111,7 +166,7 @@ int fullMipLevelCount(int width, int height) {
     return levels;
 }
 
-std::vector<Image> generateMipChain(const Image& base, const MipOptions& options) {
+std::vector<Image> generateMipLevelsBelow(const Image& base, const MipOptions& options) {
     const bool valid = base.width >= 1 && base.height >= 1 && base.channels >= 1 && base.channels <= 4 &&
                        base.pixels.size() == static_cast<std::size_t>(base.width) *
                                                  static_cast<std::size_t>(base.height) *
@@ -124,16 +179,25 @@ std::vector<Image> generateMipChain(const Image& base, const MipOptions& options
     if (preserve && !(options.coverageCutoff >= 0.0f && options.coverageCutoff <= 1.0f))
         throw std::invalid_argument("generateMipChain: the coverage cutoff must be in [0, 1]");
 
-    std::vector<Image> chain;
-    chain.reserve(static_cast<std::size_t>(fullMipLevelCount(base.width, base.height)));
-    chain.push_back(base);
-    while (chain.back().width > 1 || chain.back().height > 1)
-        chain.push_back(downsample(chain.back()));
+    std::vector<Image> below;
+    below.reserve(static_cast<std::size_t>(fullMipLevelCount(base.width, base.height) - 1));
+    for (const Image* previous = &base; previous->width > 1 || previous->height > 1; previous = &below.back())
+        below.push_back(downsample(*previous));
     if (preserve) {
         const double target = alphaCoverage(base, options.coverageCutoff);
-        for (std::size_t level = 1; level < chain.size(); ++level)
-            chain[level] = scaleAlphaToCoverage(chain[level], options.coverageCutoff, target);
+        for (Image& level : below)
+            level = scaleAlphaToCoverage(level, options.coverageCutoff, target);
     }
+    return below;
+}
+
+std::vector<Image> generateMipChain(Image base, const MipOptions& options) {
+    std::vector<Image> below = generateMipLevelsBelow(base, options);
+    std::vector<Image> chain;
+    chain.reserve(below.size() + 1);
+    chain.push_back(std::move(base));
+    for (Image& level : below)
+        chain.push_back(std::move(level));
     return chain;
 }
 

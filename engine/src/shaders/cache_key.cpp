@@ -12,7 +12,7 @@ namespace {
 // Change this whenever compileToSpirv starts producing different SPIR-V for the same input (another target
 // environment, debug info, optimisation), so that old cache entries stop matching.
 constexpr std::string_view cacheFormat =
-    "texgraph spirv cache 1: vulkan1.3 spirv1.6 no-debug-info no-optimizer";
+    "texgraph spirv cache 2: vulkan1.3 spirv1.6 no-debug-info no-optimizer, keyed by include closure";
 
 std::string glslangVersion() {
     const glslang::Version version = glslang::GetVersion();
@@ -23,8 +23,8 @@ std::string glslangVersion() {
 
 } // namespace
 
-std::string shaderCacheKey(std::string_view preprocessedSource, const std::vector<ShaderDefine>& defines,
-                           ShaderStage stage) {
+std::string shaderCacheKey(const std::vector<std::string>& closure, const SourceTexts& texts,
+                           const std::vector<ShaderDefine>& defines, ShaderStage stage) {
     Fnv1a128 hash;
     hash.addField(cacheFormat);
     hash.addField(glslangVersion());
@@ -34,7 +34,12 @@ std::string shaderCacheKey(std::string_view preprocessedSource, const std::vecto
         hash.addField(define.name);
         hash.addField(define.value);
     }
-    hash.addField(preprocessedSource);
+    hash.addField(std::to_string(closure.size()));
+    for (const std::string& name : closure) {
+        hash.addField(name);
+        const auto text = texts.find(name);
+        hash.addField(text == texts.end() ? std::string_view() : std::string_view(text->second));
+    }
     return hash.hexDigest();
 }
 

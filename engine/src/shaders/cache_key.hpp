@@ -1,6 +1,7 @@
 // The key of a compiled shader in the SPIR-V cache.
 #pragma once
 
+#include "shaders/includer.hpp"
 #include "texgraph/shader_compiler.hpp"
 
 #include <string>
@@ -9,11 +10,12 @@
 
 namespace texgraph::shader {
 
-// A hex digest of everything the SPIR-V depends on: the preprocessed source (which already contains every
-// included file), the defines in the order given, the stage, the glslang version and texgraph's cache format
-// (which names the SPIR-V target and options). Hashing the preprocessed source rather than the file means
-// that editing an included file changes the key without tracking dependencies.
-std::string shaderCacheKey(std::string_view preprocessedSource, const std::vector<ShaderDefine>& defines,
-                           ShaderStage stage);
+// A hex digest of everything the SPIR-V depends on: the name and text of every file the source can include
+// (ShaderIncluder::loadIncludeClosure), the defines in the order given, the stage, the glslang version and
+// texgraph's cache format (which names the SPIR-V target and options). Editing any file the shader can reach
+// changes the key. Found without glslang, so that a cache hit costs no glslang set-up (its built-in symbol
+// tables, about 150 ms the first time in a process).
+std::string shaderCacheKey(const std::vector<std::string>& closure, const SourceTexts& texts,
+                           const std::vector<ShaderDefine>& defines, ShaderStage stage);
 
 } // namespace texgraph::shader

@@ -66,17 +66,6 @@ Error compileError(const char* infoLog, const GlslangInput& input, const ShaderI
 
 } // namespace
 
-std::string preprocessShader(const GlslangInput& input, ShaderIncluder& includer) {
-    const ShaderStrings strings(input);
-    glslang::TShader shader(glslangStageOf(input.stage));
-    configure(shader, input, strings);
-    std::string preprocessed;
-    if (!shader.preprocess(GetDefaultResources(), defaultGlslVersion, ENoProfile, false, false,
-                           glslangMessages, &preprocessed, includer))
-        throw compileError(shader.getInfoLog(), input, includer);
-    return preprocessed;
-}
-
 std::vector<std::uint32_t> compileToSpirv(const GlslangInput& input, ShaderIncluder& includer) {
     const ShaderStrings strings(input);
     // Declared before the program: a program must be destroyed before the shaders linked into it.

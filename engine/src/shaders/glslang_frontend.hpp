@@ -20,9 +20,6 @@ struct GlslangInput {
     std::string variant;  // describeVariant(defines), for messages
 };
 
-// The source after the preamble, #include and macro expansion, and with comments gone.
-std::string preprocessShader(const GlslangInput& input, ShaderIncluder& includer);
-
 std::vector<std::uint32_t> compileToSpirv(const GlslangInput& input, ShaderIncluder& includer);
 
 } // namespace texgraph::shader

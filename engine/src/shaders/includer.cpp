@@ -2,6 +2,10 @@
 
 #include "shaders/read_file.hpp"
 
+#include <algorithm>
+#include <optional>
+#include <set>
+#include <string_view>
 #include <utility>
 
 namespace texgraph::shader {
@@ -57,6 +61,67 @@ glslang::TShader::Includer::IncludeResult* ShaderIncluder::includeFile(const fs:
     // std::map never moves its elements, so the text stays where glslang was told it is.
     const std::string& text = known->second;
     return new IncludeResult(name, text.data(), text.size(), nullptr);
+}
+
+namespace {
+
+// The header a line includes and whether it was written <header> (the shader directory only); nothing for
+// any other line.
+std::optional<std::pair<std::string, bool>> includedHeader(std::string_view line) {
+    const auto skipSpace = [&] {
+        while (!line.empty() && (line.front() == ' ' || line.front() == '\t'))
+            line.remove_prefix(1);
+    };
+    skipSpace();
+    if (line.empty() || line.front() != '#') return std::nullopt;
+    line.remove_prefix(1);
+    skipSpace();
+    if (!line.starts_with("include")) return std::nullopt;
+    line.remove_prefix(7);
+    skipSpace();
+    if (line.empty() || (line.front() != '"' && line.front() != '<')) return std::nullopt;
+    const bool system = line.front() == '<';
+    const auto end = line.find(system ? '>' : '"', 1);
+    if (end == std::string_view::npos) return std::nullopt;
+    return std::pair(std::string(line.substr(1, end - 1)), system);
+}
+
+} // namespace
+
+std::vector<std::string> ShaderIncluder::loadIncludeClosure(const std::string& root) {
+    std::vector<std::string> order{root};
+    std::set<std::string, std::less<>> seen{root};
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const auto known = sources_.find(order[i]);
+        if (known == sources_.end()) continue; // a "missing:" entry
+        const fs::path directory = pathOf(order[i]).parent_path();
+        std::string_view text = known->second; // map elements never move: the view stays valid
+        while (!text.empty()) {
+            const auto lineEnd = std::min(text.find('\n'), text.size());
+            const auto header = includedHeader(text.substr(0, lineEnd));
+            text.remove_prefix(std::min(lineEnd + 1, text.size()));
+            if (!header) continue;
+            // As glslang resolves it: "x" next to the including file, then in the shader directory.
+            std::vector<fs::path> candidates;
+            if (!header->second) candidates.push_back(directory / header->first);
+            candidates.push_back(shaderDir_ / header->first);
+            std::string found = "missing: " + header->first;
+            for (const fs::path& candidate : candidates) {
+                const std::string name = sourceNameFor(candidate, shaderDir_);
+                if (sources_.contains(name)) {
+                    found = name;
+                    break;
+                }
+                if (auto read = readWholeFile(candidate)) {
+                    sources_.emplace(name, std::move(*read));
+                    found = name;
+                    break;
+                }
+            }
+            if (seen.insert(found).second) order.push_back(found);
+        }
+    }
+    return order;
 }
 
 void ShaderIncluder::releaseInclude(IncludeResult* result) {

@@ -9,6 +9,7 @@
 #include <glslang/Public/ShaderLang.h>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace texgraph::shader {
 
@@ -27,6 +28,12 @@ public:
 
     // Registers the top-level file, which the compiler reads itself.
     void addSource(const std::string& name, std::string text);
+    // Reads every file `root` (registered) can include, following each #include line whether or not a
+    // conditional would skip it, and returns their names in the order found, root first; a header that
+    // resolves to no file appears as "missing: <header>". The texts land in sources(), where the compile
+    // that may follow reads them: what a cache key hashes is what glslang compiles, and no glslang is
+    // needed to find it.
+    std::vector<std::string> loadIncludeClosure(const std::string& root);
     const SourceTexts& sources() const { return sources_; }
 
     // #include "x": relative to the including file's directory (glslang falls back to includeSystem).

@@ -60,8 +60,8 @@ CompiledShader ShaderCompiler::Impl::compile(const ShaderRequest& request) {
                                      .variant = shader::describeVariant(request.defines)};
 
     CompiledShader compiled;
-    compiled.cacheKey =
-        shader::shaderCacheKey(shader::preprocessShader(input, includer), request.defines, request.stage);
+    compiled.cacheKey = shader::shaderCacheKey(includer.loadIncludeClosure(sourceName), includer.sources(),
+                                               request.defines, request.stage);
     if (cache) {
         if (auto cached = cache->load(compiled.cacheKey)) {
             compiled.spirv = std::move(*cached);

@@ -103,6 +103,7 @@ ViewAnalysis analyseViewScene(const ViewScene& scene, ViewShading shading) {
     analysis.imagesUsed.assign(scene.images.size(), false);
     analysis.imagesAsColor.assign(scene.images.size(), false);
     analysis.imagesAsData.assign(scene.images.size(), false);
+    analysis.imagesMipmapped.assign(scene.images.size(), false);
     std::map<ViewVariantKey, int> variantOf;
     for (std::size_t p = 0; p < scene.primitives.size(); ++p) {
         const ViewPrimitive& primitive = scene.primitives[p];
@@ -124,6 +125,7 @@ ViewAnalysis analyseViewScene(const ViewScene& scene, ViewShading shading) {
             (materialSlotColorSpace(static_cast<MaterialSlot>(s)) == ColorSpace::Srgb
                  ? analysis.imagesAsColor
                  : analysis.imagesAsData)[image] = true;
+            if (scene.textures[texture].sampler.mipMode != MipMode::None) analysis.imagesMipmapped[image] = true;
         }
     }
     return analysis;
@@ -169,6 +171,8 @@ std::string explainViewAnalysis(const ViewScene& scene, const ViewAnalysis& anal
             << (analysis.imagesAsColor[i] && analysis.imagesAsData[i] ? "sRGB colour and linear data"
                 : analysis.imagesAsColor[i]                           ? "sRGB colour"
                                                                       : "linear data")
+            << (analysis.imagesMipmapped[i] ? ", with its mip chain"
+                                            : ", level 0 only: no sampler that reads it filters between mips")
             << "\n";
     }
     out << plural(used, "image") << " of " << scene.images.size() << " decoded\n";

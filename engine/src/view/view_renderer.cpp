@@ -108,7 +108,7 @@ ViewFrame cameraFrame(const ViewCamera& camera, float aspect) {
 
 ViewRenderer::ViewRenderer(const Context& context, ShaderCompiler& shaders, SamplerCache& samplers,
                            const ViewScene& scene, const PrefilteredEnvironment& environment,
-                           const PipelineCache* pipelineCache)
+                           const PipelineCache* pipelineCache, const LoadProgressCallback& progress)
     : context_(&context), shaders_(&shaders), samplers_(&samplers), pipelineCache_(pipelineCache),
       scene_(&scene) {
     analyses_[static_cast<std::size_t>(ViewShading::Pbr)] = analyseViewScene(scene, ViewShading::Pbr);
@@ -119,29 +119,46 @@ ViewRenderer::ViewRenderer(const Context& context, ShaderCompiler& shaders, Samp
         meshes_.push_back(std::make_unique<GpuMesh>(context, primitive.mesh));
         ++stats_.meshesUploaded;
     }
-    // Each image once per colour space a drawn variant reads it in. The mip chains (most of a large
-    // texture's load) are made on every core at once, then uploaded one by one in a fixed order.
+    // Each image once per colour space a drawn variant reads it in, with a mip chain only where a sampler
+    // filters between levels. The chains (most of a large texture's load) are made on every core at once,
+    // then uploaded one by one in a fixed order.
     struct Wanted {
         std::size_t image;
         ColorSpace space;
-        std::future<std::vector<Image>> levels;
+        std::optional<Image> retagged; // a copy in `space`, where the decoded image is tagged otherwise
+        std::future<std::vector<Image>> below;
     };
     std::vector<Wanted> wanted;
     for (std::size_t i = 0; i < scene.images.size(); ++i)
         for (const ColorSpace space : {ColorSpace::Srgb, ColorSpace::Linear}) {
             if (!(space == ColorSpace::Srgb ? analysis.imagesAsColor[i] : analysis.imagesAsData[i])) continue;
             if (scene.images[i].pixels.empty()) throw Error(scene.images[i].label + ": used, but not decoded");
-            wanted.push_back({i, space, std::async(std::launch::async, [&context, &scene, i, space] {
-                                  Image pixels = scene.images[i].pixels;
-                                  pixels.colorSpace = space;
-                                  return Texture::levels2D(context, pixels, {.name = scene.images[i].label});
-                              })});
+            Wanted& texture = wanted.emplace_back(Wanted{.image = i, .space = space});
+            if (scene.images[i].pixels.colorSpace != space) {
+                texture.retagged = scene.images[i].pixels;
+                texture.retagged->colorSpace = space;
+            }
         }
+    for (Wanted& texture : wanted) // after the last emplace_back: the tasks hold references into `wanted`
+        texture.below = std::async(std::launch::async, [&context, &scene, &texture, &analysis] {
+            return Texture::levelsBelow2D(
+                context, texture.retagged ? *texture.retagged : scene.images[texture.image].pixels,
+                {.mipmaps = analysis.imagesMipmapped[texture.image], .name = scene.images[texture.image].label});
+        });
+    const auto report = [&] {
+        if (progress)
+            progress({.step = "uploading textures", .done = static_cast<std::size_t>(stats_.texturesUploaded),
+                      .total = wanted.size()});
+    };
+    report();
     for (Wanted& texture : wanted) {
-        const std::vector<Image> levels = texture.levels.get(); // rethrows what the chain threw
+        const std::vector<Image> below = texture.below.get(); // rethrows what the chain threw
+        const Image& base = texture.retagged ? *texture.retagged : scene.images[texture.image].pixels;
         images_.emplace(std::pair(static_cast<int>(texture.image), texture.space),
-                        Texture::create2DFromLevels(context, levels, {.name = scene.images[texture.image].label}));
+                        Texture::create2DFromLevels(context, base, below, {.name = scene.images[texture.image].label}));
         ++stats_.texturesUploaded;
+        stats_.levelsUploaded += 1 + static_cast<int>(below.size());
+        report();
     }
     environment_ = Texture::createCubeFromLevels(
         context, std::span<const std::vector<Image>, 6>(environment.faces.data(), 6),

@@ -45,7 +45,8 @@ public:
     // Renderers over the engine's shared parts; each keeps its own shader variants, pipelines and textures.
     TechniqueRenderer techniqueRenderer();
     TexturedRenderer texturedRenderer();
-    ViewRenderer viewRenderer(const ViewScene& scene, const PrefilteredEnvironment& environment);
+    ViewRenderer viewRenderer(const ViewScene& scene, const PrefilteredEnvironment& environment,
+                              const LoadProgressCallback& progress = {});
 
     // Destroys what the engine made (pipeline cache, saved first; samplers) and then the device, keeping the
     // instance and its validation counter, so that a caller can check that nothing leaked. Every renderer,

@@ -35,13 +35,19 @@ struct TextureDesc {
 
 class Texture {
 public:
-    // A 2D texture from one image: levels2D's levels, uploaded.
+    // A 2D texture from one image (fitted to the device's limit as `desc` says) and, with desc.mipmaps,
+    // its mip chain.
     static Texture create2D(const Context& context, const Image& image, const TextureDesc& desc);
-    // The levels create2D uploads for `image`: fitted to the device's limit as `desc` says, then its mip
-    // chain. CPU work only, safe to run for several images at once (a scene's textures in parallel).
-    static std::vector<Image> levels2D(const Context& context, const Image& image, const TextureDesc& desc);
+    // The levels create2D makes below `image` (none without desc.mipmaps), for create2DFromLevels: CPU work
+    // only, safe to run for several images at once (a scene's textures in parallel). An image over the
+    // device's limit is an error here whatever desc.oversize says.
+    static std::vector<Image> levelsBelow2D(const Context& context, const Image& image,
+                                            const TextureDesc& desc);
     // A 2D texture whose levels are given (level 0 first); each level must halve the previous one.
     static Texture create2DFromLevels(const Context& context, std::span<const Image> levels,
+                                      const TextureDesc& desc);
+    // The same with level 0 apart from the rest, so that a large image is uploaded without being copied.
+    static Texture create2DFromLevels(const Context& context, const Image& base, std::span<const Image> below,
                                       const TextureDesc& desc);
     // A cube map from six square faces in Vulkan order +X, -X, +Y, -Y, +Z, -Z.
     static Texture createCube(const Context& context, std::span<const Image, 6> faces,

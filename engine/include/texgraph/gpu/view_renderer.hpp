@@ -76,6 +76,7 @@ struct ViewSettings {
 struct ViewRendererStats {
     int pipelinesBuilt = 0;
     int texturesUploaded = 0; // one per image and colour space it is read in
+    int levelsUploaded = 0;   // their mip levels: a full chain, or level 0 where no sampler reads the others
     int meshesUploaded = 0;
 };
 
@@ -83,7 +84,7 @@ class ViewRenderer {
 public:
     ViewRenderer(const Context& context, ShaderCompiler& shaders, SamplerCache& samplers,
                  const ViewScene& scene, const PrefilteredEnvironment& environment,
-                 const PipelineCache* pipelineCache = nullptr);
+                 const PipelineCache* pipelineCache = nullptr, const LoadProgressCallback& progress = {});
     ~ViewRenderer();
     ViewRenderer(const ViewRenderer&) = delete;
     ViewRenderer& operator=(const ViewRenderer&) = delete;
