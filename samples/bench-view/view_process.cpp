@@ -15,8 +15,10 @@ double timeViewProcess(const std::filesystem::path& scene, const std::string& si
                        const std::filesystem::path& cacheDir) {
     const auto viewer = std::filesystem::read_symlink("/proc/self/exe").parent_path() / "texgraph-view";
     const std::string out = (cacheDir / "first.png").string();
-    std::vector<std::string> arguments = {viewer.string(), scene.string(), "--out",       out,
-                                          "--size",        size,           "--cache-dir", cacheDir.string()};
+    // No progress line: it would interleave with the benchmark's table.
+    std::vector<std::string> arguments = {
+        viewer.string(),   scene.string(),     "--out",  out, "--size", size, "--cache-dir",
+        cacheDir.string(), "--progress-after", "1000000"};
     std::vector<char*> argv;
     for (auto& argument : arguments)
         argv.push_back(argument.data());
