@@ -15,7 +15,7 @@ ProgressLine::ProgressLine(std::string what, std::chrono::duration<double> quiet
       redraw_([this] { redrawUntilFinished(); }) {}
 
 ProgressLine::~ProgressLine() {
-    finish();
+    stop(false);
 }
 
 void ProgressLine::update(const texgraph::LoadProgress& progress) {
@@ -27,7 +27,7 @@ void ProgressLine::update(const texgraph::LoadProgress& progress) {
     changed_.notify_one();
 }
 
-void ProgressLine::finish() {
+void ProgressLine::stop(bool loaded) {
     {
         std::unique_lock lock(mutex_);
         if (finished_) return;
@@ -35,7 +35,8 @@ void ProgressLine::finish() {
         changed_.notify_one();
     }
     redraw_.join();
-    if (shown_) {
+    if (shown_ && !loaded) std::fputs(terminal_ ? "\n" : "", stderr);
+    if (shown_ && loaded) {
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
         std::fprintf(stderr, "%stexgraph-view: %s: loaded in %.1f s\n", terminal_ ? "\r\033[K" : "",

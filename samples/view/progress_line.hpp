@@ -16,7 +16,7 @@ namespace texview {
 class ProgressLine {
 public:
     ProgressLine(std::string what, std::chrono::duration<double> quietFor);
-    ~ProgressLine(); // finish()
+    ~ProgressLine(); // stops the redraws; a shown line ends without a total (the load did not finish)
     ProgressLine(const ProgressLine&) = delete;
     ProgressLine& operator=(const ProgressLine&) = delete;
 
@@ -25,9 +25,10 @@ public:
         return [this](const texgraph::LoadProgress& progress) { update(progress); };
     }
     // Stops the redraws and ends a shown line with the total time.
-    void finish();
+    void finish() { stop(true); }
 
 private:
+    void stop(bool loaded);
     void draw(std::unique_lock<std::mutex>& lock);
     void redrawUntilFinished();
 
