@@ -5,6 +5,7 @@
 #include "texgraph/error.hpp"
 #include "texgraph/gpu/context.hpp"
 #include "texgraph/mipmap.hpp"
+#include "util/huge_pages.hpp"
 
 #include <array>
 #include <iostream>
@@ -158,6 +159,7 @@ void upload(const Context& context, const GpuImage& image, std::span<const Level
         }
     const auto buffer = GpuBuffer::create(context, size, vk::BufferUsageFlagBits::eTransferSrc, true);
     auto* staging = static_cast<std::byte*>(buffer.mapped);
+    adviseHugePages(staging, size); // packing below is the mapping's first touch
     std::size_t copy = 0;
     for (const auto& levels : layers)
         for (const Image* level : levels) {

@@ -1,6 +1,8 @@
 // Image construction, the sRGB transfer functions and quantization to a storage precision.
 #include "texgraph/image.hpp"
 
+#include "util/huge_pages.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,9 +16,11 @@ Image::Image(int width, int height, int channels, ColorSpace colorSpace, Precisi
     : width(width), height(height), channels(channels), colorSpace(colorSpace), precision(precision) {
     if (width < 0 || height < 0 || channels < 1 || channels > 4)
         throw std::invalid_argument("Image: width and height must be >= 0 and channels 1..4");
-    pixels.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
-                      static_cast<std::size_t>(channels),
-                  0.0f);
+    const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
+                              static_cast<std::size_t>(channels);
+    pixels.reserve(count); // allocated, not yet touched: the zero fill below is the first touch
+    adviseHugePages(pixels.data(), count * sizeof(float));
+    pixels.resize(count, 0.0f);
 }
 
 // Negative inputs (possible in HDR or filtered data) are mirrored rather than fed to pow(), which would give
