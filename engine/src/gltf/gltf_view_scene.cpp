@@ -110,15 +110,17 @@ ViewScene loadViewScene(const std::filesystem::path& path, const LoadProgressCal
         // Tagged with the colour space of its use (colour where it has one), so that the renderer can
         // upload it as it is; the values are the file's either way.
         const ColorSpace space = analysis.imagesAsColor[i] ? ColorSpace::Srgb : ColorSpace::Linear;
-        decoding.emplace_back(i, std::async(std::launch::async, [&image = model.images[i], data = bytes.data(),
-                                                                 size = bytes.size(), &label = scene.images[i].label,
-                                                                 space] {
-                                  return decodeGltfImage(image, data, size, label, space);
-                              }));
+        decoding.emplace_back(
+            i, std::async(std::launch::async, [&image = model.images[i], data = bytes.data(),
+                                               size = bytes.size(), &label = scene.images[i].label, space] {
+                return decodeGltfImage(image, data, size, label, space);
+            }));
     }
     const auto report = [&] {
-        if (progress) progress({.step = "decoding images", .done = static_cast<std::size_t>(scene.decodedImages),
-                                .total = decoding.size()});
+        if (progress)
+            progress({.step = "decoding images",
+                      .done = static_cast<std::size_t>(scene.decodedImages),
+                      .total = decoding.size()});
     };
     report();
     for (auto& [i, image] : decoding) {

@@ -125,7 +125,8 @@ ViewAnalysis analyseViewScene(const ViewScene& scene, ViewShading shading) {
             (materialSlotColorSpace(static_cast<MaterialSlot>(s)) == ColorSpace::Srgb
                  ? analysis.imagesAsColor
                  : analysis.imagesAsData)[image] = true;
-            if (scene.textures[texture].sampler.mipMode != MipMode::None) analysis.imagesMipmapped[image] = true;
+            if (scene.textures[texture].sampler.mipMode != MipMode::None)
+                analysis.imagesMipmapped[image] = true;
         }
     }
     return analysis;
@@ -143,8 +144,7 @@ std::string explainViewAnalysis(const ViewScene& scene, const ViewAnalysis& anal
         for (const int p : variant.primitives) {
             const ViewPrimitive& primitive = scene.primitives[static_cast<std::size_t>(p)];
             const ViewMaterial& material = scene.materialOf(primitive);
-            out << "  " << withoutFile(scene, primitive.name) << ", material \""
-                << material.name << "\"\n";
+            out << "  " << withoutFile(scene, primitive.name) << ", material \"" << material.name << "\"\n";
             for (const auto& note : analysis.notes[static_cast<std::size_t>(p)])
                 out << "    " << note << "\n";
         }

@@ -8,8 +8,8 @@
 #include "view/view_interface.hpp"
 
 #include <algorithm>
-#include <future>
 #include <cstring>
+#include <future>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace texgraph {
@@ -132,7 +132,8 @@ ViewRenderer::ViewRenderer(const Context& context, ShaderCompiler& shaders, Samp
     for (std::size_t i = 0; i < scene.images.size(); ++i)
         for (const ColorSpace space : {ColorSpace::Srgb, ColorSpace::Linear}) {
             if (!(space == ColorSpace::Srgb ? analysis.imagesAsColor[i] : analysis.imagesAsData[i])) continue;
-            if (scene.images[i].pixels.empty()) throw Error(scene.images[i].label + ": used, but not decoded");
+            if (scene.images[i].pixels.empty())
+                throw Error(scene.images[i].label + ": used, but not decoded");
             Wanted& texture = wanted.emplace_back(Wanted{.image = i, .space = space});
             if (scene.images[i].pixels.colorSpace != space) {
                 texture.retagged = scene.images[i].pixels;
@@ -143,19 +144,22 @@ ViewRenderer::ViewRenderer(const Context& context, ShaderCompiler& shaders, Samp
         texture.below = std::async(std::launch::async, [&context, &scene, &texture, &analysis] {
             return Texture::levelsBelow2D(
                 context, texture.retagged ? *texture.retagged : scene.images[texture.image].pixels,
-                {.mipmaps = analysis.imagesMipmapped[texture.image], .name = scene.images[texture.image].label});
+                {.mipmaps = analysis.imagesMipmapped[texture.image],
+                 .name = scene.images[texture.image].label});
         });
     const auto report = [&] {
         if (progress)
-            progress({.step = "uploading textures", .done = static_cast<std::size_t>(stats_.texturesUploaded),
+            progress({.step = "uploading textures",
+                      .done = static_cast<std::size_t>(stats_.texturesUploaded),
                       .total = wanted.size()});
     };
     report();
     for (Wanted& texture : wanted) {
         const std::vector<Image> below = texture.below.get(); // rethrows what the chain threw
         const Image& base = texture.retagged ? *texture.retagged : scene.images[texture.image].pixels;
-        images_.emplace(std::pair(static_cast<int>(texture.image), texture.space),
-                        Texture::create2DFromLevels(context, base, below, {.name = scene.images[texture.image].label}));
+        images_.emplace(
+            std::pair(static_cast<int>(texture.image), texture.space),
+            Texture::create2DFromLevels(context, base, below, {.name = scene.images[texture.image].label}));
         ++stats_.texturesUploaded;
         stats_.levelsUploaded += 1 + static_cast<int>(below.size());
         report();
