@@ -28,9 +28,13 @@ std::string shellQuote(const std::string& text) {
 } // namespace
 
 ProgramResult runProgram(const std::string& program, const std::vector<std::string>& arguments,
-                         const std::map<std::string, std::string>& environment) {
+                         const std::map<std::string, std::string>& environment,
+                         const std::filesystem::path& workingDirectory) {
     // Appended piece by piece: GCC 12 warns falsely about concatenated temporaries here.
-    std::string command = "env";
+    std::string command;
+    if (!workingDirectory.empty())
+        command.append("cd ").append(shellQuote(workingDirectory.string())).append(" && ");
+    command.append("env");
     for (const auto& [name, value] : environment)
         command.append(" ").append(name).append("=").append(shellQuote(value));
     command.append(" ").append(shellQuote(std::string(TEXGRAPH_BIN_DIR) + "/" + program));

@@ -15,9 +15,11 @@ struct ProgramResult {
     std::string output; // stdout and stderr together
 };
 
-// `program` is a file name in the build's bin/ folder; arguments are shell-quoted here.
+// `program` is a file name in the build's bin/ folder; arguments are shell-quoted here. It runs in
+// `workingDirectory` when one is given, else in the test's.
 ProgramResult runProgram(const std::string& program, const std::vector<std::string>& arguments,
-                         const std::map<std::string, std::string>& environment = {});
+                         const std::map<std::string, std::string>& environment = {},
+                         const std::filesystem::path& workingDirectory = {});
 
 // Runs a benchmark program with validation on, two timed frames and --json into a fresh folder, expects a
 // clean exit without a validation message, and returns its ledger (empty after a failure, which it reports).

@@ -52,7 +52,8 @@ void checkUris(const nlohmann::json& document, const char* member, const fs::pat
     const auto found = document.find(member);
     if (found == document.end() || !found->is_array()) return;
     std::error_code ec;
-    const fs::path folder = fs::weakly_canonical(fs::absolute(path.parent_path()), ec);
+    // absolute() of the file, then its folder: a bare file name has an empty parent, which absolute() refuses.
+    const fs::path folder = fs::weakly_canonical(fs::absolute(path).parent_path(), ec);
     for (std::size_t i = 0; i < found->size(); ++i) {
         const auto& entry = (*found)[i];
         if (!entry.is_object() || !entry.contains("uri") || !entry["uri"].is_string()) continue;
