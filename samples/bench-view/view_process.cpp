@@ -2,12 +2,15 @@
 
 #include "texgraph/error.hpp"
 
+#include <cerrno>
 #include <chrono>
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
+
+extern char** environ; // POSIX: the environment the child inherits
 
 namespace texgraph {
 
@@ -32,7 +35,8 @@ double timeViewProcess(const std::filesystem::path& scene, const std::string& si
     posix_spawn_file_actions_destroy(&actions);
     if (spawned != 0) throw Error(viewer.string() + ": cannot be started");
     int status = 0;
-    waitpid(child, &status, 0);
+    while (waitpid(child, &status, 0) == -1)
+        if (errno != EINTR) throw Error(viewer.string() + ": lost track of it (waitpid failed)");
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)

@@ -138,6 +138,23 @@ TEST_F(ShaderCacheTest, ChangingAnIncludedFileMisses) {
     EXPECT_NE(after.spirv, before.spirv);
 }
 
+// The key follows #include lines as written. A file that is reached some other way (here: behind a comment
+// on the include's line, which glslang's preprocessor skips) is outside the key, so the result is not kept:
+// editing that file later must not bring back the old SPIR-V.
+TEST_F(ShaderCacheTest, AnIncludeTheKeyCannotSeeIsNeverCached) {
+    std::string hidden = litShader;
+    hidden.replace(hidden.find("#include"), 0, "/* tint */ ");
+    writeFile(shaderDir() / "hidden.frag", hidden);
+    const ShaderRequest request{"hidden.frag", ShaderStage::Fragment, {{"BRIGHTNESS", "1.0"}}};
+    ShaderCompiler compiler = makeCompiler();
+    const auto first = compiler.compile(request);
+    EXPECT_FALSE(fs::exists(cacheFileOf(first))) << "stored under a key blind to inc/tint.glsl";
+    writeFile(shaderDir() / "inc" / "tint.glsl", tintHeader("0.25"));
+    const auto second = compiler.compile(request);
+    EXPECT_FALSE(second.fromCache);
+    EXPECT_NE(second.spirv, first.spirv);
+}
+
 TEST_F(ShaderCacheTest, ChangingADefineMisses) {
     ShaderCompiler compiler = makeCompiler();
     const auto bright = compiler.compile(litRequest);

@@ -159,7 +159,8 @@ void upload(const Context& context, const GpuImage& image, std::span<const Level
         }
     const auto buffer = GpuBuffer::create(context, size, vk::BufferUsageFlagBits::eTransferSrc, true);
     auto* staging = static_cast<std::byte*>(buffer.mapped);
-    adviseHugePages(staging, size); // packing below is the mapping's first touch
+    adviseHugePages(staging,
+                    size); // where the driver has not touched the mapping, packing is its first touch
     std::size_t copy = 0;
     for (const auto& levels : layers)
         for (const Image* level : levels) {

@@ -1,5 +1,7 @@
 #include "texgraph/environment_cache.hpp"
 
+#include "texgraph/mipmap.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -8,6 +10,7 @@
 #include <fstream>
 #include <span>
 #include <system_error>
+#include <thread>
 #include <unistd.h>
 
 namespace texgraph {
@@ -18,12 +21,19 @@ namespace {
 constexpr std::uint64_t kFilterVersion = 1;
 constexpr std::array<char, 8> kMagic = {'T', 'G', 'E', 'N', 'V', 'P', 'F', '1'};
 
-// FNV-1a, 64 bits: a name for the inputs, not a defence against anyone.
+// FNV-1a over 8-byte words (the tail byte by byte), 64 bits: a name for the inputs, not a defence against
+// anyone; a word at a time keeps a large map's key to a few milliseconds.
 struct Hash {
     std::uint64_t value = 1469598103934665603ull;
     void add(std::span<const std::byte> bytes) {
-        for (const std::byte b : bytes)
-            value = (value ^ static_cast<std::uint64_t>(b)) * 1099511628211ull;
+        std::size_t i = 0;
+        for (; i + 8 <= bytes.size(); i += 8) {
+            std::uint64_t word;
+            std::memcpy(&word, bytes.data() + i, 8);
+            value = (value ^ word) * 1099511628211ull;
+        }
+        for (; i < bytes.size(); ++i)
+            value = (value ^ static_cast<std::uint64_t>(bytes[i])) * 1099511628211ull;
     }
     template <typename T>
     void add(const T& scalar) {
@@ -59,7 +69,7 @@ std::optional<PrefilteredEnvironment> read(const std::filesystem::path& file, st
     Header header;
     if (!in.read(reinterpret_cast<char*>(&header), sizeof header)) return std::nullopt;
     if (header.magic != kMagic || header.key != key || header.size != size || header.samples != samples ||
-        header.levels < 1 || header.levels > 32)
+        header.levels != fullMipLevelCount(size, size))
         return std::nullopt;
     PrefilteredEnvironment result;
     for (auto& face : result.faces)
@@ -90,7 +100,10 @@ void write(const std::filesystem::path& file, std::uint64_t key, int size, int s
     std::error_code error;
     std::filesystem::create_directories(file.parent_path(), error);
     if (error) return;
-    const auto partial = file.parent_path() / (file.filename().string() + "." + std::to_string(getpid()));
+    // Named by process and thread, so that no two writers share a partial file.
+    const auto partial =
+        file.parent_path() / (file.filename().string() + "." + std::to_string(getpid()) + "." +
+                              std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id())));
     {
         std::ofstream out(partial, std::ios::binary | std::ios::trunc);
         const Header header{.key = key, .size = size, .samples = samples, .levels = result.levelCount()};
@@ -105,8 +118,8 @@ void write(const std::filesystem::path& file, std::uint64_t key, int size, int s
                           static_cast<std::streamsize>(level.pixels.size() * sizeof(float)));
             }
         out.write(reinterpret_cast<const char*>(result.irradiance.data()), sizeof result.irradiance);
-        if (!out) {
-            out.close();
+        out.close(); // the last flush can fail too (a full disk)
+        if (out.fail()) {
             std::filesystem::remove(partial, error);
             return;
         }
@@ -115,14 +128,17 @@ void write(const std::filesystem::path& file, std::uint64_t key, int size, int s
     if (error) std::filesystem::remove(partial, error);
 }
 
+std::filesystem::path fileFor(std::uint64_t key, const std::filesystem::path& cacheDir) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%016llx.bin", static_cast<unsigned long long>(key));
+    return cacheDir / "environments" / name;
+}
+
 } // namespace
 
 std::filesystem::path environmentCacheFile(const EnvironmentImages& map, int size, int samples,
                                            const std::filesystem::path& cacheDir) {
-    char name[32];
-    std::snprintf(name, sizeof name, "%016llx.bin",
-                  static_cast<unsigned long long>(keyOf(map, size, samples)));
-    return cacheDir / "environments" / name;
+    return fileFor(keyOf(map, size, samples), cacheDir);
 }
 
 PrefilteredEnvironment prefilterEnvironmentCached(const EnvironmentImages& map, int size,
@@ -130,7 +146,7 @@ PrefilteredEnvironment prefilterEnvironmentCached(const EnvironmentImages& map, 
                                                   int samples) {
     if (!cacheDir) return prefilterEnvironment(map, size, samples);
     const std::uint64_t key = keyOf(map, size, samples);
-    const auto file = environmentCacheFile(map, size, samples, *cacheDir);
+    const auto file = fileFor(key, *cacheDir);
     if (auto cached = read(file, key, size, samples)) return std::move(*cached);
     PrefilteredEnvironment result = prefilterEnvironment(map, size, samples);
     write(file, key, size, samples, result);

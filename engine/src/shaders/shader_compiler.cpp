@@ -11,6 +11,7 @@
 #include "shaders/shader_defines.hpp"
 #include "texgraph/error.hpp"
 
+#include <algorithm>
 #include <utility>
 
 namespace texgraph {
@@ -60,8 +61,8 @@ CompiledShader ShaderCompiler::Impl::compile(const ShaderRequest& request) {
                                      .variant = shader::describeVariant(request.defines)};
 
     CompiledShader compiled;
-    compiled.cacheKey = shader::shaderCacheKey(includer.loadIncludeClosure(sourceName), includer.sources(),
-                                               request.defines, request.stage);
+    const std::vector<std::string> closure = includer.loadIncludeClosure(sourceName);
+    compiled.cacheKey = shader::shaderCacheKey(closure, includer.sources(), request.defines, request.stage);
     if (cache) {
         if (auto cached = cache->load(compiled.cacheKey)) {
             compiled.spirv = std::move(*cached);
@@ -71,7 +72,13 @@ CompiledShader ShaderCompiler::Impl::compile(const ShaderRequest& request) {
         }
     }
     compiled.spirv = shader::compileToSpirv(input, includer);
-    if (cache) cache->store(compiled.cacheKey, compiled.spirv);
+    // The closure follows #include lines as written; an include it could not see (behind a comment on the
+    // same line, a line continuation) would make the key blind to that file, so such a result is not kept.
+    const bool keyCoversEveryFile =
+        std::all_of(includer.sources().begin(), includer.sources().end(), [&](const auto& source) {
+            return std::find(closure.begin(), closure.end(), source.first) != closure.end();
+        });
+    if (cache && keyCoversEveryFile) cache->store(compiled.cacheKey, compiled.spirv);
     // Without a cache every compile is a miss: the counts still say how much work glslang did.
     ++stats.misses;
     return compiled;
