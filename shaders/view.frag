@@ -206,13 +206,22 @@ void main() {
     vec3 f0 = mix(vec3(0.04), baseColor.rgb, metallic);
     vec3 diffuseColor = mix(baseColor.rgb, vec3(0.0), metallic);
     vec2 albedo = texture(albedoTable, vec2(nDotV, roughness)).rg;
-    vec3 specularAlbedo = f0 * albedo.x + albedo.y; // the split sum's second factor
-    // The diffuse layer gets what the specular lobe does not reflect (the (1 - F) of the specification's
+    vec3 singleScatter = f0 * albedo.x + albedo.y; // the split sum's second factor
+    // What single scattering loses on rough surfaces (light bouncing between microfacets) comes back as
+    // Fdez-Agüera's multiple-scattering term (as three.js and the Khronos sample viewer add it): the lost
+    // fraction 1 - Ess, reflected again with the average Fresnel, lit by the irradiance. A white metal under
+    // a uniform sky then reflects the sky whatever its roughness.
+    float singleAlbedo = albedo.x + albedo.y;
+    vec3 averageFresnel = f0 + (1.0 - f0) / 21.0;
+    vec3 multiScatter = singleScatter * averageFresnel * (1.0 - singleAlbedo) /
+                        (1.0 - (1.0 - singleAlbedo) * averageFresnel);
+    vec3 radianceOfIrradiance = irradianceAt(n) / kPi;
+    // The diffuse layer gets what neither specular term reflects (the (1 - F) of the specification's
     // dielectric mix, integrated), so a white dielectric under a uniform sky reflects exactly the sky.
-    vec3 diffuse = diffuseColor * (1.0 - specularAlbedo) * irradianceAt(n) / kPi;
+    vec3 diffuse = diffuseColor * (1.0 - singleScatter - multiScatter) * radianceOfIrradiance;
     vec3 prefiltered =
         textureLod(prefilteredEnvironment, mapDirection(reflected), roughness * frame.params.x).rgb;
-    vec3 specular = prefiltered * specularAlbedo;
+    vec3 specular = prefiltered * singleScatter + multiScatter * radianceOfIrradiance;
     // Occlusion darkens the environment's light only; emission is the surface's own.
     vec3 color = (diffuse + specular) * occlusion + emissive;
 #endif

@@ -4,7 +4,6 @@
 #include "quad_scene.hpp"
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
-#include "texgraph/image_lighting.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -142,31 +141,30 @@ TEST(TexviewCore, ReportAndProgressNameEveryStep) {
         << "a load quicker than a second shows no progress by default";
 }
 
-// Under a sky of uniform radiance L, a white dielectric reflects exactly L whatever its roughness: its
-// diffuse layer takes what the specular lobe leaves. A white metal reflects L times the BRDF's directional
-// albedo (A + B of the split sum), which the table holds.
-TEST(TexviewCore, UniformSkyGivesClosedFormColours) {
+// The white furnace: under a sky of uniform radiance L a white surface reflects exactly L, whatever its
+// roughness and metalness. A dielectric's diffuse layer takes what its specular lobe leaves; a metal's
+// single scattering loses energy on rough surfaces (0.162 of 0.5 at roughness 1 before the
+// multiple-scattering term), which the multiple-scattering term returns. Within 1 %.
+TEST(TexviewCore, WhiteFurnaceReflectsTheSkyAtEveryRoughness) {
     const auto dir = freshOutputDirectory("texview-furnace");
     const auto sky = writeUniformSky(dir, 0.5f);
-    QuadScene scene;
-    scene.materials = {{{"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 0.6}}}}};
-    scene.quads = {{0, {0, 0, 0}}};
-    const auto dielectric = view(writeQuadScene(dir / "dielectric", scene), {"--env", sky.string()});
-    ASSERT_EQ(dielectric.run.exitCode, 0) << dielectric.run.output;
-    const glm::vec3 white = centre(dielectric.image);
-    std::cout << "white dielectric: " << white.r << " (sky 0.5)\n";
-    for (int c = 0; c < 3; ++c)
-        EXPECT_NEAR(white[c], 0.5f, 0.003f);
-
-    scene.materials = {{{"pbrMetallicRoughness", {{"metallicFactor", 1.0}, {"roughnessFactor", 0.5}}}}};
-    const auto metal = view(writeQuadScene(dir / "metal", scene), {"--env", sky.string()});
-    ASSERT_EQ(metal.run.exitCode, 0) << metal.run.output;
-    // The centre pixel sees the quad head-on (n.v = 1); the table's last column is n.v = 63/64.
-    const glm::dvec2 albedo = directionalAlbedo(63.0 / 64.0, 0.5, 4096);
-    const glm::vec3 shiny = centre(metal.image);
-    std::cout << "white metal: " << shiny.r << ", expected " << 0.5 * (albedo.x + albedo.y) << "\n";
-    for (int c = 0; c < 3; ++c)
-        EXPECT_NEAR(shiny[c], 0.5 * (albedo.x + albedo.y), 0.005);
+    for (const double metallic : {0.0, 1.0})
+        for (const double roughness : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+            QuadScene scene;
+            scene.materials = {
+                {{"pbrMetallicRoughness", {{"metallicFactor", metallic}, {"roughnessFactor", roughness}}}}};
+            scene.quads = {{0, {0, 0, 0}}};
+            const std::string name = "m" + std::to_string(static_cast<int>(metallic)) + "-r" +
+                                     std::to_string(static_cast<int>(roughness * 100));
+            const auto result = view(writeQuadScene(dir / name, scene), {"--env", sky.string()});
+            ASSERT_EQ(result.run.exitCode, 0) << result.run.output;
+            const glm::vec3 colour = centre(result.image);
+            std::cout << "white, metallic " << metallic << ", roughness " << roughness << ": " << colour.r
+                      << " (sky 0.5)\n";
+            for (int c = 0; c < 3; ++c)
+                EXPECT_NEAR(colour[c], 0.5f, 0.005f)
+                    << "metallic " << metallic << ", roughness " << roughness;
+        }
 }
 
 // Two half-transparent unlit quads, the near one first in the file: sorted back to front, the far one is
