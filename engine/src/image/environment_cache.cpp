@@ -1,14 +1,13 @@
 #include "texgraph/environment_cache.hpp"
 
 #include "texgraph/mipmap.hpp"
+#include "util/hash.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <cstdio>
-#include <cstring>
 #include <fstream>
-#include <span>
+#include <string>
 #include <system_error>
 #include <thread>
 #include <unistd.h>
@@ -19,51 +18,38 @@ namespace {
 // Bumped whenever prefilterEnvironment or this file's layout changes what a file holds, so that files
 // written before are never read as today's result.
 constexpr std::uint64_t kFilterVersion = 1;
-constexpr std::array<char, 8> kMagic = {'T', 'G', 'E', 'N', 'V', 'P', 'F', '1'};
+constexpr std::array<char, 8> kMagic = {'T', 'G', 'E', 'N', 'V', 'P', 'F', '2'};
 
-// FNV-1a over 8-byte words (the tail byte by byte), 64 bits: a name for the inputs, not a defence against
-// anyone; a word at a time keeps a large map's key to a few milliseconds.
-struct Hash {
-    std::uint64_t value = 1469598103934665603ull;
-    void add(std::span<const std::byte> bytes) {
-        std::size_t i = 0;
-        for (; i + 8 <= bytes.size(); i += 8) {
-            std::uint64_t word;
-            std::memcpy(&word, bytes.data() + i, 8);
-            value = (value ^ word) * 1099511628211ull;
-        }
-        for (; i < bytes.size(); ++i)
-            value = (value ^ static_cast<std::uint64_t>(bytes[i])) * 1099511628211ull;
-    }
-    template <typename T>
-    void add(const T& scalar) {
-        add(std::as_bytes(std::span(&scalar, 1)));
-    }
-};
+using Key = std::array<char, 32>; // Fnv1a128's hex digest
 
 struct Header {
     std::array<char, 8> magic = kMagic;
-    std::uint64_t key = 0;
+    Key key{};
     std::int32_t size = 0, samples = 0, levels = 0, padding = 0;
 };
 
-std::uint64_t keyOf(const EnvironmentImages& map, int size, int samples) {
-    Hash hash;
-    hash.add(kFilterVersion);
-    hash.add(static_cast<std::int32_t>(map.kind));
-    hash.add(static_cast<std::int32_t>(size));
-    hash.add(static_cast<std::int32_t>(samples));
+Key keyOf(const EnvironmentImages& map, int size, int samples) {
+    Fnv1a128 hash;
+    const auto addNumber = [&](std::int64_t value) { hash.addField(std::to_string(value)); };
+    addNumber(static_cast<std::int64_t>(kFilterVersion));
+    addNumber(static_cast<std::int64_t>(map.kind));
+    addNumber(size);
+    addNumber(samples);
     for (const Image& layer : map.layers) {
         for (const int field : {layer.width, layer.height, layer.channels, static_cast<int>(layer.colorSpace),
                                 static_cast<int>(layer.precision)})
-            hash.add(static_cast<std::int32_t>(field));
-        hash.add(std::as_bytes(std::span(layer.pixels)));
+            addNumber(field);
+        hash.addField(
+            {reinterpret_cast<const char*>(layer.pixels.data()), layer.pixels.size() * sizeof(float)});
     }
-    return hash.value;
+    const std::string digest = hash.hexDigest();
+    Key key{};
+    std::copy_n(digest.begin(), std::min(digest.size(), key.size()), key.begin());
+    return key;
 }
 
 // The file's levels, or nothing when it is missing or does not match in every respect.
-std::optional<PrefilteredEnvironment> read(const std::filesystem::path& file, std::uint64_t key, int size,
+std::optional<PrefilteredEnvironment> read(const std::filesystem::path& file, const Key& key, int size,
                                            int samples) {
     std::ifstream in(file, std::ios::binary);
     Header header;
@@ -95,7 +81,7 @@ std::optional<PrefilteredEnvironment> read(const std::filesystem::path& file, st
     return result;
 }
 
-void write(const std::filesystem::path& file, std::uint64_t key, int size, int samples,
+void write(const std::filesystem::path& file, const Key& key, int size, int samples,
            const PrefilteredEnvironment& result) {
     std::error_code error;
     std::filesystem::create_directories(file.parent_path(), error);
@@ -128,10 +114,8 @@ void write(const std::filesystem::path& file, std::uint64_t key, int size, int s
     if (error) std::filesystem::remove(partial, error);
 }
 
-std::filesystem::path fileFor(std::uint64_t key, const std::filesystem::path& cacheDir) {
-    char name[32];
-    std::snprintf(name, sizeof name, "%016llx.bin", static_cast<unsigned long long>(key));
-    return cacheDir / "environments" / name;
+std::filesystem::path fileFor(const Key& key, const std::filesystem::path& cacheDir) {
+    return cacheDir / "environments" / (std::string(key.begin(), key.end()) + ".bin");
 }
 
 } // namespace
@@ -145,7 +129,7 @@ PrefilteredEnvironment prefilterEnvironmentCached(const EnvironmentImages& map, 
                                                   const std::optional<std::filesystem::path>& cacheDir,
                                                   int samples) {
     if (!cacheDir) return prefilterEnvironment(map, size, samples);
-    const std::uint64_t key = keyOf(map, size, samples);
+    const Key key = keyOf(map, size, samples);
     const auto file = fileFor(key, *cacheDir);
     if (auto cached = read(file, key, size, samples)) return std::move(*cached);
     PrefilteredEnvironment result = prefilterEnvironment(map, size, samples);

@@ -1,7 +1,7 @@
 #include "shaders/cache_key.hpp"
 
-#include "shaders/hash.hpp"
 #include "shaders/shader_stage.hpp"
+#include "util/hash.hpp"
 
 #include <glslang/Public/ShaderLang.h>
 

@@ -1,13 +1,14 @@
-// A small 128-bit non-cryptographic hash (FNV-1a 128) for shader cache keys: no external dependency, stable
-// across platforms and releases, and wide enough that accidental collisions between cache entries are not a
-// practical concern. It is not meant to resist deliberate collisions.
+// A small 128-bit non-cryptographic hash (FNV-1a 128) for on-disk cache keys (shaders, prefiltered
+// environments): no external dependency, stable across platforms and releases, and wide enough that
+// accidental collisions between cache entries are not a practical concern. It is not meant to resist
+// deliberate collisions.
 #pragma once
 
 #include <cstdint>
 #include <string>
 #include <string_view>
 
-namespace texgraph::shader {
+namespace texgraph {
 
 class Fnv1a128 {
 public:
@@ -23,4 +24,4 @@ private:
     std::uint64_t low_ = 0x62b821756295c58dULL;
 };
 
-} // namespace texgraph::shader
+} // namespace texgraph

@@ -1,6 +1,6 @@
-#include "shaders/hash.hpp"
+#include "util/hash.hpp"
 
-namespace texgraph::shader {
+namespace texgraph {
 namespace {
 
 // The FNV 128-bit prime is 2^88 + 0x13B, so multiplying by it is a shift plus a multiply by a small constant;
@@ -39,4 +39,4 @@ std::string Fnv1a128::hexDigest() const {
     return hex;
 }
 
-} // namespace texgraph::shader
+} // namespace texgraph
