@@ -24,12 +24,7 @@ void expectRunsInFolder(const fs::path& folder, const std::string& program,
 
 TEST(BareFileNames, EveryProgramReadsAFileNamedWithoutAFolder) {
     const auto dir = freshOutputDirectory("bare-file-names");
-    writeSolidImage(dir / "base.png", {1, 0.5f, 0, 1});
-    QuadScene scene;
-    scene.images = {{{"uri", "base.png"}}};
-    scene.textures = {{{"source", 0}}};
-    scene.materials = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
-    scene.quads = {{0, {0, 0, 0}}};
+    const QuadScene scene = texturedQuadScene(dir);
     ASSERT_EQ(writeQuadScene(dir, scene).filename(), "scene.gltf");
     Image sky(16, 8, 4, ColorSpace::Linear, Precision::F32);
     for (float& v : sky.pixels)

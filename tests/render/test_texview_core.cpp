@@ -123,12 +123,7 @@ TEST(TexviewCore, OnlyImagesASamplerFiltersBetweenMipsGetAChain) {
 // progress however quick it is, and ends it with the time the load took.
 TEST(TexviewCore, ReportAndProgressNameEveryStep) {
     const auto dir = freshOutputDirectory("texview-report");
-    writeSolidImage(dir / "base.png", {1, 0.5f, 0, 1});
-    QuadScene scene;
-    scene.images = {{{"uri", "base.png"}}};
-    scene.textures = {{{"source", 0}}};
-    scene.materials = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
-    scene.quads = {{0, {0, 0, 0}}};
+    const QuadScene scene = texturedQuadScene(dir);
     const auto result = view(writeQuadScene(dir, scene), {"--report", "--progress-after", "0"});
     ASSERT_EQ(result.run.exitCode, 0) << result.run.output;
     const std::string& text = result.run.output;

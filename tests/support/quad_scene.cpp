@@ -68,6 +68,16 @@ fs::path writeQuadScene(const fs::path& dir, const QuadScene& scene) {
     return file;
 }
 
+QuadScene texturedQuadScene(const fs::path& dir) {
+    writeSolidImage(dir / "base.png", {1, 0.5f, 0, 1});
+    QuadScene scene;
+    scene.images = {{{"uri", "base.png"}}};
+    scene.textures = {{{"source", 0}}};
+    scene.materials = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+    scene.quads = {{0, {0, 0, 0}}};
+    return scene;
+}
+
 void writeSolidImage(const fs::path& file, glm::vec4 color, int size) {
     fs::create_directories(file.parent_path());
     Image image(size, size, 4, ColorSpace::Srgb, Precision::U8);

@@ -23,6 +23,9 @@ struct QuadScene {
 // Writes dir/scene.gltf and dir/quad.bin; returns the .gltf.
 std::filesystem::path writeQuadScene(const std::filesystem::path& dir, const QuadScene& scene);
 
+// One quad whose material reads dir/base.png (written here, an orange 8x8) as its base colour.
+QuadScene texturedQuadScene(const std::filesystem::path& dir);
+
 // A size x size PNG of one sRGB colour.
 void writeSolidImage(const std::filesystem::path& file, glm::vec4 color, int size = 8);
 
