@@ -119,6 +119,36 @@ TEST(TexviewCore, OnlyImagesASamplerFiltersBetweenMipsGetAChain) {
         EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;
 }
 
+// --explain gives each material's factors, and names what the viewer leaves out of it: an extension it does
+// not implement and the textures that extension would read, which are then not decoded.
+TEST(TexviewCore, ExplainGivesMaterialFactorsAndWhatIsNotImplemented) {
+    const auto dir = freshOutputDirectory("texview-explain-materials");
+    writeSolidImage(dir / "coat.png", {1, 1, 1, 1});
+    QuadScene scene;
+    scene.images = {{{"uri", "coat.png"}}};
+    scene.textures = {{{"source", 0}}};
+    scene.materials = {
+        {{"name", "coated"},
+         {"alphaMode", "MASK"},
+         {"alphaCutoff", 0.25},
+         {"pbrMetallicRoughness", {{"metallicFactor", 0.25}, {"roughnessFactor", 0.75}}},
+         {"extensions",
+          {{"KHR_materials_clearcoat", {{"clearcoatFactor", 1.0}, {"clearcoatTexture", {{"index", 0}}}}}}}}};
+    scene.quads = {{0, {0, 0, 0}}};
+    scene.extra = {{"extensionsUsed", {"KHR_materials_clearcoat"}}};
+    const auto result = view(writeQuadScene(dir, scene), {"--explain"});
+    ASSERT_EQ(result.run.exitCode, 0) << result.run.output;
+    const std::string& text = result.run.output;
+    for (const char* expected : {
+             "material 0 \"coated\": baseColorFactor (1, 1, 1, 1), metallic 0.25, roughness 0.75, emissive "
+             "(0, 0, 0), "
+             "normal scale 1, occlusion strength 1, MASK at 0.25",
+             "  KHR_materials_clearcoat is not implemented: clearcoatTexture not loaded",
+             "0 images of 1 decoded",
+         })
+        EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;
+}
+
 // --report names every step to the first image and the steady frame; --progress-after 0 shows the load's
 // progress however quick it is, and ends it with the time the load took.
 TEST(TexviewCore, ReportAndProgressNameEveryStep) {

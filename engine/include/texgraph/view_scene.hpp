@@ -51,6 +51,9 @@ struct ViewMaterial {
     bool doubleSided = false;
     bool unlit = false; // KHR_materials_unlit
     std::array<MaterialTexture, kMaterialSlotCount> textures{};
+    // What the viewer leaves out of this material, one line each: "KHR_materials_clearcoat is not
+    // implemented: clearcoatTexture, clearcoatRoughnessTexture not loaded" (for --explain).
+    std::vector<std::string> notImplemented;
     const MaterialTexture& slot(MaterialSlot s) const { return textures[static_cast<std::size_t>(s)]; }
 };
 

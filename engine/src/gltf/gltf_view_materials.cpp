@@ -3,6 +3,7 @@
 #include "gltf/gltf_view_parts.hpp"
 #include "texgraph/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
 #include <sstream>
@@ -125,6 +126,25 @@ std::string shown(double value) {
     return text.str();
 }
 
+// The material extensions texgraph-view does not implement, each with the textures it names (members
+// that are objects with an "index"), which are therefore never loaded.
+std::vector<std::string> notImplemented(const tinygltf::ExtensionMap& extensions) {
+    std::vector<std::string> lines;
+    for (const auto& [name, value] : extensions) {
+        if (std::find(std::begin(kSupportedGltfExtensions), std::end(kSupportedGltfExtensions), name) !=
+            std::end(kSupportedGltfExtensions))
+            continue;
+        std::string textures;
+        if (value.IsObject())
+            for (const std::string& key : value.Keys())
+                if (value.Get(key).IsObject() && value.Get(key).Has("index"))
+                    textures += (textures.empty() ? "" : ", ") + key;
+        lines.push_back(name + " is not implemented" +
+                        (textures.empty() ? "" : ": " + textures + " not loaded"));
+    }
+    return lines;
+}
+
 float factor(double value, const std::string& path, double low, double high) {
     if (!std::isfinite(value) || value < low || value > high)
         throw Error(path + ": " + shown(value) + " is outside [" + shown(low) + ", " + shown(high) + "]");
@@ -217,6 +237,7 @@ std::vector<ViewMaterial> viewMaterials(const tinygltf::Model& model) {
         slots[static_cast<std::size_t>(MaterialSlot::Emissive)] =
             textureOf(source.emissiveTexture.index, source.emissiveTexture.texCoord,
                       source.emissiveTexture.extensions, textureCount, path + ".emissiveTexture");
+        material.notImplemented = notImplemented(source.extensions);
         materials.push_back(std::move(material));
     }
     return materials;

@@ -149,6 +149,20 @@ std::string explainViewAnalysis(const ViewScene& scene, const ViewAnalysis& anal
                 out << "    " << note << "\n";
         }
     }
+    for (std::size_t m = 0; m < scene.materials.size(); ++m) {
+        const ViewMaterial& material = scene.materials[m];
+        const auto& c = material.baseColorFactor;
+        const auto& e = material.emissiveFactor;
+        out << "material " << m << " \"" << material.name << "\": baseColorFactor (" << c.r << ", " << c.g << ", "
+            << c.b << ", " << c.a << "), metallic " << material.metallicFactor << ", roughness "
+            << material.roughnessFactor << ", emissive (" << e.r << ", " << e.g << ", " << e.b << ")"
+            << ", normal scale " << material.normalScale << ", occlusion strength " << material.occlusionStrength
+            << ", " << alphaModeName(material.alphaMode);
+        if (material.alphaMode == AlphaMode::Mask) out << " at " << material.alphaCutoff;
+        out << (material.doubleSided ? ", double-sided" : "") << (material.unlit ? ", unlit" : "") << "\n";
+        for (const auto& line : material.notImplemented)
+            out << "  " << line << "\n";
+    }
     std::size_t blended = 0;
     for (std::size_t p = 0; p < scene.primitives.size(); ++p)
         if (analysis.variants[static_cast<std::size_t>(analysis.primitiveVariant[p])].key.alphaMode ==
