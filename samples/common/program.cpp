@@ -1,7 +1,6 @@
 #include "program.hpp"
 
 #include "texgraph/error.hpp"
-#include "texgraph/shader_compiler.hpp"
 
 #include <iostream>
 
@@ -25,19 +24,27 @@ void addEngineFlags(CLI::App& app, EngineFlags& flags) {
         "Print the Vulkan devices available and exit");
 }
 
-std::unique_ptr<Engine> createEngine(const EngineFlags& flags) {
+namespace {
+
+EngineOptions engineOptions(const EngineFlags& flags) {
     EngineOptions options{.context = {.deviceName = flags.deviceName,
                                       .instanceExtensions = flags.instanceExtensions,
                                       .presentation = flags.presentation},
                           .cacheDir = flags.cacheDir,
                           .useCache = !flags.noCache};
     if (flags.validation) options.context.validation = true;
-    return std::make_unique<Engine>(options);
+    return options;
+}
+
+} // namespace
+
+std::unique_ptr<Engine> createEngine(const EngineFlags& flags) {
+    return std::make_unique<Engine>(engineOptions(flags));
 }
 
 std::optional<std::filesystem::path> cacheDirectory(const EngineFlags& flags) {
     if (flags.noCache) return std::nullopt;
-    return flags.cacheDir.empty() ? defaultCacheDirectory() : std::filesystem::path(flags.cacheDir);
+    return cacheDirectoryOf(engineOptions(flags));
 }
 
 int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body) {

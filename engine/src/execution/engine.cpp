@@ -15,11 +15,11 @@ std::filesystem::path pipelineCacheFile(const Context& context, const std::files
     return cacheDir / ("pipelines-" + tag + ".bin");
 }
 
+} // namespace
+
 std::filesystem::path cacheDirectoryOf(const EngineOptions& options) {
     return options.cacheDir.empty() ? defaultCacheDirectory() : options.cacheDir;
 }
-
-} // namespace
 
 Engine::Engine(const EngineOptions& options)
     : context_(options.context), shaders_({.shaderDir = options.shaderDir,

@@ -193,7 +193,6 @@ std::vector<Image> Texture::levelsBelow2D(const Context& context, const Image& i
 }
 
 Texture Texture::create2D(const Context& context, const Image& image, const TextureDesc& desc) {
-    if (image.empty()) throw Error((desc.name.empty() ? "texture" : desc.name) + ": the image is empty");
     const auto limit = context.capabilities().maxImageDimension2D;
     if (static_cast<std::uint32_t>(std::max(image.width, image.height)) <= limit)
         return create2DFromLevels(context, image, levelsBelow2D(context, image, desc), desc);

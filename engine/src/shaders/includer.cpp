@@ -46,21 +46,26 @@ ShaderIncluder::includeSystem(const char* headerName, const char* /*includerName
     return includeFile(shaderDir_ / headerName, depth);
 }
 
+std::optional<std::string> ShaderIncluder::load(const fs::path& file) {
+    std::string name = sourceNameFor(file, shaderDir_);
+    if (!sources_.contains(name)) {
+        auto text = readWholeFile(file);
+        if (!text) return std::nullopt;
+        sources_.emplace(name, std::move(*text));
+    }
+    return name;
+}
+
 glslang::TShader::Includer::IncludeResult* ShaderIncluder::includeFile(const fs::path& file,
                                                                        std::size_t depth) {
     // nullptr makes glslang report "Could not process include directive for header name: ..." at the
     // #include line, which names both the including file and the missing header.
     if (depth > maxIncludeDepth) return nullptr;
-    const std::string name = sourceNameFor(file, shaderDir_);
-    auto known = sources_.find(name);
-    if (known == sources_.end()) {
-        auto text = readWholeFile(file);
-        if (!text) return nullptr;
-        known = sources_.emplace(name, std::move(*text)).first;
-    }
+    const auto name = load(file);
+    if (!name) return nullptr;
     // std::map never moves its elements, so the text stays where glslang was told it is.
-    const std::string& text = known->second;
-    return new IncludeResult(name, text.data(), text.size(), nullptr);
+    const std::string& text = sources_.find(*name)->second;
+    return new IncludeResult(*name, text.data(), text.size(), nullptr);
 }
 
 namespace {
@@ -106,18 +111,11 @@ std::vector<std::string> ShaderIncluder::loadIncludeClosure(const std::string& r
             if (!header->second) candidates.push_back(directory / header->first);
             candidates.push_back(shaderDir_ / header->first);
             std::string found = "missing: " + header->first;
-            for (const fs::path& candidate : candidates) {
-                const std::string name = sourceNameFor(candidate, shaderDir_);
-                if (sources_.contains(name)) {
-                    found = name;
+            for (const fs::path& candidate : candidates)
+                if (const auto name = load(candidate)) {
+                    found = *name;
                     break;
                 }
-                if (auto read = readWholeFile(candidate)) {
-                    sources_.emplace(name, std::move(*read));
-                    found = name;
-                    break;
-                }
-            }
             if (seen.insert(found).second) order.push_back(found);
         }
     }

@@ -8,6 +8,7 @@
 #include <functional>
 #include <glslang/Public/ShaderLang.h>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,9 @@ public:
 private:
     std::filesystem::path pathOf(const std::string& sourceName) const;
     IncludeResult* includeFile(const std::filesystem::path& file, std::size_t depth);
+    // The source name of `file`, its text read into sources_ unless already there; nothing when it cannot
+    // be read. What glslang includes and what the cache key hashes both come through here.
+    std::optional<std::string> load(const std::filesystem::path& file);
 
     std::filesystem::path shaderDir_;
     // Texts are kept for the whole compile: glslang reads them until releaseInclude, the error formatter

@@ -26,6 +26,10 @@ struct EngineOptions {
     std::filesystem::path shaderDir; // empty: defaultShaderDirectory()
 };
 
+// The folder the engine keeps its caches in (shaders, pipelines; programs keep theirs beside them, such as
+// prefiltered environments): options.cacheDir, or defaultCacheDirectory() when that is empty.
+std::filesystem::path cacheDirectoryOf(const EngineOptions& options);
+
 class Engine {
 public:
     explicit Engine(const EngineOptions& options = {});
