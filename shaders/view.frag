@@ -7,6 +7,7 @@
 // reflection weighted by metallic, occlusion multiplied in like a light map. Only the slots a variant
 // samples are declared (view_analysis.hpp decides them).
 #include "include/environment_lookup.glsl"
+#include "include/image_lighting.glsl"
 #include "include/lighting.glsl"
 #include "include/view_interface.glsl"
 
@@ -78,8 +79,6 @@ layout(location = 5) in vec4 vertexColor;
 
 layout(location = 0) out vec4 outColor;
 
-const float kPi = 3.14159265358979;
-
 // The debug views, in the order of view_renderer.hpp's ViewDebug.
 const int kDebugNone = 0, kDebugBaseColor = 1, kDebugNormal = 2, kDebugMetallic = 3, kDebugRoughness = 4,
           kDebugOcclusion = 5, kDebugEmissive = 6, kDebugTexCoord0 = 7, kDebugTexCoord1 = 8;
@@ -104,13 +103,7 @@ vec3 mapDirection(vec3 d) {
 }
 
 vec3 irradianceAt(vec3 n) {
-    vec3 d = mapDirection(n);
-    float basis[9] = float[9](0.282095, 0.488603 * d.y, 0.488603 * d.z, 0.488603 * d.x, 1.092548 * d.x * d.y,
-                              1.092548 * d.y * d.z, 0.315392 * (3.0 * d.z * d.z - 1.0), 1.092548 * d.x * d.z,
-                              0.546274 * (d.x * d.x - d.y * d.y));
-    vec3 sum = vec3(0.0);
-    for (int i = 0; i < 9; ++i) sum += frame.irradiance[i].rgb * basis[i];
-    return max(sum, vec3(0.0)); // band-limited ringing can dip below zero behind bright sources
+    return irradianceAt(frame.irradiance, mapDirection(n));
 }
 
 void main() {
@@ -202,28 +195,13 @@ void main() {
         textureLod(prefilteredEnvironment, mapDirection(reflected), roughness * frame.params.x).rgb * baseColor.rgb;
     vec3 color = mix(lit, reflection * occlusion, metallic) + emissive;
 #else
-    float nDotV = clamp(dot(n, toEye), 1e-4, 1.0);
-    vec3 f0 = mix(vec3(0.04), baseColor.rgb, metallic);
-    vec3 diffuseColor = mix(baseColor.rgb, vec3(0.0), metallic);
+    float nDotV = imageLightingNDotV(n, toEye);
     vec2 albedo = texture(albedoTable, vec2(nDotV, roughness)).rg;
-    vec3 singleScatter = f0 * albedo.x + albedo.y; // the split sum's second factor
-    // What single scattering loses on rough surfaces (light bouncing between microfacets) comes back as
-    // Fdez-Agüera's multiple-scattering term (as three.js and the Khronos sample viewer add it): the lost
-    // fraction 1 - Ess, reflected again with the average Fresnel, lit by the irradiance. A white metal under
-    // a uniform sky then reflects the sky whatever its roughness.
-    float singleAlbedo = albedo.x + albedo.y;
-    vec3 averageFresnel = f0 + (1.0 - f0) / 21.0;
-    vec3 multiScatter = singleScatter * averageFresnel * (1.0 - singleAlbedo) /
-                        (1.0 - (1.0 - singleAlbedo) * averageFresnel);
-    vec3 radianceOfIrradiance = irradianceAt(n) / kPi;
-    // The diffuse layer gets what neither specular term reflects (the (1 - F) of the specification's
-    // dielectric mix, integrated), so a white dielectric under a uniform sky reflects exactly the sky.
-    vec3 diffuse = diffuseColor * (1.0 - singleScatter - multiScatter) * radianceOfIrradiance;
     vec3 prefiltered =
         textureLod(prefilteredEnvironment, mapDirection(reflected), roughness * frame.params.x).rgb;
-    vec3 specular = prefiltered * singleScatter + multiScatter * radianceOfIrradiance;
+    vec3 radiance = metallicRoughnessRadiance(baseColor.rgb, metallic, irradianceAt(n), prefiltered, albedo);
     // Occlusion darkens the environment's light only; emission is the surface's own.
-    vec3 color = (diffuse + specular) * occlusion + emissive;
+    vec3 color = radiance * occlusion + emissive;
 #endif
     outColor = vec4(color * frame.params.y, baseColor.a);
 #endif

@@ -12,6 +12,7 @@
 // (COMBINE_ALPHA REPLACE of PREVIOUS) except in DOT3_RGBA, whose alpha is the dot product: the image is shown
 // over a grey backdrop checker there.
 #include "technique_sample.hpp"
+#include "texgraph/combine_table.hpp"
 #include "texgraph/image_io.hpp"
 #include "texgraph/technique_names.hpp"
 
@@ -85,6 +86,7 @@ int main(int argc, char** argv) {
         const std::array<CombineSource, 3> standard{{{S::Texture}, {S::Previous}, {S::Constant}}};
         std::vector<program::Tile> tiles;
         for (const auto function : allCombineFunctions()) {
+            if (combineFunctionInfo(function).readsImageLighting) continue; // glTF lighting: texgraph-view
             const std::string name = "function " + std::string(combineFunctionName(function));
             if (function == F::Dot3Rgb || function == F::Dot3Rgba) {
                 // The light vector normalize(0.5, -0.3, 0.8), encoded as 0.5 + 0.5 * L.

@@ -15,6 +15,11 @@ layout(set = 0, binding = 0, std140) uniform FrameBlock {
     vec4 lightColor;     // diffuse
     vec4 ambientColor;
     vec4 lightSpecular;
+    // Image-based lighting (METALLIC_ROUGHNESS): world to the environment map's frame, the irradiance's
+    // nine coefficients, x: the prefiltered cube's levels - 1, y: exposure.
+    mat4 environmentFromWorld;
+    vec4 irradiance[9];
+    vec4 imageLighting;
 } frame;
 
 struct StageUniforms {

@@ -124,6 +124,8 @@ GLint combineFunction(CombineFunction function) {
         return GL_DOT3_RGB;
     case CombineFunction::Dot3Rgba:
         return GL_DOT3_RGBA;
+    case CombineFunction::MetallicRoughness: // no fixed-function form: the oracle never draws it
+        throw Error("the GL oracle has no form of METALLIC_ROUGHNESS");
     }
     return GL_MODULATE;
 }

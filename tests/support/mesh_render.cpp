@@ -9,7 +9,8 @@ namespace texgraph::testing {
 
 Image renderTechniqueMesh(Engine& engine, const Technique& technique, Form form,
                           IntermediatePrecision intermediate, const MeshData& mesh, const glm::mat4& model,
-                          const Camera& camera, std::uint32_t width, std::uint32_t height) {
+                          const Camera& camera, std::uint32_t width, std::uint32_t height,
+                          const MeshImageLighting* lighting) {
     const Context& context = engine.context();
     const Plan plan =
         compile(technique, {.form = form, .intermediate = intermediate}, context.capabilities());
@@ -18,15 +19,21 @@ Image renderTechniqueMesh(Engine& engine, const Technique& technique, Form form,
     const RenderTarget target(
         context, {.width = width, .height = height, .format = TargetFormat::Rgba32F, .depth = true});
     const TechniqueDraw draw{.mesh = &gpuMesh, .model = model};
-    renderer.render(plan, technique, std::span(&draw, 1), {.camera = camera, .clearColor = {0, 0, 0, 1}},
-                    target);
+    TechniqueFrame frame{.camera = camera, .clearColor = {0, 0, 0, 1}};
+    if (lighting)
+        frame.imageLighting =
+            FrameImageLighting{.lighting = lighting->device,
+                               .environmentFromWorld = glm::mat3(lighting->reference.environmentFromWorld),
+                               .exposure = static_cast<float>(lighting->reference.exposure)};
+    renderer.render(plan, technique, std::span(&draw, 1), frame, target);
     return readback(context, target);
 }
 
 Image renderTechniqueMesh(Engine& engine, const Technique& technique, Form form,
-                          IntermediatePrecision intermediate, const MeshData& mesh, const MeshView& view) {
+                          IntermediatePrecision intermediate, const MeshData& mesh, const MeshView& view,
+                          const MeshImageLighting* lighting) {
     return renderTechniqueMesh(engine, technique, form, intermediate, mesh, view.model, view.camera,
-                               view.width, view.height);
+                               view.width, view.height, lighting);
 }
 
 Image referenceSheet(const Image& render, const MeshReference& reference) {

@@ -137,20 +137,24 @@ void expectFormsMatchReference(Engine& engine, const std::string& name, const Te
 
 void expectFormsMatchReference(Engine& engine, const std::string& name, const Technique& technique,
                                const MeshData& mesh, const MeshView& requestedView, const FormBounds& bounds,
-                               std::size_t minimumCovered) {
+                               std::size_t minimumCovered, const MeshImageLighting* lighting) {
     const Context& context = engine.context();
     const MeshView view = withDeviceTolerance(context, requestedView);
-    const MeshReference reference = referenceTechniqueMesh(technique, mesh, view);
+    ReferenceOptions options;
+    if (lighting) options.imageLighting = lighting->reference;
+    const MeshReference reference = referenceTechniqueMesh(technique, mesh, view, options);
     expectEnoughToCompare(name, reference, minimumCovered);
     const Subject subject{
         .render =
             [&](Form form, IntermediatePrecision precision) {
-                return renderTechniqueMesh(engine, technique, form, precision, mesh, view);
+                return renderTechniqueMesh(engine, technique, form, precision, mesh, view, lighting);
             },
         .reference =
             [&](std::optional<int> quantizeBits) {
                 if (!quantizeBits) return reference.image;
-                return referenceTechniqueMesh(technique, mesh, view, {.quantizeBits = quantizeBits}).image;
+                ReferenceOptions quantized = options;
+                quantized.quantizeBits = quantizeBits;
+                return referenceTechniqueMesh(technique, mesh, view, quantized).image;
             },
         .expectWithin =
             [&](const std::string& label, const Image& actual, const Image& expected, double bound) {

@@ -36,7 +36,7 @@ void expectFormsMatchReference(Engine& engine, const std::string& name, const Te
 // pixels, and they must not all show one colour.
 void expectFormsMatchReference(Engine& engine, const std::string& name, const Technique& technique,
                                const MeshData& mesh, const MeshView& view, const FormBounds& bounds,
-                               std::size_t minimumCovered);
+                               std::size_t minimumCovered, const MeshImageLighting* lighting = nullptr);
 
 // Two stages for the base-format tests: stage 0 modulates the material colour by a translucent checker, so
 // PREVIOUS differs from pixel to pixel; stage 1 applies `mode` (nearest, constant (0.3, 0.6, 0.9, 0.5)) to a

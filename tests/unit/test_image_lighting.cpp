@@ -87,6 +87,27 @@ TEST(ImageLighting, DirectionalAlbedoLimits) {
     EXPECT_LT(directionalAlbedo(1.0, 1.0, 512).x, directionalAlbedo(1.0, 0.2, 512).x);
 }
 
+// The lit colour's formula in double under a uniform sky of radiance L (irradiance pi L, every prefiltered
+// level L), with the albedo integrated exactly at each n.v: a white surface reflects L at every roughness,
+// metal or dielectric (the white furnace, before any texture or device is involved); a black dielectric
+// keeps only its specular share, which grows towards grazing views.
+TEST(ImageLighting, MetallicRoughnessRadianceConservesEnergy) {
+    const double sky = 0.5;
+    for (const double metallic : {0.0, 1.0})
+        for (const double roughness : {0.0, 0.25, 0.5, 0.75, 1.0})
+            for (const double nDotV : {0.1, 0.5, 1.0}) {
+                const glm::dvec2 albedo = directionalAlbedo(nDotV, roughness, 4096);
+                const glm::dvec3 white = metallicRoughnessRadiance(
+                    glm::dvec3(1.0), metallic, glm::dvec3(kPi * sky), glm::dvec3(sky), albedo);
+                EXPECT_NEAR(white.r, sky, 0.005 * sky)
+                    << "metallic " << metallic << ", roughness " << roughness << ", n.v " << nDotV;
+            }
+    const glm::dvec3 black = metallicRoughnessRadiance(glm::dvec3(0.0), 0.0, glm::dvec3(kPi * sky),
+                                                       glm::dvec3(sky), directionalAlbedo(1.0, 0.5, 4096));
+    EXPECT_GT(black.r, 0.0);
+    EXPECT_LT(black.r, 0.1 * sky); // about 4 % at normal incidence
+}
+
 TEST(ImageLighting, GgxDistributionIsNormalized) {
     // The integral of D(h) (n.h) over the hemisphere is 1, for every roughness.
     for (const double alpha : {0.05, 0.3, 1.0}) {

@@ -399,7 +399,7 @@ TEST(TechniqueJsonErrors, UnknownFunctionListsTheNames) {
     EXPECT_EQ(
         errorOf(R"({"stages":[{},{},{"mode":"COMBINE","combine":{"rgb":{"function":"MODULTE"}}}]})"),
         "wall.json: stages[2].combine.rgb.function: unknown function \"MODULTE\" (expected one of REPLACE, "
-        "MODULATE, ADD, ADD_SIGNED, INTERPOLATE, SUBTRACT, DOT3_RGB, DOT3_RGBA)");
+        "MODULATE, ADD, ADD_SIGNED, INTERPOLATE, SUBTRACT, DOT3_RGB, DOT3_RGBA, METALLIC_ROUGHNESS)");
 }
 
 TEST(TechniqueJsonErrors, AlphaMappingValuesAreChecked) {
@@ -581,6 +581,18 @@ TEST(TechniqueJsonErrors, Dot3IsNotAnAlphaFunction) {
         "no DOT3");
     EXPECT_EQ(errorOf(R"({"stages":[{"mode":"COMBINE","combine":{"rgb":{"function":"DOT3_RGBA"}}}]})"),
               "no error");
+}
+
+// The glTF material's lit colour reads from JSON like every function, and lights RGB only.
+TEST(TechniqueJsonErrors, MetallicRoughnessIsAnRgbFunction) {
+    EXPECT_EQ(errorOf(R"({"stages":[{},{"mode":"COMBINE","combine":{"rgb":{"function":"METALLIC_ROUGHNESS",
+                            "sources":["PREVIOUS","TEXTURE","CONSTANT"]}}}]})"),
+              "no error");
+    EXPECT_EQ(
+        errorOf(R"({"stages":[{"mode":"COMBINE","combine":{"alpha":{"function":"METALLIC_ROUGHNESS"}}}]})"),
+        "wall.json: stages[0].combine.alpha.function: METALLIC_ROUGHNESS is an RGB function only: it lights "
+        "a "
+        "colour, and alpha is not one");
 }
 
 TEST(TechniqueJsonErrors, ValuesOutOfRange) {

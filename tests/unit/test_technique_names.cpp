@@ -88,7 +88,8 @@ TEST(TechniqueNames, CombineFunction) {
                                   {CombineFunction::Interpolate, "INTERPOLATE"},
                                   {CombineFunction::Subtract, "SUBTRACT"},
                                   {CombineFunction::Dot3Rgb, "DOT3_RGB"},
-                                  {CombineFunction::Dot3Rgba, "DOT3_RGBA"}},
+                                  {CombineFunction::Dot3Rgba, "DOT3_RGBA"},
+                                  {CombineFunction::MetallicRoughness, "METALLIC_ROUGHNESS"}},
                                  combineFunctionName, combineFunctionFromName, allCombineFunctions);
 }
 

@@ -31,6 +31,20 @@ struct BlendPattern {
     bool staysInUnitRange = true; // false: results can leave [0,1], so only a clamping (UNORM) target works
 };
 
+// What a lit combine function (METALLIC_ROUGHNESS) reads at a fragment besides its arguments: the frame's
+// image-based lighting as seen from the fragment's shading normal and eye direction. The reference supplies
+// it from the CPU images the device samples; the generated shaders look the same things up on the device.
+class ImageLightingLookup {
+public:
+    virtual glm::dvec3 irradiance() const = 0;                  // E at the shading normal
+    virtual glm::dvec3 prefiltered(double roughness) const = 0; // the cube at the reflected direction
+    virtual glm::dvec2 albedo(double roughness) const = 0;      // the albedo table at (n.v, roughness)
+    virtual double exposure() const = 0;
+
+protected:
+    ~ImageLightingLookup() = default;
+};
+
 struct CombineFunctionInfo {
     CombineFunction function;
     int arguments; // how many of Arg0..Arg2 it reads
@@ -47,6 +61,11 @@ struct CombineFunctionInfo {
     // every function but DOT3, whose 4 (a0 - 1/2) . (a1 - 1/2) moves by 4 x 3 x 1/2 e = 6 e. What a stored
     // (rounded) PREVIOUS costs a later stage (multiPassErrorBound255).
     double argumentGain = 1.0;
+    // Lit functions read the frame's image lighting and the shading normal (`evaluate` is then null, and
+    // `evaluateLit` the double-precision form).
+    bool readsImageLighting = false;
+    glm::dvec3 (*evaluateLit)(const glm::dvec3& a0, const glm::dvec3& a1, const glm::dvec3& a2,
+                              const ImageLightingLookup& lighting) = nullptr;
 };
 
 const CombineFunctionInfo& combineFunctionInfo(CombineFunction function);

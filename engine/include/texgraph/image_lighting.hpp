@@ -43,6 +43,21 @@ double ggxDistribution(double nDotH, double alpha);
 double smithVisibility(double nDotL, double nDotV, double alpha); // V, with the 1 / (4 n.l n.v) folded in
 // The split sum's scale and bias of F0 for n.v and roughness, integrated with `samples` GGX samples.
 glm::dvec2 directionalAlbedo(double nDotV, double roughness, int samples);
+// The radiance the metallic-roughness BRDF reflects towards the eye, from the three lookups of image-based
+// lighting: `irradiance` E(n), `prefiltered` the prefiltered cube at the reflected direction and level
+// roughness x (levels - 1), `albedo` directionalAlbedo at (n.v, roughness). Single scattering by the split
+// sum, Fdez-Aguera's multiple scattering for the energy it loses, and a diffuse layer lit by what neither
+// reflects. The double-precision twin of shaders/include/image_lighting.glsl's function of the same name.
+glm::dvec3 metallicRoughnessRadiance(const glm::dvec3& baseColor, double metallic,
+                                     const glm::dvec3& irradiance, const glm::dvec3& prefiltered,
+                                     const glm::dvec2& albedo);
+// n.v as the albedo table is looked up at: kept off zero, where grazing views would divide by it.
+double imageLightingNDotV(const glm::dvec3& normal, const glm::dvec3& toEye);
+
+// The directional-albedo table every renderer samples: its size and the GGX samples per texel.
+inline constexpr int kAlbedoTableSize = 32;
+inline constexpr int kAlbedoTableSamples = 512;
+
 // A size x size table of directionalAlbedo, columns by n.v (texel centres), rows by roughness; RGBA float
 // with the scale in R, the bias in G.
 Image directionalAlbedoTable(int size, int samples);

@@ -9,6 +9,7 @@
 
 #include "texgraph/camera.hpp"
 #include "texgraph/image.hpp"
+#include "texgraph/image_lighting.hpp"
 #include "texgraph/mesh.hpp"
 #include "texgraph/plan.hpp"
 #include "texgraph/reference_raster.hpp"
@@ -23,6 +24,16 @@
 
 namespace texgraph {
 
+// What METALLIC_ROUGHNESS stages are lit by, as the device samples it: the prefiltered environment and the
+// albedo table (directionalAlbedoTable(kAlbedoTableSize, kAlbedoTableSamples), as GpuImageLighting uploads
+// it), the rotation from world to the map's frame and the exposure (TechniqueFrame::imageLighting).
+struct ReferenceImageLighting {
+    const PrefilteredEnvironment* environment = nullptr;
+    const Image* albedoTable = nullptr;
+    glm::dmat3 environmentFromWorld{1.0};
+    double exposure = 1.0;
+};
+
 struct ReferenceOptions {
     std::optional<int> quantizeBits; // 8: every stage stored in RGBA8, as the multi-pass RGBA8 form does
     glm::dvec4 clearColor{0.0, 0.0, 0.0, 1.0};
@@ -30,6 +41,7 @@ struct ReferenceOptions {
     DirectionalLight light;        // for lit primary colours (the renderer's default frame light)
     // Cube-map passes are stored at the plan's intermediate precision; their texels are rounded to it.
     IntermediatePrecision cubeStorage = IntermediatePrecision::Rgba32F;
+    std::optional<ReferenceImageLighting> imageLighting; // for METALLIC_ROUGHNESS stages
 };
 
 struct MeshReference {

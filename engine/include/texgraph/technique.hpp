@@ -108,7 +108,22 @@ struct TextureSource {
 
 // ---- Combine functions -----------------------------------------------------------------------------------
 enum class EnvMode { Replace, Modulate, Decal, Blend, Add, Combine };
-enum class CombineFunction { Replace, Modulate, Add, AddSigned, Interpolate, Subtract, Dot3Rgb, Dot3Rgba };
+// REPLACE .. DOT3_RGBA are ARB_texture_env_combine's and _dot3's. METALLIC_ROUGHNESS is the glTF
+// metallic-roughness BRDF under the frame's image-based lighting (TechniqueFrame::imageLighting), the lit
+// colour of a glTF material: Arg0 the base colour, Arg1 the material values and Arg2 their factors, glTF's
+// channels (G roughness, B metallic; each the product of the two), lit at the shading normal (bumped where
+// the technique bumps) and scaled by the frame's exposure. RGB only; it has no framebuffer form.
+enum class CombineFunction {
+    Replace,
+    Modulate,
+    Add,
+    AddSigned,
+    Interpolate,
+    Subtract,
+    Dot3Rgb,
+    Dot3Rgba,
+    MetallicRoughness
+};
 enum class SourceKind { Texture, TextureUnit, Constant, PrimaryColor, Previous };
 enum class Operand { SrcColor, OneMinusSrcColor, SrcAlpha, OneMinusSrcAlpha };
 

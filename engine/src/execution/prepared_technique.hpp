@@ -23,7 +23,9 @@ struct PreparedPass {
     float bumpRange = 1.0f;
     std::vector<vk::DescriptorImageInfo> images; // units, reads, bump map, displacement height
     std::vector<std::pair<std::size_t, const TextureSource*>>
-        sceneImages;                                  // images[i] is the frame's environment
+        sceneImages; // images[i] is the frame's environment
+    // images[i] and [i + 1] are the frame's prefiltered cube and albedo table (METALLIC_ROUGHNESS).
+    std::optional<std::size_t> imageLightingImages;
     std::vector<vk::DescriptorBufferInfo> frameInfos; // per layer drawn: the frame block it reads
     vk::DescriptorBufferInfo passInfo;
     std::vector<vk::WriteDescriptorSet> writes; // [0] frame block, [1] pass block, then images

@@ -151,6 +151,13 @@ PreparedTechnique TechniqueRenderer::prepare(const Plan& plan, const Technique& 
             prepared.images.push_back(image(*resources.samplers->get(t.displacement.sampler),
                                             *resources.textureFor(height, baseDir).view()));
         }
+        if (generated.readsImageLighting) { // views are the frame's
+            prepared.imageLightingImages = prepared.images.size();
+            prepared.images.push_back(
+                image(*resources.samplers->get(SamplerDesc::trilinear(Wrap::ClampToEdge)), vk::ImageView{}));
+            prepared.images.push_back(
+                image(*resources.samplers->get(SamplerDesc::bilinear(Wrap::ClampToEdge)), vk::ImageView{}));
+        }
         // A pass that leaves its result in the scratch target for `copyScratchTo`: the two swap roles from
         // here on, which is the copy without copying (they share one depth buffer and the same size).
         if (pass.copyScratchTo) std::swap(physical.at(pass.target), physical.at(*pass.copyScratchTo));

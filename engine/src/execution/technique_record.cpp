@@ -123,13 +123,21 @@ void TechniqueRenderer::render(PreparedTechnique& preparedTechnique, const Techn
                                         : glm::vec4(glm::vec3(light.position), 1.0f);
     auto writeFrame = [&](std::size_t index, const glm::mat4& view, const glm::mat4& projection,
                           const glm::vec3& eye) {
-        const FrameBlock block{.viewProjection = projection * view,
-                               .view = view,
-                               .eyePosition = glm::vec4(eye, 1.0f),
-                               .lightDirection = lightPosition,
-                               .lightColor = glm::vec4(light.diffuse, 1.0f),
-                               .ambientColor = glm::vec4(light.ambient, 1.0f),
-                               .lightSpecular = glm::vec4(light.specular, 1.0f)};
+        FrameBlock block{.viewProjection = projection * view,
+                         .view = view,
+                         .eyePosition = glm::vec4(eye, 1.0f),
+                         .lightDirection = lightPosition,
+                         .lightColor = glm::vec4(light.diffuse, 1.0f),
+                         .ambientColor = glm::vec4(light.ambient, 1.0f),
+                         .lightSpecular = glm::vec4(light.specular, 1.0f)};
+        if (frame.imageLighting) {
+            const FrameImageLighting& lighting = *frame.imageLighting;
+            block.environmentFromWorld = glm::mat4(lighting.environmentFromWorld);
+            for (std::size_t i = 0; i < 9; ++i)
+                block.irradiance[i] = glm::vec4(lighting.lighting->irradiance()[i], 0.0f);
+            block.imageLighting = {static_cast<float>(lighting.lighting->levelCount() - 1), lighting.exposure,
+                                   0.0f, 0.0f};
+        }
         write(state.frameBlocks[index], &block, sizeof(block));
     };
     if (frame.cubeFace)
@@ -150,6 +158,14 @@ void TechniqueRenderer::render(PreparedTechnique& preparedTechnique, const Techn
                 writeFrame(static_cast<std::size_t>(prepared.cubeFrames + face),
                            cubeFaceView(face, prepared.cubeCenter), cubeFaceProjection(),
                            prepared.cubeCenter);
+        if (const auto index = prepared.imageLightingImages) {
+            if (!frame.imageLighting || !frame.imageLighting->lighting)
+                throw Error("technique \"" + technique.name +
+                            "\": a METALLIC_ROUGHNESS stage reads the frame's image lighting, and the frame "
+                            "supplies none");
+            prepared.images[*index].imageView = *frame.imageLighting->lighting->prefiltered().view();
+            prepared.images[*index + 1].imageView = *frame.imageLighting->lighting->albedoTable().view();
+        }
         for (const auto& [index, source] : prepared.sceneImages)
             prepared.images[index].imageView = sceneEnvironmentView(technique, *source, frame);
         const int mirrored = prepared.cube || mirroredFrame ? 1 : 0;

@@ -122,9 +122,9 @@ const GraphicsPipeline& TechniqueRenderer::Resources::pipelineFor(const Pipeline
                             .descriptorType = vk::DescriptorType::eUniformBuffer,
                             .descriptorCount = 1,
                             .stageFlags = allGraphics});
-    const auto images = static_cast<std::uint32_t>(generated.unitSlots.size() + generated.reads.size() +
-                                                   (generated.readsBumpMap ? 1 : 0) +
-                                                   (generated.readsDisplacementMap ? 1 : 0));
+    const auto images = static_cast<std::uint32_t>(
+        generated.unitSlots.size() + generated.reads.size() + (generated.readsBumpMap ? 1 : 0) +
+        (generated.readsDisplacementMap ? 1 : 0) + (generated.readsImageLighting ? 2 : 0));
     for (std::uint32_t b = kFirstUnitBinding; b < kFirstUnitBinding + images; ++b)
         bindings.push_back({.binding = b,
                             .descriptorType = vk::DescriptorType::eCombinedImageSampler,

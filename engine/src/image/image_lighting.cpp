@@ -111,6 +111,26 @@ glm::dvec2 directionalAlbedo(double nDotV, double roughness, int samples) {
     return result / static_cast<double>(samples);
 }
 
+glm::dvec3 metallicRoughnessRadiance(const glm::dvec3& baseColor, double metallic,
+                                     const glm::dvec3& irradiance, const glm::dvec3& prefiltered,
+                                     const glm::dvec2& albedo) {
+    const glm::dvec3 f0 = glm::mix(glm::dvec3(0.04), baseColor, metallic);
+    const glm::dvec3 diffuseColor = glm::mix(baseColor, glm::dvec3(0.0), metallic);
+    const glm::dvec3 singleScatter = f0 * albedo.x + albedo.y;
+    const double singleAlbedo = albedo.x + albedo.y;
+    const glm::dvec3 averageFresnel = f0 + (1.0 - f0) / 21.0;
+    const glm::dvec3 multiScatter =
+        singleScatter * averageFresnel * (1.0 - singleAlbedo) / (1.0 - (1.0 - singleAlbedo) * averageFresnel);
+    const glm::dvec3 radianceOfIrradiance = irradiance / kPi;
+    const glm::dvec3 diffuse = diffuseColor * (1.0 - singleScatter - multiScatter) * radianceOfIrradiance;
+    const glm::dvec3 specular = prefiltered * singleScatter + multiScatter * radianceOfIrradiance;
+    return diffuse + specular;
+}
+
+double imageLightingNDotV(const glm::dvec3& normal, const glm::dvec3& toEye) {
+    return std::clamp(glm::dot(normal, toEye), 1e-4, 1.0);
+}
+
 Image directionalAlbedoTable(int size, int samples) {
     Image table(size, size, 4, ColorSpace::Linear, Precision::F32);
     for (int y = 0; y < size; ++y)

@@ -1,7 +1,9 @@
 #include "texgraph/combine_table.hpp"
 
 #include "texgraph/error.hpp"
+#include "texgraph/image_lighting.hpp"
 
+#include <algorithm>
 #include <array>
 
 namespace texgraph {
@@ -14,7 +16,7 @@ constexpr BlendPattern kNoPattern{0, 0, BF::One, BF::Zero, BlendOp::Add};
 
 // ARB_texture_env_combine and ARB_texture_env_dot3, as written in the reference page, each with the blend
 // state that computes it in the framebuffer where one exists.
-constexpr std::array<CombineFunctionInfo, 8> kCombineFunctions{{
+constexpr std::array<CombineFunctionInfo, 9> kCombineFunctions{{
     {CombineFunction::Replace,
      1,
      false,
@@ -85,6 +87,26 @@ constexpr std::array<CombineFunctionInfo, 8> kCombineFunctions{{
      {kNoPattern, kNoPattern, kNoPattern},
      0,
      6.0},
+    // The glTF material's lit colour (image_lighting.glsl, image_lighting.hpp). Not affine in the base
+    // colour (metals take F0 from it), so no blend state computes it: a multi-pass form reads PREVIOUS from
+    // an intermediate. Its gain is the light reaching the surface, which the frame decides: 1 stands for a
+    // result that stays in [0, 1] without clamping (exposure and environment of at most unit radiance).
+    {CombineFunction::MetallicRoughness,
+     3,
+     true,
+     "litMetallicRoughness(a0, a1, a2)",
+     nullptr,
+     {kNoPattern, kNoPattern, kNoPattern},
+     0,
+     1.0,
+     true,
+     [](const V& base, const V& values, const V& factors, const ImageLightingLookup& lighting) {
+         const double roughness = std::clamp(values.g * factors.g, 0.0, 1.0);
+         const double metallic = std::clamp(values.b * factors.b, 0.0, 1.0);
+         return metallicRoughnessRadiance(base, metallic, lighting.irradiance(),
+                                          lighting.prefiltered(roughness), lighting.albedo(roughness)) *
+                lighting.exposure();
+     }},
 }};
 
 using D = glm::dvec4;

@@ -20,6 +20,7 @@ struct StageInputs {
     std::span<const glm::dvec4> textureValues;
     glm::dvec4 primaryColor;
     glm::dvec4 previous;
+    const ImageLightingLookup* lighting;
 };
 
 std::string stageName(int stageIndex) {
@@ -63,7 +64,15 @@ glm::dvec3 evaluateChannel(const CombineChannel& channel, const StageInputs& in,
     std::array<glm::dvec3, 3> arguments{};
     for (std::size_t k = 0; k < static_cast<std::size_t>(info.arguments); ++k)
         arguments[k] = applyOperand(channel.operands[k], sourceValue(channel.sources[k], in), alphaChannel);
-    const glm::dvec3 value = info.evaluate(arguments[0], arguments[1], arguments[2]);
+    glm::dvec3 value;
+    if (info.readsImageLighting) {
+        if (!in.lighting)
+            throw Error(stageName(in.stageIndex) + ": " + std::string(combineFunctionName(channel.function)) +
+                        " reads the frame's image lighting, and none is given");
+        value = info.evaluateLit(arguments[0], arguments[1], arguments[2], *in.lighting);
+    } else {
+        value = info.evaluate(arguments[0], arguments[1], arguments[2]);
+    }
     return glm::clamp(value * static_cast<double>(channel.scale), 0.0, 1.0);
 }
 
@@ -90,12 +99,14 @@ glm::dvec4 quantize(const glm::dvec4& value, int bits) {
 } // namespace
 
 glm::dvec4 referenceCombineChain(const std::vector<Stage>& stages, std::span<const glm::dvec4> textureValues,
-                                 const glm::dvec4& primaryColor, std::optional<int> quantizeBits) {
+                                 const glm::dvec4& primaryColor, std::optional<int> quantizeBits,
+                                 const ImageLightingLookup* lighting) {
     if (quantizeBits && (*quantizeBits < 1 || *quantizeBits > 32))
         throw Error("referenceCombineChain: cannot quantize to " + std::to_string(*quantizeBits) + " bits");
     glm::dvec4 previous = primaryColor; // stage 0's PREVIOUS is the fragment's primary colour
     for (std::size_t i = 0; i < stages.size(); ++i) {
-        const StageInputs inputs{static_cast<int>(i), stages[i], textureValues, primaryColor, previous};
+        const StageInputs inputs{static_cast<int>(i), stages[i], textureValues,
+                                 primaryColor,        previous,  lighting};
         previous = evaluateStage(inputs);
         if (quantizeBits) previous = quantize(previous, *quantizeBits);
     }

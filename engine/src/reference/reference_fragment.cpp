@@ -5,6 +5,7 @@
 #include "texgraph/cube_faces.hpp"
 #include "texgraph/environment_map.hpp"
 #include "texgraph/error.hpp"
+#include "texgraph/image_lighting.hpp"
 #include "texgraph/texture_source_images.hpp"
 
 #include <cmath>
@@ -73,6 +74,52 @@ double stored(double value, IntermediatePrecision precision) {
     return value;
 }
 
+// The frame's image lighting at one fragment, looked up as the device does: irradiance from the
+// coefficients (never below zero), the prefiltered cube trilinearly at level roughness x (levels - 1) in the
+// reflected direction, the albedo table bilinearly at (n.v, roughness) with edges clamped.
+class FragmentImageLighting final : public ImageLightingLookup {
+public:
+    FragmentImageLighting(const ReferenceImageLighting& lighting,
+                          const std::vector<std::array<Image, 6>>& levels, const glm::dvec3& worldNormal,
+                          const glm::dvec3& worldToEye)
+        : lighting_(lighting), levels_(levels) {
+        const auto unit = [](const glm::dvec3& v) {
+            const double lengthSquared = glm::dot(v, v);
+            return lengthSquared > 1e-30 && lengthSquared < 1e30 ? v / std::sqrt(lengthSquared)
+                                                                 : glm::dvec3(0.0, 0.0, 1.0);
+        };
+        normal_ = unit(lighting.environmentFromWorld * worldNormal);
+        toEye_ = unit(lighting.environmentFromWorld * worldToEye);
+        reflected_ = 2.0 * glm::dot(normal_, toEye_) * normal_ - toEye_;
+    }
+    glm::dvec3 irradiance() const override {
+        return glm::max(evaluateIrradiance(lighting_.environment->irradiance, normal_), glm::dvec3(0.0));
+    }
+    glm::dvec3 prefiltered(double roughness) const override {
+        const double level = roughness * static_cast<double>(levels_.size() - 1);
+        const auto below = static_cast<std::size_t>(std::floor(level));
+        const std::size_t above = std::min(below + 1, levels_.size() - 1);
+        const double t = level - static_cast<double>(below);
+        const auto at = [&](std::size_t l) {
+            const auto v = sampleReferenceCube(levels_[l], Filter::Linear, reflected_);
+            return glm::dvec3(v[0], v[1], v[2]);
+        };
+        return glm::mix(at(below), at(above), t);
+    }
+    glm::dvec2 albedo(double roughness) const override {
+        const std::span<const Image> table(lighting_.albedoTable, 1);
+        const auto v = sampleReferenceMip(table, SamplerDesc::bilinear(Wrap::ClampToEdge),
+                                          imageLightingNDotV(normal_, toEye_), roughness, 0.0);
+        return {v[0], v[1]};
+    }
+    double exposure() const override { return lighting_.exposure; }
+
+private:
+    const ReferenceImageLighting& lighting_;
+    const std::vector<std::array<Image, 6>>& levels_;
+    glm::dvec3 normal_, toEye_, reflected_;
+};
+
 // Two-sided lighting lights a back-facing fragment with its normals turned around (-1); otherwise +1.
 double normalSide(const Technique& technique, const FragmentSite& site) {
     return technique.lightModel.twoSide && !site.frontFacing ? -1.0 : 1.0;
@@ -102,7 +149,17 @@ ShadedVertex shadeVertex(const Vertex& vertex, const glm::dmat4& model, const gl
 }
 
 ReferenceFragmentShader::ReferenceFragmentShader(const Technique& technique, FragmentShading shading)
-    : technique_(technique), shading_(std::move(shading)), levels_(shading_.baseDir) {}
+    : technique_(technique), shading_(std::move(shading)), levels_(shading_.baseDir) {
+    if (!shading_.imageLighting) return;
+    const ReferenceImageLighting& lighting = *shading_.imageLighting;
+    if (!lighting.environment || !lighting.albedoTable || lighting.environment->levelCount() < 1)
+        throw Error("reference: image lighting needs a prefiltered environment and an albedo table");
+    for (int level = 0; level < lighting.environment->levelCount(); ++level) {
+        std::array<Image, 6>& faces = prefilteredLevels_.emplace_back();
+        for (std::size_t face = 0; face < 6; ++face)
+            faces[face] = lighting.environment->faces[face][static_cast<std::size_t>(level)];
+    }
+}
 
 glm::dvec4 ReferenceFragmentShader::shade(const FragmentSite& site) {
     return chain(technique_.stages, technique_.primary, site);
@@ -118,7 +175,14 @@ glm::dvec4 ReferenceFragmentShader::chain(const std::vector<Stage>& stages, Prim
     values.reserve(stages.size());
     for (const auto& stage : stages)
         values.push_back(textureValue(stage, site));
-    return referenceCombineChain(stages, values, primaryColor(primary, site), shading_.quantizeBits);
+    if (!shading_.imageLighting)
+        return referenceCombineChain(stages, values, primaryColor(primary, site), shading_.quantizeBits);
+    if (technique_.bump.variant != BumpVariant::None)
+        throw Error("reference: image lighting at a bumped normal is not modelled here");
+    const FragmentImageLighting lighting(*shading_.imageLighting, prefilteredLevels_, shadingNormal(site),
+                                         shading_.eye - interpolate(site, site.centre).worldPosition);
+    return referenceCombineChain(stages, values, primaryColor(primary, site), shading_.quantizeBits,
+                                 &lighting);
 }
 
 glm::dvec4 ReferenceFragmentShader::primaryColor(PrimaryColor primary, const FragmentSite& site) const {

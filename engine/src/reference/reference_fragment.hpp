@@ -10,6 +10,7 @@
 #include "reference/reference_texture_levels.hpp"
 #include "texgraph/mesh.hpp"
 #include "texgraph/plan.hpp"
+#include "texgraph/reference_mesh.hpp"
 
 #include <array>
 #include <glm/glm.hpp>
@@ -50,6 +51,7 @@ struct FragmentShading {
     std::filesystem::path baseDir;   // for file textures
     // What cube-map passes are stored in: their texels are rounded to it (the plan's intermediate).
     IntermediatePrecision cubeStorage = IntermediatePrecision::Rgba32F;
+    std::optional<ReferenceImageLighting> imageLighting; // what METALLIC_ROUGHNESS stages are lit by
 };
 
 class ReferenceFragmentShader {
@@ -76,6 +78,7 @@ private:
     ReferenceTextureLevels levels_;
     std::map<std::string, std::array<Image, 6>> cubes_; // cube-map passes, rendered on first use
     std::map<const TextureSource*, std::array<Image, 6>> environmentCubes_; // ENVIRONMENT cube maps
+    std::vector<std::array<Image, 6>> prefilteredLevels_; // the image lighting's cube, a face array per level
     const std::array<Image, 6>& environmentCube(const TextureSource& source);
 };
 

@@ -34,7 +34,8 @@ MeshReference referenceTechniqueMesh(const Technique& technique, const MeshData&
                                                .light = techniqueLight(technique, options.light),
                                                .eye = glm::dvec3(view.camera.eye),
                                                .baseDir = options.baseDir,
-                                               .cubeStorage = options.cubeStorage});
+                                               .cubeStorage = options.cubeStorage,
+                                               .imageLighting = options.imageLighting});
 
     const int width = static_cast<int>(view.width), height = static_cast<int>(view.height);
     MeshReference result;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "texgraph/camera.hpp"
+#include "texgraph/combine_table.hpp"
 #include "texgraph/technique.hpp"
 
 #include <glm/glm.hpp>
@@ -45,9 +46,11 @@ glm::dvec2 applyTextureMatrix(const glm::mat4& textureMatrix, glm::dvec4 coord);
 // TEXTUREn reads textureValues[n]. `quantizeBits` (8 for RGBA8) rounds every stage's result to that many
 // bits, modelling a multi-pass render whose framebuffer stores each stage's result. Arguments a function does
 // not read are not evaluated. Throws texgraph::Error naming the stage for an undefined env mode, a texture
-// argument beyond textureValues, a DOT3 alpha function or a scale other than 1, 2 or 4.
+// argument beyond textureValues, a DOT3 alpha function or a scale other than 1, 2 or 4. A lit function
+// (METALLIC_ROUGHNESS) reads `lighting`, the frame's image lighting at the fragment; without it, an error.
 glm::dvec4 referenceCombineChain(const std::vector<Stage>& stages, std::span<const glm::dvec4> textureValues,
-                                 const glm::dvec4& primaryColor, std::optional<int> quantizeBits);
+                                 const glm::dvec4& primaryColor, std::optional<int> quantizeBits,
+                                 const ImageLightingLookup* lighting = nullptr);
 
 // Whether `value` passes `function` against `reference` (glAlphaFunc's and glDepthFunc's comparisons).
 bool referenceCompare(CompareFunction function, double value, double reference);

@@ -79,7 +79,8 @@ private:
     std::vector<ControlPointAttribute> controlPoints() const;
     std::string controlPointDeclarations(const char* direction, const char* prefix, bool array) const;
     bool usesCubeUnits_ = false;
-    bool usesShadingNormal_ = false; // a primary colour of this pass reads shadingNormal()
+    bool usesShadingNormal_ = false; // a primary colour or lit stage of this pass reads shadingNormal()
+    bool usesImageLighting_ = false; // a stage's function is lit by the frame's image lighting
     // Whether this pass samples the technique's bump map: it bumps, and a primary needs the normal.
     bool bumps() const { return usesShadingNormal_ && technique_.bump.variant != BumpVariant::None; }
     std::string shadingNormalFunctions() const;
@@ -96,6 +97,8 @@ private:
     int displacementBinding() const {
         return kFirstUnitBinding + static_cast<int>(unitSlots_.size() + reads_.size()) + (bumps() ? 1 : 0);
     }
+    // The prefiltered cube, then the albedo table, after every other binding.
+    int imageLightingBinding() const { return displacementBinding() + (tessellates() ? 1 : 0); }
 };
 
 TargetId PassBuilder::planTarget(PlanTarget::Kind kind, const std::string& pass) const {
@@ -467,6 +470,7 @@ void PassBuilder::emitStage(std::ostringstream& out, const std::string& chain, i
     const Combine combine = effectiveCombine(desc, stage);
     const auto& rgbInfo = combineFunctionInfo(combine.rgb.function);
     const auto& alphaInfo = combineFunctionInfo(combine.alpha.function);
+    if (rgbInfo.readsImageLighting) usesImageLighting_ = usesShadingNormal_ = true;
     out << "    { // " << chain << " stage " << stage << ": " << envModeName(desc.mode) << " "
         << combineFunctionName(combine.rgb.function) << " / " << combineFunctionName(combine.alpha.function)
         << "\n";
@@ -849,6 +853,11 @@ std::string PassBuilder::fragmentShader() {
         out << "vec4 sampleCubeUnit(samplerCube unit, vec4 coordinate) {\n    return texture(unit, "
                "coordinate.xyz);\n}\n\n";
     if (usesShadingNormal_) out << shadingNormalFunctions();
+    if (usesImageLighting_)
+        out << "layout(set = 0, binding = " << imageLightingBinding()
+            << ") uniform samplerCube imageLightingPrefiltered;\n"
+            << "layout(set = 0, binding = " << imageLightingBinding() + 1
+            << ") uniform sampler2D imageLightingAlbedo;\n#include \"include/technique_image_lighting.glsl\"\n\n";
     out << body.str() << main.str();
     return out.str();
 }
@@ -883,6 +892,7 @@ GeneratedPass PassBuilder::build() {
                             .tessControlSource = tessellates() ? tessControlShader() : std::string(),
                             .tessEvaluationSource = tessellates() ? tessEvaluationShader() : std::string(),
                             .readsDisplacementMap = tessellates(),
+                            .readsImageLighting = usesImageLighting_,
                             .vertexLocations = {0, 1, 3, 4, 5},
                             .key = {}};
     if (bumps() || tessellates()) generated.vertexLocations.insert(generated.vertexLocations.end(), {6, 7});

@@ -30,6 +30,8 @@ struct GeneratedPass {
     std::string tessControlSource;
     std::string tessEvaluationSource;
     bool readsDisplacementMap = false;
+    // METALLIC_ROUGHNESS: the frame's prefiltered cube and albedo table at the two bindings after all others.
+    bool readsImageLighting = false;
     // The vertex inputs read (locations of gpu_mesh.hpp's vertexLayout).
     std::vector<std::uint32_t> vertexLocations;
     std::string key; // what the shaders depend on, in words: equal keys, equal shaders

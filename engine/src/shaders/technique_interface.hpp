@@ -17,6 +17,9 @@ struct FrameBlock {
     glm::vec4 lightColor;
     glm::vec4 ambientColor;
     glm::vec4 lightSpecular;
+    glm::mat4 environmentFromWorld{1.0f};
+    std::array<glm::vec4, 9> irradiance{};
+    glm::vec4 imageLighting{0.0f, 1.0f, 0.0f, 0.0f}; // x: prefiltered levels - 1, y: exposure
 };
 
 struct StageUniforms {
@@ -39,6 +42,7 @@ struct TechniqueDrawBlock {
 };
 
 static_assert(sizeof(StageUniforms) == 144);
+static_assert(sizeof(FrameBlock) == 2 * 64 + 5 * 16 + 64 + 9 * 16 + 16);
 static_assert(sizeof(PassBlock) == 144 * kMaxStageSlots + 80);
 
 } // namespace texgraph

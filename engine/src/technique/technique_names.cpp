@@ -52,6 +52,7 @@ constexpr EnumName<CombineFunction> kCombineFunctionNames[] = {
     {CombineFunction::Subtract, "SUBTRACT"},
     {CombineFunction::Dot3Rgb, "DOT3_RGB"},
     {CombineFunction::Dot3Rgba, "DOT3_RGBA"},
+    {CombineFunction::MetallicRoughness, "METALLIC_ROUGHNESS"},
 };
 constexpr auto kCombineFunctions = valuesOf(kCombineFunctionNames);
 

@@ -39,6 +39,9 @@ void checkChannel(const Checker& checker, const CombineChannel& channel, bool al
     if (alpha && isDot3(channel.function))
         checker.fail(memberPath(path, "function"), std::string(combineFunctionName(channel.function)) +
                                                        " is an RGB function only; COMBINE_ALPHA has no DOT3");
+    if (alpha && channel.function == CombineFunction::MetallicRoughness)
+        checker.fail(memberPath(path, "function"),
+                     "METALLIC_ROUGHNESS is an RGB function only: it lights a colour, and alpha is not one");
     for (std::size_t i = 0; i < channel.sources.size(); ++i) {
         const CombineSource& source = channel.sources[i];
         if (source.kind != SourceKind::TextureUnit) continue;

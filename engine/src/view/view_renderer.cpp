@@ -17,8 +17,6 @@ namespace {
 
 constexpr std::uint32_t kFrameBinding = 0, kMaterialBinding = 1, kFirstSlotBinding = 2,
                         kEnvironmentBinding = 7, kAlbedoBinding = 8;
-constexpr int kAlbedoTableSize = 32;
-constexpr int kAlbedoTableSamples = 512;
 
 constexpr std::string_view kDebugNames[] = {"none",      "base-color", "normal", "metallic", "roughness",
                                             "occlusion", "emissive",   "uv0",    "uv1"};
@@ -164,13 +162,7 @@ ViewRenderer::ViewRenderer(const Context& context, ShaderCompiler& shaders, Samp
         stats_.levelsUploaded += 1 + static_cast<int>(below.size());
         report();
     }
-    environment_ = Texture::createCubeFromLevels(
-        context, std::span<const std::vector<Image>, 6>(environment.faces.data(), 6),
-        {.name = "environment"});
-    environmentLevels_ = environment.levelCount();
-    irradiance_ = environment.irradiance;
-    albedoTable_ = Texture::create2D(context, directionalAlbedoTable(kAlbedoTableSize, kAlbedoTableSamples),
-                                     {.mipmaps = false, .name = "directional albedo"});
+    lighting_.emplace(context, environment);
 
     const vk::DeviceSize alignment =
         context.physicalDevice().getProperties().limits.minUniformBufferOffsetAlignment;
@@ -269,11 +261,11 @@ void ViewRenderer::record(const vk::raii::CommandBuffer& cmd, const RenderTarget
     block.viewProjection = frame.projection * frame.view;
     block.eyePosition = glm::vec4(frame.eye, 1.0f);
     for (std::size_t i = 0; i < 9; ++i)
-        block.irradiance[i] = glm::vec4(irradiance_[i], 0.0f);
+        block.irradiance[i] = glm::vec4(lighting_->irradiance()[i], 0.0f);
     block.lightDirection = glm::vec4(glm::normalize(settings.lightDirection), 0.0f);
     block.lightColor = glm::vec4(settings.lightColor, 1.0f);
     block.ambientColor = glm::vec4(settings.ambient, 1.0f);
-    block.params = {static_cast<float>(environmentLevels_ - 1), settings.exposure,
+    block.params = {static_cast<float>(lighting_->levelCount() - 1), settings.exposure,
                     static_cast<float>(static_cast<int>(settings.debug)), 0.0f};
     std::memcpy(frameBlock_.mapped, &block, sizeof block);
 
@@ -327,13 +319,13 @@ void ViewRenderer::record(const vk::raii::CommandBuffer& cmd, const RenderTarget
         }
         if (!key.unlit) {
             images.push_back({.sampler = environmentSampler,
-                              .imageView = *environment_->view(),
+                              .imageView = *lighting_->prefiltered().view(),
                               .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal});
             imageBindings.push_back(kEnvironmentBinding);
         }
         if (!key.unlit && key.shading == ViewShading::Pbr) {
             images.push_back({.sampler = tableSampler,
-                              .imageView = *albedoTable_->view(),
+                              .imageView = *lighting_->albedoTable().view(),
                               .imageLayout = vk::ImageLayout::eShaderReadOnlyOptimal});
             imageBindings.push_back(kAlbedoBinding);
         }

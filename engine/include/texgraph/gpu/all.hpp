@@ -12,6 +12,7 @@
 #include "texgraph/gpu/gpu_memory.hpp"
 #include "texgraph/gpu/gpu_mesh.hpp"
 #include "texgraph/gpu/gpu_timer.hpp"
+#include "texgraph/gpu/image_lighting.hpp"
 #include "texgraph/gpu/pipeline.hpp"
 #include "texgraph/gpu/prelight_render.hpp"
 #include "texgraph/gpu/render_target.hpp"

@@ -6,6 +6,7 @@
 #include "texgraph/camera.hpp"
 #include "texgraph/gpu/gpu_environment.hpp"
 #include "texgraph/gpu/gpu_mesh.hpp"
+#include "texgraph/gpu/image_lighting.hpp"
 #include "texgraph/gpu/pipeline.hpp"
 #include "texgraph/gpu/render_target.hpp"
 #include "texgraph/gpu/texture.hpp"
@@ -38,6 +39,15 @@ struct CubeFaceCamera {
     float nearPlane = 0.01f, farPlane = 1000.0f;
 };
 
+// What METALLIC_ROUGHNESS stages are lit by: image lighting on the device, the rotation from the
+// technique's world to the map's frame (environment_map.hpp's, +z up; a glTF scene's world is +y up) and the
+// exposure that scales the lit colour.
+struct FrameImageLighting {
+    const GpuImageLighting* lighting = nullptr;
+    glm::mat3 environmentFromWorld{1.0f};
+    float exposure = 1.0f;
+};
+
 struct TechniqueFrame {
     Camera camera;
     DirectionalLight light;
@@ -49,6 +59,8 @@ struct TechniqueFrame {
     // What stages whose environment comes from SCENE sample: a map rendered from the scene (captured, and
     // converted where the stage reads another kind). Its kind must be the stage's.
     std::optional<EnvironmentView> sceneEnvironment;
+    // What lit stages (METALLIC_ROUGHNESS) read; a technique with one needs it.
+    std::optional<FrameImageLighting> imageLighting;
 };
 
 // The vertices the tessellator makes of one triangle patch at `level` on every edge and inside.

@@ -5,6 +5,7 @@
 
 #include "texgraph/gpu/gpu_memory.hpp"
 #include "texgraph/gpu/gpu_mesh.hpp"
+#include "texgraph/gpu/image_lighting.hpp"
 #include "texgraph/gpu/pipeline.hpp"
 #include "texgraph/gpu/render_target.hpp"
 #include "texgraph/gpu/texture.hpp"
@@ -122,10 +123,7 @@ private:
     std::array<ViewAnalysis, 2> analyses_;                 // by ViewShading
     std::vector<std::unique_ptr<GpuMesh>> meshes_;         // per primitive
     std::map<std::pair<int, ColorSpace>, Texture> images_; // per image and colour space read in
-    std::optional<Texture> environment_;                   // the prefiltered cube
-    std::optional<Texture> albedoTable_;
-    std::array<glm::vec3, 9> irradiance_{};
-    int environmentLevels_ = 1;
+    std::optional<GpuImageLighting> lighting_;
     GpuBuffer materials_; // every material's block, one aligned slice each (the default material last)
     vk::DeviceSize materialStride_ = 0;
     GpuBuffer frameBlock_;
