@@ -41,7 +41,7 @@ function(texgraph_benchmark folder)
 endfunction()
 
 foreach(folder bench-techniques bench-lightmap bench-alpha bench-bump bench-displacement bench-envmap
-               bench-coordinates bench-filtering bench-view)
+               bench-coordinates bench-filtering bench-view bench-scenes)
   texgraph_benchmark(${folder})
 endforeach()
 # texgraph against OpenGL fixed function on the same rasterizer: draws GL through the OSMesa oracle of

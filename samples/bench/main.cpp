@@ -30,8 +30,8 @@ struct Benchmark {
     // A knob only the environment sets (lavapipe's float sampling path), and the tag its rows' settings get.
     std::map<std::string, std::string> environment = {};
     std::string tag = {};
-    // Needs the OpenGL oracle (OSMesa, built with the tests): skipped, and said so, where it is absent.
-    bool needsOpenGl = false;
+    // What it measures against, where that may be absent (it then exits 77): skipped, and said so.
+    std::string skippedWithout = {};
 };
 
 // What a benchmark program exits with where what it measures against is not installed.
@@ -93,7 +93,17 @@ const std::vector<Benchmark> kBenchmarks{
      {"--frames", "2", "--rounds", "1", "--size", "64x64"},
      {},
      {},
-     true},
+     "the OpenGL oracle (OSMesa, built with the tests)"},
+    // Real glTF scenes: the viewer's shader and every form and intermediate of the pass graph.
+    {"texgraph-bench-scenes",
+     {"gltf_AlphaBlendModeTest", "gltf_BoxTextured", "gltf_MultiUVTest", "gltf_NormalTangentTest",
+      "gltf_TextureCoordinateTest", "gltf_TextureSettingsTest", "gltf_TextureTransformTest", "gltf_VertexColorTest",
+      "gltf_WaterBottle"},
+     {},
+     {"--frames", "2", "--size", "64x64"},
+     {},
+     {},
+     "the shared glTF models (../shared/assets/models)"},
 };
 
 // The processor's name as the kernel reports it (x86 and most others: "model name").
@@ -167,9 +177,9 @@ int main(int argc, char** argv) {
             const int status =
                 built ? texbench::runChild(ownFolder() / benchmark.name, arguments, benchmark.environment, log)
                       : kSkippedExit;
-            if (benchmark.needsOpenGl && status == kSkippedExit) {
-                std::cout << "texgraph-bench: skipped " << benchmark.name
-                          << ": the OpenGL oracle (OSMesa, built with the tests) is not here\n";
+            if (!benchmark.skippedWithout.empty() && status == kSkippedExit) {
+                std::cout << "texgraph-bench: skipped " << benchmark.name << ": " << benchmark.skippedWithout
+                          << " is not here\n";
                 continue;
             }
             if (status != 0)

@@ -7,6 +7,7 @@
 #include "options.hpp"
 #include "program.hpp"
 #include "progress_line.hpp"
+#include "technique_form.hpp"
 #include "texgraph/environment_cache.hpp"
 #include "texgraph/gpu/render_target.hpp"
 #include "texgraph/gpu/view_renderer.hpp"
@@ -67,10 +68,19 @@ int main(int argc, char** argv) {
         const std::filesystem::path output = o.out.empty()
                                                  ? std::filesystem::path(scene.path.stem().string() + ".png")
                                                  : std::filesystem::path(o.out);
+        const std::optional<texgraph::SceneForm> form = texview::sceneFormOf(o);
         progress.update({.step = "opening the device"});
         auto engine = texgraph::program::createEngine(engineFlags);
         report.step("device");
-        texgraph::ViewRenderer renderer = engine->viewRenderer(scene, environment, progress.callback());
+        // The viewer's own shader, or every material's technique through the pass graph.
+        std::optional<texgraph::ViewRenderer> shader;
+        std::optional<texgraph::SceneTechniqueRenderer> techniques;
+        if (form)
+            techniques.emplace(engine->context(), engine->shaders(), engine->samplers(), scene, environment,
+                               &engine->pipelineCache(), progress.callback());
+        else
+            shader.emplace(engine->context(), engine->shaders(), engine->samplers(), scene, environment,
+                           &engine->pipelineCache(), progress.callback());
         report.step("upload");
         const float aspect = static_cast<float>(width) / static_cast<float>(height);
         const auto frame =
@@ -83,19 +93,42 @@ int main(int argc, char** argv) {
                                 .format = output.extension() == ".exr" ? texgraph::TargetFormat::Rgba32F
                                                                        : texgraph::TargetFormat::Rgba8Srgb});
         progress.update({.step = "compiling shaders"});
-        renderer.prepare(target, settings.shading);
+        if (form) {
+            const auto& plans = techniques->prepare(target, *form);
+            if (o.explain) std::cout << texview::explainTechniques(scene, *techniques, plans);
+        } else {
+            shader->prepare(target, settings.shading);
+        }
         report.step("compile");
         progress.finish();
-        renderer.render(target, frame, settings);
+        const auto render = [&] {
+            if (form)
+                techniques->render(target, frame, settings, *form);
+            else
+                shader->render(target, frame, settings);
+        };
+        render();
         report.step("first frame");
-        texgraph::writeImage(output, texgraph::readback(engine->context(), target));
+        // The picture is opaque, the scene over the clear colour: what alpha a technique leaves (a masked or
+        // blended material's own) is not the picture's.
+        texgraph::Image picture = texgraph::readback(engine->context(), target);
+        for (int y = 0; y < picture.height; ++y)
+            for (int x = 0; x < picture.width; ++x)
+                picture.at(x, y, 3) = 1.0f;
+        texgraph::writeImage(output, picture);
         report.step("write");
-        std::cout << "texgraph-view: wrote " << output.string() << " (" << renderer.stats().pipelinesBuilt
-                  << " pipelines, " << renderer.stats().texturesUploaded << " textures with "
-                  << renderer.stats().levelsUploaded << " levels, " << scene.decodedImages << " of "
-                  << scene.images.size() << " images decoded)\n";
+        std::cout << "texgraph-view: wrote " << output.string() << " (";
+        if (form)
+            std::cout << techniques->stats().techniques << " techniques, "
+                      << techniques->stats().renderer.variants << " shader variants, "
+                      << techniques->stats().texturesUploaded << " textures with "
+                      << techniques->stats().levelsUploaded << " levels, ";
+        else
+            std::cout << shader->stats().pipelinesBuilt << " pipelines, " << shader->stats().texturesUploaded
+                      << " textures with " << shader->stats().levelsUploaded << " levels, ";
+        std::cout << scene.decodedImages << " of " << scene.images.size() << " images decoded)\n";
         if (o.report) {
-            report.steadyFrame([&] { renderer.render(target, frame, settings); });
+            report.steadyFrame(render);
             std::cout << report.text(scene.path.filename().string());
         }
     });

@@ -82,6 +82,15 @@ void addOptions(CLI::App& app, Options& o) {
         ->check(
             checkedBy([](const std::string& text) { return texgraph::viewDebugFromName(text).has_value(); },
                       "unknown debug view"));
+    app.add_option("--form", o.form,
+                   "shader (the viewer's own shader), or each material's technique as one pass per draw "
+                   "(multitexture) or one per stage, combined in the framebuffer (multipass)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"shader", "multitexture", "multipass"}));
+    app.add_option("--intermediate", o.intermediate,
+                   "What the multipass form combines in: rgba8, rgba16f or rgba32f")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"rgba8", "rgba16f", "rgba32f"}));
     app.add_option("--exposure", o.exposure, "Scale of the linear colour before it is stored")
         ->capture_default_str()
         ->check(CLI::Range(1e-6f, 1e6f));

@@ -15,7 +15,7 @@ namespace texview {
 struct Options {
     std::string scenePath, out, size = "1024x768", orbit, env = "procedural", shading = "pbr",
                                 debugView = "none";
-    std::string screenshot;
+    std::string screenshot, form = "shader", intermediate = "rgba16f";
     int cameraIndex = -1, envSize = 128;
     float exposure = 1.0f, progressAfter = 1.0f;
     bool explain = false, window = false, report = false;

@@ -8,6 +8,8 @@
 #include "image_compare.hpp"
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
+#include "texgraph/material_technique.hpp"
+#include "texgraph/plan.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -141,6 +143,54 @@ TEST_F(TexviewModels, EveryModelRendersCleanlyAndMatchesItsGolden) {
         EXPECT_GT(covered, kWidth * kHeight / 10) << "the model covers too little of the frame";
         expectMatchesGolden(std::string("texview-") + model.name, render.srgb,
                             context().capabilities().driverInfo);
+    }
+}
+
+// Every shared model through the pass graph (each material lowered to a technique, texgraph-view --form
+// multitexture) within the tolerance of the golden the viewer's own shader made, with the same analysis.
+TEST_F(TexviewModels, EveryModelMatchesItsGoldenThroughThePassGraph) {
+    for (const ModelCase& model : kModelCases) {
+        SCOPED_TRACE(model.name);
+        const Render render = renderModel(std::string(model.name) + "-multitexture",
+                                          {"--form", "multitexture"}, modelFile(model.name));
+        expectCleanRun(render);
+        if (render.linear.empty()) continue;
+        expectMatchesGolden(std::string("texview-") + model.name, render.srgb,
+                            context().capabilities().driverInfo);
+    }
+}
+
+// The multi-pass forms of models with every kind of stage (all five textures, alpha modes, vertex colours,
+// texture transforms) against the fused form, in linear values: within the bound the plans state for what
+// their intermediate stores (the largest over the scene's techniques), half a step for the output's rounding.
+TEST_F(TexviewModels, MultiPassFormsAgreeWithTheFusedFormWithinThePlansBounds) {
+    for (const char* name :
+         {"WaterBottle", "AlphaBlendModeTest", "VertexColorTest", "TextureTransformTest"}) {
+        SCOPED_TRACE(name);
+        const ViewScene scene = loadViewScene(modelFile(name));
+        const ViewAnalysis analysis = analyseViewScene(scene, ViewShading::Pbr);
+        const Render fused =
+            renderModel(std::string(name) + "-fused", {"--form", "multitexture"}, modelFile(name));
+        expectCleanRun(fused);
+        for (const IntermediatePrecision precision :
+             {IntermediatePrecision::Rgba8, IntermediatePrecision::Rgba16F, IntermediatePrecision::Rgba32F}) {
+            const std::string intermediate(intermediateName(precision));
+            double bound = 0.0;
+            for (int p = 0; p < static_cast<int>(scene.primitives.size()); ++p)
+                bound = std::max(bound, multiPassErrorBound255(
+                                            materialTechnique(scene, analysis, p).technique, precision));
+            const Render passes =
+                renderModel(std::string(name) + "-multipass-" + intermediate,
+                            {"--form", "multipass", "--intermediate", intermediate}, modelFile(name));
+            expectCleanRun(passes);
+            if (passes.linear.empty() || fused.linear.empty()) continue;
+            const Tolerance tolerance{.maxDiff = bound + 0.5, .fraction = 0.0, .hardFail = bound + 0.5};
+            const ImageStats stats = compareImages(passes.linear, fused.linear, tolerance);
+            std::cout << name << " multipass " << intermediate << " vs multitexture [plan bound " << bound
+                      << "/255 + 0.5]: " << stats.describe() << "\n";
+            const Verdict verdict = judge(stats, tolerance);
+            EXPECT_TRUE(verdict.pass) << intermediate << ": " << verdict.reason;
+        }
     }
 }
 

@@ -92,8 +92,10 @@ struct EnvironmentSource {
     bool operator==(const EnvironmentSource&) const = default;
 };
 
+// SUPPLIED: an image the program hands to the renderer under the name `path` (TechniqueRenderer::
+// supplyImage), such as a glTF file's decoded image; a technique file cannot name one.
 struct TextureSource {
-    enum class Kind { File, Procedural, Pass, Environment };
+    enum class Kind { File, Procedural, Pass, Environment, Supplied };
     Kind kind = Kind::Procedural;
     std::string path;              // File: an image OpenImageIO reads (relative to the JSON file's folder)
     ProceduralTexture procedural;  // Procedural
@@ -249,6 +251,9 @@ struct AlphaTest {
     // alpha itself (which spreads a soft alpha ramp over many partly covered pixels). On a single-sample
     // output it is the alpha test.
     bool sharpenCoverage = false;
+    // Compare alpha and the reference as they are (glTF's alphaCutoff, three.js's alphaTest) instead of in
+    // the 8-bit steps of a fixed-point framebuffer's alpha, as OpenGL does.
+    bool exact = false;
     bool operator==(const AlphaTest&) const = default;
 };
 
@@ -338,8 +343,9 @@ enum class BumpVariant {
     CentralDifference, // (B(u + du) - B(u - du)) / 2du
     NormalMap,         // a tangent-space normal map derived from B for a surface with normalMapUvLength
     // A tangent-space normal map supplied as an image (normalMap), in glTF's convention: RGB = 0.5 n + 0.5,
-    // +x along u, +y up the image (towards smaller v), +z out of the surface. Converted once on the CPU to
-    // the NormalMap variant's (x along Ou, y along Ov) and drawn by the same shader code.
+    // +x along u, +y up the image (towards smaller v), +z out of the surface. Sampled as stored and decoded
+    // per fragment as glTF viewers do (x and y times `scale`, in the frame of Ou made perpendicular to the
+    // normal and the direction up the image, made unit length); `storage` does not apply.
     SuppliedNormalMap,
 };
 // The precision of what the variant samples: (Bu, Bv) or the normal's (x, y) as RG8 SNORM (scaled to the
@@ -350,7 +356,7 @@ struct BumpMapping {
     BumpVariant variant = BumpVariant::None;
     TextureSource height; // the height in its first channel, read linearly on UV0
     SamplerDesc sampler = SamplerDesc::bilinear();
-    float scale = 1.0f; // world units of B per unit of height
+    float scale = 1.0f; // world units of B per unit of height; SUPPLIED_NORMAL_MAP: glTF's normal scale
     BumpStorage storage = BumpStorage::Rg16F;
     // NormalMap: the world length of one unit of u and of v that the map's slopes are made for. A surface
     // stretched otherwise (a sphere towards its poles) gets tilted normals: the variant's known limit.

@@ -28,6 +28,7 @@
 #include "texgraph/lightmap_pack.hpp"
 #include "texgraph/lightmap_scene.hpp"
 #include "texgraph/load_progress.hpp"
+#include "texgraph/material_technique.hpp"
 #include "texgraph/mesh.hpp"
 #include "texgraph/mipmap.hpp"
 #include "texgraph/plan.hpp"

@@ -51,6 +51,11 @@ struct ViewMaterial {
     bool doubleSided = false;
     bool unlit = false; // KHR_materials_unlit
     std::array<MaterialTexture, kMaterialSlotCount> textures{};
+    // MOZ_lightmap (Mozilla's light-map extension, as texgraph-bake writes it): the light map's texture and
+    // set, and the scale of its texels. A texel times the intensity is the irradiance E the surface receives
+    // (the convention of three.js's light maps): a Lambertian surface shows base colour x E / pi.
+    MaterialTexture lightmap;
+    float lightmapIntensity = 1.0f;
     // What the viewer leaves out of this material, one line each: "KHR_materials_clearcoat is not
     // implemented: clearcoatTexture, clearcoatRoughnessTexture not loaded" (for --explain).
     std::vector<std::string> notImplemented;
@@ -108,7 +113,7 @@ struct ViewScene {
 
 // The extensions the viewer implements; a file that requires any other is refused.
 inline constexpr std::string_view kSupportedGltfExtensions[] = {
-    "KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_materials_unlit"};
+    "KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_materials_unlit", "MOZ_lightmap"};
 
 // Reads a .gltf or .glb. Throws texgraph::Error naming the file and what is wrong in it (the JSON path
 // where it is known, e.g. "materials[2].normalTexture.index: texture 9 does not exist"). `progress` hears

@@ -51,4 +51,12 @@ ViewRenderer Engine::viewRenderer(const ViewScene& scene, const PrefilteredEnvir
     return ViewRenderer(context_, shaders_, samplers_, scene, environment, pipelineCache_.get(), progress);
 }
 
+SceneTechniqueRenderer Engine::sceneTechniqueRenderer(const ViewScene& scene,
+                                                      const PrefilteredEnvironment& environment,
+                                                      const LoadProgressCallback& progress,
+                                                      const MaterialTechniqueOptions& lowering) {
+    return SceneTechniqueRenderer(context_, shaders_, samplers_, scene, environment, pipelineCache_.get(),
+                                  progress, lowering);
+}
+
 } // namespace texgraph

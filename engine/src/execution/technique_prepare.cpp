@@ -139,7 +139,14 @@ PreparedTechnique TechniqueRenderer::prepare(const Plan& plan, const Technique& 
         }
         for (const TargetId read : generated.reads)
             prepared.images.push_back(image(readSampler, *physical.at(read)->sampledView()));
-        if (generated.readsBumpMap) {
+        if (generated.readsBumpMap && t.bump.variant == BumpVariant::SuppliedNormalMap) {
+            TextureSource normals = t.bump.normalMap; // read as stored: a vector, not a colour
+            normals.baseFormat = BaseFormat::Rgba;
+            normals.colorSpace = ColorSpace::Linear;
+            prepared.bumpRange = t.bump.scale;
+            prepared.images.push_back(image(*resources.samplers->get(t.bump.sampler),
+                                            *resources.textureFor(normals, baseDir).view()));
+        } else if (generated.readsBumpMap) {
             const BumpTexture& bump = resources.bumpTextureFor(t.bump, baseDir);
             prepared.bumpRange = bump.range;
             prepared.images.push_back(image(*resources.samplers->get(t.bump.sampler), *bump.texture.view()));

@@ -102,7 +102,17 @@ void TechniqueRenderer::render(PreparedTechnique& preparedTechnique, const Techn
                                std::span<const TechniqueDraw> draws, const TechniqueFrame& frame,
                                const RenderTarget& output, GpuTimer* timer) {
     Resources& resources = *resources_;
-    const Context& context = *resources.context;
+    const vk::raii::CommandBuffer& cmd = resources.commands.begin(*resources.context);
+    if (timer) timer->reset(cmd);
+    record(preparedTechnique, technique, draws, frame, output, cmd, timer);
+    resources.commands.submitAndWait(*resources.context);
+}
+
+void TechniqueRenderer::record(PreparedTechnique& preparedTechnique, const Technique& technique,
+                               std::span<const TechniqueDraw> draws, const TechniqueFrame& frame,
+                               const RenderTarget& output, const vk::raii::CommandBuffer& cmd,
+                               GpuTimer* timer) {
+    Resources& resources = *resources_;
     PreparedTechnique::State& state = *preparedTechnique.state_;
     const RenderTargetDesc& outDesc = output.desc();
     if (outDesc != state.output)
@@ -144,6 +154,9 @@ void TechniqueRenderer::render(PreparedTechnique& preparedTechnique, const Techn
         writeFrame(0, cubeFaceView(frame.cubeFace->face, frame.cubeFace->center),
                    cubeFaceProjection(frame.cubeFace->nearPlane, frame.cubeFace->farPlane),
                    frame.cubeFace->center);
+    else if (frame.cameraMatrices)
+        writeFrame(0, frame.cameraMatrices->view, frame.cameraMatrices->projection,
+                   frame.cameraMatrices->eye);
     else
         writeFrame(
             0, frame.camera.view(),
@@ -179,8 +192,6 @@ void TechniqueRenderer::render(PreparedTechnique& preparedTechnique, const Techn
         tessellatedPatchesPerDraw_ > 0 ? tessellatedPatchesPerDraw_
                                        : tessellatedPatchesPerDraw(technique.displacement.tessellationLevel);
 
-    const vk::raii::CommandBuffer& cmd = resources.commands.begin(context);
-    if (timer) timer->reset(cmd);
     bool outputCleared = !frame.clearOutput;
     for (PreparedPass& prepared : state.passes) {
         const PlanPass& pass = *prepared.pass;
@@ -226,7 +237,6 @@ void TechniqueRenderer::render(PreparedTechnique& preparedTechnique, const Techn
         }
         if (timer) timer->end(cmd, scope);
     }
-    resources.commands.submitAndWait(context);
 }
 
 } // namespace texgraph

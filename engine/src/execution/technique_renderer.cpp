@@ -1,6 +1,7 @@
 #include "texgraph/gpu/technique_renderer.hpp"
 
 #include "prepared_technique.hpp"
+#include "texgraph/error.hpp"
 
 #include <algorithm>
 
@@ -58,6 +59,19 @@ void TechniqueRenderer::render(const Plan& plan, const Technique& technique,
         std::rotate(cache.begin(), found, found + 1); // most recent first: a scene's techniques stay near
     }
     render(*cache.front(), technique, draws, frame, output, timer);
+}
+
+void TechniqueRenderer::supplyImage(std::string name, const Image& image) {
+    resources_->supplied[std::move(name)] = &image;
+}
+
+void TechniqueRenderer::supplyTexture(const TextureSource& source, Texture texture) {
+    if (source.kind != TextureSource::Kind::Supplied)
+        throw Error("TechniqueRenderer::supplyTexture: \"" + source.path + "\" is not a supplied image");
+    const TextureKey key = Resources::keyOf(source, {});
+    auto& textures = resources_->textures;
+    std::erase_if(textures, [&](const auto& entry) { return entry.first == key; });
+    textures.emplace_back(key, std::make_unique<Texture>(std::move(texture)));
 }
 
 std::size_t TechniqueRenderer::variantCount() const {

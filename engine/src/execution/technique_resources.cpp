@@ -22,7 +22,9 @@ Value* findByKey(std::vector<std::pair<Key, std::unique_ptr<Value>>>& entries, c
 }
 
 std::string_view textureName(const TextureSource& source, std::string_view otherwise) {
-    return source.kind == TextureSource::Kind::File ? std::string_view(source.path) : otherwise;
+    return source.kind == TextureSource::Kind::File || source.kind == TextureSource::Kind::Supplied
+               ? std::string_view(source.path)
+               : otherwise;
 }
 
 } // namespace
@@ -46,7 +48,7 @@ std::size_t PipelineKeyHash::operator()(const PipelineKey& key) const {
 
 const Texture& TechniqueRenderer::Resources::textureFor(const TextureSource& source,
                                                         const std::filesystem::path& baseDir) {
-    const TextureKey key{source, baseDir};
+    const TextureKey key = keyOf(source, baseDir);
     if (Texture* found = findByKey(textures, key)) return *found;
     std::unique_ptr<Texture> texture;
     if (source.kind == TextureSource::Kind::Environment &&
@@ -56,7 +58,7 @@ const Texture& TechniqueRenderer::Resources::textureFor(const TextureSource& sou
             *context, std::span<const Image, 6>(cube.layers.data(), 6),
             {.baseFormat = source.baseFormat, .mipmaps = source.mipmaps, .name = "environment cube map"}));
     } else {
-        const Image image = loadTextureSourceImage(source, baseDir);
+        const Image image = loadTextureSourceImage(source, baseDir, &supplied);
         texture = std::make_unique<Texture>(
             Texture::create2D(*context, image,
                               {.baseFormat = source.baseFormat,
@@ -72,14 +74,14 @@ const BumpTexture& TechniqueRenderer::Resources::bumpTextureFor(const BumpMappin
                                                                 const std::filesystem::path& baseDir) {
     const TextureSource& source =
         bump.variant == BumpVariant::SuppliedNormalMap ? bump.normalMap : bump.height;
-    const BumpKey key{.source = {source, baseDir},
+    const BumpKey key{.source = keyOf(source, baseDir),
                       .variant = bump.variant,
                       .storage = bump.storage,
                       .scale = bump.scale,
                       .normalMapUvLength = bump.normalMapUvLength,
                       .sampler = bump.sampler};
     if (BumpTexture* found = findByKey(bumpTextures, key)) return *found;
-    const BumpMap map = makeBumpMap(bump, loadTextureSourceImage(source, baseDir));
+    const BumpMap map = makeBumpMap(bump, loadTextureSourceImage(source, baseDir, &supplied));
     auto texture = std::make_unique<BumpTexture>(
         BumpTexture{.texture = Texture::create2D(*context, map.image,
                                                  {.baseFormat = map.baseFormat,

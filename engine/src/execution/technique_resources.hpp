@@ -10,6 +10,7 @@
 #include "texgraph/gpu/render_target.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/gpu/texture.hpp"
+#include "texgraph/texture_source_images.hpp"
 
 #include <filesystem>
 #include <map>
@@ -87,6 +88,7 @@ struct TechniqueRenderer::Resources {
     SamplerCache* samplers;
     const PipelineCache* pipelineCache;
     std::vector<std::pair<TextureKey, std::unique_ptr<Texture>>> textures;
+    SuppliedImages supplied; // SUPPLIED sources' images, by name
     std::vector<std::pair<BumpKey, std::unique_ptr<BumpTexture>>> bumpTextures;
     // By the generated pass's key: the description of its shaders' sources, which are what a variant is.
     std::map<std::string, std::unique_ptr<ShaderVariant>> variants;
@@ -98,6 +100,10 @@ struct TechniqueRenderer::Resources {
     TechniqueRendererCounters counters;
 
     const Texture& textureFor(const TextureSource& source, const std::filesystem::path& baseDir);
+    // A texture's key: a supplied image is one whatever folder a technique was read from.
+    static TextureKey keyOf(const TextureSource& source, const std::filesystem::path& baseDir) {
+        return {source, source.kind == TextureSource::Kind::Supplied ? std::filesystem::path() : baseDir};
+    }
     const BumpTexture& bumpTextureFor(const BumpMapping& bump, const std::filesystem::path& baseDir);
     const ShaderVariant& variantFor(const GeneratedPass& generated);
     const GraphicsPipeline& pipelineFor(const PipelineKey& key, const GeneratedPass& generated);

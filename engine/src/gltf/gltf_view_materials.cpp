@@ -237,6 +237,26 @@ std::vector<ViewMaterial> viewMaterials(const tinygltf::Model& model) {
         slots[static_cast<std::size_t>(MaterialSlot::Emissive)] =
             textureOf(source.emissiveTexture.index, source.emissiveTexture.texCoord,
                       source.emissiveTexture.extensions, textureCount, path + ".emissiveTexture");
+        if (const auto found = source.extensions.find("MOZ_lightmap"); found != source.extensions.end()) {
+            const tinygltf::Value& lightmap = found->second;
+            const std::string lightmapPath = path + ".extensions.MOZ_lightmap";
+            if (!lightmap.IsObject() || !lightmap.Has("index"))
+                throw Error(lightmapPath + ": expected an object with an index");
+            const auto whole = [&](const char* key, double fallback) {
+                if (!lightmap.Has(key)) return fallback;
+                const double value = number(lightmap.Get(key), lightmapPath + "." + key);
+                if (value != std::floor(value) || value < 0 || value > 1e9)
+                    throw Error(lightmapPath + "." + key + ": " + shown(value) + " is not an index");
+                return value;
+            };
+            material.lightmap =
+                textureOf(static_cast<int>(whole("index", -1)), static_cast<int>(whole("texCoord", 0)), {},
+                          textureCount, lightmapPath);
+            if (lightmap.Has("intensity"))
+                material.lightmapIntensity =
+                    factor(number(lightmap.Get("intensity"), lightmapPath + ".intensity"),
+                           lightmapPath + ".intensity", 0, 1e6);
+        }
         material.notImplemented = notImplemented(source.extensions);
         materials.push_back(std::move(material));
     }

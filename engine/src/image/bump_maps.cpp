@@ -92,25 +92,8 @@ BumpMap makeBumpMap(const BumpMapping& bump, const Image& height) {
         quantizeToPrecision(map.image);
         return map;
     }
-    case BumpVariant::SuppliedNormalMap: {
-        // glTF's +y is up the image, towards smaller v: the NormalMap variant's y (along Ov) is its negation.
-        if (height.channels < 3) throw Error("bump map: a supplied normal map needs three channels");
-        BumpMap map{.image = Image(height.width, height.height, 2, ColorSpace::Linear,
-                                   twoChannelPrecision(bump.storage)),
-                    .baseFormat = BaseFormat::LuminanceAlpha,
-                    .range = 1.0f};
-        for (int y = 0; y < height.height; ++y)
-            for (int x = 0; x < height.width; ++x) {
-                glm::dvec3 n(2.0 * height.at(x, y, 0) - 1.0, 2.0 * height.at(x, y, 1) - 1.0,
-                             2.0 * height.at(x, y, 2) - 1.0);
-                const double length = glm::length(n);
-                n = length > 0.0 && std::isfinite(length) && n.z > 0.0 ? n / length : glm::dvec3(0, 0, 1);
-                map.image.at(x, y, 0) = static_cast<float>(n.x);
-                map.image.at(x, y, 1) = static_cast<float>(-n.y);
-            }
-        quantizeToPrecision(map.image);
-        return map;
-    }
+    case BumpVariant::SuppliedNormalMap:
+        throw Error("bump map: a supplied normal map is sampled as it is, not converted");
     case BumpVariant::Precomputed:
     case BumpVariant::NormalMap: {
         BumpMap map{.image = Image(height.width, height.height, 2, ColorSpace::Linear,

@@ -29,6 +29,9 @@ bool referenceCompare(CompareFunction function, double value, double reference) 
 }
 
 bool referenceAlphaTest(const AlphaTest& alphaTest, double unquantizedAlpha) {
+    if (alphaTest.exact)
+        return referenceCompare(alphaTest.function, std::clamp(unquantizedAlpha, 0.0, 1.0),
+                                std::clamp(static_cast<double>(alphaTest.reference), 0.0, 1.0));
     // GL compares at the fixed-point precision of the framebuffer's alpha: both values in 8-bit steps, so
     // that EQUAL means "the same stored alpha" and a stage stored in a half-float intermediate tests the
     // same.

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <iomanip>
 #include <sstream>
 
 namespace texgraph {
@@ -19,6 +20,13 @@ std::string replaceAll(std::string text, std::string_view from, const std::strin
     for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
         text.replace(at, from.size(), to);
     return text;
+}
+
+// A float as GLSL reads it back exactly (nine significant digits round-trip).
+std::string floatLiteral(float value) {
+    std::ostringstream out;
+    out << std::setprecision(9) << std::showpoint << value;
+    return out.str();
 }
 
 std::string number(int value) {
@@ -399,8 +407,20 @@ vec3 faceNormal() {
                "d.y)).r) /\n"
                "        (2.0 * d);\n";
         break;
-    case BumpVariant::NormalMap:
     case BumpVariant::SuppliedNormalMap:
+        // As glTF viewers decode it: the filtered texel as a vector, x and y scaled, in the frame of the
+        // tangent (Ou made perpendicular to n) and the direction up the image (against Ov), made unit length.
+        // A back face with two-sided lighting turns the whole frame over, as it does the normal.
+        out << "    vec3 c = texture(bumpMap, vUv0).rgb * 2.0 - 1.0;\n"
+               "    vec3 t = safeNormalize(vBumpU - n * dot(n, vBumpU), vec3(0.0));\n"
+               "    if (dot(t, t) == 0.0) return n; // no usable tangent: unbumped\n"
+               "    vec3 up = cross(n, t);\n"
+               "    if (dot(up, vBumpV) > 0.0) up = -up;\n";
+        if (technique_.lightModel.twoSide)
+            out << "    if (!gl_FrontFacing) { t = -t; up = -up; }\n";
+        out << "    return safeNormalize(t * (c.x * pass.bump.x) + up * (c.y * pass.bump.x) + n * c.z, n);\n}\n\n";
+        return out.str();
+    case BumpVariant::NormalMap:
         out << "    vec2 xy = texture(bumpMap, vUv0).ra * pass.bump.x;\n"
                "    if (!(abs(xy.x) <= 1.0 && abs(xy.y) <= 1.0)) xy = vec2(0.0); // NaN or out of range\n"
                "    float z = sqrt(max(0.0, 1.0 - dot(xy, xy)));\n"
@@ -540,7 +560,10 @@ void PassBuilder::emitFramebufferPass(std::ostringstream& out, const std::string
     out << "    { // FRAMEBUFFER pass " << name << "\n        vec4 src = chain_" << name
         << "();\n        vec4 dst = previous;\n";
     const bool tested = extra.alphaTest.function != CompareFunction::Always;
-    if (tested)
+    if (tested && extra.alphaTest.exact)
+        out << "        float a = clamp(src.a, 0.0, 1.0);\n        float r = clamp(" << floatLiteral(extra.alphaTest.reference)
+            << ", 0.0, 1.0);\n        if (" << compareGlsl(extra.alphaTest.function) << ") {\n";
+    else if (tested)
         out << "        float a = round(clamp(src.a, 0.0, 1.0) * 255.0);\n        float r = "
             << number(
                    static_cast<int>(std::lround(std::clamp(extra.alphaTest.reference, 0.0f, 1.0f) * 255.0f)))
@@ -809,6 +832,10 @@ std::string PassBuilder::fragmentShader() {
         main << "    previous.a = clamp((previous.a - pass.alphaTest.x) / max(fwidth(previous.a), 1.0 / "
                 "1024.0) + "
                 "0.5, 0.0, 1.0);\n";
+    else if (program.alphaTest && alphaTest.function != CompareFunction::Always && alphaTest.exact)
+        main << "    {\n        float a = clamp(" << (program.alphaTestsWholeChain ? "chain_main().a" : "previous.a")
+             << ", 0.0, 1.0);\n        float r = clamp(pass.alphaTest.x, 0.0, 1.0);\n        if (!("
+             << compareGlsl(alphaTest.function) << ")) discard;\n    }\n";
     else if (program.alphaTest && alphaTest.function != CompareFunction::Always)
         // Compared in 8-bit steps, as GL compares at the framebuffer's fixed-point alpha precision (and as
         // the reference does): EQUAL then means the same stored alpha whatever the intermediate held.

@@ -1,6 +1,7 @@
 // The scene analysis: material features intersected with mesh attributes, one variant per distinct result.
 #include "texgraph/view_analysis.hpp"
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 
@@ -115,6 +116,21 @@ ViewAnalysis analyseViewScene(const ViewScene& scene, ViewShading shading) {
         analysis.primitiveVariant.push_back(found->second);
         analysis.needsBlendPass = analysis.needsBlendPass || key.alphaMode == AlphaMode::Blend;
         const ViewMaterial& material = scene.materialOf(primitive);
+        const MaterialTexture& lightmap = material.lightmap;
+        const bool lightmapped =
+            lightmap.present() && lightmap.texCoord < std::min(primitive.texCoordSets, 2);
+        analysis.lightmapped.push_back(lightmapped);
+        if (lightmap.present() && !lightmapped)
+            analysis.notes.back().push_back("MOZ_lightmap dropped: it reads TEXCOORD_" +
+                                            std::to_string(lightmap.texCoord) + ", which the mesh does not have");
+        if (lightmapped) {
+            const auto texture = static_cast<std::size_t>(lightmap.texture);
+            analysis.texturesUsed[texture] = true;
+            analysis.imagesUsed[static_cast<std::size_t>(scene.textures[texture].image)] = true; // decoded
+            analysis.notes.back().push_back(
+                "light map (MOZ_lightmap) on TEXCOORD_" + std::to_string(lightmap.texCoord) +
+                ": applied by the pass graph's forms (--form multitexture, multipass), not by the viewer's shader");
+        }
         for (int s = 0; s < kMaterialSlotCount; ++s) {
             if (!key.textures[static_cast<std::size_t>(s)]) continue;
             const auto texture =

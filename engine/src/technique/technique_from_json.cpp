@@ -335,12 +335,13 @@ LightModel readLightModel(const JsonNode& node) {
 }
 
 AlphaTest readAlphaTest(const JsonNode& node) {
-    node.expectObject({"function", "reference", "alphaToCoverage", "sharpenCoverage"});
+    node.expectObject({"function", "reference", "alphaToCoverage", "sharpenCoverage", "exact"});
     AlphaTest alphaTest;
     readMember(node, "function", alphaTest.function, readCompareFunction);
     readMember(node, "reference", alphaTest.reference, readNumber);
     readMember(node, "alphaToCoverage", alphaTest.alphaToCoverage, readBool);
     readMember(node, "sharpenCoverage", alphaTest.sharpenCoverage, readBool);
+    readMember(node, "exact", alphaTest.exact, readBool);
     return alphaTest;
 }
 

@@ -54,6 +54,9 @@ Json texture(const TextureSource& source) {
     case TextureSource::Kind::Pass:
         json["pass"] = source.pass;
         break;
+    case TextureSource::Kind::Supplied:
+        json["supplied"] = source.path;
+        break;
     case TextureSource::Kind::Environment: {
         const EnvironmentSource& environment = source.environment;
         json["environment"] = Json{{"map", name(environmentMapKindName(environment.map))},
@@ -121,7 +124,8 @@ Json alphaTest(const AlphaTest& test) {
     return Json{{"function", name(compareFunctionName(test.function))},
                 {"reference", number(test.reference)},
                 {"alphaToCoverage", test.alphaToCoverage},
-                {"sharpenCoverage", test.sharpenCoverage}};
+                {"sharpenCoverage", test.sharpenCoverage},
+                {"exact", test.exact}};
 }
 
 Json blending(const Blending& blending) {

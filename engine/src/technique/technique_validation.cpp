@@ -70,6 +70,9 @@ void checkTexture(const Checker& checker, const TextureSource& texture, const st
     case TextureSource::Kind::File:
         if (texture.path.empty()) checker.fail(memberPath(path, "file"), "must name an image file");
         break;
+    case TextureSource::Kind::Supplied:
+        if (texture.path.empty()) checker.fail(memberPath(path, "supplied"), "must name a supplied image");
+        break;
     case TextureSource::Kind::Procedural: {
         const std::string procedural = memberPath(path, "procedural");
         if (texture.procedural.size < 1)

@@ -23,8 +23,17 @@ EnvironmentImages environmentImagesOf(const TextureSource& source, const std::fi
                            resolved(source.path, baseDir));
 }
 
-Image loadTextureSourceImage(const TextureSource& source, const std::filesystem::path& baseDir) {
+Image loadTextureSourceImage(const TextureSource& source, const std::filesystem::path& baseDir,
+                             const SuppliedImages* supplied) {
     switch (source.kind) {
+    case TextureSource::Kind::Supplied: {
+        const auto found = supplied ? supplied->find(source.path) : SuppliedImages::const_iterator{};
+        if (!supplied || found == supplied->end() || !found->second)
+            throw Error("the image \"" + source.path + "\" was not supplied");
+        Image image = *found->second;
+        image.colorSpace = source.colorSpace; // colour (sRGB) or data, as the stage reads it
+        return image;
+    }
     case TextureSource::Kind::File: {
         return readImage(resolved(source.path, baseDir), source.colorSpace);
     }

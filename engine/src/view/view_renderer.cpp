@@ -6,10 +6,10 @@
 #include "texgraph/gpu/sampler_cache.hpp"
 #include "texgraph/shader_compiler.hpp"
 #include "view/view_interface.hpp"
+#include "view/view_textures.hpp"
 
 #include <algorithm>
 #include <cstring>
-#include <future>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace texgraph {
@@ -118,50 +118,18 @@ ViewRenderer::ViewRenderer(const Context& context, ShaderCompiler& shaders, Samp
         ++stats_.meshesUploaded;
     }
     // Each image once per colour space a drawn variant reads it in, with a mip chain only where a sampler
-    // filters between levels. The chains (most of a large texture's load) are made on every core at once,
-    // then uploaded one by one in a fixed order.
-    struct Wanted {
-        std::size_t image;
-        ColorSpace space;
-        std::optional<Image> retagged; // a copy in `space`, where the decoded image is tagged otherwise
-        std::future<std::vector<Image>> below;
-    };
-    std::vector<Wanted> wanted;
+    // filters between levels.
+    std::vector<ViewImageUse> uses;
     for (std::size_t i = 0; i < scene.images.size(); ++i)
-        for (const ColorSpace space : {ColorSpace::Srgb, ColorSpace::Linear}) {
-            if (!(space == ColorSpace::Srgb ? analysis.imagesAsColor[i] : analysis.imagesAsData[i])) continue;
-            if (scene.images[i].pixels.empty())
-                throw Error(scene.images[i].label + ": used, but not decoded");
-            Wanted& texture = wanted.emplace_back(Wanted{.image = i, .space = space});
-            if (scene.images[i].pixels.colorSpace != space) {
-                texture.retagged = scene.images[i].pixels;
-                texture.retagged->colorSpace = space;
-            }
-        }
-    for (Wanted& texture : wanted) // after the last emplace_back: the tasks hold references into `wanted`
-        texture.below = std::async(std::launch::async, [&context, &scene, &texture, &analysis] {
-            return Texture::levelsBelow2D(
-                context, texture.retagged ? *texture.retagged : scene.images[texture.image].pixels,
-                {.mipmaps = analysis.imagesMipmapped[texture.image],
-                 .name = scene.images[texture.image].label});
-        });
-    const auto report = [&] {
-        if (progress)
-            progress({.step = "uploading textures",
-                      .done = static_cast<std::size_t>(stats_.texturesUploaded),
-                      .total = wanted.size()});
-    };
-    report();
-    for (Wanted& texture : wanted) {
-        const std::vector<Image> below = texture.below.get(); // rethrows what the chain threw
-        const Image& base = texture.retagged ? *texture.retagged : scene.images[texture.image].pixels;
-        images_.emplace(
-            std::pair(static_cast<int>(texture.image), texture.space),
-            Texture::create2DFromLevels(context, base, below, {.name = scene.images[texture.image].label}));
-        ++stats_.texturesUploaded;
-        stats_.levelsUploaded += 1 + static_cast<int>(below.size());
-        report();
-    }
+        for (const ColorSpace space : {ColorSpace::Srgb, ColorSpace::Linear})
+            if (space == ColorSpace::Srgb ? analysis.imagesAsColor[i] : analysis.imagesAsData[i])
+                uses.push_back(
+                    {.image = static_cast<int>(i), .space = space, .mipmaps = analysis.imagesMipmapped[i]});
+    ViewTextures textures = uploadViewImages(context, scene, uses, progress);
+    for (std::size_t u = 0; u < uses.size(); ++u)
+        images_.emplace(std::pair(uses[u].image, uses[u].space), std::move(textures.textures[u]));
+    stats_.texturesUploaded = static_cast<int>(uses.size());
+    stats_.levelsUploaded = textures.levels;
     lighting_.emplace(context, environment);
 
     const vk::DeviceSize alignment =

@@ -17,6 +17,7 @@
 #include "texgraph/gpu/prelight_render.hpp"
 #include "texgraph/gpu/render_target.hpp"
 #include "texgraph/gpu/sampler_cache.hpp"
+#include "texgraph/gpu/scene_technique_renderer.hpp"
 #include "texgraph/gpu/swapchain.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/gpu/texture.hpp"

@@ -7,6 +7,7 @@
 #include "texgraph/gpu/context.hpp"
 #include "texgraph/gpu/pipeline.hpp"
 #include "texgraph/gpu/sampler_cache.hpp"
+#include "texgraph/gpu/scene_technique_renderer.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/gpu/textured_renderer.hpp"
 #include "texgraph/gpu/view_renderer.hpp"
@@ -51,6 +52,10 @@ public:
     TexturedRenderer texturedRenderer();
     ViewRenderer viewRenderer(const ViewScene& scene, const PrefilteredEnvironment& environment,
                               const LoadProgressCallback& progress = {});
+    SceneTechniqueRenderer sceneTechniqueRenderer(const ViewScene& scene,
+                                                  const PrefilteredEnvironment& environment,
+                                                  const LoadProgressCallback& progress = {},
+                                                  const MaterialTechniqueOptions& lowering = {});
 
     // Destroys what the engine made (pipeline cache, saved first; samplers) and then the device, keeping the
     // instance and its validation counter, so that a caller can check that nothing leaked. Every renderer,

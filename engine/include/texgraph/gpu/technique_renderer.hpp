@@ -48,8 +48,16 @@ struct FrameImageLighting {
     float exposure = 1.0f;
 };
 
+// A camera given by its matrices (a glTF file's camera, a viewer's orbit) and world position.
+struct CameraMatrices {
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    glm::vec3 eye{0.0f};
+};
+
 struct TechniqueFrame {
     Camera camera;
+    std::optional<CameraMatrices> cameraMatrices; // set: drawn with these instead of `camera`
     DirectionalLight light;
     std::array<float, 4> clearColor{0.0f, 0.0f, 0.0f, 1.0f};
     bool clearOutput = true; // false: draw over what the output holds (several techniques in one image)
@@ -125,6 +133,14 @@ public:
     void render(PreparedTechnique& prepared, const Technique& technique, std::span<const TechniqueDraw> draws,
                 const TechniqueFrame& frame, const RenderTarget& output, GpuTimer* timer = nullptr);
 
+    // The same recorded into `cmd`, which the caller began and submits: a scene's techniques in one command
+    // buffer. The uniforms are written now, into the preparation's storage, so a preparation recorded twice
+    // before the submit must be recorded with the same technique values and frame both times (other draws
+    // are fine). With a timer, reset on `cmd` by the caller, every pass is one scope.
+    void record(PreparedTechnique& prepared, const Technique& technique, std::span<const TechniqueDraw> draws,
+                const TechniqueFrame& frame, const RenderTarget& output, const vk::raii::CommandBuffer& cmd,
+                GpuTimer* timer = nullptr);
+
     // The same through a cache of preparations, found by equal plan, technique, output description and base
     // directory (a comparison, no allocation): the first frame of a plan prepares it, later ones only record.
     // A technique whose values change every frame should be prepared once and rendered as above.
@@ -135,6 +151,14 @@ public:
     // Patches per tessellated draw: 0 (the default) splits as tessellatedPatchesPerDraw says; a larger
     // number splits less, which only shows what the split prevents.
     void setTessellatedPatchesPerDraw(std::uint32_t patches) { tessellatedPatchesPerDraw_ = patches; }
+
+    // An image for SUPPLIED texture sources named `name` (a glTF file's decoded image): textures and bump
+    // maps are made from it, in the colour space each source reads it in, when a preparation needs them. It
+    // must outlive the renderer.
+    void supplyImage(std::string name, const Image& image);
+    // A texture the caller made for a SUPPLIED `source` (its colour space and mip levels as the source says),
+    // used instead of one made from the supplied image: a scene's mip chains can be made on every core.
+    void supplyTexture(const TextureSource& source, Texture texture);
 
     // Distinct shader variants (vertex + fragment pairs) this renderer has compiled.
     std::size_t variantCount() const;

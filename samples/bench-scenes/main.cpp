@@ -1,0 +1,120 @@
+// texgraph-bench-scenes: the speed/accuracy trade on real glTF scenes. Each shared model (or the files
+// given) is drawn by texgraph-view's own shader and through the pass graph in every form and intermediate:
+// the median GPU and wall time of a frame at --size, and the error of each against the fused form drawn into
+// a float target (RMS and max over every pixel, linear values, in 1/255), the reference that matches the
+// models' goldens. Exits 77 where there is no scene to measure (../shared absent and none named).
+#include "bench_support.hpp"
+#include "texgraph/environment_sources.hpp"
+#include "texgraph/gpu/scene_technique_renderer.hpp"
+#include "texgraph/gpu/view_renderer.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+using namespace texgraph;
+
+namespace {
+
+std::vector<std::filesystem::path> sharedModels() {
+    std::vector<std::filesystem::path> files;
+    const std::filesystem::path root = "../shared/assets/models";
+    if (!std::filesystem::exists(root)) return files;
+    for (const auto& entry : std::filesystem::directory_iterator(root)) {
+        const auto file = entry.path() / "glTF" / (entry.path().filename().string() + ".gltf");
+        if (std::filesystem::exists(file)) files.push_back(file);
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+struct Setting {
+    std::optional<SceneForm> form; // none: the viewer's own shader
+    std::string formName, intermediate;
+};
+
+std::size_t passesOf(const std::vector<Plan>& plans) {
+    std::size_t passes = 0;
+    for (const Plan& plan : plans)
+        passes += plan.passes.size();
+    return passes;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app("Time and error of glTF scenes in every form and intermediate", "texgraph-bench-scenes");
+    program::RenderSizes sizes{.size = "512x512", .errorSize = "512x512"};
+    program::BenchOptions bench;
+    std::vector<std::string> scenes;
+    app.add_option("scenes", scenes, "glTF files (default: every model under ../shared/assets/models)");
+    app.add_option("--size", sizes.size, "Frame size WxH (timed and measured)")
+        ->capture_default_str()
+        ->check(program::sizeCheck());
+    program::addBenchOptions(app, bench);
+
+    bool skipped = false; // texgraph-bench's "skipped", not a failure
+    const int status = program::run(app, argc, argv, [&] {
+        const auto files = scenes.empty() ? sharedModels()
+                                          : std::vector<std::filesystem::path>(scenes.begin(), scenes.end());
+        if (files.empty()) {
+            std::printf("texgraph-bench-scenes: no scenes: ../shared/assets/models is absent and none were named\n");
+            skipped = true;
+            return;
+        }
+        sizes.errorSize = sizes.size;
+        const auto [width, height] = program::parseSize(sizes.size);
+        auto engine = program::createEngine(bench.engine);
+        const Context& context = engine->context();
+        const auto environment = prefilterEnvironment(
+            makeEnvironment(EnvironmentMapKind::Cube, 128, EnvironmentOrigin::Procedural, {}), 128);
+        // What the viewer writes a PNG from, and a float target for the errors.
+        const RenderTarget shown(context, {.width = width, .height = height, .depth = true});
+        const RenderTarget measured(
+            context, {.width = width, .height = height, .format = TargetFormat::Rgba32F, .depth = true});
+        const std::vector<Setting> settings{
+            {std::nullopt, "shader", ""},
+            {SceneForm{Form::MultiTexture, IntermediatePrecision::Rgba16F}, "multitexture", ""},
+            {SceneForm{Form::MultiPass, IntermediatePrecision::Rgba8}, "multipass", "rgba8"},
+            {SceneForm{Form::MultiPass, IntermediatePrecision::Rgba16F}, "multipass", "rgba16f"},
+            {SceneForm{Form::MultiPass, IntermediatePrecision::Rgba32F}, "multipass", "rgba32f"}};
+        nlohmann::json results = nlohmann::json::array();
+        std::printf("%-24s %-13s %-8s %6s %9s %9s %9s %9s\n", "scene", "form", "inter.", "passes", "GPU ms",
+                    "wall ms", "RMS/255", "max/255");
+        for (const auto& file : files) {
+            const ViewScene scene = loadViewScene(file);
+            const ViewFrame frame = orbitFrame(scene, static_cast<float>(width) / static_cast<float>(height));
+            ViewRenderer shader = engine->viewRenderer(scene, environment);
+            SceneTechniqueRenderer techniques = engine->sceneTechniqueRenderer(scene, environment);
+            const SceneForm fused{};
+            techniques.render(measured, frame, {}, fused);
+            const Image reference = readback(context, measured);
+            for (const Setting& setting : settings) {
+                std::size_t passes = scene.primitives.size();
+                if (setting.form) {
+                    techniques.render(measured, frame, {}, *setting.form);
+                    passes = passesOf(techniques.prepare(shown, *setting.form));
+                } else {
+                    shader.render(measured, frame, {});
+                }
+                const program::ErrorStats error = program::compareImages(readback(context, measured), reference, 3);
+                const auto times = program::timeFrames(context, 512, bench.frames, [&](GpuTimer& timer) {
+                    if (setting.form)
+                        techniques.render(shown, frame, {}, *setting.form, &timer);
+                    else
+                        shader.render(shown, frame, {}, &timer);
+                });
+                std::printf("%-24s %-13s %-8s %6zu %9.2f %9.2f %9.4f %9.3f\n", file.stem().string().c_str(),
+                            setting.formName.c_str(), setting.intermediate.c_str(), passes, times.medianMs,
+                            times.wallMedianMs, error.rms255, error.max255);
+                nlohmann::json entry = program::ledgerEntry(
+                    "gltf_" + file.stem().string(), setting.formName,
+                    setting.intermediate.empty() ? std::nullopt : std::optional(setting.intermediate), passes,
+                    times, error);
+                entry["note"] = "error against the fused form drawn into a float target";
+                results.push_back(entry);
+            }
+        }
+        program::writeLedger(bench, context, sizes, {{"results", results}});
+    });
+    return skipped ? 77 : status;
+}
