@@ -46,7 +46,10 @@ int main(int argc, char** argv) {
     program::RenderSizes sizes{.size = "512x512", .errorSize = "512x512"};
     program::BenchOptions bench;
     std::vector<std::string> scenes;
-    app.add_option("scenes", scenes, "glTF files (default: every model under ../shared/assets/models)");
+    std::size_t firstScenes = 0;
+    app.add_option("files", scenes, "glTF files (default: every model under ../shared/assets/models)");
+    app.add_option("--scenes", firstScenes, "Only the first N of the default models (0: all)")
+        ->capture_default_str();
     app.add_option("--size", sizes.size, "Frame size WxH (timed and measured)")
         ->capture_default_str()
         ->check(program::sizeCheck());
@@ -54,10 +57,12 @@ int main(int argc, char** argv) {
 
     bool skipped = false; // texgraph-bench's "skipped", not a failure
     const int status = program::run(app, argc, argv, [&] {
-        const auto files = scenes.empty() ? sharedModels()
-                                          : std::vector<std::filesystem::path>(scenes.begin(), scenes.end());
+        auto files = scenes.empty() ? sharedModels()
+                                    : std::vector<std::filesystem::path>(scenes.begin(), scenes.end());
+        if (scenes.empty() && firstScenes > 0 && files.size() > firstScenes) files.resize(firstScenes);
         if (files.empty()) {
-            std::printf("texgraph-bench-scenes: no scenes: ../shared/assets/models is absent and none were named\n");
+            std::printf(
+                "texgraph-bench-scenes: no scenes: ../shared/assets/models is absent and none were named\n");
             skipped = true;
             return;
         }
@@ -96,7 +101,8 @@ int main(int argc, char** argv) {
                 } else {
                     shader.render(measured, frame, {});
                 }
-                const program::ErrorStats error = program::compareImages(readback(context, measured), reference, 3);
+                const program::ErrorStats error =
+                    program::compareImages(readback(context, measured), reference, 3);
                 const auto times = program::timeFrames(context, 512, bench.frames, [&](GpuTimer& timer) {
                     if (setting.form)
                         techniques.render(shown, frame, {}, *setting.form, &timer);

@@ -95,12 +95,11 @@ const std::vector<Benchmark> kBenchmarks{
      {},
      "the OpenGL oracle (OSMesa, built with the tests)"},
     // Real glTF scenes: the viewer's shader and every form and intermediate of the pass graph.
+    // (One technique per scene, named after it: "gltf_*" admits them all.)
     {"texgraph-bench-scenes",
-     {"gltf_AlphaBlendModeTest", "gltf_BoxTextured", "gltf_MultiUVTest", "gltf_NormalTangentTest",
-      "gltf_TextureCoordinateTest", "gltf_TextureSettingsTest", "gltf_TextureTransformTest", "gltf_VertexColorTest",
-      "gltf_WaterBottle"},
+     {"gltf_*"},
      {},
-     {"--frames", "2", "--size", "64x64"},
+     {"--frames", "2", "--size", "64x64", "--scenes", "3"},
      {},
      {},
      "the shared glTF models (../shared/assets/models)"},
@@ -191,8 +190,11 @@ int main(int argc, char** argv) {
             if (document.contains("device") && document["device"].is_string())
                 devices.insert(document["device"].get<std::string>());
             for (auto& row : texbench::rowsOf(label, document)) {
-                if (std::find(benchmark.techniques.begin(), benchmark.techniques.end(), row.technique) ==
-                    benchmark.techniques.end())
+                const auto listed = [&](const std::string& name) {
+                    return name == row.technique ||
+                           (name.ends_with('*') && row.technique.rfind(name.substr(0, name.size() - 1), 0) == 0);
+                };
+                if (std::none_of(benchmark.techniques.begin(), benchmark.techniques.end(), listed))
                     throw texgraph::Error(part.string() + ": technique \"" + row.technique +
                                           "\" is not in texgraph-bench's table for " + benchmark.name);
                 if (!benchmark.tag.empty()) row.setting += " " + benchmark.tag;

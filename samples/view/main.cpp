@@ -43,12 +43,16 @@ int main(int argc, char** argv) {
             texgraph::prefilterEnvironmentCached(texview::loadEnvironment(o.env, o.envSize), o.envSize,
                                                  texgraph::program::cacheDirectory(engineFlags));
         report.step("environment");
-        const texgraph::ViewSettings settings{.shading = o.shading == "pbr" ? texgraph::ViewShading::Pbr
-                                                                            : texgraph::ViewShading::Classic,
-                                              .debug = *texgraph::viewDebugFromName(o.debugView),
-                                              .exposure = o.exposure};
+        const texgraph::ViewSettings settings{
+            .shading = o.shading == "pbr" ? texgraph::ViewShading::Pbr : texgraph::ViewShading::Classic,
+            .debug = texgraph::viewDebugFromName(o.debugView).value_or(texgraph::ViewDebug::None),
+            .exposure = o.exposure};
         if (o.explain) std::cout << explainViewAnalysis(scene, analyseViewScene(scene, settings.shading));
 
+        if (o.window && texview::sceneFormOf(o))
+            throw texgraph::Error(
+                "--window draws with the viewer's own shader; --form and the lightmap debug view "
+                "write an image (--out)");
         if (o.window) {
             const texview::WindowSystem windows; // before the device: the instance needs its extensions
             engineFlags.instanceExtensions = windows.instanceExtensions();
@@ -69,6 +73,7 @@ int main(int argc, char** argv) {
                                                  ? std::filesystem::path(scene.path.stem().string() + ".png")
                                                  : std::filesystem::path(o.out);
         const std::optional<texgraph::SceneForm> form = texview::sceneFormOf(o);
+        const texgraph::MaterialTechniqueOptions lowering = texview::loweringOf(o, scene);
         progress.update({.step = "opening the device"});
         auto engine = texgraph::program::createEngine(engineFlags);
         report.step("device");
@@ -77,7 +82,7 @@ int main(int argc, char** argv) {
         std::optional<texgraph::SceneTechniqueRenderer> techniques;
         if (form)
             techniques.emplace(engine->context(), engine->shaders(), engine->samplers(), scene, environment,
-                               &engine->pipelineCache(), progress.callback());
+                               &engine->pipelineCache(), progress.callback(), lowering);
         else
             shader.emplace(engine->context(), engine->shaders(), engine->samplers(), scene, environment,
                            &engine->pipelineCache(), progress.callback());

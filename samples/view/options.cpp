@@ -76,12 +76,28 @@ void addOptions(CLI::App& app, Options& o) {
     app.add_option("--shading", o.shading, "pbr or classic")
         ->capture_default_str()
         ->check(CLI::IsMember({"pbr", "classic"}));
-    app.add_option("--debug-view", o.debugView,
-                   "none, base-color, normal, metallic, roughness, occlusion, emissive, uv0 or uv1")
+    app.add_option(
+           "--debug-view", o.debugView,
+           "none, base-color, normal, metallic, roughness, occlusion, emissive, uv0, uv1, or lightmap "
+           "(the light map alone on white, drawn through the pass graph)")
         ->capture_default_str()
-        ->check(
-            checkedBy([](const std::string& text) { return texgraph::viewDebugFromName(text).has_value(); },
-                      "unknown debug view"));
+        ->check(checkedBy(
+            [](const std::string& text) {
+                return text == "lightmap" || texgraph::viewDebugFromName(text).has_value();
+            },
+            "unknown debug view"));
+    app.add_option("--technique", o.techniques,
+                   "MATERIAL=FILE.json replaces a material's technique (by name or index) with a technique "
+                   "file; MATERIAL+=FILE.json appends the file's stages and passes to it. Repeatable; drawn "
+                   "through the pass graph")
+        ->check(checkedBy([](const std::string& text) { return text.find('=') != std::string::npos; },
+                          "expected MATERIAL=FILE or MATERIAL+=FILE"));
+    app.add_option(
+           "--lightmap", o.lightmap,
+           "on: materials with a light map (MOZ_lightmap, as texgraph-bake writes) show base colour x "
+           "its light in the pass graph's forms; off: the environment lights them")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"on", "off"}));
     app.add_option("--form", o.form,
                    "shader (the viewer's own shader), or each material's technique as one pass per draw "
                    "(multitexture) or one per stage, combined in the framebuffer (multipass)")

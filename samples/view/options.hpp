@@ -9,13 +9,15 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace texview {
 
 struct Options {
     std::string scenePath, out, size = "1024x768", orbit, env = "procedural", shading = "pbr",
                                 debugView = "none";
-    std::string screenshot, form = "shader", intermediate = "rgba16f";
+    std::vector<std::string> techniques; // --technique MATERIAL=FILE or MATERIAL+=FILE
+    std::string screenshot, form = "shader", intermediate = "rgba16f", lightmap = "on";
     int cameraIndex = -1, envSize = 128;
     float exposure = 1.0f, progressAfter = 1.0f;
     bool explain = false, window = false, report = false;

@@ -1,21 +1,59 @@
 #include "technique_form.hpp"
 
 #include "texgraph/error.hpp"
+#include "texgraph/technique_json.hpp"
 
 #include <sstream>
 
 namespace texview {
 
 std::optional<texgraph::SceneForm> sceneFormOf(const Options& o) {
-    if (o.form == "shader") return std::nullopt;
-    if (o.shading != "pbr" || o.debugView != "none")
+    const bool lightmapView = o.debugView == "lightmap";
+    if (o.form == "shader" && !lightmapView && o.techniques.empty()) return std::nullopt;
+    if (o.shading != "pbr" || (o.debugView != "none" && !lightmapView))
         throw texgraph::Error(
             "--form " + o.form +
             " draws the metallic-roughness materials; --shading classic and --debug-view are "
             "the viewer's own shader's (--form shader)");
     // The option's checks admit only the names these parse.
-    return texgraph::SceneForm{.form = *texgraph::formFromName(o.form),
+    return texgraph::SceneForm{.form = *texgraph::formFromName(o.form == "shader" ? "multitexture" : o.form),
                                .intermediate = *texgraph::intermediateFromName(o.intermediate)};
+}
+
+namespace {
+
+int materialNamed(const texgraph::ViewScene& scene, const std::string& name, const std::string& option) {
+    for (std::size_t m = 0; m < scene.materials.size(); ++m)
+        if (scene.materials[m].name == name) return static_cast<int>(m);
+    if (!name.empty() && name.find_first_not_of("0123456789") == std::string::npos && name.size() < 9 &&
+        std::stoul(name) < scene.materials.size())
+        return static_cast<int>(std::stoul(name));
+    std::string known;
+    for (std::size_t m = 0; m < scene.materials.size(); ++m)
+        known += (m ? ", " : "") + std::to_string(m) +
+                 (scene.materials[m].name.empty() ? "" : " \"" + scene.materials[m].name + "\"");
+    throw texgraph::Error("--technique " + option + ": " + scene.path.filename().string() +
+                          " has no material named or numbered \"" + name +
+                          "\" (materials: " + (known.empty() ? "none" : known) + ")");
+}
+
+} // namespace
+
+texgraph::MaterialTechniqueOptions loweringOf(const Options& o, const texgraph::ViewScene& scene) {
+    texgraph::MaterialTechniqueOptions lowering{.lightmaps = o.lightmap == "on",
+                                                .lightmapOnly = o.debugView == "lightmap"};
+    for (const std::string& option : o.techniques) {
+        const auto equals = option.find('=');
+        const bool extend = equals > 0 && option[equals - 1] == '+';
+        const std::string name = option.substr(0, extend ? equals - 1 : equals);
+        const std::filesystem::path file = option.substr(equals + 1);
+        lowering.overrides.push_back({.material = materialNamed(scene, name, option),
+                                      .technique = texgraph::readTechniqueFile(file),
+                                      .baseDir = file.parent_path(),
+                                      .replace = !extend,
+                                      .file = file.filename().string()});
+    }
+    return lowering;
 }
 
 std::string explainTechniques(const texgraph::ViewScene& scene,

@@ -5,6 +5,7 @@
 #include "texgraph/image_io.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <map>
@@ -18,7 +19,9 @@ namespace {
 TEST(Texbench, QuickLedgerIsCompleteAndFinite) {
     const auto dir = freshOutputDirectory("texgraph-bench");
     const auto result =
-        runProgram("texgraph-bench", {"--quick", "--out", dir.string()}, {{"TEXGRAPH_VALIDATION", "1"}});
+        // From the repository's folder, as its README runs it: the shared models are ../shared from there.
+        runProgram("texgraph-bench", {"--quick", "--out", dir.string()}, {{"TEXGRAPH_VALIDATION", "1"}},
+                   TEXGRAPH_SOURCE_DIR);
     ASSERT_EQ(result.exitCode, 0) << result.output;
     std::ifstream in(dir / "ledger.json");
     const auto ledger = nlohmann::json::parse(in);
@@ -55,8 +58,23 @@ TEST(Texbench, QuickLedgerIsCompleteAndFinite) {
     }
     // texgraph-bench-gl contributes where the OpenGL oracle is built (OSMesa), and is skipped, saying so, where not.
     const bool againstGl = benchmarks.count("texgraph-bench-gl") > 0;
-    EXPECT_EQ(benchmarks.size(), againstGl ? 11u : 10u)
+    // texgraph-bench-scenes contributes where the shared glTF models are, and is skipped where not.
+    const bool scenes = benchmarks.count("texgraph-bench-scenes") > 0;
+    EXPECT_EQ(scenes, std::filesystem::exists(std::filesystem::path(TEXGRAPH_SHARED_DIR) / "assets" / "models"));
+    EXPECT_EQ(benchmarks.size(), 10u + (againstGl ? 1u : 0u) + (scenes ? 1u : 0u))
         << "every benchmark program contributes, the combiners and the filters twice";
+    if (scenes) {
+        // A real scene in every form and intermediate, and the viewer's own shader, its default.
+        std::map<std::string, std::set<std::string>> settings;
+        for (const auto& row : rows)
+            if (row.at("technique").get<std::string>().rfind("gltf_", 0) == 0)
+                settings[row.at("technique").get<std::string>()].insert(row.at("setting").get<std::string>());
+        EXPECT_EQ(settings.size(), 3u) << "the quick run's three scenes";
+        for (const auto& [scene, its] : settings) {
+            EXPECT_EQ(its.size(), 5u) << scene << ": shader, multitexture, multipass x rgba8, rgba16f, rgba32f";
+            EXPECT_TRUE(withDefault.count(scene)) << scene;
+        }
+    }
     if (againstGl) EXPECT_TRUE(withDefault.count("vs_gl_modulate2")) << "texgraph's fused form is the default";
     EXPECT_TRUE(benchmarks.count("texgraph-bench-techniques-gallivm=no_aos_sampling")) << "the sampling path";
     EXPECT_TRUE(benchmarks.count("texgraph-bench-filtering-gallivm=no_aos_sampling")) << "the sampling path";

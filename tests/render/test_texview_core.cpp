@@ -192,6 +192,67 @@ TEST(TexviewCore, WhiteFurnaceReflectsTheSkyAtEveryRoughness) {
         }
 }
 
+// --technique: a technique file replaces a material's technique (a flat colour, REPLACE of a one-colour
+// checker, which the quad then shows whatever the environment), or extends it (the file's MODULATE by a
+// constant halves the material's unlit colour); by name or index. A file with an error fails with the file
+// and the JSON path, an unknown material with the scene's material names, and neither writes an image.
+TEST(TexviewCore, TechniqueFilesReplaceOrExtendAMaterial) {
+    const auto dir = freshOutputDirectory("texview-technique");
+    QuadScene scene;
+    scene.materials = {{{"name", "plain"},
+                        {"extensions", {{"KHR_materials_unlit", json::object()}}},
+                        {"pbrMetallicRoughness", {{"baseColorFactor", {0.8, 0.6, 0.4, 1.0}}}}}};
+    scene.quads = {{0, {0, 0, 0}}};
+    scene.extra = {{"extensionsUsed", {"KHR_materials_unlit"}}};
+    const auto file = writeQuadScene(dir, scene);
+    const auto write = [&](const std::string& name, const json& technique) {
+        std::ofstream(dir / name) << technique.dump(2);
+        return (dir / name).string();
+    };
+    const json flat = {{"stages",
+                        {{{"texture",
+                           {{"procedural",
+                             {{"kind", "CHECKER"},
+                              {"size", 2},
+                              {"cells", 1},
+                              {"colorA", {0.25, 0.5, 0.75, 1}},
+                              {"colorB", {0.25, 0.5, 0.75, 1}}}},
+                            {"colorSpace", "linear"}}},
+                          {"mode", "REPLACE"}}}}};
+    const json half = {
+        {"stages",
+         {{{"mode", "COMBINE"},
+           {"combine",
+            {{"rgb", {{"function", "MODULATE"}, {"sources", {"PREVIOUS", "CONSTANT", "CONSTANT"}}}}}},
+           {"constant", {0.5, 0.5, 0.5, 1}}}}}};
+    const auto replaced = view(file, {"--technique", "plain=" + write("flat.json", flat)});
+    ASSERT_EQ(replaced.run.exitCode, 0) << replaced.run.output;
+    const glm::vec3 a = centre(replaced.image);
+    // The procedural texture holds 8-bit texels: within a step.
+    EXPECT_NEAR(a.r, 0.25f, 1.0f / 255.0f);
+    EXPECT_NEAR(a.g, 0.5f, 1.0f / 255.0f);
+    EXPECT_NEAR(a.b, 0.75f, 1.0f / 255.0f);
+    const auto extended = view(file, {"--technique", "0+=" + write("half.json", half)});
+    ASSERT_EQ(extended.run.exitCode, 0) << extended.run.output;
+    const glm::vec3 b = centre(extended.image);
+    EXPECT_NEAR(b.r, 0.4f, 2e-3f);
+    EXPECT_NEAR(b.g, 0.3f, 2e-3f);
+    EXPECT_NEAR(b.b, 0.2f, 2e-3f);
+
+    const fs::path out = dir / "view.exr";
+    const auto bad =
+        view(file, {"--technique", "plain=" + write("bad.json", {{"stages", {{{"mode", "MODULTE"}}}}})});
+    EXPECT_NE(bad.run.exitCode, 0);
+    EXPECT_NE(bad.run.output.find("bad.json: stages[0].mode"), std::string::npos) << bad.run.output;
+    EXPECT_FALSE(fs::exists(out));
+    const auto unknown = view(file, {"--technique", "wood=" + (dir / "flat.json").string()});
+    EXPECT_NE(unknown.run.exitCode, 0);
+    EXPECT_NE(unknown.run.output.find("no material named or numbered \"wood\" (materials: 0 \"plain\")"),
+              std::string::npos)
+        << unknown.run.output;
+    EXPECT_FALSE(fs::exists(out));
+}
+
 // Two half-transparent unlit quads, the near one first in the file: sorted back to front, the far one is
 // blended first. With the clear colour 0.1: far = 0.5 blue + 0.5 * 0.1, then near = 0.5 red + 0.5 far.
 TEST(TexviewCore, BlendedPrimitivesAreDrawnBackToFront) {

@@ -27,6 +27,14 @@ struct GltfFiles {
     std::vector<std::pair<std::filesystem::path, std::filesystem::path>> copies;
 };
 
+// One atlas's light map as a baked document references it: the EXR (extras.lightmap), and the PNG that
+// MOZ_lightmap names with its intensity (the PNG's texel times it is the irradiance).
+struct LightmapFiles {
+    std::string exr;
+    std::string png;
+    float intensity = 1.0f;
+};
+
 class GltfDocument {
 public:
     // Reads a .gltf (with its external buffers and images) or a .glb. Every image is decoded (OpenImageIO),
@@ -57,11 +65,13 @@ public:
 
     // The document with each scene primitive replaced by `baked[i]` (same order as sceneMeshes()): every
     // attribute, morph target and the indices gathered through BakedMesh::sourceVertex, plus TEXCOORD_1, and
-    // the primitive's extras.lightmap = {"image": lightmapImages[atlas], "texCoord": 1}. A mesh drawn by
+    // the primitive's extras.lightmap = {"image": lightmaps[atlas].exr, "texCoord": 1}. Each primitive's
+    // material becomes, per atlas, a copy with Mozilla's MOZ_lightmap extension ({"index": a texture of
+    // lightmaps[atlas].png, "texCoord": 1, "intensity"}), which other viewers read too. A mesh drawn by
     // several nodes is copied for every node after the first, since each instance has its own light map
     // coordinates. Everything else is kept; buffers are merged into one .bin.
     GltfFiles withLightmapUvs(std::span<const lightmap::BakedMesh> baked,
-                              std::span<const std::string> lightmapImages, const std::string& stem) const;
+                              std::span<const LightmapFiles> lightmaps, const std::string& stem) const;
 
     struct Impl; // TinyGLTF's model and what was read with it; defined in the engine's sources only
 

@@ -85,5 +85,17 @@ BakedMesh assignLightmapUvs(const MeshData& mesh, int meshIndex, const PackedCha
 // texels' luminance maps to 1 (an exposure), clamped to [0, 1] and sRGB-encoded, as 8-bit RGB; texels in no
 // chart are dark blue, so that the charts stand out.
 Image previewImage(const Atlas& atlas);
+// The irradiance that maps to 1 in the preview (the 99th percentile of the covered texels' luminance; 1 for
+// an atlas without light).
+float previewScale(const Atlas& atlas);
+
+// The light map as a texture other glTF viewers read (MOZ_lightmap's, as PNG): irradiance / scale,
+// sRGB-encoded 8-bit RGB, `scale` the largest channel of any texel a lookup inside a chart reads (covered
+// or dilated), so that nothing clips; empty texels black. A texel times `scale` is the irradiance.
+struct LightmapTexture {
+    Image image;
+    float scale = 1.0f;
+};
+LightmapTexture lightmapTexture(const Atlas& atlas);
 
 } // namespace texgraph::lightmap

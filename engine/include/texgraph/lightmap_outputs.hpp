@@ -1,5 +1,6 @@
-// Writing a bake's results as one set: the light maps as linear float EXR, a PNG preview of each, and the
-// model with its light-map UV set as .gltf + .bin. Each file is written atomically, and a failure removes
+// Writing a bake's results as one set: the light maps as linear float EXR, a PNG preview of each, each as
+// the PNG texture MOZ_lightmap names ("<stem>_lightmap_texture.png"), and the model with its light-map UV set
+// and MOZ_lightmap materials as .gltf + .bin. Each file is written atomically, and a failure removes
 // the files of the set already written, so an error leaves nothing partial behind.
 #pragma once
 

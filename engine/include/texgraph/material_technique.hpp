@@ -19,6 +19,7 @@
 #include "texgraph/view_analysis.hpp"
 #include "texgraph/view_scene.hpp"
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -29,9 +30,20 @@ std::string suppliedImageName(int image);
 
 struct MaterialTechnique {
     Technique technique;
+    std::filesystem::path baseDir; // the folder its file textures are read from (a technique file's)
     // What the lowering could not express, one line each (for --explain): "normalTexture reads TEXCOORD_1:
     // the bump stage reads TEXCOORD_0 only, so the normal is not bumped".
     std::vector<std::string> notes;
+};
+
+// A technique file applied to a material (texgraph-view --technique): it replaces the material's technique,
+// or its stages and extra passes extend it (PREVIOUS is then the material's colour).
+struct MaterialOverride {
+    int material = -1; // index into ViewScene::materials
+    Technique technique;
+    std::filesystem::path baseDir; // where the file's textures are, relative paths resolved from there
+    bool replace = true;
+    std::string file; // for notes
 };
 
 struct MaterialTechniqueOptions {
@@ -43,6 +55,7 @@ struct MaterialTechniqueOptions {
     bool lightmaps = true;
     // The light map alone, on a white surface: texgraph-view's `lightmap` debug view.
     bool lightmapOnly = false;
+    std::vector<MaterialOverride> overrides;
 };
 
 // Primitive `primitive`'s material as a technique.

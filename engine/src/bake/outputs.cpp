@@ -52,7 +52,16 @@ std::vector<std::filesystem::path> writeBakeOutputs(const std::filesystem::path&
     const int atlasCount = static_cast<int>(result.atlases.size());
     const auto exrNames = lightmapFileNames(stem, atlasCount, ".exr");
     const auto pngNames = lightmapFileNames(stem, atlasCount, ".png");
-    const GltfFiles gltf = document.withLightmapUvs(result.meshes, exrNames, stem);
+    const auto textureNames = lightmapFileNames(stem, atlasCount, "_texture.png");
+    std::vector<LightmapTexture> textures;
+    std::vector<LightmapFiles> lightmaps;
+    for (int k = 0; k < atlasCount; ++k) {
+        textures.push_back(lightmapTexture(result.atlases[static_cast<std::size_t>(k)]));
+        lightmaps.push_back({.exr = exrNames[static_cast<std::size_t>(k)],
+                             .png = textureNames[static_cast<std::size_t>(k)],
+                             .intensity = textures.back().scale});
+    }
+    const GltfFiles gltf = document.withLightmapUvs(result.meshes, lightmaps, stem);
 
     std::vector<std::pair<std::filesystem::path, std::filesystem::path>> copies;
     for (const auto& [relative, source] : gltf.copies)
@@ -61,6 +70,7 @@ std::vector<std::filesystem::path> writeBakeOutputs(const std::filesystem::path&
     for (int k = 0; k < atlasCount; ++k) {
         planned.push_back(folder / exrNames[static_cast<std::size_t>(k)]);
         planned.push_back(folder / pngNames[static_cast<std::size_t>(k)]);
+        planned.push_back(folder / textureNames[static_cast<std::size_t>(k)]);
     }
     for (const auto& copy : copies)
         planned.push_back(copy.first);
@@ -80,6 +90,9 @@ std::vector<std::filesystem::path> writeBakeOutputs(const std::filesystem::path&
             written.push_back(folder / exrNames[static_cast<std::size_t>(k)]);
             writeImage(folder / pngNames[static_cast<std::size_t>(k)], previewImage(atlas));
             written.push_back(folder / pngNames[static_cast<std::size_t>(k)]);
+            writeImage(folder / textureNames[static_cast<std::size_t>(k)],
+                       textures[static_cast<std::size_t>(k)].image);
+            written.push_back(folder / textureNames[static_cast<std::size_t>(k)]);
         }
         for (const auto& [destination, source] : copies) {
             writeFileAtomically(destination, readBytes(source));

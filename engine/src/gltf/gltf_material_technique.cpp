@@ -106,8 +106,10 @@ glm::mat3 environmentFromGltfWorld() {
     return glm::mat3(glm::vec3(1, 0, 0), glm::vec3(0, 0, 1), glm::vec3(0, -1, 0));
 }
 
-MaterialTechnique materialTechnique(const ViewScene& scene, const ViewAnalysis& analysis, int primitiveIndex,
-                                    const MaterialTechniqueOptions& options) {
+namespace {
+
+MaterialTechnique lowerMaterial(const ViewScene& scene, const ViewAnalysis& analysis, int primitiveIndex,
+                                const MaterialTechniqueOptions& options) {
     const float exposure = options.exposure;
     const ViewPrimitive& primitive = scene.primitives.at(static_cast<std::size_t>(primitiveIndex));
     const ViewMaterial& material = scene.materialOf(primitive);
@@ -253,6 +255,32 @@ MaterialTechnique materialTechnique(const ViewScene& scene, const ViewAnalysis& 
     }
     t.cull = key.doubleSided ? CullMode::None : CullMode::Back;
     t.lightModel.twoSide = key.doubleSided;
+    return result;
+}
+
+} // namespace
+
+MaterialTechnique materialTechnique(const ViewScene& scene, const ViewAnalysis& analysis, int primitiveIndex,
+                                    const MaterialTechniqueOptions& options) {
+    MaterialTechnique result = lowerMaterial(scene, analysis, primitiveIndex, options);
+    const int material = scene.primitives.at(static_cast<std::size_t>(primitiveIndex)).material;
+    for (const MaterialOverride& override : options.overrides) {
+        if (override.material != material || material < 0 || options.lightmapOnly) continue;
+        Technique& t = result.technique;
+        if (override.replace) {
+            const std::string name = t.name;
+            t = override.technique;
+            t.name = name + " (" + override.file + ")";
+            result.notes.push_back("technique replaced by " + override.file);
+        } else {
+            t.stages.insert(t.stages.end(), override.technique.stages.begin(),
+                            override.technique.stages.end());
+            t.passes.insert(t.passes.end(), override.technique.passes.begin(),
+                            override.technique.passes.end());
+            result.notes.push_back("extended by the stages and passes of " + override.file);
+        }
+        result.baseDir = override.baseDir;
+    }
     return result;
 }
 

@@ -56,6 +56,49 @@ void setLightmapExtras(tinygltf::Primitive& primitive, const std::string& image)
     primitive.extras = tinygltf::Value(std::move(extras));
 }
 
+// The texture of atlas `atlas`'s PNG (made on first use: an image, a clamped bilinear sampler without mips,
+// since a light map's charts sit side by side), and a copy of `material` (-1: glTF's default) that names it
+// in MOZ_lightmap, one per (material, atlas).
+int lightmappedMaterial(tinygltf::Model& model, int material, int atlas,
+                        std::span<const LightmapFiles> lightmaps, std::map<std::pair<int, int>, int>& made) {
+    if (const auto found = made.find({material, atlas}); found != made.end()) return found->second;
+    const LightmapFiles& files = lightmaps[static_cast<std::size_t>(atlas)];
+    int texture = -1;
+    for (std::size_t t = 0; t < model.textures.size(); ++t) {
+        const int source = model.textures[t].source;
+        if (source >= 0 && model.images[static_cast<std::size_t>(source)].uri == files.png)
+            texture = static_cast<int>(t);
+    }
+    if (texture < 0) {
+        tinygltf::Image image;
+        image.uri = files.png;
+        image.mimeType = "image/png";
+        model.images.push_back(image);
+        tinygltf::Sampler sampler;
+        sampler.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
+        sampler.minFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
+        sampler.wrapS = sampler.wrapT = TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
+        model.samplers.push_back(sampler);
+        tinygltf::Texture entry;
+        entry.source = static_cast<int>(model.images.size()) - 1;
+        entry.sampler = static_cast<int>(model.samplers.size()) - 1;
+        model.textures.push_back(entry);
+        texture = static_cast<int>(model.textures.size()) - 1;
+    }
+    tinygltf::Material copy =
+        material >= 0 ? model.materials[static_cast<std::size_t>(material)] : tinygltf::Material{};
+    copy.name += (copy.name.empty() ? "" : " ") + std::string("(light map ") + std::to_string(atlas) + ")";
+    copy.extensions["MOZ_lightmap"] = tinygltf::Value(
+        tinygltf::Value::Object{{"index", tinygltf::Value(texture)},
+                                {"texCoord", tinygltf::Value(1)},
+                                {"intensity", tinygltf::Value(static_cast<double>(files.intensity))}});
+    model.materials.push_back(copy);
+    if (std::find(model.extensionsUsed.begin(), model.extensionsUsed.end(), "MOZ_lightmap") ==
+        model.extensionsUsed.end())
+        model.extensionsUsed.push_back("MOZ_lightmap");
+    return made[{material, atlas}] = static_cast<int>(model.materials.size()) - 1;
+}
+
 // All buffers become one: each keeps its bytes at a 16-byte aligned offset, so every accessor keeps its
 // alignment, and buffer views move by their buffer's offset.
 std::vector<unsigned char> mergeBuffers(tinygltf::Model& model, const std::string& source) {
@@ -105,7 +148,7 @@ void planImageCopies(tinygltf::Model& model, const std::filesystem::path& docume
 } // namespace
 
 GltfFiles GltfDocument::withLightmapUvs(std::span<const lightmap::BakedMesh> baked,
-                                        std::span<const std::string> lightmapImages,
+                                        std::span<const LightmapFiles> lightmaps,
                                         const std::string& stem) const {
     const Impl& impl = *impl_;
     if (baked.size() != impl.instances.size())
@@ -115,6 +158,7 @@ GltfFiles GltfDocument::withLightmapUvs(std::span<const lightmap::BakedMesh> bak
     files.gltfName = stem + ".gltf";
     tinygltf::Model out = impl.model;
     std::vector<unsigned char> bin = mergeBuffers(out, impl.name);
+    std::map<std::pair<int, int>, int> lightmapped; // (material, atlas) -> its copy with MOZ_lightmap
     GltfBufferWriter writer(out, bin, 0);
 
     // A mesh drawn by several nodes gets a copy per node after the first: each instance has its own light.
@@ -156,8 +200,11 @@ GltfFiles GltfDocument::withLightmapUvs(std::span<const lightmap::BakedMesh> bak
                     gather(impl.model, accessor, mesh.sourceVertex, writer,
                            what + " morph target " + std::to_string(t) + " " + name, false);
         primitive.indices = indexAccessor(mesh, instance.mirrored, writer);
-        if (mesh.atlas >= 0 && static_cast<std::size_t>(mesh.atlas) < lightmapImages.size())
-            setLightmapExtras(primitive, lightmapImages[static_cast<std::size_t>(mesh.atlas)]);
+        if (mesh.atlas >= 0 && static_cast<std::size_t>(mesh.atlas) < lightmaps.size()) {
+            setLightmapExtras(primitive, lightmaps[static_cast<std::size_t>(mesh.atlas)].exr);
+            primitive.material =
+                lightmappedMaterial(out, primitive.material, mesh.atlas, lightmaps, lightmapped);
+        }
     }
 
     planImageCopies(out, impl.path, files);

@@ -98,7 +98,8 @@ const std::vector<Plan>& SceneTechniqueRenderer::prepare(const RenderTarget& tar
     for (const MaterialTechnique& t : techniques_) {
         prepared->plans.push_back(compile(t.technique, {.form = form.form, .intermediate = form.intermediate},
                                           context_->capabilities()));
-        prepared->passes.push_back(renderer_.prepare(prepared->plans.back(), t.technique, target.desc()));
+        prepared->passes.push_back(
+            renderer_.prepare(prepared->plans.back(), t.technique, target.desc(), t.baseDir));
         prepared->valued.push_back(t.technique);
     }
     prepared_ = std::move(prepared);
@@ -141,6 +142,10 @@ void SceneTechniqueRenderer::render(const RenderTarget& target, const ViewFrame&
     TechniqueFrame techniqueFrame{
         .cameraMatrices =
             CameraMatrices{.view = frame.view, .projection = frame.projection, .eye = frame.eye},
+        // What techniques from files are lit by (their lit primary colours), as classic shading is.
+        .light = {.towardsLight = settings.lightDirection,
+                  .color = settings.lightColor,
+                  .ambient = settings.ambient},
         .clearColor = settings.clearColor,
         .imageLighting = FrameImageLighting{.lighting = &lighting_,
                                             .environmentFromWorld = environmentFromGltfWorld(),
