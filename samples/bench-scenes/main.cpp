@@ -86,7 +86,16 @@ int main(int argc, char** argv) {
         std::printf("%-24s %-13s %-8s %6s %9s %9s %9s %9s\n", "scene", "form", "inter.", "passes", "GPU ms",
                     "wall ms", "RMS/255", "max/255");
         for (const auto& file : files) {
-            const ViewScene scene = loadViewScene(file);
+            // A model of the folder the viewer refuses (an extension it does not implement) is skipped, with
+            // why; a file named on the command line must load.
+            ViewScene scene;
+            try {
+                scene = loadViewScene(file);
+            } catch (const Error& error) {
+                if (!scenes.empty()) throw;
+                std::printf("skipped: %s\n", error.what());
+                continue;
+            }
             const ViewFrame frame = orbitFrame(scene, static_cast<float>(width) / static_cast<float>(height));
             ViewRenderer shader = engine->viewRenderer(scene, environment);
             SceneTechniqueRenderer techniques = engine->sceneTechniqueRenderer(scene, environment);
