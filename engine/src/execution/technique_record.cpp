@@ -121,6 +121,9 @@ void TechniqueRenderer::record(PreparedTechnique& preparedTechnique, const Techn
     if (!sameShape(state.technique, technique))
         throw Error("technique \"" + technique.name +
                     "\": its stages or passes differ from the prepared technique's");
+    if (frame.insideOutputRendering && (!preparedTechnique.drawsOnlyIntoOutput() || frame.cubeFace))
+        throw Error("technique \"" + technique.name +
+                    "\": drawn inside the output's render pass, but its plan draws into other targets");
     if (frame.cubeFace && (!outDesc.cube || frame.cubeFace->face < 0 || frame.cubeFace->face > 5))
         throw Error("technique \"" + technique.name +
                     "\": a cube-face frame needs a cube output and a face 0 to 5");
@@ -196,7 +199,8 @@ void TechniqueRenderer::record(PreparedTechnique& preparedTechnique, const Techn
     for (PreparedPass& prepared : state.passes) {
         const PlanPass& pass = *prepared.pass;
         const RenderTarget& target = prepared.target ? *prepared.target : output;
-        const std::uint32_t scope = timer ? timer->begin(cmd, pass.name) : 0;
+        const bool inside = frame.insideOutputRendering; // the caller's render pass: no scope inside one
+        const std::uint32_t scope = timer && !inside ? timer->begin(cmd, pass.name) : 0;
         bool clearColor = pass.clear, clearDepth = pass.clear;
         if (!prepared.target) {
             clearColor = clearDepth = !outputCleared;
@@ -213,7 +217,7 @@ void TechniqueRenderer::record(PreparedTechnique& preparedTechnique, const Techn
         // past about that, silently.
         const std::uint32_t patches = prepared.generated.readsDisplacementMap ? patchesPerDraw : 0;
         for (std::uint32_t layer = firstLayer; layer < endLayer; ++layer) {
-            target.beginRendering(cmd, layer, frame.clearColor, clearColor, clearDepth);
+            if (!inside) target.beginRendering(cmd, layer, frame.clearColor, clearColor, clearDepth);
             pipeline.bind(cmd);
             prepared.writes[0].pBufferInfo = &prepared.frameInfos[prepared.cube ? layer : 0];
             cmd.pushDescriptorSetKHR(vk::PipelineBindPoint::eGraphics, *pipeline.layout(), 0,
@@ -233,9 +237,9 @@ void TechniqueRenderer::record(PreparedTechnique& preparedTechnique, const Techn
             else
                 for (const auto& draw : draws)
                     drawMesh(*draw.mesh, draw.model);
-            target.endRendering(cmd, layer);
+            if (!inside) target.endRendering(cmd, layer);
         }
-        if (timer) timer->end(cmd, scope);
+        if (timer && !inside) timer->end(cmd, scope);
     }
 }
 

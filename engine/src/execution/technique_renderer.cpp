@@ -23,6 +23,11 @@ const Plan& PreparedTechnique::plan() const {
     return state_->plan;
 }
 
+bool PreparedTechnique::drawsOnlyIntoOutput() const {
+    return std::all_of(state_->passes.begin(), state_->passes.end(),
+                       [](const PreparedPass& pass) { return pass.target == nullptr && !pass.cube; });
+}
+
 const RenderTargetDesc& PreparedTechnique::output() const {
     return state_->output;
 }

@@ -157,10 +157,29 @@ void SceneTechniqueRenderer::render(const RenderTarget& target, const ViewFrame&
     for (const int p : blended)
         blendedDraws.push_back({.mesh = meshes_[static_cast<std::size_t>(p)].get(),
                                 .model = scene_->primitives[static_cast<std::size_t>(p)].world});
+    // Techniques that draw into the output alone share one render pass on it (a render pass per technique
+    // loads and stores the whole target each time); the others get their own passes between such runs.
     context_->submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
         if (timer) timer->reset(cmd);
-        bool first = true;
+        bool first = true, open = false;
+        std::uint32_t scope = 0;
+        const auto close = [&] {
+            if (!open) return;
+            target.endRendering(cmd, 0);
+            if (timer) timer->end(cmd, scope);
+            open = false;
+        };
         auto draw = [&](std::size_t t, std::span<const TechniqueDraw> draws) {
+            const bool shared = prepared.passes[t].drawsOnlyIntoOutput();
+            if (shared && !open) {
+                if (timer) scope = timer->begin(cmd, "output");
+                target.beginRendering(cmd, 0, settings.clearColor, first, first);
+                open = true;
+                first = false;
+            } else if (!shared) {
+                close();
+            }
+            techniqueFrame.insideOutputRendering = shared;
             techniqueFrame.clearOutput = first;
             first = false;
             renderer_.record(prepared.passes[t], prepared.valued[t], draws, techniqueFrame, target, cmd,
@@ -171,6 +190,7 @@ void SceneTechniqueRenderer::render(const RenderTarget& target, const ViewFrame&
         for (std::size_t b = 0; b < blended.size(); ++b)
             draw(static_cast<std::size_t>(primitiveTechnique_[static_cast<std::size_t>(blended[b])]),
                  std::span(&blendedDraws[b], 1));
+        close();
         if (first) { // nothing drawn: the frame is the clear colour
             target.beginRendering(cmd, 0, settings.clearColor);
             target.endRendering(cmd, 0);

@@ -69,6 +69,10 @@ struct TechniqueFrame {
     std::optional<EnvironmentView> sceneEnvironment;
     // What lit stages (METALLIC_ROUGHNESS) read; a technique with one needs it.
     std::optional<FrameImageLighting> imageLighting;
+    // The caller has begun rendering into the output (layer 0) and will end it: the passes draw into it
+    // without a render pass of their own (several techniques in one), and time nothing. Only for a plan
+    // that draws into the output alone (PreparedTechnique::drawsOnlyIntoOutput).
+    bool insideOutputRendering = false;
 };
 
 // The vertices the tessellator makes of one triangle patch at `level` on every edge and inside.
@@ -92,6 +96,8 @@ public:
     ~PreparedTechnique();
 
     const Plan& plan() const;
+    // Every pass draws into the output (no intermediate, no cube map): it can share a render pass.
+    bool drawsOnlyIntoOutput() const;
     // The output this was prepared for: a frame must render into a target of this description.
     const RenderTargetDesc& output() const;
 
