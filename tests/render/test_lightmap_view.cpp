@@ -72,6 +72,14 @@ void expectViewShowsTheBakedLight(const std::string& name, const std::vector<std
     const Baked baked = bake(name, input);
     ASSERT_FALSE(baked.gltf.empty());
     ASSERT_FALSE(baked.exr.empty());
+    // --explain says where the light map is and who applies it.
+    const auto explained =
+        runProgram("texgraph-view", {baked.gltf.string(), "--explain", "--form", "multitexture", "--out",
+                                     (baked.gltf.parent_path() / "explain.png").string(), "--size", "32x32"});
+    EXPECT_EQ(explained.exitCode, 0) << explained.output;
+    for (const char* expected : {"light map (MOZ_lightmap) on TEXCOORD_1", "decoded once, as a light map",
+                                 "base colour x E / pi in place of the environment's light"})
+        EXPECT_NE(explained.output.find(expected), std::string::npos) << expected << "\n" << explained.output;
     const Image irradiance = readImage(baked.exr, ColorSpace::Linear);
     const Image light = view(baked, "lightmap", {"--debug-view", "lightmap"});
     const Image uv = view(baked, "uv1", {"--debug-view", "uv1"});

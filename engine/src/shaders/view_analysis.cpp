@@ -197,6 +197,13 @@ std::string explainViewAnalysis(const ViewScene& scene, const ViewAnalysis& anal
     for (std::size_t i = 0; i < scene.images.size(); ++i) {
         if (!analysis.imagesUsed[i]) continue;
         ++used;
+        // An image only a light map reads is decoded for the pass graph's forms; the viewer's shader reads
+        // none of it.
+        if (!analysis.imagesAsColor[i] && !analysis.imagesAsData[i]) {
+            out << withoutFile(scene, scene.images[i].label)
+                << ": decoded once, as a light map (MOZ_lightmap) for the pass graph's forms\n";
+            continue;
+        }
         out << withoutFile(scene, scene.images[i].label) << ": decoded once, as "
             << (analysis.imagesAsColor[i] && analysis.imagesAsData[i] ? "sRGB colour and linear data"
                 : analysis.imagesAsColor[i]                           ? "sRGB colour"
