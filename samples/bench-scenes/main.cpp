@@ -15,18 +15,6 @@ using namespace texgraph;
 
 namespace {
 
-std::vector<std::filesystem::path> sharedModels() {
-    std::vector<std::filesystem::path> files;
-    const std::filesystem::path root = "../shared/assets/models";
-    if (!std::filesystem::exists(root)) return files;
-    for (const auto& entry : std::filesystem::directory_iterator(root)) {
-        const auto file = entry.path() / "glTF" / (entry.path().filename().string() + ".gltf");
-        if (std::filesystem::exists(file)) files.push_back(file);
-    }
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
 struct Setting {
     std::optional<SceneForm> form; // none: the viewer's own shader
     std::string formName, intermediate;
@@ -57,7 +45,7 @@ int main(int argc, char** argv) {
 
     bool skipped = false; // texgraph-bench's "skipped", not a failure
     const int status = program::run(app, argc, argv, [&] {
-        auto files = scenes.empty() ? sharedModels()
+        auto files = scenes.empty() ? program::sharedModels()
                                     : std::vector<std::filesystem::path>(scenes.begin(), scenes.end());
         if (scenes.empty() && firstScenes > 0 && files.size() > firstScenes) files.resize(firstScenes);
         if (files.empty()) {

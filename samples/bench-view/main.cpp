@@ -23,19 +23,6 @@ double msSince(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-std::vector<std::filesystem::path> sharedModels() {
-    std::vector<std::filesystem::path> files;
-    const std::filesystem::path root = "../shared/assets/models";
-    if (!std::filesystem::exists(root))
-        throw Error(root.string() + ": no models here; name scene files instead");
-    for (const auto& entry : std::filesystem::directory_iterator(root)) {
-        const auto file = entry.path() / "glTF" / (entry.path().filename().string() + ".gltf");
-        if (std::filesystem::exists(file)) files.push_back(file);
-    }
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
 // A compiler and pipeline cache in `folder`: empty the first time, filled by it for the second.
 struct Caches {
     ShaderCompiler shaders;
@@ -61,7 +48,9 @@ int main(int argc, char** argv) {
 
     return program::run(app, argc, argv, [&] {
         const auto [width, height] = program::parseSize(sizes.size);
-        const auto files = scenes.empty() ? sharedModels()
+        if (scenes.empty() && program::sharedModels().empty())
+            throw Error("../shared/assets/models: no models here; name scene files instead");
+        const auto files = scenes.empty() ? program::sharedModels()
                                           : std::vector<std::filesystem::path>(scenes.begin(), scenes.end());
         auto engine = program::createEngine(bench.engine);
         const Context& context = engine->context();

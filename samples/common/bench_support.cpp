@@ -105,6 +105,18 @@ ErrorStats compareImages(const Image& actual, const Image& expected, int channel
     return stats;
 }
 
+std::vector<std::filesystem::path> sharedModels() {
+    std::vector<std::filesystem::path> files;
+    const std::filesystem::path root = "../shared/assets/models";
+    if (!std::filesystem::exists(root)) return files;
+    for (const auto& entry : std::filesystem::directory_iterator(root)) {
+        const auto file = entry.path() / "glTF" / (entry.path().filename().string() + ".gltf");
+        if (std::filesystem::exists(file)) files.push_back(file);
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
 Image boxDownsample(const Image& image, int factor) {
     Image small(image.width / factor, image.height / factor, image.channels, image.colorSpace,
                 Precision::F32);

@@ -8,6 +8,7 @@
 #include "texgraph/image.hpp"
 
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -66,6 +67,10 @@ struct ErrorStats {
 // exposure, for values that are not in [0, 1]).
 ErrorStats compareImages(const Image& actual, const Image& expected, int channels,
                          std::span<const std::uint8_t> mask = {}, double scale = 1.0);
+
+// Every model of ../shared/assets/models (the glTF sample models, relative to the repository's folder, where
+// benchmarks run from) as <name>/glTF/<name>.gltf, sorted; none where the folder is absent.
+std::vector<std::filesystem::path> sharedModels();
 
 // The mean of each factor x factor block: a render at `factor` times the size, averaged down, is the
 // supersampled reference of settings that have no closed-form one.

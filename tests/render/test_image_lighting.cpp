@@ -63,12 +63,7 @@ Stage metallicRoughnessStage(TextureSource values, glm::vec4 factors) {
 }
 
 MeshView sphereView() {
-    glm::mat4 model = glm::rotate(glm::mat4(1.0f), glm::radians(30.0f), {0.0f, 0.0f, 1.0f});
-    model = glm::scale(model, {1.0f, 1.0f, 0.85f});
-    return {.model = model,
-            .camera = {.eye = {0.5f, -3.6f, 1.6f}, .target = {0.0f, 0.0f, 0.0f}, .fovYDegrees = 45.0f},
-            .width = kSize,
-            .height = kSize};
+    return turnedSphereView(kSize);
 }
 
 const MeshData& sphere() {

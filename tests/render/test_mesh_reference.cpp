@@ -18,16 +18,8 @@ namespace {
 
 constexpr std::uint32_t kSize = 64;
 
-// The sphere turned, moved off the axis and flattened a little (so normals need the inverse transpose),
-// seen from above and to the side, so that its poles' fans, a seam and the silhouette are all in view.
 MeshView sphereView(float turnDegrees = 30.0f) {
-    glm::mat4 model = glm::translate(glm::mat4(1.0f), {0.1f, 0.0f, 0.0f});
-    model = glm::rotate(model, glm::radians(turnDegrees), {0.0f, 0.0f, 1.0f});
-    model = glm::scale(model, {1.0f, 1.0f, 0.85f});
-    return {.model = model,
-            .camera = {.eye = {0.5f, -3.6f, 1.6f}, .target = {0.0f, 0.0f, 0.0f}, .fovYDegrees = 45.0f},
-            .width = kSize,
-            .height = kSize};
+    return turnedSphereView(kSize, turnDegrees);
 }
 
 const MeshData& sphere() {

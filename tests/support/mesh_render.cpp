@@ -4,6 +4,7 @@
 #include "texgraph/gpu/technique_renderer.hpp"
 
 #include <algorithm>
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace texgraph::testing {
 
@@ -34,6 +35,16 @@ Image renderTechniqueMesh(Engine& engine, const Technique& technique, Form form,
                           const MeshImageLighting* lighting) {
     return renderTechniqueMesh(engine, technique, form, intermediate, mesh, view.model, view.camera,
                                view.width, view.height, lighting);
+}
+
+MeshView turnedSphereView(std::uint32_t size, float turnDegrees) {
+    glm::mat4 model = glm::translate(glm::mat4(1.0f), {0.1f, 0.0f, 0.0f});
+    model = glm::rotate(model, glm::radians(turnDegrees), {0.0f, 0.0f, 1.0f});
+    model = glm::scale(model, {1.0f, 1.0f, 0.85f});
+    return {.model = model,
+            .camera = {.eye = {0.5f, -3.6f, 1.6f}, .target = {0.0f, 0.0f, 0.0f}, .fovYDegrees = 45.0f},
+            .width = size,
+            .height = size};
 }
 
 Image referenceSheet(const Image& render, const MeshReference& reference) {

@@ -37,6 +37,11 @@ Image renderTechniqueMesh(Engine& engine, const Technique& technique, Form form,
                           IntermediatePrecision intermediate, const MeshData& mesh, const MeshView& view,
                           const MeshImageLighting* lighting = nullptr);
 
+// The unit sphere turned by `turnDegrees` about z, moved off the axis and flattened a little (so normals need
+// the inverse transpose), seen from above and to the side at size x size, so that its poles' fans, a seam
+// and the silhouette are all in view.
+MeshView turnedSphereView(std::uint32_t size, float turnDegrees = 30.0f);
+
 // A picture to look at: `render` beside the reference image and its mask (white: compared and covered, grey:
 // compared background, red: skipped), as one sRGB 8-bit image.
 Image referenceSheet(const Image& render, const MeshReference& reference);
