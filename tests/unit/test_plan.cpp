@@ -79,6 +79,19 @@ INSTANTIATE_TEST_SUITE_P(
         return name;
     });
 
+// A blended technique's multi-pass form blends the one layer its accumulation kept, and its plan says so:
+// a surface that overlaps itself on screen differs from the fused form there, beyond the error bound.
+TEST(Plan, BlendingAfterAnAccumulationSaysItBlendsOneLayer) {
+    const Plan passes = compile(example("blending.json"), {.form = Form::MultiPass}, lavapipeLimits());
+    const auto says = [](const Plan& plan) {
+        return std::any_of(plan.notes.begin(), plan.notes.end(), [](const std::string& note) {
+            return note.find("one layer is blended") != std::string::npos;
+        });
+    };
+    EXPECT_TRUE(says(passes)) << passes.text();
+    EXPECT_FALSE(says(compile(example("blending.json"), {.form = Form::MultiTexture}, lavapipeLimits())));
+}
+
 TEST(Plan, DotExportNamesEveryPassAndTarget) {
     const Plan plan =
         compile(example("extra_pass_ab_plus_cd.json"), {.form = Form::MultiPass}, lavapipeLimits());

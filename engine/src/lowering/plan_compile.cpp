@@ -476,6 +476,11 @@ void lowerMultiPass(const Technique& technique, const CompileOptions& options, i
                  .reads = {accumulationTarget(plan)},
                  .why = "the accumulated colour into the output, with the technique's alpha test, "
                         "blending and depth state"});
+    if (technique.blending.enable)
+        plan.notes.push_back(
+            "blending after an accumulation: the accumulation keeps the nearest fragment of the technique's own "
+            "geometry at each pixel, so where its surface overlaps itself on screen one layer is blended, where "
+            "the multi-texture form blends every layer in draw order; the error bound does not cover that");
     if (!framebufferPasses(technique).empty())
         plan.notes.push_back(
             "FRAMEBUFFER passes drawn after the present pass, each with its own alpha test and "
