@@ -25,8 +25,9 @@
 
 namespace texgraph {
 
-// The name under which a scene's image is a SUPPLIED texture source: "image 3".
+// The name under which a scene's image is a SUPPLIED texture source: "image 3", and back.
 std::string suppliedImageName(int image);
+int suppliedImageIndex(const std::string& name); // throws texgraph::Error for a name not made so
 
 struct MaterialTechnique {
     Technique technique;

@@ -63,6 +63,11 @@ struct ViewAnalysis {
     std::vector<bool> lightmapped;
     // The passes of a frame: opaque and masked primitives first, then blended ones back to front.
     bool needsBlendPass = false;
+
+    // The variant primitive `primitive` is drawn with.
+    const ViewVariantKey& keyOf(std::size_t primitive) const {
+        return variants[static_cast<std::size_t>(primitiveVariant[primitive])].key;
+    }
 };
 
 // Works on the scene's structure only (no pixels), so that loading can decode just the images it names.

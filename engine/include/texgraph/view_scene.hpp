@@ -109,6 +109,9 @@ struct ViewScene {
 
     // The material a primitive is drawn with: its own, or glTF's default material.
     const ViewMaterial& materialOf(const ViewPrimitive& primitive) const;
+    // `primitives` (indices) sorted from the farthest to the nearest under `view`, by the view-space depth of
+    // each one's bounds centre; ties keep their order. How both glTF renderers order blended primitives.
+    void sortBackToFront(std::vector<int>& primitives, const glm::mat4& view) const;
 };
 
 // The extensions the viewer implements; a file that requires any other is refused.

@@ -1,6 +1,8 @@
+#include "texgraph/error.hpp"
 #include "texgraph/material_technique.hpp"
 
 #include <algorithm>
+#include <string_view>
 
 namespace texgraph {
 namespace {
@@ -97,8 +99,19 @@ std::string materialName(const ViewScene& scene, const ViewPrimitive& primitive)
 
 } // namespace
 
+constexpr std::string_view kSuppliedImagePrefix = "image ";
+
 std::string suppliedImageName(int image) {
-    return "image " + std::to_string(image);
+    return std::string(kSuppliedImagePrefix) + std::to_string(image);
+}
+
+int suppliedImageIndex(const std::string& name) {
+    const std::string_view digits =
+        std::string_view(name).substr(std::min(name.size(), kSuppliedImagePrefix.size()));
+    if (!name.starts_with(kSuppliedImagePrefix) || digits.empty() ||
+        digits.find_first_not_of("0123456789") != std::string_view::npos || digits.size() > 9)
+        throw Error("\"" + name + "\" is not the name of a scene's supplied image");
+    return std::stoi(std::string(digits));
 }
 
 glm::mat3 environmentFromGltfWorld() {
@@ -113,10 +126,7 @@ MaterialTechnique lowerMaterial(const ViewScene& scene, const ViewAnalysis& anal
     const float exposure = options.exposure;
     const ViewPrimitive& primitive = scene.primitives.at(static_cast<std::size_t>(primitiveIndex));
     const ViewMaterial& material = scene.materialOf(primitive);
-    const ViewVariantKey& key = analysis
-                                    .variants[static_cast<std::size_t>(
-                                        analysis.primitiveVariant[static_cast<std::size_t>(primitiveIndex)])]
-                                    .key;
+    const ViewVariantKey& key = analysis.keyOf(static_cast<std::size_t>(primitiveIndex));
     MaterialTechnique result;
     Technique& t = result.technique;
     t.name = materialName(scene, primitive);
@@ -286,10 +296,7 @@ MaterialTechnique materialTechnique(const ViewScene& scene, const ViewAnalysis& 
 
 MeshData materialTechniqueMesh(const ViewScene& scene, const ViewAnalysis& analysis, int primitiveIndex) {
     const ViewPrimitive& primitive = scene.primitives.at(static_cast<std::size_t>(primitiveIndex));
-    const ViewVariantKey& key = analysis
-                                    .variants[static_cast<std::size_t>(
-                                        analysis.primitiveVariant[static_cast<std::size_t>(primitiveIndex)])]
-                                    .key;
+    const ViewVariantKey& key = analysis.keyOf(static_cast<std::size_t>(primitiveIndex));
     MeshData mesh = primitive.mesh;
     const glm::vec4 factor = scene.materialOf(primitive).baseColorFactor;
     for (Vertex& vertex : mesh.vertices) {

@@ -71,6 +71,14 @@ const ViewMaterial& ViewScene::materialOf(const ViewPrimitive& primitive) const 
                                    : defaultMaterial;
 }
 
+void ViewScene::sortBackToFront(std::vector<int>& order, const glm::mat4& view) const {
+    const auto viewDepth = [&](int p) {
+        const ViewPrimitive& primitive = primitives[static_cast<std::size_t>(p)];
+        return (view * glm::vec4(0.5f * (primitive.boundsMin + primitive.boundsMax), 1.0f)).z;
+    };
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return viewDepth(a) < viewDepth(b); });
+}
+
 ViewScene loadViewScene(const std::filesystem::path& path, const LoadProgressCallback& progress) {
     ViewScene scene;
     scene.path = path;
@@ -98,9 +106,7 @@ ViewScene loadViewScene(const std::filesystem::path& path, const LoadProgressCal
     // change which textures are read.
     const ViewAnalysis analysis = analyseViewScene(scene, ViewShading::Pbr);
     for (std::size_t p = 0; p < scene.primitives.size(); ++p)
-        if (analysis.variants[static_cast<std::size_t>(analysis.primitiveVariant[p])].key.has(
-                MaterialSlot::Normal))
-            ensureTangents(scene.primitives[p]);
+        if (analysis.keyOf(p).has(MaterialSlot::Normal)) ensureTangents(scene.primitives[p]);
     // The used images decoded on every core at once; each result lands in its own slot.
     std::vector<std::pair<std::size_t, std::future<Image>>> decoding;
     for (std::size_t i = 0; i < scene.images.size(); ++i) {

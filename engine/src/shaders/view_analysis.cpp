@@ -181,8 +181,7 @@ std::string explainViewAnalysis(const ViewScene& scene, const ViewAnalysis& anal
     }
     std::size_t blended = 0;
     for (std::size_t p = 0; p < scene.primitives.size(); ++p)
-        if (analysis.variants[static_cast<std::size_t>(analysis.primitiveVariant[p])].key.alphaMode ==
-            AlphaMode::Blend)
+        if (analysis.keyOf(p).alphaMode == AlphaMode::Blend)
             ++blended;
     out << "pass 0: opaque and masked, " << plural(scene.primitives.size() - blended, "primitive")
         << ", depth written\n";

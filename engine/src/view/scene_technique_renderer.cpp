@@ -11,12 +11,6 @@
 namespace texgraph {
 namespace {
 
-// The image a SUPPLIED source of a scene's technique names ("image 3").
-int suppliedImageIndex(const TextureSource& source) {
-    const std::string prefix = suppliedImageName(0).substr(0, suppliedImageName(0).size() - 1);
-    return std::stoi(source.path.substr(prefix.size()));
-}
-
 // Every SUPPLIED texture source a technique reads: its stages' and its supplied normal map.
 void collectSupplied(const Technique& technique, std::vector<TextureSource>& sources) {
     auto add = [&](const std::vector<Stage>& stages) {
@@ -55,23 +49,25 @@ SceneTechniqueRenderer::SceneTechniqueRenderer(const Context& context, ShaderCom
     : scene_(&scene), context_(&context), analysis_(analyseViewScene(scene, ViewShading::Pbr)),
       lowering_(lowering), lighting_(context, environment),
       renderer_(context, shaders, samplers, pipelineCache) {
+    lowering_.exposure = 1.0f; // the frame's exposure is applied to values when it differs
     for (int p = 0; p < static_cast<int>(scene.primitives.size()); ++p) {
-        lowering_.exposure = 1.0f;
         MaterialTechnique lowered = materialTechnique(scene, analysis_, p, lowering_);
         const auto found =
             std::find_if(techniques_.begin(), techniques_.end(),
                          [&](const MaterialTechnique& t) { return t.technique == lowered.technique; });
         primitiveTechnique_.push_back(static_cast<int>(found - techniques_.begin()));
-        if (found == techniques_.end()) techniques_.push_back(std::move(lowered));
+        if (found == techniques_.end()) {
+            techniques_.push_back(std::move(lowered));
+            firstPrimitive_.push_back(p);
+        }
         meshes_.push_back(std::make_unique<GpuMesh>(context, materialTechniqueMesh(scene, analysis_, p)));
     }
     std::vector<TextureSource> sources;
-    for (const MaterialTechnique& t : techniques_) {
+    for (const MaterialTechnique& t : techniques_)
         collectSupplied(t.technique, sources);
-    }
     std::vector<ViewImageUse> uses;
     for (const TextureSource& source : sources)
-        uses.push_back({.image = suppliedImageIndex(source),
+        uses.push_back({.image = suppliedImageIndex(source.path),
                         .space = source.colorSpace,
                         .mipmaps = source.mipmaps,
                         .baseFormat = source.baseFormat});
@@ -112,13 +108,11 @@ void SceneTechniqueRenderer::render(const RenderTarget& target, const ViewFrame&
     prepare(target, form);
     Prepared& prepared = *prepared_;
     if (prepared.exposure != settings.exposure) { // values only: the preparations stay
-        for (std::size_t p = 0; p < scene_->primitives.size(); ++p) {
-            const auto t = static_cast<std::size_t>(primitiveTechnique_[p]);
-            MaterialTechniqueOptions lowering = lowering_;
-            lowering.exposure = settings.exposure;
+        MaterialTechniqueOptions lowering = lowering_;
+        lowering.exposure = settings.exposure;
+        for (std::size_t t = 0; t < techniques_.size(); ++t) // a technique's primitives lower alike
             prepared.valued[t] =
-                materialTechnique(*scene_, analysis_, static_cast<int>(p), lowering).technique;
-        }
+                materialTechnique(*scene_, analysis_, firstPrimitive_[t], lowering).technique;
         prepared.exposure = settings.exposure;
     }
     // Opaque and masked first in scene order, a technique's primitives in one draw list; blended ones after,
@@ -132,12 +126,7 @@ void SceneTechniqueRenderer::render(const RenderTarget& target, const ViewFrame&
         else
             opaque[t].push_back({.mesh = meshes_[p].get(), .model = scene_->primitives[p].world});
     }
-    auto viewDepth = [&](int p) {
-        const auto& primitive = scene_->primitives[static_cast<std::size_t>(p)];
-        return (frame.view * glm::vec4(0.5f * (primitive.boundsMin + primitive.boundsMax), 1.0f)).z;
-    };
-    std::stable_sort(blended.begin(), blended.end(),
-                     [&](int a, int b) { return viewDepth(a) < viewDepth(b); });
+    scene_->sortBackToFront(blended, frame.view);
 
     TechniqueFrame techniqueFrame{
         .cameraMatrices =

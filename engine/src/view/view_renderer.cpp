@@ -240,17 +240,9 @@ void ViewRenderer::record(const vk::raii::CommandBuffer& cmd, const RenderTarget
     // Opaque and masked first in scene order; blended ones after, farthest first (by their bounds' centre).
     std::vector<int> order, blended;
     for (int p = 0; p < static_cast<int>(scene_->primitives.size()); ++p)
-        (analysis.variants[static_cast<std::size_t>(analysis.primitiveVariant[static_cast<std::size_t>(p)])]
-                     .key.alphaMode == AlphaMode::Blend
-             ? blended
-             : order)
+        (analysis.keyOf(static_cast<std::size_t>(p)).alphaMode == AlphaMode::Blend ? blended : order)
             .push_back(p);
-    auto viewDepth = [&](int p) {
-        const auto& primitive = scene_->primitives[static_cast<std::size_t>(p)];
-        return (frame.view * glm::vec4(0.5f * (primitive.boundsMin + primitive.boundsMax), 1.0f)).z;
-    };
-    std::stable_sort(blended.begin(), blended.end(),
-                     [&](int a, int b) { return viewDepth(a) < viewDepth(b); });
+    scene_->sortBackToFront(blended, frame.view);
     order.insert(order.end(), blended.begin(), blended.end());
 
     const vk::Sampler environmentSampler = *samplers_->get(SamplerDesc::trilinear(Wrap::ClampToEdge));
@@ -258,10 +250,7 @@ void ViewRenderer::record(const vk::raii::CommandBuffer& cmd, const RenderTarget
     target.beginRendering(cmd, 0, settings.clearColor);
     for (const int p : order) {
         const ViewPrimitive& primitive = scene_->primitives[static_cast<std::size_t>(p)];
-        const ViewVariantKey& key =
-            analysis
-                .variants[static_cast<std::size_t>(analysis.primitiveVariant[static_cast<std::size_t>(p)])]
-                .key;
+        const ViewVariantKey& key = analysis.keyOf(static_cast<std::size_t>(p));
         const GraphicsPipeline& pipeline = pipelineFor({key, target.colorFormat(), target.sampleCount()});
         pipeline.bind(cmd);
         const std::size_t materialIndex =

@@ -61,6 +61,7 @@ private:
     MaterialTechniqueOptions lowering_;
     std::vector<MaterialTechnique> techniques_;
     std::vector<int> primitiveTechnique_;
+    std::vector<int> firstPrimitive_;              // per technique, a primitive it was lowered from
     std::vector<std::unique_ptr<GpuMesh>> meshes_; // per primitive
     GpuImageLighting lighting_;
     TechniqueRenderer renderer_;
