@@ -1,12 +1,11 @@
 // texgraph-bench-scenes: the speed/accuracy trade on real glTF scenes. Each shared model (or the files
-// given) is drawn by texgraph-view's own shader and through the pass graph in every form and intermediate:
+// given) is drawn through the pass graph, as texgraph-view draws it, in every form and intermediate:
 // the median GPU and wall time of a frame at --size, and the error of each against the fused form drawn into
 // a float target (RMS and max over every pixel, linear values, in 1/255), the reference that matches the
 // models' goldens. Exits 77 where there is no scene to measure (../shared absent and none named).
 #include "bench_support.hpp"
 #include "texgraph/environment_sources.hpp"
 #include "texgraph/gpu/scene_technique_renderer.hpp"
-#include "texgraph/gpu/view_renderer.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -16,7 +15,7 @@ using namespace texgraph;
 namespace {
 
 struct Setting {
-    std::optional<SceneForm> form; // none: the viewer's own shader
+    SceneForm form;
     std::string formName, intermediate;
 };
 
@@ -65,7 +64,6 @@ int main(int argc, char** argv) {
         const RenderTarget measured(
             context, {.width = width, .height = height, .format = TargetFormat::Rgba32F, .depth = true});
         const std::vector<Setting> settings{
-            {std::nullopt, "shader", ""},
             {SceneForm{Form::MultiTexture, IntermediatePrecision::Rgba16F}, "multitexture", ""},
             {SceneForm{Form::MultiPass, IntermediatePrecision::Rgba8}, "multipass", "rgba8"},
             {SceneForm{Form::MultiPass, IntermediatePrecision::Rgba16F}, "multipass", "rgba16f"},
@@ -85,26 +83,17 @@ int main(int argc, char** argv) {
                 continue;
             }
             const ViewFrame frame = orbitFrame(scene, static_cast<float>(width) / static_cast<float>(height));
-            ViewRenderer shader = engine->viewRenderer(scene, environment);
             SceneTechniqueRenderer techniques = engine->sceneTechniqueRenderer(scene, environment);
             const SceneForm fused{};
             techniques.render(measured, frame, {}, fused);
             const Image reference = readback(context, measured);
             for (const Setting& setting : settings) {
-                std::size_t passes = scene.primitives.size();
-                if (setting.form) {
-                    techniques.render(measured, frame, {}, *setting.form);
-                    passes = passesOf(techniques.prepare(shown, *setting.form));
-                } else {
-                    shader.render(measured, frame, {});
-                }
+                techniques.render(measured, frame, {}, setting.form);
+                const std::size_t passes = passesOf(techniques.prepare(shown, setting.form));
                 const program::ErrorStats error =
                     program::compareImages(readback(context, measured), reference, 3);
                 const auto times = program::timeFrames(context, 512, bench.frames, [&](GpuTimer& timer) {
-                    if (setting.form)
-                        techniques.render(shown, frame, {}, *setting.form, &timer);
-                    else
-                        shader.render(shown, frame, {}, &timer);
+                    techniques.render(shown, frame, {}, setting.form, &timer);
                 });
                 std::printf("%-24s %-13s %-8s %6zu %9.2f %9.2f %9.4f %9.3f\n", file.stem().string().c_str(),
                             setting.formName.c_str(), setting.intermediate.c_str(), passes, times.medianMs,

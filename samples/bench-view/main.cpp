@@ -1,13 +1,14 @@
 // texgraph-bench-view: what viewing a glTF scene costs, per scene, in one run: loading (parse, checks and
 // decoding the used images), upload (meshes, textures with their mip chains), compiling the scene's
-// variants cold (empty shader and pipeline caches) and warm (both caches from the cold run, as a second run
-// of texgraph-view finds them), the first frame, the steady frame's GPU and wall time at --size (1024x1024),
-// and texgraph-view's whole process to its first image written (cold and warm caches), timed from outside.
-// Scenes: the files given, or every model under ../shared/assets/models. --json writes the ledger.
+// techniques' variants (the multi-texture form, as texgraph-view draws by default) cold (empty shader and
+// pipeline caches) and warm (both caches from the cold run, as a second run of texgraph-view finds them), the
+// first frame, the steady frame's GPU and wall time at --size (1024x1024), and texgraph-view's whole process
+// to its first image written (cold and warm caches), timed from outside. Scenes: the files given, or every
+// model under ../shared/assets/models. --json writes the ledger.
 #include "bench_support.hpp"
 #include "texgraph/environment_sources.hpp"
 #include "texgraph/gpu/sampler_cache.hpp"
-#include "texgraph/gpu/view_renderer.hpp"
+#include "texgraph/gpu/scene_technique_renderer.hpp"
 #include "view_process.hpp"
 
 #include <algorithm>
@@ -59,12 +60,13 @@ int main(int argc, char** argv) {
             makeEnvironment(EnvironmentMapKind::Cube, 128, EnvironmentOrigin::Procedural, {}), 128);
         const double prefilterMs = msSince(start);
         const RenderTarget target(context, {.width = width, .height = height});
+        const SceneForm form; // texgraph-view's default: the multi-texture form
         SamplerCache& samplers = engine->samplers();
         const auto cacheRoot =
             std::filesystem::temp_directory_path() / ("texgraph-bench-view-" + std::to_string(getpid()));
         // glslang's process-wide set-up happens on the first compile; it is no scene's cost.
         (void)ShaderCompiler({.useCache = false})
-            .compile({.file = "view.vert", .stage = ShaderStage::Vertex});
+            .compile({.file = "mesh.vert", .stage = ShaderStage::Vertex});
         nlohmann::json entries = nlohmann::json::array();
         std::printf("%-24s %8s %8s %8s %8s %8s %8s %8s %9s %9s %3s\n", "scene", "load ms", "upload", "cold",
                     "warm", "1st frame", "GPU ms", "wall ms", "process", "proc warm", "var");
@@ -78,29 +80,31 @@ int main(int argc, char** argv) {
             {
                 Caches cold(context, folder);
                 start = std::chrono::steady_clock::now();
-                ViewRenderer renderer(context, cold.shaders, samplers, scene, environment, &cold.pipelines);
+                SceneTechniqueRenderer renderer(context, cold.shaders, samplers, scene, environment,
+                                                &cold.pipelines);
                 uploadMs = msSince(start);
                 start = std::chrono::steady_clock::now();
-                renderer.prepare(target, ViewShading::Pbr);
+                renderer.prepare(target, form);
                 coldMs = msSince(start);
                 cold.pipelines.save();
             }
             Caches warm(context, folder);
-            ViewRenderer renderer(context, warm.shaders, samplers, scene, environment, &warm.pipelines);
+            SceneTechniqueRenderer renderer(context, warm.shaders, samplers, scene, environment,
+                                            &warm.pipelines);
             start = std::chrono::steady_clock::now();
-            renderer.prepare(target, ViewShading::Pbr);
+            renderer.prepare(target, form);
             warmMs = msSince(start);
             const auto frame = orbitFrame(scene, static_cast<float>(width) / static_cast<float>(height));
             start = std::chrono::steady_clock::now();
-            renderer.render(target, frame, {});
+            renderer.render(target, frame, {}, form);
             const double firstFrameMs = msSince(start);
             const auto processFolder = folder / "process";
             const double processColdMs = timeViewProcess(file, sizes.size, processFolder);
             const double processWarmMs = timeViewProcess(file, sizes.size, processFolder);
             const auto times = program::timeFrames(context, 1, bench.frames, [&](GpuTimer& timer) {
-                renderer.render(target, frame, {}, &timer);
+                renderer.render(target, frame, {}, form, &timer);
             });
-            const auto variants = renderer.analysis(ViewShading::Pbr).variants.size();
+            const auto variants = static_cast<std::size_t>(renderer.stats().renderer.variants);
             std::printf("%-24s %8.1f %8.1f %8.1f %8.1f %9.1f %8.2f %8.2f %9.0f %9.0f %3zu\n",
                         file.stem().string().c_str(), loadMs, uploadMs, coldMs, warmMs, firstFrameMs,
                         times.medianMs, times.wallMedianMs, processColdMs, processWarmMs, variants);

@@ -174,12 +174,10 @@ void markFrontsAndDefaults(std::vector<LedgerRow>& rows) {
             return padded.find(" " + part + " ") != std::string::npos;
         };
         const auto defaults = kDefaults.find(row.technique);
-        // A glTF scene's default is what texgraph-view draws it with unless asked: its own shader.
-        const bool scene = row.technique.rfind("gltf_", 0) == 0;
         row.isDefault =
             padded.find(" gallivm=") == std::string::npos &&
             (defaults != kDefaults.end() ? std::all_of(defaults->second.begin(), defaults->second.end(), has)
-                                         : has(scene ? "form=shader" : "form=multitexture"));
+                                         : has("form=multitexture"));
     }
 }
 

@@ -94,7 +94,7 @@ const std::vector<Benchmark> kBenchmarks{
      {},
      {},
      "the OpenGL oracle (OSMesa, built with the tests)"},
-    // Real glTF scenes: the viewer's shader and every form and intermediate of the pass graph.
+    // Real glTF scenes: every form and intermediate of the pass graph.
     // (One technique per scene, named after it: "gltf_*" admits them all.)
     {"texgraph-bench-scenes",
      {"gltf_*"},

@@ -1,8 +1,9 @@
-// texgraph-view: renders a glTF 2.0 scene (.gltf or .glb) with its metallic-roughness materials, lit by an
-// environment map, or with the lecture's classic techniques on the same materials, to an image or in a
-// window; --explain prints which shader variants and passes the scene needs and why, and which images were
-// decoded; --report what each step of getting the first image took. A load that takes longer than a second
-// shows its progress.
+// texgraph-view: renders a glTF 2.0 scene (.gltf or .glb) through the pass graph, every material lowered to
+// a technique: its metallic-roughness BRDF lit by an environment map, or the lecture's classic techniques on
+// the same material, or a debug view of one input, in the multi-texture or multi-pass form, to an image or
+// in a window; --explain prints each material's technique and plan and why, and which images were decoded;
+// --report what each step of getting the first image took. A load that takes longer than a second shows
+// its progress.
 #include "load_report.hpp"
 #include "options.hpp"
 #include "program.hpp"
@@ -10,7 +11,6 @@
 #include "technique_form.hpp"
 #include "texgraph/environment_cache.hpp"
 #include "texgraph/gpu/render_target.hpp"
-#include "texgraph/gpu/view_renderer.hpp"
 #include "texgraph/image_io.hpp"
 #include "view_window.hpp"
 
@@ -39,20 +39,16 @@ int main(int argc, char** argv) {
             throw texgraph::Error(o.scenePath + ": has " + std::to_string(scene.cameras.size()) +
                                   " cameras; --camera " + std::to_string(o.cameraIndex) + " does not exist");
         progress.update({.step = "prefiltering the environment"});
+        const texgraph::TextureSource environmentSource = texview::environmentSource(o.env, o.envSize);
         const auto environment =
-            texgraph::prefilterEnvironmentCached(texview::loadEnvironment(o.env, o.envSize), o.envSize,
+            texgraph::prefilterEnvironmentCached(texview::loadEnvironment(environmentSource), o.envSize,
                                                  texgraph::program::cacheDirectory(engineFlags));
         report.step("environment");
-        const texgraph::ViewSettings settings{
-            .shading = o.shading == "pbr" ? texgraph::ViewShading::Pbr : texgraph::ViewShading::Classic,
-            .debug = texgraph::viewDebugFromName(o.debugView).value_or(texgraph::ViewDebug::None),
-            .exposure = o.exposure};
+        const texgraph::ViewSettings settings = texview::settingsOf(o);
         if (o.explain) std::cout << explainViewAnalysis(scene, analyseViewScene(scene, settings.shading));
+        const texgraph::SceneForm form = texview::sceneFormOf(o);
+        const texgraph::MaterialTechniqueOptions lowering = texview::loweringOf(o, scene, environmentSource);
 
-        if (o.window && texview::sceneFormOf(o))
-            throw texgraph::Error(
-                "--window draws with the viewer's own shader; --form and the lightmap debug view "
-                "write an image (--out)");
         if (o.window) {
             const texview::WindowSystem windows; // before the device: the instance needs its extensions
             engineFlags.instanceExtensions = windows.instanceExtensions();
@@ -65,27 +61,22 @@ int main(int argc, char** argv) {
                                 .title = "texgraph-view - " + scene.path.filename().string(),
                                 .orbit = orbit,
                                 .screenshot = o.screenshot,
-                                .progress = &progress});
+                                .progress = &progress,
+                                .form = form,
+                                .lowering = lowering});
             return;
         }
 
         const std::filesystem::path output = o.out.empty()
                                                  ? std::filesystem::path(scene.path.stem().string() + ".png")
                                                  : std::filesystem::path(o.out);
-        const std::optional<texgraph::SceneForm> form = texview::sceneFormOf(o);
-        const texgraph::MaterialTechniqueOptions lowering = texview::loweringOf(o, scene);
         progress.update({.step = "opening the device"});
         auto engine = texgraph::program::createEngine(engineFlags);
         report.step("device");
-        // The viewer's own shader, or every material's technique through the pass graph.
-        std::optional<texgraph::ViewRenderer> shader;
-        std::optional<texgraph::SceneTechniqueRenderer> techniques;
-        if (form)
-            techniques.emplace(engine->context(), engine->shaders(), engine->samplers(), scene, environment,
-                               &engine->pipelineCache(), progress.callback(), lowering);
-        else
-            shader.emplace(engine->context(), engine->shaders(), engine->samplers(), scene, environment,
-                           &engine->pipelineCache(), progress.callback());
+        // Every material's technique through the pass graph.
+        texgraph::SceneTechniqueRenderer techniques(engine->context(), engine->shaders(), engine->samplers(),
+                                                    scene, environment, &engine->pipelineCache(),
+                                                    progress.callback(), lowering);
         report.step("upload");
         const float aspect = static_cast<float>(width) / static_cast<float>(height);
         const auto frame =
@@ -98,20 +89,11 @@ int main(int argc, char** argv) {
                                 .format = output.extension() == ".exr" ? texgraph::TargetFormat::Rgba32F
                                                                        : texgraph::TargetFormat::Rgba8Srgb});
         progress.update({.step = "compiling shaders"});
-        if (form) {
-            const auto& plans = techniques->prepare(target, *form);
-            if (o.explain) std::cout << texview::explainTechniques(scene, *techniques, plans);
-        } else {
-            shader->prepare(target, settings.shading);
-        }
+        const auto& plans = techniques.prepare(target, form, settings.look());
+        if (o.explain) std::cout << texview::explainTechniques(scene, techniques, plans);
         report.step("compile");
         progress.finish();
-        const auto render = [&] {
-            if (form)
-                techniques->render(target, frame, settings, *form);
-            else
-                shader->render(target, frame, settings);
-        };
+        const auto render = [&] { techniques.render(target, frame, settings, form); };
         render();
         report.step("first frame");
         // The picture is opaque, the scene over the clear colour: what alpha a technique leaves (a masked or
@@ -122,15 +104,10 @@ int main(int argc, char** argv) {
                 picture.at(x, y, 3) = 1.0f;
         texgraph::writeImage(output, picture);
         report.step("write");
-        std::cout << "texgraph-view: wrote " << output.string() << " (";
-        if (form)
-            std::cout << techniques->stats().techniques << " techniques, "
-                      << techniques->stats().renderer.variants << " shader variants, "
-                      << techniques->stats().texturesUploaded << " textures with "
-                      << techniques->stats().levelsUploaded << " levels, ";
-        else
-            std::cout << shader->stats().pipelinesBuilt << " pipelines, " << shader->stats().texturesUploaded
-                      << " textures with " << shader->stats().levelsUploaded << " levels, ";
+        std::cout << "texgraph-view: wrote " << output.string() << " (" << techniques.stats().techniques
+                  << " techniques, " << techniques.stats().renderer.variants << " shader variants, "
+                  << techniques.stats().texturesUploaded << " textures with "
+                  << techniques.stats().levelsUploaded << " levels, ";
         std::cout << scene.decodedImages << " of " << scene.images.size() << " images decoded)\n";
         if (o.report) {
             report.steadyFrame(render);

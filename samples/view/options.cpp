@@ -2,8 +2,8 @@
 
 #include "program.hpp"
 #include "texgraph/environment_sources.hpp"
-#include "texgraph/gpu/view_renderer.hpp"
 #include "texgraph/image_io.hpp"
+#include "texgraph/view_frame.hpp"
 
 #include <cmath>
 #include <functional>
@@ -23,19 +23,31 @@ CLI::Validator checkedBy(std::function<bool(const std::string&)> valid, std::str
 
 } // namespace
 
-texgraph::EnvironmentImages loadEnvironment(const std::string& spec, int size) {
+texgraph::TextureSource environmentSource(const std::string& spec, int size) {
     using texgraph::EnvironmentOrigin;
-    if (spec == "procedural")
-        return texgraph::makeEnvironment(texgraph::EnvironmentMapKind::Cube, size,
-                                         EnvironmentOrigin::Procedural, {});
+    texgraph::TextureSource source{.kind = texgraph::TextureSource::Kind::Environment,
+                                   .environment = {.map = texgraph::EnvironmentMapKind::Cube, .size = size},
+                                   .colorSpace = texgraph::ColorSpace::Linear};
+    if (spec == "procedural") {
+        source.environment.from = EnvironmentOrigin::Procedural;
+        return source;
+    }
     const std::filesystem::path path(spec);
-    if (std::filesystem::is_directory(path))
-        return texgraph::makeEnvironment(texgraph::EnvironmentMapKind::Cube, size,
-                                         EnvironmentOrigin::CubeFaces, path);
+    // Absolute: a technique file's textures are read relative to its folder, this one from here.
+    source.path = std::filesystem::absolute(path).string();
+    if (std::filesystem::is_directory(path)) {
+        source.environment.from = EnvironmentOrigin::CubeFaces;
+        return source;
+    }
     const auto probe = texgraph::readImage(path, texgraph::ColorSpace::Linear);
-    const auto origin =
+    source.environment.from =
         probe.width == 2 * probe.height ? EnvironmentOrigin::Equirectangular : EnvironmentOrigin::CubeCross;
-    return texgraph::makeEnvironment(texgraph::EnvironmentMapKind::Cube, size, origin, path);
+    return source;
+}
+
+texgraph::EnvironmentImages loadEnvironment(const texgraph::TextureSource& source) {
+    return texgraph::makeEnvironment(texgraph::EnvironmentMapKind::Cube, source.environment.size,
+                                     source.environment.from, source.path);
 }
 
 std::optional<std::array<float, 3>> parseOrbit(const std::string& text) {
@@ -79,30 +91,27 @@ void addOptions(CLI::App& app, Options& o) {
     app.add_option(
            "--debug-view", o.debugView,
            "none, base-color, normal, metallic, roughness, occlusion, emissive, uv0, uv1, or lightmap "
-           "(the light map alone on white, drawn through the pass graph)")
+           "(the light map alone on white)")
         ->capture_default_str()
-        ->check(checkedBy(
-            [](const std::string& text) {
-                return text == "lightmap" || texgraph::viewDebugFromName(text).has_value();
-            },
-            "unknown debug view"));
+        ->check(
+            checkedBy([](const std::string& text) { return texgraph::viewDebugFromName(text).has_value(); },
+                      "unknown debug view"));
     app.add_option("--technique", o.techniques,
                    "MATERIAL=FILE.json replaces a material's technique (by name or index) with a technique "
-                   "file; MATERIAL+=FILE.json appends the file's stages and passes to it. Repeatable; drawn "
-                   "through the pass graph")
+                   "file; MATERIAL+=FILE.json appends the file's stages and passes to it. Repeatable")
         ->check(checkedBy([](const std::string& text) { return text.find('=') != std::string::npos; },
                           "expected MATERIAL=FILE or MATERIAL+=FILE"));
     app.add_option(
            "--lightmap", o.lightmap,
            "on: materials with a light map (MOZ_lightmap, as texgraph-bake writes) show base colour x "
-           "its light in the pass graph's forms; off: the environment lights them")
+           "its light; off: the environment lights them")
         ->capture_default_str()
         ->check(CLI::IsMember({"on", "off"}));
     app.add_option("--form", o.form,
-                   "shader (the viewer's own shader), or each material's technique as one pass per draw "
-                   "(multitexture) or one per stage, combined in the framebuffer (multipass)")
+                   "Each material's technique as one pass per draw (multitexture) or one per stage, "
+                   "combined in the framebuffer (multipass)")
         ->capture_default_str()
-        ->check(CLI::IsMember({"shader", "multitexture", "multipass"}));
+        ->check(CLI::IsMember({"multitexture", "multipass"}));
     app.add_option("--intermediate", o.intermediate,
                    "What the multipass form combines in: rgba8, rgba16f or rgba32f")
         ->capture_default_str()

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "texgraph/environment_map.hpp"
+#include "texgraph/technique.hpp"
 
 #include <CLI/CLI.hpp>
 #include <array>
@@ -17,7 +18,7 @@ struct Options {
     std::string scenePath, out, size = "1024x768", orbit, env = "procedural", shading = "pbr",
                                 debugView = "none";
     std::vector<std::string> techniques; // --technique MATERIAL=FILE or MATERIAL+=FILE
-    std::string screenshot, form = "shader", intermediate = "rgba16f", lightmap = "on";
+    std::string screenshot, form = "multitexture", intermediate = "rgba16f", lightmap = "on";
     int cameraIndex = -1, envSize = 128;
     float exposure = 1.0f, progressAfter = 1.0f;
     bool explain = false, window = false, report = false;
@@ -29,7 +30,9 @@ void addOptions(CLI::App& app, Options& o);
 std::optional<std::array<float, 3>> parseOrbit(const std::string& text);
 
 // The environment a scene is lit by: the closed-form sky, a folder of cube faces, or an image file (2:1
-// equirectangular, else a 4:3 horizontal cross), as a cube of `size`.
-texgraph::EnvironmentImages loadEnvironment(const std::string& spec, int size);
+// equirectangular, else a 4:3 horizontal cross), as a cube of `size`: as a technique's texture source
+// (classic shading reflects it) and its images.
+texgraph::TextureSource environmentSource(const std::string& spec, int size);
+texgraph::EnvironmentImages loadEnvironment(const texgraph::TextureSource& source);
 
 } // namespace texview

@@ -7,17 +7,16 @@
 
 namespace texview {
 
-std::optional<texgraph::SceneForm> sceneFormOf(const Options& o) {
-    const bool lightmapView = o.debugView == "lightmap";
-    if (o.form == "shader" && !lightmapView && o.techniques.empty()) return std::nullopt;
-    if (o.shading != "pbr" || (o.debugView != "none" && !lightmapView))
-        throw texgraph::Error(
-            "--form " + o.form +
-            " draws the metallic-roughness materials; --shading classic and --debug-view are "
-            "the viewer's own shader's (--form shader)");
+texgraph::SceneForm sceneFormOf(const Options& o) {
     // The option's checks admit only the names these parse.
-    return texgraph::SceneForm{.form = *texgraph::formFromName(o.form == "shader" ? "multitexture" : o.form),
+    return texgraph::SceneForm{.form = *texgraph::formFromName(o.form),
                                .intermediate = *texgraph::intermediateFromName(o.intermediate)};
+}
+
+texgraph::ViewSettings settingsOf(const Options& o) {
+    return {.shading = o.shading == "pbr" ? texgraph::ViewShading::Pbr : texgraph::ViewShading::Classic,
+            .debug = texgraph::viewDebugFromName(o.debugView).value_or(texgraph::ViewDebug::None),
+            .exposure = o.exposure};
 }
 
 namespace {
@@ -39,9 +38,10 @@ int materialNamed(const texgraph::ViewScene& scene, const std::string& name, con
 
 } // namespace
 
-texgraph::MaterialTechniqueOptions loweringOf(const Options& o, const texgraph::ViewScene& scene) {
-    texgraph::MaterialTechniqueOptions lowering{.lightmaps = o.lightmap == "on",
-                                                .lightmapOnly = o.debugView == "lightmap"};
+texgraph::MaterialTechniqueOptions loweringOf(const Options& o, const texgraph::ViewScene& scene,
+                                              const texgraph::TextureSource& environment) {
+    texgraph::MaterialTechniqueOptions lowering{
+        .lightmaps = o.lightmap == "on", .look = settingsOf(o).look(), .reflection = environment};
     for (const std::string& option : o.techniques) {
         const auto equals = option.find('=');
         const bool extend = equals > 0 && option[equals - 1] == '+';

@@ -1,5 +1,6 @@
 // The interactive loop: GLFW events become orbit, pan and zoom, debug-view and shading changes; every frame
-// is rendered into a RenderTarget of the window's size and presented through the Swapchain.
+// is rendered through the pass graph into a RenderTarget of the window's size and presented through the
+// Swapchain.
 #include "view_window.hpp"
 
 #include "texgraph/gpu/render_target.hpp"
@@ -124,6 +125,10 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, const texgraph::Vi
                       .pitch = options.orbit[1],
                       .distance = options.orbit[2],
                       .initial = options.orbit};
+    // The first look is the one asked for on the command line.
+    for (std::size_t v = 0; v < std::size(texgraph::kViewDebugViews); ++v)
+        if (texgraph::kViewDebugViews[v] == settings.debug) controls.debug = static_cast<int>(v);
+    controls.classic = settings.shading == texgraph::ViewShading::Classic;
     glfwSetWindowUserPointer(window.get(), &controls);
     glfwSetKeyCallback(window.get(), onKey);
     glfwSetMouseButtonCallback(window.get(), onButton);
@@ -136,9 +141,9 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, const texgraph::Vi
     if (glfwCreateWindowSurface(*context.instance(), window.get(), nullptr, &surface) != VK_SUCCESS)
         throw texgraph::Error("texgraph-view --window: cannot make a Vulkan surface for the window");
     texgraph::Swapchain swapchain(context, surface, framebufferSize(window.get()));
-    texgraph::ViewRenderer renderer = engine.viewRenderer(
+    texgraph::SceneTechniqueRenderer renderer = engine.sceneTechniqueRenderer(
         scene, environment,
-        options.progress ? options.progress->callback() : texgraph::LoadProgressCallback{});
+        options.progress ? options.progress->callback() : texgraph::LoadProgressCallback{}, options.lowering);
     auto makeTarget = [&] {
         return std::make_unique<texgraph::RenderTarget>(
             context, texgraph::RenderTargetDesc{.width = swapchain.extent().width,
@@ -168,12 +173,14 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, const texgraph::Vi
         controls.up = glm::vec3(glm::transpose(frame.view)[1]);
         settings.debug = texgraph::kViewDebugViews[controls.debug];
         settings.shading = controls.classic ? texgraph::ViewShading::Classic : texgraph::ViewShading::Pbr;
-        renderer.prepare(*target, settings.shading); // compiles a newly chosen shading before recording
+        renderer.prepare(*target, options.form, settings.look()); // a new look is compiled before recording
         texgraph::Image shot;
         const bool wantShot = controls.screenshot;
         const bool shown = swapchain.present(
             *target,
-            [&](const vk::raii::CommandBuffer& cmd) { renderer.record(cmd, *target, frame, settings); },
+            [&](const vk::raii::CommandBuffer& cmd) {
+                renderer.record(cmd, *target, frame, settings, options.form);
+            },
             wantShot ? &shot : nullptr);
         if (!shown) {
             controls.resized = true; // out of date: make the images anew and draw again

@@ -1,4 +1,5 @@
-// texgraph-view's window: GLFW with a Vulkan swapchain, the same renderer as headless. Drag with the left
+// texgraph-view's window: GLFW with a Vulkan swapchain, the same renderer as headless (the pass graph, in
+// the form asked for). Drag with the left
 // button to orbit, with the right or middle one to pan, scroll to zoom; D and Shift+D step through the debug
 // views, S switches between pbr and classic shading, R resets the camera, F12 writes a screenshot of what is
 // shown, Escape or Q closes.
@@ -6,7 +7,8 @@
 
 #include "program.hpp"
 #include "progress_line.hpp"
-#include "texgraph/gpu/view_renderer.hpp"
+#include "texgraph/gpu/engine.hpp"
+#include "texgraph/gpu/scene_technique_renderer.hpp"
 #include "texgraph/image_lighting.hpp"
 
 #include <array>
@@ -35,6 +37,8 @@ struct WindowOptions {
     std::array<float, 3> orbit{0.0f, 0.0f, 0.0f}; // yaw, pitch, distance (0: framed)
     std::filesystem::path screenshot; // where F12 writes; empty: next to the scene, <name>-screenshot.png
     ProgressLine* progress = nullptr; // hears of the upload, and is finished before the first frame
+    texgraph::SceneForm form;         // what every frame is drawn in
+    texgraph::MaterialTechniqueOptions lowering;
 };
 
 // Opens the window and draws the scene until it is closed.

@@ -54,7 +54,10 @@ std::optional<std::string> primaryRefusal(PrimaryColor primary) {
         return "GL lights per vertex; per-pixel lighting has no fixed-function equivalent";
     case PrimaryColor::SurfaceNormal:
     case PrimaryColor::SurfacePosition:
-        return "the SURFACE_NORMAL and SURFACE_POSITION primary colours have no fixed-function equivalent";
+    case PrimaryColor::SurfaceTexCoord0:
+    case PrimaryColor::SurfaceTexCoord1:
+        return "the SURFACE_NORMAL, SURFACE_POSITION and SURFACE_TEXCOORD_n primary colours have no "
+               "fixed-function equivalent";
     }
     return "unknown primary colour";
 }

@@ -64,14 +64,14 @@ TEST(Texbench, QuickLedgerIsCompleteAndFinite) {
     EXPECT_EQ(benchmarks.size(), 10u + (againstGl ? 1u : 0u) + (scenes ? 1u : 0u))
         << "every benchmark program contributes, the combiners and the filters twice";
     if (scenes) {
-        // A real scene in every form and intermediate, and the viewer's own shader, its default.
+        // A real scene in every form and intermediate, the multi-texture form its default.
         std::map<std::string, std::set<std::string>> settings;
         for (const auto& row : rows)
             if (row.at("technique").get<std::string>().rfind("gltf_", 0) == 0)
                 settings[row.at("technique").get<std::string>()].insert(row.at("setting").get<std::string>());
         EXPECT_EQ(settings.size(), 3u) << "the quick run's three scenes";
         for (const auto& [scene, its] : settings) {
-            EXPECT_EQ(its.size(), 5u) << scene << ": shader, multitexture, multipass x rgba8, rgba16f, rgba32f";
+            EXPECT_EQ(its.size(), 4u) << scene << ": multitexture, multipass x rgba8, rgba16f, rgba32f";
             EXPECT_TRUE(withDefault.count(scene)) << scene;
         }
     }

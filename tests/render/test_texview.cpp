@@ -118,6 +118,9 @@ protected:
     }
 };
 
+// Every model as texgraph-view draws it: through the pass graph, each material lowered to a technique, in
+// the multi-texture form. The goldens were made by the viewer's former hand-written shader; the techniques
+// stay within their tolerances (seven of the nine byte for byte).
 TEST_F(TexviewModels, EveryModelRendersCleanlyAndMatchesItsGolden) {
     for (const ModelCase& model : kModelCases) {
         SCOPED_TRACE(model.name);
@@ -141,20 +144,6 @@ TEST_F(TexviewModels, EveryModelRendersCleanlyAndMatchesItsGolden) {
         const int covered = countIf(render.srgb, 0, 0, kWidth - 1, kHeight - 1,
                                     [&](glm::vec3 c) { return glm::length(c - background) > 0.02f; });
         EXPECT_GT(covered, kWidth * kHeight / 10) << "the model covers too little of the frame";
-        expectMatchesGolden(std::string("texview-") + model.name, render.srgb,
-                            context().capabilities().driverInfo);
-    }
-}
-
-// Every shared model through the pass graph (each material lowered to a technique, texgraph-view --form
-// multitexture) within the tolerance of the golden the viewer's own shader made, with the same analysis.
-TEST_F(TexviewModels, EveryModelMatchesItsGoldenThroughThePassGraph) {
-    for (const ModelCase& model : kModelCases) {
-        SCOPED_TRACE(model.name);
-        const Render render = renderModel(std::string(model.name) + "-multitexture",
-                                          {"--form", "multitexture"}, modelFile(model.name));
-        expectCleanRun(render);
-        if (render.linear.empty()) continue;
         expectMatchesGolden(std::string("texview-") + model.name, render.srgb,
                             context().capabilities().driverInfo);
     }

@@ -89,7 +89,8 @@ TEST(TexviewCore, ExplainNamesVariantsDroppedFeaturesAndUndecodedImages) {
          })
         EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;
     EXPECT_EQ(text.find("variant 2"), std::string::npos) << "the unused material makes no variant\n" << text;
-    EXPECT_NE(text.find("(2 pipelines, 1 textures with 4 levels, 1 of 3 images decoded)"), std::string::npos)
+    EXPECT_NE(text.find("(2 techniques, 2 shader variants, 1 textures with 4 levels, 1 of 3 images decoded)"),
+              std::string::npos)
         << text;
 }
 
@@ -114,7 +115,7 @@ TEST(TexviewCore, OnlyImagesASamplerFiltersBetweenMipsGetAChain) {
     for (const char* expected : {
              "image 0 (flat.png): decoded once, as sRGB colour, level 0 only",
              "image 1 (mipmapped.png): decoded once, as sRGB colour, with its mip chain",
-             "(1 pipelines, 2 textures with 5 levels, 2 of 2 images decoded)",
+             "(1 techniques, 1 shader variants, 2 textures with 5 levels, 2 of 2 images decoded)",
          })
         EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;
 }
@@ -286,6 +287,40 @@ TEST(TexviewCore, BaseColorDebugViewShowsTheFactor) {
     EXPECT_NEAR(c.r, 0.5f, 1e-5f);
     EXPECT_NEAR(c.g, 0.25f, 1e-5f);
     EXPECT_NEAR(c.b, 1.0f, 1e-5f);
+}
+
+// Each debug view shows its input of the material, through its own technique: metalness and roughness are
+// the texture's B and G (linear bytes) times the factors, occlusion its R, emission the factor, the quad's
+// normal (facing the camera, +z) as 0.5 n + 0.5, and its UV set at the centre (0.5, 0.5).
+TEST(TexviewCore, EveryDebugViewShowsItsInput) {
+    const auto dir = freshOutputDirectory("texview-debug-views");
+    writeSolidImage(dir / "mr.png", {0.5f, 0.25f, 0.75f, 1.0f});
+    QuadScene scene;
+    scene.images = {{{"uri", "mr.png"}}};
+    scene.textures = {{{"source", 0}}};
+    scene.materials = {
+        {{"pbrMetallicRoughness",
+          {{"metallicRoughnessTexture", {{"index", 0}}}, {"metallicFactor", 0.8}, {"roughnessFactor", 0.5}}},
+         {"occlusionTexture", {{"index", 0}}},
+         {"emissiveFactor", {0.2, 0.4, 0.6}}}};
+    scene.quads = {{0, {0, 0, 0}}};
+    const fs::path file = writeQuadScene(dir, scene);
+    const auto byte = [](double v) { return std::round(v * 255.0) / 255.0; };
+    const std::pair<const char*, glm::dvec3> cases[] = {
+        {"metallic", glm::dvec3(byte(0.75) * 0.8)},
+        {"roughness", glm::dvec3(byte(0.25) * 0.5)},
+        {"occlusion", glm::dvec3(byte(0.5))},
+        {"emissive", {0.2, 0.4, 0.6}},
+        {"normal", {0.5, 0.5, 1.0}},
+        {"uv0", {0.5, 0.5, 0.0}},
+    };
+    for (const auto& [name, expected] : cases) {
+        const auto result = view(file, {"--debug-view", name});
+        ASSERT_EQ(result.run.exitCode, 0) << result.run.output;
+        const glm::vec3 c = centre(result.image);
+        for (int i = 0; i < 3; ++i)
+            EXPECT_NEAR(c[i], expected[i], 2e-3) << name << ", channel " << i;
+    }
 }
 
 // A camera 3 units in front of the quad with a vertical field of view of 2 atan(1/3) sees exactly the quad

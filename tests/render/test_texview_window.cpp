@@ -1,7 +1,8 @@
 // texgraph-view --window on a virtual X display (Xvfb), driven by xdotool as a user would: the window
-// appears, F12 writes what it shows, which is the image a headless run writes; dragging orbits, a key
-// switches the debug view, resizing makes the images anew at the new size, Escape closes it cleanly. Skips,
-// saying why, where Xvfb or xdotool is not installed.
+// appears, F12 writes what it shows, which is the image a headless run writes; dragging orbits, keys switch
+// the debug view and the shading (each a new set of techniques through the pass graph), resizing makes the
+// images anew at the new size, Escape closes it cleanly. Skips, saying why, where Xvfb or xdotool is not
+// installed.
 #include "quad_scene.hpp"
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
@@ -150,6 +151,14 @@ TEST(TexviewWindow, OpensDrawsFollowsInputResizesAndCloses) {
     xdotool("key d");
     const Image debug = screenshot(shot);
     EXPECT_GT(meanDifference(debug, orbited), 0.01) << "the debug view key changed nothing";
+
+    // Shift+d: back to the shaded view; s: classic shading, another technique per material.
+    xdotool("key shift+d");
+    const Image shaded = screenshot(shot);
+    EXPECT_LE(maxDifference(shaded, orbited), 1.0 / 255 + 1e-6) << "back to the shaded view";
+    xdotool("key s");
+    const Image classic = screenshot(shot);
+    EXPECT_GT(meanDifference(classic, shaded), 0.01) << "the shading key changed nothing";
 
     // A new size: the next frame fills it.
     xdotool("windowsize " + window + " 400 300");

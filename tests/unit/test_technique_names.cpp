@@ -111,7 +111,9 @@ TEST(TechniqueNames, PrimaryColor) {
                                {PrimaryColor::SpecularPerVertex, "SPECULAR_PER_VERTEX"},
                                {PrimaryColor::SpecularPerPixel, "SPECULAR_PER_PIXEL"},
                                {PrimaryColor::SurfaceNormal, "SURFACE_NORMAL"},
-                               {PrimaryColor::SurfacePosition, "SURFACE_POSITION"}},
+                               {PrimaryColor::SurfacePosition, "SURFACE_POSITION"},
+                               {PrimaryColor::SurfaceTexCoord0, "SURFACE_TEXCOORD_0"},
+                               {PrimaryColor::SurfaceTexCoord1, "SURFACE_TEXCOORD_1"}},
                               primaryColorName, primaryColorFromName, allPrimaryColors);
 }
 

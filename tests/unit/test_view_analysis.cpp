@@ -89,22 +89,5 @@ TEST(ViewAnalysis, UnlitMaterialsReadOnlyTheirBaseColour) {
     EXPECT_FALSE(analysis.needsBlendPass);
 }
 
-TEST(ViewAnalysis, DefinesFollowTheKey) {
-    ViewVariantKey key;
-    key.textures[static_cast<std::size_t>(MaterialSlot::Normal)] = true;
-    key.alphaMode = AlphaMode::Blend;
-    key.shading = ViewShading::Classic;
-    const auto defines = viewVariantDefines(key);
-    auto value = [&](const std::string& name) {
-        for (const auto& d : defines)
-            if (d.name == name) return d.value;
-        return std::string("missing");
-    };
-    EXPECT_EQ(value("TEXGRAPH_NORMAL_TEXTURE"), "1");
-    EXPECT_EQ(value("TEXGRAPH_BASE_COLOR_TEXTURE"), "0");
-    EXPECT_EQ(value("TEXGRAPH_ALPHA_MODE"), "2");
-    EXPECT_EQ(value("TEXGRAPH_CLASSIC"), "1");
-}
-
 } // namespace
 } // namespace texgraph

@@ -9,6 +9,13 @@
 //               extra pass that interpolates);
 //   emissive    ADD the emissive texture times the factor (an extra pass), or the factor alone;
 //   light map   (MOZ_lightmap, in place of lit) MODULATE by the light map on its set, scaled to E / pi.
+// Classic shading lowers the same material to the lecture's techniques: the per-pixel diffuse term times the
+// base colour, the environment reflection INTERPOLATEd in by metalness (an extra pass: the reflection times
+// the base colour, metalness as its alpha), the occlusion texture as a light map, the specular term times a
+// gloss map of 1 - roughness ADDed (an extra pass), and emission. The debug views lower to the one input
+// they show, as a colour: the base colour, the shading normal (SURFACE_NORMAL, bumped), metalness or
+// roughness (that channel of the texture times the factor), occlusion, emission, a UV set
+// (SURFACE_TEXCOORD_n), or the light map on white.
 // KHR_texture_transform is each stage's texture matrix and its texCoord the stage's UV set; MASK is the alpha
 // test GEQUAL alphaCutoff, BLEND blending (SRC_ALPHA, ONE_MINUS_SRC_ALPHA) with depth writes off,
 // doubleSided culling off with two-sided lighting; KHR_materials_unlit keeps the base colour, times the
@@ -17,17 +24,27 @@
 
 #include "texgraph/technique.hpp"
 #include "texgraph/view_analysis.hpp"
+#include "texgraph/view_frame.hpp"
 #include "texgraph/view_scene.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace texgraph {
 
-// The name under which a scene's image is a SUPPLIED texture source: "image 3", and back.
-std::string suppliedImageName(int image);
-int suppliedImageIndex(const std::string& name); // throws texgraph::Error for a name not made so
+// A scene's image as a SUPPLIED texture source: the whole image, or one of its channels alone (what a
+// debug view or a gloss map reads of the metallic-roughness texture: G roughness, B metalness) as the
+// LUMINANCE of a one-channel image.
+struct SuppliedImage {
+    int image = 0;
+    int channel = -1; // -1: every channel
+    bool operator==(const SuppliedImage&) const = default;
+};
+// Its name ("image 3", "image 3 channel 1") and back; throws texgraph::Error for a name not made so.
+std::string suppliedImageName(const SuppliedImage& image);
+SuppliedImage suppliedImageOf(const std::string& name);
 
 struct MaterialTechnique {
     Technique technique;
@@ -54,8 +71,12 @@ struct MaterialTechniqueOptions {
     // MOZ_lightmap, where the analysis keeps it, as the lecture's light map: the base colour times the light
     // the surface receives, E / pi, in place of the image-based lighting (occlusion and emission stay).
     bool lightmaps = true;
-    // The light map alone, on a white surface: texgraph-view's `lightmap` debug view.
-    bool lightmapOnly = false;
+    // The shading (the metallic-roughness BRDF, or the lecture's techniques) or a debug view, which shows
+    // one input of the material instead (view_frame.hpp). The debug views are opaque and keep MASK's test.
+    ViewLook look;
+    // Classic shading's environment reflection on metals: an ENVIRONMENT source, the same environment the
+    // image lighting is made from. None: metals are drawn without one (a note says so).
+    std::optional<TextureSource> reflection;
     std::vector<MaterialOverride> overrides;
 };
 

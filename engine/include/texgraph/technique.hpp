@@ -187,6 +187,10 @@ enum class PrimaryColor {
     // The world-space position of the surface as (x, y, z, 1): for measuring geometry (the displaced
     // surface) in a float target. Clamped to [0, 1] like every colour: place the model inside the unit cube.
     SurfacePosition,
+    // The mesh's texture-coordinate set 0 or 1 as the colour (fract(u), fract(v), 0, 1): for looking at a
+    // model's UV layout (texgraph-view's uv0 and uv1 debug views).
+    SurfaceTexCoord0,
+    SurfaceTexCoord1,
 };
 
 // What a primary colour is made of, in one table: whether it is lit, where lighting is evaluated, and the

@@ -46,4 +46,5 @@
 #include "texgraph/technique_names.hpp"
 #include "texgraph/texture_source_images.hpp"
 #include "texgraph/view_analysis.hpp"
+#include "texgraph/view_frame.hpp"
 #include "texgraph/view_scene.hpp"

@@ -21,7 +21,8 @@ namespace texgraph {
 enum class ViewShading { Pbr, Classic };
 std::string_view viewShadingName(ViewShading shading); // "pbr", "classic"
 
-// What one shader variant does; everything here changes the generated code, nothing else does.
+// What a primitive's material asks for and its mesh supplies: what its technique is lowered from
+// (material_technique.hpp). Primitives with equal keys and materials get equal techniques.
 struct ViewVariantKey {
     std::array<bool, kMaterialSlotCount> textures{}; // which slots are sampled
     bool secondTexCoord = false;                     // some slot reads TEXCOORD_1
@@ -38,8 +39,6 @@ struct ViewVariantKey {
 
 // "baseColor+normal+MASK+doubleSided", the name --explain and the tests use.
 std::string viewVariantName(const ViewVariantKey& key);
-// The fragment shader defines of a variant (shaders/view.frag).
-std::vector<ShaderDefine> viewVariantDefines(const ViewVariantKey& key);
 
 struct ViewVariant {
     ViewVariantKey key;

@@ -46,11 +46,6 @@ void Engine::destroyDevice() {
     context_.destroyDevice();
 }
 
-ViewRenderer Engine::viewRenderer(const ViewScene& scene, const PrefilteredEnvironment& environment,
-                                  const LoadProgressCallback& progress) {
-    return ViewRenderer(context_, shaders_, samplers_, scene, environment, pipelineCache_.get(), progress);
-}
-
 SceneTechniqueRenderer Engine::sceneTechniqueRenderer(const ViewScene& scene,
                                                       const PrefilteredEnvironment& environment,
                                                       const LoadProgressCallback& progress,

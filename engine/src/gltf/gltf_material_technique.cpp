@@ -63,7 +63,7 @@ TextureSource suppliedSource(const ViewScene& scene, const MaterialTexture& text
     const ViewTexture& viewTexture = scene.textures[static_cast<std::size_t>(texture.texture)];
     TextureSource source;
     source.kind = TextureSource::Kind::Supplied;
-    source.path = suppliedImageName(viewTexture.image);
+    source.path = suppliedImageName({.image = viewTexture.image});
     source.baseFormat = format;
     source.colorSpace = space;
     source.mipmaps = viewTexture.sampler.mipMode != MipMode::None; // the analysis's rule: level 0 otherwise
@@ -101,17 +101,30 @@ std::string materialName(const ViewScene& scene, const ViewPrimitive& primitive)
 
 constexpr std::string_view kSuppliedImagePrefix = "image ";
 
-std::string suppliedImageName(int image) {
-    return std::string(kSuppliedImagePrefix) + std::to_string(image);
+constexpr std::string_view kSuppliedChannelInfix = " channel ";
+
+std::string suppliedImageName(const SuppliedImage& image) {
+    std::string name = std::string(kSuppliedImagePrefix) + std::to_string(image.image);
+    if (image.channel >= 0) name += std::string(kSuppliedChannelInfix) + std::to_string(image.channel);
+    return name;
 }
 
-int suppliedImageIndex(const std::string& name) {
-    const std::string_view digits =
-        std::string_view(name).substr(std::min(name.size(), kSuppliedImagePrefix.size()));
-    if (!name.starts_with(kSuppliedImagePrefix) || digits.empty() ||
-        digits.find_first_not_of("0123456789") != std::string_view::npos || digits.size() > 9)
-        throw Error("\"" + name + "\" is not the name of a scene's supplied image");
-    return std::stoi(std::string(digits));
+SuppliedImage suppliedImageOf(const std::string& name) {
+    const auto refuse = [&] { return Error("\"" + name + "\" is not the name of a scene's supplied image"); };
+    const auto number = [&](std::string_view digits) {
+        if (digits.empty() || digits.find_first_not_of("0123456789") != std::string_view::npos ||
+            digits.size() > 9)
+            throw refuse();
+        return std::stoi(std::string(digits));
+    };
+    if (!name.starts_with(kSuppliedImagePrefix)) throw refuse();
+    const std::string_view rest = std::string_view(name).substr(kSuppliedImagePrefix.size());
+    const auto infix = rest.find(kSuppliedChannelInfix);
+    if (infix == std::string_view::npos) return {.image = number(rest)};
+    const SuppliedImage image{.image = number(rest.substr(0, infix)),
+                              .channel = number(rest.substr(infix + kSuppliedChannelInfix.size()))};
+    if (image.channel > 3) throw refuse();
+    return image;
 }
 
 glm::mat3 environmentFromGltfWorld() {
@@ -121,151 +134,334 @@ glm::mat3 environmentFromGltfWorld() {
 
 namespace {
 
-MaterialTechnique lowerMaterial(const ViewScene& scene, const ViewAnalysis& analysis, int primitiveIndex,
-                                const MaterialTechniqueOptions& options) {
-    const float exposure = options.exposure;
-    const ViewPrimitive& primitive = scene.primitives.at(static_cast<std::size_t>(primitiveIndex));
-    const ViewMaterial& material = scene.materialOf(primitive);
-    const ViewVariantKey& key = analysis.keyOf(static_cast<std::size_t>(primitiveIndex));
+// What every lowering of one primitive reads.
+struct Lowering {
+    const ViewScene& scene;
+    const ViewMaterial& material;
+    const ViewVariantKey& key;
+    const MaterialTechniqueOptions& options;
+    bool lightmapped = false;
     MaterialTechnique result;
     Technique& t = result.technique;
-    t.name = materialName(scene, primitive);
-    const bool opaque = key.alphaMode == AlphaMode::Opaque;
-    const glm::vec4 factor = material.baseColorFactor;
+};
 
-    // The base colour: factor x COLOR_0 as the primary colour (the mesh carries the product), times the
-    // texture; unlit colours carry the exposure as well.
-    t.primary = key.vertexColor ? PrimaryColor::VertexColor : PrimaryColor::Material;
-    t.material.diffuse = glm::vec4(glm::vec3(factor) * (key.unlit ? exposure : 1.0f), factor.a);
-    if (key.unlit && key.vertexColor && exposure != 1.0f)
-        t.stages.push_back(constantStage(combined(rgb(CombineFunction::Modulate, kConstant, kPrevious),
-                                                  kKeepAlpha, glm::vec4(glm::vec3(exposure), 1.0f))));
+// A stage reading one channel of the material's texture in `slot` alone, as `format` (LUMINANCE: in the
+// colour, INTENSITY: in the alpha as well).
+Stage channelStage(const Lowering& l, MaterialSlot slot, int channel, BaseFormat format, Stage stage) {
+    stage = textureStage(l.scene, l.material, slot, stage, format);
+    stage.texture.path =
+        suppliedImageName({.image = suppliedImageOf(stage.texture.path).image, .channel = channel});
+    return stage;
+}
+
+// factor x COLOR_0 as the primary colour (the mesh carries the product), times the base colour texture;
+// alpha 1 for OPAQUE. Unlit colours carry the exposure as well.
+void addBaseColor(Lowering& l, bool unlit) {
+    const float exposure = l.options.exposure;
+    const bool opaque = l.key.alphaMode == AlphaMode::Opaque;
+    const glm::vec4 factor = l.material.baseColorFactor;
+    l.t.primary = l.key.vertexColor ? PrimaryColor::VertexColor : PrimaryColor::Material;
+    l.t.material.diffuse = glm::vec4(glm::vec3(factor) * (unlit ? exposure : 1.0f), factor.a);
+    if (unlit && l.key.vertexColor && exposure != 1.0f)
+        l.t.stages.push_back(constantStage(combined(rgb(CombineFunction::Modulate, kConstant, kPrevious),
+                                                    kKeepAlpha, glm::vec4(glm::vec3(exposure), 1.0f))));
     const CombineChannel baseAlpha = opaque ? alpha(CombineFunction::Replace, kConstant)
                                             : alpha(CombineFunction::Modulate, kTexture, kPrevious);
-    if (key.has(MaterialSlot::BaseColor))
-        t.stages.push_back(textureStage(
-            scene, material, MaterialSlot::BaseColor,
+    if (l.key.has(MaterialSlot::BaseColor))
+        l.t.stages.push_back(textureStage(
+            l.scene, l.material, MaterialSlot::BaseColor,
             combined(rgb(CombineFunction::Modulate, kTexture, kPrevious), baseAlpha, glm::vec4(1.0f))));
     else if (opaque)
-        t.stages.push_back(
+        l.t.stages.push_back(
             constantStage(combined(rgb(CombineFunction::Replace, kPrevious), baseAlpha, glm::vec4(1.0f))));
+}
 
-    const bool lightmapped =
-        options.lightmaps && analysis.lightmapped[static_cast<std::size_t>(primitiveIndex)] && !key.unlit;
-    if (options.lightmapOnly) { // the debug view: a white surface under the light map, opaque
-        t.stages.clear();
-        t.passes.clear();
-        t.primary = PrimaryColor::Material;
-        t.material.diffuse = glm::vec4(1.0f);
-        t.stages.push_back(
-            constantStage(combined(rgb(CombineFunction::Replace, kPrevious),
-                                   alpha(CombineFunction::Replace, kConstant), glm::vec4(1.0f))));
+// MODULATE by E / pi: the radiance a white Lambertian surface sends under the light map's irradiance E,
+// at the exposure.
+void addLightmap(Lowering& l) {
+    // A stage holds at most 1 and scales by 1, 2 or 4 (RGB_SCALE, as light maps were stored at half or
+    // quarter intensity), so the rest of the factor is a constant.
+    const float radiancePerTexel = l.material.lightmapIntensity / 3.14159265f * l.options.exposure;
+    const int scale = radiancePerTexel <= 1.0f ? 1 : radiancePerTexel <= 2.0f ? 2 : 4;
+    const float rest = radiancePerTexel / static_cast<float>(scale);
+    if (rest > 1.0f)
+        l.result.notes.push_back(
+            "the light map's intensity / pi x exposure is above 4: its light is clamped");
+    if (rest != 1.0f)
+        l.t.stages.push_back(
+            constantStage(combined(rgb(CombineFunction::Modulate, kConstant, kPrevious), kKeepAlpha,
+                                   glm::vec4(glm::vec3(std::min(rest, 1.0f)), 1.0f))));
+    Stage light = combined(rgb(CombineFunction::Modulate, kTexture, kPrevious), kKeepAlpha);
+    light.combine.rgb.scale = scale;
+    l.t.stages.push_back(textureStage(l.scene, l.material.lightmap, ColorSpace::Srgb, light));
+    l.result.notes.push_back("light map (MOZ_lightmap, intensity " +
+                             std::to_string(l.material.lightmapIntensity) +
+                             "): base colour x E / pi in place of the environment's light");
+}
+
+// MODULATE by the occlusion texture's red channel: 1 + s (o - 1) for a strength s below 1.
+void addOcclusion(Lowering& l) {
+    if (!l.key.has(MaterialSlot::Occlusion)) return;
+    const Stage occlusion = combined(rgb(CombineFunction::Modulate, kTexture, kPrevious), kKeepAlpha);
+    if (l.material.occlusionStrength >= 1.0f) {
+        l.t.stages.push_back(
+            textureStage(l.scene, l.material, MaterialSlot::Occlusion, occlusion, BaseFormat::Luminance));
+        return;
     }
-    if (lightmapped) {
-        // The radiance a white Lambertian surface sends under irradiance E is E / pi: the texel times
-        // intensity / pi, at the exposure. A stage holds at most 1 and scales by 1, 2 or 4 (RGB_SCALE, as
-        // light maps were stored at half or quarter intensity), so the rest of the factor is a constant.
-        const float radiancePerTexel = material.lightmapIntensity / 3.14159265f * exposure;
-        const int scale = radiancePerTexel <= 1.0f ? 1 : radiancePerTexel <= 2.0f ? 2 : 4;
-        const float rest = radiancePerTexel / static_cast<float>(scale);
-        if (rest > 1.0f)
-            result.notes.push_back(
-                "the light map's intensity / pi x exposure is above 4: its light is clamped");
-        if (rest != 1.0f)
-            t.stages.push_back(
-                constantStage(combined(rgb(CombineFunction::Modulate, kConstant, kPrevious), kKeepAlpha,
-                                       glm::vec4(glm::vec3(std::min(rest, 1.0f)), 1.0f))));
-        Stage light = combined(rgb(CombineFunction::Modulate, kTexture, kPrevious), kKeepAlpha);
-        light.combine.rgb.scale = scale;
-        t.stages.push_back(textureStage(scene, material.lightmap, ColorSpace::Srgb, light));
-        result.notes.push_back("light map (MOZ_lightmap, intensity " +
-                               std::to_string(material.lightmapIntensity) +
-                               "): base colour x E / pi in place of the environment's light");
+    // 1 + s (o - 1) = o s + 1 (1 - s): INTERPOLATE of the texture and white by the strength, with the
+    // constant (0, 0, 0, s): white is ONE_MINUS_SRC_COLOR of it, s its alpha.
+    const float strength = std::max(l.material.occlusionStrength, 0.0f);
+    CombineChannel interpolate = rgb(CombineFunction::Interpolate, kTexture, kConstant, kConstant);
+    interpolate.operands = {Operand::SrcColor, Operand::OneMinusSrcColor, Operand::SrcAlpha};
+    ExtraPass pass{.name = "occlusion", .primary = PrimaryColor::Material};
+    pass.stages.push_back(textureStage(l.scene, l.material, MaterialSlot::Occlusion,
+                                       combined(interpolate, alpha(CombineFunction::Replace, kConstant),
+                                                glm::vec4(0.0f, 0.0f, 0.0f, strength)),
+                                       BaseFormat::Luminance));
+    l.t.passes.push_back(std::move(pass));
+    Stage read = occlusion;
+    read.texture = {.kind = TextureSource::Kind::Pass, .pass = "occlusion"};
+    read.sampler = SamplerDesc::nearest(Wrap::ClampToEdge);
+    l.t.stages.push_back(read);
+}
+
+// A stage combining an extra pass's result at the same fragment into the chain.
+Stage readPass(const std::string& pass, CombineChannel rgbChannel) {
+    Stage stage = combined(rgbChannel, kKeepAlpha);
+    stage.texture = {.kind = TextureSource::Kind::Pass, .pass = pass};
+    stage.sampler = SamplerDesc::nearest(Wrap::ClampToEdge);
+    return stage;
+}
+
+// The emission: the texture times the factor (an extra pass), or the factor alone, ADDed; `add` false: the
+// emission is the colour.
+void addEmission(Lowering& l, bool add = true) {
+    const glm::vec3 emissive = l.material.emissiveFactor * l.options.exposure;
+    if (glm::any(glm::greaterThan(emissive, glm::vec3(1.0f))))
+        l.result.notes.push_back("emission above 1 (factor x strength x exposure) is clamped to 1, as every "
+                                 "colour a stage holds");
+    const glm::vec4 value(glm::min(emissive, glm::vec3(1.0f)), 1.0f);
+    if (!add) {
+        l.t.primary = PrimaryColor::Material;
+        l.t.material.diffuse = value;
+        if (l.key.has(MaterialSlot::Emissive))
+            l.t.stages.push_back(
+                textureStage(l.scene, l.material, MaterialSlot::Emissive,
+                             combined(rgb(CombineFunction::Modulate, kTexture, kPrevious),
+                                      alpha(CombineFunction::Replace, kConstant), glm::vec4(1.0f))));
+        return;
     }
-    if (options.lightmapOnly) return result;
-    if (!key.unlit) {
-        if (!lightmapped) {
-            const glm::vec4 factors(0.0f, material.roughnessFactor, material.metallicFactor, 1.0f);
-            Stage lit = combined(rgb(CombineFunction::MetallicRoughness, kPrevious, kTexture, kConstant),
-                                 kKeepAlpha, factors);
-            t.stages.push_back(key.has(MaterialSlot::MetallicRoughness)
-                                   ? textureStage(scene, material, MaterialSlot::MetallicRoughness, lit)
-                                   : constantStage(lit));
-        }
-        if (key.has(MaterialSlot::Occlusion)) {
-            const Stage occlusion = combined(rgb(CombineFunction::Modulate, kTexture, kPrevious), kKeepAlpha);
-            if (material.occlusionStrength >= 1.0f) {
-                t.stages.push_back(
-                    textureStage(scene, material, MaterialSlot::Occlusion, occlusion, BaseFormat::Luminance));
-            } else {
-                // 1 + s (o - 1) = o s + 1 (1 - s): INTERPOLATE of the texture and white by the strength,
-                // with the constant (0, 0, 0, s): white is ONE_MINUS_SRC_COLOR of it, s its alpha.
-                const float strength = std::max(material.occlusionStrength, 0.0f);
-                CombineChannel interpolate =
-                    rgb(CombineFunction::Interpolate, kTexture, kConstant, kConstant);
-                interpolate.operands = {Operand::SrcColor, Operand::OneMinusSrcColor, Operand::SrcAlpha};
-                ExtraPass pass{.name = "occlusion", .primary = PrimaryColor::Material};
-                pass.stages.push_back(
-                    textureStage(scene, material, MaterialSlot::Occlusion,
-                                 combined(interpolate, alpha(CombineFunction::Replace, kConstant),
-                                          glm::vec4(0.0f, 0.0f, 0.0f, strength)),
-                                 BaseFormat::Luminance));
-                t.passes.push_back(std::move(pass));
-                Stage read = occlusion;
-                read.texture = {.kind = TextureSource::Kind::Pass, .pass = "occlusion"};
-                read.sampler = SamplerDesc::nearest(Wrap::ClampToEdge);
-                t.stages.push_back(read);
-            }
-        }
-        const glm::vec3 emissive = material.emissiveFactor * exposure;
-        if (glm::any(glm::greaterThan(emissive, glm::vec3(1.0f))))
-            result.notes.push_back(
-                "emission above 1 (factor x strength x exposure) is clamped to 1, as every "
-                "colour a stage holds");
-        if (key.has(MaterialSlot::Emissive)) {
-            ExtraPass pass{.name = "emissive", .primary = PrimaryColor::Material};
+    if (l.key.has(MaterialSlot::Emissive)) {
+        ExtraPass pass{.name = "emissive", .primary = PrimaryColor::Material};
+        pass.stages.push_back(textureStage(l.scene, l.material, MaterialSlot::Emissive,
+                                           combined(rgb(CombineFunction::Modulate, kTexture, kConstant),
+                                                    alpha(CombineFunction::Replace, kConstant), value)));
+        l.t.passes.push_back(std::move(pass));
+        l.t.stages.push_back(readPass("emissive", rgb(CombineFunction::Add, kTexture, kPrevious)));
+    } else if (glm::any(glm::greaterThan(emissive, glm::vec3(0.0f)))) {
+        l.t.stages.push_back(
+            constantStage(combined(rgb(CombineFunction::Add, kConstant, kPrevious), kKeepAlpha, value)));
+    }
+}
+
+// The normal texture as the supplied-normal-map bump variant, where the bump stage can read it.
+void addNormalTexture(Lowering& l) {
+    if (!l.key.has(MaterialSlot::Normal)) return;
+    const MaterialTexture& normal = l.material.slot(MaterialSlot::Normal);
+    if (normal.texCoord != 0 || normal.transformed) {
+        l.result.notes.push_back(
+            "normalTexture reads TEXCOORD_" + std::to_string(normal.texCoord) +
+            (normal.transformed ? " through KHR_texture_transform" : "") +
+            ": the bump stage reads TEXCOORD_0 untransformed only, so the normal is not bumped");
+        return;
+    }
+    l.t.bump.variant = BumpVariant::SuppliedNormalMap;
+    l.t.bump.normalMap = suppliedSource(l.scene, normal, ColorSpace::Linear);
+    l.t.bump.sampler = l.scene.textures[static_cast<std::size_t>(normal.texture)].sampler;
+    l.t.bump.scale = l.material.normalScale;
+    l.t.bump.storage = BumpStorage::Rg16F;
+}
+
+// The glTF BRDF under the image lighting (or the light map), occlusion, emission.
+void lowerMetallicRoughness(Lowering& l) {
+    addBaseColor(l, l.key.unlit);
+    if (l.key.unlit) return;
+    if (l.lightmapped) {
+        addLightmap(l);
+    } else {
+        const glm::vec4 factors(0.0f, l.material.roughnessFactor, l.material.metallicFactor, 1.0f);
+        Stage lit = combined(rgb(CombineFunction::MetallicRoughness, kPrevious, kTexture, kConstant),
+                             kKeepAlpha, factors);
+        l.t.stages.push_back(l.key.has(MaterialSlot::MetallicRoughness)
+                                 ? textureStage(l.scene, l.material, MaterialSlot::MetallicRoughness, lit)
+                                 : constantStage(lit));
+    }
+    addOcclusion(l);
+    addEmission(l);
+    addNormalTexture(l);
+}
+
+// The lecture's techniques on the material (see the header).
+void lowerClassic(Lowering& l) {
+    addBaseColor(l, l.key.unlit);
+    if (l.key.unlit) return;
+    const float exposure = l.options.exposure;
+    const float roughness = std::clamp(l.material.roughnessFactor, 0.0f, 1.0f);
+    const float metalness = std::clamp(l.material.metallicFactor, 0.0f, 1.0f);
+    const bool mrTexture = l.key.has(MaterialSlot::MetallicRoughness);
+    // The diffuse term lit by the frame's light (times the exposure: the renderer scales the light), with
+    // COLOR_0 as the diffuse colour where the mesh has it.
+    // A light map is the light instead (the lecture's light mapping).
+    if (!l.lightmapped) l.t.primary = PrimaryColor::DiffusePerPixel;
+    l.t.material.colorMaterial = l.key.vertexColor;
+    // Blinn-Phong's exponent for a GGX roughness (alpha = roughness^2): 2 / alpha^2 - 2, kept in range.
+    const float alphaRoughness = std::max(roughness * roughness, 0.03f);
+    l.t.material.shininess = std::clamp(2.0f / (alphaRoughness * alphaRoughness) - 2.0f, 1.0f, 2048.0f);
+    l.t.material.specular = glm::vec3(1.0f);
+    if (l.lightmapped) addLightmap(l);
+
+    if (metalness > 0.0f && !l.options.reflection) {
+        l.result.notes.push_back("metallic, but no environment is given to reflect: drawn as a dielectric");
+    } else if (metalness > 0.0f) {
+        // The reflection times the base colour, metalness in its alpha, INTERPOLATEd in.
+        ExtraPass pass{.name = "reflection",
+                       .primary = l.key.vertexColor ? PrimaryColor::VertexColor : PrimaryColor::Material};
+        Stage mirror = combined(rgb(CombineFunction::Modulate, kTexture, kPrevious),
+                                alpha(CombineFunction::Replace, kConstant), glm::vec4(0, 0, 0, metalness));
+        mirror.texture = *l.options.reflection;
+        mirror.texCoord.source = TexCoordSource::EnvironmentCube;
+        mirror.sampler = SamplerDesc::bilinear();
+        pass.stages.push_back(mirror);
+        if (l.key.has(MaterialSlot::BaseColor))
             pass.stages.push_back(
-                textureStage(scene, material, MaterialSlot::Emissive,
-                             combined(rgb(CombineFunction::Modulate, kTexture, kConstant),
-                                      alpha(CombineFunction::Replace, kConstant),
-                                      glm::vec4(glm::min(emissive, glm::vec3(1.0f)), 1.0f))));
-            t.passes.push_back(std::move(pass));
-            Stage add = combined(rgb(CombineFunction::Add, kTexture, kPrevious), kKeepAlpha);
-            add.texture = {.kind = TextureSource::Kind::Pass, .pass = "emissive"};
-            add.sampler = SamplerDesc::nearest(Wrap::ClampToEdge);
-            t.stages.push_back(add);
-        } else if (glm::any(glm::greaterThan(emissive, glm::vec3(0.0f)))) {
-            t.stages.push_back(
-                constantStage(combined(rgb(CombineFunction::Add, kConstant, kPrevious), kKeepAlpha,
-                                       glm::vec4(glm::min(emissive, glm::vec3(1.0f)), 1.0f))));
-        }
-        if (key.has(MaterialSlot::Normal)) {
-            const MaterialTexture& normal = material.slot(MaterialSlot::Normal);
-            if (normal.texCoord != 0 || normal.transformed) {
-                result.notes.push_back(
-                    "normalTexture reads TEXCOORD_" + std::to_string(normal.texCoord) +
-                    (normal.transformed ? " through KHR_texture_transform" : "") +
-                    ": the bump stage reads TEXCOORD_0 untransformed only, so the normal is not bumped");
-            } else {
-                t.bump.variant = BumpVariant::SuppliedNormalMap;
-                t.bump.normalMap = suppliedSource(scene, normal, ColorSpace::Linear);
-                t.bump.sampler = scene.textures[static_cast<std::size_t>(normal.texture)].sampler;
-                t.bump.scale = material.normalScale;
-                t.bump.storage = BumpStorage::Rg16F;
-            }
-        }
+                textureStage(l.scene, l.material, MaterialSlot::BaseColor,
+                             combined(rgb(CombineFunction::Modulate, kTexture, kPrevious), kKeepAlpha)));
+        if (mrTexture)
+            pass.stages.push_back(
+                channelStage(l, MaterialSlot::MetallicRoughness, 2, BaseFormat::Intensity,
+                             combined(rgb(CombineFunction::Replace, kPrevious),
+                                      alpha(CombineFunction::Modulate, kTexture, kPrevious))));
+        if (exposure != 1.0f)
+            pass.stages.push_back(
+                constantStage(combined(rgb(CombineFunction::Modulate, kConstant, kPrevious), kKeepAlpha,
+                                       glm::vec4(glm::vec3(std::min(exposure, 1.0f)), 1.0f))));
+        l.t.passes.push_back(std::move(pass));
+        CombineChannel interpolate = rgb(CombineFunction::Interpolate, kTexture, kPrevious, kTexture);
+        interpolate.operands[2] = Operand::SrcAlpha;
+        l.t.stages.push_back(readPass("reflection", interpolate));
+        l.result.notes.push_back("the reflection is the environment as a mirror: roughness does not blur it");
     }
+    addOcclusion(l);
+    // The gloss map: 1 - roughness (the factor times the texture's G) scales the highlight.
+    if (roughness < 1.0f || mrTexture) {
+        ExtraPass pass{.name = "gloss", .primary = PrimaryColor::SpecularPerPixel};
+        if (mrTexture) {
+            pass.stages.push_back(channelStage(l, MaterialSlot::MetallicRoughness, 1, BaseFormat::Luminance,
+                                               combined(rgb(CombineFunction::Modulate, kTexture, kConstant),
+                                                        alpha(CombineFunction::Replace, kConstant),
+                                                        glm::vec4(glm::vec3(roughness), 1.0f))));
+            CombineChannel gloss = rgb(CombineFunction::Modulate, kPrevious, {SourceKind::PrimaryColor});
+            gloss.operands[0] = Operand::OneMinusSrcColor;
+            pass.stages.push_back(constantStage(combined(gloss, kKeepAlpha)));
+        } else {
+            pass.stages.push_back(constantStage(combined(rgb(CombineFunction::Modulate, kConstant, kPrevious),
+                                                         alpha(CombineFunction::Replace, kConstant),
+                                                         glm::vec4(glm::vec3(1.0f - roughness), 1.0f))));
+        }
+        l.t.passes.push_back(std::move(pass));
+        l.t.stages.push_back(readPass("gloss", rgb(CombineFunction::Add, kTexture, kPrevious)));
+    }
+    addEmission(l);
+    addNormalTexture(l);
+}
+
+// The one input a debug view shows, as an opaque colour (MASK keeps its test on the base colour's alpha).
+void lowerDebugView(Lowering& l) {
+    const ViewDebug view = l.options.look.debug;
+    const glm::vec4 factor = l.material.baseColorFactor;
+    const auto value = [&](float v) {
+        l.t.primary = PrimaryColor::Material;
+        l.t.material.diffuse = glm::vec4(glm::vec3(std::clamp(v, 0.0f, 1.0f)), 1.0f);
+    };
+    switch (view) {
+    case ViewDebug::None:
+    case ViewDebug::BaseColor:
+        addBaseColor(l, false);
+        break;
+    case ViewDebug::Normal:
+        l.t.primary = PrimaryColor::SurfaceNormal;
+        addNormalTexture(l);
+        break;
+    case ViewDebug::Metallic:
+    case ViewDebug::Roughness: {
+        const bool metallic = view == ViewDebug::Metallic;
+        value(metallic ? l.material.metallicFactor : l.material.roughnessFactor);
+        if (l.key.has(MaterialSlot::MetallicRoughness))
+            l.t.stages.push_back(
+                channelStage(l, MaterialSlot::MetallicRoughness, metallic ? 2 : 1, BaseFormat::Luminance,
+                             combined(rgb(CombineFunction::Modulate, kTexture, kPrevious), kKeepAlpha)));
+        break;
+    }
+    case ViewDebug::Occlusion:
+        value(1.0f);
+        addOcclusion(l);
+        break;
+    case ViewDebug::Emissive:
+        addEmission(l, false);
+        break;
+    case ViewDebug::TexCoord0:
+        l.t.primary = PrimaryColor::SurfaceTexCoord0;
+        break;
+    case ViewDebug::TexCoord1:
+        l.t.primary = PrimaryColor::SurfaceTexCoord1;
+        break;
+    case ViewDebug::Lightmap:
+        value(1.0f);
+        if (l.lightmapped) addLightmap(l);
+        break;
+    }
+    // The alpha MASK tests: the base colour texture's times the factor's (COLOR_0's alpha is left out).
+    if (l.key.alphaMode == AlphaMode::Mask && view != ViewDebug::BaseColor) {
+        const Stage coverage = combined(rgb(CombineFunction::Replace, kPrevious),
+                                        alpha(CombineFunction::Modulate, kTexture, kConstant), factor);
+        l.t.stages.push_back(l.key.has(MaterialSlot::BaseColor)
+                                 ? textureStage(l.scene, l.material, MaterialSlot::BaseColor, coverage)
+                                 : constantStage(coverage));
+    }
+}
+
+MaterialTechnique lowerMaterial(const ViewScene& scene, const ViewAnalysis& analysis, int primitiveIndex,
+                                const MaterialTechniqueOptions& options) {
+    const ViewPrimitive& primitive = scene.primitives.at(static_cast<std::size_t>(primitiveIndex));
+    const ViewVariantKey& key = analysis.keyOf(static_cast<std::size_t>(primitiveIndex));
+    Lowering l{.scene = scene, .material = scene.materialOf(primitive), .key = key, .options = options};
+    l.lightmapped =
+        options.lightmaps && analysis.lightmapped[static_cast<std::size_t>(primitiveIndex)] && !key.unlit;
+    l.t.name = materialName(scene, primitive);
+    const bool debug = options.look.debug != ViewDebug::None;
+    if (debug) {
+        l.t.name += " (" + std::string(viewDebugName(options.look.debug)) + ")";
+        lowerDebugView(l);
+    } else if (options.look.shading == ViewShading::Classic) {
+        l.t.name += " (classic)";
+        lowerClassic(l);
+    } else {
+        lowerMetallicRoughness(l);
+    }
+    // A technique has at least one stage: where nothing modifies the primary colour, it is passed on.
+    if (l.t.stages.empty())
+        l.t.stages.push_back(constantStage(combined(rgb(CombineFunction::Replace, kPrevious), kKeepAlpha)));
     if (key.alphaMode == AlphaMode::Mask)
-        t.alphaTest = {
-            .function = CompareFunction::GreaterOrEqual, .reference = material.alphaCutoff, .exact = true};
-    if (key.alphaMode == AlphaMode::Blend) {
-        t.blending = {
+        l.t.alphaTest = {
+            .function = CompareFunction::GreaterOrEqual, .reference = l.material.alphaCutoff, .exact = true};
+    if (key.alphaMode == AlphaMode::Blend && !debug) {
+        l.t.blending = {
             .enable = true, .source = BlendFactor::SrcAlpha, .destination = BlendFactor::OneMinusSrcAlpha};
-        t.depth.write = false;
+        l.t.depth.write = false;
     }
-    t.cull = key.doubleSided ? CullMode::None : CullMode::Back;
-    t.lightModel.twoSide = key.doubleSided;
-    return result;
+    l.t.cull = key.doubleSided ? CullMode::None : CullMode::Back;
+    l.t.lightModel.twoSide = key.doubleSided;
+    return std::move(l.result);
 }
 
 } // namespace
@@ -275,7 +471,7 @@ MaterialTechnique materialTechnique(const ViewScene& scene, const ViewAnalysis& 
     MaterialTechnique result = lowerMaterial(scene, analysis, primitiveIndex, options);
     const int material = scene.primitives.at(static_cast<std::size_t>(primitiveIndex)).material;
     for (const MaterialOverride& override : options.overrides) {
-        if (override.material != material || material < 0 || options.lightmapOnly) continue;
+        if (override.material != material || material < 0 || options.look.debug != ViewDebug::None) continue;
         Technique& t = result.technique;
         if (override.replace) {
             const std::string name = t.name;

@@ -205,6 +205,11 @@ glm::dvec4 ReferenceFragmentShader::primaryColor(PrimaryColor primary, const Fra
     if (primary == PrimaryColor::SurfaceNormal) return glm::dvec4(0.5 * shadingNormal(site) + 0.5, 1.0);
     if (primary == PrimaryColor::SurfacePosition)
         return glm::dvec4(interpolate(site, site.centre).worldPosition, 1.0);
+    if (primary == PrimaryColor::SurfaceTexCoord0 || primary == PrimaryColor::SurfaceTexCoord1) {
+        const ReferenceVertex surface = interpolate(site, site.centre).surface;
+        const glm::dvec2 uv = primary == PrimaryColor::SurfaceTexCoord0 ? surface.uv0 : surface.uv1;
+        return glm::dvec4(glm::fract(uv), 0.0, 1.0);
+    }
     if (!info.lit) return glm::dvec4(technique_.material.diffuse);
     if (info.perVertex) { // Gouraud: lit at the vertices (on the fragment's side), the colours interpolated
         const double side = normalSide(technique_, site);

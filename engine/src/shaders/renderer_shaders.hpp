@@ -13,9 +13,4 @@ ShaderRequest texturedVertexRequest();
 ShaderRequest texturedFragmentRequest(bool lit);
 std::vector<ShaderRequest> texturedRendererShaderVariants();
 
-// A sample of the shader variants ViewRenderer can ask for: its vertex shader, and for each shading every
-// feature alone, none and all together. A scene's own variants are only known from the scene
-// (analyseViewScene).
-std::vector<ShaderRequest> viewRendererShaderVariants();
-
 } // namespace texgraph

@@ -347,6 +347,8 @@ std::string PassBuilder::primaryExpression(PrimaryColor primary) {
         return "vec4(0.5 * shadingNormal() + 0.5, 1.0)";
     }
     if (primary == PrimaryColor::SurfacePosition) return "vec4(vWorldPosition, 1.0)";
+    if (primary == PrimaryColor::SurfaceTexCoord0) return "vec4(fract(vUv0), 0.0, 1.0)";
+    if (primary == PrimaryColor::SurfaceTexCoord1) return "vec4(fract(vUv1), 0.0, 1.0)";
     if (!info.lit) return "pass.materialDiffuse";
     if (info.perVertex) {
         const std::string index = number(litVarying(primary));

@@ -9,9 +9,6 @@ namespace texgraph {
 namespace {
 
 // The shader define of each slot, in MaterialSlot order.
-constexpr const char* kSlotDefines[kMaterialSlotCount] = {
-    "TEXGRAPH_BASE_COLOR_TEXTURE", "TEXGRAPH_METALLIC_ROUGHNESS_TEXTURE", "TEXGRAPH_NORMAL_TEXTURE",
-    "TEXGRAPH_OCCLUSION_TEXTURE", "TEXGRAPH_EMISSIVE_TEXTURE"};
 
 std::string plural(std::size_t count, const std::string& noun) {
     return std::to_string(count) + " " + noun + (count == 1 ? "" : "s");
@@ -81,21 +78,6 @@ std::string viewVariantName(const ViewVariantKey& key) {
     if (key.doubleSided) add("doubleSided");
     if (key.unlit) add("unlit");
     return std::string(viewShadingName(key.shading)) + " " + name;
-}
-
-std::vector<ShaderDefine> viewVariantDefines(const ViewVariantKey& key) {
-    auto flag = [](bool on) { return std::string(on ? "1" : "0"); };
-    std::vector<ShaderDefine> defines;
-    for (int s = 0; s < kMaterialSlotCount; ++s)
-        defines.push_back({kSlotDefines[s], flag(key.textures[static_cast<std::size_t>(s)])});
-    defines.push_back({"TEXGRAPH_SECOND_TEXCOORD", flag(key.secondTexCoord)});
-    defines.push_back({"TEXGRAPH_TEXTURE_TRANSFORM", flag(key.textureTransform)});
-    defines.push_back({"TEXGRAPH_VERTEX_COLOR", flag(key.vertexColor)});
-    defines.push_back({"TEXGRAPH_ALPHA_MODE", std::to_string(static_cast<int>(key.alphaMode))});
-    defines.push_back({"TEXGRAPH_DOUBLE_SIDED", flag(key.doubleSided)});
-    defines.push_back({"TEXGRAPH_UNLIT", flag(key.unlit)});
-    defines.push_back({"TEXGRAPH_CLASSIC", flag(key.shading == ViewShading::Classic)});
-    return defines;
 }
 
 ViewAnalysis analyseViewScene(const ViewScene& scene, ViewShading shading) {

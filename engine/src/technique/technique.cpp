@@ -29,6 +29,8 @@ PrimaryColorInfo primaryColorInfo(PrimaryColor primary) {
         return {.lit = true, .perVertex = false, .diffuseWeight = 0.0, .specularWeight = 1.0};
     case PrimaryColor::SurfaceNormal:
     case PrimaryColor::SurfacePosition:
+    case PrimaryColor::SurfaceTexCoord0:
+    case PrimaryColor::SurfaceTexCoord1:
         return {};
     }
     return {};

@@ -104,6 +104,8 @@ constexpr EnumName<PrimaryColor> kPrimaryColorNames[] = {
     {PrimaryColor::SpecularPerPixel, "SPECULAR_PER_PIXEL"},
     {PrimaryColor::SurfaceNormal, "SURFACE_NORMAL"},
     {PrimaryColor::SurfacePosition, "SURFACE_POSITION"},
+    {PrimaryColor::SurfaceTexCoord0, "SURFACE_TEXCOORD_0"},
+    {PrimaryColor::SurfaceTexCoord1, "SURFACE_TEXCOORD_1"},
 };
 constexpr auto kPrimaryColors = valuesOf(kPrimaryColorNames);
 

@@ -6,6 +6,7 @@
 #include "view/view_textures.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <string>
 
 namespace texgraph {
@@ -31,11 +32,19 @@ void collectSupplied(const Technique& technique, std::vector<TextureSource>& sou
 
 } // namespace
 
-struct SceneTechniqueRenderer::Prepared {
-    SceneForm form;
-    RenderTargetDesc output;
-    std::vector<Plan> plans;               // per technique
-    std::vector<PreparedTechnique> passes; // per technique
+// A look's techniques and, once prepared, their plans and passes for one target and form.
+struct SceneTechniqueRenderer::Look {
+    ViewLook look;
+    std::vector<MaterialTechnique> techniques;
+    std::vector<int> primitiveTechnique;
+    std::vector<int> firstPrimitive; // per technique, a primitive it was lowered from
+    struct Prepared {
+        SceneForm form;
+        RenderTargetDesc output;
+        std::vector<Plan> plans;               // per technique
+        std::vector<PreparedTechnique> passes; // per technique
+    };
+    std::optional<Prepared> prepared;
     float exposure = 1.0f;
     std::vector<Technique> valued; // per technique, with the exposure's values: what frames are drawn with
 };
@@ -50,78 +59,125 @@ SceneTechniqueRenderer::SceneTechniqueRenderer(const Context& context, ShaderCom
       lowering_(lowering), lighting_(context, environment),
       renderer_(context, shaders, samplers, pipelineCache) {
     lowering_.exposure = 1.0f; // the frame's exposure is applied to values when it differs
-    for (int p = 0; p < static_cast<int>(scene.primitives.size()); ++p) {
-        MaterialTechnique lowered = materialTechnique(scene, analysis_, p, lowering_);
-        const auto found =
-            std::find_if(techniques_.begin(), techniques_.end(),
-                         [&](const MaterialTechnique& t) { return t.technique == lowered.technique; });
-        primitiveTechnique_.push_back(static_cast<int>(found - techniques_.begin()));
-        if (found == techniques_.end()) {
-            techniques_.push_back(std::move(lowered));
-            firstPrimitive_.push_back(p);
-        }
+    for (int p = 0; p < static_cast<int>(scene.primitives.size()); ++p)
         meshes_.push_back(std::make_unique<GpuMesh>(context, materialTechniqueMesh(scene, analysis_, p)));
-    }
-    std::vector<TextureSource> sources;
-    for (const MaterialTechnique& t : techniques_)
-        collectSupplied(t.technique, sources);
-    std::vector<ViewImageUse> uses;
-    for (const TextureSource& source : sources)
-        uses.push_back({.image = suppliedImageIndex(source.path),
-                        .space = source.colorSpace,
-                        .mipmaps = source.mipmaps,
-                        .baseFormat = source.baseFormat});
-    ViewTextures textures = uploadViewImages(context, scene, uses, progress);
-    for (std::size_t i = 0; i < sources.size(); ++i)
-        renderer_.supplyTexture(sources[i], std::move(textures.textures[i]));
-    stats_.techniques = static_cast<int>(techniques_.size());
-    stats_.texturesUploaded = static_cast<int>(uses.size());
-    stats_.levelsUploaded = textures.levels;
+    current_ = &lookFor(lowering_.look, progress);
 }
 
 SceneTechniqueRenderer::~SceneTechniqueRenderer() {
-    prepared_.reset(); // its preparations point into the renderer
+    looks_.clear(); // their preparations point into the renderer
 }
 
-const std::vector<Plan>& SceneTechniqueRenderer::prepare(const RenderTarget& target, const SceneForm& form) {
-    if (prepared_ && prepared_->form == form && prepared_->output == target.desc()) return prepared_->plans;
+SceneTechniqueRenderer::Look& SceneTechniqueRenderer::lookFor(const ViewLook& viewLook,
+                                                              const LoadProgressCallback& progress) {
+    auto& slot = looks_[viewLook];
+    if (slot) return *slot;
+    auto look = std::make_unique<Look>(Look{.look = viewLook});
+    MaterialTechniqueOptions lowering = lowering_;
+    lowering.look = viewLook;
+    for (int p = 0; p < static_cast<int>(scene_->primitives.size()); ++p) {
+        MaterialTechnique lowered = materialTechnique(*scene_, analysis_, p, lowering);
+        const auto found =
+            std::find_if(look->techniques.begin(), look->techniques.end(),
+                         [&](const MaterialTechnique& t) { return t.technique == lowered.technique; });
+        look->primitiveTechnique.push_back(static_cast<int>(found - look->techniques.begin()));
+        if (found == look->techniques.end()) {
+            look->techniques.push_back(std::move(lowered));
+            look->firstPrimitive.push_back(p);
+        }
+    }
+    for (const MaterialTechnique& t : look->techniques)
+        look->valued.push_back(t.technique);
+    // The images this look reads that no look before it did.
+    std::vector<TextureSource> sources;
+    for (const MaterialTechnique& t : look->techniques)
+        collectSupplied(t.technique, sources);
+    std::erase_if(sources, [&](const TextureSource& source) {
+        return std::find(supplied_.begin(), supplied_.end(), source) != supplied_.end();
+    });
+    std::vector<ViewImageUse> uses;
+    for (const TextureSource& source : sources) {
+        const SuppliedImage image = suppliedImageOf(source.path);
+        uses.push_back({.image = image.image,
+                        .space = source.colorSpace,
+                        .mipmaps = source.mipmaps,
+                        .baseFormat = source.baseFormat,
+                        .channel = image.channel});
+    }
+    ViewTextures textures = uploadViewImages(*context_, *scene_, uses, progress);
+    for (std::size_t i = 0; i < sources.size(); ++i) {
+        renderer_.supplyTexture(sources[i], std::move(textures.textures[i]));
+        supplied_.push_back(sources[i]);
+    }
+    stats_.texturesUploaded += static_cast<int>(uses.size());
+    stats_.levelsUploaded += textures.levels;
+    slot = std::move(look);
+    return *slot;
+}
+
+const std::vector<MaterialTechnique>& SceneTechniqueRenderer::techniques() const {
+    return current_->techniques;
+}
+
+const std::vector<int>& SceneTechniqueRenderer::primitiveTechnique() const {
+    return current_->primitiveTechnique;
+}
+
+const std::vector<Plan>& SceneTechniqueRenderer::prepare(const RenderTarget& target, const SceneForm& form,
+                                                         const ViewLook& viewLook) {
+    Look& look = lookFor(viewLook);
+    current_ = &look;
+    if (look.prepared && look.prepared->form == form && look.prepared->output == target.desc())
+        return look.prepared->plans;
     if (form.form == Form::Auto)
         throw Error(
             "texgraph-view: the AUTO form is chosen per technique by measuring; ask for MULTITEXTURE or "
             "MULTIPASS");
-    prepared_.reset();
-    auto prepared = std::make_unique<Prepared>(Prepared{.form = form, .output = target.desc()});
-    for (const MaterialTechnique& t : techniques_) {
-        prepared->plans.push_back(compile(t.technique, {.form = form.form, .intermediate = form.intermediate},
-                                          context_->capabilities()));
-        prepared->passes.push_back(
-            renderer_.prepare(prepared->plans.back(), t.technique, target.desc(), t.baseDir));
-        prepared->valued.push_back(t.technique);
+    look.prepared.reset();
+    Look::Prepared prepared{.form = form, .output = target.desc()};
+    for (const MaterialTechnique& t : look.techniques) {
+        prepared.plans.push_back(compile(t.technique, {.form = form.form, .intermediate = form.intermediate},
+                                         context_->capabilities()));
+        prepared.passes.push_back(
+            renderer_.prepare(prepared.plans.back(), t.technique, target.desc(), t.baseDir));
     }
-    prepared_ = std::move(prepared);
-    return prepared_->plans;
+    look.prepared = std::move(prepared);
+    return look.prepared->plans;
 }
 
 void SceneTechniqueRenderer::render(const RenderTarget& target, const ViewFrame& frame,
                                     const ViewSettings& settings, const SceneForm& form, GpuTimer* timer) {
+    prepare(target, form, settings.look());
+    context_->submitAndWait(
+        [&](const vk::raii::CommandBuffer& cmd) { record(cmd, target, frame, settings, form, timer); });
+}
+
+void SceneTechniqueRenderer::record(const vk::raii::CommandBuffer& cmd, const RenderTarget& target,
+                                    const ViewFrame& frame, const ViewSettings& settings,
+                                    const SceneForm& form, GpuTimer* timer) {
     if (!target.desc().depth) throw Error("SceneTechniqueRenderer: the target needs a depth attachment");
-    prepare(target, form);
-    Prepared& prepared = *prepared_;
-    if (prepared.exposure != settings.exposure) { // values only: the preparations stay
+    const auto found = looks_.find(settings.look());
+    if (found == looks_.end() || !found->second->prepared || found->second->prepared->form != form ||
+        found->second->prepared->output != target.desc())
+        throw Error("SceneTechniqueRenderer::record: prepare() this target, form and look first");
+    Look& look = *found->second;
+    Look::Prepared& prepared = *look.prepared;
+    if (look.exposure != settings.exposure) { // values only: the preparations stay
         MaterialTechniqueOptions lowering = lowering_;
+        lowering.look = look.look;
         lowering.exposure = settings.exposure;
-        for (std::size_t t = 0; t < techniques_.size(); ++t) // a technique's primitives lower alike
-            prepared.valued[t] =
-                materialTechnique(*scene_, analysis_, firstPrimitive_[t], lowering).technique;
-        prepared.exposure = settings.exposure;
+        for (std::size_t t = 0; t < look.techniques.size(); ++t) // a technique's primitives lower alike
+            look.valued[t] =
+                materialTechnique(*scene_, analysis_, look.firstPrimitive[t], lowering).technique;
+        look.exposure = settings.exposure;
     }
     // Opaque and masked first in scene order, a technique's primitives in one draw list; blended ones after,
     // farthest first (by their bounds' centre), one at a time.
-    std::vector<std::vector<TechniqueDraw>> opaque(techniques_.size());
+    std::vector<std::vector<TechniqueDraw>> opaque(look.techniques.size());
     std::vector<int> blended;
     for (std::size_t p = 0; p < scene_->primitives.size(); ++p) {
-        const auto t = static_cast<std::size_t>(primitiveTechnique_[p]);
-        if (techniques_[t].technique.blending.enable)
+        const auto t = static_cast<std::size_t>(look.primitiveTechnique[p]);
+        if (look.techniques[t].technique.blending.enable)
             blended.push_back(static_cast<int>(p));
         else
             opaque[t].push_back({.mesh = meshes_[p].get(), .model = scene_->primitives[p].world});
@@ -131,16 +187,17 @@ void SceneTechniqueRenderer::render(const RenderTarget& target, const ViewFrame&
     TechniqueFrame techniqueFrame{
         .cameraMatrices =
             CameraMatrices{.view = frame.view, .projection = frame.projection, .eye = frame.eye},
-        // What techniques from files are lit by (their lit primary colours), as classic shading is.
+        // What classic shading and techniques from files are lit by (their lit primary colours), at the
+        // exposure.
         .light = {.towardsLight = settings.lightDirection,
-                  .color = settings.lightColor,
-                  .ambient = settings.ambient},
+                  .color = settings.lightColor * settings.exposure,
+                  .ambient = settings.ambient * settings.exposure},
         .clearColor = settings.clearColor,
         .imageLighting = FrameImageLighting{.lighting = &lighting_,
                                             .environmentFromWorld = environmentFromGltfWorld(),
                                             .exposure = settings.exposure}};
-    // One command buffer for the whole frame. A technique drawn again (blended primitives one at a time) is
-    // recorded with the same values and frame each time, as recording into one buffer requires.
+    // A technique drawn again (blended primitives one at a time) is recorded with the same values and frame
+    // each time, as recording into one buffer requires.
     std::vector<TechniqueDraw> blendedDraws;
     blendedDraws.reserve(blended.size());
     for (const int p : blended)
@@ -148,47 +205,45 @@ void SceneTechniqueRenderer::render(const RenderTarget& target, const ViewFrame&
                                 .model = scene_->primitives[static_cast<std::size_t>(p)].world});
     // Techniques that draw into the output alone share one render pass on it (a render pass per technique
     // loads and stores the whole target each time); the others get their own passes between such runs.
-    context_->submitAndWait([&](const vk::raii::CommandBuffer& cmd) {
-        if (timer) timer->reset(cmd);
-        bool first = true, open = false;
-        std::uint32_t scope = 0;
-        const auto close = [&] {
-            if (!open) return;
-            target.endRendering(cmd, 0);
-            if (timer) timer->end(cmd, scope);
-            open = false;
-        };
-        auto draw = [&](std::size_t t, std::span<const TechniqueDraw> draws) {
-            const bool shared = prepared.passes[t].drawsOnlyIntoOutput();
-            if (shared && !open) {
-                if (timer) scope = timer->begin(cmd, "output");
-                target.beginRendering(cmd, 0, settings.clearColor, first, first);
-                open = true;
-                first = false;
-            } else if (!shared) {
-                close();
-            }
-            techniqueFrame.insideOutputRendering = shared;
-            techniqueFrame.clearOutput = first;
+    if (timer) timer->reset(cmd);
+    bool first = true, open = false;
+    std::uint32_t scope = 0;
+    const auto close = [&] {
+        if (!open) return;
+        target.endRendering(cmd, 0);
+        if (timer) timer->end(cmd, scope);
+        open = false;
+    };
+    auto draw = [&](std::size_t t, std::span<const TechniqueDraw> draws) {
+        const bool shared = prepared.passes[t].drawsOnlyIntoOutput();
+        if (shared && !open) {
+            if (timer) scope = timer->begin(cmd, "output");
+            target.beginRendering(cmd, 0, settings.clearColor, first, first);
+            open = true;
             first = false;
-            renderer_.record(prepared.passes[t], prepared.valued[t], draws, techniqueFrame, target, cmd,
-                             timer);
-        };
-        for (std::size_t t = 0; t < techniques_.size(); ++t)
-            if (!opaque[t].empty()) draw(t, opaque[t]);
-        for (std::size_t b = 0; b < blended.size(); ++b)
-            draw(static_cast<std::size_t>(primitiveTechnique_[static_cast<std::size_t>(blended[b])]),
-                 std::span(&blendedDraws[b], 1));
-        close();
-        if (first) { // nothing drawn: the frame is the clear colour
-            target.beginRendering(cmd, 0, settings.clearColor);
-            target.endRendering(cmd, 0);
+        } else if (!shared) {
+            close();
         }
-    });
+        techniqueFrame.insideOutputRendering = shared;
+        techniqueFrame.clearOutput = first;
+        first = false;
+        renderer_.record(prepared.passes[t], look.valued[t], draws, techniqueFrame, target, cmd, timer);
+    };
+    for (std::size_t t = 0; t < look.techniques.size(); ++t)
+        if (!opaque[t].empty()) draw(t, opaque[t]);
+    for (std::size_t b = 0; b < blended.size(); ++b)
+        draw(static_cast<std::size_t>(look.primitiveTechnique[static_cast<std::size_t>(blended[b])]),
+             std::span(&blendedDraws[b], 1));
+    close();
+    if (first) { // nothing drawn: the frame is the clear colour
+        target.beginRendering(cmd, 0, settings.clearColor);
+        target.endRendering(cmd, 0);
+    }
 }
 
 SceneTechniqueStats SceneTechniqueRenderer::stats() const {
     SceneTechniqueStats stats = stats_;
+    stats.techniques = static_cast<int>(current_->techniques.size());
     stats.renderer = renderer_.counters();
     return stats;
 }

@@ -20,9 +20,23 @@ ViewTextures uploadViewImages(const Context& context, const ViewScene& scene,
         const ViewImage& image = scene.images.at(static_cast<std::size_t>(use.image));
         if (image.pixels.empty()) throw Error(image.label + ": used, but not decoded");
         Wanted& texture = wanted.emplace_back(Wanted{.use = use});
-        if (image.pixels.colorSpace != use.space) {
+        if (image.pixels.colorSpace != use.space || use.channel >= 0) {
             texture.retagged = image.pixels;
             texture.retagged->colorSpace = use.space;
+        }
+        if (use.channel >= 0) {
+            Image& copy = *texture.retagged;
+            // A grey image's R, G and B are its grey, as the image reads everywhere else; an alpha it
+            // lacks is 1.
+            const auto n = static_cast<std::size_t>(copy.channels);
+            const bool grey = n <= 2;
+            const std::size_t c =
+                use.channel == 3 ? (grey ? 1 : 3) : (grey ? 0 : static_cast<std::size_t>(use.channel));
+            for (std::size_t i = 0; i < copy.pixels.size(); i += n) {
+                const float value = c < n ? copy.pixels[i + c] : 1.0f;
+                for (std::size_t k = 0; k < n; ++k)
+                    copy.pixels[i + k] = value;
+            }
         }
     }
     const auto baseOf = [&](const Wanted& texture) -> const Image& {

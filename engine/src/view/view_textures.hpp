@@ -19,6 +19,7 @@ struct ViewImageUse {
     ColorSpace space = ColorSpace::Srgb;
     bool mipmaps = true;
     BaseFormat baseFormat = BaseFormat::Rgba;
+    int channel = -1; // >= 0: that channel alone, in every channel of the texture (read as LUMINANCE)
 };
 
 struct ViewTextures {

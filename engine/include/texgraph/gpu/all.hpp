@@ -23,5 +23,4 @@
 #include "texgraph/gpu/texture.hpp"
 #include "texgraph/gpu/textured_renderer.hpp"
 #include "texgraph/gpu/validation.hpp"
-#include "texgraph/gpu/view_renderer.hpp"
 #include "texgraph/texgraph.hpp"

@@ -10,7 +10,6 @@
 #include "texgraph/gpu/scene_technique_renderer.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/gpu/textured_renderer.hpp"
-#include "texgraph/gpu/view_renderer.hpp"
 #include "texgraph/shader_compiler.hpp"
 
 #include <filesystem>
@@ -50,8 +49,6 @@ public:
     // Renderers over the engine's shared parts; each keeps its own shader variants, pipelines and textures.
     TechniqueRenderer techniqueRenderer();
     TexturedRenderer texturedRenderer();
-    ViewRenderer viewRenderer(const ViewScene& scene, const PrefilteredEnvironment& environment,
-                              const LoadProgressCallback& progress = {});
     SceneTechniqueRenderer sceneTechniqueRenderer(const ViewScene& scene,
                                                   const PrefilteredEnvironment& environment,
                                                   const LoadProgressCallback& progress = {},

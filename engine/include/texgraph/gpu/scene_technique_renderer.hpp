@@ -6,9 +6,10 @@
 
 #include "texgraph/gpu/image_lighting.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
-#include "texgraph/gpu/view_renderer.hpp"
 #include "texgraph/material_technique.hpp"
+#include "texgraph/view_frame.hpp"
 
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -29,7 +30,8 @@ struct SceneTechniqueStats {
 
 class SceneTechniqueRenderer {
 public:
-    // `lowering` says how materials become techniques (its exposure is the frame's, ViewSettings::exposure).
+    // `lowering` says how materials become techniques: its look is the first one drawn (each frame's
+    // settings choose theirs), its exposure is the frame's (ViewSettings::exposure).
     SceneTechniqueRenderer(const Context& context, ShaderCompiler& shaders, SamplerCache& samplers,
                            const ViewScene& scene, const PrefilteredEnvironment& environment,
                            const PipelineCache* pipelineCache = nullptr,
@@ -39,33 +41,41 @@ public:
     SceneTechniqueRenderer(const SceneTechniqueRenderer&) = delete;
     SceneTechniqueRenderer& operator=(const SceneTechniqueRenderer&) = delete;
 
-    // The distinct techniques, in order of first use, and which one each primitive is drawn with.
-    const std::vector<MaterialTechnique>& techniques() const { return techniques_; }
-    const std::vector<int>& primitiveTechnique() const { return primitiveTechnique_; }
-    // Each technique's plan for `form` on targets like `target` (compiled now, with its shaders and
-    // pipelines): what --explain prints and the first frame would otherwise do.
-    const std::vector<Plan>& prepare(const RenderTarget& target, const SceneForm& form);
-    // One frame into `target` (cleared first), waited for. Debug views other than none and classic shading
-    // are the glTF viewer's own shader's (ViewRenderer); this draws settings' exposure and clear colour.
-    // With a timer, every pass of every technique is one scope (a frame's GPU time is their sum).
+    // The distinct techniques of the look last prepared (at first, the lowering's), in order of first use,
+    // and which one each primitive is drawn with.
+    const std::vector<MaterialTechnique>& techniques() const;
+    const std::vector<int>& primitiveTechnique() const;
+    // Each technique's plan for `form` on targets like `target`, for `look` (lowered, its images uploaded and
+    // its techniques compiled now, with their shaders and pipelines; a look once prepared is kept): what
+    // --explain prints and what the first frame would otherwise do.
+    const std::vector<Plan>& prepare(const RenderTarget& target, const SceneForm& form, const ViewLook& look);
+    const std::vector<Plan>& prepare(const RenderTarget& target, const SceneForm& form) {
+        return prepare(target, form, lowering_.look);
+    }
+    // One frame into `target` (cleared first) in settings' look, waited for. With a timer, every pass of
+    // every technique is one scope (a frame's GPU time is their sum).
     void render(const RenderTarget& target, const ViewFrame& frame, const ViewSettings& settings,
                 const SceneForm& form, GpuTimer* timer = nullptr);
+    // The same frame recorded into `cmd` (a window's frame), after prepare() for that target, form and
+    // look; throws texgraph::Error otherwise. Its values live in the renderer until the next record.
+    void record(const vk::raii::CommandBuffer& cmd, const RenderTarget& target, const ViewFrame& frame,
+                const ViewSettings& settings, const SceneForm& form, GpuTimer* timer = nullptr);
 
     SceneTechniqueStats stats() const;
 
 private:
-    struct Prepared;
+    struct Look;
+    Look& lookFor(const ViewLook& look, const LoadProgressCallback& progress = {});
     const ViewScene* scene_;
     const Context* context_;
     ViewAnalysis analysis_;
     MaterialTechniqueOptions lowering_;
-    std::vector<MaterialTechnique> techniques_;
-    std::vector<int> primitiveTechnique_;
-    std::vector<int> firstPrimitive_;              // per technique, a primitive it was lowered from
     std::vector<std::unique_ptr<GpuMesh>> meshes_; // per primitive
+    std::vector<TextureSource> supplied_;          // the images supplied to the renderer so far
     GpuImageLighting lighting_;
     TechniqueRenderer renderer_;
-    std::unique_ptr<Prepared> prepared_;
+    std::map<ViewLook, std::unique_ptr<Look>> looks_;
+    Look* current_ = nullptr;
     SceneTechniqueStats stats_;
 };
 

@@ -1,0 +1,72 @@
+// How a glTF scene is looked at: the camera (orbiting the scene's bounds, or one of the file's), what is
+// shown (the shaded colour, classic shading, or a debug view of one material input) and the frame's light.
+// No Vulkan types: the scene's renderer (gpu/scene_technique_renderer.hpp) lowers each to techniques.
+#pragma once
+
+#include "texgraph/view_analysis.hpp"
+#include "texgraph/view_scene.hpp"
+
+#include <array>
+#include <glm/glm.hpp>
+#include <optional>
+#include <string_view>
+
+namespace texgraph {
+
+// What a debug view shows instead of the shaded colour (material_technique.hpp lowers each).
+enum class ViewDebug {
+    None,
+    BaseColor,
+    Normal,
+    Metallic,
+    Roughness,
+    Occlusion,
+    Emissive,
+    TexCoord0,
+    TexCoord1,
+    Lightmap, // the MOZ_lightmap light on a white surface
+};
+inline constexpr ViewDebug kViewDebugViews[] = {
+    ViewDebug::None,      ViewDebug::BaseColor, ViewDebug::Normal,   ViewDebug::Metallic,
+    ViewDebug::Roughness, ViewDebug::Occlusion, ViewDebug::Emissive, ViewDebug::TexCoord0,
+    ViewDebug::TexCoord1, ViewDebug::Lightmap};
+std::string_view viewDebugName(ViewDebug view); // "none", "base-color", "normal", ... "uv1", "lightmap"
+std::optional<ViewDebug> viewDebugFromName(std::string_view name);
+
+// Where the camera is: view and projection matrices (the engine's clip convention, camera.hpp) and the eye.
+struct ViewFrame {
+    glm::mat4 view{1.0f};
+    glm::mat4 projection{1.0f};
+    glm::vec3 eye{0.0f};
+};
+// Looks at the centre of the scene's bounds from `yawDegrees` about +y (0: from +z, glTF's front) and
+// `pitchDegrees` above the horizon; `distance` 0: the nearest at which the whole bounding box is in view
+// (45 degrees vertically), plus 5%.
+// `pan` moves the point looked at (and the camera with it) from the bounds' centre.
+ViewFrame orbitFrame(const ViewScene& scene, float aspect, float yawDegrees = 0.0f, float pitchDegrees = 0.0f,
+                     float distance = 0.0f, glm::vec3 pan = glm::vec3(0.0f));
+// The file's camera (its aspect ratio where it has one, else `aspect`; an infinite far plane is made finite
+// at 1e4 times the near one, beyond any scene it was framed for).
+ViewFrame cameraFrame(const ViewCamera& camera, float aspect);
+
+// What a frame shows: the shading and debug view choose the techniques; the rest are the frame's values.
+struct ViewLook {
+    ViewShading shading = ViewShading::Pbr;
+    ViewDebug debug = ViewDebug::None;
+    auto operator<=>(const ViewLook&) const = default;
+};
+
+struct ViewSettings {
+    ViewShading shading = ViewShading::Pbr;
+    ViewDebug debug = ViewDebug::None;
+    float exposure = 1.0f;
+    std::array<float, 4> clearColor{0.1f, 0.1f, 0.1f, 1.0f}; // linear
+    // Classic shading's light, in glTF's frame (towards the light).
+    glm::vec3 lightDirection{0.3f, 0.8f, 0.5f};
+    glm::vec3 lightColor{1.0f};
+    glm::vec3 ambient{0.25f};
+
+    ViewLook look() const { return {shading, debug}; }
+};
+
+} // namespace texgraph
