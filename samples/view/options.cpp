@@ -104,9 +104,10 @@ void addOptions(CLI::App& app, Options& o) {
     app.add_option(
            "--lightmap", o.lightmap,
            "on: materials with a light map (MOZ_lightmap, as texgraph-bake writes) show base colour x "
-           "its light; off: the environment lights them")
+           "its light, as stages; prelit: that product baked into one texture at load; off: the "
+           "environment lights them")
         ->capture_default_str()
-        ->check(CLI::IsMember({"on", "off"}));
+        ->check(CLI::IsMember({"on", "prelit", "off"}));
     app.add_option("--form", o.form,
                    "Each material's technique as one pass per draw (multitexture) or one per stage, "
                    "combined in the framebuffer (multipass)")

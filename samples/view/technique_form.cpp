@@ -40,8 +40,10 @@ int materialNamed(const texgraph::ViewScene& scene, const std::string& name, con
 
 texgraph::MaterialTechniqueOptions loweringOf(const Options& o, const texgraph::ViewScene& scene,
                                               const texgraph::TextureSource& environment) {
-    texgraph::MaterialTechniqueOptions lowering{
-        .lightmaps = o.lightmap == "on", .look = settingsOf(o).look(), .reflection = environment};
+    texgraph::MaterialTechniqueOptions lowering{.lightmaps = o.lightmap != "off",
+                                                .prelit = o.lightmap == "prelit",
+                                                .look = settingsOf(o).look(),
+                                                .reflection = environment};
     for (const std::string& option : o.techniques) {
         const auto equals = option.find('=');
         const bool extend = equals > 0 && option[equals - 1] == '+';

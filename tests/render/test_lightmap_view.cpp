@@ -2,7 +2,7 @@
 // texgraph-view reads the MOZ_lightmap materials the baker wrote. At every pixel of the lightmap debug view
 // (the light map alone on a white surface, E / pi), pi times the value shown is the irradiance the baked EXR
 // holds at that pixel's TEXCOORD_1 (read from the uv1 debug view of the same camera), lit and shadowed
-// texels alike; the multi-texture and multi-pass forms show base colour x that light.
+// texels alike; the multi-texture, multi-pass and pre-lit forms show base colour x that light.
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
 
@@ -67,8 +67,12 @@ Image view(const Baked& baked, const std::string& name, const std::vector<std::s
 // pi x the lightmap view against the EXR at each pixel's TEXCOORD_1, over the surface's pixels away from
 // silhouettes and chart seams (where a pixel's neighbours read far-apart light-map texels). The PNG holds
 // irradiance / intensity in 8-bit sRGB: half a code is at most 0.0057 of full scale once decoded.
+// The pre-lit form bakes base colour x light at the light map's texels and filters that product, where the
+// multi-texture form filters each and multiplies: the same where the base colour is uniform over a light-map
+// texel (the room's white walls), apart where its texture has finer detail (BoxTextured's logo), by up to
+// `prelitMean255` on average.
 void expectViewShowsTheBakedLight(const std::string& name, const std::vector<std::string>& input,
-                                  bool shadowsInView) {
+                                  bool shadowsInView, double prelitMean255) {
     const Baked baked = bake(name, input);
     ASSERT_FALSE(baked.gltf.empty());
     ASSERT_FALSE(baked.exr.empty());
@@ -135,11 +139,28 @@ void expectViewShowsTheBakedLight(const std::string& name, const std::vector<std
                                       static_cast<double>(std::abs(fused.at(x, y, c) - passes.at(x, y, c))));
     std::cout << name << ": multipass rgba8 vs multitexture max " << formsApart * 255.0 << "/255\n";
     EXPECT_LE(formsApart * 255.0, 2.5);
+    const Image prelit = view(baked, "prelit", {"--lightmap", "prelit"});
+    ASSERT_FALSE(prelit.empty());
+    double prelitApart = 0.0, prelitSum = 0.0;
+    int prelitCovered = 0;
+    for (int y = 0; y < fused.height; ++y)
+        for (int x = 0; x < fused.width; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const double d = std::abs(fused.at(x, y, c) - prelit.at(x, y, c));
+                prelitApart = std::max(prelitApart, d);
+                prelitSum += d;
+                prelitCovered += c == 0;
+            }
+    const double prelitMean = prelitSum / (3.0 * prelitCovered);
+    std::cout << name << ": pre-lit vs multitexture mean " << prelitMean * 255.0 << "/255, max "
+              << prelitApart * 255.0 << "/255\n";
+    EXPECT_LE(prelitMean * 255.0, prelitMean255);
+    EXPECT_GT(prelitApart, 0.0) << "the pre-lit form drew through its own texture";
     if (shadowsInView) EXPECT_GT(shadowed, 100) << "the view shows shadowed texels";
 }
 
 TEST(LightmapView, TheBuiltInRoomShowsItsBakedLightAndShadows) {
-    expectViewShowsTheBakedLight("room", {"--builtin", "room"}, true);
+    expectViewShowsTheBakedLight("room", {"--builtin", "room"}, true, 0.05);
 }
 
 TEST(LightmapView, BoxTexturedShowsItsBakedLight) {
@@ -149,7 +170,7 @@ TEST(LightmapView, BoxTexturedShowsItsBakedLight) {
                                  {model.string(), "--lights",
                                   (fs::path(TEXGRAPH_SOURCE_DIR) / "samples/bake/box_lights.json").string(),
                                   "--texels-per-unit", "64"},
-                                 false); // one light and a sky over a lone box: no face is in shadow
+                                 false, 1.0); // one light and a sky over a lone box: no face is in shadow
 }
 
 } // namespace

@@ -71,6 +71,10 @@ struct MaterialTechniqueOptions {
     // MOZ_lightmap, where the analysis keeps it, as the lecture's light map: the base colour times the light
     // the surface receives, E / pi, in place of the image-based lighting (occlusion and emission stay).
     bool lightmaps = true;
+    // The light map pre-lit (the lecture's third form): each light-mapped primitive's base colour x E / pi
+    // baked once into a texture over the light map's UV set (prelightChain, by the renderer at load) and
+    // drawn with that one texture; occlusion and emission stay stages.
+    bool prelit = false;
     // The shading (the metallic-roughness BRDF, or the lecture's techniques) or a debug view, which shows
     // one input of the material instead (view_frame.hpp). The debug views are opaque and keep MASK's test.
     ViewLook look;
@@ -79,6 +83,14 @@ struct MaterialTechniqueOptions {
     std::optional<TextureSource> reflection;
     std::vector<MaterialOverride> overrides;
 };
+
+// The SUPPLIED source of primitive `primitive`'s pre-lit texture ("prelit 4": linear, with mips where the
+// light map's sampler reads them).
+TextureSource prelitSource(const ViewScene& scene, int primitive);
+// What a light-mapped primitive's pre-lit texture is baked from: its base colour (factor, COLOR_0, texture)
+// times E / pi, alpha 1 (the drawn technique takes alpha from the base colour on its own UV set). None where
+// the primitive is not light-mapped or its material is unlit.
+std::optional<Technique> prelightChain(const ViewScene& scene, const ViewAnalysis& analysis, int primitive);
 
 // Primitive `primitive`'s material as a technique.
 MaterialTechnique materialTechnique(const ViewScene& scene, const ViewAnalysis& analysis, int primitive,

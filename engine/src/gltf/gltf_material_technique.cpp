@@ -140,6 +140,7 @@ struct Lowering {
     const ViewMaterial& material;
     const ViewVariantKey& key;
     const MaterialTechniqueOptions& options;
+    int primitive = 0;
     bool lightmapped = false;
     MaterialTechnique result;
     Technique& t = result.technique;
@@ -282,8 +283,49 @@ void addNormalTexture(Lowering& l) {
     l.t.bump.storage = BumpStorage::Rg16F;
 }
 
+// The pre-lit texture in place of base colour x light map: its colour, at the exposure, with the base
+// colour's alpha where the material is not opaque.
+void addPrelit(Lowering& l) {
+    l.t.primary = PrimaryColor::Material;
+    l.t.material.diffuse = glm::vec4(1.0f, 1.0f, 1.0f, l.material.baseColorFactor.a);
+    l.t.material.colorMaterial = false;
+    const bool opaque = l.key.alphaMode == AlphaMode::Opaque;
+    Stage prelit =
+        combined(rgb(CombineFunction::Replace, kTexture),
+                 opaque ? alpha(CombineFunction::Replace, kConstant) : kKeepAlpha, glm::vec4(1.0f));
+    prelit.texture = prelitSource(l.scene, l.primitive);
+    prelit.sampler = l.scene.textures[static_cast<std::size_t>(l.material.lightmap.texture)].sampler;
+    prelit.texCoord.source = l.material.lightmap.texCoord == 1 ? TexCoordSource::Uv1 : TexCoordSource::Uv0;
+    prelit.textureMatrix = textureMatrixOf(l.material.lightmap.transform);
+    l.t.stages.push_back(prelit);
+    if (!opaque && l.key.has(MaterialSlot::BaseColor))
+        l.t.stages.push_back(textureStage(l.scene, l.material, MaterialSlot::BaseColor,
+                                          combined(rgb(CombineFunction::Replace, kPrevious),
+                                                   alpha(CombineFunction::Modulate, kTexture, kPrevious))));
+    const float exposure = l.options.exposure;
+    if (exposure != 1.0f) {
+        const int scale = exposure <= 1.0f ? 1 : exposure <= 2.0f ? 2 : 4;
+        Stage exposed =
+            constantStage(combined(rgb(CombineFunction::Modulate, kConstant, kPrevious), kKeepAlpha,
+                                   glm::vec4(glm::vec3(std::min(exposure / scale, 1.0f)), 1.0f)));
+        exposed.combine.rgb.scale = scale;
+        l.t.stages.push_back(exposed);
+    }
+    l.result.notes.push_back(
+        "light map pre-lit: base colour x E / pi baked over TEXCOORD_" +
+        std::to_string(l.material.lightmap.texCoord) +
+        " at the light map's resolution (detail of the base colour finer than its texels "
+        "is lost)");
+}
+
 // The glTF BRDF under the image lighting (or the light map), occlusion, emission.
 void lowerMetallicRoughness(Lowering& l) {
+    if (l.lightmapped && l.options.prelit) {
+        addPrelit(l);
+        addOcclusion(l);
+        addEmission(l);
+        return;
+    }
     addBaseColor(l, l.key.unlit);
     if (l.key.unlit) return;
     if (l.lightmapped) {
@@ -303,7 +345,11 @@ void lowerMetallicRoughness(Lowering& l) {
 
 // The lecture's techniques on the material (see the header).
 void lowerClassic(Lowering& l) {
-    addBaseColor(l, l.key.unlit);
+    const bool prelit = l.lightmapped && l.options.prelit;
+    if (prelit)
+        addPrelit(l);
+    else
+        addBaseColor(l, l.key.unlit);
     if (l.key.unlit) return;
     const float exposure = l.options.exposure;
     const float roughness = std::clamp(l.material.roughnessFactor, 0.0f, 1.0f);
@@ -318,7 +364,7 @@ void lowerClassic(Lowering& l) {
     const float alphaRoughness = std::max(roughness * roughness, 0.03f);
     l.t.material.shininess = std::clamp(2.0f / (alphaRoughness * alphaRoughness) - 2.0f, 1.0f, 2048.0f);
     l.t.material.specular = glm::vec3(1.0f);
-    if (l.lightmapped) addLightmap(l);
+    if (l.lightmapped && !prelit) addLightmap(l);
 
     if (metalness > 0.0f && !l.options.reflection) {
         l.result.notes.push_back("metallic, but no environment is given to reflect: drawn as a dielectric");
@@ -434,7 +480,11 @@ MaterialTechnique lowerMaterial(const ViewScene& scene, const ViewAnalysis& anal
                                 const MaterialTechniqueOptions& options) {
     const ViewPrimitive& primitive = scene.primitives.at(static_cast<std::size_t>(primitiveIndex));
     const ViewVariantKey& key = analysis.keyOf(static_cast<std::size_t>(primitiveIndex));
-    Lowering l{.scene = scene, .material = scene.materialOf(primitive), .key = key, .options = options};
+    Lowering l{.scene = scene,
+               .material = scene.materialOf(primitive),
+               .key = key,
+               .options = options,
+               .primitive = primitiveIndex};
     l.lightmapped =
         options.lightmaps && analysis.lightmapped[static_cast<std::size_t>(primitiveIndex)] && !key.unlit;
     l.t.name = materialName(scene, primitive);
@@ -488,6 +538,32 @@ MaterialTechnique materialTechnique(const ViewScene& scene, const ViewAnalysis& 
         result.baseDir = override.baseDir;
     }
     return result;
+}
+
+TextureSource prelitSource(const ViewScene& scene, int primitive) {
+    const MaterialTexture& lightmap =
+        scene.materialOf(scene.primitives.at(static_cast<std::size_t>(primitive))).lightmap;
+    return {.kind = TextureSource::Kind::Supplied,
+            .path = "prelit " + std::to_string(primitive),
+            .colorSpace = ColorSpace::Linear,
+            .mipmaps = scene.textures.at(static_cast<std::size_t>(lightmap.texture)).sampler.mipMode !=
+                       MipMode::None};
+}
+
+std::optional<Technique> prelightChain(const ViewScene& scene, const ViewAnalysis& analysis,
+                                       int primitiveIndex) {
+    const ViewVariantKey& key = analysis.keyOf(static_cast<std::size_t>(primitiveIndex));
+    if (!analysis.lightmapped[static_cast<std::size_t>(primitiveIndex)] || key.unlit) return std::nullopt;
+    const ViewPrimitive& primitive = scene.primitives.at(static_cast<std::size_t>(primitiveIndex));
+    const MaterialTechniqueOptions options;
+    Lowering l{.scene = scene, .material = scene.materialOf(primitive), .key = key, .options = options};
+    l.t.name = materialName(scene, primitive) + " (pre-lighting)";
+    addBaseColor(l, false);
+    addLightmap(l);
+    l.t.stages.push_back(
+        constantStage(combined(rgb(CombineFunction::Replace, kPrevious),
+                               alpha(CombineFunction::Replace, kConstant), glm::vec4(1.0f))));
+    return std::move(l.t);
 }
 
 MeshData materialTechniqueMesh(const ViewScene& scene, const ViewAnalysis& analysis, int primitiveIndex) {

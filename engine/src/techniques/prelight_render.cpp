@@ -44,19 +44,15 @@ void dilate(Image& image, std::vector<std::uint8_t>& covered, int rings) {
 
 } // namespace
 
-Image renderPrelitTexture(Engine& engine, const Technique& technique, const MeshData& surface,
-                          std::uint32_t size) {
-    const Context& context = engine.context();
-    const MeshData* surfaces[] = {&surface};
-    const PrelightCheck check =
-        checkPrelighting(technique, surfaces, context.capabilities().maxImageDimension2D);
-    if (check.verdict == PrelightCheck::Verdict::Refused)
-        throw Error("pre-lighting \"" + technique.name + "\" refused: " + check.reason);
-    // The surface laid out flat at its UV1: x = 2u - 1, y = 1 - 2v under the orthographic square camera puts
-    // texel (u, v) of the light map at pixel (u, v) of the target, row 0 at v = 0.
+Image renderPrelitTexture(const Context& context, TechniqueRenderer& renderer, const Technique& technique,
+                          const MeshData& surface, std::uint32_t width, std::uint32_t height,
+                          int lightMapSet) {
+    // The surface laid out flat at its light-map UVs: x = 2u - 1, y = 1 - 2v under the orthographic square
+    // camera puts texel (u, v) of the light map at pixel (u, v) of the target, row 0 at v = 0.
     MeshData flat = surface;
     for (auto& vertex : flat.vertices) {
-        vertex.position = {2.0f * vertex.uv1.x - 1.0f, 1.0f - 2.0f * vertex.uv1.y, 0.0f};
+        const glm::vec2 uv = lightMapSet == 0 ? vertex.uv0 : vertex.uv1;
+        vertex.position = {2.0f * uv.x - 1.0f, 1.0f - 2.0f * uv.y, 0.0f};
         vertex.normal = {0.0f, 0.0f, 1.0f};
     }
     // Either winding: a chart may be mirrored in UV1.
@@ -65,11 +61,16 @@ Image renderPrelitTexture(Engine& engine, const Technique& technique, const Mesh
         flat.indices.insert(flat.indices.end(),
                             {flat.indices[3 * t], flat.indices[3 * t + 2], flat.indices[3 * t + 1]});
     const GpuMesh mesh(context, flat);
-    TechniqueRenderer renderer = engine.techniqueRenderer();
-    const RenderTarget target(context, {.width = size, .height = size, .format = TargetFormat::Rgba32F});
-    const Plan plan = compile(technique, {.form = Form::MultiTexture}, context.capabilities());
+    // Drawn as it is, whatever faces, tests and blending the chain's technique would draw the surface with.
+    Technique flatTechnique = technique;
+    flatTechnique.cull = CullMode::None;
+    flatTechnique.alphaTest = {};
+    flatTechnique.blending = {};
+    flatTechnique.depth = {};
+    const RenderTarget target(context, {.width = width, .height = height, .format = TargetFormat::Rgba32F});
+    const Plan plan = compile(flatTechnique, {.form = Form::MultiTexture}, context.capabilities());
     const TechniqueDraw draw{.mesh = &mesh};
-    renderer.render(plan, technique, std::span(&draw, 1),
+    renderer.render(plan, flatTechnique, std::span(&draw, 1),
                     {.camera = Camera::orthographicOverSquare(), .clearColor = {0.0f, 0.0f, 0.0f, 0.0f}},
                     target);
     Image image = readback(context, target);
@@ -80,6 +81,18 @@ Image renderPrelitTexture(Engine& engine, const Technique& technique, const Mesh
             covered[static_cast<std::size_t>(y * image.width + x)] = image.at(x, y, 3) > 0.0f ? 1 : 0;
     dilate(image, covered, 4);
     return image;
+}
+
+Image renderPrelitTexture(Engine& engine, const Technique& technique, const MeshData& surface,
+                          std::uint32_t size) {
+    const Context& context = engine.context();
+    const MeshData* surfaces[] = {&surface};
+    const PrelightCheck check =
+        checkPrelighting(technique, surfaces, context.capabilities().maxImageDimension2D);
+    if (check.verdict == PrelightCheck::Verdict::Refused)
+        throw Error("pre-lighting \"" + technique.name + "\" refused: " + check.reason);
+    TechniqueRenderer renderer = engine.techniqueRenderer();
+    return renderPrelitTexture(context, renderer, technique, surface, size, size, 1);
 }
 
 } // namespace texgraph

@@ -3,6 +3,7 @@
 #include "texgraph/error.hpp"
 #include "texgraph/gpu/context.hpp"
 #include "texgraph/gpu/gpu_timer.hpp"
+#include "texgraph/gpu/prelight_render.hpp"
 #include "view/view_textures.hpp"
 
 #include <algorithm>
@@ -61,11 +62,66 @@ SceneTechniqueRenderer::SceneTechniqueRenderer(const Context& context, ShaderCom
     lowering_.exposure = 1.0f; // the frame's exposure is applied to values when it differs
     for (int p = 0; p < static_cast<int>(scene.primitives.size()); ++p)
         meshes_.push_back(std::make_unique<GpuMesh>(context, materialTechniqueMesh(scene, analysis_, p)));
+    if (lowering_.prelit) bakePrelitTextures(progress);
     current_ = &lookFor(lowering_.look, progress);
 }
 
 SceneTechniqueRenderer::~SceneTechniqueRenderer() {
     looks_.clear(); // their preparations point into the renderer
+}
+
+void SceneTechniqueRenderer::supplyImagesOf(const std::vector<const Technique*>& techniques,
+                                            const LoadProgressCallback& progress) {
+    // The images these read that nothing before them did.
+    std::vector<TextureSource> sources;
+    for (const Technique* t : techniques)
+        collectSupplied(*t, sources);
+    std::erase_if(sources, [&](const TextureSource& source) {
+        return std::find(supplied_.begin(), supplied_.end(), source) != supplied_.end();
+    });
+    std::vector<ViewImageUse> uses;
+    for (const TextureSource& source : sources) {
+        const SuppliedImage image = suppliedImageOf(source.path);
+        uses.push_back({.image = image.image,
+                        .space = source.colorSpace,
+                        .mipmaps = source.mipmaps,
+                        .baseFormat = source.baseFormat,
+                        .channel = image.channel});
+    }
+    ViewTextures textures = uploadViewImages(*context_, *scene_, uses, progress);
+    for (std::size_t i = 0; i < sources.size(); ++i) {
+        renderer_.supplyTexture(sources[i], std::move(textures.textures[i]));
+        supplied_.push_back(sources[i]);
+    }
+    stats_.texturesUploaded += static_cast<int>(uses.size());
+    stats_.levelsUploaded += textures.levels;
+}
+
+void SceneTechniqueRenderer::bakePrelitTextures(const LoadProgressCallback& progress) {
+    for (int p = 0; p < static_cast<int>(scene_->primitives.size()); ++p) {
+        const std::optional<Technique> chain = prelightChain(*scene_, analysis_, p);
+        if (!chain) continue;
+        supplyImagesOf({&*chain}, progress);
+        const MaterialTexture& lightmap =
+            scene_->materialOf(scene_->primitives[static_cast<std::size_t>(p)]).lightmap;
+        const Image& lightmapImage =
+            scene_
+                ->images[static_cast<std::size_t>(
+                    scene_->textures[static_cast<std::size_t>(lightmap.texture)].image)]
+                .pixels;
+        // At the light map's own resolution: its texel centres are the baked texels'.
+        const Image prelit =
+            renderPrelitTexture(*context_, renderer_, *chain, materialTechniqueMesh(*scene_, analysis_, p),
+                                static_cast<std::uint32_t>(lightmapImage.width),
+                                static_cast<std::uint32_t>(lightmapImage.height), lightmap.texCoord);
+        const TextureSource source = prelitSource(*scene_, p);
+        Texture texture =
+            Texture::create2D(*context_, prelit, {.mipmaps = source.mipmaps, .name = chain->name});
+        stats_.levelsUploaded += static_cast<int>(texture.mipLevels());
+        ++stats_.texturesUploaded;
+        renderer_.supplyTexture(source, std::move(texture));
+        supplied_.push_back(source);
+    }
 }
 
 SceneTechniqueRenderer::Look& SceneTechniqueRenderer::lookFor(const ViewLook& viewLook,
@@ -88,29 +144,10 @@ SceneTechniqueRenderer::Look& SceneTechniqueRenderer::lookFor(const ViewLook& vi
     }
     for (const MaterialTechnique& t : look->techniques)
         look->valued.push_back(t.technique);
-    // The images this look reads that no look before it did.
-    std::vector<TextureSource> sources;
+    std::vector<const Technique*> techniques;
     for (const MaterialTechnique& t : look->techniques)
-        collectSupplied(t.technique, sources);
-    std::erase_if(sources, [&](const TextureSource& source) {
-        return std::find(supplied_.begin(), supplied_.end(), source) != supplied_.end();
-    });
-    std::vector<ViewImageUse> uses;
-    for (const TextureSource& source : sources) {
-        const SuppliedImage image = suppliedImageOf(source.path);
-        uses.push_back({.image = image.image,
-                        .space = source.colorSpace,
-                        .mipmaps = source.mipmaps,
-                        .baseFormat = source.baseFormat,
-                        .channel = image.channel});
-    }
-    ViewTextures textures = uploadViewImages(*context_, *scene_, uses, progress);
-    for (std::size_t i = 0; i < sources.size(); ++i) {
-        renderer_.supplyTexture(sources[i], std::move(textures.textures[i]));
-        supplied_.push_back(sources[i]);
-    }
-    stats_.texturesUploaded += static_cast<int>(uses.size());
-    stats_.levelsUploaded += textures.levels;
+        techniques.push_back(&t.technique);
+    supplyImagesOf(techniques, progress);
     slot = std::move(look);
     return *slot;
 }

@@ -10,7 +10,9 @@
 
 namespace texgraph {
 
+class Context;
 class Engine;
+class TechniqueRenderer;
 
 // The pre-lit texture of one surface, `size` x `size` over UV1, rendered on the device: the surface drawn
 // at its UV1 coordinates with the technique's two stages, then every texel outside the surface's UV1
@@ -19,5 +21,13 @@ class Engine;
 // checkPrelighting refuses the technique.
 Image renderPrelitTexture(Engine& engine, const Technique& technique, const MeshData& surface,
                           std::uint32_t size);
+
+// The same bake for any chain whose colour depends only on the surface's texture coordinates and vertex
+// colours (no lighting, no texgen; a glTF material's base colour x light map), `width` x `height` over the
+// UV set `lightMapSet` (0 or 1), drawn by `renderer` (so it reads the images supplied to it). Not checked:
+// the caller knows its chain is of that kind.
+Image renderPrelitTexture(const Context& context, TechniqueRenderer& renderer, const Technique& technique,
+                          const MeshData& surface, std::uint32_t width, std::uint32_t height,
+                          int lightMapSet);
 
 } // namespace texgraph

@@ -66,6 +66,11 @@ public:
 private:
     struct Look;
     Look& lookFor(const ViewLook& look, const LoadProgressCallback& progress = {});
+    // Uploads and supplies the scene's images the techniques read that are not supplied yet.
+    void supplyImagesOf(const std::vector<const Technique*>& techniques,
+                        const LoadProgressCallback& progress);
+    // lowering.prelit: every light-mapped primitive's pre-lit texture, baked on the device.
+    void bakePrelitTextures(const LoadProgressCallback& progress);
     const ViewScene* scene_;
     const Context* context_;
     ViewAnalysis analysis_;
