@@ -109,10 +109,11 @@ void addOptions(CLI::App& app, Options& o) {
         ->capture_default_str()
         ->check(CLI::IsMember({"on", "prelit", "off"}));
     app.add_option("--form", o.form,
-                   "Each material's technique as one pass per draw (multitexture) or one per stage, "
-                   "combined in the framebuffer (multipass)")
+                   "Each material's technique as one pass per draw (multitexture), one per stage, "
+                   "combined in the framebuffer (multipass), or whichever of the two is faster for it, "
+                   "measured at load (auto)")
         ->capture_default_str()
-        ->check(CLI::IsMember({"multitexture", "multipass"}));
+        ->check(CLI::IsMember({"multitexture", "multipass", "auto"}));
     app.add_option("--intermediate", o.intermediate,
                    "What the multipass form combines in: rgba8, rgba16f or rgba32f")
         ->capture_default_str()

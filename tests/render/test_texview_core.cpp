@@ -323,6 +323,32 @@ TEST(TexviewCore, EveryDebugViewShowsItsInput) {
     }
 }
 
+// --form auto measures both forms of each technique and keeps the faster one among those within the accuracy
+// asked (1/255): the picture is the fused form's within that, and --explain says what was measured.
+TEST(TexviewCore, AutoFormMeasuresEachTechnique) {
+    const auto dir = freshOutputDirectory("texview-auto");
+    writeSolidImage(dir / "base.png", {0.9f, 0.5f, 0.2f, 1.0f});
+    QuadScene scene;
+    scene.images = {{{"uri", "base.png"}}};
+    scene.textures = {{{"source", 0}}};
+    scene.materials = {
+        {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}, {"roughnessFactor", 0.6}}},
+         {"emissiveFactor", {0.1, 0.0, 0.0}}}};
+    scene.quads = {{0, {0, 0, 0}}};
+    const fs::path file = writeQuadScene(dir, scene);
+    const auto fused = view(file, {});
+    const auto automatic = view(file, {"--form", "auto", "--explain"});
+    ASSERT_EQ(automatic.run.exitCode, 0) << automatic.run.output;
+    EXPECT_NE(automatic.run.output.find("note: AUTO chose "), std::string::npos) << automatic.run.output;
+    EXPECT_NE(automatic.run.output.find(" ms multi-pass"), std::string::npos) << automatic.run.output;
+    ASSERT_FALSE(fused.image.empty());
+    double apart = 0.0;
+    for (std::size_t i = 0; i < fused.image.pixels.size(); ++i)
+        apart =
+            std::max(apart, static_cast<double>(std::abs(fused.image.pixels[i] - automatic.image.pixels[i])));
+    EXPECT_LE(apart * 255.0, 1.0 + 1e-3);
+}
+
 // A camera 3 units in front of the quad with a vertical field of view of 2 atan(1/3) sees exactly the quad
 // from top to bottom: on a square image every pixel is the quad's. So does an orthographic one of
 // magnification 1, from any distance.

@@ -1,6 +1,7 @@
 #include "texgraph/gpu/scene_technique_renderer.hpp"
 
 #include "texgraph/error.hpp"
+#include "texgraph/gpu/auto_form.hpp"
 #include "texgraph/gpu/context.hpp"
 #include "texgraph/gpu/gpu_timer.hpp"
 #include "texgraph/gpu/prelight_render.hpp"
@@ -166,20 +167,49 @@ const std::vector<Plan>& SceneTechniqueRenderer::prepare(const RenderTarget& tar
     current_ = &look;
     if (look.prepared && look.prepared->form == form && look.prepared->output == target.desc())
         return look.prepared->plans;
-    if (form.form == Form::Auto)
-        throw Error(
-            "texgraph-view: the AUTO form is chosen per technique by measuring; ask for MULTITEXTURE or "
-            "MULTIPASS");
     look.prepared.reset();
     Look::Prepared prepared{.form = form, .output = target.desc()};
-    for (const MaterialTechnique& t : look.techniques) {
-        prepared.plans.push_back(compile(t.technique, {.form = form.form, .intermediate = form.intermediate},
+    // AUTO: each technique's form measured on its own primitives, from the framed view
+    // (chooseFormByMeasurement).
+    const ViewFrame framed = orbitFrame(*scene_, static_cast<float>(target.desc().width) /
+                                                     static_cast<float>(target.desc().height));
+    for (std::size_t t = 0; t < look.techniques.size(); ++t) {
+        MaterialTechnique& technique = look.techniques[t];
+        Form chosen = form.form;
+        if (chosen == Form::Auto) {
+            std::vector<TechniqueDraw> draws;
+            for (std::size_t p = 0; p < scene_->primitives.size(); ++p)
+                if (look.primitiveTechnique[p] == static_cast<int>(t))
+                    draws.push_back({.mesh = meshes_[p].get(), .model = scene_->primitives[p].world});
+            const AutoFormChoice choice = chooseFormByMeasurement(
+                *context_, renderer_, technique.technique, draws, techniqueFrameOf(framed, ViewSettings{}),
+                target, {.intermediate = form.intermediate, .baseDir = technique.baseDir});
+            chosen = choice.form;
+            technique.notes.push_back("AUTO chose " + std::string(formName(chosen)) + ": " + choice.why);
+        }
+        prepared.plans.push_back(compile(technique.technique,
+                                         {.form = chosen, .intermediate = form.intermediate},
                                          context_->capabilities()));
         prepared.passes.push_back(
-            renderer_.prepare(prepared.plans.back(), t.technique, target.desc(), t.baseDir));
+            renderer_.prepare(prepared.plans.back(), technique.technique, target.desc(), technique.baseDir));
     }
     look.prepared = std::move(prepared);
     return look.prepared->plans;
+}
+
+TechniqueFrame SceneTechniqueRenderer::techniqueFrameOf(const ViewFrame& frame,
+                                                        const ViewSettings& settings) const {
+    return {.cameraMatrices =
+                CameraMatrices{.view = frame.view, .projection = frame.projection, .eye = frame.eye},
+            // What classic shading and techniques from files are lit by (their lit primary colours), at the
+            // exposure.
+            .light = {.towardsLight = settings.lightDirection,
+                      .color = settings.lightColor * settings.exposure,
+                      .ambient = settings.ambient * settings.exposure},
+            .clearColor = settings.clearColor,
+            .imageLighting = FrameImageLighting{.lighting = &lighting_,
+                                                .environmentFromWorld = environmentFromGltfWorld(),
+                                                .exposure = settings.exposure}};
 }
 
 void SceneTechniqueRenderer::render(const RenderTarget& target, const ViewFrame& frame,
@@ -221,18 +251,7 @@ void SceneTechniqueRenderer::record(const vk::raii::CommandBuffer& cmd, const Re
     }
     scene_->sortBackToFront(blended, frame.view);
 
-    TechniqueFrame techniqueFrame{
-        .cameraMatrices =
-            CameraMatrices{.view = frame.view, .projection = frame.projection, .eye = frame.eye},
-        // What classic shading and techniques from files are lit by (their lit primary colours), at the
-        // exposure.
-        .light = {.towardsLight = settings.lightDirection,
-                  .color = settings.lightColor * settings.exposure,
-                  .ambient = settings.ambient * settings.exposure},
-        .clearColor = settings.clearColor,
-        .imageLighting = FrameImageLighting{.lighting = &lighting_,
-                                            .environmentFromWorld = environmentFromGltfWorld(),
-                                            .exposure = settings.exposure}};
+    TechniqueFrame techniqueFrame = techniqueFrameOf(frame, settings);
     // A technique drawn again (blended primitives one at a time) is recorded with the same values and frame
     // each time, as recording into one buffer requires.
     std::vector<TechniqueDraw> blendedDraws;

@@ -47,7 +47,8 @@ public:
     const std::vector<int>& primitiveTechnique() const;
     // Each technique's plan for `form` on targets like `target`, for `look` (lowered, its images uploaded and
     // its techniques compiled now, with their shaders and pipelines; a look once prepared is kept): what
-    // --explain prints and what the first frame would otherwise do.
+    // --explain prints and what the first frame would otherwise do. Form::Auto measures both forms of each
+    // technique on its primitives, from the framed view, and notes the choice in the technique's notes.
     const std::vector<Plan>& prepare(const RenderTarget& target, const SceneForm& form, const ViewLook& look);
     const std::vector<Plan>& prepare(const RenderTarget& target, const SceneForm& form) {
         return prepare(target, form, lowering_.look);
@@ -69,6 +70,8 @@ private:
     // Uploads and supplies the scene's images the techniques read that are not supplied yet.
     void supplyImagesOf(const std::vector<const Technique*>& techniques,
                         const LoadProgressCallback& progress);
+    // What the technique renderer draws a frame of the scene with.
+    TechniqueFrame techniqueFrameOf(const ViewFrame& frame, const ViewSettings& settings) const;
     // lowering.prelit: every light-mapped primitive's pre-lit texture, baked on the device.
     void bakePrelitTextures(const LoadProgressCallback& progress);
     const ViewScene* scene_;
