@@ -1,8 +1,8 @@
 // METALLIC_ROUGHNESS, the glTF material's lit colour as a combine function of the technique model: on a
 // sphere under a smooth environment it matches the double-precision reference in every form (the multi-pass
 // forms read the base colour back from an intermediate), and under a uniform sky a white surface reflects the
-// sky at every roughness and metalness (the white furnace), through the technique renderer as texgraph-view
-// does through its own shader.
+// sky at every roughness and metalness (the white furnace), through the technique renderer, which is what
+// texgraph-view draws with.
 #include "gpu_test.hpp"
 #include "mesh_render.hpp"
 #include "technique_check.hpp"

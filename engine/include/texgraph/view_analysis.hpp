@@ -57,8 +57,7 @@ struct ViewAnalysis {
     // Per primitive, why its variant differs from what its material alone would ask for ("normalTexture
     // dropped: it reads TEXCOORD_1, which the mesh does not have"; "tangents generated: the mesh has none").
     std::vector<std::vector<std::string>> notes;
-    // Per primitive: its material's MOZ_lightmap can be applied (the mesh has the set it reads). The pass
-    // graph's forms apply it; the viewer's own shader does not (a note says so).
+    // Per primitive: its material's MOZ_lightmap can be applied (the mesh has the set it reads).
     std::vector<bool> lightmapped;
     // The passes of a frame: opaque and masked primitives first, then blended ones back to front.
     bool needsBlendPass = false;
