@@ -323,6 +323,23 @@ TEST(TexviewCore, EveryDebugViewShowsItsInput) {
     }
 }
 
+// Materials of one shape that differ in their values and names are distinct techniques, drawn with one shader
+// variant: what a variant compiles is code, and the values are uniforms.
+TEST(TexviewCore, TechniquesDifferingOnlyInValuesShareAShaderVariant) {
+    const auto dir = freshOutputDirectory("texview-shared-variant");
+    QuadScene scene;
+    scene.materials = {
+        {{"name", "red"},
+         {"pbrMetallicRoughness", {{"baseColorFactor", {1, 0, 0, 1}}, {"roughnessFactor", 0.3}}}},
+        {{"name", "blue"},
+         {"pbrMetallicRoughness", {{"baseColorFactor", {0, 0, 1, 1}}, {"roughnessFactor", 0.8}}}}};
+    scene.quads = {{0, {-1.2f, 0, 0}}, {1, {1.2f, 0, 0}}};
+    const auto result = view(writeQuadScene(dir, scene), {});
+    ASSERT_EQ(result.run.exitCode, 0) << result.run.output;
+    EXPECT_NE(result.run.output.find("(2 techniques, 1 shader variants, "), std::string::npos)
+        << result.run.output;
+}
+
 // --form auto measures both forms of each technique and keeps the faster one among those within the accuracy
 // asked (1/255): the picture is the fused form's within that, and --explain says what was measured.
 TEST(TexviewCore, AutoFormMeasuresEachTechnique) {

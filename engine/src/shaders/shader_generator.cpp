@@ -927,8 +927,15 @@ GeneratedPass PassBuilder::build() {
     if (bumps() || tessellates()) generated.vertexLocations.insert(generated.vertexLocations.end(), {6, 7});
     for (std::uint32_t set : {2u, 3u})
         if (readsUvSet(static_cast<int>(set))) generated.vertexLocations.push_back(6 + set); // 8, 9
-    generated.key = generated.vertexSource + "\n----\n" + generated.tessControlSource + "\n----\n" +
-                    generated.tessEvaluationSource + "\n----\n" + generated.fragmentSource;
+    // The code alone: the first comment names the technique (for messages), and techniques that differ in
+    // name and values only share one variant (a glTF scene's materials, 24 techniques of one shape in
+    // SpecularTest).
+    const auto code = [](const std::string& source) {
+        const auto line = source.find("// Generated: ");
+        return line == std::string::npos ? source : source.substr(0, line) + source.substr(source.find('\n', line));
+    };
+    generated.key = code(generated.vertexSource) + "\n----\n" + code(generated.tessControlSource) + "\n----\n" +
+                    code(generated.tessEvaluationSource) + "\n----\n" + code(generated.fragmentSource);
     return generated;
 }
 
