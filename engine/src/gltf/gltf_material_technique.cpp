@@ -155,6 +155,32 @@ Stage channelStage(const Lowering& l, MaterialSlot slot, int channel, BaseFormat
     return stage;
 }
 
+// A factor as stages can apply it: a stage holds at most 1 and scales by 1, 2 or 4 (RGB_SCALE, as light
+// maps were stored at half or quarter intensity), so a factor is a scale times the rest, a constant (clamped
+// to 1 above 4 in all).
+struct StageFactor {
+    int scale = 1;
+    float rest = 1.0f;
+};
+
+StageFactor stageFactor(float value) {
+    const int scale = value <= 1.0f ? 1 : value <= 2.0f ? 2 : 4;
+    return {scale, value / static_cast<float>(scale)};
+}
+
+Stage multiplyByConstant(float value) {
+    return constantStage(combined(rgb(CombineFunction::Modulate, kConstant, kPrevious), kKeepAlpha,
+                                  glm::vec4(glm::vec3(std::min(value, 1.0f)), 1.0f)));
+}
+
+// PREVIOUS's colour times the exposure, in one stage (an exposure above 4 is clamped to 4).
+Stage exposureStage(float exposure) {
+    const StageFactor factor = stageFactor(exposure);
+    Stage exposed = multiplyByConstant(factor.rest);
+    exposed.combine.rgb.scale = factor.scale;
+    return exposed;
+}
+
 // factor x COLOR_0 as the primary colour (the mesh carries the product), times the base colour texture;
 // alpha 1 for OPAQUE. Unlit colours carry the exposure as well.
 void addBaseColor(Lowering& l, bool unlit) {
@@ -163,9 +189,7 @@ void addBaseColor(Lowering& l, bool unlit) {
     const glm::vec4 factor = l.material.baseColorFactor;
     l.t.primary = l.key.vertexColor ? PrimaryColor::VertexColor : PrimaryColor::Material;
     l.t.material.diffuse = glm::vec4(glm::vec3(factor) * (unlit ? exposure : 1.0f), factor.a);
-    if (unlit && l.key.vertexColor && exposure != 1.0f)
-        l.t.stages.push_back(constantStage(combined(rgb(CombineFunction::Modulate, kConstant, kPrevious),
-                                                    kKeepAlpha, glm::vec4(glm::vec3(exposure), 1.0f))));
+    if (unlit && l.key.vertexColor && exposure != 1.0f) l.t.stages.push_back(exposureStage(exposure));
     const CombineChannel baseAlpha = opaque ? alpha(CombineFunction::Replace, kConstant)
                                             : alpha(CombineFunction::Modulate, kTexture, kPrevious);
     if (l.key.has(MaterialSlot::BaseColor))
@@ -180,20 +204,13 @@ void addBaseColor(Lowering& l, bool unlit) {
 // MODULATE by E / pi: the radiance a white Lambertian surface sends under the light map's irradiance E,
 // at the exposure.
 void addLightmap(Lowering& l) {
-    // A stage holds at most 1 and scales by 1, 2 or 4 (RGB_SCALE, as light maps were stored at half or
-    // quarter intensity), so the rest of the factor is a constant.
-    const float radiancePerTexel = l.material.lightmapIntensity / 3.14159265f * l.options.exposure;
-    const int scale = radiancePerTexel <= 1.0f ? 1 : radiancePerTexel <= 2.0f ? 2 : 4;
-    const float rest = radiancePerTexel / static_cast<float>(scale);
-    if (rest > 1.0f)
+    const StageFactor factor = stageFactor(l.material.lightmapIntensity / 3.14159265f * l.options.exposure);
+    if (factor.rest > 1.0f)
         l.result.notes.push_back(
             "the light map's intensity / pi x exposure is above 4: its light is clamped");
-    if (rest != 1.0f)
-        l.t.stages.push_back(
-            constantStage(combined(rgb(CombineFunction::Modulate, kConstant, kPrevious), kKeepAlpha,
-                                   glm::vec4(glm::vec3(std::min(rest, 1.0f)), 1.0f))));
+    if (factor.rest != 1.0f) l.t.stages.push_back(multiplyByConstant(factor.rest));
     Stage light = combined(rgb(CombineFunction::Modulate, kTexture, kPrevious), kKeepAlpha);
-    light.combine.rgb.scale = scale;
+    light.combine.rgb.scale = factor.scale;
     l.t.stages.push_back(textureStage(l.scene, l.material.lightmap, ColorSpace::Srgb, light));
     l.result.notes.push_back("light map (MOZ_lightmap, intensity " +
                              std::to_string(l.material.lightmapIntensity) +
@@ -302,15 +319,7 @@ void addPrelit(Lowering& l) {
         l.t.stages.push_back(textureStage(l.scene, l.material, MaterialSlot::BaseColor,
                                           combined(rgb(CombineFunction::Replace, kPrevious),
                                                    alpha(CombineFunction::Modulate, kTexture, kPrevious))));
-    const float exposure = l.options.exposure;
-    if (exposure != 1.0f) {
-        const int scale = exposure <= 1.0f ? 1 : exposure <= 2.0f ? 2 : 4;
-        Stage exposed =
-            constantStage(combined(rgb(CombineFunction::Modulate, kConstant, kPrevious), kKeepAlpha,
-                                   glm::vec4(glm::vec3(std::min(exposure / scale, 1.0f)), 1.0f)));
-        exposed.combine.rgb.scale = scale;
-        l.t.stages.push_back(exposed);
-    }
+    if (l.options.exposure != 1.0f) l.t.stages.push_back(exposureStage(l.options.exposure));
     l.result.notes.push_back(
         "light map pre-lit: base colour x E / pi baked over TEXCOORD_" +
         std::to_string(l.material.lightmap.texCoord) +
@@ -387,10 +396,7 @@ void lowerClassic(Lowering& l) {
                 channelStage(l, MaterialSlot::MetallicRoughness, 2, BaseFormat::Intensity,
                              combined(rgb(CombineFunction::Replace, kPrevious),
                                       alpha(CombineFunction::Modulate, kTexture, kPrevious))));
-        if (exposure != 1.0f)
-            pass.stages.push_back(
-                constantStage(combined(rgb(CombineFunction::Modulate, kConstant, kPrevious), kKeepAlpha,
-                                       glm::vec4(glm::vec3(std::min(exposure, 1.0f)), 1.0f))));
+        if (exposure != 1.0f) pass.stages.push_back(exposureStage(exposure));
         l.t.passes.push_back(std::move(pass));
         CombineChannel interpolate = rgb(CombineFunction::Interpolate, kTexture, kPrevious, kTexture);
         interpolate.operands[2] = Operand::SrcAlpha;
