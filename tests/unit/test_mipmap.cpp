@@ -190,8 +190,17 @@ TEST(SrgbCodes, TablesAreTheTransferFunctions) {
             ASSERT_EQ(texgraph::linearToSrgbCode(v), direct(v)) << "near code " << code << ": " << v;
         }
     }
-    for (const float outside : {-1.0f, -1e-30f, 1.0000001f, 7.0f, std::numeric_limits<float>::infinity(),
-                                std::numeric_limits<float>::quiet_NaN()})
+    // The encode table starts from the code of each bucket of 2^16 bit patterns: around every bucket's start.
+    for (std::uint32_t bucket = 0; bucket <= (bitsOf(1.0f) >> 16); ++bucket)
+        for (std::uint32_t bits = bucket << 16; bits < (bucket << 16) + 3 && bits <= bitsOf(1.0f); ++bits) {
+            ASSERT_EQ(texgraph::linearToSrgbCode(floatOf(bits)), direct(floatOf(bits))) << floatOf(bits);
+            if (bits > 0)
+                ASSERT_EQ(texgraph::linearToSrgbCode(floatOf(bits - 1)), direct(floatOf(bits - 1)))
+                    << floatOf(bits - 1);
+        }
+    for (const float outside :
+         {-0.0f, -1.0f, -1e-30f, 1.0000001f, 7.0f, std::numeric_limits<float>::infinity(),
+          std::numeric_limits<float>::quiet_NaN()})
         EXPECT_EQ(texgraph::linearToSrgbCode(outside), direct(outside)) << outside;
 }
 

@@ -49,10 +49,20 @@ int bytesPerChannel(Precision precision) {
     return 4;
 }
 
+// lround(clamp(value, 0, 1) * 255), without the library call that dominated packing a large image: the
+// fractional part of a float is exact, so comparing it with one half rounds half away from zero as lround
+// does; NaN packs to 0, as lround's out-of-range result did.
+std::uint8_t unorm8(float value) {
+    if (!(value > 0.0f)) return 0;
+    const float scaled = std::min(value, 1.0f) * 255.0f;
+    const auto whole = static_cast<int>(scaled);
+    return static_cast<std::uint8_t>(whole + (scaled - static_cast<float>(whole) >= 0.5f ? 1 : 0));
+}
+
 void storeChannel(std::byte* out, Precision precision, float value) {
     switch (precision) {
     case Precision::U8: {
-        const auto v = static_cast<std::uint8_t>(std::lround(std::clamp(value, 0.0f, 1.0f) * 255.0f));
+        const std::uint8_t v = unorm8(value);
         std::memcpy(out, &v, 1);
         break;
     }
@@ -137,7 +147,19 @@ void packTexelsInto(std::span<std::byte> out, const Image& image, const TexelFor
         throw std::invalid_argument("packTexelsInto: the output does not hold the image's texels");
     std::byte* texel = out.data();
     const float* source = image.pixels.data();
-    for (std::size_t t = 0, count = static_cast<std::size_t>(image.width) * image.height; t < count; ++t) {
+    const std::size_t count = static_cast<std::size_t>(image.width) * image.height;
+    // 8-bit channels all read from the image (a scene's textures): one loop without a switch per value.
+    const bool plainU8 = format.precision == Precision::U8 &&
+                         std::all_of(sourceChannel.begin(), sourceChannel.begin() + format.channels,
+                                     [](int from) { return from >= 0; });
+    if (plainU8) {
+        auto* bytes = reinterpret_cast<std::uint8_t*>(out.data());
+        for (std::size_t t = 0; t < count; ++t, bytes += texelBytes, source += image.channels)
+            for (int c = 0; c < format.channels; ++c)
+                bytes[c] = unorm8(source[sourceChannel[static_cast<std::size_t>(c)]]);
+        return;
+    }
+    for (std::size_t t = 0; t < count; ++t) {
         for (int c = 0; c < format.channels; ++c) {
             const int from = sourceChannel[static_cast<std::size_t>(c)];
             storeChannel(texel + c * channelBytes, format.precision,

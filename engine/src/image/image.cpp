@@ -101,6 +101,11 @@ struct SrgbU8Tables {
             }
             leastForCode[static_cast<std::size_t>(code - 1)] = floatOf(atOrAbove);
         }
+        // Per bucket of float bit patterns (the top 16 bits: sign, exponent and 7 mantissa bits), the code of
+        // the bucket's least value; a value's code is that or a step or two above it (a bucket spans under
+        // one percent of its values, less than one code's width at every code).
+        for (std::uint32_t bucket = 0; bucket < kBuckets; ++bucket)
+            bucketCode[bucket] = static_cast<std::uint8_t>(codeBySearch(floatOf(bucket << 16)));
         for (const float least : leastForCode)
             for (std::int64_t step = -128; step < 128 && encodeByTable; ++step) {
                 const std::int64_t bits = static_cast<std::int64_t>(bitsOf(least)) + step;
@@ -109,9 +114,20 @@ struct SrgbU8Tables {
                 encodeByTable = codeByTable(value) == directSrgbCode(value);
             }
     }
-    int codeByTable(float value) const {
+    static constexpr std::uint32_t kBuckets = (0x3F800000u >> 16) + 1; // the non-negative floats up to 1
+    std::array<std::uint8_t, kBuckets> bucketCode{};
+
+    int codeBySearch(float value) const {
         return static_cast<int>(std::upper_bound(leastForCode.begin(), leastForCode.end(), value) -
                                 leastForCode.begin());
+    }
+    // For a value in [0, 1] (-0 included: the sign bit is dropped): the search's answer, from the value's
+    // bucket upwards.
+    int codeByTable(float value) const {
+        int code = bucketCode[(bitsOf(value) & 0x7FFFFFFFu) >> 16];
+        while (code < 255 && value >= leastForCode[static_cast<std::size_t>(code)])
+            ++code;
+        return code;
     }
 };
 
