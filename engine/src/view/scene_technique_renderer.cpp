@@ -127,8 +127,8 @@ void SceneTechniqueRenderer::bakePrelitTextures(const LoadProgressCallback& prog
 
 SceneTechniqueRenderer::Look& SceneTechniqueRenderer::lookFor(const ViewLook& viewLook,
                                                               const LoadProgressCallback& progress) {
-    auto& slot = looks_[viewLook];
-    if (slot) return *slot;
+    if (const auto found = looks_.find(viewLook); found != looks_.end()) return *found->second;
+    // Kept only once it is whole: a look whose lowering or upload throws leaves nothing behind.
     auto look = std::make_unique<Look>(Look{.look = viewLook});
     MaterialTechniqueOptions lowering = lowering_;
     lowering.look = viewLook;
@@ -149,8 +149,7 @@ SceneTechniqueRenderer::Look& SceneTechniqueRenderer::lookFor(const ViewLook& vi
     for (const MaterialTechnique& t : look->techniques)
         techniques.push_back(&t.technique);
     supplyImagesOf(techniques, progress);
-    slot = std::move(look);
-    return *slot;
+    return *looks_.emplace(viewLook, std::move(look)).first->second;
 }
 
 const std::vector<MaterialTechnique>& SceneTechniqueRenderer::techniques() const {
