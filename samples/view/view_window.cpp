@@ -1,6 +1,6 @@
-// The interactive loop: GLFW events become orbit, pan and zoom, debug-view and shading changes; every frame
-// is rendered through the pass graph into a RenderTarget of the window's size and presented through the
-// Swapchain.
+// The interactive loop: GLFW events become orbit, pan and zoom, debug-view and shading changes; a frame is
+// rendered through the pass graph into a RenderTarget of the window's size and presented through the
+// Swapchain only when something changed (the loop sleeps on events in between).
 #include "view_window.hpp"
 
 #include "texgraph/gpu/render_target.hpp"
@@ -21,6 +21,7 @@ struct Controls {
     glm::vec3 pan{0.0f};
     int debug = 0;
     bool classic = false, screenshot = false, resized = false;
+    bool changed = true; // something to draw anew: the first frame, input, a resize, a request to redraw
     bool dragging = false, panning = false;
     double lastX = 0, lastY = 0;
     std::array<float, 3> initial{};
@@ -35,6 +36,7 @@ Controls& controlsOf(GLFWwindow* window) {
 void onKey(GLFWwindow* window, int key, int, int action, int mods) {
     if (action != GLFW_PRESS) return;
     Controls& c = controlsOf(window);
+    c.changed = true;
     const int views = static_cast<int>(std::size(texgraph::kViewDebugViews));
     switch (key) {
     case GLFW_KEY_ESCAPE:
@@ -62,6 +64,7 @@ void onButton(GLFWwindow* window, int button, int action, int) {
     Controls& c = controlsOf(window);
     glfwGetCursorPos(window, &c.lastX, &c.lastY);
     const bool pressed = action == GLFW_PRESS;
+    c.changed = true;
     if (button == GLFW_MOUSE_BUTTON_LEFT) c.dragging = pressed;
     if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE) c.panning = pressed;
 }
@@ -70,6 +73,7 @@ void onCursor(GLFWwindow* window, double x, double y) {
     Controls& c = controlsOf(window);
     const auto dx = static_cast<float>(x - c.lastX), dy = static_cast<float>(y - c.lastY);
     c.lastX = x, c.lastY = y;
+    c.changed = c.changed || c.dragging || c.panning;
     if (c.dragging) c.yaw -= 0.3f * dx, c.pitch = std::clamp(c.pitch + 0.3f * dy, -89.0f, 89.0f);
     const float distance = c.distance > 0 ? c.distance : c.framedDistance;
     if (c.panning) c.pan += (-dx * c.right + dy * c.up) * (distance * 0.002f);
@@ -77,12 +81,17 @@ void onCursor(GLFWwindow* window, double x, double y) {
 
 void onScroll(GLFWwindow* window, double, double amount) {
     Controls& c = controlsOf(window);
+    c.changed = true;
     c.distance =
         (c.distance > 0 ? c.distance : c.framedDistance) * std::pow(0.9f, static_cast<float>(amount));
 }
 
 void onResize(GLFWwindow* window, int, int) {
-    controlsOf(window).resized = true;
+    controlsOf(window).resized = controlsOf(window).changed = true;
+}
+
+void onRefresh(GLFWwindow* window) {
+    controlsOf(window).changed = true;
 }
 
 vk::Extent2D framebufferSize(GLFWwindow* window) {
@@ -135,6 +144,7 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, const texgraph::Vi
     glfwSetCursorPosCallback(window.get(), onCursor);
     glfwSetScrollCallback(window.get(), onScroll);
     glfwSetFramebufferSizeCallback(window.get(), onResize);
+    glfwSetWindowRefreshCallback(window.get(), onRefresh);
 
     const auto& context = engine.context();
     VkSurfaceKHR surface = VK_NULL_HANDLE;
@@ -155,7 +165,13 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, const texgraph::Vi
                                    : options.screenshot;
     if (options.progress) options.progress->finish();
     while (!glfwWindowShouldClose(window.get())) {
-        glfwPollEvents();
+        // Quiet when idle: with nothing new to show, sleep until the next event instead of drawing again.
+        if (controls.changed)
+            glfwPollEvents();
+        else
+            glfwWaitEvents();
+        if (!controls.changed) continue;
+        controls.changed = false;
         if (controls.resized) {
             controls.resized = false;
             swapchain.recreate(framebufferSize(window.get()));
@@ -183,7 +199,7 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, const texgraph::Vi
             },
             wantShot ? &shot : nullptr);
         if (!shown) {
-            controls.resized = true; // out of date: make the images anew and draw again
+            controls.resized = controls.changed = true; // out of date: make the images anew, draw again
             continue;
         }
         if (wantShot) {

@@ -1,8 +1,8 @@
 // texgraph-view --window on a virtual X display (Xvfb), driven by xdotool as a user would: the window
 // appears, F12 writes what it shows, which is the image a headless run writes; dragging orbits, keys switch
 // the debug view and the shading (each a new set of techniques through the pass graph), resizing makes the
-// images anew at the new size, Escape closes it cleanly. Skips, saying why, where Xvfb or xdotool is not
-// installed.
+// images anew at the new size, Escape closes it cleanly, and while nothing changes it draws nothing. Skips,
+// saying why, where Xvfb or xdotool is not installed.
 #include "quad_scene.hpp"
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
@@ -12,7 +12,9 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <iterator>
 #include <sstream>
+#include <string>
 #include <thread>
 #include <unistd.h>
 
@@ -80,6 +82,18 @@ Image screenshot(const fs::path& file) {
     return readImage(file, ColorSpace::Srgb);
 }
 
+// The CPU time a process has used, all its threads together (utime + stime of /proc/PID/stat), in seconds.
+double cpuSeconds(int pid) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::istringstream fields(text.substr(text.rfind(')') + 2)); // after "pid (comm) "
+    std::string field;
+    double ticks = 0.0;
+    for (int index = 3; index <= 15 && fields >> field; ++index)
+        if (index >= 14) ticks += std::stod(field);
+    return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
 double meanDifference(const Image& a, const Image& b) {
     if (a.width != b.width || a.height != b.height) return 1.0;
     double sum = 0.0;
@@ -134,6 +148,13 @@ TEST(TexviewWindow, OpensDrawsFollowsInputResizesAndCloses) {
     const Image expected = readImage(dir / "headless.png", ColorSpace::Srgb);
     std::cout << "window vs headless: max " << maxDifference(first, expected) * 255 << "/255\n";
     EXPECT_LE(maxDifference(first, expected), 1.0 / 255 + 1e-6) << "the window shows the headless image";
+
+    // Quiet when idle: nothing changes, so nothing is drawn (drawing continuously here takes a core).
+    const double cpuBefore = cpuSeconds(viewer.pid());
+    std::this_thread::sleep_for(2s);
+    const double idleCpu = cpuSeconds(viewer.pid()) - cpuBefore;
+    std::cout << "idle: " << idleCpu << " s of CPU in 2 s\n";
+    EXPECT_LT(idleCpu, 0.4) << "the viewer draws while nothing changes";
 
     // Drag with the left button: the view orbits.
     xdotool("mousemove --window " + window + " 160 120");

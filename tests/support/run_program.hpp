@@ -36,6 +36,7 @@ public:
     StartedProgram(const StartedProgram&) = delete;
     StartedProgram& operator=(const StartedProgram&) = delete;
     bool running();
+    int pid() const { return pid_; }
     // Its exit status once it has ended by itself (-1 while running, killed or killed by a signal).
     int exitCode() const { return exitCode_; }
     // SIGKILL to the whole group, as a power cut or an OOM kill would end it; waits for it.
