@@ -20,6 +20,7 @@ struct Controls {
     float yaw = 0, pitch = 0, distance = 0; // distance 0: framed
     glm::vec3 pan{0.0f};
     int debug = 0;
+    int camera = -1, cameras = 0; // the file's camera shown, -1: the orbit camera
     bool classic = false, screenshot = false, resized = false;
     bool changed = true; // something to draw anew: the first frame, input, a resize, a request to redraw
     bool dragging = false, panning = false;
@@ -51,6 +52,10 @@ void onKey(GLFWwindow* window, int key, int, int action, int mods) {
         break;
     case GLFW_KEY_R:
         c.yaw = c.initial[0], c.pitch = c.initial[1], c.distance = c.initial[2], c.pan = glm::vec3(0.0f);
+        c.camera = -1;
+        break;
+    case GLFW_KEY_C: // the file's cameras in turn, then the orbit camera again
+        c.camera = c.camera + 1 < c.cameras ? c.camera + 1 : -1;
         break;
     case GLFW_KEY_F12:
         c.screenshot = true;
@@ -134,6 +139,7 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, const texgraph::Vi
                       .pitch = options.orbit[1],
                       .distance = options.orbit[2],
                       .initial = options.orbit};
+    controls.cameras = static_cast<int>(scene.cameras.size());
     // The first look is the one asked for on the command line.
     for (std::size_t v = 0; v < std::size(texgraph::kViewDebugViews); ++v)
         if (texgraph::kViewDebugViews[v] == settings.debug) controls.debug = static_cast<int>(v);
@@ -183,8 +189,11 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, const texgraph::Vi
             texgraph::orbitFrame(scene, aspect, controls.yaw, controls.pitch, 0.0f, controls.pan);
         controls.framedDistance =
             glm::length(framed.eye - (0.5f * (scene.boundsMin + scene.boundsMax) + controls.pan));
-        const auto frame = texgraph::orbitFrame(scene, aspect, controls.yaw, controls.pitch,
-                                                controls.distance, controls.pan);
+        const auto frame =
+            controls.camera >= 0
+                ? texgraph::cameraFrame(scene.cameras[static_cast<std::size_t>(controls.camera)], aspect)
+                : texgraph::orbitFrame(scene, aspect, controls.yaw, controls.pitch, controls.distance,
+                                       controls.pan);
         controls.right = glm::vec3(glm::transpose(frame.view)[0]),
         controls.up = glm::vec3(glm::transpose(frame.view)[1]);
         settings.debug = texgraph::kViewDebugViews[controls.debug];

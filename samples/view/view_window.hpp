@@ -1,7 +1,7 @@
 // texgraph-view's window: GLFW with a Vulkan swapchain, the same renderer as headless (the pass graph, in
-// the form asked for). Drag with the left
-// button to orbit, with the right or middle one to pan, scroll to zoom; D and Shift+D step through the debug
-// views, S switches between pbr and classic shading, R resets the camera, F12 writes a screenshot of what is
+// the form asked for). Drag with the left button to orbit, with the right or middle one to pan, scroll to
+// zoom; D and Shift+D step through the debug views, S switches between pbr and classic shading, C steps
+// through the file's cameras and back to the orbit, R resets the camera, F12 writes a screenshot of what is
 // shown, Escape or Q closes.
 #pragma once
 

@@ -1,8 +1,8 @@
 // texgraph-view --window on a virtual X display (Xvfb), driven by xdotool as a user would: the window
 // appears, F12 writes what it shows, which is the image a headless run writes; dragging orbits, keys switch
-// the debug view and the shading (each a new set of techniques through the pass graph), resizing makes the
-// images anew at the new size, Escape closes it cleanly, and while nothing changes it draws nothing. Skips,
-// saying why, where Xvfb or xdotool is not installed.
+// the debug view, the shading (each a new set of techniques through the pass graph) and the file's camera,
+// resizing makes the images anew at the new size, Escape closes it cleanly, and while nothing changes it
+// draws nothing. Skips, saying why, where Xvfb or xdotool is not installed.
 #include "quad_scene.hpp"
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
@@ -122,6 +122,10 @@ TEST(TexviewWindow, OpensDrawsFollowsInputResizesAndCloses) {
         {{"pbrMetallicRoughness",
           {{"baseColorTexture", {{"index", 0}}}, {"metallicFactor", 0.2}, {"roughnessFactor", 0.4}}}}};
     scene.quads = {{0, {0, 0, 0}}};
+    // A camera of the file's, 3 units in front of the quad (the window's aspect ratio).
+    scene.extra = {
+        {"cameras", {{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}}}};
+    scene.extraNodes = {{{"camera", 0}, {"translation", {0, 0, 3}}}};
     const fs::path file = writeQuadScene(dir, scene);
 
     // What a headless run writes at the window's size.
@@ -129,6 +133,11 @@ TEST(TexviewWindow, OpensDrawsFollowsInputResizesAndCloses) {
         "texgraph-view", {file.string(), "--size", "320x240", "--out", (dir / "headless.png").string()},
         {{"TEXGRAPH_VALIDATION", "1"}});
     ASSERT_EQ(headless.exitCode, 0) << headless.output;
+    const auto throughCamera = runProgram(
+        "texgraph-view",
+        {file.string(), "--size", "320x240", "--camera", "0", "--out", (dir / "camera.png").string()},
+        {{"TEXGRAPH_VALIDATION", "1"}});
+    ASSERT_EQ(throughCamera.exitCode, 0) << throughCamera.output;
 
     const VirtualDisplay display(dir / "xvfb.log");
     ASSERT_TRUE(display.ok()) << "Xvfb did not start";
@@ -180,6 +189,15 @@ TEST(TexviewWindow, OpensDrawsFollowsInputResizesAndCloses) {
     xdotool("key s");
     const Image classic = screenshot(shot);
     EXPECT_GT(meanDifference(classic, shaded), 0.01) << "the shading key changed nothing";
+
+    // s again, then c: the file's camera, as a headless --camera 0 draws it; c again: the orbit camera.
+    xdotool("key s");
+    xdotool("key c");
+    const Image camera = screenshot(shot);
+    EXPECT_LE(maxDifference(camera, readImage(dir / "camera.png", ColorSpace::Srgb)), 1.0 / 255 + 1e-6)
+        << "the camera key shows the file's camera";
+    xdotool("key c");
+    EXPECT_LE(maxDifference(screenshot(shot), shaded), 1.0 / 255 + 1e-6) << "back to the orbit camera";
 
     // A new size: the next frame fills it.
     xdotool("windowsize " + window + " 400 300");
