@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
                                                  texgraph::program::cacheDirectory(engineFlags));
         report.step("environment");
         const texgraph::ViewSettings settings = texview::settingsOf(o);
-        if (o.explain) std::cout << explainViewAnalysis(scene, analyseViewScene(scene, settings.shading));
+        if (o.explain)
+            std::cout << explainViewAnalysis(scene, analyseViewScene(scene, settings.look.shading));
         const texgraph::SceneForm form = texview::sceneFormOf(o);
         const texgraph::MaterialTechniqueOptions lowering = texview::loweringOf(o, scene, environmentSource);
 
@@ -89,7 +90,7 @@ int main(int argc, char** argv) {
                                 .format = output.extension() == ".exr" ? texgraph::TargetFormat::Rgba32F
                                                                        : texgraph::TargetFormat::Rgba8Srgb});
         progress.update({.step = "compiling shaders"});
-        const auto& plans = techniques.prepare(target, form, settings.look());
+        const auto& plans = techniques.prepare(target, form, settings.look);
         if (o.explain) std::cout << texview::explainTechniques(scene, techniques, plans);
         report.step("compile");
         progress.finish();

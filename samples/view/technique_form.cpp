@@ -14,9 +14,10 @@ texgraph::SceneForm sceneFormOf(const Options& o) {
 }
 
 texgraph::ViewSettings settingsOf(const Options& o) {
-    return {.shading = o.shading == "pbr" ? texgraph::ViewShading::Pbr : texgraph::ViewShading::Classic,
-            .debug = texgraph::viewDebugFromName(o.debugView).value_or(texgraph::ViewDebug::None),
-            .exposure = o.exposure};
+    return {
+        .look = {.shading = o.shading == "pbr" ? texgraph::ViewShading::Pbr : texgraph::ViewShading::Classic,
+                 .debug = texgraph::viewDebugFromName(o.debugView).value_or(texgraph::ViewDebug::None)},
+        .exposure = o.exposure};
 }
 
 namespace {
@@ -42,7 +43,7 @@ texgraph::MaterialTechniqueOptions loweringOf(const Options& o, const texgraph::
                                               const texgraph::TextureSource& environment) {
     texgraph::MaterialTechniqueOptions lowering{.lightmaps = o.lightmap != "off",
                                                 .prelit = o.lightmap == "prelit",
-                                                .look = settingsOf(o).look(),
+                                                .look = settingsOf(o).look,
                                                 .reflection = environment};
     for (const std::string& option : o.techniques) {
         const auto equals = option.find('=');

@@ -142,8 +142,8 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, const texgraph::Vi
     controls.cameras = static_cast<int>(scene.cameras.size());
     // The first look is the one asked for on the command line.
     for (std::size_t v = 0; v < std::size(texgraph::kViewDebugViews); ++v)
-        if (texgraph::kViewDebugViews[v] == settings.debug) controls.debug = static_cast<int>(v);
-    controls.classic = settings.shading == texgraph::ViewShading::Classic;
+        if (texgraph::kViewDebugViews[v] == settings.look.debug) controls.debug = static_cast<int>(v);
+    controls.classic = settings.look.shading == texgraph::ViewShading::Classic;
     glfwSetWindowUserPointer(window.get(), &controls);
     glfwSetKeyCallback(window.get(), onKey);
     glfwSetMouseButtonCallback(window.get(), onButton);
@@ -196,9 +196,10 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, const texgraph::Vi
                                        controls.pan);
         controls.right = glm::vec3(glm::transpose(frame.view)[0]),
         controls.up = glm::vec3(glm::transpose(frame.view)[1]);
-        settings.debug = texgraph::kViewDebugViews[controls.debug];
-        settings.shading = controls.classic ? texgraph::ViewShading::Classic : texgraph::ViewShading::Pbr;
-        renderer.prepare(*target, options.form, settings.look()); // a new look is compiled before recording
+        settings.look = {.shading =
+                             controls.classic ? texgraph::ViewShading::Classic : texgraph::ViewShading::Pbr,
+                         .debug = texgraph::kViewDebugViews[controls.debug]};
+        renderer.prepare(*target, options.form, settings.look); // a new look is compiled before recording
         texgraph::Image shot;
         const bool wantShot = controls.screenshot;
         const bool shown = swapchain.present(

@@ -57,16 +57,13 @@ struct ViewLook {
 };
 
 struct ViewSettings {
-    ViewShading shading = ViewShading::Pbr;
-    ViewDebug debug = ViewDebug::None;
+    ViewLook look;
     float exposure = 1.0f;
     std::array<float, 4> clearColor{0.1f, 0.1f, 0.1f, 1.0f}; // linear
     // Classic shading's light, in glTF's frame (towards the light).
     glm::vec3 lightDirection{0.3f, 0.8f, 0.5f};
     glm::vec3 lightColor{1.0f};
     glm::vec3 ambient{0.25f};
-
-    ViewLook look() const { return {shading, debug}; }
 };
 
 } // namespace texgraph
