@@ -46,9 +46,10 @@ void lowerClassic(Lowering& l) {
                              combined(rgb(CombineFunction::Modulate, kTexture, kPrevious), kKeepAlpha)));
         if (mrTexture)
             pass.stages.push_back(
-                channelStage(l, MaterialSlot::MetallicRoughness, 2, BaseFormat::Intensity,
+                textureStage(l.scene, l.material, MaterialSlot::MetallicRoughness,
                              combined(rgb(CombineFunction::Replace, kPrevious),
-                                      alpha(CombineFunction::Modulate, kTexture, kPrevious))));
+                                      alpha(CombineFunction::Modulate, kTexture, kPrevious)),
+                             BaseFormat::Intensity, 2));
         if (exposure != 1.0f) pass.stages.push_back(exposureStage(exposure));
         l.t.passes.push_back(std::move(pass));
         CombineChannel interpolate = rgb(CombineFunction::Interpolate, kTexture, kPrevious, kTexture);
@@ -62,10 +63,11 @@ void lowerClassic(Lowering& l) {
     if (roughness < 1.0f || mrTexture) {
         ExtraPass pass{.name = "gloss", .primary = PrimaryColor::SpecularPerPixel};
         if (mrTexture) {
-            pass.stages.push_back(channelStage(l, MaterialSlot::MetallicRoughness, 1, BaseFormat::Luminance,
+            pass.stages.push_back(textureStage(l.scene, l.material, MaterialSlot::MetallicRoughness,
                                                combined(rgb(CombineFunction::Modulate, kTexture, kConstant),
                                                         alpha(CombineFunction::Replace, kConstant),
-                                                        glm::vec4(glm::vec3(roughness), 1.0f))));
+                                                        glm::vec4(glm::vec3(roughness), 1.0f)),
+                                               BaseFormat::Luminance, 1));
             CombineChannel gloss = rgb(CombineFunction::Modulate, kPrevious, {SourceKind::PrimaryColor});
             gloss.operands[0] = Operand::OneMinusSrcColor;
             pass.stages.push_back(constantStage(combined(gloss, kKeepAlpha)));

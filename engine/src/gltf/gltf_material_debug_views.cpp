@@ -27,8 +27,9 @@ void lowerDebugView(Lowering& l) {
         value(metallic ? l.material.metallicFactor : l.material.roughnessFactor);
         if (l.key.has(MaterialSlot::MetallicRoughness))
             l.t.stages.push_back(
-                channelStage(l, MaterialSlot::MetallicRoughness, metallic ? 2 : 1, BaseFormat::Luminance,
-                             combined(rgb(CombineFunction::Modulate, kTexture, kPrevious), kKeepAlpha)));
+                textureStage(l.scene, l.material, MaterialSlot::MetallicRoughness,
+                             combined(rgb(CombineFunction::Modulate, kTexture, kPrevious), kKeepAlpha),
+                             BaseFormat::Luminance, metallic ? 2 : 1));
         break;
     }
     case ViewDebug::Occlusion:

@@ -4,15 +4,6 @@
 
 namespace texgraph::material_lowering {
 
-// A stage reading one channel of the material's texture in `slot` alone, as `format` (LUMINANCE: in the
-// colour, INTENSITY: in the alpha as well).
-Stage channelStage(const Lowering& l, MaterialSlot slot, int channel, BaseFormat format, Stage stage) {
-    stage = textureStage(l.scene, l.material, slot, stage, format);
-    stage.texture.path =
-        suppliedImageName({.image = suppliedImageOf(stage.texture.path).image, .channel = channel});
-    return stage;
-}
-
 StageFactor stageFactor(float value) {
     const int scale = value <= 1.0f ? 1 : value <= 2.0f ? 2 : 4;
     return {scale, value / static_cast<float>(scale)};
@@ -158,13 +149,12 @@ void addPrelit(Lowering& l) {
     l.t.material.diffuse = glm::vec4(1.0f, 1.0f, 1.0f, l.material.baseColorFactor.a);
     l.t.material.colorMaterial = false;
     const bool opaque = l.key.alphaMode == AlphaMode::Opaque;
-    Stage prelit =
-        combined(rgb(CombineFunction::Replace, kTexture),
-                 opaque ? alpha(CombineFunction::Replace, kConstant) : kKeepAlpha, glm::vec4(1.0f));
+    // Read as the light map is (its sampler, UV set and transform), from the baked texture.
+    Stage prelit = textureStage(l.scene, l.material.lightmap, ColorSpace::Linear,
+                                combined(rgb(CombineFunction::Replace, kTexture),
+                                         opaque ? alpha(CombineFunction::Replace, kConstant) : kKeepAlpha,
+                                         glm::vec4(1.0f)));
     prelit.texture = prelitSource(l.scene, l.primitive);
-    prelit.sampler = l.scene.textures[static_cast<std::size_t>(l.material.lightmap.texture)].sampler;
-    prelit.texCoord.source = l.material.lightmap.texCoord == 1 ? TexCoordSource::Uv1 : TexCoordSource::Uv0;
-    prelit.textureMatrix = textureMatrixOf(l.material.lightmap.transform);
     l.t.stages.push_back(prelit);
     if (!opaque && l.key.has(MaterialSlot::BaseColor))
         l.t.stages.push_back(textureStage(l.scene, l.material, MaterialSlot::BaseColor,

@@ -62,22 +62,24 @@ inline glm::mat4 textureMatrixOf(const glm::mat3& m) {
     return matrix;
 }
 
+// The texture's image as a SUPPLIED source: whole, or its channel `channel` alone (read as `format`).
 inline TextureSource suppliedSource(const ViewScene& scene, const MaterialTexture& texture, ColorSpace space,
-                                    BaseFormat format = BaseFormat::Rgba) {
+                                    BaseFormat format = BaseFormat::Rgba, int channel = -1) {
     const ViewTexture& viewTexture = scene.textures[static_cast<std::size_t>(texture.texture)];
     TextureSource source;
     source.kind = TextureSource::Kind::Supplied;
-    source.path = suppliedImageName({.image = viewTexture.image});
+    source.path = suppliedImageName({.image = viewTexture.image, .channel = channel});
     source.baseFormat = format;
     source.colorSpace = space;
     source.mipmaps = viewTexture.sampler.mipMode != MipMode::None; // the analysis's rule: level 0 otherwise
     return source;
 }
 
-// A stage reading `texture` (in colour space `space`) through its sampler, UV set and transform.
+// A stage reading `texture` (in colour space `space`; one channel of it alone, for a `channel` of 0 to 3:
+// LUMINANCE puts it in the colour, INTENSITY in the alpha too) through its sampler, UV set and transform.
 inline Stage textureStage(const ViewScene& scene, const MaterialTexture& texture, ColorSpace space,
-                          Stage stage, BaseFormat format = BaseFormat::Rgba) {
-    stage.texture = suppliedSource(scene, texture, space, format);
+                          Stage stage, BaseFormat format = BaseFormat::Rgba, int channel = -1) {
+    stage.texture = suppliedSource(scene, texture, space, format, channel);
     stage.sampler = scene.textures[static_cast<std::size_t>(texture.texture)].sampler;
     stage.texCoord.source = texture.texCoord == 1 ? TexCoordSource::Uv1 : TexCoordSource::Uv0;
     stage.textureMatrix = textureMatrixOf(texture.transform);
@@ -85,8 +87,8 @@ inline Stage textureStage(const ViewScene& scene, const MaterialTexture& texture
 }
 
 inline Stage textureStage(const ViewScene& scene, const ViewMaterial& material, MaterialSlot slot,
-                          Stage stage, BaseFormat format = BaseFormat::Rgba) {
-    return textureStage(scene, material.slot(slot), materialSlotColorSpace(slot), stage, format);
+                          Stage stage, BaseFormat format = BaseFormat::Rgba, int channel = -1) {
+    return textureStage(scene, material.slot(slot), materialSlotColorSpace(slot), stage, format, channel);
 }
 
 inline Stage constantStage(Stage stage) {
@@ -120,10 +122,6 @@ struct StageFactor {
     int scale = 1;
     float rest = 1.0f;
 };
-
-// A stage reading one channel of the material's texture in `slot` alone, as `format` (LUMINANCE: in the
-// colour, INTENSITY: in the alpha as well).
-Stage channelStage(const Lowering& l, MaterialSlot slot, int channel, BaseFormat format, Stage stage);
 
 StageFactor stageFactor(float value);
 
