@@ -178,11 +178,10 @@ std::string explainViewAnalysis(const ViewScene& scene, const ViewAnalysis& anal
     for (std::size_t i = 0; i < scene.images.size(); ++i) {
         if (!analysis.imagesUsed[i]) continue;
         ++used;
-        // An image only a light map reads is decoded for the pass graph's forms; the viewer's shader reads
-        // none of it.
+        // An image only a light map reads is neither colour nor data of the material: say what it is.
         if (!analysis.imagesAsColor[i] && !analysis.imagesAsData[i]) {
             out << withoutFile(scene, scene.images[i].label)
-                << ": decoded once, as a light map (MOZ_lightmap) for the pass graph's forms\n";
+                << ": decoded once, as a light map (MOZ_lightmap)\n";
             continue;
         }
         out << withoutFile(scene, scene.images[i].label) << ": decoded once, as "

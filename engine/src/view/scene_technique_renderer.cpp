@@ -10,9 +10,12 @@
 #include <algorithm>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace texgraph {
 namespace {
+
+constexpr std::string_view kAutoNote = "AUTO chose ";
 
 // Every SUPPLIED texture source a technique reads: its stages' and its supplied normal map.
 void collectSupplied(const Technique& technique, std::vector<TextureSource>& sources) {
@@ -184,7 +187,11 @@ const std::vector<Plan>& SceneTechniqueRenderer::prepare(const RenderTarget& tar
                 *context_, renderer_, technique.technique, draws, techniqueFrameOf(framed, ViewSettings{}),
                 target, {.intermediate = form.intermediate, .baseDir = technique.baseDir});
             chosen = choice.form;
-            technique.notes.push_back("AUTO chose " + std::string(formName(chosen)) + ": " + choice.why);
+            // One such note, of the latest measurement: a look prepared again (a new size) measures again.
+            std::erase_if(technique.notes,
+                          [](const std::string& note) { return note.starts_with(kAutoNote); });
+            technique.notes.push_back(std::string(kAutoNote) + std::string(formName(chosen)) + ": " +
+                                      choice.why);
         }
         prepared.plans.push_back(compile(technique.technique,
                                          {.form = chosen, .intermediate = form.intermediate},
@@ -213,7 +220,7 @@ TechniqueFrame SceneTechniqueRenderer::techniqueFrameOf(const ViewFrame& frame,
 
 void SceneTechniqueRenderer::render(const RenderTarget& target, const ViewFrame& frame,
                                     const ViewSettings& settings, const SceneForm& form, GpuTimer* timer) {
-    prepare(target, form, settings.look());
+    prepare(target, form, settings.look);
     context_->submitAndWait(
         [&](const vk::raii::CommandBuffer& cmd) { record(cmd, target, frame, settings, form, timer); });
 }
@@ -222,7 +229,7 @@ void SceneTechniqueRenderer::record(const vk::raii::CommandBuffer& cmd, const Re
                                     const ViewFrame& frame, const ViewSettings& settings,
                                     const SceneForm& form, GpuTimer* timer) {
     if (!target.desc().depth) throw Error("SceneTechniqueRenderer: the target needs a depth attachment");
-    const auto found = looks_.find(settings.look());
+    const auto found = looks_.find(settings.look);
     if (found == looks_.end() || !found->second->prepared || found->second->prepared->form != form ||
         found->second->prepared->output != target.desc())
         throw Error("SceneTechniqueRenderer::record: prepare() this target, form and look first");
