@@ -1,6 +1,7 @@
 // texgraph-view on small glTF scenes written here, so that none of this needs ../shared: the scene analysis
 // as --explain reports it (dropped features, unused images never decoded), closed-form shading results under
 // a uniform sky, blending order, the file's cameras, extensions and usage errors.
+#include "image_compare.hpp"
 #include "quad_scene.hpp"
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
@@ -359,11 +360,9 @@ TEST(TexviewCore, AutoFormMeasuresEachTechnique) {
     EXPECT_NE(automatic.run.output.find("note: AUTO chose "), std::string::npos) << automatic.run.output;
     EXPECT_NE(automatic.run.output.find(" ms multi-pass"), std::string::npos) << automatic.run.output;
     ASSERT_FALSE(fused.image.empty());
-    double apart = 0.0;
-    for (std::size_t i = 0; i < fused.image.pixels.size(); ++i)
-        apart =
-            std::max(apart, static_cast<double>(std::abs(fused.image.pixels[i] - automatic.image.pixels[i])));
-    EXPECT_LE(apart * 255.0, 1.0 + 1e-3);
+    const ImageStats apart = compareImages(automatic.image, fused.image, {});
+    EXPECT_FALSE(apart.sizeMismatch);
+    EXPECT_LE(apart.max * 255.0, 1.0 + 1e-3) << apart.describe();
 }
 
 // A camera 3 units in front of the quad with a vertical field of view of 2 atan(1/3) sees exactly the quad
