@@ -2,8 +2,8 @@
 // only with ./texgraph test --update-golden), the Graphviz export, and the errors that name the stage or
 // pass.
 #include "golden.hpp"
+#include "plan_limits.hpp"
 #include "texgraph/atomic_file.hpp"
-#include "texgraph/device_capabilities.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/plan.hpp"
 #include "texgraph/technique_json.hpp"
@@ -16,12 +16,7 @@
 namespace texgraph {
 namespace {
 
-DeviceCapabilities lavapipeLimits() {
-    DeviceCapabilities caps;
-    caps.maxPerStageSamplers = 32;
-    caps.maxPushDescriptors = 32;
-    return caps;
-}
+using testing::lavapipeLimits;
 
 Technique example(const std::string& file) {
     return readTechniqueFile(std::filesystem::path(TEXGRAPH_TECHNIQUE_EXAMPLES_DIR) / file);

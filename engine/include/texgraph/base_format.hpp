@@ -24,6 +24,10 @@ struct BaseFormatInfo {
 };
 
 const BaseFormatInfo& baseFormatInfo(BaseFormat format);
+// The channel of an RGBA colour that the base format keeps in its stored channel `storedChannel`: the same
+// one, except that a stored channel only the alpha swizzle reads holds alpha (ALPHA's channel 0,
+// LUMINANCE_ALPHA's channel 1).
+int sourceChannelOf(const BaseFormatInfo& info, int storedChannel);
 std::optional<BaseFormat> baseFormatFromName(std::string_view name);
 
 } // namespace texgraph

@@ -28,6 +28,14 @@ const BaseFormatInfo& baseFormatInfo(BaseFormat format) {
     throw std::invalid_argument("baseFormatInfo: not a BaseFormat value");
 }
 
+int sourceChannelOf(const BaseFormatInfo& info, int storedChannel) {
+    const auto source = static_cast<SwizzleSource>(static_cast<int>(SwizzleSource::Channel0) + storedChannel);
+    const bool readByColor =
+        info.swizzle[0] == source || info.swizzle[1] == source || info.swizzle[2] == source;
+    const bool readByAlpha = info.swizzle[3] == source;
+    return readByAlpha && !readByColor ? 3 : storedChannel;
+}
+
 // Names are matched exactly, in the OpenGL spelling.
 std::optional<BaseFormat> baseFormatFromName(std::string_view name) {
     for (const BaseFormatInfo& info : baseFormats)

@@ -6,14 +6,9 @@
 namespace texgraph {
 namespace {
 
-// The engine's upload puts the source's R, G, B in stored channels 0, 1, 2, except that a stored channel
-// only the alpha swizzle reads holds the source's alpha (ALPHA's channel 0, LUMINANCE_ALPHA's channel 1).
+// The engine's upload puts the source's channels where the base-format table says (sourceChannelOf).
 double storedChannel(const BaseFormatInfo& info, int channel, const std::array<double, 4>& rgba) {
-    const auto source = static_cast<SwizzleSource>(static_cast<int>(SwizzleSource::Channel0) + channel);
-    const bool readByColor =
-        info.swizzle[0] == source || info.swizzle[1] == source || info.swizzle[2] == source;
-    const bool readByAlpha = info.swizzle[3] == source;
-    return readByAlpha && !readByColor ? rgba[3] : rgba[static_cast<std::size_t>(channel)];
+    return rgba[static_cast<std::size_t>(sourceChannelOf(info, channel))];
 }
 
 double swizzled(const BaseFormatInfo& info, SwizzleSource source, const std::array<double, 4>& rgba) {

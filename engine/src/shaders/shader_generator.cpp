@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <iomanip>
 #include <sstream>
 
@@ -59,6 +60,7 @@ private:
     void collectSlots(const std::string& chain, const std::vector<int>& stages, bool inlinePasses);
     std::string textureValue(int slot);
     std::string texelValue(int slot); // textureValue clamped to [0, 1]
+    std::optional<std::string> sharedFetch(int slot, const char* uv);
     std::string coordinate(int slot);
     std::string primaryExpression(PrimaryColor primary);
     std::string sourceValue(const CombineSource& source, const std::string& chain, int stage);
@@ -251,6 +253,84 @@ std::string coordinateExpression(const TexCoordDesc& texCoord, const std::string
     return expression + ")";
 }
 
+// The texel every fetch of `texture` returns, where that is known without sampling: a checker whose two
+// colours are one colour of zeros and ones (the glTF lowering's white texel for a stage that reads only its
+// constant), which every storage, colour space, level and filter keeps exactly. A border shows its own
+// colour and anisotropic filtering sums weights that need not make one, so those sample.
+std::optional<std::string> uniformTexel(const TextureSource& texture, const SamplerDesc& sampler) {
+    if (texture.kind != TextureSource::Kind::Procedural ||
+        texture.procedural.kind != ProceduralKind::Checker ||
+        texture.procedural.colorA != texture.procedural.colorB || sampler.maxAnisotropy > 1.0f ||
+        sampler.wrapU == Wrap::ClampToBorder || sampler.wrapV == Wrap::ClampToBorder)
+        return std::nullopt;
+    const glm::vec4 color = texture.procedural.colorA;
+    for (int c = 0; c < 4; ++c)
+        if (color[c] != 0.0f && color[c] != 1.0f) return std::nullopt;
+    const BaseFormatInfo& info = baseFormatInfo(texture.baseFormat);
+    std::string texel = "vec4(";
+    for (std::size_t i = 0; i < 4; ++i) {
+        const SwizzleSource source = info.swizzle[i];
+        const int stored = static_cast<int>(source) - static_cast<int>(SwizzleSource::Channel0);
+        const float value = source == SwizzleSource::Zero  ? 0.0f
+                            : source == SwizzleSource::One ? 1.0f
+                                                           : color[sourceChannelOf(info, stored)];
+        texel += std::string(i ? ", " : "") + (value == 1.0f ? "1.0" : "0.0");
+    }
+    return texel + ")";
+}
+
+// The GLSL that gives a texel of `read`'s base format from a texel of the same image read through a view of
+// base format `bound`, or nothing where that view lacks what `read` keeps. A view of RGB or RGBA shows the
+// image's first three channels as stored (a grey image's grey in each), and RGBA's alpha; LUMINANCE and
+// INTENSITY store the first channel, LUMINANCE_ALPHA that and the alpha, and each base format's swizzle (the
+// base-format table) makes the texel from what it stores. INTENSITY is stored linear whatever the image, so
+// it shares only a linear view; ALPHA takes the first channel of an image without alpha, which no view shows.
+std::optional<std::string> texelFromView(BaseFormat bound, BaseFormat read, ColorSpace space,
+                                         const std::string& fetch) {
+    if (bound == read) return fetch;
+    if (bound != BaseFormat::Rgb && bound != BaseFormat::Rgba) return std::nullopt;
+    std::string stored; // the view's component holding each channel `read` stores
+    switch (read) {
+    case BaseFormat::Luminance:
+        stored = "r";
+        break;
+    case BaseFormat::Intensity:
+        if (space != ColorSpace::Linear) return std::nullopt;
+        stored = "r";
+        break;
+    case BaseFormat::LuminanceAlpha:
+        if (bound != BaseFormat::Rgba) return std::nullopt;
+        stored = "ra";
+        break;
+    case BaseFormat::Rgb:
+        stored = "rgb";
+        break;
+    case BaseFormat::Rgba: // RGB's view has no alpha
+    case BaseFormat::Alpha:
+        return std::nullopt;
+    }
+    // vec4(fetch.rrr, 1.0): runs of components from the fetch under one swizzle. One fetch, however many
+    // times it is written: the compiler merges equal texture() calls.
+    std::string texel = "vec4(", run;
+    const auto endRun = [&] {
+        if (run.empty()) return;
+        texel += (texel.back() == '(' ? "" : ", ") + fetch + "." + run;
+        run.clear();
+    };
+    for (const SwizzleSource source : baseFormatInfo(read).swizzle) {
+        if (source == SwizzleSource::Zero || source == SwizzleSource::One) {
+            endRun();
+            texel += std::string(texel.back() == '(' ? "" : ", ") +
+                     (source == SwizzleSource::One ? "1.0" : "0.0");
+        } else {
+            run += stored.at(static_cast<std::size_t>(source) -
+                             static_cast<std::size_t>(SwizzleSource::Channel0));
+        }
+    }
+    endRun();
+    return texel + ")";
+}
+
 // The varying of a coordinate that is a UV set as is (q = 1), or nullptr.
 const char* plainUvVarying(const TexCoordDesc& texCoord) {
     for (TexGenMode mode : texCoord.perCoordinate)
@@ -294,6 +374,16 @@ std::string PassBuilder::textureValue(int slot) {
         if (read == reads_.end()) reads_.push_back(target);
         return "texelFetch(targetRead" + number(index) + ", ivec2(gl_FragCoord.xy), 0)";
     }
+    const Stage& stageDesc = chainStages(technique_, chain)[static_cast<std::size_t>(stage)];
+    if (std::optional<std::string> uniform = uniformTexel(texture, stageDesc.sampler)) return *uniform;
+    const char* uv = plainUvVarying(stageDesc.texCoord);
+    const bool plainUv =
+        uv && stageDesc.textureMatrix == glm::mat4(1.0f) && !samplesCube(technique_, texture);
+    if (plainUv)
+        if (std::optional<std::string> shared = sharedFetch(slot, uv)) {
+            identityMatrixSlots_.push_back(slot);
+            return *shared;
+        }
     int unit = static_cast<int>(std::find(unitSlots_.begin(), unitSlots_.end(), slot) - unitSlots_.begin());
     if (unit == static_cast<int>(unitSlots_.size())) unitSlots_.push_back(slot);
     if (samplesCube(technique_, texture)) {
@@ -309,14 +399,41 @@ std::string PassBuilder::textureValue(int slot) {
     // A UV set under the identity matrix is sampled at the UV itself: the matrix product and the divide by
     // q = 1 would compute the same coordinate, exactly, at a mat4 product and a divide per stage and
     // fragment. The matrix is then part of the shader, so the frame's must stay the identity.
-    const Stage& stageDesc = chainStages(technique_, chain)[static_cast<std::size_t>(stage)];
-    if (const char* uv = plainUvVarying(stageDesc.texCoord); uv && stageDesc.textureMatrix == glm::mat4(1.0f)) {
+    if (plainUv) {
         identityMatrixSlots_.push_back(slot);
         return "texture(textureUnit" + number(unit) + ", " + uv + ")";
     }
     // The texture matrix applies to (s, t, r, q); the divide by q makes it projective.
     return "sampleUnit(textureUnit" + number(unit) + ", pass.stages[" + number(slot) + "].textureMatrix * " +
            coordinate(slot) + ")";
+}
+
+// A texture unit that already fetches what `slot` reads: the same image at the same UV set under the identity
+// matrix through the same sampler, seen through a view its texel can be made from (glTF packs occlusion,
+// roughness and metalness into one image, which the lowering reads as LUMINANCE and as RGB). The slot then
+// takes no unit of its own, and the fetch is made once. Border colours are converted per view, so a border
+// sampler keeps its own unit.
+std::optional<std::string> PassBuilder::sharedFetch(int slot, const char* uv) {
+    const auto& [chain, stage] = slots_[static_cast<std::size_t>(slot)];
+    const Stage& wanted = chainStages(technique_, chain)[static_cast<std::size_t>(stage)];
+    for (const Wrap wrap : {wanted.sampler.wrapU, wanted.sampler.wrapV})
+        if (wrap == Wrap::ClampToBorder) return std::nullopt;
+    for (std::size_t unit = 0; unit < unitSlots_.size(); ++unit) {
+        const auto& [boundChain, boundStage] = slots_[static_cast<std::size_t>(unitSlots_[unit])];
+        const Stage& bound = chainStages(technique_, boundChain)[static_cast<std::size_t>(boundStage)];
+        const char* boundUv = plainUvVarying(bound.texCoord);
+        if (!boundUv || std::string_view(boundUv) != uv || bound.textureMatrix != glm::mat4(1.0f) ||
+            bound.sampler != wanted.sampler || samplesCube(technique_, bound.texture))
+            continue;
+        TextureSource sameImage = bound.texture;
+        sameImage.baseFormat = wanted.texture.baseFormat;
+        if (sameImage != wanted.texture) continue;
+        const std::string fetch = "texture(textureUnit" + number(static_cast<int>(unit)) + ", " + uv + ")";
+        if (auto texel = texelFromView(bound.texture.baseFormat, wanted.texture.baseFormat,
+                                       wanted.texture.colorSpace, fetch))
+            return texel;
+    }
+    return std::nullopt;
 }
 
 int PassBuilder::litVarying(PrimaryColor primary) {
