@@ -281,34 +281,17 @@ std::optional<std::string> uniformTexel(const TextureSource& texture, const Samp
 
 // The GLSL that gives a texel of `read`'s base format from a texel of the same image read through a view of
 // base format `bound`, or nothing where that view lacks what `read` keeps. A view of RGB or RGBA shows the
-// image's first three channels as stored (a grey image's grey in each), and RGBA's alpha; LUMINANCE and
-// INTENSITY store the first channel, LUMINANCE_ALPHA that and the alpha, and each base format's swizzle (the
-// base-format table) makes the texel from what it stores. INTENSITY is stored linear whatever the image, so
-// it shares only a linear view; ALPHA takes the first channel of an image without alpha, which no view shows.
+// image's channels as stored (a grey image's grey in R, G and B), RGB's without alpha; each stored channel of
+// `read` holds the image channel the base-format table says (sourceChannelOf). INTENSITY is stored linear
+// whatever the image, so it shares only a linear view; ALPHA takes the first channel of an image without
+// alpha, which no view shows.
 std::optional<std::string> texelFromView(BaseFormat bound, BaseFormat read, ColorSpace space,
                                          const std::string& fetch) {
     if (bound == read) return fetch;
-    if (bound != BaseFormat::Rgb && bound != BaseFormat::Rgba) return std::nullopt;
-    std::string stored; // the view's component holding each channel `read` stores
-    switch (read) {
-    case BaseFormat::Luminance:
-        stored = "r";
-        break;
-    case BaseFormat::Intensity:
-        if (space != ColorSpace::Linear) return std::nullopt;
-        stored = "r";
-        break;
-    case BaseFormat::LuminanceAlpha:
-        if (bound != BaseFormat::Rgba) return std::nullopt;
-        stored = "ra";
-        break;
-    case BaseFormat::Rgb:
-        stored = "rgb";
-        break;
-    case BaseFormat::Rgba: // RGB's view has no alpha
-    case BaseFormat::Alpha:
+    if ((bound != BaseFormat::Rgb && bound != BaseFormat::Rgba) || read == BaseFormat::Alpha ||
+        (read == BaseFormat::Intensity && space != ColorSpace::Linear))
         return std::nullopt;
-    }
+    const BaseFormatInfo& info = baseFormatInfo(read);
     // vec4(fetch.rrr, 1.0): runs of components from the fetch under one swizzle. One fetch, however many
     // times it is written: the compiler merges equal texture() calls.
     std::string texel = "vec4(", run;
@@ -317,15 +300,17 @@ std::optional<std::string> texelFromView(BaseFormat bound, BaseFormat read, Colo
         texel += (texel.back() == '(' ? "" : ", ") + fetch + "." + run;
         run.clear();
     };
-    for (const SwizzleSource source : baseFormatInfo(read).swizzle) {
+    for (const SwizzleSource source : info.swizzle) {
         if (source == SwizzleSource::Zero || source == SwizzleSource::One) {
             endRun();
             texel += std::string(texel.back() == '(' ? "" : ", ") +
                      (source == SwizzleSource::One ? "1.0" : "0.0");
-        } else {
-            run += stored.at(static_cast<std::size_t>(source) -
-                             static_cast<std::size_t>(SwizzleSource::Channel0));
+            continue;
         }
+        const int channel =
+            sourceChannelOf(info, static_cast<int>(source) - static_cast<int>(SwizzleSource::Channel0));
+        if (channel == 3 && bound == BaseFormat::Rgb) return std::nullopt; // RGB's view has no alpha
+        run += "rgba"[channel];
     }
     endRun();
     return texel + ")";
