@@ -14,6 +14,7 @@
 #include "texgraph/image_io.hpp"
 #include "view_window.hpp"
 
+#include <algorithm>
 #include <iostream>
 
 int main(int argc, char** argv) {
@@ -31,10 +32,12 @@ int main(int argc, char** argv) {
                                        std::chrono::duration<double>(o.progressAfter));
         // Everything from files first: a bad scene or environment fails before the device is touched and
         // leaves nothing written.
-        const texgraph::ViewScene scene = texgraph::loadViewScene(o.scenePath, progress.callback());
+        texgraph::ViewScene scene = texgraph::loadViewScene(o.scenePath, progress.callback());
         report.step("load");
         for (const auto& warning : scene.warnings)
             std::cerr << "texgraph-view: warning: " << warning << "\n";
+        const int animation = texview::animationOf(o.animation, scene);
+        if (o.time >= 0.0f) texgraph::poseViewScene(scene, o.time, animation);
         if (o.cameraIndex >= static_cast<int>(scene.cameras.size()))
             throw texgraph::Error(o.scenePath + ": has " + std::to_string(scene.cameras.size()) +
                                   " cameras; --camera " + std::to_string(o.cameraIndex) + " does not exist");
@@ -64,7 +67,9 @@ int main(int argc, char** argv) {
                                 .screenshot = o.screenshot,
                                 .progress = &progress,
                                 .form = form,
-                                .lowering = lowering});
+                                .lowering = lowering,
+                                .animation = animation,
+                                .time = std::max(0.0f, o.time)});
             return;
         }
 

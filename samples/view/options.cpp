@@ -2,6 +2,7 @@
 
 #include "program.hpp"
 #include "texgraph/environment_sources.hpp"
+#include "texgraph/error.hpp"
 #include "texgraph/image_io.hpp"
 #include "texgraph/view_frame.hpp"
 
@@ -59,6 +60,16 @@ std::optional<std::array<float, 3>> parseOrbit(const std::string& text) {
         values[2] < 0.0f)
         return std::nullopt;
     return values;
+}
+
+int animationOf(const std::string& text, const texgraph::ViewScene& scene) {
+    if (text == "all") return texgraph::kAllAnimations;
+    if (text == "none") return texgraph::kNoAnimation;
+    const int index = std::stoi(text); // the option's check has made sure it is a number
+    if (index >= static_cast<int>(scene.animations.size()))
+        throw texgraph::Error(scene.path.string() + ": has " + std::to_string(scene.animations.size()) +
+                              " animations; --animation " + text + " does not exist");
+    return index;
 }
 
 void addOptions(CLI::App& app, Options& o) {
@@ -121,6 +132,19 @@ void addOptions(CLI::App& app, Options& o) {
     app.add_option("--exposure", o.exposure, "Scale of the linear colour before it is stored")
         ->capture_default_str()
         ->check(CLI::Range(1e-6f, 1e6f));
+    app.add_option("--time", o.time,
+                   "Pose the scene at this many seconds into its animations (each clamped to its keys); "
+                   "default: the rest pose")
+        ->check(CLI::Range(0.0f, 1e6f));
+    app.add_option("--animation", o.animation, "Which animations --time plays: all, none, or an index")
+        ->capture_default_str()
+        ->check(checkedBy(
+            [](const std::string& text) {
+                return text == "all" || text == "none" ||
+                       (!text.empty() && text.size() < 7 &&
+                        text.find_first_not_of("0123456789") == std::string::npos);
+            },
+            "expected all, none or an animation index"));
     app.add_flag("--explain", o.explain, "Print the variants, passes and images the scene needs, and why");
     app.add_flag("--window", o.window,
                  "Open a window instead of writing an image (drag, scroll, keys: see README)")

@@ -4,6 +4,7 @@
 
 #include "texgraph/environment_map.hpp"
 #include "texgraph/technique.hpp"
+#include "texgraph/view_scene.hpp"
 
 #include <CLI/CLI.hpp>
 #include <array>
@@ -19,12 +20,18 @@ struct Options {
                                 debugView = "none";
     std::vector<std::string> techniques; // --technique MATERIAL=FILE or MATERIAL+=FILE
     std::string screenshot, form = "multitexture", intermediate = "rgba16f", lightmap = "on";
+    std::string animation = "all"; // all, none, or an index
+    float time = -1.0f;            // seconds into the animations; negative: the rest pose
     int cameraIndex = -1, envSize = 128;
     float exposure = 1.0f, progressAfter = 1.0f;
     bool explain = false, window = false, report = false;
 };
 
 void addOptions(CLI::App& app, Options& o);
+
+// The animation index (texgraph::kAllAnimations, kNoAnimation or 0, 1, ...) of --animation's text; throws
+// texgraph::Error naming the scene when it has no such animation.
+int animationOf(const std::string& text, const texgraph::ViewScene& scene);
 
 // YAW,PITCH,DIST; nothing when the text is not that.
 std::optional<std::array<float, 3>> parseOrbit(const std::string& text);

@@ -22,6 +22,7 @@ struct Controls {
     int debug = 0;
     int camera = -1, cameras = 0; // the file's camera shown, -1: the orbit camera
     bool classic = false, screenshot = false, resized = false;
+    bool playing = false, animated = false; // Space toggles playing where the scene has animations
     bool changed = true; // something to draw anew: the first frame, input, a resize, a request to redraw
     bool dragging = false, panning = false;
     double lastX = 0, lastY = 0;
@@ -59,6 +60,9 @@ void onKey(GLFWwindow* window, int key, int, int action, int mods) {
         break;
     case GLFW_KEY_F12:
         c.screenshot = true;
+        break;
+    case GLFW_KEY_SPACE:
+        c.playing = c.animated && !c.playing;
         break;
     default:
         break;
@@ -126,7 +130,7 @@ std::vector<std::string> WindowSystem::instanceExtensions() const {
     return {names, names + count};
 }
 
-void runWindow(const WindowSystem&, texgraph::Engine& engine, const texgraph::ViewScene& scene,
+void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScene& scene,
                const texgraph::PrefilteredEnvironment& environment, texgraph::ViewSettings settings,
                const WindowOptions& options) {
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
@@ -140,6 +144,7 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, const texgraph::Vi
                       .distance = options.orbit[2],
                       .initial = options.orbit};
     controls.cameras = static_cast<int>(scene.cameras.size());
+    controls.animated = !scene.animations.empty() && options.animation != texgraph::kNoAnimation;
     // The first look is the one asked for on the command line.
     for (std::size_t v = 0; v < std::size(texgraph::kViewDebugViews); ++v)
         if (texgraph::kViewDebugViews[v] == settings.look.debug) controls.debug = static_cast<int>(v);
@@ -170,12 +175,27 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, const texgraph::Vi
         options.screenshot.empty() ? std::filesystem::path(scene.path.stem().string() + "-screenshot.png")
                                    : options.screenshot;
     if (options.progress) options.progress->finish();
+    // Playing: the time runs with the clock from where it was paused, looping over the longest animation.
+    // The orbit keeps the framing of the pose the window opened with, so that the camera stays still.
+    const glm::vec3 framedMin = scene.boundsMin, framedMax = scene.boundsMax;
+    const double loop = std::max(1e-3, static_cast<double>(scene.animationEnd()));
+    double time = options.time, playedFrom = 0.0;
+    bool wasPlaying = false;
     while (!glfwWindowShouldClose(window.get())) {
         // Quiet when idle: with nothing new to show, sleep until the next event instead of drawing again.
-        if (controls.changed)
+        if (controls.changed || controls.playing)
             glfwPollEvents();
         else
             glfwWaitEvents();
+        if (controls.playing) {
+            if (!wasPlaying) playedFrom = glfwGetTime() - time;
+            time = std::fmod(glfwGetTime() - playedFrom, loop);
+            texgraph::poseViewScene(scene, time, options.animation);
+            scene.boundsMin = framedMin, scene.boundsMax = framedMax;
+            renderer.updatePose();
+            controls.changed = true;
+        }
+        wasPlaying = controls.playing;
         if (!controls.changed) continue;
         controls.changed = false;
         if (controls.resized) {

@@ -1,8 +1,8 @@
 // texgraph-view's window: GLFW with a Vulkan swapchain, the same renderer as headless (the pass graph, in
 // the form asked for). Drag with the left button to orbit, with the right or middle one to pan, scroll to
 // zoom; D and Shift+D step through the debug views, S switches between pbr and classic shading, C steps
-// through the file's cameras and back to the orbit, R resets the camera, F12 writes a screenshot of what is
-// shown, Escape or Q closes.
+// through the file's cameras and back to the orbit, R resets the camera, Space plays and pauses the
+// animations (looping), F12 writes a screenshot of what is shown, Escape or Q closes.
 #pragma once
 
 #include "program.hpp"
@@ -39,10 +39,13 @@ struct WindowOptions {
     ProgressLine* progress = nullptr; // hears of the upload, and is finished before the first frame
     texgraph::SceneForm form;         // what every frame is drawn in
     texgraph::MaterialTechniqueOptions lowering;
+    int animation = texgraph::kAllAnimations; // what Space plays
+    float time = 0.0f;                        // where it starts
 };
 
 // Opens the window and draws the scene until it is closed.
-void runWindow(const WindowSystem& system, texgraph::Engine& engine, const texgraph::ViewScene& scene,
+// The scene is posed as its animations play.
+void runWindow(const WindowSystem& system, texgraph::Engine& engine, texgraph::ViewScene& scene,
                const texgraph::PrefilteredEnvironment& environment, texgraph::ViewSettings settings,
                const WindowOptions& options);
 

@@ -2,7 +2,9 @@
 // appears, F12 writes what it shows, which is the image a headless run writes; dragging orbits, keys switch
 // the debug view, the shading (each a new set of techniques through the pass graph) and the file's camera,
 // resizing makes the images anew at the new size, Escape closes it cleanly, and while nothing changes it
-// draws nothing. Skips, saying why, where Xvfb or xdotool is not installed.
+// draws nothing; Space plays an animated scene and pauses it, quiet again once paused. Skips, saying why,
+// where Xvfb or xdotool is not installed.
+#include "gltf_builder.hpp"
 #include "quad_scene.hpp"
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
@@ -205,6 +207,86 @@ TEST(TexviewWindow, OpensDrawsFollowsInputResizesAndCloses) {
     const Image resized = screenshot(shot);
     EXPECT_EQ(resized.width, 400);
     EXPECT_EQ(resized.height, 300);
+
+    xdotool("key Escape");
+    for (int i = 0; i < 100 && viewer.running(); ++i)
+        std::this_thread::sleep_for(100ms);
+    EXPECT_FALSE(viewer.running()) << "Escape did not close the window";
+    EXPECT_EQ(viewer.exitCode(), 0);
+    std::ifstream in(log);
+    std::stringstream text;
+    text << in.rdbuf();
+    for (const char* bad : {"Validation Error", "Validation Warning", "VUID-", "error"})
+        EXPECT_EQ(text.str().find(bad), std::string::npos) << text.str();
+    unsetenv("DISPLAY");
+}
+
+// A quad moved by a node animation, 2 units along +x over 2 s.
+fs::path animatedQuad(const fs::path& dir) {
+    GltfBuilder b;
+    nlohmann::json& d = b.document();
+    const int position = b.accessor<float>({-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}, 5126, "VEC3");
+    const int indices = b.accessor<std::uint16_t>({0, 1, 2, 0, 2, 3}, 5123, "SCALAR");
+    const int times = b.accessor<float>({0, 2}, 5126, "SCALAR");
+    const int values = b.accessor<float>({0, 0, 0, 2, 0, 0}, 5126, "VEC3");
+    d["materials"] =
+        nlohmann::json::array({{{"pbrMetallicRoughness", {{"baseColorFactor", {0.2, 0.8, 0.3, 1}}}}}});
+    d["meshes"] = nlohmann::json::array(
+        {{{"primitives",
+           nlohmann::json::array(
+               {{{"attributes", {{"POSITION", position}}}, {"indices", indices}, {"material", 0}}})}}});
+    d["nodes"] = nlohmann::json::array({{{"mesh", 0}}});
+    d["scenes"] = nlohmann::json::array({{{"nodes", {0}}}});
+    d["animations"] = nlohmann::json::array(
+        {{{"samplers", {{{"input", times}, {"output", values}}}},
+          {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}}}}});
+    return b.write(dir, "animated");
+}
+
+TEST(TexviewWindow, SpacePlaysAndPausesTheAnimation) {
+    if (!installed("Xvfb") || !installed("xdotool"))
+        GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
+    const auto dir = freshOutputDirectory("texview-window-animation");
+    const fs::path file = animatedQuad(dir);
+    const auto headless = runProgram(
+        "texgraph-view",
+        {file.string(), "--size", "160x120", "--time", "0.25", "--out", (dir / "headless.png").string()},
+        {{"TEXGRAPH_VALIDATION", "1"}});
+    ASSERT_EQ(headless.exitCode, 0) << headless.output;
+
+    const VirtualDisplay display(dir / "xvfb.log");
+    ASSERT_TRUE(display.ok()) << "Xvfb did not start";
+    setenv("DISPLAY", display.name().c_str(), 1);
+    setenv("TEXGRAPH_VALIDATION", "1", 1);
+    const fs::path shot = dir / "shot.png", log = dir / "texview.log";
+    StartedProgram viewer(
+        "texgraph-view",
+        {file.string(), "--window", "--size", "160x120", "--time", "0.25", "--screenshot", shot.string()},
+        log);
+    const std::string window = xdotoolOutput("search --sync --name '^texgraph-view - animated.gltf$'");
+    ASSERT_FALSE(window.empty()) << "the window did not appear";
+    ASSERT_EQ(xdotool("windowfocus --sync " + window), 0);
+
+    // Paused at --time until Space: the headless pose at that time, framed alike.
+    const Image first = screenshot(shot);
+    ASSERT_FALSE(first.empty()) << "no screenshot";
+    EXPECT_LE(maxDifference(first, readImage(dir / "headless.png", ColorSpace::Srgb)), 1.0 / 255 + 1e-6)
+        << "the window opens on the pose --time asks for";
+
+    xdotool("key space");
+    std::this_thread::sleep_for(700ms);
+    const Image playing = screenshot(shot);
+    EXPECT_GT(meanDifference(playing, first), 0.005) << "Space did not play the animation";
+
+    xdotool("key space");
+    std::this_thread::sleep_for(300ms);
+    const Image paused = screenshot(shot);
+    const double cpuBefore = cpuSeconds(viewer.pid());
+    std::this_thread::sleep_for(2s);
+    const double idleCpu = cpuSeconds(viewer.pid()) - cpuBefore;
+    std::cout << "paused: " << idleCpu << " s of CPU in 2 s\n";
+    EXPECT_LT(idleCpu, 0.4) << "the viewer draws while paused";
+    EXPECT_LE(maxDifference(screenshot(shot), paused), 1e-6) << "the pose moved while paused";
 
     xdotool("key Escape");
     for (int i = 0; i < 100 && viewer.running(); ++i)

@@ -9,10 +9,12 @@
 #include "texgraph/load_progress.hpp"
 #include "texgraph/mesh.hpp"
 #include "texgraph/sampler_desc.hpp"
+#include "texgraph/view_animation.hpp"
 
 #include <array>
 #include <filesystem>
 #include <glm/glm.hpp>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -83,6 +85,10 @@ struct ViewPrimitive {
     int texCoordSets = 0; // TEXCOORD_0 .. TEXCOORD_{n-1} present (the mesh keeps the first two)
     bool tangentsGenerated = false;
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f}; // world space
+    int node = -1;                              // the node that draws it (-1: a document without nodes)
+    // Where it is skinned or morphed, what posing reads (the mesh above is then the current pose); null
+    // for a rigid primitive, which a pose only moves (`world`).
+    std::shared_ptr<const PrimitiveDeformation> deformation;
 };
 
 struct ViewCamera {
@@ -94,6 +100,7 @@ struct ViewCamera {
     float znear = 0.01f;
     float zfar = 0.0f;     // 0: infinite (perspective only)
     glm::mat4 world{1.0f}; // the camera looks down its -z, +y up
+    int node = -1;         // the node it hangs from (a pose moves it)
 };
 
 struct ViewScene {
@@ -106,6 +113,14 @@ struct ViewScene {
     std::vector<std::string> warnings; // unknown optional extensions, skipped primitives, TinyGLTF's notes
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};
     int decodedImages = 0; // how many images were decoded (each at most once)
+    // What moves (view_animation.hpp): every node of the file, parents before children in `nodeOrder`.
+    std::vector<ViewNode> nodes;
+    std::vector<int> nodeOrder;
+    std::vector<ViewSkin> skins;
+    std::vector<ViewAnimation> animations;
+
+    // The latest key time of any animation (0: none).
+    float animationEnd() const;
 
     // The material a primitive is drawn with: its own, or glTF's default material.
     const ViewMaterial& materialOf(const ViewPrimitive& primitive) const;
@@ -116,7 +131,19 @@ struct ViewScene {
 
 // The extensions the viewer implements; a file that requires any other is refused.
 inline constexpr std::string_view kSupportedGltfExtensions[] = {
-    "KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_materials_unlit", "MOZ_lightmap"};
+    "KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_materials_unlit", "MOZ_lightmap",
+    "KHR_mesh_quantization"};
+
+// Which animations a pose plays: all of them (as the glTF Sample Viewer does), none (the rest pose), or one.
+inline constexpr int kAllAnimations = -1;
+inline constexpr int kNoAnimation = -2;
+
+// Poses the scene at `seconds` of `animation` (an index, kAllAnimations or kNoAnimation): each node's rest
+// transform overridden by the animated channels, sampled at that time (clamped to each sampler's keys),
+// world matrices of nodes, primitives and cameras, skinned and morphed meshes (skinning as glTF's joint
+// matrices world(joint) x inverseBind; a skinned primitive's own node transform is not applied, as the
+// specification says), and bounds. Loading poses the rest.
+void poseViewScene(ViewScene& scene, double seconds, int animation = kAllAnimations);
 
 // Reads a .gltf or .glb. Throws texgraph::Error naming the file and what is wrong in it (the JSON path
 // where it is known, e.g. "materials[2].normalTexture.index: texture 9 does not exist"). `progress` hears

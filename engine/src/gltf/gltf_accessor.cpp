@@ -2,6 +2,7 @@
 
 #include "texgraph/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -105,72 +106,190 @@ float finiteFloat(const unsigned char* at, const std::string& what, std::size_t 
     return value;
 }
 
-// One component of an attribute stored as float or as normalized unsigned byte or short (the caller has
-// checked which).
-float floatOrUnorm(const AccessorView& view, std::size_t i, int c, const std::string& what) {
+struct ComponentRule {
+    int componentType;
+    bool normalized;
+};
+
+constexpr int kFloat = TINYGLTF_COMPONENT_TYPE_FLOAT, kByte = TINYGLTF_COMPONENT_TYPE_BYTE,
+              kUByte = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, kShort = TINYGLTF_COMPONENT_TYPE_SHORT,
+              kUShort = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+
+struct UseRules {
+    std::vector<ComponentRule> core;      // glTF 2.0, section 3.7.2.1 and the animation section
+    std::vector<ComponentRule> quantized; // added by KHR_mesh_quantization
+};
+
+// The one table of which component types each use accepts.
+const UseRules& rulesOf(AccessorUse use) {
+    static const std::vector<ComponentRule> floatOnly{{kFloat, false}};
+    static const std::vector<ComponentRule> floatOrUnorm{{kFloat, false}, {kUByte, true}, {kUShort, true}};
+    static const std::vector<ComponentRule> snorm{{kByte, true}, {kShort, true}};
+    static const UseRules rules[] = {
+        // Position
+        {floatOnly,
+         {{kByte, false},
+          {kByte, true},
+          {kUByte, false},
+          {kUByte, true},
+          {kShort, false},
+          {kShort, true},
+          {kUShort, false},
+          {kUShort, true}}},
+        {floatOnly, snorm}, // Normal
+        {floatOnly, snorm}, // Tangent
+        // TexCoord
+        {floatOrUnorm,
+         {{kByte, false}, {kByte, true}, {kUByte, false}, {kShort, false}, {kShort, true}, {kUShort, false}}},
+        {floatOrUnorm, {}}, // Color
+        {floatOrUnorm, {}}, // JointWeights
+        // MorphPosition
+        {floatOnly, {{kByte, false}, {kByte, true}, {kShort, false}, {kShort, true}}},
+        {floatOnly, snorm}, // MorphDirection
+        {floatOnly, {}},    // KeyTimes
+        {floatOnly, {}},    // KeyValues
+        // KeyNormalized
+        {{{kFloat, false}, {kByte, true}, {kUByte, true}, {kShort, true}, {kUShort, true}}, {}},
+        {floatOnly, {}}, // Matrix
+    };
+    return rules[static_cast<std::size_t>(use)];
+}
+
+bool usesQuantization(const tinygltf::Model& model) {
+    for (const auto& extension : model.extensionsUsed)
+        if (extension == "KHR_mesh_quantization") return true;
+    return false;
+}
+
+std::string componentName(const ComponentRule& rule) {
+    const char* name = rule.componentType == kFloat    ? "float"
+                       : rule.componentType == kUByte  ? "unsigned byte"
+                       : rule.componentType == kUShort ? "unsigned short"
+                       : rule.componentType == kByte   ? "byte"
+                                                       : "short";
+    return std::string(name) + (rule.normalized ? " (normalized)" : "");
+}
+
+std::string typeName(int components) {
+    switch (components) {
+    case 1:
+        return "SCALAR";
+    case 16:
+        return "MAT4";
+    default:
+        return "VEC" + std::to_string(components);
+    }
+}
+
+// One component as glTF defines its value: floats as stored, integers as their value, normalized integers
+// mapped to [0, 1] or [-1, 1].
+float componentValue(const AccessorView& view, std::size_t i, int c, const std::string& what) {
     const unsigned char* at = view.element(i);
-    if (view.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) return finiteFloat(at + 4 * c, what, i, c);
-    if (view.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE)
-        return static_cast<float>(at[c]) / 255.0f;
-    return static_cast<float>(load<std::uint16_t>(at + 2 * c)) / 65535.0f;
+    switch (view.componentType) {
+    case kFloat:
+        return finiteFloat(at + 4 * c, what, i, c);
+    case kUByte:
+        return view.normalized ? static_cast<float>(at[c]) / 255.0f : static_cast<float>(at[c]);
+    case kUShort: {
+        const auto value = static_cast<float>(load<std::uint16_t>(at + 2 * c));
+        return view.normalized ? value / 65535.0f : value;
+    }
+    case kByte: {
+        const auto value = static_cast<float>(load<std::int8_t>(at + c));
+        return view.normalized ? std::max(value / 127.0f, -1.0f) : value;
+    }
+    default: { // short
+        const auto value = static_cast<float>(load<std::int16_t>(at + 2 * c));
+        return view.normalized ? std::max(value / 32767.0f, -1.0f) : value;
+    }
+    }
 }
 
 } // namespace
 
-namespace {
-
-// N floats per element, every one finite.
-template <int N>
-std::vector<glm::vec<N, float>> readFloatVectors(const tinygltf::Model& model, int accessor,
-                                                 const std::string& what) {
+std::vector<float> readFloats(const tinygltf::Model& model, int accessor, AccessorUse use, int components,
+                              const std::string& what) {
     const AccessorView view = accessorView(model, accessor, what);
-    if (view.components != N || view.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
-        throw Error(what + ": expected VEC" + std::to_string(N) + " of float, got " + describe(view));
-    std::vector<glm::vec<N, float>> values(view.count);
+    const UseRules& rules = rulesOf(use);
+    const bool quantized = usesQuantization(model);
+    const auto allowed = [&](const ComponentRule& rule) {
+        return rule.componentType == view.componentType && rule.normalized == view.normalized;
+    };
+    const bool ok = std::any_of(rules.core.begin(), rules.core.end(), allowed) ||
+                    (quantized && std::any_of(rules.quantized.begin(), rules.quantized.end(), allowed));
+    if (view.components != components || !ok) {
+        std::string expected;
+        for (const auto& rule : rules.core)
+            expected += (expected.empty() ? "" : ", ") + componentName(rule);
+        if (quantized)
+            for (const auto& rule : rules.quantized)
+                expected += ", " + componentName(rule);
+        std::string message =
+            what + ": expected " + typeName(components) + " of " + expected + ", got " + describe(view);
+        if (!quantized && view.components == components &&
+            std::any_of(rules.quantized.begin(), rules.quantized.end(), allowed))
+            message += " (allowed only with KHR_mesh_quantization, which the file does not use)";
+        throw Error(message);
+    }
+    std::vector<float> values(view.count * static_cast<std::size_t>(components));
     for (std::size_t i = 0; i < view.count; ++i)
-        for (int c = 0; c < N; ++c)
-            values[i][c] = finiteFloat(view.element(i) + 4 * c, what, i, c);
+        for (int c = 0; c < components; ++c)
+            values[i * static_cast<std::size_t>(components) + static_cast<std::size_t>(c)] =
+                componentValue(view, i, c, what);
     return values;
 }
 
-} // namespace
+namespace {
 
-std::vector<glm::vec3> readVec3(const tinygltf::Model& model, int accessor, const std::string& what) {
-    return readFloatVectors<3>(model, accessor, what);
+template <int N>
+std::vector<glm::vec<N, float>> readVectors(const tinygltf::Model& model, int accessor, AccessorUse use,
+                                            const std::string& what) {
+    const std::vector<float> values = readFloats(model, accessor, use, N, what);
+    std::vector<glm::vec<N, float>> vectors(values.size() / N);
+    for (std::size_t i = 0; i < vectors.size(); ++i)
+        for (int c = 0; c < N; ++c)
+            vectors[i][c] = values[i * N + static_cast<std::size_t>(c)];
+    return vectors;
 }
 
-std::vector<glm::vec4> readVec4(const tinygltf::Model& model, int accessor, const std::string& what) {
-    return readFloatVectors<4>(model, accessor, what);
+} // namespace
+
+std::vector<glm::vec3> readVec3(const tinygltf::Model& model, int accessor, AccessorUse use,
+                                const std::string& what) {
+    return readVectors<3>(model, accessor, use, what);
+}
+
+std::vector<glm::vec4> readVec4(const tinygltf::Model& model, int accessor, AccessorUse use,
+                                const std::string& what) {
+    return readVectors<4>(model, accessor, use, what);
+}
+
+std::vector<glm::vec2> readTexCoords(const tinygltf::Model& model, int accessor, const std::string& what) {
+    return readVectors<2>(model, accessor, AccessorUse::TexCoord, what);
 }
 
 std::vector<glm::vec4> readColors(const tinygltf::Model& model, int accessor, const std::string& what) {
     const AccessorView view = accessorView(model, accessor, what);
-    const bool isFloat = view.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
-    const bool isUnorm = view.normalized && (view.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                                             view.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
-    if ((view.components != 3 && view.components != 4) || !(isFloat || isUnorm))
-        throw Error(what + ": expected VEC3 or VEC4 of float or of normalized unsigned byte or short, got " +
-                    describe(view));
-    std::vector<glm::vec4> values(view.count, glm::vec4(1.0f));
-    for (std::size_t i = 0; i < view.count; ++i)
-        for (int c = 0; c < view.components; ++c)
-            values[i][c] = floatOrUnorm(view, i, c, what);
-    return values;
+    if (view.components == 3) {
+        std::vector<glm::vec4> colors;
+        for (const glm::vec3& c : readVectors<3>(model, accessor, AccessorUse::Color, what))
+            colors.emplace_back(c, 1.0f);
+        return colors;
+    }
+    return readVectors<4>(model, accessor, AccessorUse::Color, what);
 }
 
-std::vector<glm::vec2> readTexCoords(const tinygltf::Model& model, int accessor, const std::string& what) {
+std::vector<glm::u16vec4> readJoints(const tinygltf::Model& model, int accessor, const std::string& what) {
     const AccessorView view = accessorView(model, accessor, what);
-    const bool isFloat = view.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
-    const bool isUnorm = view.normalized && (view.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                                             view.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
-    if (view.components != 2 || !(isFloat || isUnorm))
-        throw Error(what + ": expected VEC2 of float or of normalized unsigned byte or short, got " +
-                    describe(view));
-    std::vector<glm::vec2> values(view.count);
+    if (view.components != 4 || view.normalized ||
+        (view.componentType != kUByte && view.componentType != kUShort))
+        throw Error(what + ": expected VEC4 of unsigned byte or unsigned short, got " + describe(view));
+    std::vector<glm::u16vec4> joints(view.count);
     for (std::size_t i = 0; i < view.count; ++i)
-        for (int c = 0; c < 2; ++c)
-            values[i][c] = floatOrUnorm(view, i, c, what);
-    return values;
+        for (int c = 0; c < 4; ++c)
+            joints[i][c] = view.componentType == kUByte ? view.element(i)[c]
+                                                        : load<std::uint16_t>(view.element(i) + 2 * c);
+    return joints;
 }
 
 std::vector<std::uint32_t> readIndices(const tinygltf::Model& model, int accessor, std::size_t vertexCount,

@@ -27,14 +27,38 @@ struct AccessorView {
 // `what` names the accessor in messages ("BoxTextured.gltf: mesh 0 primitive 0 POSITION").
 AccessorView accessorView(const tinygltf::Model& model, int accessor, const std::string& what);
 
-// Float VEC3 (POSITION, NORMAL).
-std::vector<glm::vec3> readVec3(const tinygltf::Model& model, int accessor, const std::string& what);
-// VEC2 of floats, or of normalized unsigned bytes or shorts (TEXCOORD_n).
+// What an accessor's values are for: each use has the component types glTF 2.0 allows for it, and more
+// where the file uses KHR_mesh_quantization (one table, in gltf_accessor.cpp). Integer types are read as
+// their values, normalized ones as glTF defines (c / 255, max(c / 127, -1), ...).
+enum class AccessorUse {
+    Position,
+    Normal,
+    Tangent,
+    TexCoord,
+    Color,
+    JointWeights,
+    MorphPosition,  // a morph target's POSITION displacement
+    MorphDirection, // a morph target's NORMAL or TANGENT displacement
+    KeyTimes,       // an animation sampler's input
+    KeyValues,      // an animation sampler's output for translation or scale
+    KeyNormalized,  // an animation sampler's output for rotation or weights
+    Matrix,         // a skin's inverse bind matrices
+};
+
+// Every value of an accessor of `components` components (1 for SCALAR ... 16 for MAT4) as floats, in order,
+// each finite. Throws naming `what` when the accessor's type is not one `use` allows.
+std::vector<float> readFloats(const tinygltf::Model& model, int accessor, AccessorUse use, int components,
+                              const std::string& what);
+std::vector<glm::vec3> readVec3(const tinygltf::Model& model, int accessor, AccessorUse use,
+                                const std::string& what);
+// VEC4 (TANGENT: xyz and the handedness w; WEIGHTS_n).
+std::vector<glm::vec4> readVec4(const tinygltf::Model& model, int accessor, AccessorUse use,
+                                const std::string& what);
 std::vector<glm::vec2> readTexCoords(const tinygltf::Model& model, int accessor, const std::string& what);
-// Float VEC4 (TANGENT: xyz and the handedness w).
-std::vector<glm::vec4> readVec4(const tinygltf::Model& model, int accessor, const std::string& what);
-// VEC3 or VEC4 of floats, or of normalized unsigned bytes or shorts (COLOR_n); VEC3 gets alpha 1.
+// VEC3 or VEC4 (COLOR_n); VEC3 gets alpha 1.
 std::vector<glm::vec4> readColors(const tinygltf::Model& model, int accessor, const std::string& what);
+// VEC4 of unsigned byte or short (JOINTS_n).
+std::vector<glm::u16vec4> readJoints(const tinygltf::Model& model, int accessor, const std::string& what);
 // SCALAR unsigned byte, short or int; every index below `vertexCount`.
 std::vector<std::uint32_t> readIndices(const tinygltf::Model& model, int accessor, std::size_t vertexCount,
                                        const std::string& what);

@@ -69,7 +69,8 @@ lightmap::SceneMesh worldMesh(const GltfDocument::Impl& impl, const GltfInstance
                     ") is not supported: only triangle lists (mode 4) can be light-mapped");
     const int positionAccessor = attribute(primitive, "POSITION");
     if (positionAccessor < 0) throw Error(what + ": has no POSITION attribute");
-    const std::vector<glm::vec3> positions = readVec3(impl.model, positionAccessor, what + " POSITION");
+    const std::vector<glm::vec3> positions =
+        readVec3(impl.model, positionAccessor, AccessorUse::Position, what + " POSITION");
     auto sameCount = [&](std::size_t count, const char* name) {
         if (count != positions.size())
             throw Error(what + " " + name + ": " + std::to_string(count) + " elements, but POSITION has " +
@@ -77,7 +78,7 @@ lightmap::SceneMesh worldMesh(const GltfDocument::Impl& impl, const GltfInstance
     };
     std::vector<glm::vec3> normals;
     if (const int a = attribute(primitive, "NORMAL"); a >= 0) {
-        normals = readVec3(impl.model, a, what + " NORMAL");
+        normals = readVec3(impl.model, a, AccessorUse::Normal, what + " NORMAL");
         sameCount(normals.size(), "NORMAL");
     }
     // TEXCOORD_0 .. TEXCOORD_3 into the mesh's four UV sets.

@@ -276,6 +276,7 @@ std::vector<ViewCamera> viewCameras(const tinygltf::Model& model, const std::str
         ViewCamera result;
         result.name = camera.name.empty() ? "camera " + std::to_string(index) : camera.name;
         result.world = glm::mat4(world);
+        result.node = node;
         if (camera.type == "perspective") {
             const auto& p = camera.perspective;
             result.yfovRadians = factor(p.yfov, cameraPath + ".perspective.yfov", 1e-6, 3.14159);

@@ -16,6 +16,14 @@ std::vector<ViewMaterial> viewMaterials(const tinygltf::Model& model);
 // The cameras of the scene's nodes, with their world matrices; messages name `source`.
 std::vector<ViewCamera> viewCameras(const tinygltf::Model& model, const std::string& source);
 
+// Every node of the file with its rest transform and parent (the hierarchy checked by visitSceneNodes
+// first), and an order that puts parents first; skins and animations, every index and accessor checked.
+// Messages name `source` and the JSON path.
+std::vector<ViewNode> viewNodes(const tinygltf::Model& model, std::vector<int>& order);
+std::vector<ViewSkin> viewSkins(const tinygltf::Model& model, const std::string& source);
+std::vector<ViewAnimation> viewAnimations(const tinygltf::Model& model, const std::string& source,
+                                          std::vector<std::string>& warnings);
+
 // The scene's triangle primitives (strips and fans become lists), each in its own space with its world
 // matrix. Points and lines are skipped with a warning. Every accessor is range-checked and every float
 // checked finite.

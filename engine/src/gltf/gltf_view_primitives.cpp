@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
 #include <numeric>
 
 namespace texgraph {
@@ -38,8 +39,15 @@ std::vector<std::uint32_t> triangleList(std::vector<std::uint32_t> indices, int 
 }
 
 // Every triangle given vertices of its own with the face's normal (zero for a triangle without area: the
-// shader then takes the normal from the rasterized position's derivatives).
-void makeFlatNormals(MeshData& mesh) {
+// shader then takes the normal from the rasterized position's derivatives). `source` follows: the file's
+// vertex each new one was copied from.
+void makeFlatNormals(MeshData& mesh, std::vector<std::uint32_t>* source) {
+    if (source) {
+        std::vector<std::uint32_t> flatSource;
+        for (const std::uint32_t index : mesh.indices)
+            flatSource.push_back((*source)[index]);
+        *source = std::move(flatSource);
+    }
     MeshData flat;
     flat.vertices.reserve(mesh.indices.size());
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
@@ -61,6 +69,87 @@ void makeFlatNormals(MeshData& mesh) {
     mesh = std::move(flat);
 }
 
+bool quantized(const tinygltf::Model& model, int accessor) {
+    return model.accessors[static_cast<std::size_t>(accessor)].componentType != TINYGLTF_COMPONENT_TYPE_FLOAT;
+}
+
+glm::vec3 unitOr(const glm::vec3& v, const glm::vec3& fallback) {
+    const float length = glm::length(v);
+    return length > 0.0f ? v / length : fallback;
+}
+
+// JOINTS_n / WEIGHTS_n pairs and morph targets, where a skin or targets use them.
+std::shared_ptr<PrimitiveDeformation> readDeformation(const tinygltf::Model& model,
+                                                      const GltfInstance& instance,
+                                                      const tinygltf::Primitive& primitive,
+                                                      std::size_t vertexCount, const std::string& what,
+                                                      const std::string& path) {
+    auto deformation = std::make_shared<PrimitiveDeformation>();
+    const int skin = instance.node >= 0 ? model.nodes[static_cast<std::size_t>(instance.node)].skin : -1;
+    if (skin >= static_cast<int>(model.skins.size()))
+        throw Error(what + ": nodes[" + std::to_string(instance.node) + "].skin: skin " +
+                    std::to_string(skin) + " does not exist");
+    if (skin >= 0 && attribute(primitive, "JOINTS_0") >= 0) {
+        deformation->skin = skin;
+        const std::size_t joints = model.skins[static_cast<std::size_t>(skin)].joints.size();
+        for (int set = 0; attribute(primitive, "JOINTS_" + std::to_string(set)) >= 0; ++set) {
+            const std::string name = std::to_string(set);
+            const int weightsAccessor = attribute(primitive, "WEIGHTS_" + name);
+            if (weightsAccessor < 0)
+                throw Error(what + ": " + path + ".attributes: JOINTS_" + name + " has no WEIGHTS_" + name);
+            const auto j =
+                readJoints(model, attribute(primitive, "JOINTS_" + name), what + " JOINTS_" + name);
+            const auto w =
+                readVec4(model, weightsAccessor, AccessorUse::JointWeights, what + " WEIGHTS_" + name);
+            if (j.size() != vertexCount || w.size() != vertexCount)
+                throw Error(what + " JOINTS_" + name + ", WEIGHTS_" + name + ": " + std::to_string(j.size()) +
+                            " and " + std::to_string(w.size()) + " elements, but POSITION has " +
+                            std::to_string(vertexCount));
+            deformation->influencesPerVertex += 4;
+        }
+        const std::size_t sets = static_cast<std::size_t>(deformation->influencesPerVertex / 4);
+        deformation->joints.resize(vertexCount * sets * 4);
+        deformation->weights.resize(vertexCount * sets * 4);
+        for (std::size_t set = 0; set < sets; ++set) {
+            const std::string name = std::to_string(set);
+            const auto j =
+                readJoints(model, attribute(primitive, "JOINTS_" + name), what + " JOINTS_" + name);
+            const auto w = readVec4(model, attribute(primitive, "WEIGHTS_" + name), AccessorUse::JointWeights,
+                                    what + " WEIGHTS_" + name);
+            for (std::size_t v = 0; v < vertexCount; ++v)
+                for (int c = 0; c < 4; ++c) {
+                    const std::size_t at = (v * sets + set) * 4 + static_cast<std::size_t>(c);
+                    if (w[v][c] != 0.0f && j[v][c] >= joints)
+                        throw Error(what + " JOINTS_" + name + ": element " + std::to_string(v) +
+                                    " names joint " + std::to_string(j[v][c]) + ", but the skin has " +
+                                    std::to_string(joints));
+                    deformation->joints[at] = w[v][c] != 0.0f ? j[v][c] : 0;
+                    deformation->weights[at] = w[v][c];
+                }
+        }
+    }
+    for (std::size_t t = 0; t < primitive.targets.size(); ++t) {
+        MorphTarget target;
+        const std::string name = what + " targets[" + std::to_string(t) + "] ";
+        const auto read = [&](const char* attributeName, AccessorUse use, std::vector<glm::vec3>& into) {
+            const auto found = primitive.targets[t].find(attributeName);
+            if (found == primitive.targets[t].end()) return;
+            into = readVec3(model, found->second, use, name + attributeName);
+            if (into.size() != vertexCount)
+                throw Error(name + attributeName + ": " + std::to_string(into.size()) +
+                            " elements, but POSITION has " + std::to_string(vertexCount));
+        };
+        read("POSITION", AccessorUse::MorphPosition, target.position);
+        read("NORMAL", AccessorUse::MorphDirection, target.normal);
+        read("TANGENT", AccessorUse::MorphDirection, target.tangent);
+        deformation->targets.push_back(std::move(target));
+    }
+    if (deformation->skin < 0 && deformation->targets.empty()) return nullptr;
+    deformation->source.resize(vertexCount);
+    std::iota(deformation->source.begin(), deformation->source.end(), 0u);
+    return deformation;
+}
+
 ViewPrimitive readPrimitive(const GltfDocument::Impl& document, const GltfInstance& instance) {
     const tinygltf::Model& model = document.model;
     const tinygltf::Primitive& primitive = model.meshes[static_cast<std::size_t>(instance.mesh)]
@@ -76,7 +165,7 @@ ViewPrimitive readPrimitive(const GltfDocument::Impl& document, const GltfInstan
     result.material = primitive.material;
     const int positionAccessor = attribute(primitive, "POSITION");
     if (positionAccessor < 0) throw Error(what + ": " + path + ".attributes: has no POSITION");
-    const auto positions = readVec3(model, positionAccessor, what + " POSITION");
+    const auto positions = readVec3(model, positionAccessor, AccessorUse::Position, what + " POSITION");
     auto sameCount = [&](std::size_t count, const std::string& name) {
         if (count != positions.size())
             throw Error(what + " " + name + ": " + std::to_string(count) + " elements, but POSITION has " +
@@ -87,17 +176,23 @@ ViewPrimitive readPrimitive(const GltfDocument::Impl& document, const GltfInstan
     for (std::size_t v = 0; v < positions.size(); ++v)
         mesh.vertices[v].position = positions[v];
     if (const int a = attribute(primitive, "NORMAL"); a >= 0) {
-        const auto normals = readVec3(model, a, what + " NORMAL");
+        const auto normals = readVec3(model, a, AccessorUse::Normal, what + " NORMAL");
         sameCount(normals.size(), "NORMAL");
+        // Quantized normals are unit length only to within their steps.
+        const bool renormalize = quantized(model, a);
         for (std::size_t v = 0; v < normals.size(); ++v)
-            mesh.vertices[v].normal = normals[v];
+            mesh.vertices[v].normal = renormalize ? unitOr(normals[v], glm::vec3(0, 0, 1)) : normals[v];
         result.hasNormals = true;
     }
     if (const int a = attribute(primitive, "TANGENT"); a >= 0) {
-        const auto tangents = readVec4(model, a, what + " TANGENT");
+        const auto tangents = readVec4(model, a, AccessorUse::Tangent, what + " TANGENT");
         sameCount(tangents.size(), "TANGENT");
-        for (std::size_t v = 0; v < tangents.size(); ++v)
-            mesh.vertices[v].tangent = glm::vec4(glm::vec3(tangents[v]), tangents[v].w < 0.0f ? -1.0f : 1.0f);
+        const bool renormalize = quantized(model, a);
+        for (std::size_t v = 0; v < tangents.size(); ++v) {
+            const glm::vec3 xyz(tangents[v]);
+            mesh.vertices[v].tangent = glm::vec4(renormalize ? unitOr(xyz, glm::vec3(1, 0, 0)) : xyz,
+                                                 tangents[v].w < 0.0f ? -1.0f : 1.0f);
+        }
         result.hasTangents = true;
     }
     for (int set = 0;; ++set) {
@@ -126,11 +221,14 @@ ViewPrimitive readPrimitive(const GltfDocument::Impl& document, const GltfInstan
         std::iota(indices.begin(), indices.end(), 0u);
     }
     mesh.indices = triangleList(std::move(indices), primitive.mode, what);
+    result.node = instance.node;
+    auto deformation = readDeformation(model, instance, primitive, positions.size(), what, path);
     if (instance
             .mirrored) // a mirroring node turns counter-clockwise triangles clockwise: keep them front-facing
         for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
             std::swap(mesh.indices[t + 1], mesh.indices[t + 2]);
-    if (!result.hasNormals) makeFlatNormals(mesh);
+    if (!result.hasNormals) makeFlatNormals(mesh, deformation ? &deformation->source : nullptr);
+    result.deformation = std::move(deformation);
 
     result.world = glm::mat4(instance.world);
     result.boundsMin = glm::vec3(std::numeric_limits<float>::max());

@@ -91,13 +91,11 @@ ViewScene loadViewScene(const std::filesystem::path& path, const LoadProgressCal
     scene.cameras = viewCameras(model, source);
     scene.primitives = viewPrimitives(*document, scene.warnings);
     if (scene.primitives.empty()) throw Error(source + ": the scene draws no triangles");
-
-    scene.boundsMin = glm::vec3(std::numeric_limits<float>::max());
-    scene.boundsMax = glm::vec3(std::numeric_limits<float>::lowest());
-    for (const auto& primitive : scene.primitives) {
-        scene.boundsMin = glm::min(scene.boundsMin, primitive.boundsMin);
-        scene.boundsMax = glm::max(scene.boundsMax, primitive.boundsMax);
-    }
+    scene.nodes = viewNodes(model, scene.nodeOrder);
+    for (std::size_t c = 0; c < scene.cameras.size(); ++c)
+        scene.nodes[static_cast<std::size_t>(scene.cameras[c].node)].camera = static_cast<int>(c);
+    scene.skins = viewSkins(model, source);
+    scene.animations = viewAnimations(model, source, scene.warnings);
 
     for (std::size_t i = 0; i < model.images.size(); ++i)
         scene.images.push_back(
@@ -107,6 +105,14 @@ ViewScene loadViewScene(const std::filesystem::path& path, const LoadProgressCal
     const ViewAnalysis analysis = analyseViewScene(scene, ViewShading::Pbr);
     for (std::size_t p = 0; p < scene.primitives.size(); ++p)
         if (analysis.keyOf(p).has(MaterialSlot::Normal)) ensureTangents(scene.primitives[p]);
+    // What a pose starts from: each deformed mesh as read, with its tangents.
+    for (auto& primitive : scene.primitives)
+        if (primitive.deformation) {
+            auto deformation = std::make_shared<PrimitiveDeformation>(*primitive.deformation);
+            deformation->rest = primitive.mesh.vertices;
+            primitive.deformation = std::move(deformation);
+        }
+    poseViewScene(scene, 0.0, kNoAnimation); // skins and morph weights at rest; the scene's bounds
     // The used images decoded on every core at once; each result lands in its own slot.
     std::vector<std::pair<std::size_t, std::future<Image>>> decoding;
     for (std::size_t i = 0; i < scene.images.size(); ++i) {

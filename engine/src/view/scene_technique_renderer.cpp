@@ -70,6 +70,13 @@ SceneTechniqueRenderer::SceneTechniqueRenderer(const Context& context, ShaderCom
     current_ = &lookFor(lowering_.look, progress);
 }
 
+void SceneTechniqueRenderer::updatePose() {
+    for (std::size_t p = 0; p < scene_->primitives.size(); ++p)
+        if (scene_->primitives[p].deformation)
+            meshes_[p] = std::make_unique<GpuMesh>(
+                *context_, materialTechniqueMesh(*scene_, analysis_, static_cast<int>(p)));
+}
+
 SceneTechniqueRenderer::~SceneTechniqueRenderer() {
     looks_.clear(); // their preparations point into the renderer
 }

@@ -62,6 +62,10 @@ public:
     void record(const vk::raii::CommandBuffer& cmd, const RenderTarget& target, const ViewFrame& frame,
                 const ViewSettings& settings, const SceneForm& form, GpuTimer* timer = nullptr);
 
+    // After poseViewScene on the scene: the device copies of its skinned and morphed primitives made again
+    // from their posed meshes (rigid ones move by their world matrices, which every frame reads).
+    void updatePose();
+
     SceneTechniqueStats stats() const;
 
 private:
