@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
                                        std::chrono::duration<double>(o.progressAfter));
         // Everything from files first: a bad scene or environment fails before the device is touched and
         // leaves nothing written.
-        texgraph::ViewScene scene = texgraph::loadViewScene(o.scenePath, progress.callback());
+        texgraph::ViewScene scene = texgraph::loadViewScene(
+            o.scenePath, progress.callback(), {.materialVariant = o.variant, .everyVariant = o.window});
         report.step("load");
         for (const auto& warning : scene.warnings)
             std::cerr << "texgraph-view: warning: " << warning << "\n";

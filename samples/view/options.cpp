@@ -145,6 +145,8 @@ void addOptions(CLI::App& app, Options& o) {
                         text.find_first_not_of("0123456789") == std::string::npos);
             },
             "expected all, none or an animation index"));
+    app.add_option("--variant", o.variant,
+                   "KHR_materials_variants: draw the materials of this variant (a name or an index)");
     app.add_flag("--explain", o.explain, "Print the variants, passes and images the scene needs, and why");
     app.add_flag("--window", o.window,
                  "Open a window instead of writing an image (drag, scroll, keys: see README)")

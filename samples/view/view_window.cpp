@@ -23,6 +23,7 @@ struct Controls {
     int camera = -1, cameras = 0; // the file's camera shown, -1: the orbit camera
     bool classic = false, screenshot = false, resized = false;
     bool playing = false, animated = false; // Space toggles playing where the scene has animations
+    int variant = -1, variants = 0;         // the material variant drawn, -1: the file's materials
     bool changed = true; // something to draw anew: the first frame, input, a resize, a request to redraw
     bool dragging = false, panning = false;
     double lastX = 0, lastY = 0;
@@ -60,6 +61,9 @@ void onKey(GLFWwindow* window, int key, int, int action, int mods) {
         break;
     case GLFW_KEY_F12:
         c.screenshot = true;
+        break;
+    case GLFW_KEY_V:
+        c.variant = c.variant + 1 < c.variants ? c.variant + 1 : -1;
         break;
     case GLFW_KEY_SPACE:
         c.playing = c.animated && !c.playing;
@@ -145,6 +149,8 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
                       .initial = options.orbit};
     controls.cameras = static_cast<int>(scene.cameras.size());
     controls.animated = !scene.animations.empty() && options.animation != texgraph::kNoAnimation;
+    controls.variants = static_cast<int>(scene.materialVariants.size());
+    controls.variant = scene.materialVariant;
     // The first look is the one asked for on the command line.
     for (std::size_t v = 0; v < std::size(texgraph::kViewDebugViews); ++v)
         if (texgraph::kViewDebugViews[v] == settings.look.debug) controls.debug = static_cast<int>(v);
@@ -162,9 +168,14 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
     if (glfwCreateWindowSurface(*context.instance(), window.get(), nullptr, &surface) != VK_SUCCESS)
         throw texgraph::Error("texgraph-view --window: cannot make a Vulkan surface for the window");
     texgraph::Swapchain swapchain(context, surface, framebufferSize(window.get()));
-    texgraph::SceneTechniqueRenderer renderer = engine.sceneTechniqueRenderer(
-        scene, environment,
-        options.progress ? options.progress->callback() : texgraph::LoadProgressCallback{}, options.lowering);
+    // Made anew for another material variant: its materials are other techniques, with other images.
+    const auto makeRenderer = [&] {
+        return std::make_unique<texgraph::SceneTechniqueRenderer>(
+            context, engine.shaders(), engine.samplers(), scene, environment, &engine.pipelineCache(),
+            options.progress ? options.progress->callback() : texgraph::LoadProgressCallback{},
+            options.lowering);
+    };
+    auto renderer = makeRenderer();
     auto makeTarget = [&] {
         return std::make_unique<texgraph::RenderTarget>(
             context, texgraph::RenderTargetDesc{.width = swapchain.extent().width,
@@ -192,12 +203,22 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
             time = std::fmod(glfwGetTime() - playedFrom, loop);
             texgraph::poseViewScene(scene, time, options.animation);
             scene.boundsMin = framedMin, scene.boundsMax = framedMax;
-            renderer.updatePose();
+            renderer->updatePose();
             controls.changed = true;
         }
         wasPlaying = controls.playing;
         if (!controls.changed) continue;
         controls.changed = false;
+        if (controls.variant != scene.materialVariant) {
+            texgraph::selectMaterialVariant(scene, controls.variant);
+            renderer = makeRenderer();
+            std::cout << "texgraph-view: material variant "
+                      << (controls.variant < 0
+                              ? std::string("none (the file's materials)")
+                              : std::to_string(controls.variant) + " \"" +
+                                    scene.materialVariants[static_cast<std::size_t>(controls.variant)] + "\"")
+                      << std::endl;
+        }
         if (controls.resized) {
             controls.resized = false;
             swapchain.recreate(framebufferSize(window.get()));
@@ -219,13 +240,13 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
         settings.look = {.shading =
                              controls.classic ? texgraph::ViewShading::Classic : texgraph::ViewShading::Pbr,
                          .debug = texgraph::kViewDebugViews[controls.debug]};
-        renderer.prepare(*target, options.form, settings.look); // a new look is compiled before recording
+        renderer->prepare(*target, options.form, settings.look); // a new look is compiled before recording
         texgraph::Image shot;
         const bool wantShot = controls.screenshot;
         const bool shown = swapchain.present(
             *target,
             [&](const vk::raii::CommandBuffer& cmd) {
-                renderer.record(cmd, *target, frame, settings, options.form);
+                renderer->record(cmd, *target, frame, settings, options.form);
             },
             wantShot ? &shot : nullptr);
         if (!shown) {

@@ -2,7 +2,8 @@
 // the form asked for). Drag with the left button to orbit, with the right or middle one to pan, scroll to
 // zoom; D and Shift+D step through the debug views, S switches between pbr and classic shading, C steps
 // through the file's cameras and back to the orbit, R resets the camera, Space plays and pauses the
-// animations (looping), F12 writes a screenshot of what is shown, Escape or Q closes.
+// animations (looping), V steps through the material variants (KHR_materials_variants) and back to the
+// file's materials, F12 writes a screenshot of what is shown, Escape or Q closes.
 #pragma once
 
 #include "program.hpp"

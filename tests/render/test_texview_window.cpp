@@ -2,7 +2,8 @@
 // appears, F12 writes what it shows, which is the image a headless run writes; dragging orbits, keys switch
 // the debug view, the shading (each a new set of techniques through the pass graph) and the file's camera,
 // resizing makes the images anew at the new size, Escape closes it cleanly, and while nothing changes it
-// draws nothing; Space plays an animated scene and pauses it, quiet again once paused. Skips, saying why,
+// draws nothing; Space plays an animated scene and pauses it, quiet again once paused; V steps through
+// the material variants, each as a headless --variant draws it. Skips, saying why,
 // where Xvfb or xdotool is not installed.
 #include "gltf_builder.hpp"
 #include "quad_scene.hpp"
@@ -287,6 +288,54 @@ TEST(TexviewWindow, SpacePlaysAndPausesTheAnimation) {
     std::cout << "paused: " << idleCpu << " s of CPU in 2 s\n";
     EXPECT_LT(idleCpu, 0.4) << "the viewer draws while paused";
     EXPECT_LE(maxDifference(screenshot(shot), paused), 1e-6) << "the pose moved while paused";
+
+    xdotool("key Escape");
+    for (int i = 0; i < 100 && viewer.running(); ++i)
+        std::this_thread::sleep_for(100ms);
+    EXPECT_FALSE(viewer.running()) << "Escape did not close the window";
+    EXPECT_EQ(viewer.exitCode(), 0);
+    std::ifstream in(log);
+    std::stringstream text;
+    text << in.rdbuf();
+    for (const char* bad : {"Validation Error", "Validation Warning", "VUID-", "error"})
+        EXPECT_EQ(text.str().find(bad), std::string::npos) << text.str();
+    unsetenv("DISPLAY");
+}
+
+TEST(TexviewWindow, VStepsThroughTheMaterialVariants) {
+    if (!installed("Xvfb") || !installed("xdotool"))
+        GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
+    const auto dir = freshOutputDirectory("texview-window-variants");
+    const fs::path file = writeVariantQuadScene(dir);
+    std::vector<Image> expected;
+    for (const char* variant : {"", "red", "blue"}) {
+        const fs::path out = dir / (std::string("headless-") + variant + ".png");
+        std::vector<std::string> arguments{file.string(), "--size", "160x120", "--out", out.string()};
+        if (*variant) arguments.insert(arguments.end(), {"--variant", variant});
+        const auto run = runProgram("texgraph-view", arguments, {{"TEXGRAPH_VALIDATION", "1"}});
+        ASSERT_EQ(run.exitCode, 0) << run.output;
+        expected.push_back(readImage(out, ColorSpace::Srgb));
+    }
+
+    const VirtualDisplay display(dir / "xvfb.log");
+    ASSERT_TRUE(display.ok()) << "Xvfb did not start";
+    setenv("DISPLAY", display.name().c_str(), 1);
+    setenv("TEXGRAPH_VALIDATION", "1", 1);
+    const fs::path shot = dir / "shot.png", log = dir / "texview.log";
+    StartedProgram viewer("texgraph-view",
+                          {file.string(), "--window", "--size", "160x120", "--screenshot", shot.string()},
+                          log);
+    const std::string window = xdotoolOutput("search --sync --name '^texgraph-view - scene.gltf$'");
+    ASSERT_FALSE(window.empty()) << "the window did not appear";
+    ASSERT_EQ(xdotool("windowfocus --sync " + window), 0);
+    EXPECT_LE(maxDifference(screenshot(shot), expected[0]), 1.0 / 255 + 1e-6) << "the file's materials";
+    xdotool("key v");
+    EXPECT_LE(maxDifference(screenshot(shot), expected[1]), 1.0 / 255 + 1e-6) << "V: variant red";
+    xdotool("key v");
+    EXPECT_LE(maxDifference(screenshot(shot), expected[2]), 1.0 / 255 + 1e-6) << "V: variant blue";
+    xdotool("key v");
+    EXPECT_LE(maxDifference(screenshot(shot), expected[0]), 1.0 / 255 + 1e-6)
+        << "V: the file's materials again";
 
     xdotool("key Escape");
     for (int i = 0; i < 100 && viewer.running(); ++i)

@@ -1,5 +1,6 @@
 #include "quad_scene.hpp"
 
+#include "gltf_builder.hpp"
 #include "texgraph/image_io.hpp"
 
 #include <cstdint>
@@ -66,6 +67,36 @@ fs::path writeQuadScene(const fs::path& dir, const QuadScene& scene) {
     const fs::path file = dir / "scene.gltf";
     std::ofstream(file) << document.dump(1);
     return file;
+}
+
+fs::path writeVariantQuadScene(const fs::path& dir) {
+    writeSolidImage(dir / "red.png", {1, 0, 0, 1});
+    writeSolidImage(dir / "blue.png", {0, 0, 1, 1});
+    GltfBuilder b;
+    json& d = b.document();
+    const int position = b.accessor<float>({-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}, 5126, "VEC3");
+    const int uv = b.accessor<float>({0, 1, 1, 1, 1, 0, 0, 0}, 5126, "VEC2");
+    const int indices = b.accessor<std::uint16_t>({0, 1, 2, 0, 2, 3}, 5123, "SCALAR");
+    d["images"] = json::array({{{"uri", "red.png"}}, {{"uri", "blue.png"}}});
+    d["textures"] = json::array({{{"source", 0}}, {{"source", 1}}});
+    const auto textured = [](const char* name, int texture) {
+        return json{{"name", name}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", texture}}}}}};
+    };
+    json grey = {{"name", "grey"}, {"pbrMetallicRoughness", {{"baseColorFactor", {0.5, 0.5, 0.5, 1}}}}};
+    d["materials"] = json::array({grey, textured("red", 0), textured("blue", 1)});
+    json mappings = json::array({{{"material", 1}, {"variants", {0}}}, {{"material", 2}, {"variants", {1}}}});
+    d["meshes"] = json::array(
+        {{{"primitives",
+           json::array({{{"attributes", {{"POSITION", position}, {"TEXCOORD_0", uv}}},
+                         {"indices", indices},
+                         {"material", 0},
+                         {"extensions", {{"KHR_materials_variants", {{"mappings", mappings}}}}}}})}}});
+    d["nodes"] = json::array({{{"mesh", 0}}});
+    d["scenes"] = json::array({{{"nodes", {0}}}});
+    d["extensionsUsed"] = {"KHR_materials_variants"};
+    d["extensions"] = {
+        {"KHR_materials_variants", {{"variants", json::array({{{"name", "red"}}, {{"name", "blue"}}})}}}};
+    return b.write(dir);
 }
 
 QuadScene texturedQuadScene(const fs::path& dir) {

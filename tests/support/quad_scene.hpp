@@ -26,6 +26,10 @@ std::filesystem::path writeQuadScene(const std::filesystem::path& dir, const Qua
 // One quad whose material reads dir/base.png (written here, an orange 8x8) as its base colour.
 QuadScene texturedQuadScene(const std::filesystem::path& dir);
 
+// KHR_materials_variants: a quad (TEXCOORD_0, no normals) whose own material is grey (0.5) and whose variants
+// "red" and "blue" read solid textures of those colours (dir/red.png, dir/blue.png). Returns the .gltf.
+std::filesystem::path writeVariantQuadScene(const std::filesystem::path& dir);
+
 // A size x size PNG of one sRGB colour.
 void writeSolidImage(const std::filesystem::path& file, glm::vec4 color, int size = 8);
 

@@ -46,5 +46,6 @@
 #include "texgraph/technique_names.hpp"
 #include "texgraph/texture_source_images.hpp"
 #include "texgraph/view_analysis.hpp"
+#include "texgraph/view_animation.hpp"
 #include "texgraph/view_frame.hpp"
 #include "texgraph/view_scene.hpp"

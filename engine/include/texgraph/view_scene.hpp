@@ -89,6 +89,10 @@ struct ViewPrimitive {
     // Where it is skinned or morphed, what posing reads (the mesh above is then the current pose); null
     // for a rigid primitive, which a pose only moves (`world`).
     std::shared_ptr<const PrimitiveDeformation> deformation;
+    // KHR_materials_variants: per variant of the scene, the material it draws with (-1: glTF's default
+    // material); empty when the primitive maps none. `fileMaterial` is what it draws without a variant.
+    std::vector<int> variantMaterials;
+    int fileMaterial = -1;
 };
 
 struct ViewCamera {
@@ -111,6 +115,10 @@ struct ViewScene {
     std::vector<ViewImage> images;
     std::vector<ViewCamera> cameras;
     std::vector<std::string> warnings; // unknown optional extensions, skipped primitives, TinyGLTF's notes
+    std::vector<std::string> extensionsUsed, extensionsRequired; // as the file lists them
+    // KHR_materials_variants: the variants' names, and the one the primitives' materials are of (-1: none).
+    std::vector<std::string> materialVariants;
+    int materialVariant = -1;
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};
     int decodedImages = 0; // how many images were decoded (each at most once)
     // What moves (view_animation.hpp): every node of the file, parents before children in `nodeOrder`.
@@ -129,10 +137,25 @@ struct ViewScene {
     void sortBackToFront(std::vector<int>& primitives, const glm::mat4& view) const;
 };
 
-// The extensions the viewer implements; a file that requires any other is refused.
-inline constexpr std::string_view kSupportedGltfExtensions[] = {
-    "KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_materials_unlit", "MOZ_lightmap",
-    "KHR_mesh_quantization"};
+// The extensions the viewer implements, and what it does with each (--explain says so); a file that
+// requires any other is refused.
+struct GltfExtensionSupport {
+    std::string_view name, use;
+};
+inline constexpr GltfExtensionSupport kSupportedGltfExtensions[] = {
+    {"KHR_texture_transform",
+     "each texture's offset, rotation and scale as its stage's matrix, and its texCoord"},
+    {"KHR_materials_emissive_strength", "multiplies the emissive factor"},
+    {"KHR_materials_unlit", "the base colour alone, at the exposure"},
+    {"MOZ_lightmap", "the light map as stages: base colour x E / pi in place of the environment's light"},
+    {"KHR_mesh_quantization",
+     "integer and normalized attributes and keyframes decoded as the extension defines"},
+    {"KHR_draco_mesh_compression", "compressed primitives decoded with Draco when the file is read"},
+    {"KHR_materials_variants",
+     "--variant NAME draws a variant's materials (V steps through them in the window)"},
+};
+// The entry of `name`, or nullptr where the viewer does not implement it.
+const GltfExtensionSupport* gltfExtensionSupport(std::string_view name);
 
 // Which animations a pose plays: all of them (as the glTF Sample Viewer does), none (the rest pose), or one.
 inline constexpr int kAllAnimations = -1;
@@ -145,9 +168,21 @@ inline constexpr int kNoAnimation = -2;
 // specification says), and bounds. Loading poses the rest.
 void poseViewScene(ViewScene& scene, double seconds, int animation = kAllAnimations);
 
+struct ViewLoadOptions {
+    // KHR_materials_variants: the variant drawn, by name or index (empty: the file's own materials).
+    std::string materialVariant;
+    // Decode the images of every variant's materials, not only of those drawn (a viewer that switches).
+    bool everyVariant = false;
+};
+
 // Reads a .gltf or .glb. Throws texgraph::Error naming the file and what is wrong in it (the JSON path
 // where it is known, e.g. "materials[2].normalTexture.index: texture 9 does not exist"). `progress` hears
 // of each image decoded.
-ViewScene loadViewScene(const std::filesystem::path& path, const LoadProgressCallback& progress = {});
+ViewScene loadViewScene(const std::filesystem::path& path, const LoadProgressCallback& progress = {},
+                        const ViewLoadOptions& options = {});
+
+// Draws every primitive with its material of `variant` (an index into materialVariants, -1: the file's own
+// materials); a primitive that maps no material to it keeps its own.
+void selectMaterialVariant(ViewScene& scene, int variant);
 
 } // namespace texgraph

@@ -1,6 +1,7 @@
 // Reading a glTF document: TinyGLTF parses it, and the scene's triangle primitives are taken to world space.
 #include "gltf/gltf_accessor.hpp"
 #include "gltf/gltf_document.hpp"
+#include "gltf/gltf_draco.hpp"
 #include "gltf/gltf_images.hpp"
 #include "gltf/gltf_uris.hpp"
 #include "texgraph/error.hpp"
@@ -8,7 +9,10 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <fstream>
+#include <iterator>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 namespace texgraph {
@@ -175,15 +179,30 @@ std::unique_ptr<GltfDocument::Impl> readGltfFile(const std::filesystem::path& pa
     std::string extension = path.extension().string();
     std::transform(extension.begin(), extension.end(), extension.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    const bool loaded = extension == ".glb"
-                            ? loader.LoadBinaryFromFile(&impl->model, &error, &warning, path.string())
-                            : loader.LoadASCIIFromFile(&impl->model, &error, &warning, path.string());
+    const bool binary = extension == ".glb";
+    std::ifstream file(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    const std::optional<std::string> placeheld = withDracoPlaceholders(bytes, binary);
+    bool loaded = false;
+    if (placeheld) {
+        const auto* data = reinterpret_cast<const unsigned char*>(placeheld->data());
+        const auto size = static_cast<unsigned int>(placeheld->size());
+        const std::string base = path.parent_path().string();
+        loaded = binary ? loader.LoadBinaryFromMemory(&impl->model, &error, &warning, data, size, base)
+                        : loader.LoadASCIIFromString(&impl->model, &error, &warning, placeheld->c_str(), size,
+                                                     base);
+    } else {
+        loaded = binary ? loader.LoadBinaryFromFile(&impl->model, &error, &warning, path.string())
+                        : loader.LoadASCIIFromFile(&impl->model, &error, &warning, path.string());
+    }
     if (!reader.error.empty()) throw Error(reader.error);
     if (!loaded) throw Error(impl->name + ": cannot read glTF: " + joined(lines(error)));
     if (warnings)
         for (const auto& line : lines(warning))
             warnings->push_back(impl->name + ": " + line);
     impl->encodedImages.resize(impl->model.images.size());
+    // Before anything reads an accessor: a compressed primitive's accessors have no data until decoded.
+    decodeDracoPrimitives(impl->model, impl->name);
 
     impl->inputFiles.push_back(path);
     for (const auto& buffer : impl->model.buffers)

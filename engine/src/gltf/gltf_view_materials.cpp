@@ -131,9 +131,7 @@ std::string shown(double value) {
 std::vector<std::string> notImplemented(const tinygltf::ExtensionMap& extensions) {
     std::vector<std::string> lines;
     for (const auto& [name, value] : extensions) {
-        if (std::find(std::begin(kSupportedGltfExtensions), std::end(kSupportedGltfExtensions), name) !=
-            std::end(kSupportedGltfExtensions))
-            continue;
+        if (gltfExtensionSupport(name)) continue;
         std::string textures;
         if (value.IsObject())
             for (const std::string& key : value.Keys())

@@ -5,6 +5,7 @@
 #include "texgraph/error.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <numeric>
@@ -162,7 +163,43 @@ ViewPrimitive readPrimitive(const GltfDocument::Impl& document, const GltfInstan
     if (primitive.material >= static_cast<int>(model.materials.size()))
         throw Error(what + ": " + path + ".material: material " + std::to_string(primitive.material) +
                     " does not exist");
-    result.material = primitive.material;
+    result.material = result.fileMaterial = primitive.material;
+    if (const auto found = primitive.extensions.find("KHR_materials_variants");
+        found != primitive.extensions.end() && found->second.Has("mappings")) {
+        // An index, or -1 for anything else (a non-number, a fraction, out of int's range).
+        const auto index = [](const tinygltf::Value& value) {
+            if (!value.IsNumber()) return -1;
+            const double number = value.GetNumberAsDouble();
+            return number >= 0 && number < 1e9 && number == std::floor(number) ? static_cast<int>(number)
+                                                                               : -1;
+        };
+        const auto& mappings = found->second.Get("mappings");
+        const std::string mappingsPath = path + ".extensions.KHR_materials_variants.mappings";
+        const auto& root = model.extensions.find("KHR_materials_variants");
+        const std::size_t variants = root != model.extensions.end() && root->second.Has("variants")
+                                         ? root->second.Get("variants").ArrayLen()
+                                         : 0;
+        result.variantMaterials.assign(variants, primitive.material);
+        for (std::size_t m = 0; m < mappings.ArrayLen(); ++m) {
+            const auto& mapping = mappings.Get(static_cast<int>(m));
+            const std::string at = mappingsPath + "[" + std::to_string(m) + "]";
+            if (!mapping.IsObject() || !mapping.Get("variants").IsArray())
+                throw Error(what + ": " + at + ": expected an object with material and a variants array");
+            const int material = index(mapping.Get("material"));
+            if (material < 0 || material >= static_cast<int>(model.materials.size()))
+                throw Error(what + ": " + at + ".material: material " + std::to_string(material) +
+                            " does not exist");
+            const auto& list = mapping.Get("variants");
+            for (std::size_t v = 0; v < list.ArrayLen(); ++v) {
+                const int variant = index(list.Get(static_cast<int>(v)));
+                if (variant < 0 || variant >= static_cast<int>(variants))
+                    throw Error(what + ": " + at + ".variants[" + std::to_string(v) + "]: variant " +
+                                std::to_string(variant) + " does not exist (the file names " +
+                                std::to_string(variants) + ")");
+                result.variantMaterials[static_cast<std::size_t>(variant)] = material;
+            }
+        }
+    }
     const int positionAccessor = attribute(primitive, "POSITION");
     if (positionAccessor < 0) throw Error(what + ": " + path + ".attributes: has no POSITION");
     const auto positions = readVec3(model, positionAccessor, AccessorUse::Position, what + " POSITION");

@@ -13,8 +13,7 @@ namespace texgraph {
 namespace {
 
 bool supported(const std::string& extension) {
-    return std::find(std::begin(kSupportedGltfExtensions), std::end(kSupportedGltfExtensions), extension) !=
-           std::end(kSupportedGltfExtensions);
+    return gltfExtensionSupport(extension) != nullptr;
 }
 
 void checkExtensions(const tinygltf::Model& model, const std::string& source,
@@ -41,6 +40,12 @@ auto named(const std::string& source, Read read) {
 }
 
 } // namespace
+
+const GltfExtensionSupport* gltfExtensionSupport(std::string_view name) {
+    for (const auto& extension : kSupportedGltfExtensions)
+        if (extension.name == name) return &extension;
+    return nullptr;
+}
 
 std::string_view alphaModeName(AlphaMode mode) {
     switch (mode) {
@@ -79,7 +84,48 @@ void ViewScene::sortBackToFront(std::vector<int>& order, const glm::mat4& view) 
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return viewDepth(a) < viewDepth(b); });
 }
 
-ViewScene loadViewScene(const std::filesystem::path& path, const LoadProgressCallback& progress) {
+void selectMaterialVariant(ViewScene& scene, int variant) {
+    scene.materialVariant = variant;
+    for (ViewPrimitive& primitive : scene.primitives)
+        primitive.material =
+            variant >= 0 && static_cast<std::size_t>(variant) < primitive.variantMaterials.size()
+                ? primitive.variantMaterials[static_cast<std::size_t>(variant)]
+                : primitive.fileMaterial;
+}
+
+namespace {
+
+std::vector<std::string> variantNames(const tinygltf::Model& model) {
+    std::vector<std::string> names;
+    const auto found = model.extensions.find("KHR_materials_variants");
+    if (found == model.extensions.end()) return names;
+    const auto& variants = found->second.Get("variants");
+    for (std::size_t v = 0; v < variants.ArrayLen(); ++v) {
+        const auto& name = variants.Get(static_cast<int>(v)).Get("name");
+        names.push_back(name.IsString() ? name.Get<std::string>() : "variant " + std::to_string(v));
+    }
+    return names;
+}
+
+// A variant by name, else by index; throws listing the file's variants.
+int variantIndex(const ViewScene& scene, const std::string& wanted, const std::string& source) {
+    for (std::size_t v = 0; v < scene.materialVariants.size(); ++v)
+        if (scene.materialVariants[v] == wanted) return static_cast<int>(v);
+    if (!wanted.empty() && wanted.size() < 7 && wanted.find_first_not_of("0123456789") == std::string::npos &&
+        std::stoi(wanted) < static_cast<int>(scene.materialVariants.size()))
+        return std::stoi(wanted);
+    std::string names;
+    for (std::size_t v = 0; v < scene.materialVariants.size(); ++v)
+        names += (names.empty() ? "" : ", ") + std::to_string(v) + " \"" + scene.materialVariants[v] + "\"";
+    throw Error(source + ": has no material variant \"" + wanted + "\" (" +
+                (names.empty() ? std::string("it has no KHR_materials_variants") : "variants: " + names) +
+                ")");
+}
+
+} // namespace
+
+ViewScene loadViewScene(const std::filesystem::path& path, const LoadProgressCallback& progress,
+                        const ViewLoadOptions& options) {
     ViewScene scene;
     scene.path = path;
     const auto document = readGltfFile(path, &scene.warnings, false);
@@ -96,15 +142,38 @@ ViewScene loadViewScene(const std::filesystem::path& path, const LoadProgressCal
         scene.nodes[static_cast<std::size_t>(scene.cameras[c].node)].camera = static_cast<int>(c);
     scene.skins = viewSkins(model, source);
     scene.animations = viewAnimations(model, source, scene.warnings);
+    scene.extensionsUsed = model.extensionsUsed;
+    scene.extensionsRequired = model.extensionsRequired;
+    scene.materialVariants = variantNames(model);
+    const int variant =
+        options.materialVariant.empty() ? -1 : variantIndex(scene, options.materialVariant, source);
 
     for (std::size_t i = 0; i < model.images.size(); ++i)
         scene.images.push_back(
             {.label = gltfImageLabel(source, model.images[i], static_cast<int>(i)), .pixels = {}});
     // What the scene needs decides what is decoded and which meshes get tangents; the shading does not
     // change which textures are read.
-    const ViewAnalysis analysis = analyseViewScene(scene, ViewShading::Pbr);
-    for (std::size_t p = 0; p < scene.primitives.size(); ++p)
-        if (analysis.keyOf(p).has(MaterialSlot::Normal)) ensureTangents(scene.primitives[p]);
+    // With every variant, what any of them needs.
+    std::vector<int> variants{variant};
+    if (options.everyVariant)
+        for (int v = -1; v < static_cast<int>(scene.materialVariants.size()); ++v)
+            if (v != variant) variants.push_back(v);
+    ViewAnalysis analysis;
+    for (const int v : variants) {
+        selectMaterialVariant(scene, v);
+        const ViewAnalysis of = analyseViewScene(scene, ViewShading::Pbr);
+        for (std::size_t p = 0; p < scene.primitives.size(); ++p)
+            if (of.keyOf(p).has(MaterialSlot::Normal)) ensureTangents(scene.primitives[p]);
+        if (analysis.imagesUsed.empty()) {
+            analysis = of;
+            continue;
+        }
+        for (std::size_t i = 0; i < scene.images.size(); ++i) {
+            analysis.imagesUsed[i] = analysis.imagesUsed[i] || of.imagesUsed[i];
+            analysis.imagesAsColor[i] = analysis.imagesAsColor[i] || of.imagesAsColor[i];
+        }
+    }
+    selectMaterialVariant(scene, variant);
     // What a pose starts from: each deformed mesh as read, with its tangents.
     for (auto& primitive : scene.primitives)
         if (primitive.deformation) {

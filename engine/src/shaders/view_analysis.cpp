@@ -135,6 +135,25 @@ std::string explainViewAnalysis(const ViewScene& scene, const ViewAnalysis& anal
     out << scene.path.filename().string() << ": " << plural(scene.primitives.size(), "primitive")
         << " drawn, " << plural(scene.materials.size(), "material") << ", "
         << plural(scene.textures.size(), "texture") << ", " << plural(scene.images.size(), "image") << "\n";
+    for (const auto& name : scene.extensionsUsed) {
+        const bool required =
+            std::find(scene.extensionsRequired.begin(), scene.extensionsRequired.end(), name) !=
+            scene.extensionsRequired.end();
+        const GltfExtensionSupport* support = gltfExtensionSupport(name);
+        out << "extension " << name << (required ? " (required)" : "") << ": "
+            << (support ? std::string(support->use) : std::string("not implemented, ignored")) << "\n";
+    }
+    for (std::size_t v = 0; v < scene.materialVariants.size(); ++v)
+        out << "material variant " << v << " \"" << scene.materialVariants[v] << "\""
+            << (static_cast<int>(v) == scene.materialVariant ? ": drawn" : "") << "\n";
+    for (std::size_t a = 0; a < scene.animations.size(); ++a) {
+        const ViewAnimation& animation = scene.animations[a];
+        out << "animation " << a << " \"" << animation.name << "\": " << plural(animation.channels.size(), "channel")
+            << ", keys from " << animation.start << " to " << animation.end << " s (--time poses it)\n";
+    }
+    for (std::size_t k = 0; k < scene.skins.size(); ++k)
+        out << "skin " << k << (scene.skins[k].name.empty() ? "" : " \"" + scene.skins[k].name + "\"") << ": "
+            << plural(scene.skins[k].joints.size(), "joint") << ", skinned on the CPU at each pose\n";
     for (std::size_t v = 0; v < analysis.variants.size(); ++v) {
         const ViewVariant& variant = analysis.variants[v];
         out << "variant " << v << ": " << viewVariantName(variant.key) << ", "
@@ -145,6 +164,9 @@ std::string explainViewAnalysis(const ViewScene& scene, const ViewAnalysis& anal
             out << "  " << withoutFile(scene, primitive.name) << ", material \"" << material.name << "\"\n";
             for (const auto& note : analysis.notes[static_cast<std::size_t>(p)])
                 out << "    " << note << "\n";
+            if (primitive.deformation && !primitive.deformation->targets.empty())
+                out << "    " << plural(primitive.deformation->targets.size(), "morph target")
+                    << ", morphed on the CPU at each pose\n";
         }
     }
     for (std::size_t m = 0; m < scene.materials.size(); ++m) {
