@@ -12,6 +12,8 @@ find_package(embree 3 REQUIRED CONFIG)
 find_package(TinyGLTF REQUIRED CONFIG)
 # KHR_draco_mesh_compression: Google's Draco decoder, target draco::draco.
 find_package(draco REQUIRED CONFIG)
+# EXT_meshopt_compression: meshoptimizer's decoders, target meshoptimizer::meshoptimizer.
+find_package(meshoptimizer REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
 # OpenImageIO's CMake config in Debian 12 names /usr/include/opencv4 even when OpenCV is absent; pkg-config works.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)

@@ -55,8 +55,8 @@ target_compile_definitions(texgraph_core
 target_link_libraries(texgraph_core
   PUBLIC glm::glm
   PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
-          PkgConfig::OIIO nlohmann_json::nlohmann_json embree TinyGLTF::TinyGLTF draco::draco Threads::Threads
-          ${CMAKE_DL_LIBS})
+          PkgConfig::OIIO nlohmann_json::nlohmann_json embree TinyGLTF::TinyGLTF draco::draco meshoptimizer::meshoptimizer
+          Threads::Threads ${CMAKE_DL_LIBS})
 target_precompile_headers(texgraph_core PRIVATE <glm/glm.hpp> <filesystem> <functional> <map> <string>
                           <vector>)
 

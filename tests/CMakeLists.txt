@@ -49,8 +49,9 @@ file(GLOB TEXGRAPH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit
 add_executable(texgraph_unit_tests ${TEXGRAPH_UNIT_TESTS})
 texgraph_forbid_vulkan(texgraph_unit_tests)
 # TinyGLTF: the light-map tests reload the glTF files texgraph-bake writes with a reader other than the engine's.
+# meshoptimizer: the EXT_meshopt_compression tests write their files with its encoders.
 target_link_libraries(texgraph_unit_tests PRIVATE texgraph_test_support_core GTest::gtest_main PkgConfig::OIIO
-                      nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF)
+                      nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer)
 target_precompile_headers(texgraph_unit_tests REUSE_FROM texgraph_test_support_core)
 gtest_discover_tests(texgraph_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS unit)
 

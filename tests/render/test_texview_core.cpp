@@ -433,13 +433,12 @@ TEST(TexviewCore, RequiredExtensionsItLacksAreRefusedOptionalOnesWarned) {
     QuadScene scene;
     scene.materials = {json::object()};
     scene.quads = {{0, {0, 0, 0}}};
-    scene.extra = {{"extensionsUsed", {"KHR_draco_mesh_compression", "EXT_unknown_thing"}},
-                   {"extensionsRequired", {"KHR_draco_mesh_compression"}}};
+    scene.extra = {{"extensionsUsed", {"KHR_texture_basisu", "EXT_unknown_thing"}},
+                   {"extensionsRequired", {"KHR_texture_basisu"}}};
     const auto refused = view(writeQuadScene(dir / "required", scene), {});
     EXPECT_EQ(refused.run.exitCode, 1);
-    EXPECT_NE(
-        refused.run.output.find("extensionsRequired: texgraph does not implement KHR_draco_mesh_compression"),
-        std::string::npos)
+    EXPECT_NE(refused.run.output.find("extensionsRequired: texgraph does not implement KHR_texture_basisu"),
+              std::string::npos)
         << refused.run.output;
     EXPECT_FALSE(fs::exists(dir / "required" / "view.exr"));
 

@@ -151,6 +151,7 @@ inline constexpr GltfExtensionSupport kSupportedGltfExtensions[] = {
     {"KHR_mesh_quantization",
      "integer and normalized attributes and keyframes decoded as the extension defines"},
     {"KHR_draco_mesh_compression", "compressed primitives decoded with Draco when the file is read"},
+    {"EXT_meshopt_compression", "compressed buffer views decoded with meshoptimizer when the file is read"},
     {"KHR_materials_variants",
      "--variant NAME draws a variant's materials (V steps through them in the window)"},
 };

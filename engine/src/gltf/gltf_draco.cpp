@@ -9,8 +9,6 @@
 
 #include <cstring>
 #include <draco/compression/decode.h>
-#include <nlohmann/json.hpp>
-#include <optional>
 
 namespace texgraph {
 namespace {
@@ -158,55 +156,6 @@ void decodeDracoPrimitives(tinygltf::Model& model, const std::string& source) {
         accessor.bufferView = static_cast<int>(model.bufferViews.size()) - 1;
         accessor.byteOffset = 0;
     }
-}
-
-std::optional<std::string> withDracoPlaceholders(const std::string& bytes, bool binary) {
-    if (bytes.find("KHR_draco_mesh_compression") == std::string::npos) return std::nullopt;
-    // A .glb: a 12-byte header, then the JSON chunk (length, type, text), then the rest as it is.
-    std::size_t jsonStart = 0, jsonLength = bytes.size();
-    if (binary) {
-        if (bytes.size() < 20) return std::nullopt;
-        std::uint32_t length = 0;
-        std::memcpy(&length, bytes.data() + 12, 4);
-        if (length > bytes.size() - 20) return std::nullopt;
-        jsonStart = 20, jsonLength = length;
-    }
-    nlohmann::json document = nlohmann::json::parse(
-        bytes.begin() + static_cast<std::ptrdiff_t>(jsonStart),
-        bytes.begin() + static_cast<std::ptrdiff_t>(jsonStart + jsonLength), nullptr, false);
-    if (document.is_discarded() || !document.is_object() || !document["meshes"].is_array() ||
-        !document["accessors"].is_array())
-        return std::nullopt; // TinyGLTF reports what is wrong with it
-    bool changed = false;
-    for (auto& mesh : document["meshes"])
-        for (auto& primitive : mesh.value("primitives", nlohmann::json::array())) {
-            if (!primitive.is_object() || !primitive.contains("indices") ||
-                !primitive["indices"].is_number_unsigned())
-                continue;
-            const auto draco = primitive.value("extensions", nlohmann::json::object())
-                                   .value("KHR_draco_mesh_compression", nlohmann::json::object());
-            const std::size_t indices = primitive["indices"].get<std::size_t>();
-            if (!draco.contains("bufferView") || indices >= document["accessors"].size()) continue;
-            auto& accessor = document["accessors"][indices];
-            if (accessor.is_object() && !accessor.contains("bufferView")) {
-                accessor["bufferView"] = draco["bufferView"];
-                changed = true;
-            }
-        }
-    if (!changed) return std::nullopt;
-    std::string json = document.dump();
-    if (!binary) return json;
-    while (json.size() % 4 != 0)
-        json.push_back(' ');
-    std::string glb = bytes.substr(0, 12);
-    const auto jsonSize = static_cast<std::uint32_t>(json.size());
-    glb.append(reinterpret_cast<const char*>(&jsonSize), 4);
-    glb.append(bytes, 16, 4); // the chunk type, "JSON"
-    glb += json;
-    glb.append(bytes, 20 + jsonLength, std::string::npos);
-    const auto total = static_cast<std::uint32_t>(glb.size());
-    std::memcpy(glb.data() + 8, &total, 4);
-    return glb;
 }
 
 } // namespace texgraph

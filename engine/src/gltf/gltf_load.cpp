@@ -3,6 +3,8 @@
 #include "gltf/gltf_document.hpp"
 #include "gltf/gltf_draco.hpp"
 #include "gltf/gltf_images.hpp"
+#include "gltf/gltf_meshopt.hpp"
+#include "gltf/gltf_prepass.hpp"
 #include "gltf/gltf_uris.hpp"
 #include "texgraph/error.hpp"
 
@@ -182,7 +184,7 @@ std::unique_ptr<GltfDocument::Impl> readGltfFile(const std::filesystem::path& pa
     const bool binary = extension == ".glb";
     std::ifstream file(path, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-    const std::optional<std::string> placeheld = withDracoPlaceholders(bytes, binary);
+    const std::optional<std::string> placeheld = withCompressionPlaceholders(bytes, binary);
     bool loaded = false;
     if (placeheld) {
         const auto* data = reinterpret_cast<const unsigned char*>(placeheld->data());
@@ -202,6 +204,7 @@ std::unique_ptr<GltfDocument::Impl> readGltfFile(const std::filesystem::path& pa
             warnings->push_back(impl->name + ": " + line);
     impl->encodedImages.resize(impl->model.images.size());
     // Before anything reads an accessor: a compressed primitive's accessors have no data until decoded.
+    decodeMeshoptViews(impl->model, impl->name);
     decodeDracoPrimitives(impl->model, impl->name);
 
     impl->inputFiles.push_back(path);
