@@ -145,6 +145,11 @@ void addOptions(CLI::App& app, Options& o) {
                         text.find_first_not_of("0123456789") == std::string::npos);
             },
             "expected all, none or an animation index"));
+    app.add_option(
+           "--punctual-lights", o.punctualLights,
+           "on: the file's KHR_lights_punctual lights light the pbr shading as well as the environment")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"on", "off"}));
     app.add_option("--variant", o.variant,
                    "KHR_materials_variants: draw the materials of this variant (a name or an index)");
     app.add_flag("--explain", o.explain, "Print the variants, passes and images the scene needs, and why");

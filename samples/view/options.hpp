@@ -22,7 +22,8 @@ struct Options {
     std::string screenshot, form = "multitexture", intermediate = "rgba16f", lightmap = "on";
     std::string animation = "all"; // all, none, or an index
     std::string variant;           // KHR_materials_variants: a variant's name or index
-    float time = -1.0f;            // seconds into the animations; negative: the rest pose
+    std::string punctualLights = "on";
+    float time = -1.0f; // seconds into the animations; negative: the rest pose
     int cameraIndex = -1, envSize = 128;
     float exposure = 1.0f, progressAfter = 1.0f;
     bool explain = false, window = false, report = false;

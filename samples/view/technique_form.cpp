@@ -43,6 +43,7 @@ texgraph::MaterialTechniqueOptions loweringOf(const Options& o, const texgraph::
                                               const texgraph::TextureSource& environment) {
     texgraph::MaterialTechniqueOptions lowering{.lightmaps = o.lightmap != "off",
                                                 .prelit = o.lightmap == "prelit",
+                                                .punctualLights = o.punctualLights == "on",
                                                 .look = settingsOf(o).look,
                                                 .reflection = environment};
     for (const std::string& option : o.techniques) {

@@ -6,6 +6,7 @@
 
 #define TEXGRAPH_MAX_STAGE_SLOTS 32
 #define TEXGRAPH_FIRST_UNIT_BINDING 2 // then one binding per texture unit, then the targets a pass reads
+#define TEXGRAPH_MAX_PUNCTUAL_LIGHTS 8 // image_lighting.hpp's kMaxPunctualLights
 
 layout(set = 0, binding = 0, std140) uniform FrameBlock {
     mat4 viewProjection;
@@ -20,6 +21,11 @@ layout(set = 0, binding = 0, std140) uniform FrameBlock {
     mat4 environmentFromWorld;
     vec4 irradiance[9];
     vec4 imageLighting;
+    // KHR_lights_punctual lights, four vec4 each: position and type (0 directional, 1 point, 2 spot),
+    // direction and range (0: infinite), colour x intensity, the spot cone's scale and offset; x of
+    // punctualCount: how many.
+    vec4 punctual[4 * TEXGRAPH_MAX_PUNCTUAL_LIGHTS];
+    vec4 punctualCount;
 } frame;
 
 struct StageUniforms {

@@ -51,6 +51,31 @@ glm::dvec2 directionalAlbedo(double nDotV, double roughness, int samples);
 glm::dvec3 metallicRoughnessRadiance(const glm::dvec3& baseColor, double metallic,
                                      const glm::dvec3& irradiance, const glm::dvec3& prefiltered,
                                      const glm::dvec2& albedo);
+// A glTF KHR_lights_punctual light in world space. Intensity is in candela (point, spot) or lux
+// (directional); a spot's cone is given as the extension recommends, attenuation = saturate(cos x scale +
+// offset)^2 with scale 1 / max(0.001, cos(inner) - cos(outer)) and offset -cos(outer) x scale.
+struct PunctualLight {
+    enum class Type { Directional, Point, Spot };
+    Type type = Type::Point;
+    glm::vec3 position{0.0f};
+    glm::vec3 direction{0.0f, 0.0f, -1.0f}; // where it shines (unit)
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;
+    float range = 0.0f; // 0: infinite
+    float coneScale = 0.0f, coneOffset = 1.0f;
+};
+inline constexpr int kMaxPunctualLights =
+    8; // what a frame passes to the shaders (TEXGRAPH_MAX_PUNCTUAL_LIGHTS)
+// The cone terms of a spot light of these half-angles (radians).
+void setSpotCone(PunctualLight& light, double innerConeAngle, double outerConeAngle);
+// The radiance the metallic-roughness BRDF reflects towards the eye from the lights, at a surface point of
+// unit normal `n`, unit `toEye`, world position `position`: for each light, (diffuse (1 - F) c / pi +
+// F D V) x colour x intensity x attenuation x n.l, with the extension's range window
+// clamp(1 - (d / range)^4, 0, 1) / d^2 (1 / d^2 without a range) and the spot cone. The double-precision
+// twin of shaders/include/technique_image_lighting.glsl's punctualRadiance.
+glm::dvec3 punctualLightRadiance(const glm::dvec3& baseColor, double metallic, double roughness,
+                                 const glm::dvec3& n, const glm::dvec3& toEye, const glm::dvec3& position,
+                                 const std::vector<PunctualLight>& lights);
 // n.v as the albedo table is looked up at: kept off zero, where grazing views would divide by it.
 double imageLightingNDotV(const glm::dvec3& normal, const glm::dvec3& toEye);
 

@@ -75,6 +75,9 @@ struct MaterialTechniqueOptions {
     // baked once into a texture over the light map's UV set (prelightChain, by the renderer at load) and
     // drawn with that one texture; occlusion and emission stay stages.
     bool prelit = false;
+    // KHR_lights_punctual: the scene's lights light the metallic-roughness BRDF as well (its techniques
+    // then have LightModel::punctualLights, and the frame passes ViewScene::lights).
+    bool punctualLights = true;
     // The shading (the metallic-roughness BRDF, or the lecture's techniques) or a debug view, which shows
     // one input of the material instead (view_frame.hpp). The debug views are opaque and keep MASK's test.
     ViewLook look;

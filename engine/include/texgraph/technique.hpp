@@ -233,6 +233,9 @@ struct LightModel {
     // GL_LIGHT_MODEL_TWO_SIDE: back-facing fragments are lit with the normal turned around (the back
     // material is the front one). Off, as in OpenGL, a back face is lit as its front would be.
     bool twoSide = false;
+    // METALLIC_ROUGHNESS stages add the frame's punctual lights (glTF's KHR_lights_punctual, through the
+    // same BRDF) to its image lighting. Off: the code is not in the shader at all.
+    bool punctualLights = false;
     bool operator==(const LightModel&) const = default;
 };
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "texgraph/image.hpp"
+#include "texgraph/image_lighting.hpp"
 #include "texgraph/load_progress.hpp"
 #include "texgraph/mesh.hpp"
 #include "texgraph/sampler_desc.hpp"
@@ -107,6 +108,14 @@ struct ViewCamera {
     int node = -1;         // the node it hangs from (a pose moves it)
 };
 
+// A KHR_lights_punctual light of the scene: the light as the shading takes it (world space, under the
+// current pose) and the node it hangs from.
+struct ViewLight {
+    std::string name;
+    PunctualLight light;
+    int node = -1;
+};
+
 struct ViewScene {
     std::filesystem::path path;
     std::vector<ViewPrimitive> primitives;
@@ -114,6 +123,7 @@ struct ViewScene {
     std::vector<ViewTexture> textures;
     std::vector<ViewImage> images;
     std::vector<ViewCamera> cameras;
+    std::vector<ViewLight> lights;     // in scene order
     std::vector<std::string> warnings; // unknown optional extensions, skipped primitives, TinyGLTF's notes
     std::vector<std::string> extensionsUsed, extensionsRequired; // as the file lists them
     // KHR_materials_variants: the variants' names, and the one the primitives' materials are of (-1: none).
@@ -152,6 +162,8 @@ inline constexpr GltfExtensionSupport kSupportedGltfExtensions[] = {
      "integer and normalized attributes and keyframes decoded as the extension defines"},
     {"KHR_draco_mesh_compression", "compressed primitives decoded with Draco when the file is read"},
     {"EXT_meshopt_compression", "compressed buffer views decoded with meshoptimizer when the file is read"},
+    {"KHR_lights_punctual", "point, spot and directional lights added to the pbr shading, with the "
+                            "extension's range and cone falloff"},
     {"KHR_materials_variants",
      "--variant NAME draws a variant's materials (V steps through them in the window)"},
 };

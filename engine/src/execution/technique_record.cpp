@@ -150,6 +150,16 @@ void TechniqueRenderer::record(PreparedTechnique& preparedTechnique, const Techn
                 block.irradiance[i] = glm::vec4(lighting.lighting->irradiance()[i], 0.0f);
             block.imageLighting = {static_cast<float>(lighting.lighting->levelCount() - 1), lighting.exposure,
                                    0.0f, 0.0f};
+            const std::size_t count =
+                std::min(lighting.punctual.size(), static_cast<std::size_t>(kMaxPunctualLights));
+            for (std::size_t i = 0; i < count; ++i) {
+                const PunctualLight& light = lighting.punctual[i];
+                block.punctual[4 * i] = glm::vec4(light.position, static_cast<float>(light.type));
+                block.punctual[4 * i + 1] = glm::vec4(light.direction, light.range);
+                block.punctual[4 * i + 2] = glm::vec4(light.color * light.intensity, 0.0f);
+                block.punctual[4 * i + 3] = glm::vec4(light.coneScale, light.coneOffset, 0.0f, 0.0f);
+            }
+            block.punctualCount.x = static_cast<float>(count);
         }
         write(state.frameBlocks[index], &block, sizeof(block));
     };

@@ -56,6 +56,8 @@ void lowerMetallicRoughness(Lowering& l) {
         addLightmap(l);
     } else {
         const glm::vec4 factors(0.0f, l.material.roughnessFactor, l.material.metallicFactor, 1.0f);
+        // The scene's KHR_lights_punctual lights join the image lighting (only where the scene has some).
+        l.t.lightModel.punctualLights = l.options.punctualLights && !l.scene.lights.empty();
         Stage lit = combined(rgb(CombineFunction::MetallicRoughness, kPrevious, kTexture, kConstant),
                              kKeepAlpha, factors);
         l.t.stages.push_back(l.key.has(MaterialSlot::MetallicRoughness)

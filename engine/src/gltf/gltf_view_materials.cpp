@@ -299,4 +299,50 @@ std::vector<ViewCamera> viewCameras(const tinygltf::Model& model, const std::str
     return cameras;
 }
 
+std::vector<ViewLight> viewLights(const tinygltf::Model& model, const std::string& source) {
+    std::vector<ViewLight> lights;
+    visitSceneNodes(model, source, [&](int node, const glm::dmat4&) {
+        const auto& extensions = model.nodes[static_cast<std::size_t>(node)].extensions;
+        const auto found = extensions.find("KHR_lights_punctual");
+        if (found == extensions.end()) return;
+        const std::string path = "nodes[" + std::to_string(node) + "].extensions.KHR_lights_punctual.light";
+        const auto& value = found->second.Get("light");
+        const int index = value.IsNumber() ? value.GetNumberAsInt() : -1;
+        if (index < 0 || static_cast<std::size_t>(index) >= model.lights.size())
+            throw Error(source + ": " + path + ": light " + std::to_string(index) + " does not exist");
+        const tinygltf::Light& file = model.lights[static_cast<std::size_t>(index)];
+        const std::string lightPath =
+            source + ": extensions.KHR_lights_punctual.lights[" + std::to_string(index) + "]";
+        ViewLight light{.name = file.name.empty() ? "light " + std::to_string(index) : file.name,
+                        .light = {},
+                        .node = node};
+        PunctualLight& l = light.light;
+        if (file.type == "directional")
+            l.type = PunctualLight::Type::Directional;
+        else if (file.type == "point")
+            l.type = PunctualLight::Type::Point;
+        else if (file.type == "spot")
+            l.type = PunctualLight::Type::Spot;
+        else
+            throw Error(lightPath + ".type: \"" + file.type + "\" is not directional, point or spot");
+        if (file.color.size() == 3)
+            for (int c = 0; c < 3; ++c)
+                l.color[c] = factor(file.color[static_cast<std::size_t>(c)], lightPath + ".color", 0, 1);
+        l.intensity = factor(file.intensity, lightPath + ".intensity", 0, 1e12);
+        l.range = file.range > 0.0 ? factor(file.range, lightPath + ".range", 1e-9, 1e30) : 0.0f;
+        if (l.type == PunctualLight::Type::Spot) {
+            const double inner =
+                factor(file.spot.innerConeAngle, lightPath + ".spot.innerConeAngle", 0, 1.5707964);
+            const double outer =
+                factor(file.spot.outerConeAngle, lightPath + ".spot.outerConeAngle", 0, 1.5707964);
+            if (inner >= outer)
+                throw Error(lightPath + ".spot: innerConeAngle " + std::to_string(inner) +
+                            " is not below outerConeAngle " + std::to_string(outer));
+            setSpotCone(l, inner, outer);
+        }
+        lights.push_back(light);
+    });
+    return lights;
+}
+
 } // namespace texgraph

@@ -15,6 +15,8 @@ std::vector<ViewTexture> viewTextures(const tinygltf::Model& model);
 std::vector<ViewMaterial> viewMaterials(const tinygltf::Model& model);
 // The cameras of the scene's nodes, with their world matrices; messages name `source`.
 std::vector<ViewCamera> viewCameras(const tinygltf::Model& model, const std::string& source);
+// The KHR_lights_punctual lights of the scene's nodes (world placement comes from the pose).
+std::vector<ViewLight> viewLights(const tinygltf::Model& model, const std::string& source);
 
 // Every node of the file with its rest transform and parent (the hierarchy checked by visitSceneNodes
 // first), and an order that puts parents first; skins and animations, every index and accessor checked.

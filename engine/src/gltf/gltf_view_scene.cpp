@@ -135,6 +135,7 @@ ViewScene loadViewScene(const std::filesystem::path& path, const LoadProgressCal
     scene.textures = named(source, [&] { return viewTextures(model); });
     scene.materials = named(source, [&] { return viewMaterials(model); });
     scene.cameras = viewCameras(model, source);
+    scene.lights = viewLights(model, source);
     scene.primitives = viewPrimitives(*document, scene.warnings);
     if (scene.primitives.empty()) throw Error(source + ": the scene draws no triangles");
     scene.nodes = viewNodes(model, scene.nodeOrder);

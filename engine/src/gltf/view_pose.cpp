@@ -205,6 +205,12 @@ void poseViewScene(ViewScene& scene, double seconds, int animation) {
             node.parent >= 0 ? scene.nodes[static_cast<std::size_t>(node.parent)].world : glm::dmat4(1.0);
         node.world = parent * localOf(node, pose.translation, pose.rotation, pose.scale);
     }
+    for (ViewLight& light : scene.lights) {
+        const glm::dmat4& world = scene.nodes[static_cast<std::size_t>(light.node)].world;
+        light.light.position = glm::vec3(world * glm::dvec4(0.0, 0.0, 0.0, 1.0));
+        const glm::dvec3 direction = glm::dmat3(world) * glm::dvec3(0.0, 0.0, -1.0); // lights shine down -z
+        if (glm::length(direction) > 0.0) light.light.direction = glm::vec3(glm::normalize(direction));
+    }
     for (ViewCamera& camera : scene.cameras)
         if (camera.node >= 0)
             camera.world = glm::mat4(scene.nodes[static_cast<std::size_t>(camera.node)].world);

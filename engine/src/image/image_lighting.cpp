@@ -13,6 +13,7 @@ namespace texgraph {
 namespace {
 
 constexpr double kPi = glm::pi<double>();
+constexpr double kMinPunctualAlpha = 0.002; // technique_image_lighting.glsl's too
 
 // The Hammersley point set: evenly spread and the same every run, so prefiltering is deterministic.
 glm::dvec2 hammersley(int i, int count) {
@@ -91,6 +92,55 @@ double smithVisibility(double nDotL, double nDotV, double alpha) {
     const double ggxL = nDotV * std::sqrt(nDotL * nDotL * (1.0 - a2) + a2);
     const double sum = ggxV + ggxL;
     return sum > 0.0 ? 0.5 / sum : 0.0;
+}
+
+void setSpotCone(PunctualLight& light, double innerConeAngle, double outerConeAngle) {
+    const double scale = 1.0 / std::max(0.001, std::cos(innerConeAngle) - std::cos(outerConeAngle));
+    light.coneScale = static_cast<float>(scale);
+    light.coneOffset = static_cast<float>(-std::cos(outerConeAngle) * scale);
+}
+
+glm::dvec3 punctualLightRadiance(const glm::dvec3& baseColor, double metallic, double roughness,
+                                 const glm::dvec3& n, const glm::dvec3& toEye, const glm::dvec3& position,
+                                 const std::vector<PunctualLight>& lights) {
+    // A mirror's highlight of a point light is a delta: alpha is kept off zero, where D divides by zero.
+    const double alpha = std::max(roughness * roughness, kMinPunctualAlpha);
+    const glm::dvec3 f0 = glm::mix(glm::dvec3(0.04), baseColor, metallic);
+    const glm::dvec3 diffuseColor = glm::mix(baseColor, glm::dvec3(0.0), metallic);
+    glm::dvec3 radiance(0.0);
+    for (std::size_t i = 0; i < lights.size() && i < static_cast<std::size_t>(kMaxPunctualLights); ++i) {
+        const PunctualLight& light = lights[i];
+        glm::dvec3 toLight = -glm::dvec3(light.direction);
+        double attenuation = 1.0;
+        if (light.type != PunctualLight::Type::Directional) {
+            const glm::dvec3 offset = glm::dvec3(light.position) - position;
+            const double distance = glm::length(offset);
+            if (distance <= 0.0) continue;
+            toLight = offset / distance;
+            const double window =
+                light.range > 0.0f ? std::clamp(1.0 - std::pow(distance / light.range, 4.0), 0.0, 1.0) : 1.0;
+            attenuation = window / (distance * distance);
+            if (light.type == PunctualLight::Type::Spot) {
+                const double cone = std::clamp(
+                    glm::dot(glm::dvec3(light.direction), -toLight) * light.coneScale + light.coneOffset, 0.0,
+                    1.0);
+                attenuation *= cone * cone;
+            }
+        }
+        const double nDotL = std::clamp(glm::dot(n, toLight), 0.0, 1.0);
+        if (nDotL <= 0.0 || attenuation <= 0.0) continue;
+        const double nDotV = std::clamp(glm::dot(n, toEye), 0.0, 1.0);
+        const glm::dvec3 h = glm::normalize(toLight + toEye);
+        const double nDotH = std::clamp(glm::dot(n, h), 0.0, 1.0);
+        const double vDotH = std::clamp(glm::dot(toEye, h), 0.0, 1.0);
+        const glm::dvec3 fresnel = f0 + (1.0 - f0) * std::pow(1.0 - vDotH, 5.0);
+        const glm::dvec3 diffuse = (1.0 - fresnel) * diffuseColor / kPi;
+        const glm::dvec3 specular =
+            fresnel * ggxDistribution(nDotH, alpha) * smithVisibility(nDotL, nDotV, alpha);
+        radiance += (diffuse + specular) * glm::dvec3(light.color) * static_cast<double>(light.intensity) *
+                    attenuation * nDotL;
+    }
+    return radiance;
 }
 
 glm::dvec2 directionalAlbedo(double nDotV, double roughness, int samples) {

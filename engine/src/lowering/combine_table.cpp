@@ -103,8 +103,9 @@ constexpr std::array<CombineFunctionInfo, 9> kCombineFunctions{{
      [](const V& base, const V& values, const V& factors, const ImageLightingLookup& lighting) {
          const double roughness = std::clamp(values.g * factors.g, 0.0, 1.0);
          const double metallic = std::clamp(values.b * factors.b, 0.0, 1.0);
-         return metallicRoughnessRadiance(base, metallic, lighting.irradiance(),
-                                          lighting.prefiltered(roughness), lighting.albedo(roughness)) *
+         return (metallicRoughnessRadiance(base, metallic, lighting.irradiance(),
+                                           lighting.prefiltered(roughness), lighting.albedo(roughness)) +
+                 lighting.punctual(base, metallic, roughness)) *
                 lighting.exposure();
      }},
 }};

@@ -81,8 +81,9 @@ class FragmentImageLighting final : public ImageLightingLookup {
 public:
     FragmentImageLighting(const ReferenceImageLighting& lighting,
                           const std::vector<std::array<Image, 6>>& levels, const glm::dvec3& worldNormal,
-                          const glm::dvec3& worldToEye)
-        : lighting_(lighting), levels_(levels) {
+                          const glm::dvec3& worldToEye, const glm::dvec3& worldPosition, bool punctualLights)
+        : lighting_(lighting), levels_(levels), worldPosition_(worldPosition),
+          punctualLights_(punctualLights) {
         const auto unit = [](const glm::dvec3& v) {
             const double lengthSquared = glm::dot(v, v);
             return lengthSquared > 1e-30 && lengthSquared < 1e30 ? v / std::sqrt(lengthSquared)
@@ -90,6 +91,8 @@ public:
         };
         normal_ = unit(lighting.environmentFromWorld * worldNormal);
         toEye_ = unit(lighting.environmentFromWorld * worldToEye);
+        worldNormal_ = unit(worldNormal);
+        worldToEye_ = unit(worldToEye);
         reflected_ = 2.0 * glm::dot(normal_, toEye_) * normal_ - toEye_;
     }
     glm::dvec3 irradiance() const override {
@@ -113,11 +116,17 @@ public:
         return {v[0], v[1]};
     }
     double exposure() const override { return lighting_.exposure; }
+    glm::dvec3 punctual(const glm::dvec3& baseColor, double metallic, double roughness) const override {
+        if (!punctualLights_) return glm::dvec3(0.0);
+        return punctualLightRadiance(baseColor, metallic, roughness, worldNormal_, worldToEye_,
+                                     worldPosition_, lighting_.punctual);
+    }
 
 private:
     const ReferenceImageLighting& lighting_;
     const std::vector<std::array<Image, 6>>& levels_;
-    glm::dvec3 normal_, toEye_, reflected_;
+    glm::dvec3 normal_, toEye_, reflected_, worldNormal_, worldToEye_, worldPosition_;
+    bool punctualLights_;
 };
 
 // Two-sided lighting lights a back-facing fragment with its normals turned around (-1); otherwise +1.
@@ -179,8 +188,10 @@ glm::dvec4 ReferenceFragmentShader::chain(const std::vector<Stage>& stages, Prim
         return referenceCombineChain(stages, values, primaryColor(primary, site), shading_.quantizeBits);
     if (technique_.bump.variant != BumpVariant::None)
         throw Error("reference: image lighting at a bumped normal is not modelled here");
+    const glm::dvec3 position = interpolate(site, site.centre).worldPosition;
     const FragmentImageLighting lighting(*shading_.imageLighting, prefilteredLevels_, shadingNormal(site),
-                                         shading_.eye - interpolate(site, site.centre).worldPosition);
+                                         shading_.eye - position, position,
+                                         technique_.lightModel.punctualLights);
     return referenceCombineChain(stages, values, primaryColor(primary, site), shading_.quantizeBits,
                                  &lighting);
 }

@@ -988,7 +988,9 @@ std::string PassBuilder::fragmentShader() {
         out << "layout(set = 0, binding = " << imageLightingBinding()
             << ") uniform samplerCube imageLightingPrefiltered;\n"
             << "layout(set = 0, binding = " << imageLightingBinding() + 1
-            << ") uniform sampler2D imageLightingAlbedo;\n#include \"include/technique_image_lighting.glsl\"\n\n";
+            << ") uniform sampler2D imageLightingAlbedo;\n"
+            << (technique_.lightModel.punctualLights ? "#define TEXGRAPH_PUNCTUAL_LIGHTS\n" : "")
+            << "#include \"include/technique_image_lighting.glsl\"\n\n";
     out << body.str() << main.str();
     return out.str();
 }

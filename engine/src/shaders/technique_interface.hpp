@@ -20,6 +20,8 @@ struct FrameBlock {
     glm::mat4 environmentFromWorld{1.0f};
     std::array<glm::vec4, 9> irradiance{};
     glm::vec4 imageLighting{0.0f, 1.0f, 0.0f, 0.0f}; // x: prefiltered levels - 1, y: exposure
+    std::array<glm::vec4, 4 * 8> punctual{};         // kMaxPunctualLights lights of four vec4
+    glm::vec4 punctualCount{0.0f};
 };
 
 struct StageUniforms {
@@ -42,7 +44,7 @@ struct TechniqueDrawBlock {
 };
 
 static_assert(sizeof(StageUniforms) == 144);
-static_assert(sizeof(FrameBlock) == 2 * 64 + 5 * 16 + 64 + 9 * 16 + 16);
+static_assert(sizeof(FrameBlock) == 2 * 64 + 5 * 16 + 64 + 9 * 16 + 16 + 4 * 8 * 16 + 16);
 static_assert(sizeof(PassBlock) == 144 * kMaxStageSlots + 80);
 
 } // namespace texgraph

@@ -111,7 +111,7 @@ ViewAnalysis analyseViewScene(const ViewScene& scene, ViewShading shading) {
             analysis.imagesUsed[static_cast<std::size_t>(scene.textures[texture].image)] = true; // decoded
             analysis.notes.back().push_back(
                 "light map (MOZ_lightmap) on TEXCOORD_" + std::to_string(lightmap.texCoord) +
-                ": applied by the pass graph's forms (--form multitexture, multipass), not by the viewer's shader");
+                ": base colour x E / pi in place of the environment's light (--lightmap off: the environment)");
         }
         for (int s = 0; s < kMaterialSlotCount; ++s) {
             if (!key.textures[static_cast<std::size_t>(s)]) continue;
@@ -150,6 +150,17 @@ std::string explainViewAnalysis(const ViewScene& scene, const ViewAnalysis& anal
         const ViewAnimation& animation = scene.animations[a];
         out << "animation " << a << " \"" << animation.name << "\": " << plural(animation.channels.size(), "channel")
             << ", keys from " << animation.start << " to " << animation.end << " s (--time poses it)\n";
+    }
+    for (std::size_t l = 0; l < scene.lights.size(); ++l) {
+        static constexpr const char* kTypes[] = {"directional", "point", "spot"};
+        const ViewLight& light = scene.lights[l];
+        out << "light " << l << " \"" << light.name << "\": " << kTypes[static_cast<int>(light.light.type)]
+            << " (node " << light.node << "), intensity " << light.light.intensity
+            << (light.light.type == PunctualLight::Type::Directional ? " lux" : " cd")
+            << (l < static_cast<std::size_t>(kMaxPunctualLights)
+                    ? ", lights the pbr shading"
+                    : ", not drawn: the shading takes the first " + std::to_string(kMaxPunctualLights))
+            << "\n";
     }
     for (std::size_t k = 0; k < scene.skins.size(); ++k)
         out << "skin " << k << (scene.skins[k].name.empty() ? "" : " \"" + scene.skins[k].name + "\"") << ": "

@@ -328,9 +328,10 @@ Light readLight(const JsonNode& node) {
 }
 
 LightModel readLightModel(const JsonNode& node) {
-    node.expectObject({"twoSide"});
+    node.expectObject({"twoSide", "punctualLights"});
     LightModel model;
     readMember(node, "twoSide", model.twoSide, readBool);
+    readMember(node, "punctualLights", model.punctualLights, readBool);
     return model;
 }
 

@@ -17,6 +17,13 @@ namespace {
 
 constexpr std::string_view kAutoNote = "AUTO chose ";
 
+std::vector<PunctualLight> punctualLightsOf(const ViewScene& scene) {
+    std::vector<PunctualLight> lights;
+    for (const ViewLight& light : scene.lights)
+        lights.push_back(light.light);
+    return lights;
+}
+
 // Every SUPPLIED texture source a technique reads: its stages' and its supplied normal map.
 void collectSupplied(const Technique& technique, std::vector<TextureSource>& sources) {
     auto add = [&](const std::vector<Stage>& stages) {
@@ -222,7 +229,8 @@ TechniqueFrame SceneTechniqueRenderer::techniqueFrameOf(const ViewFrame& frame,
             .clearColor = settings.clearColor,
             .imageLighting = FrameImageLighting{.lighting = &lighting_,
                                                 .environmentFromWorld = environmentFromGltfWorld(),
-                                                .exposure = settings.exposure}};
+                                                .exposure = settings.exposure,
+                                                .punctual = punctualLightsOf(*scene_)}};
 }
 
 void SceneTechniqueRenderer::render(const RenderTarget& target, const ViewFrame& frame,

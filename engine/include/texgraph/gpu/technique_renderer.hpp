@@ -7,6 +7,7 @@
 #include "texgraph/gpu/gpu_environment.hpp"
 #include "texgraph/gpu/gpu_mesh.hpp"
 #include "texgraph/gpu/image_lighting.hpp"
+#include "texgraph/image_lighting.hpp"
 #include "texgraph/gpu/pipeline.hpp"
 #include "texgraph/gpu/render_target.hpp"
 #include "texgraph/gpu/texture.hpp"
@@ -46,6 +47,9 @@ struct FrameImageLighting {
     const GpuImageLighting* lighting = nullptr;
     glm::mat3 environmentFromWorld{1.0f};
     float exposure = 1.0f;
+    // KHR_lights_punctual lights, world space, that techniques with LightModel::punctualLights add (the
+    // first kMaxPunctualLights).
+    std::vector<PunctualLight> punctual;
 };
 
 // A camera given by its matrices (a glTF file's camera, a viewer's orbit) and world position.
