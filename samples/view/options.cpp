@@ -51,6 +51,18 @@ texgraph::EnvironmentImages loadEnvironment(const texgraph::TextureSource& sourc
                                      source.environment.from, source.path);
 }
 
+std::optional<std::array<float, 3>> parseBackgroundColor(const std::string& text) {
+    std::array<float, 3> values{};
+    char comma1 = 0, comma2 = 0;
+    std::istringstream in(text);
+    if (!(in >> values[0] >> comma1 >> values[1] >> comma2 >> values[2]) || comma1 != ',' || comma2 != ',' ||
+        !in.eof())
+        return std::nullopt;
+    for (const float v : values)
+        if (!(v >= 0.0f && v <= 1.0f)) return std::nullopt;
+    return values;
+}
+
 std::optional<std::array<float, 3>> parseOrbit(const std::string& text) {
     std::array<float, 3> values{};
     char comma1 = 0, comma2 = 0;
@@ -150,6 +162,15 @@ void addOptions(CLI::App& app, Options& o) {
            "on: the file's KHR_lights_punctual lights light the pbr shading as well as the environment")
         ->capture_default_str()
         ->check(CLI::IsMember({"on", "off"}));
+    app.add_option(
+           "--background", o.background,
+           "What the scene is drawn over: env (the environment), blur (it blurred) or R,G,B (a linear "
+           "colour, each in [0, 1]); default: env when --env names one, else dark grey")
+        ->check(checkedBy(
+            [](const std::string& text) {
+                return text == "env" || text == "blur" || parseBackgroundColor(text).has_value();
+            },
+            "expected env, blur or R,G,B with each in [0, 1]"));
     app.add_option("--variant", o.variant,
                    "KHR_materials_variants: draw the materials of this variant (a name or an index)");
     app.add_flag("--explain", o.explain, "Print the variants, passes and images the scene needs, and why");

@@ -23,7 +23,8 @@ struct Options {
     std::string animation = "all"; // all, none, or an index
     std::string variant;           // KHR_materials_variants: a variant's name or index
     std::string punctualLights = "on";
-    float time = -1.0f; // seconds into the animations; negative: the rest pose
+    std::string background; // env, blur or R,G,B; empty: env where --env names one, else the clear colour
+    float time = -1.0f;     // seconds into the animations; negative: the rest pose
     int cameraIndex = -1, envSize = 128;
     float exposure = 1.0f, progressAfter = 1.0f;
     bool explain = false, window = false, report = false;
@@ -34,6 +35,9 @@ void addOptions(CLI::App& app, Options& o);
 // The animation index (texgraph::kAllAnimations, kNoAnimation or 0, 1, ...) of --animation's text; throws
 // texgraph::Error naming the scene when it has no such animation.
 int animationOf(const std::string& text, const texgraph::ViewScene& scene);
+
+// --background's R,G,B (linear, each in [0, 1]); nothing for env, blur or anything else.
+std::optional<std::array<float, 3>> parseBackgroundColor(const std::string& text);
 
 // YAW,PITCH,DIST; nothing when the text is not that.
 std::optional<std::array<float, 3>> parseOrbit(const std::string& text);

@@ -14,10 +14,13 @@ texgraph::SceneForm sceneFormOf(const Options& o) {
 }
 
 texgraph::ViewSettings settingsOf(const Options& o) {
-    return {
+    texgraph::ViewSettings settings{
         .look = {.shading = o.shading == "pbr" ? texgraph::ViewShading::Pbr : texgraph::ViewShading::Classic,
                  .debug = texgraph::viewDebugFromName(o.debugView).value_or(texgraph::ViewDebug::None)},
         .exposure = o.exposure};
+    if (const auto color = parseBackgroundColor(o.background))
+        settings.clearColor = {(*color)[0], (*color)[1], (*color)[2], 1.0f};
+    return settings;
 }
 
 namespace {
@@ -46,6 +49,14 @@ texgraph::MaterialTechniqueOptions loweringOf(const Options& o, const texgraph::
                                                 .punctualLights = o.punctualLights == "on",
                                                 .look = settingsOf(o).look,
                                                 .reflection = environment};
+    // The environment behind the scene where one is given (as the glTF Sample Viewer shows it), else the
+    // clear colour.
+    const std::string background =
+        o.background.empty() ? (o.env == "procedural" ? "color" : "env") : o.background;
+    using Background = texgraph::MaterialTechniqueOptions::Background;
+    lowering.background = background == "env"    ? Background::Environment
+                          : background == "blur" ? Background::Blurred
+                                                 : Background::Color;
     for (const std::string& option : o.techniques) {
         const auto equals = option.find('=');
         const bool extend = equals > 0 && option[equals - 1] == '+';

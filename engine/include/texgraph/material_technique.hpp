@@ -85,7 +85,16 @@ struct MaterialTechniqueOptions {
     // image lighting is made from. None: metals are drawn without one (a note says so).
     std::optional<TextureSource> reflection;
     std::vector<MaterialOverride> overrides;
+    // What the scene is drawn over in its shaded looks: the clear colour, or `reflection` (the
+    // environment) on a sphere around the eye (environmentBackground), sharp or blurred.
+    enum class Background { Color, Environment, Blurred };
+    Background background = Background::Color;
 };
+
+// The environment as a background: an ENV_CUBE stage indexed by the view direction (the reflected ray's
+// reverse, on a sphere centred on the eye), blurred by reading its chain from a coarse level; drawn first,
+// without depth.
+Technique environmentBackground(const TextureSource& environment, bool blurred);
 
 // The SUPPLIED source of primitive `primitive`'s pre-lit texture ("prelit 4": linear, with mips where the
 // light map's sampler reads them).

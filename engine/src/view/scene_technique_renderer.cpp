@@ -8,6 +8,8 @@
 #include "view/view_textures.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -49,7 +51,8 @@ struct SceneTechniqueRenderer::Look {
     ViewLook look;
     std::vector<MaterialTechnique> techniques;
     std::vector<int> primitiveTechnique;
-    std::vector<int> firstPrimitive; // per technique, a primitive it was lowered from
+    std::vector<int> firstPrimitive; // per technique, a primitive it was lowered from (-1: the background)
+    int background = -1;             // the environment background's technique, drawn first; -1: none
     struct Prepared {
         SceneForm form;
         RenderTargetDesc output;
@@ -73,6 +76,8 @@ SceneTechniqueRenderer::SceneTechniqueRenderer(const Context& context, ShaderCom
     lowering_.exposure = 1.0f; // the frame's exposure is applied to values when it differs
     for (int p = 0; p < static_cast<int>(scene.primitives.size()); ++p)
         meshes_.push_back(std::make_unique<GpuMesh>(context, materialTechniqueMesh(scene, analysis_, p)));
+    if (lowering_.background != MaterialTechniqueOptions::Background::Color && lowering_.reflection)
+        sky_ = std::make_unique<GpuMesh>(context, makeUvSphere(1.0f, 64, 32));
     if (lowering_.prelit) bakePrelitTextures(progress);
     current_ = &lookFor(lowering_.look, progress);
 }
@@ -160,6 +165,17 @@ SceneTechniqueRenderer::Look& SceneTechniqueRenderer::lookFor(const ViewLook& vi
             look->firstPrimitive.push_back(p);
         }
     }
+    // The environment behind the shaded looks (a debug view shows its input over the clear colour).
+    if (sky_ && viewLook.debug == ViewDebug::None) {
+        look->background = static_cast<int>(look->techniques.size());
+        look->techniques.push_back(
+            {.technique =
+                 environmentBackground(*lowering_.reflection,
+                                       lowering_.background == MaterialTechniqueOptions::Background::Blurred),
+             .baseDir = {},
+             .notes = {"drawn first, on a sphere around the eye, behind the scene (--background)"}});
+        look->firstPrimitive.push_back(-1);
+    }
     for (const MaterialTechnique& t : look->techniques)
         look->valued.push_back(t.technique);
     std::vector<const Technique*> techniques;
@@ -192,6 +208,8 @@ const std::vector<Plan>& SceneTechniqueRenderer::prepare(const RenderTarget& tar
     for (std::size_t t = 0; t < look.techniques.size(); ++t) {
         MaterialTechnique& technique = look.techniques[t];
         Form chosen = form.form;
+        if (static_cast<int>(t) == look.background && chosen == Form::Auto)
+            chosen = Form::MultiTexture; // one stage
         if (chosen == Form::Auto) {
             std::vector<TechniqueDraw> draws;
             for (std::size_t p = 0; p < scene_->primitives.size(); ++p)
@@ -255,8 +273,9 @@ void SceneTechniqueRenderer::record(const vk::raii::CommandBuffer& cmd, const Re
         lowering.look = look.look;
         lowering.exposure = settings.exposure;
         for (std::size_t t = 0; t < look.techniques.size(); ++t) // a technique's primitives lower alike
-            look.valued[t] =
-                materialTechnique(*scene_, analysis_, look.firstPrimitive[t], lowering).technique;
+            if (look.firstPrimitive[t] >= 0)
+                look.valued[t] =
+                    materialTechnique(*scene_, analysis_, look.firstPrimitive[t], lowering).technique;
         look.exposure = settings.exposure;
     }
     // Opaque and masked first in scene order, a technique's primitives in one draw list; blended ones after,
@@ -306,6 +325,23 @@ void SceneTechniqueRenderer::record(const vk::raii::CommandBuffer& cmd, const Re
         first = false;
         renderer_.record(prepared.passes[t], look.valued[t], draws, techniqueFrame, target, cmd, timer);
     };
+    if (look.background >= 0) {
+        // A sphere around the eye between the near and far planes (taken from the projection), where the
+        // whole view sees its inside.
+        const glm::mat4 inverse = glm::inverse(frame.projection);
+        const auto depthAt = [&](float ndcZ) {
+            const glm::vec4 p = inverse * glm::vec4(0.0f, 0.0f, ndcZ, 1.0f);
+            return std::abs(p.z / p.w);
+        };
+        const float nearDistance = std::min(depthAt(0.0f), depthAt(1.0f)),
+                    farDistance = std::max(depthAt(0.0f), depthAt(1.0f));
+        const float radius = std::clamp(std::sqrt(nearDistance * farDistance), 4.0f * nearDistance,
+                                        0.5f * std::max(farDistance, 8.0f * nearDistance));
+        const TechniqueDraw sky{
+            .mesh = sky_.get(),
+            .model = glm::scale(glm::translate(glm::mat4(1.0f), frame.eye), glm::vec3(radius))};
+        draw(static_cast<std::size_t>(look.background), std::span(&sky, 1));
+    }
     for (std::size_t t = 0; t < look.techniques.size(); ++t)
         if (!opaque[t].empty()) draw(t, opaque[t]);
     for (std::size_t b = 0; b < blended.size(); ++b)

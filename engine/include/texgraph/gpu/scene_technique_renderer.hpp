@@ -83,6 +83,7 @@ private:
     ViewAnalysis analysis_;
     MaterialTechniqueOptions lowering_;
     std::vector<std::unique_ptr<GpuMesh>> meshes_; // per primitive
+    std::unique_ptr<GpuMesh> sky_;                 // the environment background's sphere, where one is drawn
     std::vector<TextureSource> supplied_;          // the images supplied to the renderer so far
     GpuImageLighting lighting_;
     TechniqueRenderer renderer_;
