@@ -164,6 +164,7 @@ inline constexpr GltfExtensionSupport kSupportedGltfExtensions[] = {
     {"EXT_meshopt_compression", "compressed buffer views decoded with meshoptimizer when the file is read"},
     {"KHR_lights_punctual", "point, spot and directional lights added to the pbr shading, with the "
                             "extension's range and cone falloff"},
+    {"EXT_texture_webp", "WebP images decoded by OpenImageIO, taken over the fallback image"},
     {"KHR_materials_variants",
      "--variant NAME draws a variant's materials (V steps through them in the window)"},
 };

@@ -157,9 +157,17 @@ std::vector<ViewTexture> viewTextures(const tinygltf::Model& model) {
         const auto& texture = model.textures[t];
         const std::string path = at("textures", t);
         ViewTexture result;
-        if (texture.source < 0 || static_cast<std::size_t>(texture.source) >= model.images.size())
-            throw Error(path + ".source: image " + std::to_string(texture.source) + " does not exist");
-        result.image = texture.source;
+        // EXT_texture_webp: OpenImageIO decodes WebP, so its image is taken over the fallback in `source`.
+        std::string sourcePath = path + ".source";
+        int source = texture.source;
+        if (const auto webp = texture.extensions.find("EXT_texture_webp"); webp != texture.extensions.end()) {
+            const auto& value = webp->second.Get("source");
+            sourcePath = path + ".extensions.EXT_texture_webp.source";
+            source = value.IsNumber() ? value.GetNumberAsInt() : -1;
+        }
+        if (source < 0 || static_cast<std::size_t>(source) >= model.images.size())
+            throw Error(sourcePath + ": image " + std::to_string(source) + " does not exist");
+        result.image = source;
         if (texture.sampler >= 0) {
             if (static_cast<std::size_t>(texture.sampler) >= model.samplers.size())
                 throw Error(path + ".sampler: sampler " + std::to_string(texture.sampler) +
