@@ -15,7 +15,8 @@ add_library(texgraph_test_support_core STATIC
   support/golden.cpp
   support/run_program.cpp
   support/quad_scene.cpp
-  support/gltf_builder.cpp)
+  support/gltf_builder.cpp
+  support/texview_run.cpp)
 texgraph_forbid_vulkan(texgraph_test_support_core)
 # One precompiled header per layer, shared: this one by the unit tests, the device one by every device test.
 target_precompile_headers(texgraph_test_support_core PRIVATE <gtest/gtest.h> <glm/glm.hpp>)

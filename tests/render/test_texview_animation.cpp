@@ -5,6 +5,7 @@
 #include "image_compare.hpp"
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
+#include "texview_run.hpp"
 
 #include <filesystem>
 #include <gtest/gtest.h>
@@ -60,15 +61,10 @@ std::pair<double, double> greenSpan(const Image& image, int row) {
 }
 
 Image render(const fs::path& scene, const std::vector<std::string>& extra) {
-    const fs::path out = scene.parent_path() / ("view" + std::to_string(extra.size()) + ".exr");
-    std::vector<std::string> arguments{scene.string(), "--out", out.string(),   "--size",    "64x64",
-                                       "--camera",     "0",     "--debug-view", "base-color"};
+    std::vector<std::string> arguments{"--size", "64x64", "--camera", "0", "--debug-view", "base-color"};
     arguments.insert(arguments.end(), extra.begin(), extra.end());
-    const auto run = runProgram("texgraph-view", arguments, {{"TEXGRAPH_VALIDATION", "1"}});
-    EXPECT_EQ(run.exitCode, 0) << run.output;
-    for (const char* bad : {"Validation Error", "Validation Warning", "VUID-"})
-        EXPECT_EQ(run.output.find(bad), std::string::npos) << run.output;
-    return run.exitCode == 0 ? readImage(out, ColorSpace::Linear) : Image{};
+    return texviewImage(scene, scene.parent_path() / ("view" + std::to_string(extra.size()) + ".exr"),
+                        arguments);
 }
 
 void expectSpan(const Image& image, int row, double left, double right, const std::string& what) {

@@ -6,6 +6,7 @@
 #include "quad_scene.hpp"
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
+#include "texview_run.hpp"
 
 #include <filesystem>
 #include <gtest/gtest.h>
@@ -44,24 +45,13 @@ fs::path smallScene(const fs::path& dir) {
 }
 
 Image render(const fs::path& scene, const fs::path& sky, const std::vector<std::string>& extra) {
-    const fs::path out = scene.parent_path() / ("view-" + std::to_string(extra.size()) + ".exr");
-    std::vector<std::string> arguments{scene.string(),
-                                       "--out",
-                                       out.string(),
-                                       "--size",
-                                       std::to_string(kWidth) + "x" + std::to_string(kHeight),
-                                       "--camera",
-                                       "0",
-                                       "--env",
-                                       sky.string(),
-                                       "--env-size",
-                                       "32"};
+    std::vector<std::string> arguments{"--size",     std::to_string(kWidth) + "x" + std::to_string(kHeight),
+                                       "--camera",   "0",
+                                       "--env",      sky.string(),
+                                       "--env-size", "32"};
     arguments.insert(arguments.end(), extra.begin(), extra.end());
-    const auto run = runProgram("texgraph-view", arguments, {{"TEXGRAPH_VALIDATION", "1"}});
-    EXPECT_EQ(run.exitCode, 0) << run.output;
-    for (const char* bad : {"Validation Error", "Validation Warning", "VUID-", "warning:"})
-        EXPECT_EQ(run.output.find(bad), std::string::npos) << run.output;
-    return run.exitCode == 0 ? readImage(out, ColorSpace::Linear) : Image{};
+    return texviewImage(scene, scene.parent_path() / ("view-" + std::to_string(extra.size()) + ".exr"),
+                        arguments);
 }
 
 // How many pixels of column `x` from the top are white (> 0.99), black (< 0.01) and between.

@@ -10,6 +10,7 @@
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
 #include "texgraph/image_lighting.hpp"
+#include "texview_run.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -59,25 +60,11 @@ fs::path litQuad(const fs::path& dir, const json& light) {
 }
 
 Image render(const fs::path& scene, const std::vector<std::string>& extra = {}) {
-    const fs::path out = scene.parent_path() / "view.exr";
-    fs::remove(out);
-    std::vector<std::string> arguments{scene.string(),
-                                       "--out",
-                                       out.string(),
-                                       "--size",
-                                       std::to_string(kSize) + "x" + std::to_string(kSize),
-                                       "--camera",
-                                       "0",
-                                       "--env",
-                                       (scene.parent_path() / "black.exr").string(),
-                                       "--env-size",
-                                       "16"};
+    std::vector<std::string> arguments{
+        "--size", std::to_string(kSize) + "x" + std::to_string(kSize), "--camera",   "0",
+        "--env",  (scene.parent_path() / "black.exr").string(),        "--env-size", "16"};
     arguments.insert(arguments.end(), extra.begin(), extra.end());
-    const auto run = runProgram("texgraph-view", arguments, {{"TEXGRAPH_VALIDATION", "1"}});
-    EXPECT_EQ(run.exitCode, 0) << run.output;
-    for (const char* bad : {"Validation Error", "Validation Warning", "VUID-", "warning:"})
-        EXPECT_EQ(run.output.find(bad), std::string::npos) << run.output;
-    return run.exitCode == 0 ? readImage(out, ColorSpace::Linear) : Image{};
+    return texviewImage(scene, scene.parent_path() / "view.exr", arguments);
 }
 
 // The mean red of the 2 x 2 pixels around the centre, which straddle (0, 0) by half a pixel each way.

@@ -113,6 +113,21 @@ double maxDifference(const Image& a, const Image& b) {
     return worst;
 }
 
+// Escape closes the window: the viewer exits 0 within 10 s, and its log holds no validation message and no
+// error.
+void expectEscapeClosesCleanly(StartedProgram& viewer, const fs::path& log) {
+    xdotool("key Escape");
+    for (int i = 0; i < 100 && viewer.running(); ++i)
+        std::this_thread::sleep_for(100ms);
+    EXPECT_FALSE(viewer.running()) << "Escape did not close the window";
+    EXPECT_EQ(viewer.exitCode(), 0);
+    std::ifstream in(log);
+    std::stringstream text;
+    text << in.rdbuf();
+    for (const char* bad : {"Validation Error", "Validation Warning", "VUID-", "error"})
+        EXPECT_EQ(text.str().find(bad), std::string::npos) << text.str();
+}
+
 TEST(TexviewWindow, OpensDrawsFollowsInputResizesAndCloses) {
     if (!installed("Xvfb") || !installed("xdotool"))
         GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
@@ -209,16 +224,7 @@ TEST(TexviewWindow, OpensDrawsFollowsInputResizesAndCloses) {
     EXPECT_EQ(resized.width, 400);
     EXPECT_EQ(resized.height, 300);
 
-    xdotool("key Escape");
-    for (int i = 0; i < 100 && viewer.running(); ++i)
-        std::this_thread::sleep_for(100ms);
-    EXPECT_FALSE(viewer.running()) << "Escape did not close the window";
-    EXPECT_EQ(viewer.exitCode(), 0);
-    std::ifstream in(log);
-    std::stringstream text;
-    text << in.rdbuf();
-    for (const char* bad : {"Validation Error", "Validation Warning", "VUID-", "error"})
-        EXPECT_EQ(text.str().find(bad), std::string::npos) << text.str();
+    expectEscapeClosesCleanly(viewer, log);
     unsetenv("DISPLAY");
 }
 
@@ -289,16 +295,7 @@ TEST(TexviewWindow, SpacePlaysAndPausesTheAnimation) {
     EXPECT_LT(idleCpu, 0.4) << "the viewer draws while paused";
     EXPECT_LE(maxDifference(screenshot(shot), paused), 1e-6) << "the pose moved while paused";
 
-    xdotool("key Escape");
-    for (int i = 0; i < 100 && viewer.running(); ++i)
-        std::this_thread::sleep_for(100ms);
-    EXPECT_FALSE(viewer.running()) << "Escape did not close the window";
-    EXPECT_EQ(viewer.exitCode(), 0);
-    std::ifstream in(log);
-    std::stringstream text;
-    text << in.rdbuf();
-    for (const char* bad : {"Validation Error", "Validation Warning", "VUID-", "error"})
-        EXPECT_EQ(text.str().find(bad), std::string::npos) << text.str();
+    expectEscapeClosesCleanly(viewer, log);
     unsetenv("DISPLAY");
 }
 
@@ -337,16 +334,7 @@ TEST(TexviewWindow, VStepsThroughTheMaterialVariants) {
     EXPECT_LE(maxDifference(screenshot(shot), expected[0]), 1.0 / 255 + 1e-6)
         << "V: the file's materials again";
 
-    xdotool("key Escape");
-    for (int i = 0; i < 100 && viewer.running(); ++i)
-        std::this_thread::sleep_for(100ms);
-    EXPECT_FALSE(viewer.running()) << "Escape did not close the window";
-    EXPECT_EQ(viewer.exitCode(), 0);
-    std::ifstream in(log);
-    std::stringstream text;
-    text << in.rdbuf();
-    for (const char* bad : {"Validation Error", "Validation Warning", "VUID-", "error"})
-        EXPECT_EQ(text.str().find(bad), std::string::npos) << text.str();
+    expectEscapeClosesCleanly(viewer, log);
     unsetenv("DISPLAY");
 }
 

@@ -1,5 +1,8 @@
 #include "gltf_builder.hpp"
 
+#include "texgraph/error.hpp"
+#include "texgraph/view_scene.hpp"
+
 #include <fstream>
 
 namespace texgraph::testing {
@@ -47,6 +50,15 @@ std::filesystem::path GltfBuilder::write(const std::filesystem::path& dir, const
     const auto file = dir / (name + ".gltf");
     std::ofstream(file) << document.dump(1);
     return file;
+}
+
+std::string loadViewSceneError(const std::filesystem::path& file) {
+    try {
+        loadViewScene(file);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "no error";
 }
 
 } // namespace texgraph::testing

@@ -37,4 +37,7 @@ private:
     std::string bin_;
 };
 
+// What loadViewScene says of `file`: its error's message, or "no error" where it loads.
+std::string loadViewSceneError(const std::filesystem::path& file);
+
 } // namespace texgraph::testing

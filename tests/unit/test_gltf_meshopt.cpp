@@ -17,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using testing::loadViewSceneError;
 
 const std::vector<float> kPositions = {-1, -1, 0, 1, -1, 0.25f, 1, 1, 0.5f, -1, 1, 0.75f};
 const std::vector<float> kNormals = {0, 0, 1, 0.6f, 0, 0.8f, 0, -0.6f, 0.8f, 0.48f, 0.6f, 0.64f};
@@ -127,22 +128,13 @@ TEST(MeshoptCompression, ViewsDecodeToWhatWasEncoded) {
     EXPECT_EQ(mesh.indices, (std::vector<std::uint32_t>(kIndices.begin(), kIndices.end())));
 }
 
-std::string loadError(const fs::path& file) {
-    try {
-        loadViewScene(file);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
-}
-
 TEST(MeshoptCompression, BadStreamsAreErrorsNamingTheView) {
-    const std::string garbled = loadError(writeMeshoptQuad(kOutput / "garbled", true));
+    const std::string garbled = loadViewSceneError(writeMeshoptQuad(kOutput / "garbled", true));
     EXPECT_NE(
         garbled.find("bufferViews[0].extensions.EXT_meshopt_compression: meshoptimizer cannot decode it"),
         std::string::npos)
         << garbled;
-    const std::string mode = loadError(writeMeshoptQuad(kOutput / "mode", false, "SPLINES"));
+    const std::string mode = loadViewSceneError(writeMeshoptQuad(kOutput / "mode", false, "SPLINES"));
     EXPECT_NE(
         mode.find("bufferViews[0].extensions.EXT_meshopt_compression.mode: \"SPLINES\" is not ATTRIBUTES"),
         std::string::npos)

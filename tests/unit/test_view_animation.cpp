@@ -19,6 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using testing::GltfBuilder;
+using testing::loadViewSceneError;
 
 constexpr int kFloat = 5126, kByte = 5120, kUByte = 5121, kShort = 5122, kUShort = 5123;
 
@@ -247,67 +248,42 @@ TEST(MeshQuantization, WithoutTheExtensionQuantizedAttributesAreRefused) {
     }
 }
 
-std::string loadError(const fs::path& file) {
-    try {
-        loadViewScene(file);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
+// A quad on node 0 and one animation of one channel on it, written to `dir`: the sampler's keys and values
+// as given (the tests make them wrong in one way each).
+fs::path animatedQuad(const fs::path& dir, const std::vector<float>& times, const std::vector<float>& values,
+                      const char* type, const char* path, const char* interpolation = "LINEAR") {
+    GltfBuilder b;
+    json& d = b.document();
+    d["meshes"] = {{{"primitives", {quadPrimitive(b)}}}};
+    d["nodes"] = {{{"mesh", 0}}};
+    d["scenes"] = {{{"nodes", {0}}}};
+    const int input = b.accessor<float>(times, kFloat, "SCALAR");
+    const int output = b.accessor<float>(values, kFloat, type);
+    d["animations"] = {
+        {{"samplers", {{{"input", input}, {"output", output}, {"interpolation", interpolation}}}},
+         {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", path}}}}}}}};
+    return b.write(dir);
 }
 
 TEST(ViewAnimation, BadAnimationsAreRefusedNamingTheirPath) {
-    {
-        const fs::path dir = scratch("decreasing");
-        GltfBuilder b;
-        json& d = b.document();
-        d["meshes"] = {{{"primitives", {quadPrimitive(b)}}}};
-        d["nodes"] = {{{"mesh", 0}}};
-        d["scenes"] = {{{"nodes", {0}}}};
-        const int times = b.accessor<float>({0, 2, 1}, kFloat, "SCALAR");
-        const int values = b.accessor<float>({0, 0, 0, 1, 1, 1, 2, 2, 2}, kFloat, "VEC3");
-        d["animations"] = {{{"samplers", {{{"input", times}, {"output", values}}}},
-                            {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "scale"}}}}}}}};
-        EXPECT_NE(loadError(b.write(dir))
-                      .find("animations[0].samplers[0].input: key times must increase (element 2"),
-                  std::string::npos)
-            << loadError(dir / "scene.gltf");
-    }
-    {
-        const fs::path dir = scratch("short-output");
-        GltfBuilder b;
-        json& d = b.document();
-        d["meshes"] = {{{"primitives", {quadPrimitive(b)}}}};
-        d["nodes"] = {{{"mesh", 0}}};
-        d["scenes"] = {{{"nodes", {0}}}};
-        const int times = b.accessor<float>({0, 1}, kFloat, "SCALAR");
-        const int values = b.accessor<float>({0, 0, 0, 1, 1, 1}, kFloat, "VEC3");
-        d["animations"] = {
-            {{"samplers", {{{"input", times}, {"output", values}, {"interpolation", "CUBICSPLINE"}}}},
-             {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}}}}};
-        EXPECT_NE(loadError(b.write(dir))
-                      .find("animations[0].samplers[0].output: 6 values, but 2 keys of 3 (cubic "
-                            "spline: in-tangent, value, out-tangent) need 18"),
-                  std::string::npos)
-            << loadError(dir / "scene.gltf");
-    }
-    {
-        const fs::path dir = scratch("weights-without-targets");
-        GltfBuilder b;
-        json& d = b.document();
-        d["meshes"] = {{{"primitives", {quadPrimitive(b)}}}};
-        d["nodes"] = {{{"mesh", 0}}};
-        d["scenes"] = {{{"nodes", {0}}}};
-        const int times = b.accessor<float>({0, 1}, kFloat, "SCALAR");
-        d["animations"] = {
-            {{"samplers", {{{"input", times}, {"output", times}}}},
-             {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}}}}};
-        EXPECT_NE(loadError(b.write(dir))
-                      .find("animations[0].channels[0].target: animates the weights of node 0, "
-                            "whose mesh has no morph targets"),
-                  std::string::npos)
-            << loadError(dir / "scene.gltf");
-    }
+    const std::string decreasing = loadViewSceneError(
+        animatedQuad(scratch("decreasing"), {0, 2, 1}, {0, 0, 0, 1, 1, 1, 2, 2, 2}, "VEC3", "scale"));
+    EXPECT_NE(decreasing.find("animations[0].samplers[0].input: key times must increase (element 2"),
+              std::string::npos)
+        << decreasing;
+    const std::string shortOutput = loadViewSceneError(animatedQuad(
+        scratch("short-output"), {0, 1}, {0, 0, 0, 1, 1, 1}, "VEC3", "translation", "CUBICSPLINE"));
+    EXPECT_NE(shortOutput.find("animations[0].samplers[0].output: 6 values, but 2 keys of 3 (cubic spline: "
+                               "in-tangent, value, out-tangent) need 18"),
+              std::string::npos)
+        << shortOutput;
+    const std::string noTargets = loadViewSceneError(
+        animatedQuad(scratch("weights-without-targets"), {0, 1}, {0, 1}, "SCALAR", "weights"));
+    EXPECT_NE(
+        noTargets.find("animations[0].channels[0].target: animates the weights of node 0, whose mesh has no "
+                       "morph targets"),
+        std::string::npos)
+        << noTargets;
     {
         const fs::path dir = scratch("joint-beyond-skin");
         fs::path file = skinnedTriangle(dir);
@@ -316,9 +292,9 @@ TEST(ViewAnimation, BadAnimationsAreRefusedNamingTheirPath) {
         d["skins"][0]["joints"] = {1};
         d["skins"][0].erase("inverseBindMatrices");
         std::ofstream(file) << d.dump();
-        EXPECT_NE(loadError(file).find("JOINTS_0: element 1 names joint 1, but the skin has 1"),
+        EXPECT_NE(loadViewSceneError(file).find("JOINTS_0: element 1 names joint 1, but the skin has 1"),
                   std::string::npos)
-            << loadError(file);
+            << loadViewSceneError(file);
     }
 }
 
