@@ -113,6 +113,35 @@ double maxDifference(const Image& a, const Image& b) {
     return worst;
 }
 
+// texgraph-view --window on a virtual display of its own, SCENE --window --screenshot SHOT and `arguments`,
+// with validation on; its window found by its title and focused. `failure` says which step failed, if one
+// did. DISPLAY is this display's until it is destroyed.
+struct ViewerWindow {
+    ViewerWindow(const fs::path& dir, const fs::path& scene, const std::vector<std::string>& arguments)
+        : display(dir / "xvfb.log"), shot(dir / "shot.png"), log(dir / "texview.log") {
+        if (!display.ok()) {
+            failure = "Xvfb did not start";
+            return;
+        }
+        setenv("DISPLAY", display.name().c_str(), 1);
+        setenv("TEXGRAPH_VALIDATION", "1", 1);
+        std::vector<std::string> all{scene.string(), "--window", "--screenshot", shot.string()};
+        all.insert(all.end(), arguments.begin(), arguments.end());
+        viewer = std::make_unique<StartedProgram>("texgraph-view", all, log);
+        // Without a window manager there is no "active window": the window is named by its id throughout.
+        window = xdotoolOutput("search --sync --name '^texgraph-view - " + scene.filename().string() + "$'");
+        if (window.empty())
+            failure = "the window did not appear";
+        else if (xdotool("windowfocus --sync " + window) != 0)
+            failure = "the window could not be focused";
+    }
+    ~ViewerWindow() { unsetenv("DISPLAY"); }
+    VirtualDisplay display;
+    fs::path shot, log;
+    std::unique_ptr<StartedProgram> viewer;
+    std::string window, failure;
+};
+
 // Escape closes the window: the viewer exits 0 within 10 s, and its log holds no validation message and no
 // error.
 void expectEscapeClosesCleanly(StartedProgram& viewer, const fs::path& log) {
@@ -157,18 +186,10 @@ TEST(TexviewWindow, OpensDrawsFollowsInputResizesAndCloses) {
         {{"TEXGRAPH_VALIDATION", "1"}});
     ASSERT_EQ(throughCamera.exitCode, 0) << throughCamera.output;
 
-    const VirtualDisplay display(dir / "xvfb.log");
-    ASSERT_TRUE(display.ok()) << "Xvfb did not start";
-    setenv("DISPLAY", display.name().c_str(), 1);
-    setenv("TEXGRAPH_VALIDATION", "1", 1);
-    const fs::path shot = dir / "shot.png", log = dir / "texview.log";
-    StartedProgram viewer("texgraph-view",
-                          {file.string(), "--window", "--size", "320x240", "--screenshot", shot.string()},
-                          log);
-    // Without a window manager there is no "active window": the window is named by its id throughout.
-    const std::string window = xdotoolOutput("search --sync --name '^texgraph-view - scene.gltf$'");
-    ASSERT_FALSE(window.empty()) << "the window did not appear";
-    ASSERT_EQ(xdotool("windowfocus --sync " + window), 0);
+    ViewerWindow viewer(dir, file, {"--size", "320x240"});
+    ASSERT_TRUE(viewer.failure.empty()) << viewer.failure;
+    const fs::path& shot = viewer.shot;
+    const std::string& window = viewer.window;
 
     const Image first = screenshot(shot);
     ASSERT_FALSE(first.empty()) << "no screenshot";
@@ -177,9 +198,9 @@ TEST(TexviewWindow, OpensDrawsFollowsInputResizesAndCloses) {
     EXPECT_LE(maxDifference(first, expected), 1.0 / 255 + 1e-6) << "the window shows the headless image";
 
     // Quiet when idle: nothing changes, so nothing is drawn (drawing continuously here takes a core).
-    const double cpuBefore = cpuSeconds(viewer.pid());
+    const double cpuBefore = cpuSeconds(viewer.viewer->pid());
     std::this_thread::sleep_for(2s);
-    const double idleCpu = cpuSeconds(viewer.pid()) - cpuBefore;
+    const double idleCpu = cpuSeconds(viewer.viewer->pid()) - cpuBefore;
     std::cout << "idle: " << idleCpu << " s of CPU in 2 s\n";
     EXPECT_LT(idleCpu, 0.4) << "the viewer draws while nothing changes";
 
@@ -224,8 +245,7 @@ TEST(TexviewWindow, OpensDrawsFollowsInputResizesAndCloses) {
     EXPECT_EQ(resized.width, 400);
     EXPECT_EQ(resized.height, 300);
 
-    expectEscapeClosesCleanly(viewer, log);
-    unsetenv("DISPLAY");
+    expectEscapeClosesCleanly(*viewer.viewer, viewer.log);
 }
 
 // A quad moved by a node animation, 2 units along +x over 2 s.
@@ -261,18 +281,9 @@ TEST(TexviewWindow, SpacePlaysAndPausesTheAnimation) {
         {{"TEXGRAPH_VALIDATION", "1"}});
     ASSERT_EQ(headless.exitCode, 0) << headless.output;
 
-    const VirtualDisplay display(dir / "xvfb.log");
-    ASSERT_TRUE(display.ok()) << "Xvfb did not start";
-    setenv("DISPLAY", display.name().c_str(), 1);
-    setenv("TEXGRAPH_VALIDATION", "1", 1);
-    const fs::path shot = dir / "shot.png", log = dir / "texview.log";
-    StartedProgram viewer(
-        "texgraph-view",
-        {file.string(), "--window", "--size", "160x120", "--time", "0.25", "--screenshot", shot.string()},
-        log);
-    const std::string window = xdotoolOutput("search --sync --name '^texgraph-view - animated.gltf$'");
-    ASSERT_FALSE(window.empty()) << "the window did not appear";
-    ASSERT_EQ(xdotool("windowfocus --sync " + window), 0);
+    ViewerWindow viewer(dir, file, {"--size", "160x120", "--time", "0.25"});
+    ASSERT_TRUE(viewer.failure.empty()) << viewer.failure;
+    const fs::path& shot = viewer.shot;
 
     // Paused at --time until Space: the headless pose at that time, framed alike.
     const Image first = screenshot(shot);
@@ -288,15 +299,14 @@ TEST(TexviewWindow, SpacePlaysAndPausesTheAnimation) {
     xdotool("key space");
     std::this_thread::sleep_for(300ms);
     const Image paused = screenshot(shot);
-    const double cpuBefore = cpuSeconds(viewer.pid());
+    const double cpuBefore = cpuSeconds(viewer.viewer->pid());
     std::this_thread::sleep_for(2s);
-    const double idleCpu = cpuSeconds(viewer.pid()) - cpuBefore;
+    const double idleCpu = cpuSeconds(viewer.viewer->pid()) - cpuBefore;
     std::cout << "paused: " << idleCpu << " s of CPU in 2 s\n";
     EXPECT_LT(idleCpu, 0.4) << "the viewer draws while paused";
     EXPECT_LE(maxDifference(screenshot(shot), paused), 1e-6) << "the pose moved while paused";
 
-    expectEscapeClosesCleanly(viewer, log);
-    unsetenv("DISPLAY");
+    expectEscapeClosesCleanly(*viewer.viewer, viewer.log);
 }
 
 TEST(TexviewWindow, VStepsThroughTheMaterialVariants) {
@@ -314,17 +324,9 @@ TEST(TexviewWindow, VStepsThroughTheMaterialVariants) {
         expected.push_back(readImage(out, ColorSpace::Srgb));
     }
 
-    const VirtualDisplay display(dir / "xvfb.log");
-    ASSERT_TRUE(display.ok()) << "Xvfb did not start";
-    setenv("DISPLAY", display.name().c_str(), 1);
-    setenv("TEXGRAPH_VALIDATION", "1", 1);
-    const fs::path shot = dir / "shot.png", log = dir / "texview.log";
-    StartedProgram viewer("texgraph-view",
-                          {file.string(), "--window", "--size", "160x120", "--screenshot", shot.string()},
-                          log);
-    const std::string window = xdotoolOutput("search --sync --name '^texgraph-view - scene.gltf$'");
-    ASSERT_FALSE(window.empty()) << "the window did not appear";
-    ASSERT_EQ(xdotool("windowfocus --sync " + window), 0);
+    ViewerWindow viewer(dir, file, {"--size", "160x120"});
+    ASSERT_TRUE(viewer.failure.empty()) << viewer.failure;
+    const fs::path& shot = viewer.shot;
     EXPECT_LE(maxDifference(screenshot(shot), expected[0]), 1.0 / 255 + 1e-6) << "the file's materials";
     xdotool("key v");
     EXPECT_LE(maxDifference(screenshot(shot), expected[1]), 1.0 / 255 + 1e-6) << "V: variant red";
@@ -334,8 +336,7 @@ TEST(TexviewWindow, VStepsThroughTheMaterialVariants) {
     EXPECT_LE(maxDifference(screenshot(shot), expected[0]), 1.0 / 255 + 1e-6)
         << "V: the file's materials again";
 
-    expectEscapeClosesCleanly(viewer, log);
-    unsetenv("DISPLAY");
+    expectEscapeClosesCleanly(*viewer.viewer, viewer.log);
 }
 
 } // namespace
