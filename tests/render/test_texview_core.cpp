@@ -85,7 +85,7 @@ TEST(TexviewCore, ExplainNamesVariantsDroppedFeaturesAndUndecodedImages) {
              "pass 1: blended, 1 primitive sorted back to front",
              "texture 1 (image 1): not loaded, no drawn variant reads it",
              "texture 2 (image 2): not loaded, no drawn variant reads it",
-             "image 0 (base.png): decoded once, as sRGB colour, with its mip chain",
+             "image 0 (base.png): decoded once, as sRGB colour, with its mip chain; 8 x 8, 4 channels",
              "1 image of 3 decoded",
          })
         EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;

@@ -222,8 +222,10 @@ std::string explainViewAnalysis(const ViewScene& scene, const ViewAnalysis& anal
                 : analysis.imagesAsColor[i]                           ? "sRGB colour"
                                                                       : "linear data")
             << (analysis.imagesMipmapped[i] ? ", with its mip chain"
-                                            : ", level 0 only: no sampler that reads it filters between mips")
-            << "\n";
+                                            : ", level 0 only: no sampler that reads it filters between mips");
+        if (const Image& pixels = scene.images[i].pixels; !pixels.empty())
+            out << "; " << pixels.width << " x " << pixels.height << ", " << pixels.channels << " channels";
+        out << "\n";
     }
     out << plural(used, "image") << " of " << scene.images.size() << " decoded\n";
     return out.str();
