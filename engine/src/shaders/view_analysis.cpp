@@ -109,9 +109,10 @@ ViewAnalysis analyseViewScene(const ViewScene& scene, ViewShading shading) {
             const auto texture = static_cast<std::size_t>(lightmap.texture);
             analysis.texturesUsed[texture] = true;
             analysis.imagesUsed[static_cast<std::size_t>(scene.textures[texture].image)] = true; // decoded
-            analysis.notes.back().push_back(
-                "light map (MOZ_lightmap) on TEXCOORD_" + std::to_string(lightmap.texCoord) +
-                ": base colour x E / pi in place of the environment's light (--lightmap off: the environment)");
+            analysis.notes.back().push_back("light map (MOZ_lightmap) on TEXCOORD_" +
+                                            std::to_string(lightmap.texCoord) +
+                                            ": base colour x E / pi in place of the environment's light "
+                                            "(--lightmap off: the environment)");
         }
         for (int s = 0; s < kMaterialSlotCount; ++s) {
             if (!key.textures[static_cast<std::size_t>(s)]) continue;
@@ -148,7 +149,8 @@ std::string explainViewAnalysis(const ViewScene& scene, const ViewAnalysis& anal
             << (static_cast<int>(v) == scene.materialVariant ? ": drawn" : "") << "\n";
     for (std::size_t a = 0; a < scene.animations.size(); ++a) {
         const ViewAnimation& animation = scene.animations[a];
-        out << "animation " << a << " \"" << animation.name << "\": " << plural(animation.channels.size(), "channel")
+        out << "animation " << a << " \"" << animation.name
+            << "\": " << plural(animation.channels.size(), "channel")
             << ", keys from " << animation.start << " to " << animation.end << " s (--time poses it)\n";
     }
     for (std::size_t l = 0; l < scene.lights.size(); ++l) {
