@@ -170,10 +170,12 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
     texgraph::Swapchain swapchain(context, surface, framebufferSize(window.get()));
     // Made anew for another material variant: its materials are other techniques, with other images.
     const auto makeRenderer = [&] {
-        return std::make_unique<texgraph::SceneTechniqueRenderer>(
-            context, engine.shaders(), engine.samplers(), scene, environment, &engine.pipelineCache(),
-            options.progress ? options.progress->callback() : texgraph::LoadProgressCallback{},
-            options.lowering);
+        // new from the factory's prvalue: the renderer is made in place (it cannot be moved).
+        return std::unique_ptr<texgraph::SceneTechniqueRenderer>(
+            new texgraph::SceneTechniqueRenderer(engine.sceneTechniqueRenderer(
+                scene, environment,
+                options.progress ? options.progress->callback() : texgraph::LoadProgressCallback{},
+                options.lowering)));
     };
     auto renderer = makeRenderer();
     auto makeTarget = [&] {

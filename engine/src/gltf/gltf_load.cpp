@@ -12,7 +12,6 @@
 #include <array>
 #include <cctype>
 #include <fstream>
-#include <iterator>
 #include <numeric>
 #include <optional>
 #include <sstream>
@@ -182,21 +181,23 @@ std::unique_ptr<GltfDocument::Impl> readGltfFile(const std::filesystem::path& pa
     std::transform(extension.begin(), extension.end(), extension.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     const bool binary = extension == ".glb";
-    std::ifstream file(path, std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    // The file is read once, here: the compression pre-pass looks at it, and TinyGLTF parses it (or the
+    // pre-pass's copy) from memory, relative to its folder as its own file loaders would.
+    std::ifstream file(path, std::ios::binary | std::ios::ate);
+    if (!file) throw Error(impl->name + ": cannot read glTF: the file cannot be opened");
+    std::string bytes(static_cast<std::size_t>(file.tellg()), '\0');
+    file.seekg(0);
+    if (!file.read(bytes.data(), static_cast<std::streamsize>(bytes.size())))
+        throw Error(impl->name + ": cannot read glTF: reading the file failed");
+    if (bytes.empty()) throw Error(impl->name + ": cannot read glTF: Empty file.");
     const std::optional<std::string> placeheld = withCompressionPlaceholders(bytes, binary);
-    bool loaded = false;
-    if (placeheld) {
-        const auto* data = reinterpret_cast<const unsigned char*>(placeheld->data());
-        const auto size = static_cast<unsigned int>(placeheld->size());
-        const std::string base = path.parent_path().string();
-        loaded = binary ? loader.LoadBinaryFromMemory(&impl->model, &error, &warning, data, size, base)
-                        : loader.LoadASCIIFromString(&impl->model, &error, &warning, placeheld->c_str(), size,
-                                                     base);
-    } else {
-        loaded = binary ? loader.LoadBinaryFromFile(&impl->model, &error, &warning, path.string())
-                        : loader.LoadASCIIFromFile(&impl->model, &error, &warning, path.string());
-    }
+    const std::string& text = placeheld ? *placeheld : bytes;
+    const auto size = static_cast<unsigned int>(text.size());
+    const std::string base = path.parent_path().string();
+    const bool loaded =
+        binary ? loader.LoadBinaryFromMemory(&impl->model, &error, &warning,
+                                             reinterpret_cast<const unsigned char*>(text.data()), size, base)
+               : loader.LoadASCIIFromString(&impl->model, &error, &warning, text.data(), size, base);
     if (!reader.error.empty()) throw Error(reader.error);
     if (!loaded) throw Error(impl->name + ": cannot read glTF: " + joined(lines(error)));
     if (warnings)

@@ -93,30 +93,32 @@ std::shared_ptr<PrimitiveDeformation> readDeformation(const tinygltf::Model& mod
     if (skin >= 0 && attribute(primitive, "JOINTS_0") >= 0) {
         deformation->skin = skin;
         const std::size_t joints = model.skins[static_cast<std::size_t>(skin)].joints.size();
+        // Every JOINTS_n / WEIGHTS_n pair, read and checked once.
+        std::vector<std::vector<glm::u16vec4>> jointSets;
+        std::vector<std::vector<glm::vec4>> weightSets;
         for (int set = 0; attribute(primitive, "JOINTS_" + std::to_string(set)) >= 0; ++set) {
             const std::string name = std::to_string(set);
             const int weightsAccessor = attribute(primitive, "WEIGHTS_" + name);
             if (weightsAccessor < 0)
                 throw Error(what + ": " + path + ".attributes: JOINTS_" + name + " has no WEIGHTS_" + name);
-            const auto j =
-                readJoints(model, attribute(primitive, "JOINTS_" + name), what + " JOINTS_" + name);
-            const auto w =
-                readVec4(model, weightsAccessor, AccessorUse::JointWeights, what + " WEIGHTS_" + name);
-            if (j.size() != vertexCount || w.size() != vertexCount)
-                throw Error(what + " JOINTS_" + name + ", WEIGHTS_" + name + ": " + std::to_string(j.size()) +
-                            " and " + std::to_string(w.size()) + " elements, but POSITION has " +
+            jointSets.push_back(
+                readJoints(model, attribute(primitive, "JOINTS_" + name), what + " JOINTS_" + name));
+            weightSets.push_back(
+                readVec4(model, weightsAccessor, AccessorUse::JointWeights, what + " WEIGHTS_" + name));
+            if (jointSets.back().size() != vertexCount || weightSets.back().size() != vertexCount)
+                throw Error(what + " JOINTS_" + name + ", WEIGHTS_" + name + ": " +
+                            std::to_string(jointSets.back().size()) + " and " +
+                            std::to_string(weightSets.back().size()) + " elements, but POSITION has " +
                             std::to_string(vertexCount));
-            deformation->influencesPerVertex += 4;
         }
-        const std::size_t sets = static_cast<std::size_t>(deformation->influencesPerVertex / 4);
+        const std::size_t sets = jointSets.size();
+        deformation->influencesPerVertex = static_cast<int>(4 * sets);
         deformation->joints.resize(vertexCount * sets * 4);
         deformation->weights.resize(vertexCount * sets * 4);
         for (std::size_t set = 0; set < sets; ++set) {
             const std::string name = std::to_string(set);
-            const auto j =
-                readJoints(model, attribute(primitive, "JOINTS_" + name), what + " JOINTS_" + name);
-            const auto w = readVec4(model, attribute(primitive, "WEIGHTS_" + name), AccessorUse::JointWeights,
-                                    what + " WEIGHTS_" + name);
+            const auto& j = jointSets[set];
+            const auto& w = weightSets[set];
             for (std::size_t v = 0; v < vertexCount; ++v)
                 for (int c = 0; c < 4; ++c) {
                     const std::size_t at = (v * sets + set) * 4 + static_cast<std::size_t>(c);

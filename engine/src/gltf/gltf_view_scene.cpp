@@ -160,12 +160,12 @@ ViewScene loadViewScene(const std::filesystem::path& path, const LoadProgressCal
         for (int v = -1; v < static_cast<int>(scene.materialVariants.size()); ++v)
             if (v != variant) variants.push_back(v);
     ViewAnalysis analysis;
-    for (const int v : variants) {
-        selectMaterialVariant(scene, v);
+    for (std::size_t k = 0; k < variants.size(); ++k) {
+        selectMaterialVariant(scene, variants[k]);
         const ViewAnalysis of = analyseViewScene(scene, ViewShading::Pbr);
         for (std::size_t p = 0; p < scene.primitives.size(); ++p)
             if (of.keyOf(p).has(MaterialSlot::Normal)) ensureTangents(scene.primitives[p]);
-        if (analysis.imagesUsed.empty()) {
+        if (k == 0) {
             analysis = of;
             continue;
         }

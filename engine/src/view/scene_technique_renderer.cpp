@@ -333,8 +333,8 @@ void SceneTechniqueRenderer::record(const vk::raii::CommandBuffer& cmd, const Re
             const glm::vec4 p = inverse * glm::vec4(0.0f, 0.0f, ndcZ, 1.0f);
             return std::abs(p.z / p.w);
         };
-        const float nearDistance = std::min(depthAt(0.0f), depthAt(1.0f)),
-                    farDistance = std::max(depthAt(0.0f), depthAt(1.0f));
+        const float atZero = depthAt(0.0f), atOne = depthAt(1.0f);
+        const float nearDistance = std::min(atZero, atOne), farDistance = std::max(atZero, atOne);
         const float radius = std::clamp(std::sqrt(nearDistance * farDistance), 4.0f * nearDistance,
                                         0.5f * std::max(farDistance, 8.0f * nearDistance));
         const TechniqueDraw sky{
