@@ -141,9 +141,17 @@ void addOptions(CLI::App& app, Options& o) {
                    "What the multipass form combines in: rgba8, rgba16f or rgba32f")
         ->capture_default_str()
         ->check(CLI::IsMember({"rgba8", "rgba16f", "rgba32f"}));
-    app.add_option("--exposure", o.exposure, "Scale of the linear colour before it is stored")
+    app.add_option("--exposure", o.exposure, "Scale of the linear light, before the tone curve")
         ->capture_default_str()
         ->check(CLI::Range(1e-6f, 1e6f));
+    app.add_option("--tonemap", o.toneMapper,
+                   "The tone curve that brings light brighter than 1 into the picture: neutral (Khronos "
+                   "PBR Neutral), aces, agx, or none (every stage value clamped to [0, 1], as fixed "
+                   "function's). An .exr keeps the linear light, without a curve")
+        ->capture_default_str()
+        ->check(
+            checkedBy([](const std::string& text) { return texgraph::toneMapperFromName(text).has_value(); },
+                      "expected neutral, aces, agx or none"));
     app.add_option("--time", o.time,
                    "Pose the scene at this many seconds into its animations (each clamped to its keys); "
                    "default: the rest pose")

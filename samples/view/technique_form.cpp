@@ -14,10 +14,15 @@ texgraph::SceneForm sceneFormOf(const Options& o) {
 }
 
 texgraph::ViewSettings settingsOf(const Options& o) {
+    const texgraph::ToneMapper toneMapper =
+        texgraph::toneMapperFromName(o.toneMapper).value_or(texgraph::ToneMapper::Neutral);
     texgraph::ViewSettings settings{
-        .look = {.shading = o.shading == "pbr" ? texgraph::ViewShading::Pbr : texgraph::ViewShading::Classic,
-                 .debug = texgraph::viewDebugFromName(o.debugView).value_or(texgraph::ViewDebug::None)},
-        .exposure = o.exposure};
+        .look = texgraph::toneMappedLook(
+            {.shading = o.shading == "pbr" ? texgraph::ViewShading::Pbr : texgraph::ViewShading::Classic,
+             .debug = texgraph::viewDebugFromName(o.debugView).value_or(texgraph::ViewDebug::None)},
+            toneMapper, sceneFormOf(o).intermediate),
+        .exposure = o.exposure,
+        .toneMapper = toneMapper};
     if (const auto color = parseBackgroundColor(o.background))
         settings.clearColor = {(*color)[0], (*color)[1], (*color)[2], 1.0f};
     return settings;

@@ -24,6 +24,8 @@ struct Controls {
     bool classic = false, screenshot = false, resized = false;
     bool playing = false, animated = false; // Space toggles playing where the scene has animations
     int variant = -1, variants = 0;         // the material variant drawn, -1: the file's materials
+    int toneMapper = 0;                     // index into texgraph::toneMappers()
+    float exposureStops = 0.0f;             // the exposure is 2^stops times the command line's
     bool changed = true; // something to draw anew: the first frame, input, a resize, a request to redraw
     bool dragging = false, panning = false;
     double lastX = 0, lastY = 0;
@@ -67,6 +69,19 @@ void onKey(GLFWwindow* window, int key, int, int action, int mods) {
         break;
     case GLFW_KEY_SPACE:
         c.playing = c.animated && !c.playing;
+        break;
+    case GLFW_KEY_T: { // the tone curves in turn (Shift: backwards)
+        const int curves = static_cast<int>(texgraph::toneMappers().size());
+        c.toneMapper = (c.toneMapper + ((mods & GLFW_MOD_SHIFT) ? curves - 1 : 1)) % curves;
+        break;
+    }
+    case GLFW_KEY_EQUAL: // half a stop brighter or darker
+    case GLFW_KEY_KP_ADD:
+        c.exposureStops += 0.5f;
+        break;
+    case GLFW_KEY_MINUS:
+    case GLFW_KEY_KP_SUBTRACT:
+        c.exposureStops -= 0.5f;
         break;
     default:
         break;
@@ -155,6 +170,10 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
     for (std::size_t v = 0; v < std::size(texgraph::kViewDebugViews); ++v)
         if (texgraph::kViewDebugViews[v] == settings.look.debug) controls.debug = static_cast<int>(v);
     controls.classic = settings.look.shading == texgraph::ViewShading::Classic;
+    for (std::size_t t = 0; t < texgraph::toneMappers().size(); ++t)
+        if (texgraph::toneMappers()[t].mapper == settings.toneMapper)
+            controls.toneMapper = static_cast<int>(t);
+    const float exposure = settings.exposure;
     glfwSetWindowUserPointer(window.get(), &controls);
     glfwSetKeyCallback(window.get(), onKey);
     glfwSetMouseButtonCallback(window.get(), onButton);
@@ -239,9 +258,12 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
                                        controls.pan);
         controls.right = glm::vec3(glm::transpose(frame.view)[0]),
         controls.up = glm::vec3(glm::transpose(frame.view)[1]);
-        settings.look = {.shading =
-                             controls.classic ? texgraph::ViewShading::Classic : texgraph::ViewShading::Pbr,
-                         .debug = texgraph::kViewDebugViews[controls.debug]};
+        settings.toneMapper = texgraph::toneMappers()[static_cast<std::size_t>(controls.toneMapper)].mapper;
+        settings.exposure = exposure * std::exp2(controls.exposureStops);
+        settings.look = texgraph::toneMappedLook(
+            {.shading = controls.classic ? texgraph::ViewShading::Classic : texgraph::ViewShading::Pbr,
+             .debug = texgraph::kViewDebugViews[controls.debug]},
+            settings.toneMapper, options.form.intermediate);
         renderer->prepare(*target, options.form, settings.look); // a new look is compiled before recording
         texgraph::Image shot;
         const bool wantShot = controls.screenshot;

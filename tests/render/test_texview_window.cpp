@@ -339,5 +339,41 @@ TEST(TexviewWindow, VStepsThroughTheMaterialVariants) {
     expectEscapeClosesCleanly(*viewer.viewer, viewer.log);
 }
 
+// T steps through the tone curves and = / - change the exposure by half a stop: each screenshot is what a
+// headless run with that --tonemap and --exposure writes.
+TEST(TexviewWindow, TStepsThroughTheToneCurvesAndPlusRaisesTheExposure) {
+    if (!installed("Xvfb") || !installed("xdotool"))
+        GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
+    const auto dir = freshOutputDirectory("texview-window-tone-curves");
+    const fs::path file = writeVariantQuadScene(dir);
+    const auto headless = [&](const std::string& curve, const std::string& exposure) {
+        const fs::path out = dir / ("headless-" + curve + "-" + exposure + ".png");
+        const auto run = runProgram("texgraph-view",
+                                    {file.string(), "--size", "160x120", "--out", out.string(), "--tonemap",
+                                     curve, "--exposure", exposure},
+                                    {{"TEXGRAPH_VALIDATION", "1"}});
+        EXPECT_EQ(run.exitCode, 0) << run.output;
+        return readImage(out, ColorSpace::Srgb);
+    };
+    const Image neutral = headless("neutral", "1"), aces = headless("aces", "1"), agx = headless("agx", "1"),
+                none = headless("none", "1"), brighter = headless("neutral", "2");
+    EXPECT_GT(maxDifference(neutral, aces), 4.0 / 255) << "the curves differ on this scene";
+    EXPECT_GT(maxDifference(neutral, none), 4.0 / 255);
+
+    ViewerWindow viewer(dir, file, {"--size", "160x120"});
+    ASSERT_TRUE(viewer.failure.empty()) << viewer.failure;
+    const fs::path& shot = viewer.shot;
+    EXPECT_LE(maxDifference(screenshot(shot), neutral), 1.0 / 255 + 1e-6) << "neutral, the default";
+    for (const auto& [expected, name] : {std::pair{&aces, "aces"}, std::pair{&agx, "agx"},
+                                         std::pair{&none, "none"}, std::pair{&neutral, "neutral again"}}) {
+        xdotool("key t");
+        EXPECT_LE(maxDifference(screenshot(shot), *expected), 1.0 / 255 + 1e-6) << "T: " << name;
+    }
+    xdotool("key equal");
+    xdotool("key equal");
+    EXPECT_LE(maxDifference(screenshot(shot), brighter), 1.0 / 255 + 1e-6) << "= twice: one stop brighter";
+    expectEscapeClosesCleanly(*viewer.viewer, viewer.log);
+}
+
 } // namespace
 } // namespace texgraph::testing

@@ -116,6 +116,7 @@ Technique everyFieldNonDefault() {
                                   .shininess = 7.5f,
                                   .colorMaterial = true};
     technique.cull = CullMode::Front;
+    technique.valueRange = ValueRange::Unbounded;
     technique.light = Light{.position = glm::vec4(1.5f, -2.0f, 3.0f, 1.0f),
                             .diffuse = glm::vec3(0.9f, 0.8f, 0.7f),
                             .specular = glm::vec3(0.5f, 0.6f, 0.7f),
@@ -186,6 +187,7 @@ void expectNoDefaultField(const Technique& technique) {
     EXPECT_NE(technique.passes[0].primary, ExtraPass{}.primary);
     EXPECT_NE(technique.material.colorMaterial, material.colorMaterial);
     EXPECT_NE(technique.cull, defaults.cull);
+    EXPECT_NE(technique.valueRange, defaults.valueRange);
     ASSERT_TRUE(technique.light.has_value());
     EXPECT_NE(technique.light->position, Light{}.position);
     EXPECT_NE(technique.light->diffuse, Light{}.diffuse);

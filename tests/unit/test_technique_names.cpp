@@ -139,6 +139,11 @@ TEST(TechniqueNames, CullMode) {
                           cullModeName, cullModeFromName, allCullModes);
 }
 
+TEST(TechniqueNames, ValueRange) {
+    expectTable<ValueRange>({{ValueRange::Unit, "UNIT"}, {ValueRange::Unbounded, "UNBOUNDED"}},
+                            valueRangeName, valueRangeFromName, allValueRanges);
+}
+
 TEST(TechniqueNames, BumpVariant) {
     expectTable<BumpVariant>({{BumpVariant::None, "NONE"},
                               {BumpVariant::Precomputed, "PRECOMPUTED"},

@@ -243,6 +243,13 @@ struct LightModel {
 // OpenGL's default). texgraph's default is BACK: closed meshes draw half their triangles.
 enum class CullMode { None, Back, Front };
 
+// The range a technique's stage values are kept in. UNIT is fixed function's: every combine result and every
+// framebuffer blend is clamped to [0, 1], as a fixed-point texture unit and framebuffer hold them. UNBOUNDED
+// keeps colour (RGB) results only non-negative, so that a lit stage carries light brighter than 1 on to a
+// tone curve through a float target (the multi-pass form then needs float intermediates); alpha stays in
+// [0, 1] either way, as coverage and blend weight.
+enum class ValueRange { Unit, Unbounded };
+
 enum class CompareFunction { Never, Less, Equal, LessOrEqual, Greater, NotEqual, GreaterOrEqual, Always };
 
 struct AlphaTest {
@@ -396,6 +403,7 @@ struct Technique {
     Blending blending;
     DepthTest depth;
     CullMode cull = CullMode::Back;
+    ValueRange valueRange = ValueRange::Unit;
     std::optional<Light> light; // none: the frame's light
     LightModel lightModel;
     std::vector<ExtraPass> passes;

@@ -96,6 +96,9 @@ std::span<const TexGenMode> allTexGenModes();
 std::string_view cullModeName(CullMode mode);
 std::optional<CullMode> cullModeFromName(std::string_view name);
 std::span<const CullMode> allCullModes();
+std::string_view valueRangeName(ValueRange range);
+std::optional<ValueRange> valueRangeFromName(std::string_view name);
+std::span<const ValueRange> allValueRanges();
 
 // "srgb", "linear"
 std::string_view colorSpaceName(ColorSpace colorSpace);

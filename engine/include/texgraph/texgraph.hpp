@@ -45,6 +45,7 @@
 #include "texgraph/technique_json.hpp"
 #include "texgraph/technique_names.hpp"
 #include "texgraph/texture_source_images.hpp"
+#include "texgraph/tone_map.hpp"
 #include "texgraph/view_analysis.hpp"
 #include "texgraph/view_animation.hpp"
 #include "texgraph/view_frame.hpp"

@@ -3,6 +3,9 @@
 // No Vulkan types: the scene's renderer (gpu/scene_technique_renderer.hpp) lowers each to techniques.
 #pragma once
 
+#include "texgraph/plan.hpp"
+#include "texgraph/technique.hpp"
+#include "texgraph/tone_map.hpp"
 #include "texgraph/view_analysis.hpp"
 #include "texgraph/view_scene.hpp"
 
@@ -49,16 +52,28 @@ ViewFrame orbitFrame(const ViewScene& scene, float aspect, float yawDegrees = 0.
 // at 1e4 times the near one, beyond any scene it was framed for).
 ViewFrame cameraFrame(const ViewCamera& camera, float aspect);
 
-// What a frame shows: the shading and debug view choose the techniques; the rest are the frame's values.
+// What a frame shows: the shading and debug view choose the techniques, and the range of their values
+// (UNBOUNDED where a tone curve follows: toneMappedLook); the rest are the frame's values.
 struct ViewLook {
     ViewShading shading = ViewShading::Pbr;
     ViewDebug debug = ViewDebug::None;
+    ValueRange values = ValueRange::Unit;
     auto operator<=>(const ViewLook&) const = default;
 };
+
+// `look` with the value range a tone curve needs: UNBOUNDED for a shaded look under a curve other than
+// none; a debug view shows its input's values as they are (UNIT), not through the curve. An RGBA8
+// intermediate clamps what the multi-pass form combines, as legacy hardware's framebuffer did: its looks
+// keep UNIT values (and the curve has nothing above 1 to bend).
+ViewLook toneMappedLook(ViewLook look, ToneMapper mapper,
+                        IntermediatePrecision intermediate = IntermediatePrecision::Rgba16F);
 
 struct ViewSettings {
     ViewLook look;
     float exposure = 1.0f;
+    // What brings the drawn light into the picture where the look's values are UNBOUNDED (an 8-bit picture;
+    // a float one keeps them linear). With UNIT values the stages have clamped already: no curve applies.
+    ToneMapper toneMapper = ToneMapper::None;
     std::array<float, 4> clearColor{0.1f, 0.1f, 0.1f, 1.0f}; // linear
     // Classic shading's light, in glTF's frame (towards the light).
     glm::vec3 lightDirection{0.3f, 0.8f, 0.5f};

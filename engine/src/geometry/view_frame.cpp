@@ -22,6 +22,13 @@ std::optional<ViewDebug> viewDebugFromName(std::string_view name) {
     return std::nullopt;
 }
 
+ViewLook toneMappedLook(ViewLook look, ToneMapper mapper, IntermediatePrecision intermediate) {
+    const bool curved = mapper != ToneMapper::None && look.debug == ViewDebug::None &&
+                        intermediate != IntermediatePrecision::Rgba8;
+    look.values = curved ? ValueRange::Unbounded : ValueRange::Unit;
+    return look;
+}
+
 ViewFrame orbitFrame(const ViewScene& scene, float aspect, float yawDegrees, float pitchDegrees,
                      float distance, glm::vec3 pan) {
     const glm::vec3 centre = 0.5f * (scene.boundsMin + scene.boundsMax) + pan;

@@ -137,6 +137,7 @@ MaterialTechnique materialTechnique(const ViewScene& scene, const ViewAnalysis& 
         }
         result.baseDir = override.baseDir;
     }
+    result.technique.valueRange = options.look.values;
     return result;
 }
 

@@ -114,7 +114,8 @@ const GraphicsPipeline& EnvironmentConverter::pipelineFor(EnvironmentMapKind fro
     if (auto found = pipelines_.find(key); found != pipelines_.end()) return *found->second;
     const std::vector<ShaderDefine> defines{{"FROM_KIND", std::to_string(kindIndex(from))},
                                             {"TO_KIND", std::to_string(kindIndex(to))}};
-    const auto vertex = shaders_->compile({.file = "environment_convert.vert", .stage = ShaderStage::Vertex});
+    const auto vertex =
+        shaders_->compile({.file = "full_screen_triangle.vert", .stage = ShaderStage::Vertex});
     const auto fragment = shaders_->compile(
         {.file = "environment_convert.frag", .stage = ShaderStage::Fragment, .defines = defines});
     const auto fragmentStage = vk::ShaderStageFlagBits::eFragment;

@@ -43,7 +43,8 @@ ChannelLowering failure(std::string why) {
     return lowering;
 }
 
-ChannelLowering lowerChannel(const CombineChannel& channel, bool alphaChannel, bool clampingTarget) {
+ChannelLowering lowerChannel(const CombineChannel& channel, bool alphaChannel, bool clampingTarget,
+                             ValueRange range) {
     const auto& info = combineFunctionInfo(channel.function);
     const std::string what =
         std::string(alphaChannel ? "alpha " : "rgb ") + std::string(combineFunctionName(channel.function));
@@ -73,7 +74,8 @@ ChannelLowering lowerChannel(const CombineChannel& channel, bool alphaChannel, b
         if (pattern.constantArgument >= 0 &&
             channel.sources[static_cast<std::size_t>(pattern.constantArgument)].kind != SourceKind::Constant)
             continue;
-        if (!pattern.staysInUnitRange && !clampingTarget)
+        const bool keptInUnitRange = alphaChannel || range == ValueRange::Unit;
+        if (!pattern.staysInUnitRange && !clampingTarget && keptInUnitRange)
             return failure(what +
                            " can leave [0,1] and a float accumulation target does not clamp after blending");
         ChannelLowering lowering;
@@ -98,12 +100,13 @@ ChannelLowering lowerChannel(const CombineChannel& channel, bool alphaChannel, b
 
 } // namespace
 
-BlendLowering lowerStageToBlend(const Combine& combine, int stageIndex, bool clampingTarget) {
+BlendLowering lowerStageToBlend(const Combine& combine, int stageIndex, bool clampingTarget,
+                                ValueRange range) {
     const std::string stage = "stage " + std::to_string(stageIndex) + ": ";
-    const auto rgb = lowerChannel(combine.rgb, false, clampingTarget);
+    const auto rgb = lowerChannel(combine.rgb, false, clampingTarget, range);
     if (!rgb.ok) return {std::nullopt, stage + rgb.why};
     // DOT3_RGBA's alpha function is ignored; its rgb already failed above.
-    const auto alpha = lowerChannel(combine.alpha, true, clampingTarget);
+    const auto alpha = lowerChannel(combine.alpha, true, clampingTarget, range);
     if (!alpha.ok) return {std::nullopt, stage + alpha.why};
     if (rgb.output.weightArgument >= 0 && alpha.output.kind != BlendOutput::Kind::Nothing)
         return {std::nullopt, stage +

@@ -28,7 +28,9 @@ struct BlendLowering {
     std::string why;                 // how it is expressed, or why it is not
 };
 
-// `clampingTarget`: the accumulation target is UNORM (blending clamps to [0,1] as the stage would).
-BlendLowering lowerStageToBlend(const Combine& combine, int stageIndex, bool clampingTarget);
+// `clampingTarget`: the accumulation target is UNORM (blending clamps to [0,1] as the stage would). With
+// UNBOUNDED values a colour result may leave [0, 1] on a float target: that is what the stage computes.
+BlendLowering lowerStageToBlend(const Combine& combine, int stageIndex, bool clampingTarget,
+                                ValueRange range = ValueRange::Unit);
 
 } // namespace texgraph

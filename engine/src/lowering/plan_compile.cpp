@@ -388,7 +388,8 @@ void lowerChainMultiPass(const Technique& technique, const std::string& chain, c
             continue;
         }
         pass.depth = laterPassDepth();
-        const auto lowering = lowerStageToBlend(effectiveCombine(stage, i), i, clamps(precision));
+        const auto lowering =
+            lowerStageToBlend(effectiveCombine(stage, i), i, clamps(precision), technique.valueRange);
         if (lowering.stage) {
             pass.program.writesBlendSource = true;
             pass.blend = lowering.stage->blend;
@@ -434,7 +435,7 @@ std::string whyMultiPassNeedsAccumulation(const Technique& technique, const Comp
         return "the depth state does not keep only the nearest fragment (LESS or LEQUAL with writes)";
     for (int i = 1; i < static_cast<int>(technique.stages.size()); ++i)
         if (!lowerStageToBlend(effectiveCombine(technique.stages[static_cast<std::size_t>(i)], i),
-                               i, clamps(options.intermediate))
+                               i, clamps(options.intermediate), technique.valueRange)
                  .stage)
             return "main stage " + std::to_string(i) + " has no blend form and reads PREVIOUS from a target";
     return "";
@@ -442,6 +443,10 @@ std::string whyMultiPassNeedsAccumulation(const Technique& technique, const Comp
 
 void lowerMultiPass(const Technique& technique, const CompileOptions& options, int limit, Plan& plan) {
     const IntermediatePrecision precision = options.intermediate;
+    if (technique.valueRange == ValueRange::Unbounded && clamps(precision))
+        throw Error("technique \"" + technique.name +
+                    "\": its UNBOUNDED stage values cannot combine in an RGBA8 intermediate, which clamps them "
+                    "to [0, 1]; its multi-pass form needs rgba16f or rgba32f");
     const auto needed = sameFragmentTargetsNeeded(technique);
     const auto read = passesRead(technique);
     for (const auto* extra : orderExtraPasses(technique))

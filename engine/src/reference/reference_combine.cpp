@@ -21,6 +21,7 @@ struct StageInputs {
     glm::dvec4 primaryColor;
     glm::dvec4 previous;
     const ImageLightingLookup* lighting;
+    ValueRange range;
 };
 
 std::string stageName(int stageIndex) {
@@ -73,7 +74,10 @@ glm::dvec3 evaluateChannel(const CombineChannel& channel, const StageInputs& in,
     } else {
         value = info.evaluate(arguments[0], arguments[1], arguments[2]);
     }
-    return glm::clamp(value * static_cast<double>(channel.scale), 0.0, 1.0);
+    const glm::dvec3 scaled = value * static_cast<double>(channel.scale);
+    // A DOT3 result is a cosine, kept in [0, 1] in either range (as the generated shaders keep it).
+    if (!alphaChannel && !info.rgbOnly && in.range == ValueRange::Unbounded) return glm::max(scaled, 0.0);
+    return glm::clamp(scaled, 0.0, 1.0);
 }
 
 glm::dvec4 evaluateStage(const StageInputs& in) {
@@ -100,13 +104,13 @@ glm::dvec4 quantize(const glm::dvec4& value, int bits) {
 
 glm::dvec4 referenceCombineChain(const std::vector<Stage>& stages, std::span<const glm::dvec4> textureValues,
                                  const glm::dvec4& primaryColor, std::optional<int> quantizeBits,
-                                 const ImageLightingLookup* lighting) {
+                                 const ImageLightingLookup* lighting, ValueRange range) {
     if (quantizeBits && (*quantizeBits < 1 || *quantizeBits > 32))
         throw Error("referenceCombineChain: cannot quantize to " + std::to_string(*quantizeBits) + " bits");
     glm::dvec4 previous = primaryColor; // stage 0's PREVIOUS is the fragment's primary colour
     for (std::size_t i = 0; i < stages.size(); ++i) {
-        const StageInputs inputs{static_cast<int>(i), stages[i], textureValues,
-                                 primaryColor,        previous,  lighting};
+        const StageInputs inputs{
+            static_cast<int>(i), stages[i], textureValues, primaryColor, previous, lighting, range};
         previous = evaluateStage(inputs);
         if (quantizeBits) previous = quantize(previous, *quantizeBits);
     }

@@ -185,7 +185,8 @@ glm::dvec4 ReferenceFragmentShader::chain(const std::vector<Stage>& stages, Prim
     for (const auto& stage : stages)
         values.push_back(textureValue(stage, site));
     if (!shading_.imageLighting)
-        return referenceCombineChain(stages, values, primaryColor(primary, site), shading_.quantizeBits);
+        return referenceCombineChain(stages, values, primaryColor(primary, site), shading_.quantizeBits,
+                                     nullptr, technique_.valueRange);
     if (technique_.bump.variant != BumpVariant::None)
         throw Error("reference: image lighting at a bumped normal is not modelled here");
     const glm::dvec3 position = interpolate(site, site.centre).worldPosition;
@@ -193,7 +194,7 @@ glm::dvec4 ReferenceFragmentShader::chain(const std::vector<Stage>& stages, Prim
                                          shading_.eye - position, position,
                                          technique_.lightModel.punctualLights);
     return referenceCombineChain(stages, values, primaryColor(primary, site), shading_.quantizeBits,
-                                 &lighting);
+                                 &lighting, technique_.valueRange);
 }
 
 glm::dvec4 ReferenceFragmentShader::primaryColor(PrimaryColor primary, const FragmentSite& site) const {
@@ -248,7 +249,10 @@ glm::dvec3 ReferenceFragmentShader::shadingNormal(const FragmentSite& site) cons
 }
 
 glm::dvec4 ReferenceFragmentShader::textureValue(const Stage& stage, const FragmentSite& site) {
-    // Texel values enter the stages clamped to [0, 1], as the generated shaders take them.
+    // Texel values enter the stages clamped to [0, 1], as the generated shaders take them (with UNBOUNDED
+    // values, the colour only kept non-negative).
+    if (technique_.valueRange == ValueRange::Unbounded)
+        return glm::clamp(sampledValue(stage, site), glm::dvec4(0.0), glm::dvec4(1e30, 1e30, 1e30, 1.0));
     return glm::clamp(sampledValue(stage, site), 0.0, 1.0);
 }
 

@@ -79,9 +79,12 @@ MeshReference referenceTechniqueMesh(const Technique& technique, const MeshData&
                     if (fragment.depth != storedDepth) continue;
                     const glm::dvec4 source = shader.shadePass(pass, siteOf(fragment));
                     if (!referenceAlphaTest(pass.alphaTest, source.a)) continue;
-                    color = glm::clamp(pass.blending.enable ? referenceBlend(pass.blending, source, color)
-                                                            : source,
-                                       0.0, 1.0);
+                    const glm::dvec4 blended =
+                        pass.blending.enable ? referenceBlend(pass.blending, source, color) : source;
+                    color =
+                        technique.valueRange == ValueRange::Unbounded
+                            ? glm::dvec4(glm::max(glm::dvec3(blended), 0.0), std::clamp(blended.a, 0.0, 1.0))
+                            : glm::clamp(blended, 0.0, 1.0);
                 }
             }
             for (int c = 0; c < 4; ++c)

@@ -48,9 +48,11 @@ glm::dvec2 applyTextureMatrix(const glm::mat4& textureMatrix, glm::dvec4 coord);
 // not read are not evaluated. Throws texgraph::Error naming the stage for an undefined env mode, a texture
 // argument beyond textureValues, a DOT3 alpha function or a scale other than 1, 2 or 4. A lit function
 // (METALLIC_ROUGHNESS) reads `lighting`, the frame's image lighting at the fragment; without it, an error.
+// With UNBOUNDED values the colour results are only kept non-negative (Technique::valueRange).
 glm::dvec4 referenceCombineChain(const std::vector<Stage>& stages, std::span<const glm::dvec4> textureValues,
                                  const glm::dvec4& primaryColor, std::optional<int> quantizeBits,
-                                 const ImageLightingLookup* lighting = nullptr);
+                                 const ImageLightingLookup* lighting = nullptr,
+                                 ValueRange range = ValueRange::Unit);
 
 // Whether `value` passes `function` against `reference` (glAlphaFunc's and glDepthFunc's comparisons).
 bool referenceCompare(CompareFunction function, double value, double reference);

@@ -343,8 +343,11 @@ std::string PassBuilder::coordinate(int slot) {
 
 // Texel values enter the stages clamped to [0, 1], as a fixed-point texture unit holds them: float textures
 // (HDR environment maps) saturate, and every form computes the same (a blended pass's source would otherwise
-// carry values that the fused shader's clamped result does not).
+// carry values that the fused shader's clamped result does not). With UNBOUNDED values a float texture's
+// colour above 1 (an HDR sky) is kept; its alpha is still clamped.
 std::string PassBuilder::texelValue(int slot) {
+    if (technique_.valueRange == ValueRange::Unbounded)
+        return "clamp(" + textureValue(slot) + ", vec4(0.0), vec4(1e30, 1e30, 1e30, 1.0))";
     return "clamp(" + textureValue(slot) + ", 0.0, 1.0)";
 }
 
@@ -605,6 +608,8 @@ void PassBuilder::emitStage(std::ostringstream& out, const std::string& chain, i
     if (dot3Rgba) // its alpha is the same dot product, at ALPHA_SCALE: keep it before the RGB scale
         out << "        float dotProduct = (" << rgbInfo.glsl << ").r;\n"
             << "        vec3 rgb = vec3(clamp(dotProduct * " << combine.rgb.scale << ".0, 0.0, 1.0));\n";
+    else if (technique_.valueRange == ValueRange::Unbounded && !rgbInfo.rgbOnly) // light above 1 kept
+        out << "        vec3 rgb = max((" << rgbInfo.glsl << ") * " << combine.rgb.scale << ".0, vec3(0.0));\n";
     else
         out << "        vec3 rgb = clamp((" << rgbInfo.glsl << ") * " << combine.rgb.scale
             << ".0, 0.0, 1.0);\n";
@@ -628,7 +633,8 @@ void PassBuilder::emitStage(std::ostringstream& out, const std::string& chain, i
     }
     // A blended multi-pass stage writes the term that blending multiplies; the framebuffer holds PREVIOUS.
     const auto lowering =
-        lowerStageToBlend(combine, stage, plan_.intermediate == IntermediatePrecision::Rgba8);
+        lowerStageToBlend(combine, stage, plan_.intermediate == IntermediatePrecision::Rgba8,
+                          technique_.valueRange);
     if (!lowering.stage)
         throw Error("internal: stage " + number(stage) + " is not blendable: " + lowering.why);
     const auto& [blend, rgbOut, alphaOut] = *lowering.stage;
@@ -679,8 +685,12 @@ void PassBuilder::emitFramebufferPass(std::ostringstream& out, const std::string
         const glm::vec4 constant = glm::clamp(blending.constant, 0.0f, 1.0f);
         out << "        vec4 constant = vec4(" << formatNumber(constant.r) << ", " << formatNumber(constant.g)
             << ", " << formatNumber(constant.b) << ", " << formatNumber(constant.a) << ");\n"
-            << "        previous = clamp(src * " << blendFactorInfo(blending.source).glsl << " + dst * "
-            << blendFactorInfo(blending.destination).glsl << ", 0.0, 1.0);\n";
+            << "        vec4 blended = src * " << blendFactorInfo(blending.source).glsl << " + dst * "
+            << blendFactorInfo(blending.destination).glsl << ";\n";
+        if (technique_.valueRange == ValueRange::Unbounded) // a float framebuffer keeps the colour above 1
+            out << "        previous = vec4(max(blended.rgb, vec3(0.0)), clamp(blended.a, 0.0, 1.0));\n";
+        else
+            out << "        previous = clamp(blended, 0.0, 1.0);\n";
     }
     if (tested) out << "        }\n";
     out << "    }\n";

@@ -420,8 +420,8 @@ ExtraPass readPass(const JsonNode& node) {
 } // namespace
 
 Technique techniqueFromJson(const JsonNode& document) {
-    document.expectObject({"name", "primary", "material", "alphaTest", "blending", "depth", "cull", "light",
-                           "lightModel", "stages", "passes", "bump", "displacement"});
+    document.expectObject({"name", "primary", "material", "alphaTest", "blending", "depth", "cull",
+                           "valueRange", "light", "lightModel", "stages", "passes", "bump", "displacement"});
     Technique technique;
     readMember(document, "name", technique.name, [](const JsonNode& name) { return name.string(); });
     readMember(document, "primary", technique.primary, readPrimary);
@@ -431,6 +431,9 @@ Technique techniqueFromJson(const JsonNode& document) {
     readMember(document, "depth", technique.depth, readDepth);
     readMember(document, "cull", technique.cull, [](const JsonNode& cull) {
         return cull.enumValue("cull mode", allCullModes(), cullModeName);
+    });
+    readMember(document, "valueRange", technique.valueRange, [](const JsonNode& range) {
+        return range.enumValue("value range", allValueRanges(), valueRangeName);
     });
     if (std::optional<JsonNode> light = document.member("light")) technique.light = readLight(*light);
     readMember(document, "lightModel", technique.lightModel, readLightModel);

@@ -149,6 +149,11 @@ constexpr EnumName<CullMode> kCullModeNames[] = {
     {CullMode::Front, "FRONT"},
 };
 constexpr auto kCullModes = valuesOf(kCullModeNames);
+constexpr EnumName<ValueRange> kValueRangeNames[] = {
+    {ValueRange::Unit, "UNIT"},
+    {ValueRange::Unbounded, "UNBOUNDED"},
+};
+constexpr auto kValueRanges = valuesOf(kValueRangeNames);
 
 constexpr EnumName<CompareFunction> kCompareFunctionNames[] = {
     {CompareFunction::Never, "NEVER"},           {CompareFunction::Less, "LESS"},
@@ -345,6 +350,16 @@ std::optional<CullMode> cullModeFromName(std::string_view name) {
 }
 std::span<const CullMode> allCullModes() {
     return kCullModes;
+}
+
+std::string_view valueRangeName(ValueRange range) {
+    return nameOf(kValueRangeNames, range);
+}
+std::optional<ValueRange> valueRangeFromName(std::string_view name) {
+    return valueOf(kValueRangeNames, name);
+}
+std::span<const ValueRange> allValueRanges() {
+    return kValueRanges;
 }
 
 } // namespace texgraph

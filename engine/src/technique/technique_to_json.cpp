@@ -175,6 +175,7 @@ Json techniqueToJson(const Technique& technique) {
                        {"write", technique.depth.write},
                        {"function", name(compareFunctionName(technique.depth.function))}}},
         {"cull", name(cullModeName(technique.cull))},
+        {"valueRange", name(valueRangeName(technique.valueRange))},
         {"lightModel", Json{{"twoSide", technique.lightModel.twoSide},
                             {"punctualLights", technique.lightModel.punctualLights}}},
         {"stages", stages(technique.stages)},

@@ -72,7 +72,7 @@ SceneTechniqueRenderer::SceneTechniqueRenderer(const Context& context, ShaderCom
                                                const MaterialTechniqueOptions& lowering)
     : scene_(&scene), context_(&context), analysis_(analyseViewScene(scene, ViewShading::Pbr)),
       lowering_(lowering), lighting_(context, environment),
-      renderer_(context, shaders, samplers, pipelineCache) {
+      renderer_(context, shaders, samplers, pipelineCache), toneMap_(context, shaders, samplers) {
     lowering_.exposure = 1.0f; // the frame's exposure is applied to values when it differs
     for (int p = 0; p < static_cast<int>(scene.primitives.size()); ++p)
         meshes_.push_back(std::make_unique<GpuMesh>(context, materialTechniqueMesh(scene, analysis_, p)));
@@ -174,6 +174,7 @@ SceneTechniqueRenderer::Look& SceneTechniqueRenderer::lookFor(const ViewLook& vi
                                        lowering_.background == MaterialTechniqueOptions::Background::Blurred),
              .baseDir = {},
              .notes = {"drawn first, on a sphere around the eye, behind the scene (--background)"}});
+        look->techniques.back().technique.valueRange = viewLook.values; // an HDR sky to the tone curve
         look->firstPrimitive.push_back(-1);
     }
     for (const MaterialTechnique& t : look->techniques)
@@ -193,8 +194,20 @@ const std::vector<int>& SceneTechniqueRenderer::primitiveTechnique() const {
     return current_->primitiveTechnique;
 }
 
-const std::vector<Plan>& SceneTechniqueRenderer::prepare(const RenderTarget& target, const SceneForm& form,
+const RenderTarget& SceneTechniqueRenderer::sceneTargetFor(const RenderTarget& target, const ViewLook& look) {
+    const TargetFormat format = target.desc().format;
+    const bool eightBit = format == TargetFormat::Rgba8Unorm || format == TargetFormat::Rgba8Srgb;
+    if (look.values != ValueRange::Unbounded || !eightBit) return target;
+    RenderTargetDesc desc = target.desc();
+    desc.format = TargetFormat::Rgba16F; // 11 significant bits: finer than the 8-bit picture at every level
+    if (!toneMapped_ || toneMapped_->desc() != desc)
+        toneMapped_ = std::make_unique<RenderTarget>(*context_, desc);
+    return *toneMapped_;
+}
+
+const std::vector<Plan>& SceneTechniqueRenderer::prepare(const RenderTarget& picture, const SceneForm& form,
                                                          const ViewLook& viewLook) {
+    const RenderTarget& target = sceneTargetFor(picture, viewLook);
     Look& look = lookFor(viewLook);
     current_ = &look;
     if (look.prepared && look.prepared->form == form && look.prepared->output == target.desc())
@@ -258,9 +271,20 @@ void SceneTechniqueRenderer::render(const RenderTarget& target, const ViewFrame&
         [&](const vk::raii::CommandBuffer& cmd) { record(cmd, target, frame, settings, form, timer); });
 }
 
-void SceneTechniqueRenderer::record(const vk::raii::CommandBuffer& cmd, const RenderTarget& target,
+void SceneTechniqueRenderer::record(const vk::raii::CommandBuffer& cmd, const RenderTarget& picture,
                                     const ViewFrame& frame, const ViewSettings& settings,
                                     const SceneForm& form, GpuTimer* timer) {
+    const RenderTarget& target = sceneTargetFor(picture, settings.look);
+    recordScene(cmd, target, frame, settings, form, timer);
+    if (&target == &picture) return;
+    const std::uint32_t scope = timer ? timer->begin(cmd, "tone curve") : 0;
+    toneMap_.record(cmd, target, picture, settings.toneMapper);
+    if (timer) timer->end(cmd, scope);
+}
+
+void SceneTechniqueRenderer::recordScene(const vk::raii::CommandBuffer& cmd, const RenderTarget& target,
+                                         const ViewFrame& frame, const ViewSettings& settings,
+                                         const SceneForm& form, GpuTimer* timer) {
     if (!target.desc().depth) throw Error("SceneTechniqueRenderer: the target needs a depth attachment");
     const auto found = looks_.find(settings.look);
     if (found == looks_.end() || !found->second->prepared || found->second->prepared->form != form ||

@@ -22,5 +22,6 @@
 #include "texgraph/gpu/technique_renderer.hpp"
 #include "texgraph/gpu/texture.hpp"
 #include "texgraph/gpu/textured_renderer.hpp"
+#include "texgraph/gpu/tone_map_pass.hpp"
 #include "texgraph/gpu/validation.hpp"
 #include "texgraph/texgraph.hpp"

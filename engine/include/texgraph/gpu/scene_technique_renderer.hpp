@@ -6,6 +6,7 @@
 
 #include "texgraph/gpu/image_lighting.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
+#include "texgraph/gpu/tone_map_pass.hpp"
 #include "texgraph/material_technique.hpp"
 #include "texgraph/view_frame.hpp"
 
@@ -54,7 +55,9 @@ public:
         return prepare(target, form, lowering_.look);
     }
     // One frame into `target` (cleared first) in settings' look, waited for. With a timer, every pass of
-    // every technique is one scope (a frame's GPU time is their sum).
+    // every technique is one scope (a frame's GPU time is their sum). A look of UNBOUNDED values on an 8-bit
+    // target is drawn into a float target of its size and brought into the target by settings' tone curve
+    // (ToneMapPass); on a float target its values are kept linear, untouched.
     void render(const RenderTarget& target, const ViewFrame& frame, const ViewSettings& settings,
                 const SceneForm& form, GpuTimer* timer = nullptr);
     // The same frame recorded into `cmd` (a window's frame), after prepare() for that target, form and
@@ -76,6 +79,10 @@ private:
                         const LoadProgressCallback& progress);
     // What the technique renderer draws a frame of the scene with.
     TechniqueFrame techniqueFrameOf(const ViewFrame& frame, const ViewSettings& settings) const;
+    // Where a look is drawn on `target`: the target, or the float target a tone curve reads (made to match).
+    const RenderTarget& sceneTargetFor(const RenderTarget& target, const ViewLook& look);
+    void recordScene(const vk::raii::CommandBuffer& cmd, const RenderTarget& target, const ViewFrame& frame,
+                     const ViewSettings& settings, const SceneForm& form, GpuTimer* timer);
     // lowering.prelit: every light-mapped primitive's pre-lit texture, baked on the device.
     void bakePrelitTextures(const LoadProgressCallback& progress);
     const ViewScene* scene_;
@@ -87,6 +94,8 @@ private:
     std::vector<TextureSource> supplied_;          // the images supplied to the renderer so far
     GpuImageLighting lighting_;
     TechniqueRenderer renderer_;
+    std::unique_ptr<RenderTarget> toneMapped_; // the float target tone-mapped looks are drawn into
+    ToneMapPass toneMap_;
     std::map<ViewLook, std::unique_ptr<Look>> looks_;
     Look* current_ = nullptr;
     SceneTechniqueStats stats_;
