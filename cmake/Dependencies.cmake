@@ -19,3 +19,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 # texgraph-view's window: GLFW 3.3 (X11 in Debian), target `glfw`.
 find_package(glfw3 3.3 REQUIRED CONFIG)
+# Its on-screen panel: Dear ImGui 1.86 with its GLFW and Vulkan backends (one static library), by pkg-config;
+# its backends call GLFW and the Vulkan loader, which must follow it on the link line.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+set_property(TARGET PkgConfig::IMGUI APPEND PROPERTY INTERFACE_LINK_LIBRARIES glfw Vulkan::Vulkan)

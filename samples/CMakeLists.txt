@@ -27,7 +27,7 @@ endforeach()
 # The tools: the light-map baker, the glTF viewer, the benchmark runner.
 texgraph_add_program(bake)
 texgraph_add_program(view)
-target_link_libraries(texgraph-view PRIVATE glfw)
+target_link_libraries(texgraph-view PRIVATE glfw PkgConfig::IMGUI)
 texgraph_add_program(bench)
 target_link_libraries(texgraph-bench PRIVATE nlohmann_json::nlohmann_json)
 

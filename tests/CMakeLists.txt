@@ -40,10 +40,13 @@ add_library(texgraph_test_support STATIC
   support/quad_render.cpp
   support/mesh_render.cpp
   support/technique_check.cpp
-  support/bump_check.cpp)
+  support/bump_check.cpp
+  support/xdnd_drop.cpp)
 target_precompile_headers(texgraph_test_support PRIVATE <vulkan/vulkan_raii.hpp> <gtest/gtest.h>)
+# The window tests drop files on the viewer through XDND with Xlib (libx11-dev).
+find_package(X11 REQUIRED)
 target_link_libraries(texgraph_test_support PUBLIC texgraph_test_support_core texgraph::engine
-                      PRIVATE PkgConfig::OIIO)
+                      PRIVATE PkgConfig::OIIO X11::X11)
 
 # CPU-only tests: no Vulkan device needed, and they link only the core, where no Vulkan header compiles.
 file(GLOB TEXGRAPH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)

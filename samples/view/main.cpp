@@ -70,7 +70,11 @@ int main(int argc, char** argv) {
                                 .form = form,
                                 .lowering = lowering,
                                 .animation = animation,
-                                .time = std::max(0.0f, o.time)});
+                                .time = std::max(0.0f, o.time),
+                                .panel = o.panel == "on",
+                                .environmentName = o.env,
+                                .environmentSize = o.envSize,
+                                .cacheDirectory = texgraph::program::cacheDirectory(engineFlags)});
             return;
         }
 

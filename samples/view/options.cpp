@@ -193,6 +193,9 @@ void addOptions(CLI::App& app, Options& o) {
     app.add_flag("--report", o.report,
                  "Print what each step of the load took, the first frame and the steady frame's time")
         ->excludes(app.get_option("--window"));
+    app.add_option("--panel", o.panel, "With --window: the on-screen panel, on or off (Tab toggles it)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"on", "off"}));
     app.add_option("--screenshot", o.screenshot, "With --window: where F12 writes what is shown (.png)");
 }
 

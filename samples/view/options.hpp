@@ -24,6 +24,7 @@ struct Options {
     std::string variant;           // KHR_materials_variants: a variant's name or index
     std::string punctualLights = "on";
     std::string toneMapper = "neutral"; // as the glTF Sample Viewer's default
+    std::string panel = "on";           // the window's on-screen panel
     std::string background; // env, blur or R,G,B; empty: env where --env names one, else the clear colour
     float time = -1.0f;     // seconds into the animations; negative: the rest pose
     int cameraIndex = -1, envSize = 128;

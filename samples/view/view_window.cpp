@@ -3,14 +3,19 @@
 // Swapchain only when something changed (the loop sleeps on events in between).
 #include "view_window.hpp"
 
+#include "options.hpp"
+#include "texgraph/environment_cache.hpp"
 #include "texgraph/gpu/render_target.hpp"
 #include "texgraph/gpu/swapchain.hpp"
 #include "texgraph/image_io.hpp"
+#include "view_panel.hpp"
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
+#include <chrono>
 #include <cmath>
 #include <iostream>
+#include <utility>
 
 namespace texview {
 namespace {
@@ -27,6 +32,14 @@ struct Controls {
     int toneMapper = 0;                     // index into texgraph::toneMappers()
     float exposureStops = 0.0f;             // the exposure is 2^stops times the command line's
     bool changed = true; // something to draw anew: the first frame, input, a resize, a request to redraw
+    bool panel = true;   // the on-screen panel shown (Tab)
+    std::vector<std::string> dropped;      // files dropped on the window since the last frame
+    const ViewPanel* panelShown = nullptr; // while shown: the pointer over it does not move the camera
+    bool overPanel(GLFWwindow* window) const {
+        double x = 0, y = 0;
+        glfwGetCursorPos(window, &x, &y);
+        return panel && panelShown && panelShown->ownsPointer(x, y);
+    }
     bool dragging = false, panning = false;
     double lastX = 0, lastY = 0;
     std::array<float, 3> initial{};
@@ -64,6 +77,9 @@ void onKey(GLFWwindow* window, int key, int, int action, int mods) {
     case GLFW_KEY_F12:
         c.screenshot = true;
         break;
+    case GLFW_KEY_TAB:
+        c.panel = !c.panel;
+        break;
     case GLFW_KEY_V:
         c.variant = c.variant + 1 < c.variants ? c.variant + 1 : -1;
         break;
@@ -93,6 +109,7 @@ void onButton(GLFWwindow* window, int button, int action, int) {
     glfwGetCursorPos(window, &c.lastX, &c.lastY);
     const bool pressed = action == GLFW_PRESS;
     c.changed = true;
+    if (pressed && c.overPanel(window)) return; // the panel's click
     if (button == GLFW_MOUSE_BUTTON_LEFT) c.dragging = pressed;
     if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE) c.panning = pressed;
 }
@@ -101,7 +118,8 @@ void onCursor(GLFWwindow* window, double x, double y) {
     Controls& c = controlsOf(window);
     const auto dx = static_cast<float>(x - c.lastX), dy = static_cast<float>(y - c.lastY);
     c.lastX = x, c.lastY = y;
-    c.changed = c.changed || c.dragging || c.panning;
+    c.changed =
+        c.changed || c.dragging || c.panning || c.overPanel(window); // the panel highlights what it is over
     if (c.dragging) c.yaw -= 0.3f * dx, c.pitch = std::clamp(c.pitch + 0.3f * dy, -89.0f, 89.0f);
     const float distance = c.distance > 0 ? c.distance : c.framedDistance;
     if (c.panning) c.pan += (-dx * c.right + dy * c.up) * (distance * 0.002f);
@@ -110,12 +128,19 @@ void onCursor(GLFWwindow* window, double x, double y) {
 void onScroll(GLFWwindow* window, double, double amount) {
     Controls& c = controlsOf(window);
     c.changed = true;
+    if (c.overPanel(window)) return;
     c.distance =
         (c.distance > 0 ? c.distance : c.framedDistance) * std::pow(0.9f, static_cast<float>(amount));
 }
 
 void onResize(GLFWwindow* window, int, int) {
     controlsOf(window).resized = controlsOf(window).changed = true;
+}
+
+void onDrop(GLFWwindow* window, int count, const char** paths) {
+    Controls& c = controlsOf(window);
+    c.dropped.insert(c.dropped.end(), paths, paths + count);
+    c.changed = true;
 }
 
 void onRefresh(GLFWwindow* window) {
@@ -162,10 +187,6 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
                       .pitch = options.orbit[1],
                       .distance = options.orbit[2],
                       .initial = options.orbit};
-    controls.cameras = static_cast<int>(scene.cameras.size());
-    controls.animated = !scene.animations.empty() && options.animation != texgraph::kNoAnimation;
-    controls.variants = static_cast<int>(scene.materialVariants.size());
-    controls.variant = scene.materialVariant;
     // The first look is the one asked for on the command line.
     for (std::size_t v = 0; v < std::size(texgraph::kViewDebugViews); ++v)
         if (texgraph::kViewDebugViews[v] == settings.look.debug) controls.debug = static_cast<int>(v);
@@ -181,20 +202,26 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
     glfwSetScrollCallback(window.get(), onScroll);
     glfwSetFramebufferSizeCallback(window.get(), onResize);
     glfwSetWindowRefreshCallback(window.get(), onRefresh);
+    glfwSetDropCallback(window.get(), onDrop);
 
     const auto& context = engine.context();
     VkSurfaceKHR surface = VK_NULL_HANDLE;
     if (glfwCreateWindowSurface(*context.instance(), window.get(), nullptr, &surface) != VK_SUCCESS)
         throw texgraph::Error("texgraph-view --window: cannot make a Vulkan surface for the window");
     texgraph::Swapchain swapchain(context, surface, framebufferSize(window.get()));
-    // Made anew for another material variant: its materials are other techniques, with other images.
+    // What lights the scene: the command line's environment until one is dropped on the window.
+    const texgraph::PrefilteredEnvironment* lighting = &environment;
+    std::unique_ptr<texgraph::PrefilteredEnvironment> droppedEnvironment;
+    texgraph::MaterialTechniqueOptions lowering = options.lowering;
+    // Made anew for another material variant (its materials are other techniques, with other images), a
+    // dropped scene or a dropped environment.
     const auto makeRenderer = [&] {
         // new from the factory's prvalue: the renderer is made in place (it cannot be moved).
         return std::unique_ptr<texgraph::SceneTechniqueRenderer>(
             new texgraph::SceneTechniqueRenderer(engine.sceneTechniqueRenderer(
-                scene, environment,
+                scene, *lighting,
                 options.progress ? options.progress->callback() : texgraph::LoadProgressCallback{},
-                options.lowering)));
+                lowering)));
     };
     auto renderer = makeRenderer();
     auto makeTarget = [&] {
@@ -206,16 +233,72 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
     const std::filesystem::path screenshotFile =
         options.screenshot.empty() ? std::filesystem::path(scene.path.stem().string() + "-screenshot.png")
                                    : options.screenshot;
+    std::unique_ptr<ViewPanel> panel;
+    if (options.panel) {
+        panel = std::make_unique<ViewPanel>(window.get(), context, *target);
+        controls.panelShown = panel.get();
+    }
+    controls.panel = options.panel;
+    const PanelControls panelControls{.debug = &controls.debug,
+                                      .classic = &controls.classic,
+                                      .toneMapper = &controls.toneMapper,
+                                      .exposureStops = &controls.exposureStops,
+                                      .camera = &controls.camera,
+                                      .variant = &controls.variant,
+                                      .playing = &controls.playing,
+                                      .animated = &controls.animated};
+    PanelStatus status{.environment = options.environmentName};
+    int settle = 0; // frames still to draw after an event: the panel shows what a click did a frame later
     if (options.progress) options.progress->finish();
     // Playing: the time runs with the clock from where it was paused, looping over the longest animation.
     // The orbit keeps the framing of the pose the window opened with, so that the camera stays still.
-    const glm::vec3 framedMin = scene.boundsMin, framedMax = scene.boundsMax;
-    const double loop = std::max(1e-3, static_cast<double>(scene.animationEnd()));
-    double time = options.time, playedFrom = 0.0;
+    glm::vec3 framedMin{0.0f}, framedMax{0.0f};
+    double loop = 1.0, time = options.time, playedFrom = 0.0;
     bool wasPlaying = false;
+    // What the window shows of the scene: its cameras, variants and animations, its framing and its name.
+    const auto adoptScene = [&] {
+        controls.cameras = static_cast<int>(scene.cameras.size());
+        controls.camera = -1;
+        controls.animated = !scene.animations.empty() && options.animation != texgraph::kNoAnimation;
+        controls.playing = false;
+        controls.variants = static_cast<int>(scene.materialVariants.size());
+        controls.variant = scene.materialVariant;
+        framedMin = scene.boundsMin, framedMax = scene.boundsMax;
+        loop = std::max(1e-3, static_cast<double>(scene.animationEnd()));
+        if (panel) panel->describe(scene);
+        glfwSetWindowTitle(window.get(), ("texgraph-view - " + scene.path.filename().string()).c_str());
+    };
+    adoptScene();
+    // A dropped file replaces the scene or the environment once it has been read whole; until then, and
+    // when it cannot be read, what is shown stays.
+    const auto openDropped = [&](const std::filesystem::path& path) {
+        const std::string extension = path.extension().string();
+        if (extension == ".gltf" || extension == ".glb") {
+            texgraph::ViewScene loaded = texgraph::loadViewScene(path, {}, {.everyVariant = true});
+            context.device().waitIdle();
+            renderer.reset(); // it points into the scene
+            scene = std::move(loaded);
+            adoptScene();
+            time = 0.0;
+        } else {
+            const texgraph::TextureSource source = environmentSource(path.string(), options.environmentSize);
+            auto prefiltered =
+                std::make_unique<texgraph::PrefilteredEnvironment>(texgraph::prefilterEnvironmentCached(
+                    loadEnvironment(source), options.environmentSize, options.cacheDirectory));
+            context.device().waitIdle();
+            renderer.reset();
+            droppedEnvironment = std::move(prefiltered);
+            lighting = droppedEnvironment.get();
+            lowering.reflection = source;
+            status.environment = path.string();
+        }
+        renderer = makeRenderer();
+        status.message = "opened " + path.filename().string();
+        std::cout << "texgraph-view: opened " << path.string() << std::endl;
+    };
     while (!glfwWindowShouldClose(window.get())) {
         // Quiet when idle: with nothing new to show, sleep until the next event instead of drawing again.
-        if (controls.changed || controls.playing)
+        if (controls.changed || controls.playing || settle > 0)
             glfwPollEvents();
         else
             glfwWaitEvents();
@@ -228,8 +311,20 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
             controls.changed = true;
         }
         wasPlaying = controls.playing;
-        if (!controls.changed) continue;
+        if (!controls.changed && settle == 0) continue;
+        settle = controls.changed && panel ? 2 : std::max(0, settle - 1);
         controls.changed = false;
+        const bool panelShown = panel && controls.panel;
+        for (const std::string& path : std::exchange(controls.dropped, {})) {
+            try {
+                openDropped(path);
+            } catch (const texgraph::Error& e) {
+                if (!renderer) renderer = makeRenderer(); // the scene and environment it was made with
+                status.message = e.what();
+                std::cerr << "texgraph-view: " << e.what() << std::endl;
+            }
+        }
+        if (panelShown) panel->build(panelControls, status); // its controls apply to this frame
         if (controls.variant != scene.materialVariant) {
             texgraph::selectMaterialVariant(scene, controls.variant);
             renderer = makeRenderer();
@@ -267,12 +362,16 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
         renderer->prepare(*target, options.form, settings.look); // a new look is compiled before recording
         texgraph::Image shot;
         const bool wantShot = controls.screenshot;
+        const auto started = std::chrono::steady_clock::now();
         const bool shown = swapchain.present(
             *target,
             [&](const vk::raii::CommandBuffer& cmd) {
                 renderer->record(cmd, *target, frame, settings, options.form);
+                if (panelShown) panel->record(cmd, *target);
             },
             wantShot ? &shot : nullptr);
+        status.frameMilliseconds =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
         if (!shown) {
             controls.resized = controls.changed = true; // out of date: make the images anew, draw again
             continue;

@@ -3,7 +3,10 @@
 // zoom; D and Shift+D step through the debug views, S switches between pbr and classic shading, C steps
 // through the file's cameras and back to the orbit, R resets the camera, Space plays and pauses the
 // animations (looping), V steps through the material variants (KHR_materials_variants) and back to the
-// file's materials, F12 writes a screenshot of what is shown, Escape or Q closes.
+// file's materials, T steps through the tone curves, = and - change the exposure by half a stop, Tab shows
+// and hides the panel (view_panel.hpp), F12 writes a screenshot of what is shown, Escape or Q closes. A
+// .gltf or .glb dropped on the window replaces the scene, an image file or a folder of cube faces the
+// environment; one that cannot be read leaves both as they were, its error in the panel.
 #pragma once
 
 #include "program.hpp"
@@ -15,6 +18,7 @@
 #include <array>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +46,11 @@ struct WindowOptions {
     texgraph::MaterialTechniqueOptions lowering;
     int animation = texgraph::kAllAnimations; // what Space plays
     float time = 0.0f;                        // where it starts
+    bool panel = true;                        // the on-screen panel (view_panel.hpp), Tab hides it
+    std::string environmentName;              // what the panel says lights the scene
+    // How an environment dropped on the window is made (as --env-size and the engine's cache make one).
+    int environmentSize = 128;
+    std::optional<std::filesystem::path> cacheDirectory;
 };
 
 // Opens the window and draws the scene until it is closed.

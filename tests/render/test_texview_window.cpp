@@ -9,7 +9,9 @@
 #include "quad_scene.hpp"
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
+#include "xdnd_drop.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -115,7 +117,8 @@ double maxDifference(const Image& a, const Image& b) {
 
 // texgraph-view --window on a virtual display of its own, SCENE --window --screenshot SHOT and `arguments`,
 // with validation on; its window found by its title and focused. `failure` says which step failed, if one
-// did. DISPLAY is this display's until it is destroyed.
+// did. DISPLAY is this display's until it is destroyed. The panel is off unless `arguments` name --panel:
+// the screenshots are then the headless pictures.
 struct ViewerWindow {
     ViewerWindow(const fs::path& dir, const fs::path& scene, const std::vector<std::string>& arguments)
         : display(dir / "xvfb.log"), shot(dir / "shot.png"), log(dir / "texview.log") {
@@ -127,6 +130,8 @@ struct ViewerWindow {
         setenv("TEXGRAPH_VALIDATION", "1", 1);
         std::vector<std::string> all{scene.string(), "--window", "--screenshot", shot.string()};
         all.insert(all.end(), arguments.begin(), arguments.end());
+        if (std::find(arguments.begin(), arguments.end(), "--panel") == arguments.end())
+            all.insert(all.end(), {"--panel", "off"});
         viewer = std::make_unique<StartedProgram>("texgraph-view", all, log);
         // Without a window manager there is no "active window": the window is named by its id throughout.
         window = xdotoolOutput("search --sync --name '^texgraph-view - " + scene.filename().string() + "$'");
@@ -373,6 +378,149 @@ TEST(TexviewWindow, TStepsThroughTheToneCurvesAndPlusRaisesTheExposure) {
     xdotool("key equal");
     EXPECT_LE(maxDifference(screenshot(shot), brighter), 1.0 / 255 + 1e-6) << "= twice: one stop brighter";
     expectEscapeClosesCleanly(*viewer.viewer, viewer.log);
+}
+
+// The panel (Dear ImGui) over the picture: where it is drawn the screenshot differs from the headless
+// picture, everywhere else it is that picture; Tab hides it (the screenshot is then the headless picture
+// again) and shows it; a drag that starts on the panel leaves the camera where it is, one beside it orbits;
+// T changes the tone curve under the panel as without it. Idle with the panel shown, nothing is drawn.
+TEST(TexviewWindow, ThePanelDrawsOverThePictureTabHidesItAndItKeepsTheMouse) {
+    if (!installed("Xvfb") || !installed("xdotool"))
+        GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
+    const auto dir = freshOutputDirectory("texview-window-panel");
+    const fs::path file = writeVariantQuadScene(dir);
+    const auto headless = [&](const std::string& curve) {
+        const fs::path out = dir / ("headless-" + curve + ".png");
+        const auto run = runProgram(
+            "texgraph-view", {file.string(), "--size", "480x360", "--out", out.string(), "--tonemap", curve},
+            {{"TEXGRAPH_VALIDATION", "1"}});
+        EXPECT_EQ(run.exitCode, 0) << run.output;
+        return readImage(out, ColorSpace::Srgb);
+    };
+    const Image neutral = headless("neutral"), aces = headless("aces");
+
+    ViewerWindow viewer(dir, file, {"--size", "480x360", "--panel", "on"});
+    ASSERT_TRUE(viewer.failure.empty()) << viewer.failure;
+    const fs::path& shot = viewer.shot;
+    // The panel opens at the top left, 330 pixels wide: what it covers, and the rest of the picture.
+    const auto differing = [&](const Image& a, const Image& b, bool insidePanel) {
+        int count = 0;
+        for (int y = 0; y < a.height; ++y)
+            for (int x = 0; x < a.width; ++x) {
+                if ((x < 340 && y < 300) != insidePanel) continue;
+                float worst = 0.0f;
+                for (int c = 0; c < 3; ++c)
+                    worst = std::max(worst, std::abs(a.at(x, y, c) - b.at(x, y, c)));
+                count += worst > 1.5f / 255;
+            }
+        return count;
+    };
+    const Image withPanel = screenshot(shot);
+    ASSERT_FALSE(withPanel.empty());
+    const int covered = differing(withPanel, neutral, true);
+    std::cout << "panel: " << covered << " pixels drawn over the picture\n";
+    EXPECT_GT(covered, 20000) << "the panel is drawn";
+    EXPECT_EQ(differing(withPanel, neutral, false), 0) << "beside the panel, the headless picture";
+
+    xdotool("key Tab");
+    EXPECT_LE(maxDifference(screenshot(shot), neutral), 1.0 / 255 + 1e-6) << "Tab hides the panel";
+    xdotool("key Tab");
+    const Image shownAgain = screenshot(shot); // its frame time changes: compared by place
+    EXPECT_GT(differing(shownAgain, neutral, true), 20000) << "Tab shows it again";
+    EXPECT_EQ(differing(shownAgain, neutral, false), 0);
+    xdotool("key t");
+    EXPECT_EQ(differing(screenshot(shot), aces, false), 0) << "T: ACES beside the panel";
+    EXPECT_GT(differing(screenshot(shot), withPanel, true), 0) << "the panel names the new curve";
+    xdotool("key t key t key t"); // agx, none, neutral again
+
+    // A drag over the panel's title bar moves the panel, not the camera: beside the panel's old and new
+    // places the picture is unchanged.
+    const auto drag = [&](int x0, int y0, int x1, int y1) {
+        xdotool("mousemove --window " + viewer.window + " " + std::to_string(x0) + " " + std::to_string(y0));
+        std::this_thread::sleep_for(200ms);
+        xdotool("mousedown 1");
+        for (int step = 1; step <= 4; ++step) {
+            std::this_thread::sleep_for(100ms);
+            xdotool("mousemove --window " + viewer.window + " " + std::to_string(x0 + (x1 - x0) * step / 4) +
+                    " " + std::to_string(y0 + (y1 - y0) * step / 4));
+        }
+        xdotool("mouseup 1");
+    };
+    drag(100, 16, 110, 20);
+    const Image dragged = screenshot(shot);
+    int unchanged = 0, compared = 0;
+    for (int y = 0; y < 360; ++y)
+        for (int x = 360; x < 480; ++x, ++compared)
+            unchanged += std::abs(dragged.at(x, y, 1) - neutral.at(x, y, 1)) <= 1.5f / 255;
+    EXPECT_EQ(unchanged, compared) << "a drag on the panel orbited the camera";
+    drag(360, 330, 470, 330);
+    EXPECT_GT(differing(screenshot(shot), dragged, false), 1000) << "a drag beside the panel orbits";
+    xdotool("key r");
+
+    const double cpuBefore = cpuSeconds(viewer.viewer->pid());
+    std::this_thread::sleep_for(2s);
+    const double idleCpu = cpuSeconds(viewer.viewer->pid()) - cpuBefore;
+    std::cout << "panel shown, idle: " << idleCpu << " s of CPU in 2 s\n";
+    EXPECT_LT(idleCpu, 0.4) << "the viewer draws while idle";
+    expectEscapeClosesCleanly(*viewer.viewer, viewer.log);
+}
+
+// Files dropped on the window (XDND, as a file manager drops them): a bad .gltf leaves the scene as it was
+// and says why; a good one replaces the scene; an image file replaces the environment. Each screenshot is
+// what a headless run of that scene and environment writes.
+TEST(TexviewWindow, DroppedFilesReplaceTheSceneOrTheEnvironmentAndABadOneChangesNothing) {
+    if (!installed("Xvfb") || !installed("xdotool"))
+        GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
+    const auto dir = freshOutputDirectory("texview-window-drop");
+    const fs::path first = writeVariantQuadScene(dir / "first");
+    fs::create_directories(dir / "second");
+    const fs::path second = writeQuadScene(dir / "second", texturedQuadScene(dir / "second"));
+    std::ofstream(dir / "bad.gltf") << "{\"asset\": {\"version\": \"2.0\"}, \"scenes\": [{\"nodes\": [7]}]}";
+    Image sky(16, 8, 4, ColorSpace::Linear, Precision::F32);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 16; ++x)
+            for (int c = 0; c < 4; ++c)
+                sky.at(x, y, c) = std::array{0.9f, 0.3f, 0.1f, 1.0f}[static_cast<std::size_t>(c)];
+    writeImage(dir / "sky.exr", sky);
+    const auto headless = [&](const fs::path& scene, std::vector<std::string> extra) {
+        const fs::path out =
+            dir / (scene.parent_path().filename().string() + std::to_string(extra.size()) + ".png");
+        std::vector<std::string> arguments{scene.string(), "--size", "160x120",   "--env-size",
+                                           "32",           "--out",  out.string()};
+        arguments.insert(arguments.end(), extra.begin(), extra.end());
+        const auto run = runProgram("texgraph-view", arguments, {{"TEXGRAPH_VALIDATION", "1"}});
+        EXPECT_EQ(run.exitCode, 0) << run.output;
+        return readImage(out, ColorSpace::Srgb);
+    };
+    const Image firstPicture = headless(first, {}), secondPicture = headless(second, {});
+    const Image underSky =
+        headless(second, {"--env", (dir / "sky.exr").string(), "--background", "0.1,0.1,0.1"});
+    EXPECT_GT(maxDifference(firstPicture, secondPicture), 8.0 / 255) << "the two scenes differ";
+    EXPECT_GT(maxDifference(secondPicture, underSky), 8.0 / 255)
+        << "the two environments light it differently";
+
+    ViewerWindow viewer(dir, first, {"--size", "160x120", "--env-size", "32"});
+    ASSERT_TRUE(viewer.failure.empty()) << viewer.failure;
+    const fs::path& shot = viewer.shot;
+    EXPECT_LE(maxDifference(screenshot(shot), firstPicture), 1.0 / 255 + 1e-6) << "the first scene";
+    EXPECT_EQ(dropFilesOnWindow(viewer.window, {dir / "bad.gltf"}), "");
+    EXPECT_LE(maxDifference(screenshot(shot), firstPicture), 1.0 / 255 + 1e-6)
+        << "a bad file changes nothing";
+    EXPECT_EQ(dropFilesOnWindow(viewer.window, {second}), "");
+    EXPECT_LE(maxDifference(screenshot(shot), secondPicture), 1.0 / 255 + 1e-6) << "the dropped scene";
+    EXPECT_EQ(dropFilesOnWindow(viewer.window, {dir / "sky.exr"}), "");
+    EXPECT_LE(maxDifference(screenshot(shot), underSky), 1.0 / 255 + 1e-6) << "the dropped environment";
+
+    xdotool("key Escape");
+    for (int i = 0; i < 100 && viewer.viewer->running(); ++i)
+        std::this_thread::sleep_for(100ms);
+    EXPECT_EQ(viewer.viewer->exitCode(), 0);
+    std::ifstream in(viewer.log);
+    const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(log.find("bad.gltf"), std::string::npos) << "the bad file's error names it\n" << log;
+    EXPECT_NE(log.find("opened " + second.string()), std::string::npos) << log;
+    for (const char* bad : {"Validation Error", "Validation Warning", "VUID-"})
+        EXPECT_EQ(log.find(bad), std::string::npos) << log;
 }
 
 } // namespace
