@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
                                 .panel = o.panel == "on",
                                 .environmentName = o.env,
                                 .environmentSize = o.envSize,
+                                .samples = static_cast<std::uint32_t>(o.msaa),
                                 .cacheDirectory = texgraph::program::cacheDirectory(engineFlags)});
             return;
         }
@@ -98,7 +99,8 @@ int main(int argc, char** argv) {
             engine->context(), {.width = width,
                                 .height = height,
                                 .format = output.extension() == ".exr" ? texgraph::TargetFormat::Rgba32F
-                                                                       : texgraph::TargetFormat::Rgba8Srgb});
+                                                                       : texgraph::TargetFormat::Rgba8Srgb,
+                                .samples = static_cast<std::uint32_t>(o.msaa)});
         progress.update({.step = "compiling shaders"});
         const auto& plans = techniques.prepare(target, form, settings.look);
         if (o.explain) std::cout << texview::explainTechniques(scene, techniques, plans);

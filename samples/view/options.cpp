@@ -144,6 +144,10 @@ void addOptions(CLI::App& app, Options& o) {
     app.add_option("--exposure", o.exposure, "Scale of the linear light, before the tone curve")
         ->capture_default_str()
         ->check(CLI::Range(1e-6f, 1e6f));
+    app.add_option("--msaa", o.msaa,
+                   "Samples per pixel: 1, or 4 (multisampled edges, resolved into the picture)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({1, 4}));
     app.add_option("--tonemap", o.toneMapper,
                    "The tone curve that brings light brighter than 1 into the picture: neutral (Khronos "
                    "PBR Neutral), aces, agx, or none (every stage value clamped to [0, 1], as fixed "

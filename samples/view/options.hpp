@@ -28,6 +28,7 @@ struct Options {
     std::string background; // env, blur or R,G,B; empty: env where --env names one, else the clear colour
     float time = -1.0f;     // seconds into the animations; negative: the rest pose
     int cameraIndex = -1, envSize = 128;
+    int msaa = 1; // samples per pixel of the picture (1 or 4), resolved before it is written or shown
     float exposure = 1.0f, progressAfter = 1.0f;
     bool explain = false, window = false, report = false;
 };

@@ -9,6 +9,7 @@
 #include "texgraph/gpu/swapchain.hpp"
 #include "texgraph/image_io.hpp"
 #include "view_panel.hpp"
+#include "window_controls.hpp"
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
@@ -19,133 +20,6 @@
 
 namespace texview {
 namespace {
-
-// What the input has done to the view since the window opened; GLFW's callbacks write it.
-struct Controls {
-    float yaw = 0, pitch = 0, distance = 0; // distance 0: framed
-    glm::vec3 pan{0.0f};
-    int debug = 0;
-    int camera = -1, cameras = 0; // the file's camera shown, -1: the orbit camera
-    bool classic = false, screenshot = false, resized = false;
-    bool playing = false, animated = false; // Space toggles playing where the scene has animations
-    int variant = -1, variants = 0;         // the material variant drawn, -1: the file's materials
-    int toneMapper = 0;                     // index into texgraph::toneMappers()
-    float exposureStops = 0.0f;             // the exposure is 2^stops times the command line's
-    bool changed = true; // something to draw anew: the first frame, input, a resize, a request to redraw
-    bool panel = true;   // the on-screen panel shown (Tab)
-    std::vector<std::string> dropped;      // files dropped on the window since the last frame
-    const ViewPanel* panelShown = nullptr; // while shown: the pointer over it does not move the camera
-    bool overPanel(GLFWwindow* window) const {
-        double x = 0, y = 0;
-        glfwGetCursorPos(window, &x, &y);
-        return panel && panelShown && panelShown->ownsPointer(x, y);
-    }
-    bool dragging = false, panning = false;
-    double lastX = 0, lastY = 0;
-    std::array<float, 3> initial{};
-    float framedDistance = 1.0f;
-    glm::vec3 right{1, 0, 0}, up{0, 1, 0};
-};
-
-Controls& controlsOf(GLFWwindow* window) {
-    return *static_cast<Controls*>(glfwGetWindowUserPointer(window));
-}
-
-void onKey(GLFWwindow* window, int key, int, int action, int mods) {
-    if (action != GLFW_PRESS) return;
-    Controls& c = controlsOf(window);
-    c.changed = true;
-    const int views = static_cast<int>(std::size(texgraph::kViewDebugViews));
-    switch (key) {
-    case GLFW_KEY_ESCAPE:
-    case GLFW_KEY_Q:
-        glfwSetWindowShouldClose(window, GLFW_TRUE);
-        break;
-    case GLFW_KEY_D:
-        c.debug = (c.debug + ((mods & GLFW_MOD_SHIFT) ? views - 1 : 1)) % views;
-        break;
-    case GLFW_KEY_S:
-        c.classic = !c.classic;
-        break;
-    case GLFW_KEY_R:
-        c.yaw = c.initial[0], c.pitch = c.initial[1], c.distance = c.initial[2], c.pan = glm::vec3(0.0f);
-        c.camera = -1;
-        break;
-    case GLFW_KEY_C: // the file's cameras in turn, then the orbit camera again
-        c.camera = c.camera + 1 < c.cameras ? c.camera + 1 : -1;
-        break;
-    case GLFW_KEY_F12:
-        c.screenshot = true;
-        break;
-    case GLFW_KEY_TAB:
-        c.panel = !c.panel;
-        break;
-    case GLFW_KEY_V:
-        c.variant = c.variant + 1 < c.variants ? c.variant + 1 : -1;
-        break;
-    case GLFW_KEY_SPACE:
-        c.playing = c.animated && !c.playing;
-        break;
-    case GLFW_KEY_T: { // the tone curves in turn (Shift: backwards)
-        const int curves = static_cast<int>(texgraph::toneMappers().size());
-        c.toneMapper = (c.toneMapper + ((mods & GLFW_MOD_SHIFT) ? curves - 1 : 1)) % curves;
-        break;
-    }
-    case GLFW_KEY_EQUAL: // half a stop brighter or darker
-    case GLFW_KEY_KP_ADD:
-        c.exposureStops += 0.5f;
-        break;
-    case GLFW_KEY_MINUS:
-    case GLFW_KEY_KP_SUBTRACT:
-        c.exposureStops -= 0.5f;
-        break;
-    default:
-        break;
-    }
-}
-
-void onButton(GLFWwindow* window, int button, int action, int) {
-    Controls& c = controlsOf(window);
-    glfwGetCursorPos(window, &c.lastX, &c.lastY);
-    const bool pressed = action == GLFW_PRESS;
-    c.changed = true;
-    if (pressed && c.overPanel(window)) return; // the panel's click
-    if (button == GLFW_MOUSE_BUTTON_LEFT) c.dragging = pressed;
-    if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE) c.panning = pressed;
-}
-
-void onCursor(GLFWwindow* window, double x, double y) {
-    Controls& c = controlsOf(window);
-    const auto dx = static_cast<float>(x - c.lastX), dy = static_cast<float>(y - c.lastY);
-    c.lastX = x, c.lastY = y;
-    c.changed =
-        c.changed || c.dragging || c.panning || c.overPanel(window); // the panel highlights what it is over
-    if (c.dragging) c.yaw -= 0.3f * dx, c.pitch = std::clamp(c.pitch + 0.3f * dy, -89.0f, 89.0f);
-    const float distance = c.distance > 0 ? c.distance : c.framedDistance;
-    if (c.panning) c.pan += (-dx * c.right + dy * c.up) * (distance * 0.002f);
-}
-
-void onScroll(GLFWwindow* window, double, double amount) {
-    Controls& c = controlsOf(window);
-    c.changed = true;
-    if (c.overPanel(window)) return;
-    c.distance =
-        (c.distance > 0 ? c.distance : c.framedDistance) * std::pow(0.9f, static_cast<float>(amount));
-}
-
-void onResize(GLFWwindow* window, int, int) {
-    controlsOf(window).resized = controlsOf(window).changed = true;
-}
-
-void onDrop(GLFWwindow* window, int count, const char** paths) {
-    Controls& c = controlsOf(window);
-    c.dropped.insert(c.dropped.end(), paths, paths + count);
-    c.changed = true;
-}
-
-void onRefresh(GLFWwindow* window) {
-    controlsOf(window).changed = true;
-}
 
 vk::Extent2D framebufferSize(GLFWwindow* window) {
     int width = 0, height = 0;
@@ -195,14 +69,7 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
         if (texgraph::toneMappers()[t].mapper == settings.toneMapper)
             controls.toneMapper = static_cast<int>(t);
     const float exposure = settings.exposure;
-    glfwSetWindowUserPointer(window.get(), &controls);
-    glfwSetKeyCallback(window.get(), onKey);
-    glfwSetMouseButtonCallback(window.get(), onButton);
-    glfwSetCursorPosCallback(window.get(), onCursor);
-    glfwSetScrollCallback(window.get(), onScroll);
-    glfwSetFramebufferSizeCallback(window.get(), onResize);
-    glfwSetWindowRefreshCallback(window.get(), onRefresh);
-    glfwSetDropCallback(window.get(), onDrop);
+    installControls(window.get(), controls);
 
     const auto& context = engine.context();
     VkSurfaceKHR surface = VK_NULL_HANDLE;
@@ -227,7 +94,8 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
     auto makeTarget = [&] {
         return std::make_unique<texgraph::RenderTarget>(
             context, texgraph::RenderTargetDesc{.width = swapchain.extent().width,
-                                                .height = swapchain.extent().height});
+                                                .height = swapchain.extent().height,
+                                                .samples = options.samples});
     };
     auto target = makeTarget();
     const std::filesystem::path screenshotFile =

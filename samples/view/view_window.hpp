@@ -50,6 +50,7 @@ struct WindowOptions {
     std::string environmentName;              // what the panel says lights the scene
     // How an environment dropped on the window is made (as --env-size and the engine's cache make one).
     int environmentSize = 128;
+    std::uint32_t samples = 1; // per pixel of the picture (--msaa)
     std::optional<std::filesystem::path> cacheDirectory;
 };
 

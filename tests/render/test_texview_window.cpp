@@ -523,5 +523,39 @@ TEST(TexviewWindow, DroppedFilesReplaceTheSceneOrTheEnvironmentAndABadOneChanges
         EXPECT_EQ(log.find(bad), std::string::npos) << log;
 }
 
+// --msaa 4 in the window: the multisampled picture is resolved before the panel is drawn over it and before
+// it is shown; the screenshot is the headless --msaa 4 picture, and the panel's corner only differs.
+TEST(TexviewWindow, MultisampledPicturesAreTheHeadlessOnesUnderThePanel) {
+    if (!installed("Xvfb") || !installed("xdotool"))
+        GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
+    const auto dir = freshOutputDirectory("texview-window-msaa");
+    const fs::path file = writeVariantQuadScene(dir);
+    const fs::path out = dir / "headless.png";
+    const auto run = runProgram("texgraph-view",
+                                {file.string(), "--size", "400x300", "--msaa", "4", "--out", out.string()},
+                                {{"TEXGRAPH_VALIDATION", "1"}});
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const Image expected = readImage(out, ColorSpace::Srgb);
+    {
+        ViewerWindow viewer(dir, file, {"--size", "400x300", "--msaa", "4"});
+        ASSERT_TRUE(viewer.failure.empty()) << viewer.failure;
+        EXPECT_LE(maxDifference(screenshot(viewer.shot), expected), 1.0 / 255 + 1e-6);
+        expectEscapeClosesCleanly(*viewer.viewer, viewer.log);
+    }
+    ViewerWindow viewer(dir, file, {"--size", "400x300", "--msaa", "4", "--panel", "on"});
+    ASSERT_TRUE(viewer.failure.empty()) << viewer.failure;
+    const Image shot = screenshot(viewer.shot);
+    ASSERT_FALSE(shot.empty());
+    double worstBeside = 0.0;
+    for (int y = 0; y < 300; ++y)
+        for (int x = 360; x < 400; ++x)
+            for (int c = 0; c < 3; ++c)
+                worstBeside = std::max(
+                    worstBeside, static_cast<double>(std::abs(shot.at(x, y, c) - expected.at(x, y, c))));
+    EXPECT_LE(worstBeside, 1.0 / 255 + 1e-6) << "beside the panel, the multisampled picture";
+    EXPECT_GT(maxDifference(shot, expected), 0.2) << "the panel is drawn";
+    expectEscapeClosesCleanly(*viewer.viewer, viewer.log);
+}
+
 } // namespace
 } // namespace texgraph::testing

@@ -238,9 +238,26 @@ const std::vector<Plan>& SceneTechniqueRenderer::prepare(const RenderTarget& pic
             technique.notes.push_back(std::string(kAutoNote) + std::string(formName(chosen)) + ": " +
                                       choice.why);
         }
-        prepared.plans.push_back(compile(technique.technique,
-                                         {.form = chosen, .intermediate = form.intermediate},
-                                         context_->capabilities()));
+        Plan plan = compile(technique.technique, {.form = chosen, .intermediate = form.intermediate},
+                            context_->capabilities());
+        // The multi-pass form's accumulation holds one sample per pixel: drawn into a multisampled target,
+        // a covered sample of an edge pixel whose centre is not covered would take the accumulation's
+        // background there (a dark fringe). AUTO then keeps the multi-texture form; MULTIPASS is refused.
+        if (target.desc().samples > 1 && plan.findTarget(PlanTarget::Kind::Accumulation)) {
+            if (form.form != Form::Auto)
+                throw Error(
+                    "technique \"" + technique.technique.name +
+                    "\": its multi-pass form accumulates "
+                    "in a target of one sample per pixel, which " +
+                    std::to_string(target.desc().samples) +
+                    " samples per pixel cannot resolve; draw it multisampled in the multi-texture form");
+            technique.notes.push_back("multisampled: AUTO keeps the multi-texture form (the multi-pass "
+                                      "form's accumulation has one sample per pixel)");
+            plan =
+                compile(technique.technique, {.form = Form::MultiTexture, .intermediate = form.intermediate},
+                        context_->capabilities());
+        }
+        prepared.plans.push_back(std::move(plan));
         prepared.passes.push_back(
             renderer_.prepare(prepared.plans.back(), technique.technique, target.desc(), technique.baseDir));
     }
