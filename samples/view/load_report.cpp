@@ -48,4 +48,28 @@ std::string LoadReport::text(const std::string& scene) const {
     return out + line;
 }
 
+std::string LoadReport::stepsLine() const {
+    std::string out = "times:";
+    char part[96];
+    for (std::size_t s = 0; s < steps_.size(); ++s) {
+        std::snprintf(part, sizeof part, "%s %s %.0f ms", s ? "," : "", steps_[s].first.c_str(),
+                      steps_[s].second);
+        out += part;
+    }
+    return out + " (wall, from the start of main)\n";
+}
+
+std::string deviceMemoryLine(const texgraph::DeviceMemoryTally& tally) {
+    using texgraph::DeviceMemoryUse;
+    const auto mib = [](std::uint64_t bytes) { return static_cast<double>(bytes) / (1024.0 * 1024.0); };
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "device memory: %.2f MiB: textures %.2f MiB, render targets %.2f MiB, meshes %.2f MiB, "
+                  "other %.2f MiB (the allocations alive now)\n",
+                  mib(tally.total()), mib(tally.bytes(DeviceMemoryUse::Texture)),
+                  mib(tally.bytes(DeviceMemoryUse::Target)), mib(tally.bytes(DeviceMemoryUse::Mesh)),
+                  mib(tally.bytes(DeviceMemoryUse::Other)));
+    return line;
+}
+
 } // namespace texview

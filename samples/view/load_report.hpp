@@ -2,6 +2,8 @@
 // steady frame after it (the median of several, each waited for).
 #pragma once
 
+#include "texgraph/gpu/gpu_memory.hpp"
+
 #include <chrono>
 #include <functional>
 #include <string>
@@ -19,6 +21,8 @@ public:
     // One line per step, the time to the first image (every step up to and including "first frame"), and
     // the steady frame.
     std::string text(const std::string& scene) const;
+    // The steps so far on one line, for --explain: "times: load 812 ms, environment 3 ms, ...".
+    std::string stepsLine() const;
 
 private:
     using Clock = std::chrono::steady_clock;
@@ -26,5 +30,9 @@ private:
     std::vector<std::pair<std::string, double>> steps_; // name, milliseconds
     double toFirstImageMs_ = 0, steadyFrameMs_ = 0;
 };
+
+// The device memory the engine's resources hold now, by use, on one line, for --explain: "device memory:
+// 12.3 MiB: textures 8.0 MiB, render targets 4.1 MiB, meshes 0.2 MiB, other 0.0 MiB".
+std::string deviceMemoryLine(const texgraph::DeviceMemoryTally& tally);
 
 } // namespace texview

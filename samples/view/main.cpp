@@ -103,8 +103,10 @@ int main(int argc, char** argv) {
                                 .samples = static_cast<std::uint32_t>(o.msaa)});
         progress.update({.step = "compiling shaders"});
         const auto& plans = techniques.prepare(target, form, settings.look);
-        if (o.explain) std::cout << texview::explainTechniques(scene, techniques, plans);
         report.step("compile");
+        if (o.explain)
+            std::cout << texview::explainTechniques(scene, techniques, plans) << report.stepsLine()
+                      << texview::deviceMemoryLine(engine->context().memoryTally());
         progress.finish();
         const auto render = [&] { techniques.render(target, frame, settings, form); };
         render();

@@ -3,8 +3,39 @@
 #include "texgraph/gpu/context.hpp"
 
 #include <cstring>
+#include <utility>
 
 namespace texgraph {
+
+std::uint64_t DeviceMemoryTally::total() const {
+    std::uint64_t sum = 0;
+    for (const auto& bytes : bytes_)
+        sum += bytes;
+    return sum;
+}
+
+TalliedAllocation::TalliedAllocation(DeviceMemoryTally& tally, DeviceMemoryUse use, std::uint64_t bytes)
+    : tally_(&tally), use_(use), bytes_(bytes) {
+    tally.add(use, bytes);
+}
+
+TalliedAllocation::TalliedAllocation(TalliedAllocation&& other) noexcept
+    : tally_(std::exchange(other.tally_, nullptr)), use_(other.use_), bytes_(std::exchange(other.bytes_, 0)) {
+}
+
+TalliedAllocation& TalliedAllocation::operator=(TalliedAllocation&& other) noexcept {
+    if (this != &other) {
+        if (tally_) tally_->remove(use_, bytes_);
+        tally_ = std::exchange(other.tally_, nullptr);
+        use_ = other.use_;
+        bytes_ = std::exchange(other.bytes_, 0);
+    }
+    return *this;
+}
+
+TalliedAllocation::~TalliedAllocation() {
+    if (tally_) tally_->remove(use_, bytes_);
+}
 
 GpuBuffer GpuBuffer::create(const Context& context, vk::DeviceSize size, vk::BufferUsageFlags usage,
                             bool hostVisible) {
@@ -20,6 +51,10 @@ GpuBuffer GpuBuffer::create(const Context& context, vk::DeviceSize size, vk::Buf
                                                  .memoryTypeIndex = context.findMemoryType(
                                                      requirements.memoryTypeBits, properties)});
     result.buffer.bindMemory(*result.memory, 0);
+    const bool mesh = static_cast<bool>(
+        usage & (vk::BufferUsageFlagBits::eVertexBuffer | vk::BufferUsageFlagBits::eIndexBuffer));
+    result.tally = TalliedAllocation(
+        context.memoryTally(), mesh ? DeviceMemoryUse::Mesh : DeviceMemoryUse::Other, requirements.size);
     if (hostVisible) result.mapped = result.memory.mapMemory(0, VK_WHOLE_SIZE);
     return result;
 }
@@ -55,6 +90,11 @@ GpuImage GpuImage::create(const Context& context, const GpuImageDesc& desc) {
                                .memoryTypeIndex = context.findMemoryType(
                                    requirements.memoryTypeBits, vk::MemoryPropertyFlagBits::eDeviceLocal)});
     result.image.bindMemory(*result.memory, 0);
+    const bool attachment = static_cast<bool>(desc.usage & (vk::ImageUsageFlagBits::eColorAttachment |
+                                                            vk::ImageUsageFlagBits::eDepthStencilAttachment));
+    result.tally =
+        TalliedAllocation(context.memoryTally(),
+                          attachment ? DeviceMemoryUse::Target : DeviceMemoryUse::Texture, requirements.size);
     return result;
 }
 

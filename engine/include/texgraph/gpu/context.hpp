@@ -5,6 +5,7 @@
 #pragma once
 
 #include "texgraph/device_capabilities.hpp"
+#include "texgraph/gpu/gpu_memory.hpp"
 #include "texgraph/gpu/validation.hpp"
 
 #include <cstdint>
@@ -56,6 +57,8 @@ public:
     bool validationEnabled() const { return validation_ != nullptr; }
     // The validation counter; null when validation is off.
     const ValidationCounter* validation() const { return validation_.get(); }
+    // The device memory the resources made from this context hold now, by use (gpu_memory.hpp).
+    DeviceMemoryTally& memoryTally() const { return *memoryTally_; }
 
     // Records commands into a fresh primary command buffer, submits it and waits for completion.
     void submitAndWait(const std::function<void(const vk::raii::CommandBuffer&)>& record) const;
@@ -72,6 +75,8 @@ public:
 
 private:
     std::unique_ptr<ValidationCounter> validation_; // heap: the messenger keeps its address
+    // Heap: allocations keep its address, and outlive a move of the context.
+    std::unique_ptr<DeviceMemoryTally> memoryTally_ = std::make_unique<DeviceMemoryTally>();
     vk::raii::Context loader_;
     vk::raii::Instance instance_{nullptr};
     vk::raii::DebugUtilsMessengerEXT messenger_{nullptr};
