@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
                                                                        : texgraph::TargetFormat::Rgba8Srgb,
                                 .samples = static_cast<std::uint32_t>(o.msaa)});
         progress.update({.step = "compiling shaders"});
-        const auto& plans = techniques.prepare(target, form, settings.look);
+        const auto& plans = techniques.prepare(target, form, settings);
         report.step("compile");
         if (o.explain)
             std::cout << texview::explainTechniques(scene, techniques, plans) << report.stepsLine()

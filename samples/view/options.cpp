@@ -144,6 +144,15 @@ void addOptions(CLI::App& app, Options& o) {
     app.add_option("--exposure", o.exposure, "Scale of the linear light, before the tone curve")
         ->capture_default_str()
         ->check(CLI::Range(1e-6f, 1e6f));
+    app.add_option("--env-rotation", o.envRotation,
+                   "Turn the environment about the scene's up axis by this many degrees (counter-clockwise "
+                   "seen from above)")
+        ->capture_default_str()
+        ->check(CLI::Range(-3600.0f, 3600.0f));
+    app.add_option("--env-intensity", o.envIntensity,
+                   "Scale of the environment's light (its lighting, background and reflections)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0f, 1e4f));
     app.add_option("--msaa", o.msaa,
                    "Samples per pixel: 1, or 4 (multisampled edges, resolved into the picture)")
         ->capture_default_str()

@@ -30,6 +30,7 @@ struct Options {
     int cameraIndex = -1, envSize = 128;
     int msaa = 1; // samples per pixel of the picture (1 or 4), resolved before it is written or shown
     float exposure = 1.0f, progressAfter = 1.0f;
+    float envRotation = 0.0f, envIntensity = 1.0f; // degrees about glTF's up; a scale of its light
     bool explain = false, window = false, report = false;
 };
 

@@ -22,7 +22,9 @@ texgraph::ViewSettings settingsOf(const Options& o) {
              .debug = texgraph::viewDebugFromName(o.debugView).value_or(texgraph::ViewDebug::None)},
             toneMapper, sceneFormOf(o).intermediate),
         .exposure = o.exposure,
-        .toneMapper = toneMapper};
+        .toneMapper = toneMapper,
+        .environmentYawDegrees = o.envRotation,
+        .environmentIntensity = o.envIntensity};
     if (const auto color = parseBackgroundColor(o.background))
         settings.clearColor = {(*color)[0], (*color)[1], (*color)[2], 1.0f};
     return settings;

@@ -26,7 +26,8 @@ void checkResult(VkResult result) {
 constexpr const char* kKeys = "drag: orbit   right/middle drag: pan   scroll: zoom\n"
                               "d / D: debug view   s: pbr or classic   t / T: tone curve\n"
                               "= / -: exposure by half a stop   c: the file's cameras   r: reset\n"
-                              "v: material variant   Space: play or pause   Tab: this panel\n"
+                              "[ / ]: turn the environment   v: material variant\n"
+                              "Space: play or pause   Tab: this panel\n"
                               "F12: screenshot   Escape or q: close";
 
 // A combo over names, -1 allowed as `none` (shown first) where given.
@@ -171,6 +172,8 @@ bool ViewPanel::build(const PanelControls& controls, const PanelStatus& status) 
         changed |= namedCombo("variant", controls.variant, variants_, "the file's materials");
     if (*controls.animated) changed |= ImGui::Checkbox("play the animations", controls.playing);
     ImGui::TextWrapped("environment: %s", status.environment.c_str());
+    changed |= ImGui::SliderFloat("turn", controls.environmentYaw, -180.0f, 180.0f, "%+.0f degrees");
+    changed |= ImGui::SliderFloat("intensity", controls.environmentStops, -8.0f, 8.0f, "%+.1f stops");
     if (ImGui::CollapsingHeader("scene (--explain)")) {
         ImGui::BeginChild("explained", ImVec2(0, 220), true, ImGuiWindowFlags_HorizontalScrollbar);
         ImGui::TextUnformatted(explained_.c_str());

@@ -21,8 +21,10 @@ struct PanelControls {
     bool* classic;   // classic shading instead of pbr
     int* toneMapper; // index into texgraph::toneMappers()
     float* exposureStops;
-    int* camera;  // -1: the orbit camera
-    int* variant; // -1: the file's materials
+    float* environmentYaw;   // degrees, added to the command line's
+    float* environmentStops; // the environment's intensity, in stops
+    int* camera;             // -1: the orbit camera
+    int* variant;            // -1: the file's materials
     bool* playing;
     const bool* animated; // whether the scene has animations to play
 };

@@ -68,7 +68,8 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
     for (std::size_t t = 0; t < texgraph::toneMappers().size(); ++t)
         if (texgraph::toneMappers()[t].mapper == settings.toneMapper)
             controls.toneMapper = static_cast<int>(t);
-    const float exposure = settings.exposure;
+    const float exposure = settings.exposure, environmentYaw = settings.environmentYawDegrees,
+                environmentIntensity = settings.environmentIntensity;
     installControls(window.get(), controls);
 
     const auto& context = engine.context();
@@ -111,6 +112,8 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
                                       .classic = &controls.classic,
                                       .toneMapper = &controls.toneMapper,
                                       .exposureStops = &controls.exposureStops,
+                                      .environmentYaw = &controls.environmentYaw,
+                                      .environmentStops = &controls.environmentStops,
                                       .camera = &controls.camera,
                                       .variant = &controls.variant,
                                       .playing = &controls.playing,
@@ -223,11 +226,13 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
         controls.up = glm::vec3(glm::transpose(frame.view)[1]);
         settings.toneMapper = texgraph::toneMappers()[static_cast<std::size_t>(controls.toneMapper)].mapper;
         settings.exposure = exposure * std::exp2(controls.exposureStops);
+        settings.environmentYawDegrees = environmentYaw + controls.environmentYaw;
+        settings.environmentIntensity = environmentIntensity * std::exp2(controls.environmentStops);
         settings.look = texgraph::toneMappedLook(
             {.shading = controls.classic ? texgraph::ViewShading::Classic : texgraph::ViewShading::Pbr,
              .debug = texgraph::kViewDebugViews[controls.debug]},
             settings.toneMapper, options.form.intermediate);
-        renderer->prepare(*target, options.form, settings.look); // a new look is compiled before recording
+        renderer->prepare(*target, options.form, settings); // a new look or value is ready before recording
         texgraph::Image shot;
         const bool wantShot = controls.screenshot;
         const auto started = std::chrono::steady_clock::now();

@@ -64,6 +64,12 @@ void onKey(GLFWwindow* window, int key, int, int action, int mods) {
     case GLFW_KEY_KP_SUBTRACT:
         c.exposureStops -= 0.5f;
         break;
+    case GLFW_KEY_RIGHT_BRACKET: // the environment turned by 15 degrees either way
+        c.environmentYaw += 15.0f;
+        break;
+    case GLFW_KEY_LEFT_BRACKET:
+        c.environmentYaw -= 15.0f;
+        break;
     default:
         break;
     }

@@ -26,6 +26,8 @@ struct Controls {
     int variant = -1, variants = 0;         // the material variant drawn, -1: the file's materials
     int toneMapper = 0;                     // index into texgraph::toneMappers()
     float exposureStops = 0.0f;             // the exposure is 2^stops times the command line's
+    float environmentYaw = 0.0f;            // degrees added to the command line's turn of the environment
+    float environmentStops = 0.0f;          // its intensity is 2^stops times the command line's
     bool changed = true; // something to draw anew: the first frame, input, a resize, a request to redraw
     bool panel = true;   // the on-screen panel shown (Tab)
     std::vector<std::string> dropped;         // files dropped on the window since the last frame

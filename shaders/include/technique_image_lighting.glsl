@@ -61,11 +61,13 @@ vec3 litMetallicRoughness(vec3 baseColor, vec3 values, vec3 factors) {
     vec3 n = environmentDirection(toMap * shadingNormal());
     vec3 toEye = environmentDirection(toMap * (frame.eyePosition.xyz - vWorldPosition));
     float nDotV = imageLightingNDotV(n, toEye);
-    vec3 prefiltered =
+    // The environment's light at its intensity (frame.imageLighting.z); the punctual lights are not scaled.
+    float intensity = frame.imageLighting.z;
+    vec3 prefiltered = intensity *
         textureLod(imageLightingPrefiltered, reflect(-toEye, n), roughness * frame.imageLighting.x).rgb;
     vec2 albedo = texture(imageLightingAlbedo, vec2(nDotV, roughness)).rg;
-    vec3 radiance =
-        metallicRoughnessRadiance(baseColor, metallic, irradianceAt(frame.irradiance, n), prefiltered, albedo);
+    vec3 irradiance = intensity * irradianceAt(frame.irradiance, n);
+    vec3 radiance = metallicRoughnessRadiance(baseColor, metallic, irradiance, prefiltered, albedo);
 #ifdef TEXGRAPH_PUNCTUAL_LIGHTS
     vec3 worldNormal = normalize(shadingNormal());
     radiance += punctualRadiance(baseColor, metallic, roughness, worldNormal,

@@ -402,12 +402,12 @@ TEST(TexviewWindow, ThePanelDrawsOverThePictureTabHidesItAndItKeepsTheMouse) {
     ViewerWindow viewer(dir, file, {"--size", "480x360", "--panel", "on"});
     ASSERT_TRUE(viewer.failure.empty()) << viewer.failure;
     const fs::path& shot = viewer.shot;
-    // The panel opens at the top left, 330 pixels wide: what it covers, and the rest of the picture.
+    // The panel opens at the top left, 330 pixels wide and under 340 high: what it covers, and the rest.
     const auto differing = [&](const Image& a, const Image& b, bool insidePanel) {
         int count = 0;
         for (int y = 0; y < a.height; ++y)
             for (int x = 0; x < a.width; ++x) {
-                if ((x < 340 && y < 300) != insidePanel) continue;
+                if ((x < 350 && y < 350) != insidePanel) continue;
                 float worst = 0.0f;
                 for (int c = 0; c < 3; ++c)
                     worst = std::max(worst, std::abs(a.at(x, y, c) - b.at(x, y, c)));
@@ -554,6 +554,39 @@ TEST(TexviewWindow, MultisampledPicturesAreTheHeadlessOnesUnderThePanel) {
                     worstBeside, static_cast<double>(std::abs(shot.at(x, y, c) - expected.at(x, y, c))));
     EXPECT_LE(worstBeside, 1.0 / 255 + 1e-6) << "beside the panel, the multisampled picture";
     EXPECT_GT(maxDifference(shot, expected), 0.2) << "the panel is drawn";
+    expectEscapeClosesCleanly(*viewer.viewer, viewer.log);
+}
+
+// ] turns the environment by 15 degrees: six presses draw what --env-rotation 90 draws headless.
+TEST(TexviewWindow, BracketsTurnTheEnvironment) {
+    if (!installed("Xvfb") || !installed("xdotool"))
+        GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
+    const auto dir = freshOutputDirectory("texview-window-environment-turn");
+    const fs::path file = writeVariantQuadScene(dir);
+    Image sky(32, 16, 4, ColorSpace::Linear, Precision::F32);
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 32; ++x)
+            for (int c = 0; c < 4; ++c)
+                sky.at(x, y, c) = c == 3 ? 1.0f : c == 0 ? static_cast<float>(x) / 31.0f : 0.3f;
+    writeImage(dir / "sky.exr", sky);
+    const std::vector<std::string> common{"--size",     "160x120", "--env", (dir / "sky.exr").string(),
+                                          "--env-size", "32"};
+    const auto headless = [&](const std::string& rotation) {
+        const fs::path out = dir / ("headless-" + rotation + ".png");
+        std::vector<std::string> arguments{file.string(), "--out", out.string(), "--env-rotation", rotation};
+        arguments.insert(arguments.end(), common.begin(), common.end());
+        const auto run = runProgram("texgraph-view", arguments, {{"TEXGRAPH_VALIDATION", "1"}});
+        EXPECT_EQ(run.exitCode, 0) << run.output;
+        return readImage(out, ColorSpace::Srgb);
+    };
+    const Image still = headless("0"), turned = headless("90");
+    EXPECT_GT(maxDifference(still, turned), 8.0 / 255) << "the turn shows";
+    ViewerWindow viewer(dir, file, common);
+    ASSERT_TRUE(viewer.failure.empty()) << viewer.failure;
+    EXPECT_LE(maxDifference(screenshot(viewer.shot), still), 1.0 / 255 + 1e-6);
+    for (int press = 0; press < 6; ++press)
+        xdotool("key bracketright");
+    EXPECT_LE(maxDifference(screenshot(viewer.shot), turned), 1.0 / 255 + 1e-6) << "] six times: 90 degrees";
     expectEscapeClosesCleanly(*viewer.viewer, viewer.log);
 }
 

@@ -89,12 +89,19 @@ struct MaterialTechniqueOptions {
     // environment) on a sphere around the eye (environmentBackground), sharp or blurred.
     enum class Background { Color, Environment, Blurred };
     Background background = Background::Color;
+    // The environment turned about glTF's up (+y) by this many degrees, and its light scaled: what the
+    // background and classic shading's reflection show (the image lighting takes both from the frame,
+    // FrameImageLighting).
+    float environmentYawDegrees = 0.0f;
+    float environmentIntensity = 1.0f;
 };
 
 // The environment as a background: an ENV_CUBE stage indexed by the view direction (the reflected ray's
-// reverse, on a sphere centred on the eye), blurred by reading its chain from a coarse level; drawn first,
-// without depth.
-Technique environmentBackground(const TextureSource& environment, bool blurred);
+// reverse, on a sphere centred on the eye), blurred by reading its chain from a coarse level, turned by
+// `yawDegrees` and scaled by `scale` (the exposure times the environment's intensity; at most 4); drawn
+// first, without depth.
+Technique environmentBackground(const TextureSource& environment, bool blurred, float yawDegrees = 0.0f,
+                                float scale = 1.0f);
 
 // The SUPPLIED source of primitive `primitive`'s pre-lit texture ("prelit 4": linear, with mips where the
 // light map's sampler reads them).
@@ -115,5 +122,8 @@ MeshData materialTechniqueMesh(const ViewScene& scene, const ViewAnalysis& analy
 
 // The rotation from glTF's world (+y up) to the environment map's frame (+z up): (x, y, z) -> (x, -z, y).
 glm::mat3 environmentFromGltfWorld();
+// The same for an environment turned by `yawDegrees` about glTF's up (counter-clockwise seen from above): a
+// world direction d looks up the map at environmentFromGltfWorld() R(-yaw) d.
+glm::mat3 environmentFromWorld(float yawDegrees);
 
 } // namespace texgraph

@@ -32,6 +32,7 @@ struct ReferenceImageLighting {
     const Image* albedoTable = nullptr;
     glm::dmat3 environmentFromWorld{1.0};
     double exposure = 1.0;
+    double environmentIntensity = 1.0;   // scales the irradiance and the prefiltered cube
     std::vector<PunctualLight> punctual; // added where the technique's LightModel::punctualLights says
 };
 

@@ -74,6 +74,10 @@ struct ViewSettings {
     // What brings the drawn light into the picture where the look's values are UNBOUNDED (an 8-bit picture;
     // a float one keeps them linear). With UNIT values the stages have clamped already: no curve applies.
     ToneMapper toneMapper = ToneMapper::None;
+    // The environment turned about glTF's up by this many degrees, and its light scaled (the image
+    // lighting, the background and classic shading's reflection; punctual lights and emission keep theirs).
+    float environmentYawDegrees = 0.0f;
+    float environmentIntensity = 1.0f;
     std::array<float, 4> clearColor{0.1f, 0.1f, 0.1f, 1.0f}; // linear
     // Classic shading's light, in glTF's frame (towards the light).
     glm::vec3 lightDirection{0.3f, 0.8f, 0.5f};

@@ -149,7 +149,7 @@ void TechniqueRenderer::record(PreparedTechnique& preparedTechnique, const Techn
             for (std::size_t i = 0; i < 9; ++i)
                 block.irradiance[i] = glm::vec4(lighting.lighting->irradiance()[i], 0.0f);
             block.imageLighting = {static_cast<float>(lighting.lighting->levelCount() - 1), lighting.exposure,
-                                   0.0f, 0.0f};
+                                   lighting.environmentIntensity, 0.0f};
             const std::size_t count =
                 std::min(lighting.punctual.size(), static_cast<std::size_t>(kMaxPunctualLights));
             for (std::size_t i = 0; i < count; ++i) {

@@ -5,7 +5,8 @@
 
 namespace texgraph {
 
-Technique environmentBackground(const TextureSource& environment, bool blurred) {
+Technique environmentBackground(const TextureSource& environment, bool blurred, float yawDegrees,
+                                float scale) {
     using namespace material_lowering;
     Technique technique{.name = blurred ? "background (environment, blurred)" : "background (environment)"};
     // The map's own colour, opaque.
@@ -17,12 +18,13 @@ Technique environmentBackground(const TextureSource& environment, bool blurred) 
     // -d for the view direction d, whichever way the normals face: the texture matrix turns it around, and
     // takes glTF's world (+y up) to the map's frame (+z up), as the image lighting does.
     sky.texCoord.source = TexCoordSource::EnvironmentCube;
-    sky.textureMatrix = glm::mat4(-environmentFromGltfWorld());
+    sky.textureMatrix = glm::mat4(-environmentFromWorld(yawDegrees));
     sky.sampler = SamplerDesc::bilinear();
     sky.sampler.mipMode = MipMode::Linear;
     // Blurred: the map's chain from its sixteenth-size level on (a 128 face reads 8 x 8 texels, filtered).
     if (blurred) sky.sampler.minLod = 4.0f;
     technique.stages.push_back(sky);
+    if (scale != 1.0f) technique.stages.push_back(exposureStage(scale));
     technique.primary = PrimaryColor::Material;
     // Behind everything: drawn first, neither tested against nor writing depth, from inside the sphere.
     technique.depth = {.test = false, .write = false};

@@ -38,6 +38,9 @@ void lowerClassic(Lowering& l) {
                                 alpha(CombineFunction::Replace, kConstant), glm::vec4(0, 0, 0, metalness));
         mirror.texture = *l.options.reflection;
         mirror.texCoord.source = TexCoordSource::EnvironmentCube;
+        // The reflected direction is the world's (glTF's, +y up): into the map's frame, as the image lighting
+        // and the background turn it.
+        mirror.textureMatrix = glm::mat4(environmentFromWorld(l.options.environmentYawDegrees));
         mirror.sampler = SamplerDesc::bilinear();
         pass.stages.push_back(mirror);
         if (l.key.has(MaterialSlot::BaseColor))
@@ -50,7 +53,8 @@ void lowerClassic(Lowering& l) {
                              combined(rgb(CombineFunction::Replace, kPrevious),
                                       alpha(CombineFunction::Modulate, kTexture, kPrevious)),
                              BaseFormat::Intensity, 2));
-        if (exposure != 1.0f) pass.stages.push_back(exposureStage(exposure));
+        const float reflected = exposure * l.options.environmentIntensity;
+        if (reflected != 1.0f) pass.stages.push_back(exposureStage(reflected));
         l.t.passes.push_back(std::move(pass));
         CombineChannel interpolate = rgb(CombineFunction::Interpolate, kTexture, kPrevious, kTexture);
         interpolate.operands[2] = Operand::SrcAlpha;

@@ -3,6 +3,7 @@
 #include "texgraph/material_technique.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string_view>
 
 namespace texgraph {
@@ -38,6 +39,15 @@ SuppliedImage suppliedImageOf(const std::string& name) {
 glm::mat3 environmentFromGltfWorld() {
     // Columns: where x, y and z go.
     return glm::mat3(glm::vec3(1, 0, 0), glm::vec3(0, 0, 1), glm::vec3(0, -1, 0));
+}
+
+glm::mat3 environmentFromWorld(float yawDegrees) {
+    if (yawDegrees == 0.0f) return environmentFromGltfWorld(); // bit for bit what an unturned map had
+    const float a = glm::radians(-yawDegrees);
+    // Columns of the rotation about +y by a: x goes to (cos a, 0, -sin a), z to (sin a, 0, cos a).
+    const glm::mat3 turn(glm::vec3(std::cos(a), 0, -std::sin(a)), glm::vec3(0, 1, 0),
+                         glm::vec3(std::sin(a), 0, std::cos(a)));
+    return environmentFromGltfWorld() * turn;
 }
 
 namespace material_lowering {

@@ -96,7 +96,8 @@ public:
         reflected_ = 2.0 * glm::dot(normal_, toEye_) * normal_ - toEye_;
     }
     glm::dvec3 irradiance() const override {
-        return glm::max(evaluateIrradiance(lighting_.environment->irradiance, normal_), glm::dvec3(0.0));
+        return lighting_.environmentIntensity *
+               glm::max(evaluateIrradiance(lighting_.environment->irradiance, normal_), glm::dvec3(0.0));
     }
     glm::dvec3 prefiltered(double roughness) const override {
         const double level = roughness * static_cast<double>(levels_.size() - 1);
@@ -107,7 +108,7 @@ public:
             const auto v = sampleReferenceCube(levels_[l], Filter::Linear, reflected_);
             return glm::dvec3(v[0], v[1], v[2]);
         };
-        return glm::mix(at(below), at(above), t);
+        return lighting_.environmentIntensity * glm::mix(at(below), at(above), t);
     }
     glm::dvec2 albedo(double roughness) const override {
         const std::span<const Image> table(lighting_.albedoTable, 1);

@@ -19,8 +19,9 @@ struct FrameBlock {
     glm::vec4 lightSpecular;
     glm::mat4 environmentFromWorld{1.0f};
     std::array<glm::vec4, 9> irradiance{};
-    glm::vec4 imageLighting{0.0f, 1.0f, 0.0f, 0.0f}; // x: prefiltered levels - 1, y: exposure
-    std::array<glm::vec4, 4 * 8> punctual{};         // kMaxPunctualLights lights of four vec4
+    // x: prefiltered levels - 1, y: exposure, z: the environment's intensity
+    glm::vec4 imageLighting{0.0f, 1.0f, 1.0f, 0.0f};
+    std::array<glm::vec4, 4 * 8> punctual{}; // kMaxPunctualLights lights of four vec4
     glm::vec4 punctualCount{0.0f};
 };
 

@@ -60,8 +60,12 @@ struct SceneTechniqueRenderer::Look {
         std::vector<PreparedTechnique> passes; // per technique
     };
     std::optional<Prepared> prepared;
-    float exposure = 1.0f;
-    std::vector<Technique> valued; // per technique, with the exposure's values: what frames are drawn with
+    // The values its techniques were lowered with last.
+    struct Values {
+        float exposure = 1.0f, environmentYawDegrees = 0.0f, environmentIntensity = 1.0f;
+        bool operator==(const Values&) const = default;
+    } values;
+    std::vector<Technique> valued; // per technique, with those values: what frames are drawn with
 };
 
 SceneTechniqueRenderer::SceneTechniqueRenderer(const Context& context, ShaderCompiler& shaders,
@@ -73,7 +77,10 @@ SceneTechniqueRenderer::SceneTechniqueRenderer(const Context& context, ShaderCom
     : scene_(&scene), context_(&context), analysis_(analyseViewScene(scene, ViewShading::Pbr)),
       lowering_(lowering), lighting_(context, environment),
       renderer_(context, shaders, samplers, pipelineCache), toneMap_(context, shaders, samplers) {
-    lowering_.exposure = 1.0f; // the frame's exposure is applied to values when it differs
+    // The frame's values are lowered into the techniques when they differ (applyValues).
+    lowering_.exposure = 1.0f;
+    lowering_.environmentYawDegrees = 0.0f;
+    lowering_.environmentIntensity = 1.0f;
     for (int p = 0; p < static_cast<int>(scene.primitives.size()); ++p)
         meshes_.push_back(std::make_unique<GpuMesh>(context, materialTechniqueMesh(scene, analysis_, p)));
     if (lowering_.background != MaterialTechniqueOptions::Background::Color && lowering_.reflection)
@@ -169,12 +176,9 @@ SceneTechniqueRenderer::Look& SceneTechniqueRenderer::lookFor(const ViewLook& vi
     if (sky_ && viewLook.debug == ViewDebug::None) {
         look->background = static_cast<int>(look->techniques.size());
         look->techniques.push_back(
-            {.technique =
-                 environmentBackground(*lowering_.reflection,
-                                       lowering_.background == MaterialTechniqueOptions::Background::Blurred),
+            {.technique = backgroundOf(lowering_, viewLook.values),
              .baseDir = {},
              .notes = {"drawn first, on a sphere around the eye, behind the scene (--background)"}});
-        look->techniques.back().technique.valueRange = viewLook.values; // an HDR sky to the tone curve
         look->firstPrimitive.push_back(-1);
     }
     for (const MaterialTechnique& t : look->techniques)
@@ -192,6 +196,58 @@ const std::vector<MaterialTechnique>& SceneTechniqueRenderer::techniques() const
 
 const std::vector<int>& SceneTechniqueRenderer::primitiveTechnique() const {
     return current_->primitiveTechnique;
+}
+
+Technique SceneTechniqueRenderer::backgroundOf(const MaterialTechniqueOptions& lowering,
+                                               ValueRange values) const {
+    Technique sky = environmentBackground(
+        *lowering.reflection, lowering.background == MaterialTechniqueOptions::Background::Blurred,
+        lowering.environmentYawDegrees, lowering.exposure * lowering.environmentIntensity);
+    sky.valueRange = values; // an HDR sky to the tone curve
+    return sky;
+}
+
+namespace {
+
+// Whether two lowerings of one technique differ in values only (what a preparation can take as uniforms).
+bool sameShape(const Technique& a, const Technique& b) {
+    if (a.stages.size() != b.stages.size() || a.passes.size() != b.passes.size()) return false;
+    for (std::size_t p = 0; p < a.passes.size(); ++p)
+        if (a.passes[p].stages.size() != b.passes[p].stages.size()) return false;
+    return true;
+}
+
+} // namespace
+
+void SceneTechniqueRenderer::applyValues(Look& look, const ViewSettings& settings) {
+    const Look::Values values{settings.exposure, settings.environmentYawDegrees,
+                              settings.environmentIntensity};
+    if (look.values == values) return;
+    MaterialTechniqueOptions lowering = lowering_;
+    lowering.look = look.look;
+    lowering.exposure = values.exposure;
+    lowering.environmentYawDegrees = values.environmentYawDegrees;
+    lowering.environmentIntensity = values.environmentIntensity;
+    bool reshaped = false;
+    for (std::size_t t = 0; t < look.techniques.size(); ++t) { // a technique's primitives lower alike
+        Technique valued =
+            static_cast<int>(t) == look.background
+                ? backgroundOf(lowering, look.look.values)
+                : materialTechnique(*scene_, analysis_, look.firstPrimitive[t], lowering).technique;
+        if (!sameShape(valued, look.techniques[t].technique)) {
+            look.techniques[t].technique = valued;
+            reshaped = true;
+        }
+        look.valued[t] = std::move(valued);
+    }
+    if (reshaped) look.prepared.reset(); // its plans are of the former stages
+    look.values = values;
+}
+
+const std::vector<Plan>& SceneTechniqueRenderer::prepare(const RenderTarget& target, const SceneForm& form,
+                                                         const ViewSettings& settings) {
+    applyValues(lookFor(settings.look), settings);
+    return prepare(target, form, settings.look);
 }
 
 const RenderTarget& SceneTechniqueRenderer::sceneTargetFor(const RenderTarget& target, const ViewLook& look) {
@@ -276,14 +332,16 @@ TechniqueFrame SceneTechniqueRenderer::techniqueFrameOf(const ViewFrame& frame,
                       .ambient = settings.ambient * settings.exposure},
             .clearColor = settings.clearColor,
             .imageLighting = FrameImageLighting{.lighting = &lighting_,
-                                                .environmentFromWorld = environmentFromGltfWorld(),
+                                                .environmentFromWorld =
+                                                    environmentFromWorld(settings.environmentYawDegrees),
                                                 .exposure = settings.exposure,
+                                                .environmentIntensity = settings.environmentIntensity,
                                                 .punctual = punctualLightsOf(*scene_)}};
 }
 
 void SceneTechniqueRenderer::render(const RenderTarget& target, const ViewFrame& frame,
                                     const ViewSettings& settings, const SceneForm& form, GpuTimer* timer) {
-    prepare(target, form, settings.look);
+    prepare(target, form, settings);
     context_->submitAndWait(
         [&](const vk::raii::CommandBuffer& cmd) { record(cmd, target, frame, settings, form, timer); });
 }
@@ -309,16 +367,9 @@ void SceneTechniqueRenderer::recordScene(const vk::raii::CommandBuffer& cmd, con
         throw Error("SceneTechniqueRenderer::record: prepare() this target, form and look first");
     Look& look = *found->second;
     Look::Prepared& prepared = *look.prepared;
-    if (look.exposure != settings.exposure) { // values only: the preparations stay
-        MaterialTechniqueOptions lowering = lowering_;
-        lowering.look = look.look;
-        lowering.exposure = settings.exposure;
-        for (std::size_t t = 0; t < look.techniques.size(); ++t) // a technique's primitives lower alike
-            if (look.firstPrimitive[t] >= 0)
-                look.valued[t] =
-                    materialTechnique(*scene_, analysis_, look.firstPrimitive[t], lowering).technique;
-        look.exposure = settings.exposure;
-    }
+    if (look.values !=
+        Look::Values{settings.exposure, settings.environmentYawDegrees, settings.environmentIntensity})
+        throw Error("SceneTechniqueRenderer::record: prepare() with these settings' values first");
     // Opaque and masked first in scene order, a technique's primitives in one draw list; blended ones after,
     // farthest first (by their bounds' centre), one at a time.
     std::vector<std::vector<TechniqueDraw>> opaque(look.techniques.size());

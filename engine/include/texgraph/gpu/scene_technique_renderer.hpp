@@ -54,6 +54,11 @@ public:
     const std::vector<Plan>& prepare(const RenderTarget& target, const SceneForm& form) {
         return prepare(target, form, lowering_.look);
     }
+    // The same for settings' look with settings' values (exposure, the environment's turn and intensity)
+    // lowered into its techniques: what record() needs. A value that changes a technique's stages (an
+    // exposure stage, which an exposure of 1 needs none of) prepares its look again.
+    const std::vector<Plan>& prepare(const RenderTarget& target, const SceneForm& form,
+                                     const ViewSettings& settings);
     // One frame into `target` (cleared first) in settings' look, waited for. With a timer, every pass of
     // every technique is one scope (a frame's GPU time is their sum). A look of UNBOUNDED values on an 8-bit
     // target is drawn into a float target of its size and brought into the target by settings' tone curve
@@ -61,7 +66,7 @@ public:
     void render(const RenderTarget& target, const ViewFrame& frame, const ViewSettings& settings,
                 const SceneForm& form, GpuTimer* timer = nullptr);
     // The same frame recorded into `cmd` (a window's frame), after prepare() for that target, form and
-    // look; throws texgraph::Error otherwise. Its values live in the renderer until the next record.
+    // settings; throws texgraph::Error otherwise. Its values live in the renderer until the next record.
     void record(const vk::raii::CommandBuffer& cmd, const RenderTarget& target, const ViewFrame& frame,
                 const ViewSettings& settings, const SceneForm& form, GpuTimer* timer = nullptr);
 
@@ -74,6 +79,9 @@ public:
 private:
     struct Look;
     Look& lookFor(const ViewLook& look, const LoadProgressCallback& progress = {});
+    // Lowers the look's techniques again where settings' values differ from those they hold.
+    void applyValues(Look& look, const ViewSettings& settings);
+    Technique backgroundOf(const MaterialTechniqueOptions& lowering, ValueRange values) const;
     // Uploads and supplies the scene's images the techniques read that are not supplied yet.
     void supplyImagesOf(const std::vector<const Technique*>& techniques,
                         const LoadProgressCallback& progress);

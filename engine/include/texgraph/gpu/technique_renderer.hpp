@@ -47,6 +47,7 @@ struct FrameImageLighting {
     const GpuImageLighting* lighting = nullptr;
     glm::mat3 environmentFromWorld{1.0f};
     float exposure = 1.0f;
+    float environmentIntensity = 1.0f; // scales the environment's light (irradiance and prefiltered cube)
     // KHR_lights_punctual lights, world space, that techniques with LightModel::punctualLights add (the
     // first kMaxPunctualLights).
     std::vector<PunctualLight> punctual;
