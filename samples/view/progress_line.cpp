@@ -44,11 +44,21 @@ void ProgressLine::stop(bool loaded) {
     }
 }
 
+std::string ProgressLine::text() const {
+    std::unique_lock lock(mutex_);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (seconds < quietFor_.count()) return "";
+    const std::string count = total_ > 0 ? " " + std::to_string(done_) + "/" + std::to_string(total_) : "";
+    char line[64];
+    std::snprintf(line, sizeof line, " (%.1f s)", seconds);
+    return what_ + ": " + step_ + count + line;
+}
+
 // Called with the lock held; a terminal gets the line redrawn in place, anything else a line per change.
 void ProgressLine::draw(std::unique_lock<std::mutex>&) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     if (!terminal_ && drawnChange_) return;
-    std::string count = total_ > 0 ? " " + std::to_string(done_) + "/" + std::to_string(total_) : "";
+    const std::string count = total_ > 0 ? " " + std::to_string(done_) + "/" + std::to_string(total_) : "";
     std::fprintf(stderr, "%stexgraph-view: %s: %s%s (%.1f s)%s", terminal_ ? "\r\033[K" : "", what_.c_str(),
                  step_.c_str(), count.c_str(), seconds, terminal_ ? "" : "\n");
     std::fflush(stderr);

@@ -26,6 +26,9 @@ public:
     }
     // Stops the redraws and ends a shown line with the total time.
     void finish() { stop(true); }
+    // What the line says now ("decoding images 3/4 (1.2 s)"), for a window to show; empty while the load is
+    // still quicker than `quietFor`.
+    std::string text() const;
 
 private:
     void stop(bool loaded);
@@ -36,7 +39,7 @@ private:
     const std::chrono::duration<double> quietFor_;
     const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
     const bool terminal_;
-    std::mutex mutex_;
+    mutable std::mutex mutex_;
     std::condition_variable changed_;
     std::string step_ = "starting";
     std::size_t done_ = 0, total_ = 0;

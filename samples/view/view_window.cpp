@@ -3,8 +3,7 @@
 // Swapchain only when something changed (the loop sleeps on events in between).
 #include "view_window.hpp"
 
-#include "options.hpp"
-#include "texgraph/environment_cache.hpp"
+#include "dropped_load.hpp"
 #include "texgraph/gpu/render_target.hpp"
 #include "texgraph/gpu/swapchain.hpp"
 #include "texgraph/image_io.hpp"
@@ -15,6 +14,7 @@
 #include <GLFW/glfw3.h>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <iostream>
 #include <utility>
 
@@ -140,39 +140,59 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
         glfwSetWindowTitle(window.get(), ("texgraph-view - " + scene.path.filename().string()).c_str());
     };
     adoptScene();
-    // A dropped file replaces the scene or the environment once it has been read whole; until then, and
-    // when it cannot be read, what is shown stays.
-    const auto openDropped = [&](const std::filesystem::path& path) {
-        const std::string extension = path.extension().string();
-        if (extension == ".gltf" || extension == ".glb") {
-            texgraph::ViewScene loaded = texgraph::loadViewScene(path, {}, {.everyVariant = true});
+    // A dropped file replaces the scene or the environment once it has been read whole, on a thread of its
+    // own; until then, and when it cannot be read, what is shown stays and the window keeps answering.
+    std::unique_ptr<DroppedLoad> loading;
+    std::deque<std::string> queued;
+    const auto adoptDropped = [&] {
+        const std::filesystem::path path = loading->path();
+        try {
+            DroppedLoad::Result result = loading->take();
             context.device().waitIdle();
-            renderer.reset(); // it points into the scene
-            scene = std::move(loaded);
-            adoptScene();
-            time = 0.0;
-        } else {
-            const texgraph::TextureSource source = environmentSource(path.string(), options.environmentSize);
-            auto prefiltered =
-                std::make_unique<texgraph::PrefilteredEnvironment>(texgraph::prefilterEnvironmentCached(
-                    loadEnvironment(source), options.environmentSize, options.cacheDirectory));
-            context.device().waitIdle();
-            renderer.reset();
-            droppedEnvironment = std::move(prefiltered);
-            lighting = droppedEnvironment.get();
-            lowering.reflection = source;
-            status.environment = path.string();
+            renderer.reset(); // it points into the scene and the environment
+            if (result.scene) {
+                scene = std::move(*result.scene);
+                adoptScene();
+                time = 0.0;
+            } else {
+                droppedEnvironment = std::move(result.environment);
+                lighting = droppedEnvironment.get();
+                lowering.reflection = *result.environmentSource;
+                status.environment = path.string();
+            }
+            renderer = makeRenderer();
+            status.message = "opened " + path.filename().string();
+            std::cout << "texgraph-view: opened " << path.string() << std::endl;
+        } catch (const texgraph::Error& e) {
+            if (!renderer) renderer = makeRenderer(); // the scene and environment it was made with
+            status.message = e.what();
+            std::cerr << "texgraph-view: " << e.what() << std::endl;
         }
-        renderer = makeRenderer();
-        status.message = "opened " + path.filename().string();
-        std::cout << "texgraph-view: opened " << path.string() << std::endl;
+        loading.reset();
     };
     while (!glfwWindowShouldClose(window.get())) {
         // Quiet when idle: with nothing new to show, sleep until the next event instead of drawing again.
         if (controls.changed || controls.playing || settle > 0)
             glfwPollEvents();
+        else if (loading)
+            glfwWaitEventsTimeout(0.25); // the panel's progress line moves on
         else
             glfwWaitEvents();
+        for (std::string& path : std::exchange(controls.dropped, {}))
+            queued.push_back(std::move(path));
+        if (!loading && !queued.empty()) {
+            loading = std::make_unique<DroppedLoad>(queued.front(), options.environmentSize,
+                                                    options.cacheDirectory, [] { glfwPostEmptyEvent(); });
+            queued.pop_front();
+            status.message.clear();
+        }
+        if (loading && loading->ready()) {
+            adoptDropped();
+            controls.changed = true;
+        } else if (loading && panel) {
+            std::string progress = loading->progress();
+            if (progress != status.message) status.message = std::move(progress), controls.changed = true;
+        }
         if (controls.playing) {
             if (!wasPlaying) playedFrom = glfwGetTime() - time;
             time = std::fmod(glfwGetTime() - playedFrom, loop);
@@ -186,15 +206,6 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
         settle = controls.changed && panel ? 2 : std::max(0, settle - 1);
         controls.changed = false;
         const bool panelShown = panel && controls.panel;
-        for (const std::string& path : std::exchange(controls.dropped, {})) {
-            try {
-                openDropped(path);
-            } catch (const texgraph::Error& e) {
-                if (!renderer) renderer = makeRenderer(); // the scene and environment it was made with
-                status.message = e.what();
-                std::cerr << "texgraph-view: " << e.what() << std::endl;
-            }
-        }
         if (panelShown) panel->build(panelControls, status); // its controls apply to this frame
         if (controls.variant != scene.materialVariant) {
             texgraph::selectMaterialVariant(scene, controls.variant);

@@ -590,5 +590,61 @@ TEST(TexviewWindow, BracketsTurnTheEnvironment) {
     expectEscapeClosesCleanly(*viewer.viewer, viewer.log);
 }
 
+// A dropped file is read on a thread of its own: while an environment is prefiltered (256 per face, seconds
+// on two cores) the window keeps answering, F12 included, and shows the environment it had; once read, the
+// dropped one. Where the machine prefilters faster than one screenshot takes, only the end is checked.
+TEST(TexviewWindow, TheWindowAnswersWhileADroppedFileLoads) {
+    if (!installed("Xvfb") || !installed("xdotool"))
+        GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
+    const auto dir = freshOutputDirectory("texview-window-drop-loading");
+    const fs::path file = writeVariantQuadScene(dir);
+    Image sky(64, 32, 4, ColorSpace::Linear, Precision::F32);
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 64; ++x)
+            for (int c = 0; c < 4; ++c)
+                sky.at(x, y, c) = std::array{0.8f, 0.35f, 0.1f, 1.0f}[static_cast<std::size_t>(c)];
+    writeImage(dir / "sky.exr", sky);
+    const std::vector<std::string> common{"--size", "160x120",     "--env-size",
+                                          "256",    "--cache-dir", (dir / "cache").string()};
+    const auto headless = [&](const std::string& name, std::vector<std::string> extra) {
+        const fs::path out = dir / (name + ".png");
+        extra.insert(extra.begin(), {file.string(), "--out", out.string()});
+        extra.insert(extra.end(), common.begin(), common.end());
+        extra.back() = (dir / "headless-cache").string(); // the window's cache stays without the dropped sky
+        const auto run = runProgram("texgraph-view", extra, {{"TEXGRAPH_VALIDATION", "1"}});
+        EXPECT_EQ(run.exitCode, 0) << run.output;
+        return readImage(out, ColorSpace::Srgb);
+    };
+    const Image before = headless("before", {});
+    const Image after =
+        headless("after", {"--env", (dir / "sky.exr").string(), "--background", "0.1,0.1,0.1"});
+    EXPECT_GT(maxDifference(before, after), 8.0 / 255) << "the environments differ";
+
+    ViewerWindow viewer(dir, file, common);
+    ASSERT_TRUE(viewer.failure.empty()) << viewer.failure;
+    EXPECT_LE(maxDifference(screenshot(viewer.shot), before), 1.0 / 255 + 1e-6);
+    const auto logText = [&] {
+        std::ifstream in(viewer.log);
+        return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    };
+    const std::string opened = "opened " + (dir / "sky.exr").string();
+    EXPECT_EQ(dropFilesOnWindow(viewer.window, {dir / "sky.exr"}), "");
+    const auto dropped = std::chrono::steady_clock::now();
+    const Image during = screenshot(viewer.shot);
+    const double answered = std::chrono::duration<double>(std::chrono::steady_clock::now() - dropped).count();
+    if (logText().find(opened) == std::string::npos) {
+        std::cout << "F12 answered " << answered << " s after the drop, while the environment loaded\n";
+        EXPECT_LE(maxDifference(during, before), 1.0 / 255 + 1e-6) << "the former environment, meanwhile";
+    } else {
+        std::cout
+            << "the dropped environment loaded before a screenshot could be taken; only the end is checked\n";
+    }
+    for (int i = 0; i < 300 && logText().find(opened) == std::string::npos; ++i)
+        std::this_thread::sleep_for(100ms);
+    ASSERT_NE(logText().find(opened), std::string::npos) << logText();
+    EXPECT_LE(maxDifference(screenshot(viewer.shot), after), 1.0 / 255 + 1e-6) << "the dropped environment";
+    expectEscapeClosesCleanly(*viewer.viewer, viewer.log);
+}
+
 } // namespace
 } // namespace texgraph::testing
