@@ -23,12 +23,20 @@ float imageLightingNDotV(vec3 n, vec3 toEye) {
     return clamp(dot(n, toEye), 1e-4, 1.0);
 }
 
+// A dielectric's F0 from 1 / its index of refraction (KHR_materials_ior): ((ior - 1) / (ior + 1))^2, that is
+// ((1 - r) / (1 + r))^2; 0 stands for glTF's default 1.5, whose F0 is 0.04.
+float dielectricF0(float inverseIor) {
+    if (inverseIor <= 0.0) return 0.04;
+    float q = (1.0 - inverseIor) / (1.0 + inverseIor);
+    return q * q;
+}
+
 // The radiance towards the eye, from what the lookups gave: `irradiance` E(n), `prefiltered` the cube at the
 // reflected direction and level roughness x (levels - 1), `albedo` the table's (scale, bias) at
-// (n.v, roughness).
-vec3 metallicRoughnessRadiance(vec3 baseColor, float metallic, vec3 irradiance, vec3 prefiltered,
-                               vec2 albedo) {
-    vec3 f0 = mix(vec3(0.04), baseColor, metallic);
+// (n.v, roughness); `inverseIor` 1 / the dielectric's index of refraction (0: glTF's default 1.5).
+vec3 metallicRoughnessRadiance(vec3 baseColor, float metallic, vec3 irradiance, vec3 prefiltered, vec2 albedo,
+                               float inverseIor) {
+    vec3 f0 = mix(vec3(dielectricF0(inverseIor)), baseColor, metallic);
     vec3 diffuseColor = mix(baseColor, vec3(0.0), metallic);
     vec3 singleScatter = f0 * albedo.x + albedo.y; // the split sum's second factor
     // What single scattering loses on rough surfaces (light bouncing between microfacets) comes back as

@@ -11,10 +11,10 @@
 #ifdef TEXGRAPH_PUNCTUAL_LIGHTS
 // The frame's punctual lights through the same BRDF, in world space: image_lighting.cpp's
 // punctualLightRadiance is the double-precision twin.
-vec3 punctualRadiance(vec3 baseColor, float metallic, float roughness, vec3 n, vec3 toEye) {
+vec3 punctualRadiance(vec3 baseColor, float metallic, float roughness, float inverseIor, vec3 n, vec3 toEye) {
     float alpha = max(roughness * roughness, 0.002);
     float a2 = alpha * alpha;
-    vec3 f0 = mix(vec3(0.04), baseColor, metallic);
+    vec3 f0 = mix(vec3(dielectricF0(inverseIor)), baseColor, metallic);
     vec3 diffuseColor = mix(baseColor, vec3(0.0), metallic);
     vec3 radiance = vec3(0.0);
     int count = min(int(frame.punctualCount.x), TEXGRAPH_MAX_PUNCTUAL_LIGHTS);
@@ -67,10 +67,11 @@ vec3 litMetallicRoughness(vec3 baseColor, vec3 values, vec3 factors) {
         textureLod(imageLightingPrefiltered, reflect(-toEye, n), roughness * frame.imageLighting.x).rgb;
     vec2 albedo = texture(imageLightingAlbedo, vec2(nDotV, roughness)).rg;
     vec3 irradiance = intensity * irradianceAt(frame.irradiance, n);
-    vec3 radiance = metallicRoughnessRadiance(baseColor, metallic, irradiance, prefiltered, albedo);
+    // The factors' red is 1 / the dielectric's index of refraction (0: glTF's default 1.5).
+    vec3 radiance = metallicRoughnessRadiance(baseColor, metallic, irradiance, prefiltered, albedo, factors.r);
 #ifdef TEXGRAPH_PUNCTUAL_LIGHTS
     vec3 worldNormal = normalize(shadingNormal());
-    radiance += punctualRadiance(baseColor, metallic, roughness, worldNormal,
+    radiance += punctualRadiance(baseColor, metallic, roughness, factors.r, worldNormal,
                                  normalize(frame.eyePosition.xyz - vWorldPosition));
 #endif
     return radiance * frame.imageLighting.y;

@@ -123,4 +123,18 @@ TEST(ImageLighting, GgxDistributionIsNormalized) {
 }
 
 } // namespace
+// KHR_materials_ior's F0, by 1 / ior: the default (0) and ior 1.5 give 0.04, ior 2 gives 1/9, ior 1 none; a
+// black dielectric mirror at normal incidence (split-sum scale 1, bias 0) reflects the cube times F0.
+TEST(ImageLighting, DielectricF0FollowsTheIndexOfRefraction) {
+    EXPECT_EQ(dielectricF0(0.0), 0.04);
+    EXPECT_NEAR(dielectricF0(1.0 / 1.5), 0.04, 1e-15);
+    EXPECT_NEAR(dielectricF0(0.5), 1.0 / 9.0, 1e-15);
+    EXPECT_EQ(dielectricF0(1.0), 0.0);
+    for (const double inverseIor : {0.0, 0.5, 1.0}) {
+        const glm::dvec3 reflected = metallicRoughnessRadiance(
+            glm::dvec3(0.0), 0.0, glm::dvec3(0.0), glm::dvec3(0.5), glm::dvec2(1.0, 0.0), inverseIor);
+        EXPECT_NEAR(reflected.g, 0.5 * dielectricF0(inverseIor), 1e-15) << inverseIor;
+    }
+}
+
 } // namespace texgraph

@@ -41,7 +41,8 @@ public:
     virtual glm::dvec2 albedo(double roughness) const = 0;      // the albedo table at (n.v, roughness)
     virtual double exposure() const = 0;
     // What the frame's punctual lights add for this material (zero where the technique is not lit by them).
-    virtual glm::dvec3 punctual(const glm::dvec3& baseColor, double metallic, double roughness) const = 0;
+    virtual glm::dvec3 punctual(const glm::dvec3& baseColor, double metallic, double roughness,
+                                double inverseIor) const = 0;
 
 protected:
     ~ImageLightingLookup() = default;

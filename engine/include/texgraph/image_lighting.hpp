@@ -48,9 +48,13 @@ glm::dvec2 directionalAlbedo(double nDotV, double roughness, int samples);
 // roughness x (levels - 1), `albedo` directionalAlbedo at (n.v, roughness). Single scattering by the split
 // sum, Fdez-Aguera's multiple scattering for the energy it loses, and a diffuse layer lit by what neither
 // reflects. The double-precision twin of shaders/include/image_lighting.glsl's function of the same name.
+// `inverseIor` is 1 / the dielectric's index of refraction (KHR_materials_ior; 0: glTF's default 1.5).
 glm::dvec3 metallicRoughnessRadiance(const glm::dvec3& baseColor, double metallic,
                                      const glm::dvec3& irradiance, const glm::dvec3& prefiltered,
-                                     const glm::dvec2& albedo);
+                                     const glm::dvec2& albedo, double inverseIor = 0.0);
+// A dielectric's F0 from 1 / its index of refraction r: ((ior - 1) / (ior + 1))^2 = ((1 - r) / (1 + r))^2;
+// 0 stands for glTF's default of 1.5, whose F0 is 0.04.
+double dielectricF0(double inverseIor);
 // A glTF KHR_lights_punctual light in world space. Intensity is in candela (point, spot) or lux
 // (directional); a spot's cone is given as the extension recommends, attenuation = saturate(cos x scale +
 // offset)^2 with scale 1 / max(0.001, cos(inner) - cos(outer)) and offset -cos(outer) x scale.
@@ -75,7 +79,7 @@ void setSpotCone(PunctualLight& light, double innerConeAngle, double outerConeAn
 // twin of shaders/include/technique_image_lighting.glsl's punctualRadiance.
 glm::dvec3 punctualLightRadiance(const glm::dvec3& baseColor, double metallic, double roughness,
                                  const glm::dvec3& n, const glm::dvec3& toEye, const glm::dvec3& position,
-                                 const std::vector<PunctualLight>& lights);
+                                 const std::vector<PunctualLight>& lights, double inverseIor = 0.0);
 // n.v as the albedo table is looked up at: kept off zero, where grazing views would divide by it.
 double imageLightingNDotV(const glm::dvec3& normal, const glm::dvec3& toEye);
 

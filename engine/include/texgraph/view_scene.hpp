@@ -53,6 +53,9 @@ struct ViewMaterial {
     float alphaCutoff = 0.5f;
     bool doubleSided = false;
     bool unlit = false; // KHR_materials_unlit
+    // KHR_materials_ior: the dielectric's index of refraction, which sets its F0 = ((ior - 1) / (ior + 1))^2
+    // (glTF's default 1.5 gives 0.04). Absent: the default.
+    std::optional<float> ior;
     std::array<MaterialTexture, kMaterialSlotCount> textures{};
     // MOZ_lightmap (Mozilla's light-map extension, as texgraph-bake writes it): the light map's texture and
     // set, and the scale of its texels. A texel times the intensity is the irradiance E the surface receives
@@ -157,6 +160,7 @@ inline constexpr GltfExtensionSupport kSupportedGltfExtensions[] = {
      "each texture's offset, rotation and scale as its stage's matrix, and its texCoord"},
     {"KHR_materials_emissive_strength", "multiplies the emissive factor"},
     {"KHR_materials_unlit", "the base colour alone, at the exposure"},
+    {"KHR_materials_ior", "the dielectric's F0 from its index of refraction, ((ior - 1) / (ior + 1))^2"},
     {"MOZ_lightmap", "the light map as stages: base colour x E / pi in place of the environment's light"},
     {"KHR_mesh_quantization",
      "integer and normalized attributes and keyframes decoded as the extension defines"},

@@ -213,6 +213,11 @@ std::vector<ViewMaterial> viewMaterials(const tinygltf::Model& model) {
                 factor(source.emissiveFactor[static_cast<std::size_t>(c)], path + ".emissiveFactor", 0, 1) *
                 emissiveStrength;
         material.unlit = source.extensions.count("KHR_materials_unlit") > 0;
+        if (const auto found = source.extensions.find("KHR_materials_ior");
+            found != source.extensions.end() && found->second.Has("ior"))
+            material.ior =
+                factor(number(found->second.Get("ior"), path + ".extensions.KHR_materials_ior.ior"),
+                       path + ".extensions.KHR_materials_ior.ior", 1.0, 10.0);
         if (source.alphaMode == "OPAQUE" || source.alphaMode.empty())
             material.alphaMode = AlphaMode::Opaque;
         else if (source.alphaMode == "MASK")

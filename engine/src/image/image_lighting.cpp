@@ -102,10 +102,10 @@ void setSpotCone(PunctualLight& light, double innerConeAngle, double outerConeAn
 
 glm::dvec3 punctualLightRadiance(const glm::dvec3& baseColor, double metallic, double roughness,
                                  const glm::dvec3& n, const glm::dvec3& toEye, const glm::dvec3& position,
-                                 const std::vector<PunctualLight>& lights) {
+                                 const std::vector<PunctualLight>& lights, double inverseIor) {
     // A mirror's highlight of a point light is a delta: alpha is kept off zero, where D divides by zero.
     const double alpha = std::max(roughness * roughness, kMinPunctualAlpha);
-    const glm::dvec3 f0 = glm::mix(glm::dvec3(0.04), baseColor, metallic);
+    const glm::dvec3 f0 = glm::mix(glm::dvec3(dielectricF0(inverseIor)), baseColor, metallic);
     const glm::dvec3 diffuseColor = glm::mix(baseColor, glm::dvec3(0.0), metallic);
     glm::dvec3 radiance(0.0);
     for (std::size_t i = 0; i < lights.size() && i < static_cast<std::size_t>(kMaxPunctualLights); ++i) {
@@ -163,8 +163,8 @@ glm::dvec2 directionalAlbedo(double nDotV, double roughness, int samples) {
 
 glm::dvec3 metallicRoughnessRadiance(const glm::dvec3& baseColor, double metallic,
                                      const glm::dvec3& irradiance, const glm::dvec3& prefiltered,
-                                     const glm::dvec2& albedo) {
-    const glm::dvec3 f0 = glm::mix(glm::dvec3(0.04), baseColor, metallic);
+                                     const glm::dvec2& albedo, double inverseIor) {
+    const glm::dvec3 f0 = glm::mix(glm::dvec3(dielectricF0(inverseIor)), baseColor, metallic);
     const glm::dvec3 diffuseColor = glm::mix(baseColor, glm::dvec3(0.0), metallic);
     const glm::dvec3 singleScatter = f0 * albedo.x + albedo.y;
     const double singleAlbedo = albedo.x + albedo.y;
@@ -175,6 +175,12 @@ glm::dvec3 metallicRoughnessRadiance(const glm::dvec3& baseColor, double metalli
     const glm::dvec3 diffuse = diffuseColor * (1.0 - singleScatter - multiScatter) * radianceOfIrradiance;
     const glm::dvec3 specular = prefiltered * singleScatter + multiScatter * radianceOfIrradiance;
     return diffuse + specular;
+}
+
+double dielectricF0(double inverseIor) {
+    if (inverseIor <= 0.0) return 0.04;
+    const double q = (1.0 - inverseIor) / (1.0 + inverseIor);
+    return q * q;
 }
 
 double imageLightingNDotV(const glm::dvec3& normal, const glm::dvec3& toEye) {

@@ -103,9 +103,11 @@ constexpr std::array<CombineFunctionInfo, 9> kCombineFunctions{{
      [](const V& base, const V& values, const V& factors, const ImageLightingLookup& lighting) {
          const double roughness = std::clamp(values.g * factors.g, 0.0, 1.0);
          const double metallic = std::clamp(values.b * factors.b, 0.0, 1.0);
+         const double inverseIor = factors.r; // 1 / KHR_materials_ior's ior (0: glTF's default 1.5)
          return (metallicRoughnessRadiance(base, metallic, lighting.irradiance(),
-                                           lighting.prefiltered(roughness), lighting.albedo(roughness)) +
-                 lighting.punctual(base, metallic, roughness)) *
+                                           lighting.prefiltered(roughness), lighting.albedo(roughness),
+                                           inverseIor) +
+                 lighting.punctual(base, metallic, roughness, inverseIor)) *
                 lighting.exposure();
      }},
 }};

@@ -117,10 +117,11 @@ public:
         return {v[0], v[1]};
     }
     double exposure() const override { return lighting_.exposure; }
-    glm::dvec3 punctual(const glm::dvec3& baseColor, double metallic, double roughness) const override {
+    glm::dvec3 punctual(const glm::dvec3& baseColor, double metallic, double roughness,
+                        double inverseIor) const override {
         if (!punctualLights_) return glm::dvec3(0.0);
         return punctualLightRadiance(baseColor, metallic, roughness, worldNormal_, worldToEye_,
-                                     worldPosition_, lighting_.punctual);
+                                     worldPosition_, lighting_.punctual, inverseIor);
     }
 
 private:
