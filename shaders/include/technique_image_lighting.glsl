@@ -68,7 +68,8 @@ vec3 litMetallicRoughness(vec3 baseColor, vec3 values, vec3 factors) {
     vec2 albedo = texture(imageLightingAlbedo, vec2(nDotV, roughness)).rg;
     vec3 irradiance = intensity * irradianceAt(frame.irradiance, n);
     // The factors' red is 1 / the dielectric's index of refraction (0: glTF's default 1.5).
-    vec3 radiance = metallicRoughnessRadiance(baseColor, metallic, irradiance, prefiltered, albedo, factors.r);
+    vec3 radiance =
+        metallicRoughnessRadiance(baseColor, metallic, irradiance, prefiltered, albedo, factors.r);
 #ifdef TEXGRAPH_PUNCTUAL_LIGHTS
     vec3 worldNormal = normalize(shadingNormal());
     radiance += punctualRadiance(baseColor, metallic, roughness, factors.r, worldNormal,

@@ -19,19 +19,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// A uniform sky of radiance `value`, as a 2:1 equirectangular EXR.
-fs::path writeUniformSky(const fs::path& dir, float value) {
-    Image sky(32, 16, 4, ColorSpace::Linear, Precision::F32);
-    for (float& v : sky.pixels)
-        v = value;
-    for (int y = 0; y < 16; ++y)
-        for (int x = 0; x < 32; ++x)
-            sky.at(x, y, 3) = 1.0f;
-    const fs::path file = dir / "sky.exr";
-    writeImage(file, sky);
-    return file;
-}
-
 struct Result {
     ProgramResult run;
     Image image; // linear (EXR)

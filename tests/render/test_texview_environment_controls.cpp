@@ -102,10 +102,7 @@ TEST(TexviewEnvironmentControls, TurningTheEnvironmentIsTurningTheSceneTheOtherW
 
 TEST(TexviewEnvironmentControls, IntensityScalesTheSkysLightAndTheBackground) {
     const fs::path dir = freshOutputDirectory("texview-environment-intensity");
-    Image sky(32, 16, 4, ColorSpace::Linear, Precision::F32);
-    for (float& v : sky.pixels)
-        v = 0.5f;
-    writeImage(dir / "uniform.exr", sky);
+    const fs::path sky = writeUniformSky(dir, 0.5f);
     QuadScene scene;
     scene.materials = {
         {{"pbrMetallicRoughness",
@@ -116,8 +113,8 @@ TEST(TexviewEnvironmentControls, IntensityScalesTheSkysLightAndTheBackground) {
          {std::pair{1.0, 1.5}, std::pair{2.0, 0.5}, std::pair{1.0, 1.0}}) {
         const Image image = texviewImage(
             file, dir / ("view-" + std::to_string(exposure) + "-" + std::to_string(intensity) + ".exr"),
-            {"--size", "64x64", "--env", (dir / "uniform.exr").string(), "--env-size", "32", "--tonemap",
-             "none", "--exposure", std::to_string(exposure), "--env-intensity", std::to_string(intensity)});
+            {"--size", "64x64", "--env", sky.string(), "--env-size", "32", "--tonemap", "none", "--exposure",
+             std::to_string(exposure), "--env-intensity", std::to_string(intensity)});
         ASSERT_FALSE(image.empty());
         const double expected = 0.5 * exposure * intensity;
         std::cout << "exposure " << exposure << ", intensity " << intensity << ": centre "

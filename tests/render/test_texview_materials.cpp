@@ -16,14 +16,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-fs::path uniformSky(const fs::path& dir, float radiance) {
-    Image sky(32, 16, 4, ColorSpace::Linear, Precision::F32);
-    for (float& v : sky.pixels)
-        v = radiance;
-    writeImage(dir / "sky.exr", sky);
-    return dir / "sky.exr";
-}
-
 // A black dielectric mirror, with KHR_materials_ior's `ior` where one is given.
 fs::path mirrorQuad(const fs::path& dir, std::optional<double> ior) {
     QuadScene scene;
@@ -41,7 +33,7 @@ fs::path mirrorQuad(const fs::path& dir, std::optional<double> ior) {
 
 TEST(TexviewMaterials, IorSetsTheDielectricsF0) {
     const fs::path dir = freshOutputDirectory("texview-materials-ior");
-    const fs::path sky = uniformSky(dir, 0.5f);
+    const fs::path sky = writeUniformSky(dir, 0.5f);
     const auto centre = [&](std::optional<double> ior, const std::string& name) {
         const fs::path scene = mirrorQuad(dir / name, ior);
         const Image image = texviewImage(scene, dir / name / "view.exr",

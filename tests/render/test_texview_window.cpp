@@ -115,6 +115,15 @@ double maxDifference(const Image& a, const Image& b) {
     return worst;
 }
 
+// What a headless texgraph-view SCENE --out OUT `arguments` writes, validation on, as sRGB bytes.
+Image headlessPicture(const fs::path& scene, const fs::path& out, const std::vector<std::string>& arguments) {
+    std::vector<std::string> all{scene.string(), "--out", out.string()};
+    all.insert(all.end(), arguments.begin(), arguments.end());
+    const auto run = runProgram("texgraph-view", all, {{"TEXGRAPH_VALIDATION", "1"}});
+    EXPECT_EQ(run.exitCode, 0) << run.output;
+    return readImage(out, ColorSpace::Srgb);
+}
+
 // texgraph-view --window on a virtual display of its own, SCENE --window --screenshot SHOT and `arguments`,
 // with validation on; its window found by its title and focused. `failure` says which step failed, if one
 // did. DISPLAY is this display's until it is destroyed. The panel is off unless `arguments` name --panel:
@@ -321,12 +330,11 @@ TEST(TexviewWindow, VStepsThroughTheMaterialVariants) {
     const fs::path file = writeVariantQuadScene(dir);
     std::vector<Image> expected;
     for (const char* variant : {"", "red", "blue"}) {
-        const fs::path out = dir / (std::string("headless-") + variant + ".png");
-        std::vector<std::string> arguments{file.string(), "--size", "160x120", "--out", out.string()};
+        std::vector<std::string> arguments{"--size", "160x120"};
         if (*variant) arguments.insert(arguments.end(), {"--variant", variant});
-        const auto run = runProgram("texgraph-view", arguments, {{"TEXGRAPH_VALIDATION", "1"}});
-        ASSERT_EQ(run.exitCode, 0) << run.output;
-        expected.push_back(readImage(out, ColorSpace::Srgb));
+        expected.push_back(
+            headlessPicture(file, dir / (std::string("headless-") + variant + ".png"), arguments));
+        ASSERT_FALSE(expected.back().empty());
     }
 
     ViewerWindow viewer(dir, file, {"--size", "160x120"});
@@ -352,13 +360,8 @@ TEST(TexviewWindow, TStepsThroughTheToneCurvesAndPlusRaisesTheExposure) {
     const auto dir = freshOutputDirectory("texview-window-tone-curves");
     const fs::path file = writeVariantQuadScene(dir);
     const auto headless = [&](const std::string& curve, const std::string& exposure) {
-        const fs::path out = dir / ("headless-" + curve + "-" + exposure + ".png");
-        const auto run = runProgram("texgraph-view",
-                                    {file.string(), "--size", "160x120", "--out", out.string(), "--tonemap",
-                                     curve, "--exposure", exposure},
-                                    {{"TEXGRAPH_VALIDATION", "1"}});
-        EXPECT_EQ(run.exitCode, 0) << run.output;
-        return readImage(out, ColorSpace::Srgb);
+        return headlessPicture(file, dir / ("headless-" + curve + "-" + exposure + ".png"),
+                               {"--size", "160x120", "--tonemap", curve, "--exposure", exposure});
     };
     const Image neutral = headless("neutral", "1"), aces = headless("aces", "1"), agx = headless("agx", "1"),
                 none = headless("none", "1"), brighter = headless("neutral", "2");
@@ -390,12 +393,8 @@ TEST(TexviewWindow, ThePanelDrawsOverThePictureTabHidesItAndItKeepsTheMouse) {
     const auto dir = freshOutputDirectory("texview-window-panel");
     const fs::path file = writeVariantQuadScene(dir);
     const auto headless = [&](const std::string& curve) {
-        const fs::path out = dir / ("headless-" + curve + ".png");
-        const auto run = runProgram(
-            "texgraph-view", {file.string(), "--size", "480x360", "--out", out.string(), "--tonemap", curve},
-            {{"TEXGRAPH_VALIDATION", "1"}});
-        EXPECT_EQ(run.exitCode, 0) << run.output;
-        return readImage(out, ColorSpace::Srgb);
+        return headlessPicture(file, dir / ("headless-" + curve + ".png"),
+                               {"--size", "480x360", "--tonemap", curve});
     };
     const Image neutral = headless("neutral"), aces = headless("aces");
 
@@ -483,14 +482,10 @@ TEST(TexviewWindow, DroppedFilesReplaceTheSceneOrTheEnvironmentAndABadOneChanges
                 sky.at(x, y, c) = std::array{0.9f, 0.3f, 0.1f, 1.0f}[static_cast<std::size_t>(c)];
     writeImage(dir / "sky.exr", sky);
     const auto headless = [&](const fs::path& scene, std::vector<std::string> extra) {
-        const fs::path out =
-            dir / (scene.parent_path().filename().string() + std::to_string(extra.size()) + ".png");
-        std::vector<std::string> arguments{scene.string(), "--size", "160x120",   "--env-size",
-                                           "32",           "--out",  out.string()};
-        arguments.insert(arguments.end(), extra.begin(), extra.end());
-        const auto run = runProgram("texgraph-view", arguments, {{"TEXGRAPH_VALIDATION", "1"}});
-        EXPECT_EQ(run.exitCode, 0) << run.output;
-        return readImage(out, ColorSpace::Srgb);
+        extra.insert(extra.begin(), {"--size", "160x120", "--env-size", "32"});
+        return headlessPicture(
+            scene, dir / (scene.parent_path().filename().string() + std::to_string(extra.size()) + ".png"),
+            extra);
     };
     const Image firstPicture = headless(first, {}), secondPicture = headless(second, {});
     const Image underSky =
@@ -530,12 +525,8 @@ TEST(TexviewWindow, MultisampledPicturesAreTheHeadlessOnesUnderThePanel) {
         GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
     const auto dir = freshOutputDirectory("texview-window-msaa");
     const fs::path file = writeVariantQuadScene(dir);
-    const fs::path out = dir / "headless.png";
-    const auto run = runProgram("texgraph-view",
-                                {file.string(), "--size", "400x300", "--msaa", "4", "--out", out.string()},
-                                {{"TEXGRAPH_VALIDATION", "1"}});
-    ASSERT_EQ(run.exitCode, 0) << run.output;
-    const Image expected = readImage(out, ColorSpace::Srgb);
+    const Image expected = headlessPicture(file, dir / "headless.png", {"--size", "400x300", "--msaa", "4"});
+    ASSERT_FALSE(expected.empty());
     {
         ViewerWindow viewer(dir, file, {"--size", "400x300", "--msaa", "4"});
         ASSERT_TRUE(viewer.failure.empty()) << viewer.failure;
@@ -572,12 +563,9 @@ TEST(TexviewWindow, BracketsTurnTheEnvironment) {
     const std::vector<std::string> common{"--size",     "160x120", "--env", (dir / "sky.exr").string(),
                                           "--env-size", "32"};
     const auto headless = [&](const std::string& rotation) {
-        const fs::path out = dir / ("headless-" + rotation + ".png");
-        std::vector<std::string> arguments{file.string(), "--out", out.string(), "--env-rotation", rotation};
-        arguments.insert(arguments.end(), common.begin(), common.end());
-        const auto run = runProgram("texgraph-view", arguments, {{"TEXGRAPH_VALIDATION", "1"}});
-        EXPECT_EQ(run.exitCode, 0) << run.output;
-        return readImage(out, ColorSpace::Srgb);
+        std::vector<std::string> arguments = common;
+        arguments.insert(arguments.end(), {"--env-rotation", rotation});
+        return headlessPicture(file, dir / ("headless-" + rotation + ".png"), arguments);
     };
     const Image still = headless("0"), turned = headless("90");
     EXPECT_GT(maxDifference(still, turned), 8.0 / 255) << "the turn shows";
@@ -607,13 +595,9 @@ TEST(TexviewWindow, TheWindowAnswersWhileADroppedFileLoads) {
     const std::vector<std::string> common{"--size", "160x120",     "--env-size",
                                           "256",    "--cache-dir", (dir / "cache").string()};
     const auto headless = [&](const std::string& name, std::vector<std::string> extra) {
-        const fs::path out = dir / (name + ".png");
-        extra.insert(extra.begin(), {file.string(), "--out", out.string()});
         extra.insert(extra.end(), common.begin(), common.end());
         extra.back() = (dir / "headless-cache").string(); // the window's cache stays without the dropped sky
-        const auto run = runProgram("texgraph-view", extra, {{"TEXGRAPH_VALIDATION", "1"}});
-        EXPECT_EQ(run.exitCode, 0) << run.output;
-        return readImage(out, ColorSpace::Srgb);
+        return headlessPicture(file, dir / (name + ".png"), extra);
     };
     const Image before = headless("before", {});
     const Image after =

@@ -119,4 +119,15 @@ void writeSolidImage(const fs::path& file, glm::vec4 color, int size) {
     writeImage(file, image);
 }
 
+fs::path writeUniformSky(const fs::path& dir, float value) {
+    Image sky(32, 16, 4, ColorSpace::Linear, Precision::F32);
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 32; ++x)
+            for (int c = 0; c < 4; ++c)
+                sky.at(x, y, c) = c == 3 ? 1.0f : value;
+    fs::create_directories(dir);
+    writeImage(dir / "sky.exr", sky);
+    return dir / "sky.exr";
+}
+
 } // namespace texgraph::testing

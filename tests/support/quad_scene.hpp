@@ -33,4 +33,7 @@ std::filesystem::path writeVariantQuadScene(const std::filesystem::path& dir);
 // A size x size PNG of one sRGB colour.
 void writeSolidImage(const std::filesystem::path& file, glm::vec4 color, int size = 8);
 
+// A uniform sky of radiance `value` (alpha 1), as a 32 x 16 equirectangular dir/sky.exr; returns its path.
+std::filesystem::path writeUniformSky(const std::filesystem::path& dir, float value);
+
 } // namespace texgraph::testing
