@@ -129,10 +129,51 @@ void ViewPanel::describe(const texgraph::ViewScene& scene) {
              std::to_string(scene.images.size()) + " images";
     explained_ =
         texgraph::explainViewAnalysis(scene, texgraph::analyseViewScene(scene, texgraph::ViewShading::Pbr));
+    tree_.assign(scene.nodes.size(), {});
+    roots_.clear();
+    unplaced_.clear();
+    for (std::size_t n = 0; n < scene.nodes.size(); ++n) {
+        const texgraph::ViewNode& node = scene.nodes[n];
+        tree_[n].label = (node.name.empty() ? "node" : node.name) + " (node " + std::to_string(n) + ")" +
+                         (node.camera >= 0 ? ", camera " + std::to_string(node.camera) : "");
+        if (node.parent >= 0 && node.parent < static_cast<int>(scene.nodes.size()))
+            tree_[static_cast<std::size_t>(node.parent)].children.push_back(static_cast<int>(n));
+        else
+            roots_.push_back(static_cast<int>(n));
+    }
+    for (const texgraph::ViewPrimitive& primitive : scene.primitives) {
+        const texgraph::ViewMaterial& material = scene.materialOf(primitive);
+        std::string line =
+            "primitive: material " +
+            (primitive.material < 0 ? std::string("(glTF's default)")
+                                    : std::to_string(primitive.material) + " \"" + material.name + "\"") +
+            ", " + std::string(texgraph::alphaModeName(material.alphaMode)) +
+            (material.unlit ? ", unlit" : "") + (material.ior ? ", ior" : "");
+        for (const std::string& missing : material.notImplemented)
+            line += "\n  " + missing;
+        if (primitive.node >= 0 && primitive.node < static_cast<int>(tree_.size()))
+            tree_[static_cast<std::size_t>(primitive.node)].primitives.push_back(line);
+        else
+            unplaced_.push_back(line);
+    }
     cameras_.clear();
     for (std::size_t c = 0; c < scene.cameras.size(); ++c)
         cameras_.push_back(std::to_string(c) + " " + scene.cameras[c].name);
     variants_ = scene.materialVariants;
+}
+
+void ViewPanel::buildTree(int index) const {
+    const TreeNode& node = tree_[static_cast<std::size_t>(index)];
+    const bool leaf = node.children.empty() && node.primitives.empty();
+    ImGui::PushID(index);
+    if (ImGui::TreeNodeEx(node.label.c_str(), leaf ? ImGuiTreeNodeFlags_Leaf : 0)) {
+        for (const std::string& primitive : node.primitives)
+            ImGui::BulletText("%s", primitive.c_str());
+        for (const int child : node.children)
+            buildTree(child);
+        ImGui::TreePop();
+    }
+    ImGui::PopID();
 }
 
 bool ViewPanel::ownsPointer(double x, double y) const {
@@ -174,6 +215,14 @@ bool ViewPanel::build(const PanelControls& controls, const PanelStatus& status) 
     ImGui::TextWrapped("environment: %s", status.environment.c_str());
     changed |= ImGui::SliderFloat("turn", controls.environmentYaw, -180.0f, 180.0f, "%+.0f degrees");
     changed |= ImGui::SliderFloat("intensity", controls.environmentStops, -8.0f, 8.0f, "%+.1f stops");
+    if (ImGui::CollapsingHeader("scene tree")) {
+        ImGui::BeginChild("tree", ImVec2(0, 220), true, ImGuiWindowFlags_HorizontalScrollbar);
+        for (const int root : roots_)
+            buildTree(root);
+        for (const std::string& primitive : unplaced_)
+            ImGui::BulletText("%s", primitive.c_str());
+        ImGui::EndChild();
+    }
     if (ImGui::CollapsingHeader("scene (--explain)")) {
         ImGui::BeginChild("explained", ImVec2(0, 220), true, ImGuiWindowFlags_HorizontalScrollbar);
         ImGui::TextUnformatted(explained_.c_str());

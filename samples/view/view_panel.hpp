@@ -1,7 +1,7 @@
 // The window's on-screen panel: Dear ImGui (Debian's libimgui-dev) through its GLFW and Vulkan backends,
 // drawn into the picture after the scene, so that a screenshot holds what the user sees. It shows the
-// scene (its primitives, materials and extensions: what --explain says), the look's controls (debug view,
-// shading, tone curve, exposure, camera, variant, animation), the last frame's time and the keys.
+// scene (its node tree with each primitive's material, and what --explain says), the look's controls (debug
+// view, shading, tone curve, exposure, camera, variant, animation), the last frame's time and the keys.
 #pragma once
 
 #include "texgraph/gpu/context.hpp"
@@ -63,6 +63,16 @@ private:
     vk::raii::Framebuffer framebuffer_{nullptr};
     vk::ImageView framebufferView_{};                   // the picture view framebuffer_ was made for
     float left_ = 0, top_ = 0, right_ = 0, bottom_ = 0; // where the panel was last laid out
+    // The scene's node tree, with each node's primitives and what their materials are.
+    struct TreeNode {
+        std::string label;
+        std::vector<int> children;
+        std::vector<std::string> primitives;
+    };
+    std::vector<TreeNode> tree_;
+    std::vector<int> roots_;
+    std::vector<std::string> unplaced_; // primitives of a document without nodes
+    void buildTree(int node) const;
     std::string title_, explained_;
     std::vector<std::string> cameras_, variants_;
 };
