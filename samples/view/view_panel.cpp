@@ -9,6 +9,7 @@
 #include "texgraph/view_frame.hpp"
 
 #include <GLFW/glfw3.h>
+#include <algorithm>
 #include <array>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_vulkan.h>
@@ -187,7 +188,9 @@ bool ViewPanel::build(const PanelControls& controls, const PanelStatus& status) 
     ImGui::NewFrame();
     bool changed = false;
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
+    // 330 x 340 at most: what does not fit scrolls (the window's corner stays the picture's).
+    ImGui::SetNextWindowSize(ImVec2(330, std::min(340.0f, ImGui::GetIO().DisplaySize.y - 16.0f)),
+                             ImGuiCond_FirstUseEver);
     ImGui::Begin("texgraph-view");
     ImGui::TextWrapped("%s", title_.c_str());
     ImGui::Text("frame %.1f ms", status.frameMilliseconds);
