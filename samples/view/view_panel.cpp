@@ -95,6 +95,10 @@ ViewPanel::ViewPanel(GLFWwindow* window, const texgraph::Context& context,
                                                                 .pSubpasses = &subpass,
                                                                 .dependencyCount = dependencies.size(),
                                                                 .pDependencies = dependencies.data()});
+    for (const texgraph::ViewDebug view : texgraph::kViewDebugViews)
+        views_.emplace_back(texgraph::viewDebugName(view));
+    for (const texgraph::ToneMapperInfo& curve : texgraph::toneMappers())
+        curves_.emplace_back(curve.title);
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr; // no imgui.ini written next to the user's files
@@ -197,19 +201,13 @@ bool ViewPanel::build(const PanelControls& controls, const PanelStatus& status) 
     if (!status.message.empty())
         ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.35f, 1.0f), "%s", status.message.c_str());
     ImGui::Separator();
-    std::vector<std::string> views;
-    for (const texgraph::ViewDebug view : texgraph::kViewDebugViews)
-        views.emplace_back(texgraph::viewDebugName(view));
-    changed |= namedCombo("debug view", controls.debug, views, nullptr);
+    changed |= namedCombo("debug view", controls.debug, views_, nullptr);
     int shading = *controls.classic ? 1 : 0;
     changed |= ImGui::RadioButton("pbr", &shading, 0);
     ImGui::SameLine();
     changed |= ImGui::RadioButton("classic", &shading, 1);
     *controls.classic = shading == 1;
-    std::vector<std::string> curves;
-    for (const texgraph::ToneMapperInfo& curve : texgraph::toneMappers())
-        curves.emplace_back(curve.title);
-    changed |= namedCombo("tone curve", controls.toneMapper, curves, nullptr);
+    changed |= namedCombo("tone curve", controls.toneMapper, curves_, nullptr);
     changed |= ImGui::SliderFloat("exposure", controls.exposureStops, -8.0f, 8.0f, "%+.1f stops");
     changed |= namedCombo("camera", controls.camera, cameras_, "orbit");
     if (!variants_.empty())

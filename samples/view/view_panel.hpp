@@ -75,6 +75,7 @@ private:
     void buildTree(int node) const;
     std::string title_, explained_;
     std::vector<std::string> cameras_, variants_;
+    std::vector<std::string> views_, curves_; // the debug views' and tone curves' names, from their tables
 };
 
 } // namespace texview

@@ -64,6 +64,9 @@ struct SceneTechniqueRenderer::Look {
     struct Values {
         float exposure = 1.0f, environmentYawDegrees = 0.0f, environmentIntensity = 1.0f;
         bool operator==(const Values&) const = default;
+        static Values of(const ViewSettings& settings) {
+            return {settings.exposure, settings.environmentYawDegrees, settings.environmentIntensity};
+        }
     } values;
     std::vector<Technique> valued; // per technique, with those values: what frames are drawn with
 };
@@ -220,8 +223,7 @@ bool sameShape(const Technique& a, const Technique& b) {
 } // namespace
 
 void SceneTechniqueRenderer::applyValues(Look& look, const ViewSettings& settings) {
-    const Look::Values values{settings.exposure, settings.environmentYawDegrees,
-                              settings.environmentIntensity};
+    const Look::Values values = Look::Values::of(settings);
     if (look.values == values) return;
     MaterialTechniqueOptions lowering = lowering_;
     lowering.look = look.look;
@@ -279,6 +281,22 @@ const std::vector<Plan>& SceneTechniqueRenderer::prepare(const RenderTarget& pic
         Form chosen = form.form;
         if (static_cast<int>(t) == look.background && chosen == Form::Auto)
             chosen = Form::MultiTexture; // one stage
+        // The multi-pass form's accumulation holds one sample per pixel: drawn into a multisampled target,
+        // a covered sample of an edge pixel whose centre is not covered would take the accumulation's
+        // background there (a dark fringe). AUTO then keeps the multi-texture form, without measuring the
+        // other; MULTIPASS is refused.
+        const bool multisampled = target.desc().samples > 1;
+        const auto accumulates = [](const Plan& plan) {
+            return plan.findTarget(PlanTarget::Kind::Accumulation).has_value();
+        };
+        if (multisampled && chosen == Form::Auto &&
+            accumulates(compile(technique.technique,
+                                {.form = Form::MultiPass, .intermediate = form.intermediate},
+                                context_->capabilities()))) {
+            chosen = Form::MultiTexture;
+            technique.notes.push_back("multisampled: AUTO keeps the multi-texture form (the multi-pass "
+                                      "form's accumulation has one sample per pixel)");
+        }
         if (chosen == Form::Auto) {
             std::vector<TechniqueDraw> draws;
             for (std::size_t p = 0; p < scene_->primitives.size(); ++p)
@@ -296,23 +314,11 @@ const std::vector<Plan>& SceneTechniqueRenderer::prepare(const RenderTarget& pic
         }
         Plan plan = compile(technique.technique, {.form = chosen, .intermediate = form.intermediate},
                             context_->capabilities());
-        // The multi-pass form's accumulation holds one sample per pixel: drawn into a multisampled target,
-        // a covered sample of an edge pixel whose centre is not covered would take the accumulation's
-        // background there (a dark fringe). AUTO then keeps the multi-texture form; MULTIPASS is refused.
-        if (target.desc().samples > 1 && plan.findTarget(PlanTarget::Kind::Accumulation)) {
-            if (form.form != Form::Auto)
-                throw Error(
-                    "technique \"" + technique.technique.name +
-                    "\": its multi-pass form accumulates "
-                    "in a target of one sample per pixel, which " +
-                    std::to_string(target.desc().samples) +
-                    " samples per pixel cannot resolve; draw it multisampled in the multi-texture form");
-            technique.notes.push_back("multisampled: AUTO keeps the multi-texture form (the multi-pass "
-                                      "form's accumulation has one sample per pixel)");
-            plan =
-                compile(technique.technique, {.form = Form::MultiTexture, .intermediate = form.intermediate},
-                        context_->capabilities());
-        }
+        if (multisampled && accumulates(plan))
+            throw Error("technique \"" + technique.technique.name +
+                        "\": its multi-pass form accumulates in a target of one sample per pixel, which " +
+                        std::to_string(target.desc().samples) +
+                        " samples per pixel cannot resolve; draw it multisampled in the multi-texture form");
         prepared.plans.push_back(std::move(plan));
         prepared.passes.push_back(
             renderer_.prepare(prepared.plans.back(), technique.technique, target.desc(), technique.baseDir));
@@ -367,8 +373,7 @@ void SceneTechniqueRenderer::recordScene(const vk::raii::CommandBuffer& cmd, con
         throw Error("SceneTechniqueRenderer::record: prepare() this target, form and look first");
     Look& look = *found->second;
     Look::Prepared& prepared = *look.prepared;
-    if (look.values !=
-        Look::Values{settings.exposure, settings.environmentYawDegrees, settings.environmentIntensity})
+    if (look.values != Look::Values::of(settings))
         throw Error("SceneTechniqueRenderer::record: prepare() with these settings' values first");
     // Opaque and masked first in scene order, a technique's primitives in one draw list; blended ones after,
     // farthest first (by their bounds' centre), one at a time.
