@@ -22,13 +22,8 @@ constexpr int kWidth = 96, kHeight = 64;
 
 // A 2:1 equirectangular map: white above the horizon, black below (rows run from the zenith down).
 fs::path writeHorizonSky(const fs::path& dir) {
-    Image sky(64, 32, 4, ColorSpace::Linear, Precision::F32);
-    for (int y = 0; y < 32; ++y)
-        for (int x = 0; x < 64; ++x)
-            for (int c = 0; c < 4; ++c)
-                sky.at(x, y, c) = c == 3 || y < 16 ? 1.0f : 0.0f;
-    writeImage(dir / "horizon.exr", sky);
-    return dir / "horizon.exr";
+    return writeSky(dir / "horizon.exr", 64, 32,
+                    [](int, int y) { return y < 16 ? glm::vec4(1.0f) : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f); });
 }
 
 // A small quad far below the view's middle, so that nearly all the picture is background.

@@ -24,16 +24,10 @@ constexpr int kWidth = 96, kHeight = 72;
 // An equirectangular sky whose colour changes with the direction everywhere: red with the column, green with
 // the row, blue against the column.
 fs::path writeVaryingSky(const fs::path& dir) {
-    Image sky(64, 32, 4, ColorSpace::Linear, Precision::F32);
-    for (int y = 0; y < 32; ++y)
-        for (int x = 0; x < 64; ++x) {
-            sky.at(x, y, 0) = static_cast<float>(x) / 63.0f;
-            sky.at(x, y, 1) = static_cast<float>(y) / 31.0f;
-            sky.at(x, y, 2) = 1.0f - static_cast<float>(x) / 63.0f;
-            sky.at(x, y, 3) = 1.0f;
-        }
-    writeImage(dir / "sky.exr", sky);
-    return dir / "sky.exr";
+    return writeSky(dir / "sky.exr", 64, 32, [](int x, int y) {
+        return glm::vec4(static_cast<float>(x) / 63.0f, static_cast<float>(y) / 31.0f,
+                         1.0f - static_cast<float>(x) / 63.0f, 1.0f);
+    });
 }
 
 // A quad at the origin facing +z and a camera 4 units in front of it, both turned by `yawDegrees` about +y.

@@ -171,9 +171,16 @@ void expectEscapeClosesCleanly(StartedProgram& viewer, const fs::path& log) {
         EXPECT_EQ(text.str().find(bad), std::string::npos) << text.str();
 }
 
-TEST(TexviewWindow, OpensDrawsFollowsInputResizesAndCloses) {
-    if (!installed("Xvfb") || !installed("xdotool"))
-        GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
+// Every window test needs a virtual display and a way to drive it; without them each one skips, saying why.
+class TexviewWindow : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (!installed("Xvfb") || !installed("xdotool"))
+            GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
+    }
+};
+
+TEST_F(TexviewWindow, OpensDrawsFollowsInputResizesAndCloses) {
     const auto dir = freshOutputDirectory("texview-window");
     writeSolidImage(dir / "checker.png", {0.9f, 0.6f, 0.1f, 1.0f});
     QuadScene scene;
@@ -284,9 +291,7 @@ fs::path animatedQuad(const fs::path& dir) {
     return b.write(dir, "animated");
 }
 
-TEST(TexviewWindow, SpacePlaysAndPausesTheAnimation) {
-    if (!installed("Xvfb") || !installed("xdotool"))
-        GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
+TEST_F(TexviewWindow, SpacePlaysAndPausesTheAnimation) {
     const auto dir = freshOutputDirectory("texview-window-animation");
     const fs::path file = animatedQuad(dir);
     const auto headless = runProgram(
@@ -323,9 +328,7 @@ TEST(TexviewWindow, SpacePlaysAndPausesTheAnimation) {
     expectEscapeClosesCleanly(*viewer.viewer, viewer.log);
 }
 
-TEST(TexviewWindow, VStepsThroughTheMaterialVariants) {
-    if (!installed("Xvfb") || !installed("xdotool"))
-        GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
+TEST_F(TexviewWindow, VStepsThroughTheMaterialVariants) {
     const auto dir = freshOutputDirectory("texview-window-variants");
     const fs::path file = writeVariantQuadScene(dir);
     std::vector<Image> expected;
@@ -354,9 +357,7 @@ TEST(TexviewWindow, VStepsThroughTheMaterialVariants) {
 
 // T steps through the tone curves and = / - change the exposure by half a stop: each screenshot is what a
 // headless run with that --tonemap and --exposure writes.
-TEST(TexviewWindow, TStepsThroughTheToneCurvesAndPlusRaisesTheExposure) {
-    if (!installed("Xvfb") || !installed("xdotool"))
-        GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
+TEST_F(TexviewWindow, TStepsThroughTheToneCurvesAndPlusRaisesTheExposure) {
     const auto dir = freshOutputDirectory("texview-window-tone-curves");
     const fs::path file = writeVariantQuadScene(dir);
     const auto headless = [&](const std::string& curve, const std::string& exposure) {
@@ -387,9 +388,7 @@ TEST(TexviewWindow, TStepsThroughTheToneCurvesAndPlusRaisesTheExposure) {
 // picture, everywhere else it is that picture; Tab hides it (the screenshot is then the headless picture
 // again) and shows it; a drag that starts on the panel leaves the camera where it is, one beside it orbits;
 // T changes the tone curve under the panel as without it. Idle with the panel shown, nothing is drawn.
-TEST(TexviewWindow, ThePanelDrawsOverThePictureTabHidesItAndItKeepsTheMouse) {
-    if (!installed("Xvfb") || !installed("xdotool"))
-        GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
+TEST_F(TexviewWindow, ThePanelDrawsOverThePictureTabHidesItAndItKeepsTheMouse) {
     const auto dir = freshOutputDirectory("texview-window-panel");
     const fs::path file = writeVariantQuadScene(dir);
     const auto headless = [&](const std::string& curve) {
@@ -467,20 +466,13 @@ TEST(TexviewWindow, ThePanelDrawsOverThePictureTabHidesItAndItKeepsTheMouse) {
 // Files dropped on the window (XDND, as a file manager drops them): a bad .gltf leaves the scene as it was
 // and says why; a good one replaces the scene; an image file replaces the environment. Each screenshot is
 // what a headless run of that scene and environment writes.
-TEST(TexviewWindow, DroppedFilesReplaceTheSceneOrTheEnvironmentAndABadOneChangesNothing) {
-    if (!installed("Xvfb") || !installed("xdotool"))
-        GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
+TEST_F(TexviewWindow, DroppedFilesReplaceTheSceneOrTheEnvironmentAndABadOneChangesNothing) {
     const auto dir = freshOutputDirectory("texview-window-drop");
     const fs::path first = writeVariantQuadScene(dir / "first");
     fs::create_directories(dir / "second");
     const fs::path second = writeQuadScene(dir / "second", texturedQuadScene(dir / "second"));
     std::ofstream(dir / "bad.gltf") << "{\"asset\": {\"version\": \"2.0\"}, \"scenes\": [{\"nodes\": [7]}]}";
-    Image sky(16, 8, 4, ColorSpace::Linear, Precision::F32);
-    for (int y = 0; y < 8; ++y)
-        for (int x = 0; x < 16; ++x)
-            for (int c = 0; c < 4; ++c)
-                sky.at(x, y, c) = std::array{0.9f, 0.3f, 0.1f, 1.0f}[static_cast<std::size_t>(c)];
-    writeImage(dir / "sky.exr", sky);
+    writeSky(dir / "sky.exr", 16, 8, [](int, int) { return glm::vec4(0.9f, 0.3f, 0.1f, 1.0f); });
     const auto headless = [&](const fs::path& scene, std::vector<std::string> extra) {
         extra.insert(extra.begin(), {"--size", "160x120", "--env-size", "32"});
         return headlessPicture(
@@ -520,9 +512,7 @@ TEST(TexviewWindow, DroppedFilesReplaceTheSceneOrTheEnvironmentAndABadOneChanges
 
 // --msaa 4 in the window: the multisampled picture is resolved before the panel is drawn over it and before
 // it is shown; the screenshot is the headless --msaa 4 picture, and the panel's corner only differs.
-TEST(TexviewWindow, MultisampledPicturesAreTheHeadlessOnesUnderThePanel) {
-    if (!installed("Xvfb") || !installed("xdotool"))
-        GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
+TEST_F(TexviewWindow, MultisampledPicturesAreTheHeadlessOnesUnderThePanel) {
     const auto dir = freshOutputDirectory("texview-window-msaa");
     const fs::path file = writeVariantQuadScene(dir);
     const Image expected = headlessPicture(file, dir / "headless.png", {"--size", "400x300", "--msaa", "4"});
@@ -549,17 +539,11 @@ TEST(TexviewWindow, MultisampledPicturesAreTheHeadlessOnesUnderThePanel) {
 }
 
 // ] turns the environment by 15 degrees: six presses draw what --env-rotation 90 draws headless.
-TEST(TexviewWindow, BracketsTurnTheEnvironment) {
-    if (!installed("Xvfb") || !installed("xdotool"))
-        GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
+TEST_F(TexviewWindow, BracketsTurnTheEnvironment) {
     const auto dir = freshOutputDirectory("texview-window-environment-turn");
     const fs::path file = writeVariantQuadScene(dir);
-    Image sky(32, 16, 4, ColorSpace::Linear, Precision::F32);
-    for (int y = 0; y < 16; ++y)
-        for (int x = 0; x < 32; ++x)
-            for (int c = 0; c < 4; ++c)
-                sky.at(x, y, c) = c == 3 ? 1.0f : c == 0 ? static_cast<float>(x) / 31.0f : 0.3f;
-    writeImage(dir / "sky.exr", sky);
+    writeSky(dir / "sky.exr", 32, 16,
+             [](int x, int) { return glm::vec4(static_cast<float>(x) / 31.0f, 0.3f, 0.3f, 1.0f); });
     const std::vector<std::string> common{"--size",     "160x120", "--env", (dir / "sky.exr").string(),
                                           "--env-size", "32"};
     const auto headless = [&](const std::string& rotation) {
@@ -581,17 +565,10 @@ TEST(TexviewWindow, BracketsTurnTheEnvironment) {
 // A dropped file is read on a thread of its own: while an environment is prefiltered (256 per face, seconds
 // on two cores) the window keeps answering, F12 included, and shows the environment it had; once read, the
 // dropped one. Where the machine prefilters faster than one screenshot takes, only the end is checked.
-TEST(TexviewWindow, TheWindowAnswersWhileADroppedFileLoads) {
-    if (!installed("Xvfb") || !installed("xdotool"))
-        GTEST_SKIP() << "Xvfb or xdotool is not installed (Debian packages xvfb, xdotool)";
+TEST_F(TexviewWindow, TheWindowAnswersWhileADroppedFileLoads) {
     const auto dir = freshOutputDirectory("texview-window-drop-loading");
     const fs::path file = writeVariantQuadScene(dir);
-    Image sky(64, 32, 4, ColorSpace::Linear, Precision::F32);
-    for (int y = 0; y < 32; ++y)
-        for (int x = 0; x < 64; ++x)
-            for (int c = 0; c < 4; ++c)
-                sky.at(x, y, c) = std::array{0.8f, 0.35f, 0.1f, 1.0f}[static_cast<std::size_t>(c)];
-    writeImage(dir / "sky.exr", sky);
+    writeSky(dir / "sky.exr", 64, 32, [](int, int) { return glm::vec4(0.8f, 0.35f, 0.1f, 1.0f); });
     const std::vector<std::string> common{"--size", "160x120",     "--env-size",
                                           "256",    "--cache-dir", (dir / "cache").string()};
     const auto headless = [&](const std::string& name, std::vector<std::string> extra) {

@@ -110,18 +110,11 @@ constexpr int kWidth = 64, kHeight = 48;
 // A 2:1 equirectangular sky whose light rises from 1/16 at the horizon to 16 at the zenith, warm on one side
 // and cool on the other, over a black ground.
 fs::path writeBrightSky(const fs::path& dir) {
-    Image sky(64, 32, 4, ColorSpace::Linear, Precision::F32);
-    for (int y = 0; y < 32; ++y)
-        for (int x = 0; x < 64; ++x) {
-            const float light = y < 16 ? std::exp2(4.0f - 8.0f * static_cast<float>(y) / 15.0f) : 0.0f;
-            const float warm = static_cast<float>(x) / 63.0f;
-            sky.at(x, y, 0) = light * (0.4f + 0.6f * warm);
-            sky.at(x, y, 1) = light * 0.7f;
-            sky.at(x, y, 2) = light * (1.0f - 0.6f * warm);
-            sky.at(x, y, 3) = 1.0f;
-        }
-    writeImage(dir / "bright.exr", sky);
-    return dir / "bright.exr";
+    return writeSky(dir / "bright.exr", 64, 32, [](int x, int y) {
+        const float light = y < 16 ? std::exp2(4.0f - 8.0f * static_cast<float>(y) / 15.0f) : 0.0f;
+        const float warm = static_cast<float>(x) / 63.0f;
+        return glm::vec4(light * (0.4f + 0.6f * warm), light * 0.7f, light * (1.0f - 0.6f * warm), 1.0f);
+    });
 }
 
 // A small grey quad low in the view, under a camera that looks up at the sky.

@@ -119,15 +119,22 @@ void writeSolidImage(const fs::path& file, glm::vec4 color, int size) {
     writeImage(file, image);
 }
 
-fs::path writeUniformSky(const fs::path& dir, float value) {
-    Image sky(32, 16, 4, ColorSpace::Linear, Precision::F32);
-    for (int y = 0; y < 16; ++y)
-        for (int x = 0; x < 32; ++x)
+fs::path writeSky(const fs::path& file, int width, int height,
+                  const std::function<glm::vec4(int, int)>& colorAt) {
+    Image sky(width, height, 4, ColorSpace::Linear, Precision::F32);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const glm::vec4 color = colorAt(x, y);
             for (int c = 0; c < 4; ++c)
-                sky.at(x, y, c) = c == 3 ? 1.0f : value;
-    fs::create_directories(dir);
-    writeImage(dir / "sky.exr", sky);
-    return dir / "sky.exr";
+                sky.at(x, y, c) = color[c];
+        }
+    fs::create_directories(file.parent_path());
+    writeImage(file, sky);
+    return file;
+}
+
+fs::path writeUniformSky(const fs::path& dir, float value) {
+    return writeSky(dir / "sky.exr", 32, 16, [value](int, int) { return glm::vec4(glm::vec3(value), 1.0f); });
 }
 
 } // namespace texgraph::testing

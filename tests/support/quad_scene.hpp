@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 #include <utility>
@@ -32,6 +33,11 @@ std::filesystem::path writeVariantQuadScene(const std::filesystem::path& dir);
 
 // A size x size PNG of one sRGB colour.
 void writeSolidImage(const std::filesystem::path& file, glm::vec4 color, int size = 8);
+
+// An equirectangular sky of width x height texels (rows from the zenith down), linear RGBA32F, whose texel
+// (x, y) is colorAt(x, y); written to `file`, which is returned.
+std::filesystem::path writeSky(const std::filesystem::path& file, int width, int height,
+                               const std::function<glm::vec4(int x, int y)>& colorAt);
 
 // A uniform sky of radiance `value` (alpha 1), as a 32 x 16 equirectangular dir/sky.exr; returns its path.
 std::filesystem::path writeUniformSky(const std::filesystem::path& dir, float value);
