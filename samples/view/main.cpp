@@ -73,6 +73,7 @@ int main(int argc, char** argv) {
                                 .time = std::max(0.0f, o.time),
                                 .panel = o.panel == "on",
                                 .environmentName = o.env,
+                                .backgroundChosen = !o.background.empty(),
                                 .environmentSize = o.envSize,
                                 .samples = static_cast<std::uint32_t>(o.msaa),
                                 .cacheDirectory = texgraph::program::cacheDirectory(engineFlags)});

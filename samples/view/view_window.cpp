@@ -158,6 +158,8 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
                 droppedEnvironment = std::move(result.environment);
                 lighting = droppedEnvironment.get();
                 lowering.reflection = *result.environmentSource;
+                if (!options.backgroundChosen)
+                    lowering.background = texgraph::MaterialTechniqueOptions::Background::Environment;
                 status.environment = path.string();
             }
             renderer = makeRenderer();

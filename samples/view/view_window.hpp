@@ -48,6 +48,9 @@ struct WindowOptions {
     float time = 0.0f;                        // where it starts
     bool panel = true;                        // the on-screen panel (view_panel.hpp), Tab hides it
     std::string environmentName;              // what the panel says lights the scene
+    // --background was given: a dropped environment keeps it (otherwise it is shown behind the scene, as
+    // a map given with --env is).
+    bool backgroundChosen = false;
     // How an environment dropped on the window is made (as --env-size and the engine's cache make one).
     int environmentSize = 128;
     std::uint32_t samples = 1; // per pixel of the picture (--msaa)

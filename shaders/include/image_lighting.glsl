@@ -33,26 +33,64 @@ float dielectricF0(float inverseIor) {
 
 // The radiance towards the eye, from what the lookups gave: `irradiance` E(n), `prefiltered` the cube at the
 // reflected direction and level roughness x (levels - 1), `albedo` the table's (scale, bias) at
-// (n.v, roughness); `inverseIor` 1 / the dielectric's index of refraction (0: glTF's default 1.5).
-vec3 metallicRoughnessRadiance(vec3 baseColor, float metallic, vec3 irradiance, vec3 prefiltered, vec2 albedo,
-                               float inverseIor) {
-    vec3 f0 = mix(vec3(dielectricF0(inverseIor)), baseColor, metallic);
+// (n.v, roughness); the dielectric's Fresnel as `dielectricF0` and the specular weight w (F0 w, F90 w, before
+// the metal mix: KHR_materials_specular and _ior); `diffuseRadiance` the light of the diffuse lobe (E / pi,
+// or what a thin transmissive surface lets through).
+vec3 surfaceRadiance(vec3 baseColor, float metallic, vec3 dielectricF0, float specularWeight, vec3 irradiance,
+                     vec3 diffuseRadiance, vec3 prefiltered, vec2 albedo) {
+    vec3 f0 = mix(specularWeight * dielectricF0, baseColor, metallic);
+    float f90 = specularWeight + (1.0 - specularWeight) * metallic; // exactly 1 at w = 1
     vec3 diffuseColor = mix(baseColor, vec3(0.0), metallic);
-    vec3 singleScatter = f0 * albedo.x + albedo.y; // the split sum's second factor
+    vec3 singleScatter = f0 * albedo.x + f90 * albedo.y; // the split sum's second factor
     // What single scattering loses on rough surfaces (light bouncing between microfacets) comes back as
     // Fdez-Aguera's multiple-scattering term (as three.js and the Khronos sample viewer add it): the lost
     // fraction 1 - Ess, reflected again with the average Fresnel, lit by the irradiance. A white metal under
     // a uniform sky then reflects the sky whatever its roughness.
     float singleAlbedo = albedo.x + albedo.y;
-    vec3 averageFresnel = f0 + (1.0 - f0) / 21.0;
+    vec3 averageFresnel = f0 + (f90 - f0) / 21.0;
     vec3 multiScatter = singleScatter * averageFresnel * (1.0 - singleAlbedo) /
                         (1.0 - (1.0 - singleAlbedo) * averageFresnel);
-    vec3 radianceOfIrradiance = irradiance / 3.14159265358979;
     // The diffuse layer gets what neither specular term reflects (the (1 - F) of the specification's
     // dielectric mix, integrated), so a white dielectric under a uniform sky reflects exactly the sky.
-    vec3 diffuse = diffuseColor * (1.0 - singleScatter - multiScatter) * radianceOfIrradiance;
-    vec3 specular = prefiltered * singleScatter + multiScatter * radianceOfIrradiance;
+    vec3 diffuse = diffuseColor * (1.0 - singleScatter - multiScatter) * diffuseRadiance;
+    vec3 specular = prefiltered * singleScatter + multiScatter * irradiance / 3.14159265358979;
     return diffuse + specular;
+}
+
+// The glTF material without extensions: F0 from 1 / its index of refraction, weight 1, lit by E / pi.
+vec3 metallicRoughnessRadiance(vec3 baseColor, float metallic, vec3 irradiance, vec3 prefiltered, vec2 albedo,
+                               float inverseIor) {
+    return surfaceRadiance(baseColor, metallic, vec3(dielectricF0(inverseIor)), 1.0, irradiance,
+                           irradiance / 3.14159265358979, prefiltered, albedo);
+}
+
+// KHR_materials_sheen's and _clearcoat's roughness bounds and the sheen's fits, as three.js shades them
+// (image_lighting.cpp has the twins): Estevez and Kulla's fit of the Charlie sheen's directional albedo.
+float sheenRoughness(float roughness) {
+    return clamp(roughness, 0.07, 1.0);
+}
+float clearcoatRoughness(float roughness) {
+    return clamp(roughness, 0.0525, 1.0);
+}
+float sheenEnvironmentBrdf(float nDotV, float roughness) {
+    float r = sheenRoughness(roughness);
+    float r2 = r * r;
+    float a = r < 0.25 ? -339.2 * r2 + 161.4 * r - 25.9 : -8.48 * r2 + 14.3 * r - 9.95;
+    float b = r < 0.25 ? 44.0 * r2 - 23.7 * r + 3.26 : 1.97 * r2 - 3.27 * r + 0.72;
+    float dg = exp(a * clamp(nDotV, 0.0, 1.0) + b) + (r < 0.25 ? 0.0 : 0.1 * (r - 0.25));
+    return clamp(dg / 3.14159265358979, 0.0, 1.0);
+}
+float sheenAlbedoScaling(vec3 color) {
+    return 1.0 - 0.157 * max(color.r, max(color.g, color.b));
+}
+float charlieDistribution(float nDotH, float roughness) {
+    float alpha = sheenRoughness(roughness) * sheenRoughness(roughness);
+    float inverseAlpha = 1.0 / alpha;
+    float sin2h = max(1.0 - nDotH * nDotH, 0.0078125);
+    return (2.0 + inverseAlpha) * pow(sin2h, inverseAlpha * 0.5) / (2.0 * 3.14159265358979);
+}
+float neubeltVisibility(float nDotL, float nDotV) {
+    return clamp(1.0 / (4.0 * (nDotL + nDotV - nDotL * nDotV)), 0.0, 1.0);
 }
 
 #endif

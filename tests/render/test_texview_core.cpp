@@ -116,15 +116,15 @@ TEST(TexviewCore, ExplainGivesMaterialFactorsAndWhatIsNotImplemented) {
     QuadScene scene;
     scene.images = {{{"uri", "coat.png"}}};
     scene.textures = {{{"source", 0}}};
-    scene.materials = {
-        {{"name", "coated"},
-         {"alphaMode", "MASK"},
-         {"alphaCutoff", 0.25},
-         {"pbrMetallicRoughness", {{"metallicFactor", 0.25}, {"roughnessFactor", 0.75}}},
-         {"extensions",
-          {{"KHR_materials_clearcoat", {{"clearcoatFactor", 1.0}, {"clearcoatTexture", {{"index", 0}}}}}}}}};
+    scene.materials = {{{"name", "coated"},
+                        {"alphaMode", "MASK"},
+                        {"alphaCutoff", 0.25},
+                        {"pbrMetallicRoughness", {{"metallicFactor", 0.25}, {"roughnessFactor", 0.75}}},
+                        {"extensions",
+                         {{"KHR_materials_iridescence",
+                           {{"iridescenceFactor", 1.0}, {"iridescenceTexture", {{"index", 0}}}}}}}}};
     scene.quads = {{0, {0, 0, 0}}};
-    scene.extra = {{"extensionsUsed", {"KHR_materials_clearcoat"}}};
+    scene.extra = {{"extensionsUsed", {"KHR_materials_iridescence"}}};
     const auto result = view(writeQuadScene(dir, scene), {"--explain"});
     ASSERT_EQ(result.run.exitCode, 0) << result.run.output;
     const std::string& text = result.run.output;
@@ -132,7 +132,7 @@ TEST(TexviewCore, ExplainGivesMaterialFactorsAndWhatIsNotImplemented) {
              "material 0 \"coated\": baseColorFactor (1, 1, 1, 1), metallic 0.25, roughness 0.75, emissive "
              "(0, 0, 0), "
              "normal scale 1, occlusion strength 1, MASK at 0.25",
-             "  KHR_materials_clearcoat is not implemented: clearcoatTexture not loaded",
+             "  KHR_materials_iridescence is not implemented: iridescenceTexture not loaded",
              "0 images of 1 decoded",
          })
         EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;

@@ -464,8 +464,8 @@ TEST_F(TexviewWindow, ThePanelDrawsOverThePictureTabHidesItAndItKeepsTheMouse) {
 }
 
 // Files dropped on the window (XDND, as a file manager drops them): a bad .gltf leaves the scene as it was
-// and says why; a good one replaces the scene; an image file replaces the environment. Each screenshot is
-// what a headless run of that scene and environment writes.
+// and says why; a good one replaces the scene; an image file replaces the environment and is shown behind
+// the scene. Each screenshot is what a headless run of that scene and environment writes.
 TEST_F(TexviewWindow, DroppedFilesReplaceTheSceneOrTheEnvironmentAndABadOneChangesNothing) {
     const auto dir = freshOutputDirectory("texview-window-drop");
     const fs::path first = writeVariantQuadScene(dir / "first");
@@ -480,8 +480,9 @@ TEST_F(TexviewWindow, DroppedFilesReplaceTheSceneOrTheEnvironmentAndABadOneChang
             extra);
     };
     const Image firstPicture = headless(first, {}), secondPicture = headless(second, {});
-    const Image underSky =
-        headless(second, {"--env", (dir / "sky.exr").string(), "--background", "0.1,0.1,0.1"});
+    // A dropped environment is shown behind the scene, as --env shows it (the window opened with the
+    // procedural sky, whose background is the clear colour, and no --background).
+    const Image underSky = headless(second, {"--env", (dir / "sky.exr").string()});
     EXPECT_GT(maxDifference(firstPicture, secondPicture), 8.0 / 255) << "the two scenes differ";
     EXPECT_GT(maxDifference(secondPicture, underSky), 8.0 / 255)
         << "the two environments light it differently";

@@ -401,7 +401,8 @@ TEST(TechniqueJsonErrors, UnknownFunctionListsTheNames) {
     EXPECT_EQ(
         errorOf(R"({"stages":[{},{},{"mode":"COMBINE","combine":{"rgb":{"function":"MODULTE"}}}]})"),
         "wall.json: stages[2].combine.rgb.function: unknown function \"MODULTE\" (expected one of REPLACE, "
-        "MODULATE, ADD, ADD_SIGNED, INTERPOLATE, SUBTRACT, DOT3_RGB, DOT3_RGBA, METALLIC_ROUGHNESS)");
+        "MODULATE, ADD, ADD_SIGNED, INTERPOLATE, SUBTRACT, DOT3_RGB, DOT3_RGBA, METALLIC_ROUGHNESS, "
+        "SPECULAR_METALLIC_ROUGHNESS, TRANSMITTED_METALLIC_ROUGHNESS, SHEEN, CLEARCOAT)");
 }
 
 TEST(TechniqueJsonErrors, AlphaMappingValuesAreChecked) {

@@ -81,16 +81,21 @@ TEST(TechniqueNames, EnvMode) {
 }
 
 TEST(TechniqueNames, CombineFunction) {
-    expectTable<CombineFunction>({{CombineFunction::Replace, "REPLACE"},
-                                  {CombineFunction::Modulate, "MODULATE"},
-                                  {CombineFunction::Add, "ADD"},
-                                  {CombineFunction::AddSigned, "ADD_SIGNED"},
-                                  {CombineFunction::Interpolate, "INTERPOLATE"},
-                                  {CombineFunction::Subtract, "SUBTRACT"},
-                                  {CombineFunction::Dot3Rgb, "DOT3_RGB"},
-                                  {CombineFunction::Dot3Rgba, "DOT3_RGBA"},
-                                  {CombineFunction::MetallicRoughness, "METALLIC_ROUGHNESS"}},
-                                 combineFunctionName, combineFunctionFromName, allCombineFunctions);
+    expectTable<CombineFunction>(
+        {{CombineFunction::Replace, "REPLACE"},
+         {CombineFunction::Modulate, "MODULATE"},
+         {CombineFunction::Add, "ADD"},
+         {CombineFunction::AddSigned, "ADD_SIGNED"},
+         {CombineFunction::Interpolate, "INTERPOLATE"},
+         {CombineFunction::Subtract, "SUBTRACT"},
+         {CombineFunction::Dot3Rgb, "DOT3_RGB"},
+         {CombineFunction::Dot3Rgba, "DOT3_RGBA"},
+         {CombineFunction::MetallicRoughness, "METALLIC_ROUGHNESS"},
+         {CombineFunction::SpecularMetallicRoughness, "SPECULAR_METALLIC_ROUGHNESS"},
+         {CombineFunction::TransmittedMetallicRoughness, "TRANSMITTED_METALLIC_ROUGHNESS"},
+         {CombineFunction::Sheen, "SHEEN"},
+         {CombineFunction::Clearcoat, "CLEARCOAT"}},
+        combineFunctionName, combineFunctionFromName, allCombineFunctions);
 }
 
 TEST(TechniqueNames, Operand) {

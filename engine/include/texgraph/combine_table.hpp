@@ -31,18 +31,27 @@ struct BlendPattern {
     bool staysInUnitRange = true; // false: results can leave [0,1], so only a clamping (UNORM) target works
 };
 
-// What a lit combine function (METALLIC_ROUGHNESS) reads at a fragment besides its arguments: the frame's
-// image-based lighting as seen from the fragment's shading normal and eye direction. The reference supplies
-// it from the CPU images the device samples; the generated shaders look the same things up on the device.
+// What a lit combine function (METALLIC_ROUGHNESS, ...) reads at a fragment besides its arguments: the
+// frame's image-based lighting as seen from the fragment's shading normal and eye direction. The reference
+// supplies it from the CPU images the device samples; the generated shaders look the same things up on the
+// device.
 class ImageLightingLookup {
 public:
     virtual glm::dvec3 irradiance() const = 0;                  // E at the shading normal
     virtual glm::dvec3 prefiltered(double roughness) const = 0; // the cube at the reflected direction
     virtual glm::dvec2 albedo(double roughness) const = 0;      // the albedo table at (n.v, roughness)
+    // The cube straight through the surface (the view direction's continuation), at level roughness x
+    // (levels - 1): what a thin transmissive surface lets through.
+    virtual glm::dvec3 transmitted(double roughness) const = 0;
+    virtual double nDotV() const = 0; // as the albedo table reads it (imageLightingNDotV)
     virtual double exposure() const = 0;
-    // What the frame's punctual lights add for this material (zero where the technique is not lit by them).
+    // What the frame's punctual lights add for this material (zero where the technique is not lit by them),
+    // with the dielectric's F0 colour, specular weight and diffuse weight (punctualLightRadiance).
     virtual glm::dvec3 punctual(const glm::dvec3& baseColor, double metallic, double roughness,
-                                double inverseIor) const = 0;
+                                const glm::dvec3& dielectricF0, double specularWeight,
+                                double diffuseWeight) const = 0;
+    // What they add through a sheen of this colour and roughness (KHR_materials_sheen).
+    virtual glm::dvec3 punctualSheen(const glm::dvec3& color, double roughness) const = 0;
 
 protected:
     ~ImageLightingLookup() = default;

@@ -52,6 +52,28 @@ glm::dvec2 directionalAlbedo(double nDotV, double roughness, int samples);
 glm::dvec3 metallicRoughnessRadiance(const glm::dvec3& baseColor, double metallic,
                                      const glm::dvec3& irradiance, const glm::dvec3& prefiltered,
                                      const glm::dvec2& albedo, double inverseIor = 0.0);
+// The same BRDF with the dielectric's Fresnel given (KHR_materials_specular, _ior) and the light of its
+// diffuse lobe named: F0 = mix(w x dielectricF0, baseColor, metallic) and F90 = mix(w, 1, metallic) for a
+// specular weight w, the diffuse lobe lit by `diffuseRadiance` (irradiance / pi for reflection, what the
+// environment sends through a thin transmissive surface for transmission) and the multiple scattering by
+// the irradiance. metallicRoughnessRadiance is this at w = 1, F0 from the ior, irradiance / pi.
+glm::dvec3 surfaceRadiance(const glm::dvec3& baseColor, double metallic, const glm::dvec3& dielectricF0,
+                           double specularWeight, const glm::dvec3& irradiance,
+                           const glm::dvec3& diffuseRadiance, const glm::dvec3& prefiltered,
+                           const glm::dvec2& albedo);
+// KHR_materials_sheen as three.js shades it: the sheen's roughness kept in [0.07, 1]; under the irradiance
+// E its radiance is E x colour x sheenEnvironmentBrdf (Estevez and Kulla's fit of the Charlie sheen's
+// directional albedo, / pi, at most 1); the layer below keeps sheenAlbedoScaling = 1 - 0.157 max(colour);
+// a punctual light adds colour x D_Charlie x V_Neubelt x E_light. Twins of technique_image_lighting.glsl's.
+double sheenRoughness(double roughness);
+double sheenEnvironmentBrdf(double nDotV, double roughness);
+double sheenAlbedoScaling(const glm::dvec3& color);
+double charlieDistribution(double nDotH, double roughness);
+double neubeltVisibility(double nDotL, double nDotV);
+// KHR_materials_clearcoat as three.js shades it: the coat's roughness kept in [0.0525, 1]; F0 0.04, F90 1;
+// the layer below keeps 1 - strength x F_Schlick(n.v) of its light.
+inline constexpr double kClearcoatF0 = 0.04;
+double clearcoatRoughness(double roughness);
 // A dielectric's F0 from 1 / its index of refraction r: ((ior - 1) / (ior + 1))^2 = ((1 - r) / (1 + r))^2;
 // 0 stands for glTF's default of 1.5, whose F0 is 0.04.
 double dielectricF0(double inverseIor);
@@ -80,6 +102,16 @@ void setSpotCone(PunctualLight& light, double innerConeAngle, double outerConeAn
 glm::dvec3 punctualLightRadiance(const glm::dvec3& baseColor, double metallic, double roughness,
                                  const glm::dvec3& n, const glm::dvec3& toEye, const glm::dvec3& position,
                                  const std::vector<PunctualLight>& lights, double inverseIor = 0.0);
+// The same with the dielectric's Fresnel given (surfaceRadiance's F0 and F90), and the diffuse lobe
+// scaled by `diffuseWeight` (0 for a transmissive surface's light, which passes through it).
+glm::dvec3 punctualLightRadiance(const glm::dvec3& baseColor, double metallic, double roughness,
+                                 const glm::dvec3& n, const glm::dvec3& toEye, const glm::dvec3& position,
+                                 const std::vector<PunctualLight>& lights, const glm::dvec3& dielectricF0,
+                                 double specularWeight, double diffuseWeight = 1.0);
+// What the lights add through a sheen (colour x D_Charlie x V_Neubelt per light).
+glm::dvec3 punctualSheenRadiance(const glm::dvec3& color, double roughness, const glm::dvec3& n,
+                                 const glm::dvec3& toEye, const glm::dvec3& position,
+                                 const std::vector<PunctualLight>& lights);
 // n.v as the albedo table is looked up at: kept off zero, where grazing views would divide by it.
 double imageLightingNDotV(const glm::dvec3& normal, const glm::dvec3& toEye);
 

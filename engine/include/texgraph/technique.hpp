@@ -114,7 +114,17 @@ enum class EnvMode { Replace, Modulate, Decal, Blend, Add, Combine };
 // metallic-roughness BRDF under the frame's image-based lighting (TechniqueFrame::imageLighting), the lit
 // colour of a glTF material: Arg0 the base colour, Arg1 the material values and Arg2 their factors, glTF's
 // channels (G roughness, B metallic; each the product of the two), lit at the shading normal (bumped where
-// the technique bumps) and scaled by the frame's exposure. RGB only; it has no framebuffer form.
+// the technique bumps) and scaled by the frame's exposure. RGB only; it has no framebuffer form. The other
+// lit functions carry glTF's material extensions, each in the same terms:
+//   SPECULAR_METALLIC_ROUGHNESS     the same BRDF with the dielectric's Fresnel given: Arg0 the base colour,
+//                                   Arg1 (specular weight, roughness, metallic), Arg2 the dielectric's F0
+//                                   colour (KHR_materials_specular and _ior);
+//   TRANSMITTED_METALLIC_ROUGHNESS  its arguments, the diffuse lobe lit by the environment seen through the
+//                                   surface (thin-walled: straight on) instead of the irradiance
+//                                   (KHR_materials_transmission INTERPOLATEs the two by its factor);
+//   SHEEN                           Arg0 the radiance below, Arg1 the sheen colour, Arg2's red its roughness;
+//   CLEARCOAT                       Arg0 the radiance below, Arg1 (strength, roughness, normal: 1 the shading
+//                                   normal, 0 the surface's unbumped one) of a clear coat of F0 0.04.
 enum class CombineFunction {
     Replace,
     Modulate,
@@ -124,7 +134,11 @@ enum class CombineFunction {
     Subtract,
     Dot3Rgb,
     Dot3Rgba,
-    MetallicRoughness
+    MetallicRoughness,
+    SpecularMetallicRoughness,
+    TransmittedMetallicRoughness,
+    Sheen,
+    Clearcoat
 };
 enum class SourceKind { Texture, TextureUnit, Constant, PrimaryColor, Previous };
 enum class Operand { SrcColor, OneMinusSrcColor, SrcAlpha, OneMinusSrcAlpha };
@@ -233,8 +247,9 @@ struct LightModel {
     // GL_LIGHT_MODEL_TWO_SIDE: back-facing fragments are lit with the normal turned around (the back
     // material is the front one). Off, as in OpenGL, a back face is lit as its front would be.
     bool twoSide = false;
-    // METALLIC_ROUGHNESS stages add the frame's punctual lights (glTF's KHR_lights_punctual, through the
-    // same BRDF) to its image lighting. Off: the code is not in the shader at all.
+    // Lit stages (METALLIC_ROUGHNESS and the others) add the frame's punctual lights (glTF's
+    // KHR_lights_punctual, through the same BRDF) to its image lighting. Off: the code is not in the shader
+    // at all.
     bool punctualLights = false;
     bool operator==(const LightModel&) const = default;
 };

@@ -31,6 +31,9 @@ struct ViewVariantKey {
     AlphaMode alphaMode = AlphaMode::Opaque;
     bool doubleSided = false; // back faces drawn, their normal flipped
     bool unlit = false;
+    // The material's layers and lobes beyond metallic-roughness (pbr shading only): KHR_materials_clearcoat,
+    // _sheen, _transmission, _specular.
+    bool clearcoat = false, sheen = false, transmission = false, specular = false;
     ViewShading shading = ViewShading::Pbr;
     auto operator<=>(const ViewVariantKey&) const = default;
 

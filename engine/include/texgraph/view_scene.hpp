@@ -26,8 +26,25 @@ enum class AlphaMode { Opaque, Mask, Blend };
 std::string_view alphaModeName(AlphaMode mode); // "OPAQUE", "MASK", "BLEND" as glTF spells them
 
 // The texture slots of a glTF material, in one order that the analysis, the shaders and --explain share.
-enum class MaterialSlot { BaseColor, MetallicRoughness, Normal, Occlusion, Emissive };
-inline constexpr int kMaterialSlotCount = 5;
+// The textures a material reads: the core five, then those of KHR_materials_clearcoat (its factor in red, its
+// roughness in green, its normal), _sheen (colour in RGB, roughness in alpha), _transmission (red) and
+// _specular (the weight in alpha, the colour in RGB).
+enum class MaterialSlot {
+    BaseColor,
+    MetallicRoughness,
+    Normal,
+    Occlusion,
+    Emissive,
+    Clearcoat,
+    ClearcoatRoughness,
+    ClearcoatNormal,
+    SheenColor,
+    SheenRoughness,
+    Transmission,
+    Specular,
+    SpecularColor
+};
+inline constexpr int kMaterialSlotCount = 13;
 std::string_view materialSlotName(MaterialSlot slot); // "baseColor", "metallicRoughness", ...
 // Whether a slot holds colour (decoded from sRGB by the sampler) or data (read as stored).
 ColorSpace materialSlotColorSpace(MaterialSlot slot);
@@ -56,6 +73,36 @@ struct ViewMaterial {
     // KHR_materials_ior: the dielectric's index of refraction, which sets its F0 = ((ior - 1) / (ior + 1))^2
     // (glTF's default 1.5 gives 0.04). Absent: the default.
     std::optional<float> ior;
+    // KHR_materials_clearcoat: a clear dielectric coat (F0 0.04) over the material, of this strength and
+    // roughness (times their textures' red and green), at the coat's own normal (clearcoatNormalTexture, or
+    // the surface's unbumped normal).
+    struct Clearcoat {
+        float factor = 0.0f, roughness = 0.0f, normalScale = 1.0f;
+    };
+    std::optional<Clearcoat> clearcoat;
+    // KHR_materials_sheen: a sheen (the Charlie distribution) of this colour and roughness over the base.
+    struct Sheen {
+        glm::vec3 color{0.0f};
+        float roughness = 0.0f;
+    };
+    std::optional<Sheen> sheen;
+    // KHR_materials_transmission: the fraction of the diffuse lobe's light that passes through the surface
+    // (times the texture's red); texgraph treats the surface as thin-walled.
+    std::optional<float> transmission;
+    // KHR_materials_specular: the dielectric's specular weight (F90) and the colour its F0 is multiplied by.
+    struct Specular {
+        float factor = 1.0f;
+        glm::vec3 color{1.0f};
+    };
+    std::optional<Specular> specular;
+    // KHR_materials_volume: the light the thickness absorbs, attenuationColor^(thickness /
+    // attenuationDistance) on the transmitted light (0 distance: none absorbed).
+    struct Volume {
+        float thickness = 0.0f;
+        float attenuationDistance = 0.0f; // 0: infinite
+        glm::vec3 attenuationColor{1.0f};
+    };
+    std::optional<Volume> volume;
     std::array<MaterialTexture, kMaterialSlotCount> textures{};
     // MOZ_lightmap (Mozilla's light-map extension, as texgraph-bake writes it): the light map's texture and
     // set, and the scale of its texels. A texel times the intensity is the irradiance E the surface receives
@@ -161,6 +208,14 @@ inline constexpr GltfExtensionSupport kSupportedGltfExtensions[] = {
     {"KHR_materials_emissive_strength", "multiplies the emissive factor"},
     {"KHR_materials_unlit", "the base colour alone, at the exposure"},
     {"KHR_materials_ior", "the dielectric's F0 from its index of refraction, ((ior - 1) / (ior + 1))^2"},
+    {"KHR_materials_specular", "the dielectric's F0 times specularColor and its Fresnel weighted by specular "
+                               "(SPECULAR_METALLIC_ROUGHNESS)"},
+    {"KHR_materials_clearcoat", "a clear coat (F0 0.04) over the material: a CLEARCOAT stage"},
+    {"KHR_materials_sheen", "a sheen over the base (three.js's Charlie fits): a SHEEN stage"},
+    {"KHR_materials_transmission", "thin-walled: the diffuse lobe lit by the environment through the surface "
+                                   "(an extra pass, INTERPOLATEd in)"},
+    {"KHR_materials_volume", "the attenuation colour over thicknessFactor on the transmitted light; "
+                             "no refraction (thin-walled)"},
     {"MOZ_lightmap", "the light map as stages: base colour x E / pi in place of the environment's light"},
     {"KHR_mesh_quantization",
      "integer and normalized attributes and keyframes decoded as the extension defines"},

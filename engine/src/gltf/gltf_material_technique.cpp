@@ -65,21 +65,14 @@ void lowerMetallicRoughness(Lowering& l) {
     if (l.lightmapped) {
         addLightmap(l);
     } else {
-        // Red: 1 / the dielectric's index of refraction (KHR_materials_ior), in [0.1, 1] as a stage constant
-        // must be; 0 for glTF's default of 1.5.
-        const glm::vec4 factors(l.material.ior ? 1.0f / *l.material.ior : 0.0f, l.material.roughnessFactor,
-                                l.material.metallicFactor, 1.0f);
         // The scene's KHR_lights_punctual lights join the image lighting (only where the scene has some).
         l.t.lightModel.punctualLights = l.options.punctualLights && !l.scene.lights.empty();
-        Stage lit = combined(rgb(CombineFunction::MetallicRoughness, kPrevious, kTexture, kConstant),
-                             kKeepAlpha, factors);
-        l.t.stages.push_back(l.key.has(MaterialSlot::MetallicRoughness)
-                                 ? textureStage(l.scene, l.material, MaterialSlot::MetallicRoughness, lit)
-                                 : constantStage(lit));
+        addLitSurface(l);
     }
     addOcclusion(l);
     addEmission(l);
     addNormalTexture(l);
+    if (!l.lightmapped) addClearcoatLayer(l);
 }
 
 } // namespace material_lowering

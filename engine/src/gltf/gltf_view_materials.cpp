@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
+#include <optional>
 #include <sstream>
 
 namespace texgraph {
@@ -149,6 +150,104 @@ float factor(double value, const std::string& path, double low, double high) {
     return static_cast<float>(value);
 }
 
+// A material extension's object as TinyGLTF leaves it (plain JSON values), read member by member with each
+// member's JSON path in its errors.
+class ExtensionReader {
+public:
+    ExtensionReader(const tinygltf::Value& value, std::string path, std::size_t textureCount)
+        : value_(value), path_(std::move(path)), textureCount_(textureCount) {
+        if (!value_.IsObject()) throw Error(path_ + ": expected an object");
+    }
+    float number(const char* key, float fallback, double low, double high) const {
+        if (!value_.Has(key)) return fallback;
+        const std::string path = path_ + "." + key;
+        return factor(texgraph::number(value_.Get(key), path), path, low, high);
+    }
+    glm::vec3 color(const char* key, glm::vec3 fallback, double high) const {
+        if (!value_.Has(key)) return fallback;
+        const std::string path = path_ + "." + key;
+        const tinygltf::Value& array = value_.Get(key);
+        if (!array.IsArray() || array.ArrayLen() != 3) throw Error(path + ": expected an array of 3 numbers");
+        glm::vec3 result;
+        for (int c = 0; c < 3; ++c)
+            result[c] =
+                factor(texgraph::number(array.Get(c), path + "[" + std::to_string(c) + "]"), path, 0, high);
+        return result;
+    }
+    // A textureInfo member: its index, texCoord and KHR_texture_transform; `scale` receives a normal
+    // texture's scale.
+    MaterialTexture texture(const char* key, float* scale = nullptr) const {
+        if (!value_.Has(key)) return {};
+        const std::string path = path_ + "." + key;
+        const tinygltf::Value& info = value_.Get(key);
+        if (!info.IsObject() || !info.Has("index"))
+            throw Error(path + ": expected a textureInfo with an index");
+        const auto whole = [&](const char* member) {
+            const double value = texgraph::number(info.Get(member), path + "." + member);
+            if (value != std::floor(value) || value < 0 || value > 1e9)
+                throw Error(path + "." + member + ": " + shown(value) + " is not an index");
+            return static_cast<int>(value);
+        };
+        tinygltf::ExtensionMap extensions;
+        if (info.Has("extensions") && info.Get("extensions").IsObject())
+            for (const std::string& name : info.Get("extensions").Keys())
+                extensions[name] = info.Get("extensions").Get(name);
+        if (scale && info.Has("scale"))
+            *scale = factor(texgraph::number(info.Get("scale"), path + ".scale"), path + ".scale", -1e6, 1e6);
+        return textureOf(whole("index"), info.Has("texCoord") ? whole("texCoord") : 0, extensions,
+                         textureCount_, path);
+    }
+
+private:
+    const tinygltf::Value& value_;
+    std::string path_;
+    std::size_t textureCount_;
+};
+
+// KHR_materials_clearcoat, _sheen, _transmission, _specular and _volume: their factors and textures.
+void readLayerExtensions(const tinygltf::ExtensionMap& extensions, const std::string& path,
+                         std::size_t textureCount, ViewMaterial& material) {
+    const auto reader = [&](const char* name) -> std::optional<ExtensionReader> {
+        const auto found = extensions.find(name);
+        if (found == extensions.end()) return std::nullopt;
+        return ExtensionReader(found->second, path + ".extensions." + name, textureCount);
+    };
+    auto& slots = material.textures;
+    const auto slot = [&](MaterialSlot s) -> MaterialTexture& { return slots[static_cast<std::size_t>(s)]; };
+    if (const auto coat = reader("KHR_materials_clearcoat")) {
+        ViewMaterial::Clearcoat& c = material.clearcoat.emplace();
+        c.factor = coat->number("clearcoatFactor", 0.0f, 0, 1);
+        c.roughness = coat->number("clearcoatRoughnessFactor", 0.0f, 0, 1);
+        slot(MaterialSlot::Clearcoat) = coat->texture("clearcoatTexture");
+        slot(MaterialSlot::ClearcoatRoughness) = coat->texture("clearcoatRoughnessTexture");
+        slot(MaterialSlot::ClearcoatNormal) = coat->texture("clearcoatNormalTexture", &c.normalScale);
+    }
+    if (const auto sheen = reader("KHR_materials_sheen")) {
+        ViewMaterial::Sheen& s = material.sheen.emplace();
+        s.color = sheen->color("sheenColorFactor", glm::vec3(0.0f), 1);
+        s.roughness = sheen->number("sheenRoughnessFactor", 0.0f, 0, 1);
+        slot(MaterialSlot::SheenColor) = sheen->texture("sheenColorTexture");
+        slot(MaterialSlot::SheenRoughness) = sheen->texture("sheenRoughnessTexture");
+    }
+    if (const auto transmission = reader("KHR_materials_transmission")) {
+        material.transmission = transmission->number("transmissionFactor", 0.0f, 0, 1);
+        slot(MaterialSlot::Transmission) = transmission->texture("transmissionTexture");
+    }
+    if (const auto specular = reader("KHR_materials_specular")) {
+        ViewMaterial::Specular& s = material.specular.emplace();
+        s.factor = specular->number("specularFactor", 1.0f, 0, 1);
+        s.color = specular->color("specularColorFactor", glm::vec3(1.0f), 1e6);
+        slot(MaterialSlot::Specular) = specular->texture("specularTexture");
+        slot(MaterialSlot::SpecularColor) = specular->texture("specularColorTexture");
+    }
+    if (const auto volume = reader("KHR_materials_volume")) {
+        ViewMaterial::Volume& v = material.volume.emplace();
+        v.thickness = volume->number("thicknessFactor", 0.0f, 0, 1e30);
+        v.attenuationDistance = volume->number("attenuationDistance", 0.0f, 0, 1e30);
+        v.attenuationColor = volume->color("attenuationColor", glm::vec3(1.0f), 1);
+    }
+}
+
 } // namespace
 
 std::vector<ViewTexture> viewTextures(const tinygltf::Model& model) {
@@ -268,6 +367,7 @@ std::vector<ViewMaterial> viewMaterials(const tinygltf::Model& model) {
                     factor(number(lightmap.Get("intensity"), lightmapPath + ".intensity"),
                            lightmapPath + ".intensity", 0, 1e6);
         }
+        readLayerExtensions(source.extensions, path, textureCount, material);
         material.notImplemented = notImplemented(source.extensions);
         materials.push_back(std::move(material));
     }

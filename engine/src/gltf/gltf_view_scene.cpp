@@ -60,14 +60,18 @@ std::string_view alphaModeName(AlphaMode mode) {
 }
 
 std::string_view materialSlotName(MaterialSlot slot) {
-    static constexpr std::string_view names[kMaterialSlotCount] = {"baseColor", "metallicRoughness", "normal",
-                                                                   "occlusion", "emissive"};
+    static constexpr std::string_view names[kMaterialSlotCount] = {
+        "baseColor",    "metallicRoughness",  "normal",          "occlusion",  "emissive",
+        "clearcoat",    "clearcoatRoughness", "clearcoatNormal", "sheenColor", "sheenRoughness",
+        "transmission", "specular",           "specularColor"};
     return names[static_cast<std::size_t>(slot)];
 }
 
 ColorSpace materialSlotColorSpace(MaterialSlot slot) {
-    return slot == MaterialSlot::BaseColor || slot == MaterialSlot::Emissive ? ColorSpace::Srgb
-                                                                             : ColorSpace::Linear;
+    return slot == MaterialSlot::BaseColor || slot == MaterialSlot::Emissive ||
+                   slot == MaterialSlot::SheenColor || slot == MaterialSlot::SpecularColor
+               ? ColorSpace::Srgb
+               : ColorSpace::Linear;
 }
 
 const ViewMaterial& ViewScene::materialOf(const ViewPrimitive& primitive) const {

@@ -156,6 +156,13 @@ void addNormalTexture(Lowering& l);
 // colour's alpha where the material is not opaque.
 void addPrelit(Lowering& l);
 
+// The lit surface (gltf_material_layers.cpp): METALLIC_ROUGHNESS, or with KHR_materials_specular or
+// _transmission SPECULAR_METALLIC_ROUGHNESS and the transmission's pass, then KHR_materials_sheen's layer.
+void addLitSurface(Lowering& l);
+// KHR_materials_clearcoat's layer over everything before it (emission included, as the extension says);
+// after the normal texture is lowered, whose bump the coat may share.
+void addClearcoatLayer(Lowering& l);
+
 // The looks: the glTF BRDF under the image lighting (or a light map); the lecture's techniques; the one
 // input a debug view shows.
 void lowerMetallicRoughness(Lowering& l);

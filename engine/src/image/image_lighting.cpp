@@ -100,13 +100,14 @@ void setSpotCone(PunctualLight& light, double innerConeAngle, double outerConeAn
     light.coneOffset = static_cast<float>(-std::cos(outerConeAngle) * scale);
 }
 
-glm::dvec3 punctualLightRadiance(const glm::dvec3& baseColor, double metallic, double roughness,
-                                 const glm::dvec3& n, const glm::dvec3& toEye, const glm::dvec3& position,
-                                 const std::vector<PunctualLight>& lights, double inverseIor) {
-    // A mirror's highlight of a point light is a delta: alpha is kept off zero, where D divides by zero.
-    const double alpha = std::max(roughness * roughness, kMinPunctualAlpha);
-    const glm::dvec3 f0 = glm::mix(glm::dvec3(dielectricF0(inverseIor)), baseColor, metallic);
-    const glm::dvec3 diffuseColor = glm::mix(baseColor, glm::dvec3(0.0), metallic);
+namespace {
+
+// Each light as it reaches a surface point of unit normal `n`: `shade(toLight, nDotL)` times the light's
+// colour x intensity x attenuation x n.l, summed; the extension's range window clamp(1 - (d / range)^4, 0,
+// 1) / d^2 (1 / d^2 without a range) and the spot cone. One loop for every lobe a light lights.
+template <typename Shade>
+glm::dvec3 sumPunctualLights(const glm::dvec3& n, const glm::dvec3& position,
+                             const std::vector<PunctualLight>& lights, Shade shade) {
     glm::dvec3 radiance(0.0);
     for (std::size_t i = 0; i < lights.size() && i < static_cast<std::size_t>(kMaxPunctualLights); ++i) {
         const PunctualLight& light = lights[i];
@@ -129,18 +130,81 @@ glm::dvec3 punctualLightRadiance(const glm::dvec3& baseColor, double metallic, d
         }
         const double nDotL = std::clamp(glm::dot(n, toLight), 0.0, 1.0);
         if (nDotL <= 0.0 || attenuation <= 0.0) continue;
-        const double nDotV = std::clamp(glm::dot(n, toEye), 0.0, 1.0);
-        const glm::dvec3 h = glm::normalize(toLight + toEye);
-        const double nDotH = std::clamp(glm::dot(n, h), 0.0, 1.0);
-        const double vDotH = std::clamp(glm::dot(toEye, h), 0.0, 1.0);
-        const glm::dvec3 fresnel = f0 + (1.0 - f0) * std::pow(1.0 - vDotH, 5.0);
-        const glm::dvec3 diffuse = (1.0 - fresnel) * diffuseColor / kPi;
-        const glm::dvec3 specular =
-            fresnel * ggxDistribution(nDotH, alpha) * smithVisibility(nDotL, nDotV, alpha);
-        radiance += (diffuse + specular) * glm::dvec3(light.color) * static_cast<double>(light.intensity) *
+        radiance += shade(toLight, nDotL) * glm::dvec3(light.color) * static_cast<double>(light.intensity) *
                     attenuation * nDotL;
     }
     return radiance;
+}
+
+} // namespace
+
+glm::dvec3 punctualLightRadiance(const glm::dvec3& baseColor, double metallic, double roughness,
+                                 const glm::dvec3& n, const glm::dvec3& toEye, const glm::dvec3& position,
+                                 const std::vector<PunctualLight>& lights, double inverseIor) {
+    return punctualLightRadiance(baseColor, metallic, roughness, n, toEye, position, lights,
+                                 glm::dvec3(dielectricF0(inverseIor)), 1.0);
+}
+
+glm::dvec3 punctualLightRadiance(const glm::dvec3& baseColor, double metallic, double roughness,
+                                 const glm::dvec3& n, const glm::dvec3& toEye, const glm::dvec3& position,
+                                 const std::vector<PunctualLight>& lights, const glm::dvec3& dielectricF0,
+                                 double specularWeight, double diffuseWeight) {
+    // A mirror's highlight of a point light is a delta: alpha is kept off zero, where D divides by zero.
+    const double alpha = std::max(roughness * roughness, kMinPunctualAlpha);
+    const glm::dvec3 f0 = glm::mix(specularWeight * dielectricF0, baseColor, metallic);
+    const double f90 = specularWeight + (1.0 - specularWeight) * metallic; // exactly 1 at w = 1
+    const glm::dvec3 diffuseColor = diffuseWeight * glm::mix(baseColor, glm::dvec3(0.0), metallic);
+    const double nDotV = std::clamp(glm::dot(n, toEye), 0.0, 1.0);
+    return sumPunctualLights(n, position, lights, [&](const glm::dvec3& toLight, double nDotL) {
+        const glm::dvec3 h = glm::normalize(toLight + toEye);
+        const double nDotH = std::clamp(glm::dot(n, h), 0.0, 1.0);
+        const double vDotH = std::clamp(glm::dot(toEye, h), 0.0, 1.0);
+        const glm::dvec3 fresnel = f0 + (f90 - f0) * std::pow(1.0 - vDotH, 5.0);
+        const glm::dvec3 diffuse = (1.0 - fresnel) * diffuseColor / kPi;
+        return diffuse + fresnel * ggxDistribution(nDotH, alpha) * smithVisibility(nDotL, nDotV, alpha);
+    });
+}
+
+glm::dvec3 punctualSheenRadiance(const glm::dvec3& color, double roughness, const glm::dvec3& n,
+                                 const glm::dvec3& toEye, const glm::dvec3& position,
+                                 const std::vector<PunctualLight>& lights) {
+    const double nDotV = std::clamp(glm::dot(n, toEye), 0.0, 1.0);
+    return sumPunctualLights(n, position, lights, [&](const glm::dvec3& toLight, double nDotL) {
+        const double nDotH = std::clamp(glm::dot(n, glm::normalize(toLight + toEye)), 0.0, 1.0);
+        return color * charlieDistribution(nDotH, roughness) * neubeltVisibility(nDotL, nDotV);
+    });
+}
+
+double sheenRoughness(double roughness) {
+    return std::clamp(roughness, 0.07, 1.0);
+}
+
+double sheenEnvironmentBrdf(double nDotV, double roughness) {
+    const double r = sheenRoughness(roughness);
+    const double r2 = r * r;
+    const double a = r < 0.25 ? -339.2 * r2 + 161.4 * r - 25.9 : -8.48 * r2 + 14.3 * r - 9.95;
+    const double b = r < 0.25 ? 44.0 * r2 - 23.7 * r + 3.26 : 1.97 * r2 - 3.27 * r + 0.72;
+    const double dg = std::exp(a * std::clamp(nDotV, 0.0, 1.0) + b) + (r < 0.25 ? 0.0 : 0.1 * (r - 0.25));
+    return std::clamp(dg / kPi, 0.0, 1.0);
+}
+
+double sheenAlbedoScaling(const glm::dvec3& color) {
+    return 1.0 - 0.157 * std::max({color.r, color.g, color.b});
+}
+
+double charlieDistribution(double nDotH, double roughness) {
+    const double alpha = sheenRoughness(roughness) * sheenRoughness(roughness);
+    const double inverseAlpha = 1.0 / alpha;
+    const double sin2h = std::max(1.0 - nDotH * nDotH, 0.0078125);
+    return (2.0 + inverseAlpha) * std::pow(sin2h, inverseAlpha * 0.5) / (2.0 * kPi);
+}
+
+double neubeltVisibility(double nDotL, double nDotV) {
+    return std::clamp(1.0 / (4.0 * (nDotL + nDotV - nDotL * nDotV)), 0.0, 1.0);
+}
+
+double clearcoatRoughness(double roughness) {
+    return std::clamp(roughness, 0.0525, 1.0);
 }
 
 glm::dvec2 directionalAlbedo(double nDotV, double roughness, int samples) {
@@ -164,16 +228,24 @@ glm::dvec2 directionalAlbedo(double nDotV, double roughness, int samples) {
 glm::dvec3 metallicRoughnessRadiance(const glm::dvec3& baseColor, double metallic,
                                      const glm::dvec3& irradiance, const glm::dvec3& prefiltered,
                                      const glm::dvec2& albedo, double inverseIor) {
-    const glm::dvec3 f0 = glm::mix(glm::dvec3(dielectricF0(inverseIor)), baseColor, metallic);
+    return surfaceRadiance(baseColor, metallic, glm::dvec3(dielectricF0(inverseIor)), 1.0, irradiance,
+                           irradiance / kPi, prefiltered, albedo);
+}
+
+glm::dvec3 surfaceRadiance(const glm::dvec3& baseColor, double metallic, const glm::dvec3& dielectricF0,
+                           double specularWeight, const glm::dvec3& irradiance,
+                           const glm::dvec3& diffuseRadiance, const glm::dvec3& prefiltered,
+                           const glm::dvec2& albedo) {
+    const glm::dvec3 f0 = glm::mix(specularWeight * dielectricF0, baseColor, metallic);
+    const double f90 = specularWeight + (1.0 - specularWeight) * metallic; // exactly 1 at w = 1
     const glm::dvec3 diffuseColor = glm::mix(baseColor, glm::dvec3(0.0), metallic);
-    const glm::dvec3 singleScatter = f0 * albedo.x + albedo.y;
+    const glm::dvec3 singleScatter = f0 * albedo.x + f90 * albedo.y;
     const double singleAlbedo = albedo.x + albedo.y;
-    const glm::dvec3 averageFresnel = f0 + (1.0 - f0) / 21.0;
+    const glm::dvec3 averageFresnel = f0 + (f90 - f0) / 21.0;
     const glm::dvec3 multiScatter =
         singleScatter * averageFresnel * (1.0 - singleAlbedo) / (1.0 - (1.0 - singleAlbedo) * averageFresnel);
-    const glm::dvec3 radianceOfIrradiance = irradiance / kPi;
-    const glm::dvec3 diffuse = diffuseColor * (1.0 - singleScatter - multiScatter) * radianceOfIrradiance;
-    const glm::dvec3 specular = prefiltered * singleScatter + multiScatter * radianceOfIrradiance;
+    const glm::dvec3 diffuse = diffuseColor * (1.0 - singleScatter - multiScatter) * diffuseRadiance;
+    const glm::dvec3 specular = prefiltered * singleScatter + multiScatter * irradiance / kPi;
     return diffuse + specular;
 }
 

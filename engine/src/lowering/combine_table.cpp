@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <glm/gtc/constants.hpp>
 
 namespace texgraph {
 namespace {
@@ -14,9 +16,25 @@ using V = glm::dvec3;
 using BF = BlendFactor;
 constexpr BlendPattern kNoPattern{0, 0, BF::One, BF::Zero, BlendOp::Add};
 
+// SPECULAR_ and TRANSMITTED_METALLIC_ROUGHNESS: surface = (specular weight, roughness, metallic), each
+// kept in [0, 1] as the shaders keep them; the diffuse lobe lit by E / pi, or by what the environment sends
+// straight through the surface (the punctual lights' diffuse lobe then passes through as well).
+glm::dvec3 litSurface(const V& base, const V& surface, const V& dielectricF0, bool transmitted,
+                      const ImageLightingLookup& lighting) {
+    const V s = glm::clamp(surface, 0.0, 1.0);
+    const V f0 = glm::clamp(dielectricF0, 0.0, 1.0);
+    const double weight = s.r, roughness = s.g, metallic = s.b;
+    const V irradiance = lighting.irradiance();
+    const V diffuseRadiance = transmitted ? lighting.transmitted(roughness) : irradiance / glm::pi<double>();
+    return (surfaceRadiance(base, metallic, f0, weight, irradiance, diffuseRadiance,
+                            lighting.prefiltered(roughness), lighting.albedo(roughness)) +
+            lighting.punctual(base, metallic, roughness, f0, weight, transmitted ? 0.0 : 1.0)) *
+           lighting.exposure();
+}
+
 // ARB_texture_env_combine and ARB_texture_env_dot3, as written in the reference page, each with the blend
 // state that computes it in the framebuffer where one exists.
-constexpr std::array<CombineFunctionInfo, 9> kCombineFunctions{{
+constexpr std::array<CombineFunctionInfo, 13> kCombineFunctions{{
     {CombineFunction::Replace,
      1,
      false,
@@ -107,8 +125,68 @@ constexpr std::array<CombineFunctionInfo, 9> kCombineFunctions{{
          return (metallicRoughnessRadiance(base, metallic, lighting.irradiance(),
                                            lighting.prefiltered(roughness), lighting.albedo(roughness),
                                            inverseIor) +
-                 lighting.punctual(base, metallic, roughness, inverseIor)) *
+                 lighting.punctual(base, metallic, roughness, V(dielectricF0(inverseIor)), 1.0, 1.0)) *
                 lighting.exposure();
+     }},
+    // The material extensions' lit functions (technique.hpp), each affine in nothing the blend state can
+    // use: like METALLIC_ROUGHNESS, they read PREVIOUS from an intermediate in a multi-pass form.
+    {CombineFunction::SpecularMetallicRoughness,
+     3,
+     true,
+     "litSpecularMetallicRoughness(a0, a1, a2)",
+     nullptr,
+     {kNoPattern, kNoPattern, kNoPattern},
+     0,
+     1.0,
+     true,
+     [](const V& base, const V& surface, const V& f0, const ImageLightingLookup& lighting) {
+         return litSurface(base, surface, f0, false, lighting);
+     }},
+    {CombineFunction::TransmittedMetallicRoughness,
+     3,
+     true,
+     "litTransmittedMetallicRoughness(a0, a1, a2)",
+     nullptr,
+     {kNoPattern, kNoPattern, kNoPattern},
+     0,
+     1.0,
+     true,
+     [](const V& base, const V& surface, const V& f0, const ImageLightingLookup& lighting) {
+         return litSurface(base, surface, f0, true, lighting);
+     }},
+    {CombineFunction::Sheen,
+     3,
+     true,
+     "litSheen(a0, a1, a2)",
+     nullptr,
+     {kNoPattern, kNoPattern, kNoPattern},
+     0,
+     1.0,
+     true,
+     [](const V& below, const V& color, const V& roughness, const ImageLightingLookup& lighting) {
+         const V sheen = lighting.irradiance() * color * sheenEnvironmentBrdf(lighting.nDotV(), roughness.r) +
+                         lighting.punctualSheen(color, roughness.r);
+         return below * sheenAlbedoScaling(color) + sheen * lighting.exposure();
+     }},
+    {CombineFunction::Clearcoat,
+     2,
+     true,
+     "litClearcoat(a0, a1)",
+     nullptr,
+     {kNoPattern, kNoPattern, kNoPattern},
+     0,
+     1.0,
+     true,
+     [](const V& below, const V& coat, const V&, const ImageLightingLookup& lighting) {
+         // The reference lights every fragment at its surface normal (it models no bump), so the coat's
+         // choice of normal (coat.b) is the same normal there.
+         const double strength = coat.r;
+         const double roughness = clearcoatRoughness(coat.g);
+         const glm::dvec2 albedo = lighting.albedo(roughness);
+         const V radiance = lighting.prefiltered(roughness) * (kClearcoatF0 * albedo.x + albedo.y) +
+                            lighting.punctual(V(0.0), 0.0, roughness, V(kClearcoatF0), 1.0, 0.0);
+         const double fresnel = kClearcoatF0 + (1.0 - kClearcoatF0) * std::pow(1.0 - lighting.nDotV(), 5.0);
+         return below * (1.0 - strength * fresnel) + strength * radiance * lighting.exposure();
      }},
 }};
 

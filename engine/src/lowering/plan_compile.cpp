@@ -521,10 +521,23 @@ void lowerWholeChainAlphaTest(const Technique& technique, Plan& plan) {
         return;
     bool split = false;
     for (auto& pass : plan.passes) {
-        if (pass.program.chain != "main") continue;
+        const PlanTarget::Kind kind = plan.kindOf(pass);
+        if (pass.program.chain != "main") {
+            // A same-fragment pass's result is read at the fragments the main chain keeps: its first pass
+            // (which writes the depth its later stages test EQUAL) discards by the main chain's alpha too, or
+            // where a front face is discarded its value would stay in front of the face that shows behind it.
+            // The chain is evaluated for that alpha with the extra passes inlined: their targets are not
+            // written yet.
+            if (pass.clear && kind == PlanTarget::Kind::PassResult) {
+                pass.program.alphaTest = true;
+                pass.program.alphaTestsWholeChain = true;
+                pass.program.fusesExtraPasses = true;
+                split = true;
+            }
+            continue;
+        }
         // The accumulation's first pass, or the output's where the chain combines there (the fused and
         // framebuffer passes are never marked cleared).
-        const PlanTarget::Kind kind = plan.kindOf(pass);
         const bool firstDepthWrite =
             pass.clear && (kind == PlanTarget::Kind::Accumulation || kind == PlanTarget::Kind::Output);
         if (!firstDepthWrite && !pass.program.readsAccumulationOnly) continue;
@@ -535,8 +548,8 @@ void lowerWholeChainAlphaTest(const Technique& technique, Plan& plan) {
     if (split)
         plan.notes.push_back(
             "the alpha test discards by the whole chain's alpha, evaluated again in the pass "
-            "that first writes depth and in the present pass, so that what lies behind a "
-            "discarded fragment shows");
+            "that first writes depth (of the accumulation and of each same-fragment pass) and in the "
+            "present pass, so that what lies behind a discarded fragment shows");
 }
 
 } // namespace

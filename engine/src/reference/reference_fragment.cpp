@@ -99,17 +99,9 @@ public:
         return lighting_.environmentIntensity *
                glm::max(evaluateIrradiance(lighting_.environment->irradiance, normal_), glm::dvec3(0.0));
     }
-    glm::dvec3 prefiltered(double roughness) const override {
-        const double level = roughness * static_cast<double>(levels_.size() - 1);
-        const auto below = static_cast<std::size_t>(std::floor(level));
-        const std::size_t above = std::min(below + 1, levels_.size() - 1);
-        const double t = level - static_cast<double>(below);
-        const auto at = [&](std::size_t l) {
-            const auto v = sampleReferenceCube(levels_[l], Filter::Linear, reflected_);
-            return glm::dvec3(v[0], v[1], v[2]);
-        };
-        return lighting_.environmentIntensity * glm::mix(at(below), at(above), t);
-    }
+    glm::dvec3 prefiltered(double roughness) const override { return cubeAt(reflected_, roughness); }
+    glm::dvec3 transmitted(double roughness) const override { return cubeAt(-toEye_, roughness); }
+    double nDotV() const override { return imageLightingNDotV(normal_, toEye_); }
     glm::dvec2 albedo(double roughness) const override {
         const std::span<const Image> table(lighting_.albedoTable, 1);
         const auto v = sampleReferenceMip(table, SamplerDesc::bilinear(Wrap::ClampToEdge),
@@ -118,13 +110,33 @@ public:
     }
     double exposure() const override { return lighting_.exposure; }
     glm::dvec3 punctual(const glm::dvec3& baseColor, double metallic, double roughness,
-                        double inverseIor) const override {
+                        const glm::dvec3& dielectricF0, double specularWeight,
+                        double diffuseWeight) const override {
         if (!punctualLights_) return glm::dvec3(0.0);
         return punctualLightRadiance(baseColor, metallic, roughness, worldNormal_, worldToEye_,
-                                     worldPosition_, lighting_.punctual, inverseIor);
+                                     worldPosition_, lighting_.punctual, dielectricF0, specularWeight,
+                                     diffuseWeight);
+    }
+    glm::dvec3 punctualSheen(const glm::dvec3& color, double roughness) const override {
+        if (!punctualLights_) return glm::dvec3(0.0);
+        return punctualSheenRadiance(color, roughness, worldNormal_, worldToEye_, worldPosition_,
+                                     lighting_.punctual);
     }
 
 private:
+    // The prefiltered cube trilinearly, in a map-frame direction, at level roughness x (levels - 1).
+    glm::dvec3 cubeAt(const glm::dvec3& direction, double roughness) const {
+        const double level = roughness * static_cast<double>(levels_.size() - 1);
+        const auto below = static_cast<std::size_t>(std::floor(level));
+        const std::size_t above = std::min(below + 1, levels_.size() - 1);
+        const double t = level - static_cast<double>(below);
+        const auto at = [&](std::size_t l) {
+            const auto v = sampleReferenceCube(levels_[l], Filter::Linear, direction);
+            return glm::dvec3(v[0], v[1], v[2]);
+        };
+        return lighting_.environmentIntensity * glm::mix(at(below), at(above), t);
+    }
+
     const ReferenceImageLighting& lighting_;
     const std::vector<std::array<Image, 6>>& levels_;
     glm::dvec3 normal_, toEye_, reflected_, worldNormal_, worldToEye_, worldPosition_;

@@ -487,9 +487,11 @@ vec3 faceNormal() {
 )";
     const BumpVariant variant = technique_.bump.variant;
     // Two-sided lighting turns the normal of back-facing fragments around, as GL_LIGHT_MODEL_TWO_SIDE does.
-    out << "vec3 shadingNormal() {\n    vec3 n = safeNormalize("
+    // The surface's own normal, unbumped: what CLEARCOAT lights a coat without a normal map of its own at.
+    out << "vec3 surfaceNormal() {\n    return safeNormalize("
         << (technique_.lightModel.twoSide ? "gl_FrontFacing ? vWorldNormal : -vWorldNormal" : "vWorldNormal")
-        << ", faceNormal());\n";
+        << ", faceNormal());\n}\n\n";
+    out << "vec3 shadingNormal() {\n    vec3 n = surfaceNormal();\n";
     if (!bumps()) {
         out << "    return n;\n}\n\n";
         return out.str();

@@ -25,10 +25,39 @@ ViewVariantKey keyOf(const ViewScene& scene, const ViewPrimitive& primitive, Vie
     key.unlit = material.unlit;
     key.vertexColor = primitive.hasColors;
     if (!primitive.hasNormals && !material.unlit) notes.push_back("flat normals: the mesh has no NORMAL");
+    // The layers the pbr shading draws: only those that change the picture (a coat of strength 0, a black
+    // sheen or no transmission are left out, and their textures never decoded).
+    const bool lit = shading == ViewShading::Pbr && !material.unlit;
+    key.clearcoat = lit && material.clearcoat && material.clearcoat->factor > 0.0f;
+    key.sheen = lit && material.sheen && glm::any(glm::greaterThan(material.sheen->color, glm::vec3(0.0f)));
+    key.transmission = lit && material.transmission && *material.transmission > 0.0f;
+    key.specular = lit && material.specular.has_value();
+    const bool layered = material.clearcoat || material.sheen || material.transmission || material.specular;
+    if (layered && shading != ViewShading::Pbr)
+        notes.push_back("KHR_materials_clearcoat, _sheen, _transmission and _specular are drawn by the pbr "
+                        "shading only");
+    const auto slotDrawn = [&](MaterialSlot slot) {
+        switch (slot) {
+        case MaterialSlot::Clearcoat:
+        case MaterialSlot::ClearcoatRoughness:
+        case MaterialSlot::ClearcoatNormal:
+            return key.clearcoat;
+        case MaterialSlot::SheenColor:
+        case MaterialSlot::SheenRoughness:
+            return key.sheen;
+        case MaterialSlot::Transmission:
+            return key.transmission;
+        case MaterialSlot::Specular:
+        case MaterialSlot::SpecularColor:
+            return key.specular;
+        default:
+            return true;
+        }
+    };
     for (int s = 0; s < kMaterialSlotCount; ++s) {
         const auto slot = static_cast<MaterialSlot>(s);
         const MaterialTexture& texture = material.slot(slot);
-        if (!texture.present()) continue;
+        if (!texture.present() || !slotDrawn(slot)) continue;
         const std::string name = std::string(materialSlotName(slot)) + "Texture";
         if (material.unlit && slot != MaterialSlot::BaseColor) {
             notes.push_back(name + " not read: the material is unlit (KHR_materials_unlit)");
@@ -77,6 +106,11 @@ std::string viewVariantName(const ViewVariantKey& key) {
     if (key.alphaMode != AlphaMode::Opaque) add(alphaModeName(key.alphaMode));
     if (key.doubleSided) add("doubleSided");
     if (key.unlit) add("unlit");
+    // The layers by their extensions' names (the slots above are their textures).
+    if (key.specular) add("KHR_materials_specular");
+    if (key.transmission) add("KHR_materials_transmission");
+    if (key.sheen) add("KHR_materials_sheen");
+    if (key.clearcoat) add("KHR_materials_clearcoat");
     return std::string(viewShadingName(key.shading)) + " " + name;
 }
 
@@ -192,7 +226,22 @@ std::string explainViewAnalysis(const ViewScene& scene, const ViewAnalysis& anal
             << ", normal scale " << material.normalScale << ", occlusion strength " << material.occlusionStrength
             << ", " << alphaModeName(material.alphaMode);
         if (material.alphaMode == AlphaMode::Mask) out << " at " << material.alphaCutoff;
-        out << (material.doubleSided ? ", double-sided" : "") << (material.unlit ? ", unlit" : "") << "\n";
+        out << (material.doubleSided ? ", double-sided" : "") << (material.unlit ? ", unlit" : "");
+        if (material.ior) out << ", ior " << *material.ior;
+        if (const auto& s = material.specular)
+            out << ", specular " << s->factor << " colour (" << s->color.r << ", " << s->color.g << ", "
+                << s->color.b << ")";
+        if (material.transmission) out << ", transmission " << *material.transmission;
+        if (const auto& v = material.volume)
+            out << ", volume thickness " << v->thickness << " attenuation (" << v->attenuationColor.r << ", "
+                << v->attenuationColor.g << ", " << v->attenuationColor.b << ") over "
+                << v->attenuationDistance;
+        if (const auto& s = material.sheen)
+            out << ", sheen (" << s->color.r << ", " << s->color.g << ", " << s->color.b << ") roughness "
+                << s->roughness;
+        if (const auto& c = material.clearcoat)
+            out << ", clearcoat " << c->factor << " roughness " << c->roughness;
+        out << "\n";
         for (const auto& line : material.notImplemented)
             out << "  " << line << "\n";
     }

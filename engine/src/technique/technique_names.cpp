@@ -53,6 +53,10 @@ constexpr EnumName<CombineFunction> kCombineFunctionNames[] = {
     {CombineFunction::Dot3Rgb, "DOT3_RGB"},
     {CombineFunction::Dot3Rgba, "DOT3_RGBA"},
     {CombineFunction::MetallicRoughness, "METALLIC_ROUGHNESS"},
+    {CombineFunction::SpecularMetallicRoughness, "SPECULAR_METALLIC_ROUGHNESS"},
+    {CombineFunction::TransmittedMetallicRoughness, "TRANSMITTED_METALLIC_ROUGHNESS"},
+    {CombineFunction::Sheen, "SHEEN"},
+    {CombineFunction::Clearcoat, "CLEARCOAT"},
 };
 constexpr auto kCombineFunctions = valuesOf(kCombineFunctionNames);
 

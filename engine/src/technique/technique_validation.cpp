@@ -1,5 +1,6 @@
 #include "technique/technique_validation.hpp"
 
+#include "texgraph/combine_table.hpp"
 #include "texgraph/technique_names.hpp"
 #include "util/json_path.hpp"
 
@@ -39,9 +40,10 @@ void checkChannel(const Checker& checker, const CombineChannel& channel, bool al
     if (alpha && isDot3(channel.function))
         checker.fail(memberPath(path, "function"), std::string(combineFunctionName(channel.function)) +
                                                        " is an RGB function only; COMBINE_ALPHA has no DOT3");
-    if (alpha && channel.function == CombineFunction::MetallicRoughness)
+    if (alpha && combineFunctionInfo(channel.function).readsImageLighting)
         checker.fail(memberPath(path, "function"),
-                     "METALLIC_ROUGHNESS is an RGB function only: it lights a colour, and alpha is not one");
+                     std::string(combineFunctionName(channel.function)) +
+                         " is an RGB function only: it lights a colour, and alpha is not one");
     for (std::size_t i = 0; i < channel.sources.size(); ++i) {
         const CombineSource& source = channel.sources[i];
         if (source.kind != SourceKind::TextureUnit) continue;
