@@ -2,7 +2,8 @@
 // SPECULAR_METALLIC_ROUGHNESS, TRANSMITTED_METALLIC_ROUGHNESS, SHEEN, CLEARCOAT): the glTF BRDF
 // (image_lighting.glsl) under the frame's image lighting (technique_interface.glsl's frame block, and the
 // samplers imageLightingPrefiltered and imageLightingAlbedo the pass declares before including this), at the
-// pass's shading normal (CLEARCOAT: or its surface normal). Directions go from the technique's world to the
+// pass's shading normal (CLEARCOAT: or its surface normal, or a normal map of its own: the generated
+// coatNormal, where TEXGRAPH_CLEARCOAT is defined). Directions go from the technique's world to the
 // map's frame by the frame's environmentFromWorld, a rotation. combine_table.cpp's evaluateLit functions are
 // the double-precision twins.
 #ifndef TEXGRAPH_TECHNIQUE_IMAGE_LIGHTING_GLSL
@@ -157,13 +158,14 @@ vec3 litSheen(vec3 below, vec3 color, vec3 roughness) {
     return below * sheenAlbedoScaling(color) + sheen * frame.imageLighting.y;
 }
 
-// CLEARCOAT over the radiance below: coat = (strength, roughness, 1: at the shading normal / 0: at the
-// surface normal); F0 0.04 and F90 1, its split sum without multiple scattering (three.js's
-// KHR_materials_clearcoat).
-vec3 litClearcoat(vec3 below, vec3 coat) {
+#ifdef TEXGRAPH_CLEARCOAT
+// CLEARCOAT over the radiance below: coat = (strength, roughness, the coat's normal: 0 the surface's
+// unbumped one, 1 the shading normal, 1/2 its own normal map, whose texel is coatTexel); F0 0.04 and F90 1,
+// its split sum without multiple scattering (three.js's KHR_materials_clearcoat).
+vec3 litClearcoat(vec3 below, vec3 coat, vec3 coatTexel) {
     float strength = coat.r;
     float roughness = clearcoatRoughness(coat.g);
-    vec3 worldNormal = coat.b > 0.5 ? shadingNormal() : surfaceNormal();
+    vec3 worldNormal = coat.b > 0.75 ? shadingNormal() : coat.b > 0.25 ? coatNormal(coatTexel) : surfaceNormal();
     LitSite site = litSiteAt(worldNormal);
     vec2 albedo = texture(imageLightingAlbedo, vec2(site.nDotV, roughness)).rg;
     vec3 radiance = prefilteredAt(reflect(-site.toEye, site.n), roughness) * (0.04 * albedo.x + albedo.y);
@@ -174,5 +176,6 @@ vec3 litClearcoat(vec3 below, vec3 coat) {
     float fresnel = 0.04 + 0.96 * pow(1.0 - site.nDotV, 5.0);
     return below * (1.0 - strength * fresnel) + strength * radiance * frame.imageLighting.y;
 }
+#endif
 
 #endif

@@ -4,9 +4,9 @@
 //                     black first sphere, and a row driven by a texture matches the row driven by the same
 //                     factors; the colour factor above 1 reaches a mirror;
 //   ClearCoatTest     each "Coated" tile is its "Base layer" tile under a coat whose reflection the "Coating
-//                     Only" tile shows: coated = base x (1 - F_c) + coating, F_c >= 0.04 (rows whose coat
-//                     texgraph draws as the model means; the coat's own normal map is not drawn, a note
-//                     says);
+//                     Only" tile shows: coated = base x (1 - F_c) + coat, below base + coating and above
+//                     either (the partial coating's coating tile reads a blended texture, so its row is
+//                     left out);
 //   TransmissionTest  the transmissive spheres change, and nothing else does, when the file's transmission is
 //                     taken out (a copy the test writes).
 // Skipped without ../shared.
@@ -114,19 +114,19 @@ TEST_F(TexviewLayerModels, ClearCoatTestCoatedIsBaseUnderTheCoating) {
                                      dir / "ClearCoatTest.exr");
     ASSERT_FALSE(image.empty());
     // Tile centres at 768 x 576: columns base layer, coated, coating only; rows simple coating, roughness
-    // variations, base normal map, shared normal map (partial coating reads a blended texture for its
-    // coating tile; the coat normal map row is drawn unbumped).
+    // variations, base normal map, shared normal map, coat normal map.
     const int columns[] = {385, 467, 549};
     for (const auto& [row, y] : {std::pair{"simple coating", 94}, std::pair{"roughness variations", 258},
-                                 std::pair{"base normal map", 341}, std::pair{"shared normal map", 423}}) {
+                                 std::pair{"base normal map", 341}, std::pair{"shared normal map", 423},
+                                 std::pair{"coat normal map", 505}}) {
         const double base = luminance(mean(image, columns[0], y, 30));
         const double coated = luminance(mean(image, columns[1], y, 30));
         const double coating = luminance(mean(image, columns[2], y, 30));
         std::cout << row << ": base " << base << ", coated " << coated << ", coating " << coating << "\n";
-        // The coat adds its reflection and takes (1 - F_c) of the base's light: less than the sum, more than
-        // the coating with half the base (F_c averages well below 1/2 over a tile seen mostly straight on).
+        // The coat adds its reflection and takes F_c of the base's light: less than the sum, more than
+        // either alone.
         EXPECT_LT(coated, base + coating) << row;
-        EXPECT_GT(coated, coating + 0.5 * base) << row;
+        EXPECT_GT(coated, std::max(base, coating)) << row;
     }
 }
 

@@ -163,6 +163,22 @@ TEST(TexviewMaterialLayers, ClearcoatReflectsOverTheBaseAndTakesFromIt) {
     expectNear(coated("texture", {{"clearcoatFactor", 1.0}, {"clearcoatTexture", {{"index", 0}}}},
                       glm::vec4(0.5f, 0.0f, 0.0f, 1)),
                glm::dvec3(expected(128.0 / 255.0, 0.0)), 0.08 * half, "clearcoatTexture red 0.5");
+    // A normal map of the coat's own, every texel tilting the coat's normal by 60 degrees along the tangent
+    // (stored as 8-bit data, (sin 60, 0, cos 60) / 2 + 1/2): the coat is seen at n.v = 1/2, where its Fresnel
+    // is 0.04 + 0.96 / 32 and its split sum is looked up; the base below stays unbumped.
+    {
+        const glm::vec4 texel(238.0f / 255, 128.0f / 255, 191.0f / 255, 1.0f);
+        const glm::dvec3 c = glm::dvec3(texel) * 2.0 - 1.0;
+        const double nDotV = c.z / glm::length(c);
+        const glm::dvec2 albedo = directionalAlbedo(nDotV, clearcoatRoughness(0.0), 4096);
+        const double fresnel = 0.04 + 0.96 * std::pow(1.0 - nDotV, 5.0);
+        const double tilted = base * (1.0 - fresnel) + kSky * (0.04 * albedo.x + albedo.y);
+        expectNear(coated("normal-map",
+                          {{"clearcoatFactor", 1.0}, {"clearcoatNormalTexture", {{"index", 0}}}}, texel),
+                   glm::dvec3(tilted), 0.05 * tilted,
+                   "clearcoatNormalTexture tilting the coat by 60 degrees");
+        EXPECT_GT(tilted, 1.1 * full) << "the tilt is seen: the coat reflects more at n.v = 1/2";
+    }
     const double rough = expected(1.0, 1.0);
     expectNear(coated("rough",
                       {{"clearcoatFactor", 1.0},

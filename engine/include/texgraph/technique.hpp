@@ -124,7 +124,8 @@ enum class EnvMode { Replace, Modulate, Decal, Blend, Add, Combine };
 //                                   (KHR_materials_transmission INTERPOLATEs the two by its factor);
 //   SHEEN                           Arg0 the radiance below, Arg1 the sheen colour, Arg2's red its roughness;
 //   CLEARCOAT                       Arg0 the radiance below, Arg1 (strength, roughness, normal: 1 the shading
-//                                   normal, 0 the surface's unbumped one) of a clear coat of F0 0.04.
+//                                   normal, 0 the surface's unbumped one, 1/2 a normal map of the coat's
+//                                   own, Arg2 a texel of it) of a clear coat of F0 0.04.
 enum class CombineFunction {
     Replace,
     Modulate,

@@ -186,19 +186,27 @@ bool coatSharesNormal(const Lowering& l) {
 }
 
 // KHR_materials_clearcoat: CLEARCOAT of (strength, roughness, normal) from a constant or pass "clearcoat".
-// Called after the normal texture is lowered, so the coat knows whether the shading normal is its own.
+// Called after the normal texture is lowered, so the coat knows whether the shading normal is its own. A
+// normal map of the coat's own is read by a stage of its own just before (its texel the coat's Arg2).
 void addClearcoat(Lowering& l) {
     const ViewMaterial::Clearcoat& coat = *l.material.clearcoat;
     float normal = 0.0f; // the surface's unbumped normal
+    CombineSource coatTexel = kConstant;
     if (has(l, MaterialSlot::ClearcoatNormal)) {
-        if (coatSharesNormal(l))
+        if (coatSharesNormal(l)) {
             normal = 1.0f;
-        else
-            l.result.notes.emplace_back("KHR_materials_clearcoat: clearcoatNormalTexture is not the normal "
-                                        "texture, and a technique bumps one normal: the coat is lit at the "
-                                        "surface's unbumped normal");
+        } else {
+            normal = 0.5f;
+            coatTexel = {SourceKind::TextureUnit, static_cast<int>(l.t.stages.size())};
+            l.t.stages.push_back(
+                textureStage(l.scene, l.material, MaterialSlot::ClearcoatNormal,
+                             combined(rgb(CombineFunction::Replace, kPrevious), kKeepAlpha)));
+            if (coat.normalScale != 1.0f)
+                l.result.notes.emplace_back("KHR_materials_clearcoat: clearcoatNormalTexture's scale " +
+                                            std::to_string(coat.normalScale) + " is taken as 1");
+        }
     }
-    const CombineChannel layer = rgb(CombineFunction::Clearcoat, kPrevious, kConstant);
+    const CombineChannel layer = rgb(CombineFunction::Clearcoat, kPrevious, kConstant, coatTexel);
     const bool strengthTexture = has(l, MaterialSlot::Clearcoat),
                roughnessTexture = has(l, MaterialSlot::ClearcoatRoughness);
     if (!strengthTexture && !roughnessTexture) {

@@ -169,9 +169,9 @@ constexpr std::array<CombineFunctionInfo, 13> kCombineFunctions{{
          return below * sheenAlbedoScaling(color) + sheen * lighting.exposure();
      }},
     {CombineFunction::Clearcoat,
-     2,
+     3,
      true,
-     "litClearcoat(a0, a1)",
+     "litClearcoat(a0, a1, a2)",
      nullptr,
      {kNoPattern, kNoPattern, kNoPattern},
      0,
@@ -179,7 +179,11 @@ constexpr std::array<CombineFunctionInfo, 13> kCombineFunctions{{
      true,
      [](const V& below, const V& coat, const V&, const ImageLightingLookup& lighting) {
          // The reference lights every fragment at its surface normal (it models no bump), so the coat's
-         // choice of normal (coat.b) is the same normal there.
+         // surface and shading normals (coat.b 0 or 1) are the same normal there; its own normal map (1/2)
+         // would bump it, which the reference does not model.
+         if (coat.b > 0.25 && coat.b <= 0.75)
+             throw Error("reference: CLEARCOAT at a normal map of the coat's own is not modelled (the "
+                         "reference models no bump)");
          const double strength = coat.r;
          const double roughness = clearcoatRoughness(coat.g);
          const glm::dvec2 albedo = lighting.albedo(roughness);

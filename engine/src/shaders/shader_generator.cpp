@@ -93,7 +93,13 @@ private:
     bool usesImageLighting_ = false; // a stage's function is lit by the frame's image lighting
     // Whether this pass samples the technique's bump map: it bumps, and a primary needs the normal.
     bool bumps() const { return usesShadingNormal_ && technique_.bump.variant != BumpVariant::None; }
+    // A CLEARCOAT stage may light its coat at a normal map of its own (coatNormal), in the mesh's tangent
+    // frame: the pass then carries the frame even where it does not bump.
+    bool usesCoatNormal_ = false;
+    bool carriesTangentFrame() const { return bumps() || usesCoatNormal_; }
     std::string shadingNormalFunctions() const;
+    std::string tangentSpaceNormalFunction() const;
+    std::string coatNormalFunction() const;
     // Whether this pass draws the technique's meshes through the tessellator (displacement mapping). Every
     // pass that draws them does, the present pass included: its depth test and coverage must be those of the
     // displaced surface. Cube-map passes draw their own box.
@@ -491,10 +497,11 @@ vec3 faceNormal() {
     out << "vec3 surfaceNormal() {\n    return safeNormalize("
         << (technique_.lightModel.twoSide ? "gl_FrontFacing ? vWorldNormal : -vWorldNormal" : "vWorldNormal")
         << ", faceNormal());\n}\n\n";
+    if (carriesTangentFrame()) out << tangentSpaceNormalFunction();
     out << "vec3 shadingNormal() {\n    vec3 n = surfaceNormal();\n";
     if (!bumps()) {
         out << "    return n;\n}\n\n";
-        return out.str();
+        return out.str() + coatNormalFunction();
     }
     out << "    // " << bumpVariantName(variant) << " (" << bumpStorageName(technique_.bump.storage) << ")\n";
     switch (variant) {
@@ -517,31 +524,48 @@ vec3 faceNormal() {
                "        (2.0 * d);\n";
         break;
     case BumpVariant::SuppliedNormalMap:
-        // As glTF viewers decode it: the filtered texel as a vector, x and y scaled, in the frame of the
-        // tangent (Ou made perpendicular to n) and the direction up the image (against Ov), made unit length.
-        // A back face with two-sided lighting turns the whole frame over, as it does the normal.
-        out << "    vec3 c = texture(bumpMap, vUv0).rgb * 2.0 - 1.0;\n"
-               "    vec3 t = safeNormalize(vBumpU - n * dot(n, vBumpU), vec3(0.0));\n"
-               "    if (dot(t, t) == 0.0) return n; // no usable tangent: unbumped\n"
-               "    vec3 up = cross(n, t);\n"
-               "    if (dot(up, vBumpV) > 0.0) up = -up;\n";
-        if (technique_.lightModel.twoSide)
-            out << "    if (!gl_FrontFacing) { t = -t; up = -up; }\n";
-        out << "    return safeNormalize(t * (c.x * pass.bump.x) + up * (c.y * pass.bump.x) + n * c.z, n);\n}\n\n";
-        return out.str();
+        out << "    return tangentSpaceNormal(n, texture(bumpMap, vUv0).rgb, pass.bump.x);\n}\n\n";
+        return out.str() + coatNormalFunction();
     case BumpVariant::NormalMap:
         out << "    vec2 xy = texture(bumpMap, vUv0).ra * pass.bump.x;\n"
                "    if (!(abs(xy.x) <= 1.0 && abs(xy.y) <= 1.0)) xy = vec2(0.0); // NaN or out of range\n"
                "    float z = sqrt(max(0.0, 1.0 - dot(xy, xy)));\n"
                "    vec3 t = safeNormalize(vBumpU, vec3(0.0)), b = safeNormalize(vBumpV, vec3(0.0));\n"
                "    return safeNormalize(xy.x * t + xy.y * b + z * n, n);\n}\n\n";
-        return out.str();
+        return out.str() + coatNormalFunction();
     case BumpVariant::None:
         break;
     }
     out << "    if (!(abs(slope.x) < 1e30 && abs(slope.y) < 1e30)) slope = vec2(0.0); // NaN or infinite\n"
            "    return safeNormalize(n + slope.x * vBumpU - slope.y * vBumpV, n);\n}\n\n";
-    return out.str();
+    return out.str() + coatNormalFunction();
+}
+
+// A glTF normal map's texel as a vector in the frame of the tangent (Ou made perpendicular to n) and the
+// direction up the image (against Ov), x and y scaled, made unit length, as glTF viewers decode it. A back
+// face with two-sided lighting turns the whole frame over, as it does the normal. Emitted before the
+// shading normal, which declares it (the frame comes in vBumpU and vBumpV).
+std::string PassBuilder::tangentSpaceNormalFunction() const {
+    std::string text = "vec3 tangentSpaceNormal(vec3 n, vec3 texel, float scale) {\n"
+                       "    vec3 c = texel * 2.0 - 1.0;\n"
+                       "    vec3 t = safeNormalize(vBumpU - n * dot(n, vBumpU), vec3(0.0));\n"
+                       "    if (dot(t, t) == 0.0) return n; // no usable tangent: unbumped\n"
+                       "    vec3 up = cross(n, t);\n"
+                       "    if (dot(up, vBumpV) > 0.0) up = -up;\n";
+    if (technique_.lightModel.twoSide) text += "    if (!gl_FrontFacing) { t = -t; up = -up; }\n";
+    return text + "    return safeNormalize(t * (c.x * scale) + up * (c.y * scale) + n * c.z, n);\n}\n\n";
+}
+
+// CLEARCOAT's own normal map, a texel of it decoded at the surface normal; where the technique's bump
+// carries slopes rather than the tangent frame (a height variant), the coat takes the shading normal.
+std::string PassBuilder::coatNormalFunction() const {
+    if (!usesCoatNormal_) return "";
+    const BumpVariant variant = technique_.bump.variant;
+    const bool frame = !bumps() || variant == BumpVariant::SuppliedNormalMap || variant == BumpVariant::NormalMap;
+    return "#define TEXGRAPH_CLEARCOAT\nvec3 coatNormal(vec3 texel) {\n" +
+           std::string(frame ? "    return tangentSpaceNormal(surfaceNormal(), texel, 1.0);\n"
+                             : "    return shadingNormal();\n") +
+           "}\n\n";
 }
 
 // Per-vertex outputs after the shared varyings: from location 8 the bump terms, lit colours, texgen
@@ -549,7 +573,7 @@ vec3 faceNormal() {
 std::string PassBuilder::perVertexDeclarations(const char* direction) const {
     std::ostringstream out;
     int location = 8;
-    if (bumps()) {
+    if (carriesTangentFrame()) {
         // Precomputed and differences: s (n x Ov) / |Ou x Ov| and s (n x Ou) / |Ou x Ov| (s: the uv
         // orientation, so mirrored uv bump outwards too); NormalMap: Ou and Ov, the tangent frame.
         out << "layout(location = " << location++ << ") " << direction << " vec3 vBumpU;\n";
@@ -600,6 +624,7 @@ void PassBuilder::emitStage(std::ostringstream& out, const std::string& chain, i
     const auto& rgbInfo = combineFunctionInfo(combine.rgb.function);
     const auto& alphaInfo = combineFunctionInfo(combine.alpha.function);
     if (rgbInfo.readsImageLighting) usesImageLighting_ = usesShadingNormal_ = true;
+    if (combine.rgb.function == CombineFunction::Clearcoat) usesCoatNormal_ = true;
     out << "    { // " << chain << " stage " << stage << ": " << envModeName(desc.mode) << " "
         << combineFunctionName(combine.rgb.function) << " / " << combineFunctionName(combine.alpha.function)
         << "\n";
@@ -789,7 +814,7 @@ std::string PassBuilder::vertexShader() const {
         << "layout(location = 0) in vec3 inPosition;\nlayout(location = 1) in vec3 inNormal;\n"
         << "layout(location = 3) in vec2 inUv0;\nlayout(location = 4) in vec2 inUv1;\n"
         << "layout(location = 5) in vec4 inColor;\n"
-        << (bumps() || tessellates()
+        << (carriesTangentFrame() || tessellates()
                 ? "layout(location = 6) in vec3 inDpDu;\nlayout(location = 7) in vec3 inDpDv;\n"
                 : "")
         << (readsUvSet(2) ? "layout(location = 8) in vec2 inUv2;\n" : "")
@@ -845,6 +870,8 @@ std::string PassBuilder::vertexBody() const {
             out << "    float nn = dot(vWorldNormal, vWorldNormal);\n"
                    "    vec3 n = nn > 1e-30 ? vWorldNormal * inversesqrt(nn) : vec3(0.0);\n"
                    "    bumpGeometryTerms(n, worldDu, worldDv, vBumpU, vBumpV);\n";
+    } else if (usesCoatNormal_) { // the tangent frame for the coat's normal map
+        out << "    vBumpU = mat3(draw.model) * inDpDu;\n    vBumpV = mat3(draw.model) * inDpDv;\n";
     }
     out << "    gl_Position = frame.viewProjection * world;\n}\n";
     return out.str();
@@ -1040,7 +1067,8 @@ GeneratedPass PassBuilder::build() {
                             .readsImageLighting = usesImageLighting_,
                             .vertexLocations = {0, 1, 3, 4, 5},
                             .key = {}};
-    if (bumps() || tessellates()) generated.vertexLocations.insert(generated.vertexLocations.end(), {6, 7});
+    if (carriesTangentFrame() || tessellates())
+        generated.vertexLocations.insert(generated.vertexLocations.end(), {6, 7});
     for (std::uint32_t set : {2u, 3u})
         if (readsUvSet(static_cast<int>(set))) generated.vertexLocations.push_back(6 + set); // 8, 9
     // The code alone: the first comment names the technique (for messages), and techniques that differ in
