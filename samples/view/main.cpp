@@ -5,6 +5,7 @@
 // --report what each step of getting the first image took. A load that takes longer than a second shows
 // its progress.
 #include "load_report.hpp"
+#include "opaque_picture.hpp"
 #include "options.hpp"
 #include "program.hpp"
 #include "progress_line.hpp"
@@ -112,12 +113,8 @@ int main(int argc, char** argv) {
         const auto render = [&] { techniques.render(target, frame, settings, form); };
         render();
         report.step("first frame");
-        // The picture is opaque, the scene over the clear colour: what alpha a technique leaves (a masked or
-        // blended material's own) is not the picture's.
         texgraph::Image picture = texgraph::readback(engine->context(), target);
-        for (int y = 0; y < picture.height; ++y)
-            for (int x = 0; x < picture.width; ++x)
-                picture.at(x, y, 3) = 1.0f;
+        texview::makeOpaque(picture);
         texgraph::writeImage(output, picture);
         report.step("write");
         std::cout << "texgraph-view: wrote " << output.string() << " (" << techniques.stats().techniques

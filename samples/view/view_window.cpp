@@ -4,6 +4,7 @@
 #include "view_window.hpp"
 
 #include "dropped_load.hpp"
+#include "opaque_picture.hpp"
 #include "texgraph/gpu/render_target.hpp"
 #include "texgraph/gpu/swapchain.hpp"
 #include "texgraph/image_io.hpp"
@@ -264,6 +265,7 @@ void runWindow(const WindowSystem&, texgraph::Engine& engine, texgraph::ViewScen
         }
         if (wantShot) {
             controls.screenshot = false;
+            makeOpaque(shot);
             texgraph::writeImage(screenshotFile, shot);
             std::cout << "texgraph-view: wrote " << screenshotFile.string() << " (" << shot.width << "x"
                       << shot.height << ")" << std::endl;

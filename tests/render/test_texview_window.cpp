@@ -490,13 +490,26 @@ TEST_F(TexviewWindow, DroppedFilesReplaceTheSceneOrTheEnvironmentAndABadOneChang
     ViewerWindow viewer(dir, first, {"--size", "160x120", "--env-size", "32"});
     ASSERT_TRUE(viewer.failure.empty()) << viewer.failure;
     const fs::path& shot = viewer.shot;
+    // A dropped file is read on a thread of its own: each screenshot waits until the window has said what
+    // became of it.
+    const auto logText = [&] {
+        std::ifstream in(viewer.log);
+        return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    };
+    const auto waitForLog = [&](const std::string& text) {
+        for (int i = 0; i < 300 && logText().find(text) == std::string::npos; ++i)
+            std::this_thread::sleep_for(100ms);
+    };
     EXPECT_LE(maxDifference(screenshot(shot), firstPicture), 1.0 / 255 + 1e-6) << "the first scene";
     EXPECT_EQ(dropFilesOnWindow(viewer.window, {dir / "bad.gltf"}), "");
+    waitForLog("bad.gltf");
     EXPECT_LE(maxDifference(screenshot(shot), firstPicture), 1.0 / 255 + 1e-6)
         << "a bad file changes nothing";
     EXPECT_EQ(dropFilesOnWindow(viewer.window, {second}), "");
+    waitForLog("opened " + second.string());
     EXPECT_LE(maxDifference(screenshot(shot), secondPicture), 1.0 / 255 + 1e-6) << "the dropped scene";
     EXPECT_EQ(dropFilesOnWindow(viewer.window, {dir / "sky.exr"}), "");
+    waitForLog("opened " + (dir / "sky.exr").string());
     EXPECT_LE(maxDifference(screenshot(shot), underSky), 1.0 / 255 + 1e-6) << "the dropped environment";
 
     xdotool("key Escape");
@@ -539,6 +552,26 @@ TEST_F(TexviewWindow, MultisampledPicturesAreTheHeadlessOnesUnderThePanel) {
     expectEscapeClosesCleanly(*viewer.viewer, viewer.log);
 }
 
+// The material extensions in the window: ClearCoatTest, SpecularTest and TransmissionTest (clear coats,
+// specular weights and colours, transmission) drawn by the window are their headless pictures, opaque as
+// they are (a blended or masked material's alpha is not the screenshot's). Skipped without ../shared.
+TEST_F(TexviewWindow, TheMaterialExtensionsModelsDrawAsHeadless) {
+    const fs::path models = fs::path(TEXGRAPH_SHARED_DIR) / "assets" / "models";
+    if (!fs::exists(models)) GTEST_SKIP() << models.string() << ": ../shared is absent";
+    for (const char* name : {"ClearCoatTest", "SpecularTest", "TransmissionTest"}) {
+        SCOPED_TRACE(name);
+        const auto dir = freshOutputDirectory(std::string("texview-window-") + name);
+        const fs::path file = models / name / "glTF" / (std::string(name) + ".gltf");
+        const std::vector<std::string> arguments{"--size", "320x240", "--env-size", "64"};
+        const Image expected = headlessPicture(file, dir / "headless.png", arguments);
+        ASSERT_FALSE(expected.empty());
+        ViewerWindow viewer(dir, file, arguments);
+        ASSERT_TRUE(viewer.failure.empty()) << viewer.failure;
+        EXPECT_LE(maxDifference(screenshot(viewer.shot), expected), 1.0 / 255 + 1e-6);
+        expectEscapeClosesCleanly(*viewer.viewer, viewer.log);
+    }
+}
+
 // ] turns the environment by 15 degrees: six presses draw what --env-rotation 90 draws headless.
 TEST_F(TexviewWindow, BracketsTurnTheEnvironment) {
     const auto dir = freshOutputDirectory("texview-window-environment-turn");
@@ -578,8 +611,7 @@ TEST_F(TexviewWindow, TheWindowAnswersWhileADroppedFileLoads) {
         return headlessPicture(file, dir / (name + ".png"), extra);
     };
     const Image before = headless("before", {});
-    const Image after =
-        headless("after", {"--env", (dir / "sky.exr").string(), "--background", "0.1,0.1,0.1"});
+    const Image after = headless("after", {"--env", (dir / "sky.exr").string()}); // shown behind, too
     EXPECT_GT(maxDifference(before, after), 8.0 / 255) << "the environments differ";
 
     ViewerWindow viewer(dir, file, common);

@@ -6,6 +6,7 @@
 // factors, and an extra pass that multiplies texture and factor where it has a texture (a stage reads one
 // texture and one constant).
 #include "gltf/material_lowering.hpp"
+#include "texgraph/image_lighting.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,21 +16,6 @@ namespace {
 
 bool has(const Lowering& l, MaterialSlot slot) {
     return l.key.has(slot);
-}
-
-// A stage that passes PREVIOUS on and reads pass `pass`: what a later stage's TEXTUREn reads.
-Stage passReader(const std::string& pass) {
-    Stage stage = combined(rgb(CombineFunction::Replace, kPrevious), kKeepAlpha);
-    stage.texture = {.kind = TextureSource::Kind::Pass, .pass = pass};
-    stage.sampler = SamplerDesc::nearest(Wrap::ClampToEdge);
-    return stage;
-}
-
-// The stage reading pass `pass` as its texture (nearest, at the same fragment).
-Stage readingPass(Stage stage, const std::string& pass) {
-    stage.texture = {.kind = TextureSource::Kind::Pass, .pass = pass};
-    stage.sampler = SamplerDesc::nearest(Wrap::ClampToEdge);
-    return stage;
 }
 
 // (specular weight, roughness, metallic): glTF's factors times KHR_materials_specular's texture alpha and the
@@ -72,10 +58,9 @@ SurfaceParameters surfaceParameters(Lowering& l) {
 // The dielectric's F0 colour as an extra pass "dielectricF0": F0 from the ior times KHR_materials_specular's
 // colour (and its texture), at most 1 (a stage's clamp is the extension's min).
 void addDielectricF0Pass(Lowering& l) {
-    const float inverseIor = l.material.ior ? 1.0f / *l.material.ior : 1.0f / 1.5f;
-    const float q = (1.0f - inverseIor) / (1.0f + inverseIor);
+    const double inverseIor = l.material.ior ? 1.0 / *l.material.ior : 0.0;
     const glm::vec3 color = l.material.specular ? l.material.specular->color : glm::vec3(1.0f);
-    const glm::vec3 f0 = q * q * color;
+    const glm::vec3 f0 = static_cast<float>(dielectricF0(inverseIor)) * color;
     ExtraPass pass{.name = "dielectricF0", .primary = PrimaryColor::Material};
     const CombineChannel one = alpha(CombineFunction::Replace, kConstant);
     if (l.key.specular && has(l, MaterialSlot::SpecularColor)) {
@@ -141,7 +126,7 @@ void addTransmission(Lowering& l) {
     l.t.passes.push_back(std::move(pass));
     CombineChannel mix = rgb(CombineFunction::Interpolate, kTexture, kPrevious, kTexture);
     mix.operands[2] = Operand::SrcAlpha;
-    l.t.stages.push_back(readingPass(combined(mix, kKeepAlpha), "transmitted"));
+    l.t.stages.push_back(readPass("transmitted", mix));
     l.result.notes.emplace_back("KHR_materials_transmission: thin-walled, lit by the environment straight "
                                 "through the surface (what the scene has behind it is not seen; punctual "
                                 "lights do not shine through)");
@@ -173,7 +158,7 @@ void addSheen(Lowering& l) {
                                                     alpha(CombineFunction::Modulate, kTexture, kPrevious))));
     l.t.passes.push_back(std::move(pass));
     layer.sources[1] = layer.sources[2] = kTexture;
-    l.t.stages.push_back(readingPass(combined(layer, kKeepAlpha), "sheen"));
+    l.t.stages.push_back(readPass("sheen", layer));
 }
 
 // Whether the coat has the base's normal: its normal texture is the normal texture, read the same way.
@@ -237,7 +222,7 @@ void addClearcoat(Lowering& l) {
     l.t.passes.push_back(std::move(pass));
     CombineChannel fromPass = layer;
     fromPass.sources[1] = kTexture;
-    l.t.stages.push_back(readingPass(combined(fromPass, kKeepAlpha), "clearcoat"));
+    l.t.stages.push_back(readPass("clearcoat", fromPass));
 }
 
 } // namespace
@@ -261,16 +246,15 @@ void addLitSurface(Lowering& l) {
         addDielectricF0Pass(l);
         Stage lit;
         if (surface.pass) {
-            l.t.stages.insert(l.t.stages.begin(), passReader("dielectricF0"));
-            lit = readingPass(combined(rgb(CombineFunction::SpecularMetallicRoughness, kPrevious, kTexture,
-                                           CombineSource{SourceKind::TextureUnit, 0}),
-                                       kKeepAlpha),
-                              "surface");
+            // A stage that passes PREVIOUS on reads the F0 pass, for the lit stage's TEXTURE0.
+            l.t.stages.insert(l.t.stages.begin(),
+                              readPass("dielectricF0", rgb(CombineFunction::Replace, kPrevious)));
+            lit = readPass("surface", rgb(CombineFunction::SpecularMetallicRoughness, kPrevious, kTexture,
+                                          CombineSource{SourceKind::TextureUnit, 0}));
         } else {
-            lit = readingPass(
-                combined(rgb(CombineFunction::SpecularMetallicRoughness, kPrevious, kConstant, kTexture),
-                         kKeepAlpha, glm::vec4(surface.factors, 1.0f)),
-                "dielectricF0");
+            lit = readPass("dielectricF0",
+                           rgb(CombineFunction::SpecularMetallicRoughness, kPrevious, kConstant, kTexture));
+            lit.constant = glm::vec4(surface.factors, 1.0f);
         }
         l.t.stages.push_back(lit);
         if (l.key.transmission) addTransmission(l);

@@ -561,7 +561,8 @@ std::string PassBuilder::tangentSpaceNormalFunction() const {
 std::string PassBuilder::coatNormalFunction() const {
     if (!usesCoatNormal_) return "";
     const BumpVariant variant = technique_.bump.variant;
-    const bool frame = !bumps() || variant == BumpVariant::SuppliedNormalMap || variant == BumpVariant::NormalMap;
+    const bool frame =
+        !bumps() || variant == BumpVariant::SuppliedNormalMap || variant == BumpVariant::NormalMap;
     return "#define TEXGRAPH_CLEARCOAT\nvec3 coatNormal(vec3 texel) {\n" +
            std::string(frame ? "    return tangentSpaceNormal(surfaceNormal(), texel, 1.0);\n"
                              : "    return shadingNormal();\n") +
