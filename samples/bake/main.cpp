@@ -8,6 +8,7 @@
 #include "texgraph/gltf_mesh_io.hpp"
 #include "texgraph/lightmap_bake.hpp"
 #include "texgraph/lightmap_outputs.hpp"
+#include "undersampled_charts.hpp"
 
 #include <iostream>
 #include <optional>
@@ -92,6 +93,9 @@ int main(int argc, char** argv) {
                   << " shadow rays, " << stats.occlusionRays << " occlusion rays\n"
                   << "texgraph-bake: charting " << stats.chartingSeconds << " s, baking "
                   << stats.bakingSeconds << " s, dilation " << stats.dilationSeconds << " s\n";
+        for (const auto& warning :
+             texbake::undersampledChartWarnings(scene, result, options.packing.texelsPerUnit))
+            std::cerr << "texgraph-bake: warning: " << warning << "\n";
         for (const auto& path : written)
             std::cout << "texgraph-bake: wrote " << path.string() << "\n";
     });

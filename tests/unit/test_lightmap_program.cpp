@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <regex>
 
 namespace texgraph::testing {
 namespace {
@@ -37,6 +38,37 @@ TEST_F(Texbake, BuiltinRoomWritesItsOutputs) {
         EXPECT_TRUE(fs::is_regular_file(out / file)) << file << "\n" << result.output;
     EXPECT_NE(result.output.find("baking 100%"), std::string::npos) << "progress, as lines in a log\n"
                                                                     << result.output;
+    // Each stage's last line says how long it took: "texgraph-bake: baking 100% in 0.4 s".
+    const std::regex took("texgraph-bake: (charting|baking|dilating) 100% in [0-9.]+ (s|min)\n");
+    EXPECT_EQ(std::distance(std::sregex_iterator(result.output.begin(), result.output.end(), took),
+                            std::sregex_iterator()),
+              3)
+        << result.output;
+    // A line before the end gives the time left, once there is a rate to go on.
+    const std::regex early("texgraph-bake: [a-z]+ +(0|50)%[^\n]*\n");
+    const std::regex left("texgraph-bake: [a-z]+ +[0-9]+%(, about [0-9.]+ (s|min) left)?\n");
+    for (auto line = std::sregex_iterator(result.output.begin(), result.output.end(), early);
+         line != std::sregex_iterator(); ++line)
+        EXPECT_TRUE(std::regex_match(line->str(), left)) << line->str();
+}
+
+// A chart that gets fewer than 4 x 4 texels is reported with its mesh and the density that would give it
+// 4 x 4: WaterBottle at the default 16 texels per unit is all slivers (700 charts, each thinner than a
+// texel), which no density fixes; the built-in room's charts are all large enough, and nothing is said.
+TEST_F(Texbake, ChartsWithTooFewTexelsAreReported) {
+    const auto room = runProgram("texgraph-bake", {"--builtin", "room", "--out", (dir_ / "room").string()});
+    ASSERT_EQ(room.exitCode, 0) << room.output;
+    EXPECT_EQ(room.output.find("texels (the thinnest"), std::string::npos) << room.output;
+    const fs::path model = fs::path(TEXGRAPH_SHARED_DIR) / "assets/models/WaterBottle/glTF/WaterBottle.gltf";
+    if (!fs::exists(model)) GTEST_SKIP() << model.string() << ": ../shared is absent";
+    const auto bottle = runProgram("texgraph-bake", {model.string(), "--out", (dir_ / "bottle").string()});
+    ASSERT_EQ(bottle.exitCode, 0) << bottle.output;
+    const std::regex warning(
+        "texgraph-bake: warning: [^\n]*mesh 0 \"WaterBottle\"[^\n]*: 700 of 700 charts get "
+        "fewer than 4 x 4 texels \\(the thinnest is [0-9.e-]+ units across\\); "
+        "--texels-per-unit [0-9]+ would give each 4 x 4, more than 64 times the density "
+        "baked at: such slivers need merging into their neighbours, not more texels\n");
+    EXPECT_TRUE(std::regex_search(bottle.output, warning)) << bottle.output;
 }
 
 TEST_F(Texbake, BoxTexturedWritesItsOutputs) {
