@@ -3,6 +3,7 @@
 // texel mapped back to the surface and lit by point, spot and directional lights with ray-cast shadows (and,
 // optionally, ambient occlusion). Writes the light map (EXR), a preview (PNG) and the model with its
 // light-map UV set (glTF).
+#include "chart_report.hpp"
 #include "program.hpp"
 #include "progress_bar.hpp"
 #include "texgraph/gltf_mesh_io.hpp"
@@ -93,6 +94,10 @@ int main(int argc, char** argv) {
                   << " shadow rays, " << stats.occlusionRays << " occlusion rays\n"
                   << "texgraph-bake: charting " << stats.chartingSeconds << " s, baking "
                   << stats.bakingSeconds << " s, dilation " << stats.dilationSeconds << " s\n";
+        std::cout << "texgraph-bake: "
+                  << texbake::chartReport(texbake::chartStretch(scene, result.packed),
+                                          options.packing.texelsPerUnit)
+                  << "\n";
         for (const auto& warning :
              texbake::undersampledChartWarnings(scene, result, options.packing.texelsPerUnit))
             std::cerr << "texgraph-bake: warning: " << warning << "\n";

@@ -1,8 +1,10 @@
 // texgraph-bake as a user runs it: a built-in scene and BoxTextured write their outputs and exit 0; usage
 // errors exit 2; a missing, malformed or unreadable model exits 1 with a message naming the file and leaves
 // no output behind.
+#include "gltf_builder.hpp"
 #include "run_program.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -69,6 +71,38 @@ TEST_F(Texbake, ChartsWithTooFewTexelsAreReported) {
         "--texels-per-unit [0-9]+ would give each 4 x 4, more than 64 times the density "
         "baked at: such slivers need merging into their neighbours, not more texels\n");
     EXPECT_TRUE(std::regex_search(bottle.output, warning)) << bottle.output;
+}
+
+// The chart report: two triangles folded by 8 degrees along their shared edge are one chart (within the
+// 10-degree angle), projected onto the first's plane: the second's map to it compresses by cos 8 =
+// 0.990268 across the fold, so the smallest singular value is that, and the area-weighted mean (equal
+// areas) (1 + cos 8) / 2.
+TEST_F(Texbake, ChartReportGivesTheProjectionsStretch) {
+    const double tilt = glm::radians(8.0);
+    texgraph::testing::GltfBuilder b;
+    auto& d = b.document();
+    const float s = static_cast<float>(std::sin(tilt)), c = static_cast<float>(std::cos(tilt));
+    const int position = b.accessor<float>({0, 0, 0, 1, 0, 0, 0, 0, -1, 0, s, c}, 5126, "VEC3");
+    d["accessors"][position]["min"] = {0, 0, -1};
+    d["accessors"][position]["max"] = {1, s, c};
+    const int indices = b.accessor<std::uint16_t>({0, 1, 2, 0, 3, 1}, 5123, "SCALAR");
+    d["meshes"] = nlohmann::json::array(
+        {{{"primitives",
+           nlohmann::json::array({{{"attributes", {{"POSITION", position}}}, {"indices", indices}}})}}});
+    d["nodes"] = nlohmann::json::array({{{"mesh", 0}}});
+    d["scenes"] = nlohmann::json::array({{{"nodes", {0}}}});
+    const fs::path model = b.write(dir_ / "fold");
+    const auto result = runProgram("texgraph-bake", {model.string(), "--out", (dir_ / "fold-out").string()});
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    const std::regex report(
+        "texgraph-bake: 1 chart; stretch: smallest singular value ([0-9.]+) \\(area-weighted "
+        "mean ([0-9.]+)\\); 16 texels per unit in the charts' planes, at least ([0-9.]+) on "
+        "the surface\n");
+    std::smatch match;
+    ASSERT_TRUE(std::regex_search(result.output, match, report)) << result.output;
+    EXPECT_NEAR(std::stod(match[1]), std::cos(tilt), 1e-5);
+    EXPECT_NEAR(std::stod(match[2]), (1.0 + std::cos(tilt)) / 2.0, 1e-5);
+    EXPECT_NEAR(std::stod(match[3]), 16.0 * std::cos(tilt), 1e-4);
 }
 
 TEST_F(Texbake, BoxTexturedWritesItsOutputs) {
