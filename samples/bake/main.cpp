@@ -3,6 +3,7 @@
 // texel mapped back to the surface and lit by point, spot and directional lights with ray-cast shadows (and,
 // optionally, ambient occlusion). Writes the light map (EXR), a preview (PNG) and the model with its
 // light-map UV set (glTF).
+#include "atlas_size.hpp"
 #include "chart_report.hpp"
 #include "program.hpp"
 #include "progress_bar.hpp"
@@ -36,8 +37,10 @@ int main(int argc, char** argv) {
     app.add_option("--padding", options.packing.padding, "Texels between charts")
         ->capture_default_str()
         ->check(CLI::Range(0, 64));
-    app.add_option("--atlas-size", options.packing.atlasSize, "Width and height of each atlas, texels")
-        ->capture_default_str()
+    int atlasSize = 0;
+    app.add_option("--atlas-size", atlasSize,
+                   "Width and height of each atlas, texels (default: the smallest power of two from 64 that "
+                   "holds every chart unsplit in one atlas)")
         ->check(CLI::Range(8, 16384));
     app.add_option("--ao", aoSamples, "Ambient-occlusion samples per texel (overrides the lights file)")
         ->check(CLI::Range(0, 4096));
@@ -77,6 +80,7 @@ int main(int argc, char** argv) {
             std::cerr
                 << "texgraph-bake: warning: no lights and no ambient occlusion: the light map is black\n";
 
+        options.packing.atlasSize = atlasSize > 0 ? atlasSize : texbake::chosenAtlasSize(scene, options);
         texgraph::program::ProgressBar bar("texgraph-bake");
         options.progress = [&bar](std::string_view stage, double fraction) { bar.update(stage, fraction); };
         const lm::BakeResult result = lm::bake(scene, options);

@@ -105,6 +105,30 @@ TEST_F(Texbake, ChartReportGivesTheProjectionsStretch) {
     EXPECT_NEAR(std::stod(match[3]), 16.0 * std::cos(tilt), 1e-4);
 }
 
+// Without --atlas-size the atlas is the smallest power of two from 64 that holds every chart unsplit:
+// BoxTextured's six faces at 16 texels per unit fill 59 % of 64 x 64 (1 % of the former default 512 x 512),
+// WaterBottle's 700 charts 72 % of 128 x 128; the built-in room's shelves need 512 x 512 (16 %).
+TEST_F(Texbake, WithoutAnAtlasSizeTheSmallestThatHoldsTheChartsIsChosen) {
+    const auto atlasLine = [&](const std::vector<std::string>& arguments) {
+        const auto result = runProgram("texgraph-bake", arguments);
+        EXPECT_EQ(result.exitCode, 0) << result.output;
+        std::smatch match;
+        const std::regex line("charts \\(0 split\\) in 1 ([0-9]+x[0-9]+) atlas\\(es\\), ([0-9]+)% used");
+        return std::regex_search(result.output, match, line) ? match[1].str() + " " + match[2].str() + "%"
+                                                             : result.output;
+    };
+    EXPECT_EQ(atlasLine({"--builtin", "room", "--out", (dir_ / "room").string()}), "512x512 16%");
+    const fs::path models = fs::path(TEXGRAPH_SHARED_DIR) / "assets/models";
+    if (!fs::exists(models)) GTEST_SKIP() << models.string() << ": ../shared is absent";
+    const auto lights = fs::path(TEXGRAPH_TECHNIQUE_EXAMPLES_DIR) / ".." / "bake" / "box_lights.json";
+    EXPECT_EQ(atlasLine({(models / "BoxTextured/glTF/BoxTextured.gltf").string(), "--lights", lights.string(),
+                         "--out", (dir_ / "box").string()}),
+              "64x64 59%");
+    EXPECT_EQ(atlasLine({(models / "WaterBottle/glTF/WaterBottle.gltf").string(), "--out",
+                         (dir_ / "bottle").string()}),
+              "128x128 72%");
+}
+
 TEST_F(Texbake, BoxTexturedWritesItsOutputs) {
     const fs::path model = fs::path(TEXGRAPH_SHARED_DIR) / "assets/models/BoxTextured/glTF/BoxTextured.gltf";
     if (!fs::exists(model)) GTEST_SKIP() << model.string() << ": ../shared is absent";
