@@ -1,17 +1,17 @@
 // A*B + C*D: the lecture's question. The extra pass "cd" is inlined by the fused form and rendered into its
 // own intermediate target by the multi-pass form; both agree with the reference at every precision.
-#include <gtest/gtest.h>
-
 #include "gpu_test.hpp"
 #include "technique_check.hpp"
 #include "texgraph/technique_json.hpp"
+
+#include <gtest/gtest.h>
 
 namespace texgraph::testing {
 namespace {
 
 TEST_F(GpuTest, AbPlusCdMatchesTheReferenceInEveryForm) {
-    Technique technique =
-        readTechniqueFile(std::filesystem::path(TEXGRAPH_TECHNIQUE_EXAMPLES_DIR) / "extra_pass_ab_plus_cd.json");
+    Technique technique = readTechniqueFile(std::filesystem::path(TEXGRAPH_TECHNIQUE_EXAMPLES_DIR) /
+                                            "extra_pass_ab_plus_cd.json");
     // Nearest, unmipped textures on a quad that shows two pixels per texel: exact texels everywhere.
     for (auto* stages : {&technique.stages, &technique.passes.at(0).stages})
         for (auto& stage : *stages) {
@@ -24,6 +24,27 @@ TEST_F(GpuTest, AbPlusCdMatchesTheReferenceInEveryForm) {
     FormBounds bounds;
     bounds.fused = bounds.multipass32 = 0.5;
     expectFormsMatchReference(engine(), "abcd", technique, {.size = 16}, bounds);
+}
+
+// A pass's name and a technique's are any strings: a space or a line break in them (which would end a GLSL
+// comment, and is no identifier) changes nothing in either form.
+TEST_F(GpuTest, PassAndTechniqueNamesAreAnyStrings) {
+    Technique technique = readTechniqueFile(std::filesystem::path(TEXGRAPH_TECHNIQUE_EXAMPLES_DIR) /
+                                            "extra_pass_ab_plus_cd.json");
+    const std::string name = "c times d\nvec4 notCode;";
+    for (auto& stage : technique.stages)
+        if (stage.texture.kind == TextureSource::Kind::Pass) stage.texture.pass = name;
+    technique.passes.at(0).name = name;
+    technique.name = "a b plus c d\n#error not code";
+    for (auto* stages : {&technique.stages, &technique.passes.at(0).stages})
+        for (auto& stage : *stages) {
+            stage.sampler = SamplerDesc::nearest(Wrap::Repeat);
+            stage.texture.mipmaps = false;
+            if (stage.texture.kind == TextureSource::Kind::Procedural) stage.texture.procedural.size = 8;
+        }
+    FormBounds bounds;
+    bounds.fused = bounds.multipass32 = 0.5;
+    expectFormsMatchReference(engine(), "abcd-names", technique, {.size = 16}, bounds);
 }
 
 TEST_F(GpuTest, EveryExampleTechniqueCompilesInBothForms) {

@@ -99,6 +99,8 @@ private:
     bool carriesTangentFrame() const { return bumps() || usesCoatNormal_; }
     std::string shadingNormalFunctions() const;
     std::string tangentSpaceNormalFunction() const;
+    // A chain's GLSL function: chain_main, or chain_pass<i> for extra pass i (a pass's name is any string).
+    std::string chainFunction(const std::string& chain) const;
     std::string coatNormalFunction() const;
     // Whether this pass draws the technique's meshes through the tessellator (displacement mapping). Every
     // pass that draws them does, the present pass included: its depth test and coverage must be those of the
@@ -361,7 +363,7 @@ std::string PassBuilder::textureValue(int slot) {
     const auto& [chain, stage] = slots_[static_cast<std::size_t>(slot)];
     const auto& texture = chainStages(technique_, chain)[static_cast<std::size_t>(stage)].texture;
     if (texture.kind == TextureSource::Kind::Pass && !readsCubeMap(technique_, texture)) {
-        if (pass_.program.fusesExtraPasses) return "chain_" + texture.pass + "()";
+        if (pass_.program.fusesExtraPasses) return chainFunction(texture.pass) + "()";
         const TargetId target = planTarget(PlanTarget::Kind::PassResult, texture.pass);
         const auto read = std::find(reads_.begin(), reads_.end(), target);
         const int index = static_cast<int>(read - reads_.begin());
@@ -541,6 +543,19 @@ vec3 faceNormal() {
     return out.str() + coatNormalFunction();
 }
 
+std::string PassBuilder::chainFunction(const std::string& chain) const {
+    if (chain == "main") return "chain_main";
+    for (std::size_t i = 0; i < technique_.passes.size(); ++i)
+        if (technique_.passes[i].name == chain) return "chain_pass" + number(static_cast<int>(i));
+    throw Error("technique \"" + technique_.name + "\": no pass \"" + chain + "\"");
+}
+
+// A name as a GLSL comment holds it: any line break would end the comment, so it becomes a space.
+std::string commentSafe(std::string text) {
+    std::replace_if(text.begin(), text.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
+    return text;
+}
+
 // A glTF normal map's texel as a vector in the frame of the tangent (Ou made perpendicular to n) and the
 // direction up the image (against Ov), x and y scaled, made unit length, as glTF viewers decode it. A back
 // face with two-sided lighting turns the whole frame over, as it does the normal. Emitted before the
@@ -626,7 +641,7 @@ void PassBuilder::emitStage(std::ostringstream& out, const std::string& chain, i
     const auto& alphaInfo = combineFunctionInfo(combine.alpha.function);
     if (rgbInfo.readsImageLighting) usesImageLighting_ = usesShadingNormal_ = true;
     if (combine.rgb.function == CombineFunction::Clearcoat) usesCoatNormal_ = true;
-    out << "    { // " << chain << " stage " << stage << ": " << envModeName(desc.mode) << " "
+    out << "    { // " << commentSafe(chain) << " stage " << stage << ": " << envModeName(desc.mode) << " "
         << combineFunctionName(combine.rgb.function) << " / " << combineFunctionName(combine.alpha.function)
         << "\n";
     for (int a = 0; a < 3; ++a)
@@ -695,7 +710,7 @@ void PassBuilder::emitStage(std::ostringstream& out, const std::string& chain, i
 // fixed-point framebuffer stores the blend.
 void PassBuilder::emitFramebufferPass(std::ostringstream& out, const std::string& name) {
     const ExtraPass& extra = extraPass(technique_, name);
-    out << "    { // FRAMEBUFFER pass " << name << "\n        vec4 src = chain_" << name
+    out << "    { // FRAMEBUFFER pass " << commentSafe(name) << "\n        vec4 src = " << chainFunction(name)
         << "();\n        vec4 dst = previous;\n";
     const bool tested = extra.alphaTest.function != CompareFunction::Always;
     if (tested && extra.alphaTest.exact)
@@ -726,8 +741,8 @@ void PassBuilder::emitFramebufferPass(std::ostringstream& out, const std::string
 
 void PassBuilder::emitChainFunction(std::ostringstream& out, const std::string& chain) {
     const auto& stages = chainStages(technique_, chain);
-    out << "vec4 chain_" << chain
-        << "() {\n    vec4 primary = " << primaryExpression(chainPrimary(technique_, chain))
+    out << "vec4 " << chainFunction(chain) << "() { // " << commentSafe(chain) << "\n    vec4 primary = "
+        << primaryExpression(chainPrimary(technique_, chain))
         << ";\n    vec4 previous = primary;\n";
     for (int stage = 0; stage < static_cast<int>(stages.size()); ++stage) {
         const int slot = slotOf(chain, stage);
@@ -810,7 +825,8 @@ layout(location = 7) VARYING vec4 vColor;
 
 std::string PassBuilder::vertexShader() const {
     std::ostringstream out;
-    out << "#version 460\n// Generated: " << pass_.name << " of technique \"" << technique_.name << "\"\n"
+    out << "#version 460\n// Generated: " << commentSafe(pass_.name) << " of technique \""
+        << commentSafe(technique_.name) << "\"\n"
         << kVertexStageIncludes
         << "layout(location = 0) in vec3 inPosition;\nlayout(location = 1) in vec3 inNormal;\n"
         << "layout(location = 3) in vec2 inUv0;\nlayout(location = 4) in vec2 inUv1;\n"
@@ -882,7 +898,8 @@ std::string PassBuilder::vertexBody() const {
 // tessellated surface has no cracks.
 std::string PassBuilder::tessControlShader() const {
     std::ostringstream out;
-    out << "#version 460\n// Generated: " << pass_.name << " of technique \"" << technique_.name << "\"\n"
+    out << "#version 460\n// Generated: " << commentSafe(pass_.name) << " of technique \""
+        << commentSafe(technique_.name) << "\"\n"
         << "#include \"include/technique_interface.glsl\"\n\nlayout(vertices = 3) out;\n";
     out << controlPointDeclarations("in", "cp", true) << controlPointDeclarations("out", "tc", true)
         << "\nvoid main() {\n";
@@ -927,7 +944,8 @@ std::string PassBuilder::tessellatedInputs() const {
 
 std::string PassBuilder::tessEvaluationShader() const {
     std::ostringstream out;
-    out << "#version 460\n// Generated: " << pass_.name << " of technique \"" << technique_.name << "\"\n"
+    out << "#version 460\n// Generated: " << commentSafe(pass_.name) << " of technique \""
+        << commentSafe(technique_.name) << "\"\n"
         << kVertexStageIncludes << "layout(triangles, equal_spacing, cw) in;\n";
     out << controlPointDeclarations("in", "tc", true);
     out << "layout(set = 0, binding = " << displacementBinding() << ") uniform sampler2D displacementMap;\n\n"
@@ -993,7 +1011,8 @@ std::string PassBuilder::fragmentShader() {
     main << "    outColor = previous;\n}\n";
 
     std::ostringstream out;
-    out << "#version 460\n// Generated: " << pass_.name << " of technique \"" << technique_.name << "\"\n"
+    out << "#version 460\n// Generated: " << commentSafe(pass_.name) << " of technique \""
+        << commentSafe(technique_.name) << "\"\n"
         << "#include \"include/technique_interface.glsl\"\n#include \"include/texgen.glsl\"\n"
         << "#include \"include/technique_lighting.glsl\"\n#include \"include/environment.glsl\"\n\n"
         << replaceAll(kVaryings, "VARYING", "in");
@@ -1007,7 +1026,8 @@ std::string PassBuilder::fragmentShader() {
     }
     for (std::size_t read = 0; read < reads_.size(); ++read)
         out << "layout(set = 0, binding = " << kFirstUnitBinding + static_cast<int>(unitSlots_.size() + read)
-            << ") uniform sampler2D targetRead" << read << "; // " << targetName(plan_.targets.at(reads_[read]))
+            << ") uniform sampler2D targetRead" << read << "; // "
+            << commentSafe(std::string(targetName(plan_.targets.at(reads_[read]))))
             << "\n";
     if (bumps())
         out << "layout(set = 0, binding = "
