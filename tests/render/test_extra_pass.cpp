@@ -9,42 +9,42 @@
 namespace texgraph::testing {
 namespace {
 
-TEST_F(GpuTest, AbPlusCdMatchesTheReferenceInEveryForm) {
+// The example A*B + C*D with nearest, unmipped textures, for a quad that shows two pixels per texel: exact
+// texels everywhere.
+Technique abPlusCdOnExactTexels() {
     Technique technique = readTechniqueFile(std::filesystem::path(TEXGRAPH_TECHNIQUE_EXAMPLES_DIR) /
                                             "extra_pass_ab_plus_cd.json");
-    // Nearest, unmipped textures on a quad that shows two pixels per texel: exact texels everywhere.
     for (auto* stages : {&technique.stages, &technique.passes.at(0).stages})
         for (auto& stage : *stages) {
             stage.sampler = SamplerDesc::nearest(Wrap::Repeat);
             stage.texture.mipmaps = false;
             if (stage.texture.kind == TextureSource::Kind::Procedural) stage.texture.procedural.size = 8;
         }
-    // The example's textures are sRGB: the device decodes 8-bit sRGB within 0.33/255 of the double-precision
-    // decode (measured), so the float forms get 0.5/255 here instead of float rounding alone.
+    return technique;
+}
+
+// The example's textures are sRGB: the device decodes 8-bit sRGB within 0.33/255 of the double-precision
+// decode (measured), so the float forms get 0.5/255 here instead of float rounding alone.
+FormBounds abPlusCdBounds() {
     FormBounds bounds;
     bounds.fused = bounds.multipass32 = 0.5;
-    expectFormsMatchReference(engine(), "abcd", technique, {.size = 16}, bounds);
+    return bounds;
+}
+
+TEST_F(GpuTest, AbPlusCdMatchesTheReferenceInEveryForm) {
+    expectFormsMatchReference(engine(), "abcd", abPlusCdOnExactTexels(), {.size = 16}, abPlusCdBounds());
 }
 
 // A pass's name and a technique's are any strings: a space or a line break in them (which would end a GLSL
 // comment, and is no identifier) changes nothing in either form.
 TEST_F(GpuTest, PassAndTechniqueNamesAreAnyStrings) {
-    Technique technique = readTechniqueFile(std::filesystem::path(TEXGRAPH_TECHNIQUE_EXAMPLES_DIR) /
-                                            "extra_pass_ab_plus_cd.json");
+    Technique technique = abPlusCdOnExactTexels();
     const std::string name = "c times d\nvec4 notCode;";
     for (auto& stage : technique.stages)
         if (stage.texture.kind == TextureSource::Kind::Pass) stage.texture.pass = name;
     technique.passes.at(0).name = name;
     technique.name = "a b plus c d\n#error not code";
-    for (auto* stages : {&technique.stages, &technique.passes.at(0).stages})
-        for (auto& stage : *stages) {
-            stage.sampler = SamplerDesc::nearest(Wrap::Repeat);
-            stage.texture.mipmaps = false;
-            if (stage.texture.kind == TextureSource::Kind::Procedural) stage.texture.procedural.size = 8;
-        }
-    FormBounds bounds;
-    bounds.fused = bounds.multipass32 = 0.5;
-    expectFormsMatchReference(engine(), "abcd-names", technique, {.size = 16}, bounds);
+    expectFormsMatchReference(engine(), "abcd-names", technique, {.size = 16}, abPlusCdBounds());
 }
 
 TEST_F(GpuTest, EveryExampleTechniqueCompilesInBothForms) {

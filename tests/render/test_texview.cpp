@@ -10,6 +10,7 @@
 #include "texgraph/image_io.hpp"
 #include "texgraph/material_technique.hpp"
 #include "texgraph/plan.hpp"
+#include "texview_run.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -89,13 +90,7 @@ Render renderModel(const std::string& name, const std::vector<std::string>& extr
 // ignores, saying so).
 void expectCleanRun(const Render& render) {
     ASSERT_EQ(render.run.exitCode, 0) << render.run.output;
-    for (const char* bad : {"Validation Error", "Validation Warning", "VUID-"})
-        EXPECT_EQ(render.run.output.find(bad), std::string::npos) << render.run.output;
-    const std::string& text = render.run.output;
-    for (std::size_t at = text.find("warning:"); at != std::string::npos; at = text.find("warning:", at + 1))
-        EXPECT_NE(text.substr(at, text.find('\n', at) - at).find("KHR_xmp is not implemented"),
-                  std::string::npos)
-            << text;
+    expectCleanTexviewOutput(render.run.output, "KHR_xmp is not implemented");
     ASSERT_FALSE(render.linear.empty());
     EXPECT_EQ(countNonFinite(render.linear), 0u);
 }

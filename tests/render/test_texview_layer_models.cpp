@@ -12,6 +12,7 @@
 // Skipped without ../shared.
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
+#include "texview_run.hpp"
 
 #include <array>
 #include <fstream>
@@ -38,13 +39,7 @@ Image linearRender(const fs::path& model, const fs::path& out) {
                                  "--tonemap", "none", "--background", "0,0,0"},
                                 {{"TEXGRAPH_VALIDATION", "1"}});
     EXPECT_EQ(run.exitCode, 0) << run.output;
-    for (const char* bad : {"Validation Error", "Validation Warning", "VUID-"})
-        EXPECT_EQ(run.output.find(bad), std::string::npos) << run.output;
-    for (std::size_t at = run.output.find("warning:"); at != std::string::npos;
-         at = run.output.find("warning:", at + 1))
-        EXPECT_NE(run.output.substr(at, run.output.find('\n', at) - at).find("KHR_xmp is not implemented"),
-                  std::string::npos)
-            << run.output;
+    expectCleanTexviewOutput(run.output, "KHR_xmp is not implemented");
     return run.exitCode == 0 ? readImage(out, ColorSpace::Linear) : Image{};
 }
 

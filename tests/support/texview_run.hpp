@@ -5,9 +5,14 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace texgraph::testing {
+
+// Expects no validation message in a texgraph-view run's output, and no warning line but those that hold
+// `allowedWarning` (none where it is empty).
+void expectCleanTexviewOutput(const std::string& output, std::string_view allowedWarning = {});
 
 // Runs texgraph-view SCENE --out OUT (an .exr) and `arguments`; expects exit 0 and no validation message
 // (nor a warning, where `allowWarnings` is false) and returns what it wrote, linear; empty after a failure.

@@ -4,7 +4,8 @@
 // diffuse lobe lit through it, INTERPOLATEd in by the transmission, then KHR_materials_sheen and _clearcoat
 // as layers over what is below. A parameter a lit function reads is a constant where the material has only
 // factors, and an extra pass that multiplies texture and factor where it has a texture (a stage reads one
-// texture and one constant).
+// texture and one constant). The variant key holds a layer's textures only where the layer is drawn
+// (view_analysis.cpp), so a texture the key has is one to lower.
 #include "gltf/material_lowering.hpp"
 #include "texgraph/image_lighting.hpp"
 
@@ -13,10 +14,6 @@
 
 namespace texgraph::material_lowering {
 namespace {
-
-bool has(const Lowering& l, MaterialSlot slot) {
-    return l.key.has(slot);
-}
 
 // (specular weight, roughness, metallic): glTF's factors times KHR_materials_specular's texture alpha and the
 // metallic-roughness texture's green and blue.
@@ -28,8 +25,8 @@ struct SurfaceParameters {
 SurfaceParameters surfaceParameters(Lowering& l) {
     const float weight = l.material.specular ? l.material.specular->factor : 1.0f;
     const glm::vec3 factors(weight, l.material.roughnessFactor, l.material.metallicFactor);
-    const bool metalRoughTexture = has(l, MaterialSlot::MetallicRoughness);
-    const bool specularTexture = l.key.specular && has(l, MaterialSlot::Specular);
+    const bool metalRoughTexture = l.key.has(MaterialSlot::MetallicRoughness);
+    const bool specularTexture = l.key.has(MaterialSlot::Specular);
     if (!metalRoughTexture && !specularTexture) return {factors, false};
     ExtraPass pass{.name = "surface", .primary = PrimaryColor::Material};
     // (0, g x roughness, b x metallic), then the weight into red: INTERPOLATE(alpha, PREVIOUS, (w, 0, 0))
@@ -63,7 +60,7 @@ void addDielectricF0Pass(Lowering& l) {
     const glm::vec3 f0 = static_cast<float>(dielectricF0(inverseIor)) * color;
     ExtraPass pass{.name = "dielectricF0", .primary = PrimaryColor::Material};
     const CombineChannel one = alpha(CombineFunction::Replace, kConstant);
-    if (l.key.specular && has(l, MaterialSlot::SpecularColor)) {
+    if (l.key.has(MaterialSlot::SpecularColor)) {
         // F0 x colour reaches 1 x 4 only through RGB_SCALE: the constant is the rest.
         const StageFactor factor = stageFactor(std::max({f0.r, f0.g, f0.b, 1e-30f}));
         Stage stage =
@@ -93,7 +90,7 @@ std::vector<Stage> surfaceChain(const Lowering& l, CombineFunction function) {
 std::optional<glm::vec3> volumeAttenuation(Lowering& l) {
     if (!l.material.volume) return std::nullopt;
     const ViewMaterial::Volume& volume = *l.material.volume;
-    if (has(l, MaterialSlot::Transmission) || volume.thickness > 0.0f)
+    if (l.key.has(MaterialSlot::Transmission) || volume.thickness > 0.0f)
         l.result.notes.emplace_back("KHR_materials_volume: the surface is drawn thin-walled (light passes "
                                     "straight through, unbent); thicknessFactor only sets the absorption" +
                                     std::string(" (thicknessTexture not read)"));
@@ -116,7 +113,7 @@ void addTransmission(Lowering& l) {
                                                   kKeepAlpha, glm::vec4(*attenuation, 1.0f))));
     const CombineChannel keep = rgb(CombineFunction::Replace, kPrevious);
     pass.stages.push_back(
-        has(l, MaterialSlot::Transmission)
+        l.key.has(MaterialSlot::Transmission)
             ? textureStage(l.scene, l.material, MaterialSlot::Transmission,
                            combined(keep, alpha(CombineFunction::Modulate, kTexture, kConstant),
                                     glm::vec4(0.0f, 0.0f, 0.0f, factor)),
@@ -138,8 +135,8 @@ void addSheen(Lowering& l) {
     const glm::vec4 value(sheen.color, sheen.roughness);
     CombineChannel layer = rgb(CombineFunction::Sheen, kPrevious, kConstant, kConstant);
     layer.operands[2] = Operand::SrcAlpha;
-    const bool colorTexture = has(l, MaterialSlot::SheenColor),
-               roughnessTexture = has(l, MaterialSlot::SheenRoughness);
+    const bool colorTexture = l.key.has(MaterialSlot::SheenColor),
+               roughnessTexture = l.key.has(MaterialSlot::SheenRoughness);
     if (!colorTexture && !roughnessTexture) {
         l.t.stages.push_back(constantStage(combined(layer, kKeepAlpha, value)));
         return;
@@ -177,7 +174,7 @@ void addClearcoat(Lowering& l) {
     const ViewMaterial::Clearcoat& coat = *l.material.clearcoat;
     float normal = 0.0f; // the surface's unbumped normal
     CombineSource coatTexel = kConstant;
-    if (has(l, MaterialSlot::ClearcoatNormal)) {
+    if (l.key.has(MaterialSlot::ClearcoatNormal)) {
         if (coatSharesNormal(l)) {
             normal = 1.0f;
         } else {
@@ -192,8 +189,8 @@ void addClearcoat(Lowering& l) {
         }
     }
     const CombineChannel layer = rgb(CombineFunction::Clearcoat, kPrevious, kConstant, coatTexel);
-    const bool strengthTexture = has(l, MaterialSlot::Clearcoat),
-               roughnessTexture = has(l, MaterialSlot::ClearcoatRoughness);
+    const bool strengthTexture = l.key.has(MaterialSlot::Clearcoat),
+               roughnessTexture = l.key.has(MaterialSlot::ClearcoatRoughness);
     if (!strengthTexture && !roughnessTexture) {
         l.t.stages.push_back(
             constantStage(combined(layer, kKeepAlpha, glm::vec4(coat.factor, coat.roughness, normal, 1))));
@@ -235,7 +232,7 @@ void addLitSurface(Lowering& l) {
                                 l.material.metallicFactor, 1.0f);
         Stage lit = combined(rgb(CombineFunction::MetallicRoughness, kPrevious, kTexture, kConstant),
                              kKeepAlpha, factors);
-        l.t.stages.push_back(has(l, MaterialSlot::MetallicRoughness)
+        l.t.stages.push_back(l.key.has(MaterialSlot::MetallicRoughness)
                                  ? textureStage(l.scene, l.material, MaterialSlot::MetallicRoughness, lit)
                                  : constantStage(lit));
     } else {
