@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 namespace texbake {
 
@@ -26,6 +27,7 @@ ChartStretch chartStretch(const lm::Scene& scene, const lm::PackedCharts& packed
     ChartStretch result;
     result.charts = packed.charts.size();
     double area = 0.0, weighted = 0.0;
+    std::vector<std::pair<double, double>> byStretch; // (smaller singular value, twice the area)
     for (const lm::Chart& chart : packed.charts) {
         const texgraph::MeshData& mesh = scene.meshes.at(static_cast<std::size_t>(chart.mesh)).geometry;
         for (const std::uint32_t t : chart.triangles) {
@@ -47,20 +49,42 @@ ChartStretch chartStretch(const lm::Scene& scene, const lm::PackedCharts& packed
             result.smallest = std::min(result.smallest, smaller);
             area += twiceArea;
             weighted += twiceArea * smaller;
+            byStretch.emplace_back(smaller, twiceArea);
         }
     }
     if (area > 0.0) result.areaWeighted = weighted / area;
+    std::sort(byStretch.begin(), byStretch.end());
+    double below = 0.0;
+    for (const auto& [smaller, twiceArea] : byStretch) {
+        below += twiceArea;
+        result.percentile1 = smaller;
+        if (below >= 0.01 * area) break;
+    }
     return result;
 }
 
 std::string chartReport(const ChartStretch& stretch, double texelsPerUnit) {
     std::ostringstream text;
     text << stretch.charts << (stretch.charts == 1 ? " chart" : " charts")
-         << "; stretch: smallest singular value " << stretch.smallest << " (area-weighted mean "
-         << stretch.areaWeighted << "); " << texelsPerUnit
-         << " texels per unit in the charts' planes, at least " << texelsPerUnit * stretch.smallest
-         << " on the surface";
+         << "; stretch: smallest singular value " << stretch.smallest << " (99 % of the area at least "
+         << stretch.percentile1 << ", area-weighted mean " << stretch.areaWeighted << "); " << texelsPerUnit
+         << " texels per unit in the charts' planes, at least " << texelsPerUnit * stretch.percentile1
+         << " on 99 % of the surface";
     return text.str();
+}
+
+AtlasUse atlasUse(const lm::BakeResult& result) {
+    AtlasUse use;
+    double texels = 0.0, footprint = 0.0, covered = 0.0;
+    for (const lm::Atlas& atlas : result.atlases) {
+        texels += static_cast<double>(atlas.owner.size());
+        for (const int ring : atlas.dilationRing) {
+            footprint += ring == 0 || ring == 1 ? 1.0 : 0.0;
+            covered += ring == 0 ? 1.0 : 0.0;
+        }
+    }
+    if (texels > 0.0) use = {result.packed.coverage, footprint / texels, covered / texels};
+    return use;
 }
 
 } // namespace texbake

@@ -15,13 +15,25 @@ struct ChartStretch {
     std::size_t charts = 0;
     double smallest = 1.0;     // the smallest singular value of any triangle's map
     double areaWeighted = 1.0; // the smaller singular value, averaged over the charted area
+    // The smaller singular value that 99 % of the charted area is at or above: slivers merged across
+    // creases (lightmap_chart.hpp) can be stretched far more than the rest, on next to no area.
+    double percentile1 = 1.0;
 };
 
 ChartStretch chartStretch(const texgraph::lightmap::Scene& scene,
                           const texgraph::lightmap::PackedCharts& packed);
 
-// "10 charts; stretch: smallest singular value 1 (area-weighted mean 1); 16 texels per unit in the charts'
-// planes, at least 16 on the surface".
+// "10 charts; stretch: smallest singular value 1 (99 % of the area at least 1, area-weighted mean 1); 16
+// texels per unit in the charts' planes, at least 16 on 99 % of the surface".
 std::string chartReport(const ChartStretch& stretch, double texelsPerUnit);
+
+// How much of the atlases the charts use, three ways: their packed rectangles (what the packer fills), the
+// texels a bilinear lookup inside a chart reads (its footprint: covered texels and the first dilated
+// ring; xatlas's "utilization" counts the same, plus padding) and the texels whose centre lies on a
+// triangle (the light the bake computes).
+struct AtlasUse {
+    double rectangles = 0.0, footprints = 0.0, triangles = 0.0;
+};
+AtlasUse atlasUse(const texgraph::lightmap::BakeResult& result);
 
 } // namespace texbake

@@ -3,7 +3,7 @@
 // texel mapped back to the surface and lit by point, spot and directional lights with ray-cast shadows (and,
 // optionally, ambient occlusion). Writes the light map (EXR), a preview (PNG) and the model with its
 // light-map UV set (glTF).
-#include "atlas_size.hpp"
+#include "bake_defaults.hpp"
 #include "chart_report.hpp"
 #include "program.hpp"
 #include "progress_bar.hpp"
@@ -27,11 +27,17 @@ int main(int argc, char** argv) {
     app.add_option("--out", out, "Output folder")->required();
     app.add_option("--lights", lightsFile,
                    "Lights file (JSON); default: the model's KHR_lights_punctual lights");
-    app.add_option("--texels-per-unit", options.packing.texelsPerUnit, "Light-map texels per world unit")
-        ->capture_default_str()
+    double texelsPerUnit = 0.0;
+    app.add_option("--texels-per-unit", texelsPerUnit,
+                   "Light-map texels per world unit (default: about 65536 texels over the scene's surface)")
         ->check(CLI::PositiveNumber);
     app.add_option("--angle", options.charting.maxAngleDegrees,
-                   "Largest angle between a chart's normals, degrees")
+                   "Largest angle between neighbouring triangles' normals in one chart (a crease), degrees")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 89.0));
+    app.add_option("--plane-angle", options.charting.maxPlaneAngleDegrees,
+                   "Largest angle between a triangle and its chart's plane, degrees: the stretch bound "
+                   "(texels shrink to cos(angle) at worst)")
         ->capture_default_str()
         ->check(CLI::Range(0.0, 89.0));
     app.add_option("--padding", options.packing.padding, "Texels between charts")
@@ -39,8 +45,8 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0, 64));
     int atlasSize = 0;
     app.add_option("--atlas-size", atlasSize,
-                   "Width and height of each atlas, texels (default: the smallest power of two from 64 that "
-                   "holds every chart unsplit in one atlas)")
+                   "Width and height of each atlas, texels (default: the smallest multiple of 16 that holds "
+                   "every chart unsplit in one atlas)")
         ->check(CLI::Range(8, 16384));
     app.add_option("--ao", aoSamples, "Ambient-occlusion samples per texel (overrides the lights file)")
         ->check(CLI::Range(0, 4096));
@@ -80,6 +86,8 @@ int main(int argc, char** argv) {
             std::cerr
                 << "texgraph-bake: warning: no lights and no ambient occlusion: the light map is black\n";
 
+        options.packing.texelsPerUnit =
+            texelsPerUnit > 0.0 ? texelsPerUnit : texbake::chosenTexelsPerUnit(scene);
         options.packing.atlasSize = atlasSize > 0 ? atlasSize : texbake::chosenAtlasSize(scene, options);
         texgraph::program::ProgressBar bar("texgraph-bake");
         options.progress = [&bar](std::string_view stage, double fraction) { bar.update(stage, fraction); };
@@ -87,11 +95,15 @@ int main(int argc, char** argv) {
         const auto written = lm::writeBakeOutputs(out, stem, result, *document);
 
         const auto& stats = result.stats;
+        const texbake::AtlasUse use = texbake::atlasUse(result);
+        auto percent = [](double fraction) { return static_cast<int>(100.0 * fraction + 0.5); };
         std::cout << "texgraph-bake: " << stem << ": " << scene.meshes.size() << " meshes, "
                   << result.packed.charts.size() << " charts (" << result.packed.splitCount << " split) in "
                   << result.packed.atlasCount << " " << options.packing.atlasSize << "x"
-                  << options.packing.atlasSize << " atlas(es), "
-                  << static_cast<int>(100.0 * result.packed.coverage + 0.5) << "% used\n"
+                  << options.packing.atlasSize << " atlas(es), " << percent(use.rectangles) << "% used ("
+                  << percent(use.footprints) << "% in the charts' bilinear footprints, "
+                  << percent(use.triangles) << "% under triangles) at " << options.packing.texelsPerUnit
+                  << " texels per unit\n"
                   << "texgraph-bake: " << stats.coveredTexels << " texels baked (" << stats.fallbackTexels
                   << " at sliver centroids), " << stats.dilatedTexels << " dilated, "
                   << stats.skippedTriangles << " degenerate triangles skipped; " << stats.shadowRays

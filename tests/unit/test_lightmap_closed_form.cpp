@@ -170,7 +170,15 @@ TEST(LightmapClosedForm, LookupsAtUv1OnASphereGiveTheLightAtThePoint) {
     std::cout << "sphere lookups: mean relative error " << sum / points << ", worst " << worst << " over "
               << points << " points\n";
     EXPECT_LT(sum / points, 0.002);
-    EXPECT_LT(worst, 0.02);
+    // Charts reach 45 degrees from their plane, where a texel spans up to 1 / cos 45 = 1.41 times its
+    // planar size on the surface: bilinear interpolation's error grows with the square of the spacing,
+    // so the bound of 2 % that held for charts within 10 degrees doubles.
+    EXPECT_LT(worst, 0.04);
+    // The mapping holds for charts the packer turned as well as for upright ones.
+    EXPECT_TRUE(std::any_of(result.packed.placements.begin(), result.packed.placements.end(),
+                            [](const ChartPlacement& p) { return p.turned; }));
+    EXPECT_TRUE(std::any_of(result.packed.placements.begin(), result.packed.placements.end(),
+                            [](const ChartPlacement& p) { return !p.turned; }));
 }
 
 } // namespace

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <iostream>
 #include <regex>
 
 namespace texgraph::testing {
@@ -55,28 +56,28 @@ TEST_F(Texbake, BuiltinRoomWritesItsOutputs) {
 }
 
 // A chart that gets fewer than 4 x 4 texels is reported with its mesh and the density that would give it
-// 4 x 4: WaterBottle at the default 16 texels per unit is all slivers (700 charts, each thinner than a
-// texel), which no density fixes; the built-in room's charts are all large enough, and nothing is said.
+// 4 x 4: WaterBottle at 16 texels per unit (the whole bottle about 5 texels tall) is 35 charts, each too
+// small; the built-in room's charts are all large enough, and nothing is said.
 TEST_F(Texbake, ChartsWithTooFewTexelsAreReported) {
     const auto room = runProgram("texgraph-bake", {"--builtin", "room", "--out", (dir_ / "room").string()});
     ASSERT_EQ(room.exitCode, 0) << room.output;
     EXPECT_EQ(room.output.find("texels (the thinnest"), std::string::npos) << room.output;
     const fs::path model = fs::path(TEXGRAPH_SHARED_DIR) / "assets/models/WaterBottle/glTF/WaterBottle.gltf";
     if (!fs::exists(model)) GTEST_SKIP() << model.string() << ": ../shared is absent";
-    const auto bottle = runProgram("texgraph-bake", {model.string(), "--out", (dir_ / "bottle").string()});
+    const auto bottle = runProgram(
+        "texgraph-bake", {model.string(), "--out", (dir_ / "bottle").string(), "--texels-per-unit", "16"});
     ASSERT_EQ(bottle.exitCode, 0) << bottle.output;
     const std::regex warning(
-        "texgraph-bake: warning: [^\n]*mesh 0 \"WaterBottle\"[^\n]*: 700 of 700 charts get "
+        "texgraph-bake: warning: [^\n]*mesh 0 \"WaterBottle\"[^\n]*: ([0-9]+) of \\1 charts get "
         "fewer than 4 x 4 texels \\(the thinnest is [0-9.e-]+ units across\\); "
-        "--texels-per-unit [0-9]+ would give each 4 x 4, more than 64 times the density "
-        "baked at: such slivers need merging into their neighbours, not more texels\n");
+        "--texels-per-unit [0-9]+ would give each 4 x 4\n");
     EXPECT_TRUE(std::regex_search(bottle.output, warning)) << bottle.output;
 }
 
 // The chart report: two triangles folded by 8 degrees along their shared edge are one chart (within the
-// 10-degree angle), projected onto the first's plane: the second's map to it compresses by cos 8 =
-// 0.990268 across the fold, so the smallest singular value is that, and the area-weighted mean (equal
-// areas) (1 + cos 8) / 2.
+// 30-degree crease angle), projected onto the plane of their mean normal, halfway between them: each
+// one's map compresses by cos 4 = 0.997564 across the fold, so the smallest singular value, the 1 %
+// percentile and the area-weighted mean are all that.
 TEST_F(Texbake, ChartReportGivesTheProjectionsStretch) {
     const double tilt = glm::radians(8.0);
     texgraph::testing::GltfBuilder b;
@@ -92,41 +93,79 @@ TEST_F(Texbake, ChartReportGivesTheProjectionsStretch) {
     d["nodes"] = nlohmann::json::array({{{"mesh", 0}}});
     d["scenes"] = nlohmann::json::array({{{"nodes", {0}}}});
     const fs::path model = b.write(dir_ / "fold");
-    const auto result = runProgram("texgraph-bake", {model.string(), "--out", (dir_ / "fold-out").string()});
+    const auto result = runProgram(
+        "texgraph-bake", {model.string(), "--out", (dir_ / "fold-out").string(), "--texels-per-unit", "16"});
     ASSERT_EQ(result.exitCode, 0) << result.output;
     const std::regex report(
-        "texgraph-bake: 1 chart; stretch: smallest singular value ([0-9.]+) \\(area-weighted "
-        "mean ([0-9.]+)\\); 16 texels per unit in the charts' planes, at least ([0-9.]+) on "
-        "the surface\n");
+        "texgraph-bake: 1 chart; stretch: smallest singular value ([0-9.]+) \\(99 % of the area at least "
+        "([0-9.]+), area-weighted mean ([0-9.]+)\\); 16 texels per unit in the charts' planes, at least "
+        "([0-9.]+) on 99 % of the surface\n");
     std::smatch match;
     ASSERT_TRUE(std::regex_search(result.output, match, report)) << result.output;
-    EXPECT_NEAR(std::stod(match[1]), std::cos(tilt), 1e-5);
-    EXPECT_NEAR(std::stod(match[2]), (1.0 + std::cos(tilt)) / 2.0, 1e-5);
-    EXPECT_NEAR(std::stod(match[3]), 16.0 * std::cos(tilt), 1e-4);
+    const double halfTilt = std::cos(tilt / 2.0);
+    EXPECT_NEAR(std::stod(match[1]), halfTilt, 1e-5);
+    EXPECT_NEAR(std::stod(match[2]), halfTilt, 1e-5);
+    EXPECT_NEAR(std::stod(match[3]), halfTilt, 1e-5);
+    EXPECT_NEAR(std::stod(match[4]), 16.0 * halfTilt, 1e-3);
 }
 
-// Without --atlas-size the atlas is the smallest power of two from 64 that holds every chart unsplit:
-// BoxTextured's six faces at 16 texels per unit fill 59 % of 64 x 64 (1 % of the former default 512 x 512),
-// WaterBottle's 700 charts 72 % of 128 x 128; the built-in room's shelves need 512 x 512 (16 %).
+// Without --texels-per-unit the density gives the scene's surface about 65536 texels, and without
+// --atlas-size the atlas is the smallest multiple of 16 that holds every chart unsplit: the built-in room
+// at 20.9 texels per unit fills 69 % of 320 x 320, BoxTextured's six faces 63 % of 336 x 336 (two rows of
+// three squares), WaterBottle's 82 charts 88 % of 368 x 368 at 746 texels per unit.
 TEST_F(Texbake, WithoutAnAtlasSizeTheSmallestThatHoldsTheChartsIsChosen) {
     const auto atlasLine = [&](const std::vector<std::string>& arguments) {
         const auto result = runProgram("texgraph-bake", arguments);
         EXPECT_EQ(result.exitCode, 0) << result.output;
         std::smatch match;
-        const std::regex line("charts \\(0 split\\) in 1 ([0-9]+x[0-9]+) atlas\\(es\\), ([0-9]+)% used");
-        return std::regex_search(result.output, match, line) ? match[1].str() + " " + match[2].str() + "%"
-                                                             : result.output;
+        const std::regex line("charts \\(0 split\\) in 1 ([0-9]+x[0-9]+) atlas\\(es\\), ([0-9]+)% used "
+                              "\\([0-9]+% in the charts' bilinear footprints, [0-9]+% under triangles\\) at ([0-9.]+) "
+                              "texels per unit");
+        return std::regex_search(result.output, match, line)
+                   ? match[1].str() + " " + match[2].str() + "% " + match[3].str()
+                   : result.output;
     };
-    EXPECT_EQ(atlasLine({"--builtin", "room", "--out", (dir_ / "room").string()}), "512x512 16%");
+    EXPECT_EQ(atlasLine({"--builtin", "room", "--out", (dir_ / "room").string()}), "320x320 69% 20.9");
     const fs::path models = fs::path(TEXGRAPH_SHARED_DIR) / "assets/models";
     if (!fs::exists(models)) GTEST_SKIP() << models.string() << ": ../shared is absent";
     const auto lights = fs::path(TEXGRAPH_TECHNIQUE_EXAMPLES_DIR) / ".." / "bake" / "box_lights.json";
     EXPECT_EQ(atlasLine({(models / "BoxTextured/glTF/BoxTextured.gltf").string(), "--lights", lights.string(),
                          "--out", (dir_ / "box").string()}),
-              "64x64 59%");
+              "336x336 63% 105");
     EXPECT_EQ(atlasLine({(models / "WaterBottle/glTF/WaterBottle.gltf").string(), "--out",
                          (dir_ / "bottle").string()}),
-              "128x128 72%");
+              "368x368 88% 746");
+}
+
+// The figures the README gives for the shared models at texgraph-bake's defaults: the chart count may
+// not grow and the atlas use may not fall below them (and never below 60 %); a change to charting or
+// packing that moves them updates them here and there.
+TEST_F(Texbake, ChartCountsAndAtlasUseOnTheSharedModelsHoldTheirFigures) {
+    const fs::path models = fs::path(TEXGRAPH_SHARED_DIR) / "assets/models";
+    if (!fs::exists(models)) GTEST_SKIP() << models.string() << ": ../shared is absent";
+    struct Figure {
+        const char* model;
+        int charts, usedPercent;
+    };
+    for (const Figure& figure :
+         {Figure{"WaterBottle", 82, 88}, Figure{"BoxTextured", 6, 63}, Figure{"CesiumMan", 59, 86},
+          Figure{"ClearCoatTest", 361, 94}, Figure{"MaterialsVariantsShoe", 255, 91},
+          Figure{"LightsPunctualLamp", 183, 91}, Figure{"SpecularTest", 400, 90},
+          Figure{"TransmissionTest", 180, 90}, Figure{"TextureSettingsTest", 36, 65},
+          Figure{"NormalTangentTest", 110, 90}}) {
+        const fs::path model = models / figure.model / "glTF" / (std::string(figure.model) + ".gltf");
+        const auto result =
+            runProgram("texgraph-bake", {model.string(), "--out", (dir_ / figure.model).string()});
+        ASSERT_EQ(result.exitCode, 0) << result.output;
+        std::smatch match;
+        const std::regex line(
+            ": [0-9]+ meshes, ([0-9]+) charts \\(0 split\\) in 1 [0-9x]+ atlas\\(es\\), ([0-9]+)% used");
+        ASSERT_TRUE(std::regex_search(result.output, match, line)) << result.output;
+        const int charts = std::stoi(match[1]), used = std::stoi(match[2]);
+        std::cout << figure.model << ": " << charts << " charts, " << used << " % of the atlas used\n";
+        EXPECT_LE(charts, figure.charts) << figure.model;
+        EXPECT_GE(used, std::max(60, figure.usedPercent - 1)) << figure.model;
+    }
 }
 
 TEST_F(Texbake, BoxTexturedWritesItsOutputs) {
@@ -134,8 +173,9 @@ TEST_F(Texbake, BoxTexturedWritesItsOutputs) {
     if (!fs::exists(model)) GTEST_SKIP() << model.string() << ": ../shared is absent";
     const auto lights = fs::path(TEXGRAPH_TECHNIQUE_EXAMPLES_DIR) / ".." / "bake" / "box_lights.json";
     const auto out = dir_ / "box";
-    const auto result = runProgram("texgraph-bake", {model.string(), "--out", out.string(), "--lights",
-                                                     lights.string(), "--atlas-size", "64"});
+    const auto result =
+        runProgram("texgraph-bake", {model.string(), "--out", out.string(), "--lights", lights.string(),
+                                     "--atlas-size", "64", "--texels-per-unit", "16"});
     ASSERT_EQ(result.exitCode, 0) << result.output;
     for (const char* file : {"BoxTextured_lightmap.exr", "BoxTextured_lightmap.png", "BoxTextured.gltf",
                              "BoxTextured.bin", "CesiumLogoFlat.png"})

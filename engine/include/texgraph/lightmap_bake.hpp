@@ -71,6 +71,10 @@ struct BakeResult {
     BakeStats stats;
 };
 
+// The charting options bake uses: `options.charting`, with smallChartSide set to 4 texels at the packing's
+// density when it is 0 (a chart narrower than that gets too few texels to show its light).
+ChartingOptions bakeChartingOptions(const BakeOptions& options);
+
 // Charts, packs and bakes `scene`. Texels of a chart whose triangles contain no texel centre at all (a
 // sliver thinner than a texel) are still baked: the texel holding the centroid of the chart's largest
 // triangle is baked at that centroid, and the rest of the chart's rectangle is dilated from it. Throws

@@ -12,9 +12,23 @@
 namespace texgraph::lightmap {
 
 struct ChartingOptions {
-    // A triangle joins a chart when its normal is within this angle of the chart's normal (the normal of
-    // the chart's first, largest triangle). Must be in [0, 89].
-    double maxAngleDegrees = 10.0;
+    // A triangle joins a chart across an edge when its normal is within this angle of the normal of the
+    // chart's triangle on the other side of the edge: a crease sharper than this ends a chart, a smooth
+    // surface does not. Must be in [0, 89].
+    double maxAngleDegrees = 30.0;
+    // ... and within this angle of the chart's plane (the normal of its first, largest triangle), which
+    // bounds the distortion: the orthographic projection shortens no direction of a triangle at angle θ to
+    // less than cos θ of its length (the smaller singular value of its map; 1 along the plane), so a chart
+    // at 45° keeps at least 0.71 of the texel density in every direction. Must be in [0, 89].
+    double maxPlaneAngleDegrees = 45.0;
+    // When > 0 (world units), a chart whose area is less than smallChartSide² is merged into a
+    // neighbouring chart (one it shares an edge with) if each of its triangles is within
+    // maxMergeAngleDegrees of that chart's plane and its projection overlaps none of that chart's triangles:
+    // creases do not stop a merge, the distortion bound does (cos 60° = 0.5 for these few texels). A
+    // sliver, narrower than smallChartSide / 4, merges at any angle below 87°: it moves on the surface by
+    // less than its width. bake sets smallChartSide to 4 texels when it is 0.
+    double smallChartSide = 0.0;
+    double maxMergeAngleDegrees = 60.0; // must be in [0, 89]
 };
 
 // One chart: its triangles and the plane they are projected onto. A point p of the chart has plane
@@ -49,8 +63,9 @@ struct MeshCharts {
 
 // Groups `mesh`'s triangles into charts by growing each chart from the largest triangle not yet charted
 // across shared edges (positions shared exactly, whether or not the index is), adding a neighbour when its
-// normal is within the angle and its projection overlaps none of the chart's triangles; a triangle left
-// out starts a chart of its own later. Every charted triangle is in exactly one chart.
+// normal is within both angles of ChartingOptions and its projection overlaps none of the chart's
+// triangles; a triangle left out starts a chart of its own later. Small charts are then merged into their
+// neighbours (smallChartSide). Every charted triangle is in exactly one chart.
 MeshCharts buildCharts(const MeshData& mesh, int meshIndex, const ChartingOptions& options = {});
 
 // Whether the interiors of two triangles in the plane intersect (touching edges and corners do not count;

@@ -1,7 +1,7 @@
 // Combining the charts into light-map atlases (the lecture's "combine sections of the chosen planes into
 // larger maps"): each chart becomes a rectangle of texels, scaled by texels per world unit, and rectangles
-// are packed on shelves into square atlases. A chart owns every texel of its rectangle: the texels its
-// triangles cover, a one-texel ring that bilinear lookups inside the chart reach, and half the padding on
+// are packed into square atlases, each turned by 90 degrees where that fits better. A chart owns every
+// texel of its rectangle: the texels its triangles cover, a one-texel ring that bilinear lookups inside the chart reach, and half the padding on
 // each side, so that rectangles of neighbouring charts are `padding` texels apart beyond those rings.
 #pragma once
 
@@ -31,6 +31,7 @@ struct ChartPlacement {
     glm::dvec2 corner{0.0};
     glm::dvec2 anchor{0.0};
     double texelsPerUnit = 1.0;
+    bool turned = false; // packCharts turned the chart (its axes) by 90 degrees to fit it better
 
     glm::dvec2 atlasFromPlane(const glm::dvec2& p) const {
         return corner + texelsPerUnit * glm::dvec2(p.x - anchor.x, anchor.y - p.y);
@@ -55,7 +56,8 @@ struct PackedCharts {
 // The rectangle size a chart needs, in texels.
 glm::ivec2 chartRectSize(const Chart& chart, const PackOptions& options);
 
-// Packs the charts of all meshes (`charts[m]` are mesh m's). A chart whose rectangle is larger than an atlas
+// Packs the charts of all meshes (`charts[m]` are mesh m's); a chart placed turned has its axes turned
+// (Chart::axisU becomes axisV, axisV becomes -axisU), so ChartPlacement's mapping is unchanged. A chart whose rectangle is larger than an atlas
 // is split (splitChart) until every piece fits; one triangle too large for an atlas is an error naming the
 // mesh and the triangle. All of a mesh's charts go to one atlas, a new one when the current is full; a mesh
 // whose charts do not fit in an empty atlas is an error naming it. Throws texgraph::Error for bad options.

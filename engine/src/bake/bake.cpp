@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -101,13 +102,22 @@ std::vector<glm::dvec3> lightSamples(const std::vector<TexelSample>& samples, co
 
 } // namespace
 
+ChartingOptions bakeChartingOptions(const BakeOptions& options) {
+    ChartingOptions charting = options.charting;
+    if (charting.smallChartSide == 0.0 && options.packing.texelsPerUnit > 0.0 &&
+        std::isfinite(options.packing.texelsPerUnit))
+        charting.smallChartSide = 4.0 / options.packing.texelsPerUnit;
+    return charting;
+}
+
 BakeResult bake(const Scene& scene, const BakeOptions& options) {
     if (options.threads < 0) throw Error("thread count must not be negative");
     BakeResult result;
     const auto chartingStart = Clock::now();
+    const ChartingOptions charting = bakeChartingOptions(options);
     std::vector<MeshCharts> charts;
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
-        charts.push_back(buildCharts(scene.meshes[m].geometry, static_cast<int>(m), options.charting));
+        charts.push_back(buildCharts(scene.meshes[m].geometry, static_cast<int>(m), charting));
         result.stats.skippedTriangles += charts.back().skippedTriangles.size();
         report(options, "charting", static_cast<double>(m + 1) / static_cast<double>(scene.meshes.size()));
     }

@@ -1,6 +1,8 @@
 // Growing charts: from the largest uncharted triangle across shared edges to neighbours that face within
-// the angle of the chart's normal and whose projection overlaps none of the chart's triangles.
+// the crease angle of the triangle they border and the plane angle of the chart's normal, and whose
+// projection overlaps none of the chart's triangles; then small charts merge into their neighbours.
 #include "bake/chart_grid.hpp"
+#include "bake/chart_merging.hpp"
 #include "bake/triangle_geometry.hpp"
 #include "texgraph/error.hpp"
 #include "texgraph/lightmap_chart.hpp"
@@ -64,16 +66,50 @@ glm::dvec3 perpendicular(const glm::dvec3& normal) {
 class ChartGrower {
 public:
     ChartGrower(const MeshData& mesh, const std::vector<TriangleGeometry>& triangles,
-                const std::vector<std::vector<std::uint32_t>>& neighbours, double cosLimit)
-        : mesh_(mesh), triangles_(triangles), neighbours_(neighbours), cosLimit_(cosLimit),
-          chartOf_(triangles.size(), -1), rejectedBy_(triangles.size(), -1) {}
+                const std::vector<std::vector<std::uint32_t>>& neighbours, double cosCrease, double cosPlane)
+        : mesh_(mesh), triangles_(triangles), neighbours_(neighbours), cosCrease_(cosCrease),
+          cosPlane_(cosPlane), chartOf_(triangles.size(), -1), rejectedBy_(triangles.size(), -1) {}
 
     bool charted(std::uint32_t t) const { return chartOf_[t] >= 0; }
 
     Chart grow(std::uint32_t seed, int meshIndex, int chartIndex) {
+        Chart first = growAbout(seed, triangles_[seed].normal, meshIndex, chartIndex);
+        // Centring the plane: the area-weighted mean normal of what grew leaves the plane angle the most
+        // room on every side, so growing again about it reaches further where the seed sat at the edge
+        // of what was left (on a cylinder, charts of 90 degrees of arc instead of 45). The larger wins.
+        glm::dvec3 mean(0.0);
+        for (std::uint32_t t : first.triangles)
+            mean += triangles_[t].area * triangles_[t].normal;
+        const double length = glm::length(mean);
+        if (first.triangles.size() < 2 || !(length > 0.0)) return first;
+        const glm::dvec3 centred = mean / length;
+        if (glm::dot(centred, first.normal) > 1.0 - 1e-12) return first;
+        const double firstArea = area(first);
+        release(first);
+        Chart second = growAbout(seed, centred, meshIndex, chartIndex);
+        if (area(second) >= firstArea) return second;
+        release(second);
+        return growAbout(seed, triangles_[seed].normal, meshIndex, chartIndex);
+    }
+
+private:
+    double area(const Chart& chart) const {
+        double sum = 0.0;
+        for (std::uint32_t t : chart.triangles)
+            sum += triangles_[t].area;
+        return sum;
+    }
+    void release(const Chart& chart) {
+        for (std::uint32_t t : chart.triangles)
+            chartOf_[t] = -1;
+    }
+
+    // Grows a chart from `seed` projected along `normal` (the seed joins whatever its angle to it).
+    Chart growAbout(std::uint32_t seed, const glm::dvec3& normal, int meshIndex, int chartIndex) {
+        const int trial = ++trials_;
         Chart chart;
         chart.mesh = meshIndex;
-        chart.normal = triangles_[seed].normal;
+        chart.normal = normal;
         chart.origin = triangles_[seed].p[0];
         chart.axisU = perpendicular(chart.normal);
         chart.axisV = glm::cross(chart.normal, chart.axisU);
@@ -94,10 +130,13 @@ public:
             const std::uint32_t t = queue.front();
             queue.pop_front();
             for (std::uint32_t candidate : neighbours_[t]) {
-                if (charted(candidate) || rejectedBy_[candidate] == chartIndex ||
+                if (charted(candidate) || rejectedBy_[candidate] == trial ||
                     !triangles_[candidate].valid)
                     continue;
-                if (glm::dot(triangles_[candidate].normal, chart.normal) < cosLimit_) continue;
+                const glm::dvec3& normal = triangles_[candidate].normal;
+                if (glm::dot(normal, triangles_[t].normal) < cosCrease_ ||
+                    glm::dot(normal, chart.normal) < cosPlane_)
+                    continue;
                 glm::dvec2 corners[3];
                 project(chart, candidate, corners);
                 grid.candidates(corners, nearby);
@@ -105,7 +144,7 @@ public:
                     return trianglesOverlap2d(corners, projected_[local].data(), tolerance);
                 });
                 if (overlaps) {
-                    rejectedBy_[candidate] = chartIndex; // it folds over this chart: another chart takes it
+                    rejectedBy_[candidate] = trial; // it folds over this chart: another chart takes it
                     continue;
                 }
                 add(chart, grid, candidate, chartIndex, corners);
@@ -116,7 +155,6 @@ public:
         return chart;
     }
 
-private:
     void project(const Chart& chart, std::uint32_t t, glm::dvec2 corners[3]) const {
         for (int corner = 0; corner < 3; ++corner)
             corners[corner] = chart.project(triangles_[t].p[corner]);
@@ -131,17 +169,26 @@ private:
     const MeshData& mesh_;
     const std::vector<TriangleGeometry>& triangles_;
     const std::vector<std::vector<std::uint32_t>>& neighbours_;
-    double cosLimit_;
+    double cosCrease_, cosPlane_;
     std::vector<int> chartOf_;
-    std::vector<int> rejectedBy_;
+    std::vector<int> rejectedBy_; // the growth trial that found the triangle folding over its chart
+    int trials_ = 0;
     std::vector<std::array<glm::dvec2, 3>> projected_; // the current chart's triangles, in grid order
 };
 
 } // namespace
 
 MeshCharts buildCharts(const MeshData& mesh, int meshIndex, const ChartingOptions& options) {
-    if (!(options.maxAngleDegrees >= 0.0 && options.maxAngleDegrees <= 89.0))
-        throw Error("chart angle must be in [0, 89] degrees, got " + std::to_string(options.maxAngleDegrees));
+    auto checkAngle = [](double degrees, const char* what) {
+        if (!(degrees >= 0.0 && degrees <= 89.0))
+            throw Error(std::string(what) + " must be in [0, 89] degrees, got " + std::to_string(degrees));
+    };
+    checkAngle(options.maxAngleDegrees, "chart angle");
+    checkAngle(options.maxPlaneAngleDegrees, "chart plane angle");
+    checkAngle(options.maxMergeAngleDegrees, "chart merge angle");
+    if (!(options.smallChartSide >= 0.0 && std::isfinite(options.smallChartSide)))
+        throw Error("small chart side must be a finite number >= 0, got " +
+                    std::to_string(options.smallChartSide));
     const std::uint32_t count = triangleCount(mesh);
     std::vector<TriangleGeometry> triangles(count);
     MeshCharts result;
@@ -158,11 +205,15 @@ MeshCharts buildCharts(const MeshData& mesh, int meshIndex, const ChartingOption
                      [&](std::uint32_t a, std::uint32_t b) { return triangles[a].area > triangles[b].area; });
     const auto neighbours = edgeNeighbours(mesh);
     // A little slack so that exactly co-planar triangles join at an angle of 0.
-    const double cosLimit = std::cos(options.maxAngleDegrees * (3.14159265358979323846 / 180.0)) - 1e-9;
-    ChartGrower grower(mesh, triangles, neighbours, cosLimit);
+    auto cosine = [](double degrees) { return std::cos(degrees * (3.14159265358979323846 / 180.0)) - 1e-9; };
+    const double cosPlane = cosine(options.maxPlaneAngleDegrees);
+    ChartGrower grower(mesh, triangles, neighbours, cosine(options.maxAngleDegrees), cosPlane);
     for (std::uint32_t seed : order)
         if (!grower.charted(seed))
             result.charts.push_back(grower.grow(seed, meshIndex, static_cast<int>(result.charts.size())));
+    if (options.smallChartSide > 0.0)
+        mergeSmallCharts(mesh, triangles, neighbours, cosine(options.maxMergeAngleDegrees),
+                         options.smallChartSide, result.charts);
     return result;
 }
 
