@@ -3,7 +3,7 @@ add_compile_options(${TEXGRAPH_DRIVER_COMPILE_OPTIONS})
 #
 # What every texgraph program shares: engine flags (device, validation, caches), exit codes, error printing.
 add_library(texgraph_program STATIC common/program.cpp common/technique_sample.cpp common/alpha_forest.cpp
-            common/baked_room.cpp common/progress_bar.cpp)
+            common/baked_room.cpp common/progress_bar.cpp common/environment_option.cpp)
 target_include_directories(texgraph_program PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(texgraph_program PUBLIC texgraph::engine CLI11::CLI11)
 # One precompiled header for every program: CLI11 and the public headers (vulkan_raii.hpp among them) are
@@ -40,7 +40,7 @@ function(texgraph_benchmark folder)
   target_link_libraries(texgraph-${folder} PRIVATE texgraph_bench)
 endfunction()
 
-foreach(folder bench-techniques bench-lightmap bench-alpha bench-bump bench-displacement bench-envmap
+foreach(folder bench-techniques bench-lightmap bench-bake bench-alpha bench-bump bench-displacement bench-envmap
                bench-coordinates bench-filtering bench-view bench-scenes)
   texgraph_benchmark(${folder})
 endforeach()

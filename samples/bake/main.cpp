@@ -1,18 +1,23 @@
 // texgraph-bake: bakes light maps for a glTF model or a built-in scene, as the lecture's "Light Mapping"
 // describes: charts of near co-planar triangles, projected onto their planes and packed into atlases; every
-// texel mapped back to the surface and lit by point, spot and directional lights with ray-cast shadows (and,
-// optionally, ambient occlusion). Writes the light map (EXR), a preview (PNG) and the model with its
-// light-map UV set (glTF).
+// texel mapped back to the surface and lit by point, spot and directional lights with ray-cast shadows, by
+// a sky, by emissive surfaces and by light bounced off other surfaces (Monte Carlo paths), and optionally
+// ambient occlusion. Writes the light map (EXR), a preview (PNG) and the model with its light-map UV set
+// (glTF).
 #include "bake_defaults.hpp"
-#include "chart_report.hpp"
+#include "bake_summary.hpp"
+#include "environment_option.hpp"
 #include "program.hpp"
 #include "progress_bar.hpp"
+#include "texgraph/environment_sources.hpp"
 #include "texgraph/gltf_mesh_io.hpp"
 #include "texgraph/lightmap_bake.hpp"
 #include "texgraph/lightmap_outputs.hpp"
 #include "undersampled_charts.hpp"
 
+#include <algorithm>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 namespace lm = texgraph::lightmap;
@@ -50,6 +55,21 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(8, 16384));
     app.add_option("--ao", aoSamples, "Ambient-occlusion samples per texel (overrides the lights file)")
         ->check(CLI::Range(0, 4096));
+    app.add_option("--bounces", options.bounces, "Diffuse bounces of the indirect light")
+        ->capture_default_str()
+        ->check(CLI::Range(0, 16));
+    app.add_option("--samples", options.samples,
+                   "Paths per texel for the indirect light (sky, emissive surfaces, bounces)")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 65536));
+    std::string env;
+    double envIntensity = 1.0;
+    app.add_option("--env", env,
+                   "Sky light: procedural, a folder of cube faces, or an image (equirectangular .hdr/.exr or "
+                   "a cross), as texgraph-view reads them");
+    app.add_option("--env-intensity", envIntensity, "Scale of the sky's radiance")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1e6));
     app.add_option("--threads", options.threads, "Worker threads (0: one per hardware thread)")
         ->capture_default_str()
         ->check(CLI::Range(0, 256));
@@ -80,11 +100,32 @@ int main(int argc, char** argv) {
             stem = std::filesystem::path(model).stem().string();
         }
         if (lights) scene.lights = *lights;
+        if (!env.empty()) {
+            // The environment's map frame has +z up; the scene's (glTF's) +y, as texgraph-view draws it.
+            // radianceOf refers to the images: they live as long as the sky's function.
+            const auto images = std::make_shared<const texgraph::EnvironmentImages>(
+                texgraph::program::loadEnvironment(texgraph::program::environmentSource(env, 128)));
+            scene.lights.sky = {.radiance =
+                                    [images](const glm::dvec3& d) {
+                                        return texgraph::sampleEnvironment(*images,
+                                                                           texgraph::mapDirectionOfFile(d));
+                                    },
+                                .intensity = envIntensity};
+        }
+        if (builtin.empty()) {
+            std::vector<std::string> warnings;
+            texgraph::applyTextureMeans(scene.meshes, warnings);
+            for (const auto& warning : warnings)
+                std::cerr << "texgraph-bake: warning: " << warning << "\n";
+        }
         if (aoSamples >= 0) options.aoSamples = aoSamples;
-        if (scene.lights.lights.empty() &&
+        const bool emits =
+            std::any_of(scene.meshes.begin(), scene.meshes.end(),
+                        [](const lm::SceneMesh& mesh) { return mesh.emission != glm::dvec3(0.0); });
+        if (scene.lights.lights.empty() && !scene.lights.sky.radiance && !emits &&
             options.aoSamples.value_or(scene.lights.ambientOcclusion.samples) == 0)
-            std::cerr
-                << "texgraph-bake: warning: no lights and no ambient occlusion: the light map is black\n";
+            std::cerr << "texgraph-bake: warning: no lights, no sky, no emissive surface and no ambient "
+                         "occlusion: the light map is black\n";
 
         options.packing.texelsPerUnit =
             texelsPerUnit > 0.0 ? texelsPerUnit : texbake::chosenTexelsPerUnit(scene);
@@ -94,26 +135,7 @@ int main(int argc, char** argv) {
         const lm::BakeResult result = lm::bake(scene, options);
         const auto written = lm::writeBakeOutputs(out, stem, result, *document);
 
-        const auto& stats = result.stats;
-        const texbake::AtlasUse use = texbake::atlasUse(result);
-        auto percent = [](double fraction) { return static_cast<int>(100.0 * fraction + 0.5); };
-        std::cout << "texgraph-bake: " << stem << ": " << scene.meshes.size() << " meshes, "
-                  << result.packed.charts.size() << " charts (" << result.packed.splitCount << " split) in "
-                  << result.packed.atlasCount << " " << options.packing.atlasSize << "x"
-                  << options.packing.atlasSize << " atlas(es), " << percent(use.rectangles) << "% used ("
-                  << percent(use.footprints) << "% in the charts' bilinear footprints, "
-                  << percent(use.triangles) << "% under triangles) at " << options.packing.texelsPerUnit
-                  << " texels per unit\n"
-                  << "texgraph-bake: " << stats.coveredTexels << " texels baked (" << stats.fallbackTexels
-                  << " at sliver centroids), " << stats.dilatedTexels << " dilated, "
-                  << stats.skippedTriangles << " degenerate triangles skipped; " << stats.shadowRays
-                  << " shadow rays, " << stats.occlusionRays << " occlusion rays\n"
-                  << "texgraph-bake: charting " << stats.chartingSeconds << " s, baking "
-                  << stats.bakingSeconds << " s, dilation " << stats.dilationSeconds << " s\n";
-        std::cout << "texgraph-bake: "
-                  << texbake::chartReport(texbake::chartStretch(scene, result.packed),
-                                          options.packing.texelsPerUnit)
-                  << "\n";
+        texbake::printSummary(std::cout, stem, scene, options, result);
         for (const auto& warning :
              texbake::undersampledChartWarnings(scene, result, options.packing.texelsPerUnit))
             std::cerr << "texgraph-bake: warning: " << warning << "\n";

@@ -60,7 +60,10 @@ BakedRoom bakeRoom(double texelsPerUnit, const std::filesystem::path& folder, do
     int atlasSize = 64;
     while (atlasSize < side)
         atlasSize *= 2;
+    // Direct light only: what the lecture's light map holds, and what per-pixel lighting
+    // (SurfaceIrradiance) computes, so that the resolution study measures resolution alone.
     lightmap::BakeOptions options{.packing = {.texelsPerUnit = texelsPerUnit, .atlasSize = atlasSize},
+                                  .bounces = 0,
                                   .threads = threads};
     const WallClock clock;
     room.bake = lightmap::bake(room.scene, options);

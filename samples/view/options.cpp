@@ -24,33 +24,6 @@ CLI::Validator checkedBy(std::function<bool(const std::string&)> valid, std::str
 
 } // namespace
 
-texgraph::TextureSource environmentSource(const std::string& spec, int size) {
-    using texgraph::EnvironmentOrigin;
-    texgraph::TextureSource source{.kind = texgraph::TextureSource::Kind::Environment,
-                                   .environment = {.map = texgraph::EnvironmentMapKind::Cube, .size = size},
-                                   .colorSpace = texgraph::ColorSpace::Linear};
-    if (spec == "procedural") {
-        source.environment.from = EnvironmentOrigin::Procedural;
-        return source;
-    }
-    const std::filesystem::path path(spec);
-    // Absolute: a technique file's textures are read relative to its folder, this one from here.
-    source.path = std::filesystem::absolute(path).string();
-    if (std::filesystem::is_directory(path)) {
-        source.environment.from = EnvironmentOrigin::CubeFaces;
-        return source;
-    }
-    const auto probe = texgraph::readImage(path, texgraph::ColorSpace::Linear);
-    source.environment.from =
-        probe.width == 2 * probe.height ? EnvironmentOrigin::Equirectangular : EnvironmentOrigin::CubeCross;
-    return source;
-}
-
-texgraph::EnvironmentImages loadEnvironment(const texgraph::TextureSource& source) {
-    return texgraph::makeEnvironment(texgraph::EnvironmentMapKind::Cube, source.environment.size,
-                                     source.environment.from, source.path);
-}
-
 std::optional<std::array<float, 3>> parseBackgroundColor(const std::string& text) {
     std::array<float, 3> values{};
     char comma1 = 0, comma2 = 0;

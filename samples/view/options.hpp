@@ -2,6 +2,7 @@
 // environment they name.
 #pragma once
 
+#include "environment_option.hpp"
 #include "texgraph/environment_map.hpp"
 #include "texgraph/technique.hpp"
 #include "texgraph/view_scene.hpp"
@@ -49,7 +50,7 @@ std::optional<std::array<float, 3>> parseOrbit(const std::string& text);
 // The environment a scene is lit by: the closed-form sky, a folder of cube faces, or an image file (2:1
 // equirectangular, else a 4:3 horizontal cross), as a cube of `size`: as a technique's texture source
 // (classic shading reflects it) and its images.
-texgraph::TextureSource environmentSource(const std::string& spec, int size);
-texgraph::EnvironmentImages loadEnvironment(const texgraph::TextureSource& source);
+using texgraph::program::environmentSource;
+using texgraph::program::loadEnvironment;
 
 } // namespace texview

@@ -55,7 +55,9 @@ public:
     // Every triangle primitive of the scene once per node that draws it, in world space: positions by the
     // node's world matrix, normals by its inverse transpose, triangles reordered where the matrix mirrors so
     // that they stay counter-clockwise. TEXCOORD_0 goes to uv0, TEXCOORD_1 .. TEXCOORD_3 (when present) to
-    // uv1 .. uv3.
+    // uv1 .. uv3. The material gives the albedo (baseColorFactor × (1 − metallicFactor)) and the emission
+    // (emissiveFactor × KHR_materials_emissive_strength) without their textures, whose files are named for
+    // applyTextureMeans.
     std::vector<lightmap::SceneMesh> sceneMeshes() const;
     // The KHR_lights_punctual lights of the scene's nodes, in world space (glTF's candela and lux read as
     // intensity and irradiance; `range` is ignored).
@@ -79,5 +81,10 @@ private:
     explicit GltfDocument(std::unique_ptr<Impl> impl);
     std::unique_ptr<Impl> impl_;
 };
+
+// Multiplies each mesh's albedo and emission by the mean linear colour of its base colour and emissive
+// texture files (each file read once): the constant per mesh that the bake's bounces and area lights use.
+// A file that cannot be read leaves its factor as it is and is named in `warnings`.
+void applyTextureMeans(std::vector<lightmap::SceneMesh>& meshes, std::vector<std::string>& warnings);
 
 } // namespace texgraph

@@ -23,6 +23,14 @@ struct BakeOptions {
     ChartingOptions charting;
     PackOptions packing;
     std::optional<int> aoSamples; // overrides the scene's ambientOcclusion.samples
+    // Indirect light by Monte Carlo path tracing with Embree: `samples` cosine-weighted paths per texel,
+    // each bouncing diffusely off up to `bounces` surfaces (by their albedo), lit at every vertex by the
+    // punctual lights and one light sample of the emissive surfaces, and by the sky where it escapes. The
+    // random numbers come from `seed` and the texel alone, so a bake is the same on any number of threads.
+    // Skipped when the scene has nothing it would add (no sky, no emission, no albedo or no light).
+    int bounces = 1;        // [0, 16]; 0: direct light only (the sky and emitters still reach the texel)
+    int samples = 64;       // [1, 65536]
+    std::uint32_t seed = 1; // of the indirect light's paths
     int threads = 0;              // 0: one per hardware thread
     // Called from the calling thread with the stage ("charting", "baking", "dilating") and the fraction of
     // it done, at most about ten times a second and always at 1.
@@ -59,6 +67,12 @@ struct BakeStats {
     std::size_t fallbackTexels = 0;   // charts (slivers) whose triangles held no texel centre: see bake
     std::uint64_t shadowRays = 0;
     std::uint64_t occlusionRays = 0;
+    std::uint64_t pathRays = 0;          // the indirect light's path segments and their light samples
+    std::size_t emissiveTriangles = 0;   // the area lights
+    // The indirect light's noise: the root mean square of the texels' standard errors (of their
+    // luminance, from the spread of their samples) over the mean luminance of the baked texels; 0 when
+    // nothing was sampled.
+    double noise = 0.0;
     double chartingSeconds = 0; // charts, packing, light-map coordinates and the texels' surface points
     double bakingSeconds = 0;   // lighting: Embree's scene and the rays
     double dilationSeconds = 0;

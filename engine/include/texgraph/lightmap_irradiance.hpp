@@ -1,8 +1,9 @@
 // The light a light map stores, evaluated at any surface point instead of at texel centres: direct diffuse
 // irradiance from every light of a scene, shadowed by ray casting against the scene's own triangles, exactly
 // as the bake computes it for a texel. It is the per-pixel lighting a light map approximates, so the error a
-// light map's resolution adds is measured against it. Ambient occlusion is not included: the bake draws its
-// rays per texel, and a point has no texel.
+// light map's resolution adds is measured against it. Neither ambient occlusion nor the indirect light
+// (sky, emitters, bounces) is included: the bake draws their rays per texel, and a point has no texel; the
+// path-traced reference (lightmap_reference.hpp) estimates them at any point.
 #pragma once
 
 #include "texgraph/lightmap_scene.hpp"

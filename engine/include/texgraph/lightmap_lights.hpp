@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <glm/glm.hpp>
 #include <string>
 #include <string_view>
@@ -53,9 +54,21 @@ struct AmbientOcclusion {
     std::uint32_t seed = 1;
 };
 
+// Light from the sky: the radiance arriving along each direction that leaves the scene, from an
+// environment map (the formats texview reads; environment_sources.hpp) or any function. A texel gets the
+// sky through the cosine-weighted paths of the bake's indirect light (BakeOptions::samples) that escape,
+// directly or after bounces; unlike ambient occlusion, a ray escapes only when it hits nothing at all.
+struct SkyLight {
+    // Linear RGB radiance arriving from the world direction (unit length, towards the sky; glTF's +y up).
+    // Empty: no sky.
+    std::function<glm::dvec3(const glm::dvec3& towardsSky)> radiance;
+    double intensity = 1.0;
+};
+
 struct LightSet {
     std::vector<Light> lights;
     AmbientOcclusion ambientOcclusion;
+    SkyLight sky;
 };
 
 // Parses the lights file format (samples/bake/README.md). Errors name `sourceName` and the JSON path:

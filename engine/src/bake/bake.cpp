@@ -1,6 +1,7 @@
 // The bake as a whole: charts, packing, texel samples, lighting on worker threads, dilation.
 #include "bake/dilation.hpp"
 #include "bake/embree_scene.hpp"
+#include "bake/sampling.hpp"
 #include "bake/texel_lighting.hpp"
 #include "bake/texel_raster.hpp"
 #include "texgraph/error.hpp"
@@ -41,15 +42,16 @@ std::vector<Atlas> emptyAtlases(int count, int size) {
 
 // Lights every sample on `threads` workers that take chunks of samples in turn; the calling thread reports
 // progress. Each texel's value depends on the texel alone, so the result is the same for any thread count.
-std::vector<glm::dvec3> lightSamples(const std::vector<TexelSample>& samples, const TexelLighting& lighting,
-                                     const BakeOptions& options, BakeStats& stats) {
-    std::vector<glm::dvec3> values(samples.size());
+std::vector<TexelEstimate> lightSamples(const std::vector<TexelSample>& samples,
+                                        const TexelLighting& lighting, const BakeOptions& options,
+                                        BakeStats& stats) {
+    std::vector<TexelEstimate> values(samples.size());
     constexpr std::size_t chunk = 256;
     std::atomic<std::size_t> nextChunk{0}, done{0};
     std::mutex failureMutex;
     std::exception_ptr failure;
     std::atomic<bool> failed{false};
-    std::atomic<std::uint64_t> shadowRays{0}, occlusionRays{0};
+    std::atomic<std::uint64_t> shadowRays{0}, occlusionRays{0}, pathRays{0};
     auto work = [&] {
         RayCounts counts;
         try {
@@ -67,6 +69,7 @@ std::vector<glm::dvec3> lightSamples(const std::vector<TexelSample>& samples, co
         }
         shadowRays += counts.shadow;
         occlusionRays += counts.occlusion;
+        pathRays += counts.path;
     };
     const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
     const unsigned count = options.threads > 0 ? static_cast<unsigned>(options.threads) : hardware;
@@ -97,7 +100,27 @@ std::vector<glm::dvec3> lightSamples(const std::vector<TexelSample>& samples, co
     report(options, "baking", 1.0);
     stats.shadowRays = shadowRays;
     stats.occlusionRays = occlusionRays;
+    stats.pathRays = pathRays;
     return values;
+}
+
+// The root mean square of the texels' standard errors over their mean luminance.
+double relativeNoise(const std::vector<TexelEstimate>& values) {
+    double variance = 0.0, luminanceSum = 0.0;
+    for (const TexelEstimate& value : values) {
+        variance += value.variance;
+        luminanceSum += luminance(value.irradiance);
+    }
+    if (values.empty() || !(luminanceSum > 0.0)) return 0.0;
+    const double n = static_cast<double>(values.size());
+    return std::sqrt(variance / n) / (luminanceSum / n);
+}
+
+void checkIndirectOptions(const BakeOptions& options) {
+    if (options.bounces < 0 || options.bounces > 16)
+        throw Error("bounces must be in [0, 16], got " + std::to_string(options.bounces));
+    if (options.samples < 1 || options.samples > 65536)
+        throw Error("indirect samples must be in [1, 65536], got " + std::to_string(options.samples));
 }
 
 } // namespace
@@ -112,6 +135,7 @@ ChartingOptions bakeChartingOptions(const BakeOptions& options) {
 
 BakeResult bake(const Scene& scene, const BakeOptions& options) {
     if (options.threads < 0) throw Error("thread count must not be negative");
+    checkIndirectOptions(options);
     BakeResult result;
     const auto chartingStart = Clock::now();
     const ChartingOptions charting = bakeChartingOptions(options);
@@ -138,13 +162,17 @@ BakeResult bake(const Scene& scene, const BakeOptions& options) {
     if (ambient.samples < 0) throw Error("ambient occlusion samples must not be negative");
     const EmbreeDevice device;
     const EmbreeScene rayScene(device, scene);
-    const TexelLighting lighting(rayScene, scene.lights, ambient);
-    const std::vector<glm::dvec3> values = lightSamples(samples, lighting, options, result.stats);
+    const TexelLighting lighting(
+        rayScene, scene, scene.lights, ambient,
+        {.bounces = options.bounces, .samples = options.samples, .seed = options.seed});
+    result.stats.emissiveTriangles = lighting.emissiveTriangles();
+    const std::vector<TexelEstimate> values = lightSamples(samples, lighting, options, result.stats);
+    result.stats.noise = relativeNoise(values);
     device.check("while tracing");
     for (std::size_t i = 0; i < samples.size(); ++i) {
         Image& image = result.atlases[static_cast<std::size_t>(samples[i].atlas)].irradiance;
         for (int c = 0; c < 3; ++c)
-            image.at(samples[i].x, samples[i].y, c) = static_cast<float>(values[i][c]);
+            image.at(samples[i].x, samples[i].y, c) = static_cast<float>(values[i].irradiance[c]);
     }
     result.stats.bakingSeconds = secondsSince(bakingStart);
 

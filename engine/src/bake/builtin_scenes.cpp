@@ -25,12 +25,16 @@ Scene planePoint() {
 
 Scene room() {
     Scene scene;
-    scene.meshes.push_back({"floor", makeQuad({-4, 0, 4}, {8, 0, 0}, {0, 0, -8}, 4)});
+    scene.meshes.push_back({.name = "floor",
+                            .geometry = makeQuad({-4, 0, 4}, {8, 0, 0}, {0, 0, -8}, 4),
+                            .albedo = glm::dvec3(0.5)});
     MeshData walls = makeQuad({-4, 0, -4}, {8, 0, 0}, {0, 3, 0}, 2); // back, facing +z
     append(walls, makeQuad({-4, 0, 4}, {0, 0, -8}, {0, 3, 0}, 2));   // left, facing +x
     append(walls, makeQuad({4, 0, -4}, {0, 0, 8}, {0, 3, 0}, 2));    // right, facing -x
-    scene.meshes.push_back({"walls", walls});
-    scene.meshes.push_back({"box", makeBox({-1.0f, 0.0f, -1.0f}, {0.5f, 1.5f, 0.5f})});
+    scene.meshes.push_back({.name = "walls", .geometry = walls, .albedo = glm::dvec3(0.7)});
+    scene.meshes.push_back({.name = "box",
+                            .geometry = makeBox({-1.0f, 0.0f, -1.0f}, {0.5f, 1.5f, 0.5f}),
+                            .albedo = glm::dvec3(0.6)});
     scene.lights.lights = {
         PointLight{.position = {2.0, 2.5, 1.5}, .color = {1.0, 0.95, 0.85}, .intensity = 6.0},
         SpotLight{.position = {-3.0, 2.8, 3.0},
@@ -41,6 +45,44 @@ Scene room() {
                   .intensity = 25.0},
         DirectionalLight{.direction = {0.35, -1.0, -0.45}, .color = {1.0, 0.9, 0.7}, .irradiance = 1.0},
     };
+    return scene;
+}
+
+// The six walls of the cube [-1, 1]³ facing in, one mesh each, in the order floor, ceiling, back, front,
+// left, right; `divisions` quads per side.
+std::vector<MeshData> inwardBox(int divisions) {
+    return {
+        makeQuad({-1, -1, 1}, {2, 0, 0}, {0, 0, -2}, divisions), // floor, facing +y
+        makeQuad({-1, 1, -1}, {2, 0, 0}, {0, 0, 2}, divisions),  // ceiling, facing -y
+        makeQuad({-1, -1, -1}, {2, 0, 0}, {0, 2, 0}, divisions), // back, facing +z
+        makeQuad({1, -1, 1}, {-2, 0, 0}, {0, 2, 0}, divisions),  // front, facing -z
+        makeQuad({-1, -1, 1}, {0, 0, -2}, {0, 2, 0}, divisions), // left, facing +x
+        makeQuad({1, -1, -1}, {0, 0, 2}, {0, 2, 0}, divisions),  // right, facing -x
+    };
+}
+
+Scene cornellBox() {
+    const std::vector<MeshData> walls = inwardBox(4);
+    const glm::dvec3 white(0.75), red(0.63, 0.065, 0.05), green(0.14, 0.45, 0.091);
+    const char* names[] = {"floor", "ceiling", "back wall", "front wall", "left wall", "right wall"};
+    const glm::dvec3 albedos[] = {white, white, white, white, red, green};
+    Scene scene;
+    for (std::size_t i = 0; i < walls.size(); ++i)
+        scene.meshes.push_back({.name = names[i], .geometry = walls[i], .albedo = albedos[i]});
+    // The light: 0.5 x 0.5 m, 1 cm under the ceiling, facing down; it reflects nothing.
+    scene.meshes.push_back({.name = "light",
+                            .geometry = makeQuad({-0.25f, 0.99f, -0.25f}, {0.5f, 0, 0}, {0, 0, 0.5f}),
+                            .emission = glm::dvec3(10.0)});
+    return scene;
+}
+
+Scene furnace() {
+    Scene scene;
+    const char* names[] = {"floor", "ceiling", "back wall", "front wall", "left wall", "right wall"};
+    const std::vector<MeshData> walls = inwardBox(2);
+    for (std::size_t i = 0; i < walls.size(); ++i)
+        scene.meshes.push_back(
+            {.name = names[i], .geometry = walls[i], .albedo = glm::dvec3(0.5), .emission = glm::dvec3(1.0)});
     return scene;
 }
 
@@ -85,12 +127,14 @@ MeshData makeBox(const glm::vec3& minCorner, const glm::vec3& maxCorner) {
 }
 
 std::vector<std::string> builtinSceneNames() {
-    return {"plane-point", "room"};
+    return {"plane-point", "room", "cornell-box", "furnace"};
 }
 
 Scene builtinScene(std::string_view name) {
     if (name == "plane-point") return planePoint();
     if (name == "room") return room();
+    if (name == "cornell-box") return cornellBox();
+    if (name == "furnace") return furnace();
     std::string known;
     for (const auto& candidate : builtinSceneNames())
         known += (known.empty() ? "" : ", ") + candidate;

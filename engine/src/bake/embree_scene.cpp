@@ -57,7 +57,8 @@ EmbreeScene::EmbreeScene(const EmbreeDevice& device, const Scene& scene) {
     // Robust traversal: shadow rays start a hair off the surface and must not slip through shared edges.
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
     glm::dvec3 lo(std::numeric_limits<double>::max()), hi(std::numeric_limits<double>::lowest());
-    for (const SceneMesh& mesh : scene.meshes) {
+    for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+        const SceneMesh& mesh = scene.meshes[m];
         std::vector<std::uint32_t> triangles;
         for (std::uint32_t t = 0; t < triangleCount(mesh.geometry); ++t)
             if (triangleGeometry(mesh.geometry, t).valid) triangles.push_back(t);
@@ -88,7 +89,13 @@ EmbreeScene::EmbreeScene(const EmbreeDevice& device, const Scene& scene) {
                 hi = glm::max(hi, glm::dvec3(mesh.geometry.vertices[index].position));
             }
         rtcCommitGeometry(geometry);
-        rtcAttachGeometry(scene_, geometry);
+        const unsigned id = rtcAttachGeometry(scene_, geometry);
+        if (geometryMesh_.size() <= id) {
+            geometryMesh_.resize(id + 1, -1);
+            geometryTriangles_.resize(id + 1);
+        }
+        geometryMesh_[id] = static_cast<int>(m);
+        geometryTriangles_[id] = std::move(triangles);
         rtcReleaseGeometry(geometry); // the scene holds it now
         device.check("cannot add " + mesh.name);
     }
@@ -98,13 +105,17 @@ EmbreeScene::EmbreeScene(const EmbreeDevice& device, const Scene& scene) {
 }
 
 EmbreeScene::EmbreeScene(EmbreeScene&& other) noexcept
-    : scene_(std::exchange(other.scene_, nullptr)), diagonal_(other.diagonal_) {}
+    : scene_(std::exchange(other.scene_, nullptr)), diagonal_(other.diagonal_),
+      geometryMesh_(std::move(other.geometryMesh_)), geometryTriangles_(std::move(other.geometryTriangles_)) {
+}
 
 EmbreeScene& EmbreeScene::operator=(EmbreeScene&& other) noexcept {
     if (this != &other) {
         if (scene_) rtcReleaseScene(scene_);
         scene_ = std::exchange(other.scene_, nullptr);
         diagonal_ = other.diagonal_;
+        geometryMesh_ = std::move(other.geometryMesh_);
+        geometryTriangles_ = std::move(other.geometryTriangles_);
     }
     return *this;
 }
@@ -128,6 +139,34 @@ bool EmbreeScene::occluded(const glm::dvec3& origin, const glm::dvec3& direction
     ray.mask = 0xffffffffu;
     rtcOccluded1(scene_, &context, &ray);
     return ray.tfar < 0.0f; // Embree sets tfar to -inf on a hit
+}
+
+EmbreeScene::Hit EmbreeScene::intersect(const glm::dvec3& origin, const glm::dvec3& direction,
+                                        double tFar) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit query{};
+    query.ray.org_x = static_cast<float>(origin.x);
+    query.ray.org_y = static_cast<float>(origin.y);
+    query.ray.org_z = static_cast<float>(origin.z);
+    query.ray.dir_x = static_cast<float>(direction.x);
+    query.ray.dir_y = static_cast<float>(direction.y);
+    query.ray.dir_z = static_cast<float>(direction.z);
+    query.ray.tnear = 0.0f;
+    query.ray.tfar =
+        static_cast<float>(std::min(tFar, static_cast<double>(std::numeric_limits<float>::max())));
+    query.ray.mask = 0xffffffffu;
+    query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene_, &context, &query);
+    Hit hit;
+    if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID || query.hit.geomID >= geometryMesh_.size()) return hit;
+    const auto& triangles = geometryTriangles_[query.hit.geomID];
+    if (query.hit.primID >= triangles.size()) return hit;
+    hit.mesh = geometryMesh_[query.hit.geomID];
+    hit.triangle = triangles[query.hit.primID];
+    hit.distance = query.ray.tfar;
+    return hit;
 }
 
 } // namespace texgraph::lightmap

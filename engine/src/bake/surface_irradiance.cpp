@@ -7,12 +7,13 @@ namespace texgraph::lightmap {
 // TexelLighting refers to the scene and the lights, so they live here, at a stable address.
 struct SurfaceIrradiance::State {
     EmbreeDevice device;
+    Scene scene;
     EmbreeScene rays;
-    LightSet lights;
     TexelLighting lighting;
 
-    explicit State(const Scene& scene)
-        : rays(device, scene), lights(scene.lights), lighting(rays, lights, AmbientOcclusion{.samples = 0}) {}
+    explicit State(const Scene& source)
+        : scene(source), rays(device, scene),
+          lighting(rays, scene, scene.lights, AmbientOcclusion{.samples = 0}, IndirectLight{}) {}
 };
 
 SurfaceIrradiance::SurfaceIrradiance(const Scene& scene) : state_(std::make_unique<State>(scene)) {}
@@ -23,8 +24,9 @@ SurfaceIrradiance::~SurfaceIrradiance() = default;
 glm::dvec3 SurfaceIrradiance::at(const glm::dvec3& position, const glm::dvec3& normal,
                                  const glm::dvec3& geometricNormal) const {
     RayCounts counts;
-    return state_->lighting.irradiance(
-        {.position = position, .normal = normal, .geometricNormal = geometricNormal}, counts);
+    return state_->lighting
+        .irradiance({.position = position, .normal = normal, .geometricNormal = geometricNormal}, counts)
+        .irradiance;
 }
 
 } // namespace texgraph::lightmap

@@ -1,37 +1,47 @@
 // The illumination at one surface point: direct diffuse irradiance from each light, each shadowed by one
-// ray, plus the ambient term weighted by ambient occlusion.
+// ray, plus the ambient term weighted by ambient occlusion, plus the indirect light (sky, emissive
+// surfaces, bounces) by Monte Carlo, with the spread of its samples.
 #pragma once
 
 #include "bake/embree_scene.hpp"
+#include "bake/light_transport.hpp"
 #include "bake/texel_raster.hpp"
 #include "texgraph/lightmap_lights.hpp"
 
-#include <cstdint>
 #include <glm/glm.hpp>
 
 namespace texgraph::lightmap {
 
-struct RayCounts {
-    std::uint64_t shadow = 0;
-    std::uint64_t occlusion = 0;
+struct IndirectLight {
+    int bounces = 0;
+    int samples = 0; // 0: none
+    std::uint32_t seed = 1;
+};
+
+struct TexelEstimate {
+    glm::dvec3 irradiance{0.0};
+    double variance = 0.0; // of the estimate's luminance (the samples' variance over their count)
 };
 
 class TexelLighting {
 public:
-    TexelLighting(const EmbreeScene& scene, const LightSet& lights, const AmbientOcclusion& ambient);
+    // Refers to the scene, its rays and the lights; they must outlive it.
+    TexelLighting(const EmbreeScene& rays, const Scene& scene, const LightSet& lights,
+                  const AmbientOcclusion& ambient, const IndirectLight& indirect);
 
-    glm::dvec3 irradiance(const TexelSample& sample, RayCounts& counts) const;
-    // How far rays start off the surface, along its face normal: enough to clear float rounding of the
-    // surface itself (shadow acne), far below any texel.
-    double rayOffset() const { return rayOffset_; }
+    TexelEstimate irradiance(const TexelSample& sample, RayCounts& counts) const;
+    double rayOffset() const { return transport_.rayOffset(); }
+    std::size_t emissiveTriangles() const { return transport_.emissiveTriangles(); }
+    // Whether the indirect light is sampled at all (see BakeOptions).
+    bool samplesIndirect() const { return indirect_.samples > 0; }
 
 private:
     double ambientVisibility(const TexelSample& sample, const glm::dvec3& origin, RayCounts& counts) const;
 
-    const EmbreeScene& scene_;
-    const LightSet& lights_;
+    const EmbreeScene& rays_;
+    LightTransport transport_;
     AmbientOcclusion ambient_;
-    double rayOffset_;
+    IndirectLight indirect_;
     double aoDistance_;
 };
 

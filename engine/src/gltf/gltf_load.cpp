@@ -7,11 +7,14 @@
 #include "gltf/gltf_prepass.hpp"
 #include "gltf/gltf_uris.hpp"
 #include "texgraph/error.hpp"
+#include "texgraph/image.hpp"
+#include "texgraph/image_io.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <fstream>
+#include <map>
 #include <numeric>
 #include <optional>
 #include <sstream>
@@ -138,6 +141,19 @@ lightmap::SceneMesh worldMesh(const GltfDocument::Impl& impl, const GltfInstance
         mesh.baseColorTexture = textureFile(impl, material.pbrMetallicRoughness.baseColorTexture.index);
         mesh.normalTexture = textureFile(impl, material.normalTexture.index);
         mesh.normalScale = static_cast<float>(material.normalTexture.scale);
+        mesh.emissiveTexture = textureFile(impl, material.emissiveTexture.index);
+        const auto& pbr = material.pbrMetallicRoughness;
+        const auto factor = [](const std::vector<double>& values) {
+            return values.size() >= 3 ? glm::dvec3(values[0], values[1], values[2]) : glm::dvec3(1.0);
+        };
+        mesh.albedo = glm::clamp(factor(pbr.baseColorFactor), 0.0, 1.0) *
+                      (1.0 - std::clamp(pbr.metallicFactor, 0.0, 1.0));
+        double strength = 1.0;
+        if (const auto found = material.extensions.find("KHR_materials_emissive_strength");
+            found != material.extensions.end() && found->second.Has("emissiveStrength") &&
+            found->second.Get("emissiveStrength").IsNumber())
+            strength = std::max(0.0, found->second.Get("emissiveStrength").GetNumberAsDouble());
+        mesh.emission = glm::max(factor(material.emissiveFactor), 0.0) * strength;
     }
     return mesh;
 }
@@ -277,6 +293,37 @@ lightmap::LightSet GltfDocument::lights() const {
                         "\"");
     });
     return set;
+}
+
+void applyTextureMeans(std::vector<lightmap::SceneMesh>& meshes, std::vector<std::string>& warnings) {
+    std::map<std::filesystem::path, std::optional<glm::dvec3>> means;
+    const auto meanOf = [&](const std::filesystem::path& file) -> std::optional<glm::dvec3> {
+        if (file.empty()) return std::nullopt;
+        if (const auto found = means.find(file); found != means.end()) return found->second;
+        std::optional<glm::dvec3> mean;
+        try {
+            const Image image = readImage(file, ColorSpace::Srgb);
+            glm::dvec3 sum(0.0);
+            for (int y = 0; y < image.height; ++y)
+                for (int x = 0; x < image.width; ++x)
+                    for (int c = 0; c < 3; ++c) {
+                        const float value = image.at(x, y, std::min(c, image.channels - 1));
+                        sum[c] += image.colorSpace == ColorSpace::Srgb ? srgbToLinear(value) : value;
+                    }
+            const double texels = static_cast<double>(image.width) * image.height;
+            if (texels > 0.0) mean = sum / texels;
+        } catch (const Error& error) {
+            warnings.push_back(std::string(error.what()) + ": its mean colour is taken as 1");
+        }
+        means.emplace(file, mean);
+        return mean;
+    };
+    for (lightmap::SceneMesh& mesh : meshes) {
+        if (mesh.albedo != glm::dvec3(0.0))
+            if (const auto mean = meanOf(mesh.baseColorTexture)) mesh.albedo *= *mean;
+        if (mesh.emission != glm::dvec3(0.0))
+            if (const auto mean = meanOf(mesh.emissiveTexture)) mesh.emission *= *mean;
+    }
 }
 
 } // namespace texgraph

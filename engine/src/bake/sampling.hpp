@@ -1,0 +1,56 @@
+// The bake's random numbers and the directions and points drawn from them, one definition for the bake's
+// estimator and the path-traced reference.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <glm/gtc/constants.hpp>
+
+namespace texgraph::lightmap {
+
+// SplitMix64: a tiny, well-mixed generator; seeded per texel, the samples do not depend on thread order.
+struct SplitMix {
+    std::uint64_t state;
+    std::uint64_t next() {
+        std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        return z ^ (z >> 31);
+    }
+    double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; } // [0, 1)
+};
+
+// A generator for one texel and one purpose (`stream`: ambient occlusion and the indirect light draw
+// apart, so turning one on does not change the other's numbers).
+inline SplitMix texelRandom(std::uint32_t seed, std::uint64_t stream, int atlas, int x, int y) {
+    const std::uint64_t texel = (static_cast<std::uint64_t>(atlas) << 32) |
+                                (static_cast<std::uint64_t>(y) << 16) | static_cast<std::uint64_t>(x);
+    SplitMix random{(static_cast<std::uint64_t>(seed) * 0x9e3779b97f4a7c15ull) ^ texel ^ (stream << 56)};
+    random.next();
+    return random;
+}
+
+// Cosine-weighted direction about `normal` (Malley's method: uniform on the disc, lifted to the
+// hemisphere); its density is cos θ / π.
+inline glm::dvec3 cosineDirection(const glm::dvec3& normal, double u1, double u2) {
+    const glm::dvec3 helper = std::abs(normal.x) < 0.6 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+    const glm::dvec3 tangent = glm::normalize(glm::cross(helper, normal));
+    const glm::dvec3 bitangent = glm::cross(normal, tangent);
+    const double radius = std::sqrt(u1), angle = glm::two_pi<double>() * u2;
+    return radius * std::cos(angle) * tangent + radius * std::sin(angle) * bitangent +
+           std::sqrt(std::max(0.0, 1.0 - u1)) * normal;
+}
+
+// A point uniformly distributed over the triangle (a, b, c).
+inline glm::dvec3 pointOnTriangle(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, double u1,
+                                  double u2) {
+    const double root = std::sqrt(u1);
+    return (1.0 - root) * a + root * (1.0 - u2) * b + root * u2 * c;
+}
+
+inline double luminance(const glm::dvec3& rgb) {
+    return 0.2126 * rgb.r + 0.7152 * rgb.g + 0.0722 * rgb.b;
+}
+
+} // namespace texgraph::lightmap
