@@ -1,10 +1,11 @@
 // texgraph-bench-bake: the speed/accuracy trade of baking, measured in one run. The Cornell box (an
-// emissive square, coloured walls: most of its light has bounced) is baked at the default setting and with
-// one knob changed at a time (bounces, samples per texel, texels per unit); each bake's light map is read at
-// fixed surface points (bilinear, through uv1) and compared with a path-traced reference there (many
-// cosine-sampled paths, emission picked up only where they hit it, --reference-bounces bounces: the
-// converged light, not the bake's own truncation), in 1/255 of the reference's brightest irradiance. Time
-// is the bake's wall clock on this machine's CPU. --json writes the ledger.
+// emissive square, coloured walls: most of its light has bounced) is baked at the default setting with the
+// bounce count changed, and at 8 bounces with the samples per texel or the texels per unit changed. Each
+// bake's light map is read at fixed surface points (bilinear, through uv1) and compared with a path-traced
+// reference there (many cosine-sampled paths, emission picked up only where they hit it,
+// --reference-bounces bounces: the converged light, not the bake's own truncation), in 1/255 of the
+// reference's brightest irradiance. Time is the bake's wall clock on this machine's CPU. --json writes the
+// ledger.
 #include "bench_support.hpp"
 #include "program.hpp"
 #include "texgraph/lightmap_bake.hpp"
@@ -17,6 +18,7 @@
 
 using namespace texgraph;
 namespace lm = texgraph::lightmap;
+using lm::luminance;
 
 namespace {
 
@@ -62,10 +64,6 @@ std::vector<SurfacePoint> surfacePoints(const lm::Scene& scene, int count) {
                           glm::normalize(glm::cross(p[1] - p[0], p[2] - p[0]))});
     }
     return points;
-}
-
-double luminance(const glm::dvec3& c) {
-    return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;
 }
 
 // The light map at a point: bilinear at its interpolated uv1, clamped to the atlas.
@@ -188,13 +186,17 @@ int main(int argc, char** argv) {
             options.bounces = b;
             measure("bake_bounces", "bounces", options);
         }
+        // Samples and density at 8 bounces: at the default single bounce the light that is missing (half
+        // the box's light has bounced more than once) hides what they change.
+        lm::BakeOptions converged = defaults;
+        converged.bounces = 8;
         for (const int s : samples) {
-            lm::BakeOptions options = defaults;
+            lm::BakeOptions options = converged;
             options.samples = s;
             measure("bake_samples", "samples", options);
         }
         for (const double r : resolutions) {
-            lm::BakeOptions options = defaults;
+            lm::BakeOptions options = converged;
             options.packing.texelsPerUnit = r;
             options.packing.atlasSize = std::max(64, static_cast<int>(std::ceil(r * 16.0 / 16.0)) * 16);
             measure("bake_resolution", "texels_per_unit", options);

@@ -55,7 +55,7 @@ const std::vector<Benchmark> kBenchmarks{
     {"texgraph-bench-bake",
      {"bake_bounces", "bake_samples", "bake_resolution"},
      {},
-     {"--points", "8", "--reference-samples", "2048", "--bounces", "0,1", "--samples", "16", "--resolutions", "8"}},
+     {"--points", "8", "--reference-samples", "2048", "--bounces", "0,1", "--samples", "64", "--resolutions", "16"}},
     {"texgraph-bench-bump",
      {"bump_plane", "bump_sphere", "bump_torus"},
      {},

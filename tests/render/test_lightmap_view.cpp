@@ -1,8 +1,8 @@
-// texgraph-bake's light maps on the model, end to end: the built-in room and BoxTextured are baked, and
-// texgraph-view reads the MOZ_lightmap materials the baker wrote. At every pixel of the lightmap debug view
-// (the light map alone on a white surface, E / pi), pi times the value shown is the irradiance the baked EXR
-// holds at that pixel's TEXCOORD_1 (read from the uv1 debug view of the same camera), lit and shadowed
-// texels alike; the multi-texture, multi-pass and pre-lit forms show base colour x that light.
+// texgraph-bake's light maps on the model, end to end: the built-in room, BoxTextured and WaterBottle are
+// baked, and texgraph-view reads the MOZ_lightmap materials the baker wrote. At every pixel of the lightmap
+// debug view (the light map alone on a white surface, E / pi), pi times the value shown is the irradiance the
+// baked EXR holds at that pixel's TEXCOORD_1 (read from the uv1 debug view of the same camera), lit and
+// shadowed texels alike; the multi-texture, multi-pass and pre-lit forms show base colour x that light.
 #include "run_program.hpp"
 #include "texgraph/image_io.hpp"
 
@@ -72,7 +72,7 @@ Image view(const Baked& baked, const std::string& name, const std::vector<std::s
 // texel (the room's white walls), apart where its texture has finer detail (BoxTextured's logo), by up to
 // `prelitMean255` on average.
 void expectViewShowsTheBakedLight(const std::string& name, const std::vector<std::string>& input,
-                                  bool shadowsInView, double prelitMean255) {
+                                  bool shadowsInView, double prelitMean255, bool brightestInView = true) {
     const Baked baked = bake(name, input);
     ASSERT_FALSE(baked.gltf.empty());
     ASSERT_FALSE(baked.exr.empty());
@@ -122,7 +122,7 @@ void expectViewShowsTheBakedLight(const std::string& name, const std::vector<std
               << shadowed << " below a tenth), worst |pi x shown - baked| " << worst << " of " << largest
               << " (bound " << bound << "), " << outside << " above\n";
     EXPECT_GT(compared, 5000);
-    EXPECT_GT(lit, 100) << "the view shows lit texels";
+    if (brightestInView) EXPECT_GT(lit, 100) << "the view shows lit texels";
     EXPECT_LE(outside, compared / 200)
         << "at most 0.5 % of the pixels (a seam's dilated texels) above the bound";
 
@@ -171,6 +171,18 @@ TEST(LightmapView, BoxTexturedShowsItsBakedLight) {
                                   (fs::path(TEXGRAPH_SOURCE_DIR) / "samples/bake/box_lights.json").string(),
                                   "--texels-per-unit", "64"},
                                  false, 1.0); // one light and a sky over a lone box: no face is in shadow
+}
+
+// WaterBottle at texgraph-bake's defaults (82 charts at 746 texels per unit, none a sliver) under the
+// sunset sky: the light of the sky and its bounce, in texgraph-view through the MOZ_lightmap material.
+TEST(LightmapView, WaterBottleAtTheBakersDefaultsShowsItsSkyLight) {
+    const fs::path shared = fs::path(TEXGRAPH_SHARED_DIR) / "assets";
+    const fs::path model = shared / "models/WaterBottle/glTF/WaterBottle.gltf";
+    const fs::path sky = shared / "envmaps/venice_sunset_1k/venice_sunset_1k.hdr";
+    if (!fs::exists(model) || !fs::exists(sky)) GTEST_SKIP() << shared.string() << ": ../shared is absent";
+    // The sun is low behind the bottle from this camera: the texels it lights directly (10 times the
+    // sky's light) are out of view, and no pixel shows half the brightest.
+    expectViewShowsTheBakedLight("bottle", {model.string(), "--env", sky.string()}, false, 1.0, false);
 }
 
 } // namespace

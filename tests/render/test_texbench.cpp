@@ -61,7 +61,7 @@ TEST(Texbench, QuickLedgerIsCompleteAndFinite) {
     // texgraph-bench-scenes contributes where the shared glTF models are, and is skipped where not.
     const bool scenes = benchmarks.count("texgraph-bench-scenes") > 0;
     EXPECT_EQ(scenes, std::filesystem::exists(std::filesystem::path(TEXGRAPH_SHARED_DIR) / "assets" / "models"));
-    EXPECT_EQ(benchmarks.size(), 10u + (againstGl ? 1u : 0u) + (scenes ? 1u : 0u))
+    EXPECT_EQ(benchmarks.size(), 11u + (againstGl ? 1u : 0u) + (scenes ? 1u : 0u))
         << "every benchmark program contributes, the combiners and the filters twice";
     if (scenes) {
         // A real scene in every form and intermediate, the multi-texture form its default.
@@ -80,7 +80,8 @@ TEST(Texbench, QuickLedgerIsCompleteAndFinite) {
     EXPECT_TRUE(benchmarks.count("texgraph-bench-filtering-gallivm=no_aos_sampling")) << "the sampling path";
     EXPECT_EQ(withFront, techniques) << "every technique has a Pareto front";
     for (const char* technique : {"environment_mirror", "displacement_torus", "bump_sphere", "alpha_test",
-                                  "large_coordinates", "filtering_ground"})
+                                  "large_coordinates", "filtering_ground", "bake_bounces", "bake_samples",
+                                  "bake_resolution"})
         EXPECT_TRUE(withDefault.count(technique)) << technique << ": its default setting is marked";
 
     std::ifstream csv(dir / "ledger.csv");

@@ -20,12 +20,8 @@ namespace {
 
 using namespace testing;
 
-double luminance(const glm::dvec3& c) {
-    return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;
-}
-
 double luminanceOf(const Image& image, int x, int y) {
-    return 0.2126 * image.at(x, y, 0) + 0.7152 * image.at(x, y, 1) + 0.0722 * image.at(x, y, 2);
+    return luminance({image.at(x, y, 0), image.at(x, y, 1), image.at(x, y, 2)});
 }
 
 // The mean luminance of every covered texel of the bake.
@@ -159,7 +155,7 @@ TEST(LightmapIndirect, AnEnvironmentSkyMatchesAQuadratureOfItsUpperHemisphere) {
             const double sinTheta = std::sqrt(1.0 - u), cosTheta = std::sqrt(u);
             const glm::dvec3 d(sinTheta * std::cos(phi), cosTheta, sinTheta * std::sin(phi));
             const glm::dvec3 l = proceduralEnvironment(mapDirectionOfFile(d));
-            want += 0.2126 * l.r + 0.7152 * l.g + 0.0722 * l.b;
+            want += luminance(l);
         }
     want *= glm::pi<double>() / (rings * sectors);
     const double got = meanCovered(result);
@@ -187,8 +183,7 @@ TEST(LightmapIndirect, TheCornellBoxFloorAfterOneBounceMatchesThePathTracedRefer
     double worstSigmas = 0.0, sumBaked = 0.0, sumReference = 0.0, varianceOfSum = 0.0;
     for (std::size_t i = 0; i < points.size(); ++i) {
         const ReferenceEstimate want = reference.at(points[i].p, {0, 1, 0}, {0, 1, 0}, 1, 1 << 18, 7, i);
-        const double wantLuminance =
-            0.2126 * want.irradiance.r + 0.7152 * want.irradiance.g + 0.0722 * want.irradiance.b;
+        const double wantLuminance = luminance(want.irradiance);
         const double bakedError = result.stats.noise * points[i].baked; // the bake's typical standard error
         const double sigma = std::sqrt(want.standardError * want.standardError + bakedError * bakedError);
         const double sigmas = std::abs(points[i].baked - wantLuminance) / sigma;

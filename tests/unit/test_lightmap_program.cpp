@@ -118,9 +118,10 @@ TEST_F(Texbake, WithoutAnAtlasSizeTheSmallestThatHoldsTheChartsIsChosen) {
         const auto result = runProgram("texgraph-bake", arguments);
         EXPECT_EQ(result.exitCode, 0) << result.output;
         std::smatch match;
-        const std::regex line("charts \\(0 split\\) in 1 ([0-9]+x[0-9]+) atlas\\(es\\), ([0-9]+)% used "
-                              "\\([0-9]+% in the charts' bilinear footprints, [0-9]+% under triangles\\) at ([0-9.]+) "
-                              "texels per unit");
+        const std::regex line(
+            "charts \\(0 split\\) in 1 ([0-9]+x[0-9]+) atlas\\(es\\), ([0-9]+)% used "
+            "\\([0-9]+% in the charts' bilinear footprints, [0-9]+% under triangles\\) at ([0-9.]+) "
+            "texels per unit");
         return std::regex_search(result.output, match, line)
                    ? match[1].str() + " " + match[2].str() + "% " + match[3].str()
                    : result.output;
@@ -168,6 +169,24 @@ TEST_F(Texbake, ChartCountsAndAtlasUseOnTheSharedModelsHoldTheirFigures) {
     }
 }
 
+// WaterBottle at the defaults: every chart holds texel centres of its own (none is baked at a sliver's
+// centroid), and the few charts under 4 x 4 texels are at least a texel across: no chart is a sliver.
+TEST_F(Texbake, WaterBottleAtTheDefaultsHasNoSliverCharts) {
+    const fs::path model = fs::path(TEXGRAPH_SHARED_DIR) / "assets/models/WaterBottle/glTF/WaterBottle.gltf";
+    if (!fs::exists(model)) GTEST_SKIP() << model.string() << ": ../shared is absent";
+    const auto result = runProgram("texgraph-bake", {model.string(), "--out", (dir_ / "bottle").string()});
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    EXPECT_NE(result.output.find(" texels baked (0 at sliver centroids)"), std::string::npos)
+        << result.output;
+    std::smatch match;
+    const std::regex density("at ([0-9.]+) texels per unit");
+    ASSERT_TRUE(std::regex_search(result.output, match, density)) << result.output;
+    const double texelsPerUnit = std::stod(match[1]);
+    const std::regex thinnest("the thinnest is ([0-9.e-]+) units across");
+    if (std::regex_search(result.output, match, thinnest))
+        EXPECT_GE(std::stod(match[1]) * texelsPerUnit, 1.0) << result.output;
+}
+
 TEST_F(Texbake, BoxTexturedWritesItsOutputs) {
     const fs::path model = fs::path(TEXGRAPH_SHARED_DIR) / "assets/models/BoxTextured/glTF/BoxTextured.gltf";
     if (!fs::exists(model)) GTEST_SKIP() << model.string() << ": ../shared is absent";
@@ -186,12 +205,25 @@ TEST_F(Texbake, UsageErrorsExitTwo) {
     for (const std::vector<std::string>& arguments :
          {std::vector<std::string>{"--out", (dir_ / "x").string()},
           std::vector<std::string>{"model.gltf", "--builtin", "room", "--out", (dir_ / "x").string()},
-          std::vector<std::string>{"--builtin", "room", "--out", (dir_ / "x").string(), "--angle", "95"}}) {
+          std::vector<std::string>{"--builtin", "room", "--out", (dir_ / "x").string(), "--angle", "95"},
+          std::vector<std::string>{"--builtin", "room", "--out", (dir_ / "x").string(), "--bounces", "17"},
+          std::vector<std::string>{"--builtin", "room", "--out", (dir_ / "x").string(), "--samples", "0"},
+          std::vector<std::string>{"--builtin", "room", "--out", (dir_ / "x").string(), "--plane-angle",
+                                   "-1"}}) {
         const auto result = runProgram("texgraph-bake", arguments);
         EXPECT_EQ(result.exitCode, 2) << result.output;
         EXPECT_NE(result.output.find("Usage"), std::string::npos) << result.output;
     }
     EXPECT_EQ(filesIn(dir_), 0u);
+}
+
+TEST_F(Texbake, AMissingSkyExitsOneNamingItAndWritesNothing) {
+    const auto missing = (dir_ / "no-sky.hdr").string();
+    const auto result = runProgram("texgraph-bake",
+                                   {"--builtin", "room", "--out", (dir_ / "out").string(), "--env", missing});
+    EXPECT_EQ(result.exitCode, 1) << result.output;
+    EXPECT_NE(result.output.find("no-sky.hdr"), std::string::npos) << result.output;
+    EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
 TEST_F(Texbake, AMissingModelExitsOneAndWritesNothing) {

@@ -15,6 +15,12 @@
 
 namespace texgraph::lightmap {
 
+// The luminance of linear RGB (Rec. 709 weights): how the bake weighs light when it picks emitters and sky
+// directions and measures its noise.
+inline double luminance(const glm::dvec3& rgb) {
+    return 0.2126 * rgb.r + 0.7152 * rgb.g + 0.0722 * rgb.b;
+}
+
 struct PointLight {
     glm::dvec3 position{0.0};
     glm::dvec3 color{1.0}; // linear RGB weights of the intensity

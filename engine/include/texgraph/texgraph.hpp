@@ -26,6 +26,7 @@
 #include "texgraph/lightmap_lights.hpp"
 #include "texgraph/lightmap_outputs.hpp"
 #include "texgraph/lightmap_pack.hpp"
+#include "texgraph/lightmap_reference.hpp"
 #include "texgraph/lightmap_scene.hpp"
 #include "texgraph/load_progress.hpp"
 #include "texgraph/material_technique.hpp"

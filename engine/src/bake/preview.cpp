@@ -13,8 +13,8 @@ float previewScale(const Atlas& atlas) {
     for (int y = 0; y < source.height; ++y)
         for (int x = 0; x < source.width; ++x)
             if (atlas.kind[static_cast<std::size_t>(y) * source.width + x] == TexelKind::Covered)
-                luminance.push_back(0.2126f * source.at(x, y, 0) + 0.7152f * source.at(x, y, 1) +
-                                    0.0722f * source.at(x, y, 2));
+                luminance.push_back(static_cast<float>(
+                    lightmap::luminance({source.at(x, y, 0), source.at(x, y, 1), source.at(x, y, 2)})));
     if (luminance.empty()) return 1.0f;
     const auto at = luminance.begin() + static_cast<std::ptrdiff_t>(0.99 * (luminance.size() - 1));
     std::nth_element(luminance.begin(), at, luminance.end());

@@ -2,6 +2,8 @@
 // estimator and the path-traced reference.
 #pragma once
 
+#include "texgraph/lightmap_lights.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <glm/glm.hpp>
@@ -47,10 +49,6 @@ inline glm::dvec3 pointOnTriangle(const glm::dvec3& a, const glm::dvec3& b, cons
                                   double u2) {
     const double root = std::sqrt(u1);
     return (1.0 - root) * a + root * (1.0 - u2) * b + root * u2 * c;
-}
-
-inline double luminance(const glm::dvec3& rgb) {
-    return 0.2126 * rgb.r + 0.7152 * rgb.g + 0.0722 * rgb.b;
 }
 
 } // namespace texgraph::lightmap
