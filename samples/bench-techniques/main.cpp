@@ -72,18 +72,21 @@ int main(int argc, char** argv) {
     CLI::App app("Frame time and error of sample techniques in both forms and every intermediate",
                  "texgraph-bench-techniques");
     std::string size = "1024x1024";
-    std::uint32_t errorSize = 256;
+    std::string errorSizeText = "256x256";
     program::BenchOptions bench;
     app.add_option("--size", size, "Timed render size WxH")
         ->capture_default_str()
         ->check(program::sizeCheck());
-    app.add_option("--error-size", errorSize, "Side of the square render compared with the CPU reference")
+    app.add_option("--error-size", errorSizeText, "Square render compared with the CPU reference, WxH, W = H")
         ->capture_default_str()
-        ->check(CLI::Range(1u, 4096u));
+        ->check(program::sizeCheck());
     program::addBenchOptions(app, bench);
 
     return program::run(app, argc, argv, [&] {
         const auto [width, height] = program::parseSize(size);
+        const auto [errorSize, errorHeight] = program::parseSize(errorSizeText, "--error-size");
+        if (errorSize != errorHeight || errorSize > 4096)
+            throw CLI::ValidationError("--error-size", "must be square with sides at most 4096, got " + errorSizeText);
         auto engine = program::createEngine(bench.engine);
         const auto& context = engine->context();
         TechniqueRenderer renderer = engine->techniqueRenderer();
@@ -177,7 +180,7 @@ int main(int argc, char** argv) {
         if (!bench.json.empty()) {
             const nlohmann::json document{{"device", context.capabilities().deviceName},
                                           {"size", size},
-                                          {"error_size", errorSize},
+                                          {"error_size", errorSizeText},
                                           {"frames", bench.frames},
                                           {"note", "time: GPU, RGBA32F target at size; error: /255 against "
                                                    "referenceTechniqueQuad on an error_size render"},

@@ -42,7 +42,7 @@ const std::vector<Benchmark> kBenchmarks{
     {"texgraph-bench-techniques",
      {"modulate2", "chain4", "dot3", "ab_plus_cd", "quake3"},
      {},
-     {"--frames", "3", "--size", "64x64", "--error-size", "32"}},
+     {"--frames", "3", "--size", "64x64", "--error-size", "32x32"}},
     {"texgraph-bench-alpha",
      {"alpha_test", "alpha_blend", "alpha_coverage", "alpha_sharpened"},
      {},
@@ -80,7 +80,7 @@ const std::vector<Benchmark> kBenchmarks{
     {"texgraph-bench-techniques",
      {"modulate2", "chain4", "dot3", "ab_plus_cd", "quake3"},
      {},
-     {"--frames", "3", "--size", "64x64", "--error-size", "32"},
+     {"--frames", "3", "--size", "64x64", "--error-size", "32x32"},
      {{"GALLIVM_PERF", "no_aos_sampling"}},
      "gallivm=no_aos_sampling"},
     // And the filters, where the sampling path matters most.

@@ -2,6 +2,8 @@
 
 #include "texgraph/error.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <iostream>
 
 namespace texgraph::program {
@@ -47,6 +49,16 @@ std::optional<std::filesystem::path> cacheDirectory(const EngineFlags& flags) {
     return cacheDirectoryOf(engineOptions(flags));
 }
 
+namespace {
+
+// One line, so that the message is what a terminal shows, not the end of the whole help.
+void usageError(const CLI::App& app, std::string message) {
+    std::replace(message.begin(), message.end(), '\n', ' ');
+    std::cerr << app.get_name() << ": " << message << " (see " << app.get_name() << " --help)\n";
+}
+
+} // namespace
+
 int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body) {
     try {
         app.parse(argc, argv);
@@ -56,7 +68,7 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
     } catch (const CLI::Success&) {
         return 0;
     } catch (const CLI::ParseError& e) {
-        std::cerr << app.get_name() << ": " << e.what() << "\n\n" << app.help();
+        usageError(app, e.what());
         return 2;
     } catch (const std::exception& e) { // from an option's callback, e.g. --list-devices without a driver
         std::cerr << app.get_name() << ": error: " << e.what() << "\n";
@@ -65,36 +77,63 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
     try {
         body();
         return 0;
+    } catch (const CLI::ParseError& e) { // a usage error found after parsing (options that go together)
+        usageError(app, e.what());
+        return 2;
     } catch (const std::exception& e) {
         std::cerr << app.get_name() << ": error: " << e.what() << "\n";
         return 1;
     }
 }
 
-std::pair<std::uint32_t, std::uint32_t> parseSize(const std::string& text, const std::string& option) {
+namespace {
+
+constexpr std::uint32_t kLargestSide = 16384;
+
+// What is wrong with a size's text, or nothing.
+std::string sizeProblem(const std::string& text, std::uint32_t smallestSide, std::uint32_t& w,
+                        std::uint32_t& h) {
     const auto x = text.find('x');
     try {
         std::size_t usedW = 0, usedH = 0;
-        if (x != std::string::npos && x > 0 && x + 1 < text.size()) {
-            const auto w = std::stoul(text.substr(0, x), &usedW), h = std::stoul(text.substr(x + 1), &usedH);
-            if (usedW == x && usedH == text.size() - x - 1 && w >= 1 && h >= 1 && w <= 16384 && h <= 16384)
-                return {static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)};
+        if (x != std::string::npos && x > 0 && x + 1 < text.size() &&
+            std::isdigit(static_cast<unsigned char>(text[0])) &&
+            std::isdigit(static_cast<unsigned char>(text[x + 1]))) {
+            const auto width = std::stoull(text.substr(0, x), &usedW),
+                       height = std::stoull(text.substr(x + 1), &usedH);
+            if (usedW == x && usedH == text.size() - x - 1) {
+                if (width < smallestSide || height < smallestSide || width > kLargestSide ||
+                    height > kLargestSide)
+                    return "each side must be in [" + std::to_string(smallestSide) + ", " +
+                           std::to_string(kLargestSide) + "], got " + text;
+                w = static_cast<std::uint32_t>(width);
+                h = static_cast<std::uint32_t>(height);
+                return {};
+            }
         }
-    } catch (const std::exception&) {
+    } catch (const std::exception&) { // a number past unsigned long long
+        return "each side must be in [" + std::to_string(smallestSide) + ", " + std::to_string(kLargestSide) +
+               "], got " + text;
     }
-    throw CLI::ValidationError(option, "expected WxH, e.g. 512x512, got \"" + text + "\"");
+    return "expected WxH, e.g. 512x512, got \"" + text + "\"";
 }
 
-CLI::Validator sizeCheck() {
+} // namespace
+
+std::pair<std::uint32_t, std::uint32_t> parseSize(const std::string& text, const std::string& option,
+                                                  std::uint32_t smallestSide) {
+    std::uint32_t w = 0, h = 0;
+    const std::string problem = sizeProblem(text, smallestSide, w, h);
+    if (!problem.empty()) throw CLI::ValidationError(option, problem);
+    return {w, h};
+}
+
+CLI::Validator sizeCheck(std::uint32_t smallestSide) {
     return CLI::Validator(
-        [](const std::string& s) {
+        [smallestSide](const std::string& s) {
             // CLI11 prefixes the option's name to what a check returns: say only what is wrong.
-            try {
-                parseSize(s);
-                return std::string();
-            } catch (const CLI::ValidationError&) {
-                return "expected WxH, e.g. 512x512, got \"" + s + "\"";
-            }
+            std::uint32_t w = 0, h = 0;
+            return sizeProblem(s, smallestSide, w, h);
         },
         "WxH");
 }

@@ -15,11 +15,13 @@
 int main(int argc, char** argv) {
     CLI::App app("Render texgraph's demo contact sheet", "texgraph-demo");
     std::string out = "out/demo.png";
-    std::uint32_t width = 1024, height = 768, samples = 4;
+    std::string size = "1024x768";
+    std::uint32_t samples = 4;
     texgraph::program::EngineFlags engineFlags;
     app.add_option("--out", out, "Output image (.png or .exr)")->capture_default_str();
-    app.add_option("--width", width, "Image width")->capture_default_str()->check(CLI::Range(64u, 16384u));
-    app.add_option("--height", height, "Image height")->capture_default_str()->check(CLI::Range(64u, 16384u));
+    app.add_option("--size", size, "Image size WxH, each side at least 64")
+        ->capture_default_str()
+        ->check(texgraph::program::sizeCheck(64));
     app.add_option("--samples", samples, "MSAA samples of the scene (1 or 4)")
         ->capture_default_str()
         ->check(CLI::IsMember({1u, 4u}));
@@ -27,6 +29,7 @@ int main(int argc, char** argv) {
 
     return texgraph::program::run(app, argc, argv, [&] {
         using namespace texgraph;
+        const auto [width, height] = program::parseSize(size, "--size", 64);
         const WallClock clock;
         auto engine = program::createEngine(engineFlags);
         // The scene takes three quarters of the height, the technique tiles the strip below.

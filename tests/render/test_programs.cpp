@@ -22,11 +22,11 @@ protected:
     std::filesystem::path dir_;
 };
 
-TEST_F(Programs, UnknownFlagPrintsUsageAndExitsTwo) {
+TEST_F(Programs, UnknownFlagSaysSoInOneLineAndExitsTwo) {
     const auto result = runProgram("texgraph-demo", {"--no-such-flag"});
     EXPECT_EQ(result.exitCode, 2) << result.output;
     EXPECT_NE(result.output.find("--no-such-flag"), std::string::npos) << result.output;
-    EXPECT_NE(result.output.find("Usage"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("(see texgraph-demo --help)"), std::string::npos) << result.output;
 }
 
 TEST_F(Programs, MissingImageNamesTheFileAndWritesNothing) {

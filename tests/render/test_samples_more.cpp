@@ -178,7 +178,7 @@ TEST_F(SamplesMore, BenchmarkWritesAnEntryPerTechniqueAndForm) {
     const auto json = dir_ / "out.json";
     const auto result =
         runClean("texgraph-bench-techniques",
-                 {"--frames", "2", "--size", "64x64", "--error-size", "32", "--json", json.string()});
+                 {"--frames", "2", "--size", "64x64", "--error-size", "32x32", "--json", json.string()});
     EXPECT_NE(result.output.find("32x32"), std::string::npos) << "says where the error is measured";
     ASSERT_TRUE(std::filesystem::exists(json));
     std::ifstream in(json);

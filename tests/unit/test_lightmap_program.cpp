@@ -138,7 +138,7 @@ TEST_F(Texbake, WithoutAnAtlasSizeTheSmallestThatHoldsTheChartsIsChosen) {
               "368x368 88% 746");
 }
 
-// The figures the README gives for the shared models at texgraph-bake's defaults: the chart count may
+// The figures docs/texbake.md gives for the shared models at texgraph-bake's defaults: the chart count may
 // not grow and the atlas use may not fall below them (and never below 60 %); a change to charting or
 // packing that moves them updates them here and there.
 TEST_F(Texbake, ChartCountsAndAtlasUseOnTheSharedModelsHoldTheirFigures) {
@@ -212,7 +212,7 @@ TEST_F(Texbake, UsageErrorsExitTwo) {
                                    "-1"}}) {
         const auto result = runProgram("texgraph-bake", arguments);
         EXPECT_EQ(result.exitCode, 2) << result.output;
-        EXPECT_NE(result.output.find("Usage"), std::string::npos) << result.output;
+        EXPECT_NE(result.output.find("(see texgraph-bake --help)"), std::string::npos) << result.output;
     }
     EXPECT_EQ(filesIn(dir_), 0u);
 }
