@@ -4,8 +4,8 @@
 // combining in the RGBA8 output itself; GL multi-texture (every stage on a unit) and GL multi-pass (a pass
 // per stage, blended). In --rounds rounds, interleaved, each is timed --frames frames after warm-up
 // (texgraph: GPU and wall time; GL: wall time to glFinish, it has no GPU clock). Prints the medians, each
-// form's error against GL's multi-texture image, and the ratios the README quotes; --json writes the ledger
-// entries.
+// form's error against GL's multi-texture image, and the ratios docs/techniques.md quotes; --json writes the
+// ledger entries.
 #include "bench_support.hpp"
 #include "gl_oracle.hpp"
 #include "scenes.hpp"

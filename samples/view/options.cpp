@@ -169,7 +169,7 @@ void addOptions(CLI::App& app, Options& o) {
                    "KHR_materials_variants: draw the materials of this variant (a name or an index)");
     app.add_flag("--explain", o.explain, "Print the variants, passes and images the scene needs, and why");
     app.add_flag("--window", o.window,
-                 "Open a window instead of writing an image (drag, scroll, keys: see README)")
+                 "Open a window instead of writing an image (drag, scroll, keys: see docs/texview.md)")
         ->excludes(app.get_option("--out"))
         ->excludes(app.get_option("--camera"));
     app.add_option("--progress-after", o.progressAfter,

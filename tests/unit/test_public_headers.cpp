@@ -1,4 +1,4 @@
-// The two umbrella headers include every public header, as the README promises, so that a new header cannot
+// The two umbrella headers include every public header, as docs/library.md promises, so that a new header cannot
 // be left out (the installed-package test then compiles them all through gpu/all.hpp): texgraph/texgraph.hpp
 // every Vulkan-free one, texgraph/gpu/all.hpp that and every Vulkan-typed one.
 //
