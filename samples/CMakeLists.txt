@@ -3,9 +3,13 @@ add_compile_options(${TEXGRAPH_DRIVER_COMPILE_OPTIONS})
 #
 # What every texgraph program shares: engine flags (device, validation, caches), exit codes, error printing.
 add_library(texgraph_program STATIC common/program.cpp common/technique_sample.cpp common/alpha_forest.cpp
-            common/baked_room.cpp common/progress_bar.cpp common/environment_option.cpp)
+            common/baked_room.cpp common/progress_bar.cpp common/environment_option.cpp
+            common/caption.cpp)
 target_include_directories(texgraph_program PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(texgraph_program PUBLIC texgraph::engine CLI11::CLI11)
+target_link_libraries(texgraph_program PUBLIC texgraph::engine CLI11::CLI11 PRIVATE PkgConfig::OIIO)
+# Captions in the pictures: DejaVu Sans from Debian's fonts-dejavu-core (third_party_notes/fonts-dejavu.md).
+find_file(TEXGRAPH_CAPTION_FONT DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu REQUIRED)
+target_compile_definitions(texgraph_program PRIVATE TEXGRAPH_CAPTION_FONT="${TEXGRAPH_CAPTION_FONT}")
 # One precompiled header for every program: CLI11 and the public headers (vulkan_raii.hpp among them) are
 # most of what each program compiles.
 target_precompile_headers(texgraph_program PRIVATE <CLI/CLI.hpp> <texgraph/gpu/all.hpp> <iostream>)

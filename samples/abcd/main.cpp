@@ -7,6 +7,7 @@
 // --intermediate precision), the MULTITEXTURE render (one fused pass), and |multipass - multitexture| x 16,
 // so quantization is visible. Prints the largest difference (in 1/255 of the 8-bit sRGB output) and both
 // plans, which name the intermediate targets and why each pass exists.
+#include "caption.hpp"
 #include "technique_sample.hpp"
 #include "texgraph/gpu/render_target.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
@@ -114,6 +115,12 @@ int main(int argc, char** argv) {
         for (int i = 0; i < 3; ++i)
             paste(sheet, i < 2 ? renders[static_cast<std::size_t>(i)] : difference,
                   i * static_cast<int>(tileWidth));
+        const int w = static_cast<int>(tileWidth), h = static_cast<int>(height);
+        program::drawCaption(sheet, 0, 0, w, h, "A*B + C*D: multi-pass, " + options.intermediate);
+        program::drawCaption(sheet, w, 0, w, h, "A*B + C*D: multi-texture");
+        program::drawCaption(sheet, 2 * w, 0, w, h,
+                             "|difference| x16 (black: equal): max " +
+                                 std::to_string(std::lround(largest * 255.0f)) + "/255");
         writeImage(options.out, sheet);
         std::cout << "texgraph-abcd: max difference multipass vs multitexture: "
                   << std::lround(largest * 255.0f) << "/255 (at pixel " << atX << ", " << atY

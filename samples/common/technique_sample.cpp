@@ -1,5 +1,6 @@
 #include "technique_sample.hpp"
 
+#include "caption.hpp"
 #include "texgraph/coordinate_rebase.hpp"
 #include "texgraph/gpu/auto_form.hpp"
 #include "texgraph/gpu/render_target.hpp"
@@ -127,6 +128,7 @@ Image renderTiles(Engine& engine, const std::vector<Tile>& tiles, int columns, s
             stripes(sheet, x0, y0, static_cast<int>(tileWidth), static_cast<int>(tileHeight));
             result.marked.push_back(tile.label + ": " + message);
         }
+        drawCaption(sheet, x0, y0, static_cast<int>(tileWidth), static_cast<int>(tileHeight), tile.label);
     }
     return sheet;
 }

@@ -3,6 +3,7 @@
 // per technique sample in two rows (env modes, combine, wrap, texgen, multi-texture, A*B + C*D, Quake III
 // material, gloss, alpha test, bump, displacement, the four environment maps).
 // Prints what it drew and the GPU and wall-clock time.
+#include "caption.hpp"
 #include "demo_tiles.hpp"
 #include "program.hpp"
 #include "technique_sample.hpp"
@@ -47,6 +48,10 @@ int main(int argc, char** argv) {
         std::copy(scene.image.pixels.begin(), scene.image.pixels.end(), sheet.pixels.begin());
         std::copy(strip.pixels.begin(), strip.pixels.end(),
                   sheet.pixels.begin() + static_cast<long>(scene.image.pixels.size()));
+        program::drawCaption(
+            sheet, 0, 0, static_cast<int>(width), static_cast<int>(sceneHeight),
+            "Built-in scene, 4x MSAA: floor bricks REPEAT, trilinear, 8x anisotropic; left checker "
+            "NEAREST; right noise MIRRORED_REPEAT; wall checker CLAMP_TO_BORDER");
         writeImage(out, sheet);
         std::cout << "texgraph-demo: wrote " << out << " (" << width << "x" << height << ") on "
                   << engine->context().capabilities().deviceName << ": scene pass " << scene.gpuMilliseconds

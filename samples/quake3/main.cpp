@@ -3,6 +3,7 @@
 // towards a constant colour by a texture's alpha, a screen flash added), rendered on the quad in both forms
 // side by side: MULTITEXTURE (left), MULTIPASS through the --intermediate precision (middle, default RGBA8 as
 // the hardware of the day) and their difference x16 (right). Prints both plans and the largest difference.
+#include "caption.hpp"
 #include "quake3_material.hpp"
 #include "technique_sample.hpp"
 #include "texgraph/gpu/technique_renderer.hpp"
@@ -30,7 +31,8 @@ int main(int argc, char** argv) {
         const IntermediatePrecision intermediate = *intermediateFromName(options.intermediate);
         const Technique technique = samples::quake3Material();
         if (options.form != "multitexture")
-            std::cout << "texgraph-quake3: draws both forms side by side; --form " << options.form << " only names one\n";
+            std::cout << "texgraph-quake3: draws both forms side by side; --form " << options.form
+                      << " only names one\n";
 
         auto engine = program::createEngine(options.engine);
         const auto& context = engine->context();
@@ -72,6 +74,12 @@ int main(int argc, char** argv) {
                         colour ? linearToSrgb(std::min(1.0f, 16.0f * static_cast<float>(difference))) : 1;
                 }
             }
+        char figures[96];
+        std::snprintf(figures, sizeof figures, "|difference| x16 (black: equal): max %.1f/255, mean %.2f/255",
+                      maxDifference * 255.0, sumDifference / (4.0 * t * t) * 255.0);
+        program::drawCaption(sheet, 0, 0, t, t, "Quake III material: multi-texture");
+        program::drawCaption(sheet, t, 0, t, t, "multi-pass, " + options.intermediate);
+        program::drawCaption(sheet, 2 * t, 0, t, t, figures);
         writeImage(options.out, sheet);
         std::cout << "texgraph-quake3: wrote " << options.out << " (" << tile << "x" << tile
                   << " each: multitexture | multipass " << options.intermediate << " | difference x16)\n"

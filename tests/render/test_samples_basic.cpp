@@ -98,6 +98,28 @@ INSTANTIATE_TEST_SUITE_P(SampleBasic, SampleBasicEach,
                              return info.param.substr(std::string("texgraph-").size());
                          });
 
+// Each tile says what it shows: along its bottom a dark band with light text (the wrap sample's 2 x 2 tiles,
+// each a wrap mode's name, written from the band's left end).
+TEST(SampleBasic, TilesCarryTheirCaption) {
+    const auto out = freshDirectory() / "wrap.png";
+    const auto result = runSample("texgraph-wrap", {"--out", out.string(), "--size", "256x256"});
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    const Image image = readImage(out, ColorSpace::Srgb);
+    for (int tile = 0; tile < 4; ++tile) {
+        const int x0 = (tile % 2) * 128, y1 = (tile / 2 + 1) * 128;
+        int text = 0, dark = 0, band = 0;
+        for (int y = y1 - 12; y < y1; ++y)
+            for (int x = x0; x < x0 + 64; ++x) {
+                const float value = (image.at(x, y, 0) + image.at(x, y, 1) + image.at(x, y, 2)) / 3.0f;
+                text += value > 0.8f;
+                dark += value < 0.4f;
+                ++band;
+            }
+        EXPECT_GT(text, 20) << "tile " << tile << ": no caption text";
+        EXPECT_GT(dark, band / 2) << "tile " << tile << ": no dark band under the text";
+    }
+}
+
 TEST(SampleBasic, TexenvNamesTheFourUndefinedCells) {
     const auto out = freshDirectory() / "texenv.png";
     const auto result = runSample("texgraph-texenv", {"--out", out.string(), "--size", "240x200"});
