@@ -9,7 +9,10 @@ target_include_directories(texgraph_program PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/c
 target_link_libraries(texgraph_program PUBLIC texgraph::engine CLI11::CLI11 PRIVATE PkgConfig::OIIO)
 # Captions in the pictures: DejaVu Sans from Debian's fonts-dejavu-core (third_party_notes/fonts-dejavu.md).
 find_file(TEXGRAPH_CAPTION_FONT DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu REQUIRED)
-target_compile_definitions(texgraph_program PRIVATE TEXGRAPH_CAPTION_FONT="${TEXGRAPH_CAPTION_FONT}")
+# On that one file only: a definition on the whole target would make the precompiled header that every
+# program reuses unusable for them (GCC refuses a header built with other macros).
+set_source_files_properties(common/caption.cpp PROPERTIES COMPILE_DEFINITIONS
+                            TEXGRAPH_CAPTION_FONT="${TEXGRAPH_CAPTION_FONT}" SKIP_PRECOMPILE_HEADERS ON)
 # One precompiled header for every program: CLI11 and the public headers (vulkan_raii.hpp among them) are
 # most of what each program compiles.
 target_precompile_headers(texgraph_program PRIVATE <CLI/CLI.hpp> <texgraph/gpu/all.hpp> <iostream>)

@@ -11,16 +11,7 @@ namespace texbake {
 namespace lm = texgraph::lightmap;
 
 double chosenTexelsPerUnit(const lm::Scene& scene) {
-    double area = 0.0;
-    for (const lm::SceneMesh& mesh : scene.meshes) {
-        const auto& g = mesh.geometry;
-        for (std::size_t i = 0; i + 2 < g.indices.size(); i += 3) {
-            const glm::dvec3 a(g.vertices[g.indices[i]].position), b(g.vertices[g.indices[i + 1]].position),
-                c(g.vertices[g.indices[i + 2]].position);
-            const double twice = glm::length(glm::cross(b - a, c - a));
-            if (std::isfinite(twice)) area += 0.5 * twice;
-        }
-    }
+    const double area = lm::surfaceArea(scene);
     if (!(area > 0.0) || !std::isfinite(area)) return 16.0;
     // Three significant digits: a density the user can read back and pass on the command line.
     const double exact = std::sqrt(kTexelBudget / area);

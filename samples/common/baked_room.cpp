@@ -12,18 +12,6 @@
 namespace texgraph::program {
 namespace {
 
-double surfaceArea(const lightmap::Scene& scene) {
-    double area = 0.0;
-    for (const auto& mesh : scene.meshes) {
-        const auto& v = mesh.geometry.vertices;
-        const auto& ix = mesh.geometry.indices;
-        for (std::size_t i = 0; i + 2 < ix.size(); i += 3) {
-            const glm::dvec3 a = v[ix[i]].position, b = v[ix[i + 1]].position, c = v[ix[i + 2]].position;
-            area += 0.5 * glm::length(glm::cross(b - a, c - a));
-        }
-    }
-    return area;
-}
 
 MeshData mergeMeshes(const std::vector<lightmap::BakedMesh>& meshes) {
     MeshData merged;
@@ -56,7 +44,7 @@ BakedRoom bakeRoom(double texelsPerUnit, const std::filesystem::path& folder, do
                    int threads) {
     BakedRoom room{.scene = lightmap::builtinScene("room")};
     // Room for the charts with the padding and shelf waste: about two and a half times their area.
-    const double side = std::sqrt(2.5 * surfaceArea(room.scene)) * texelsPerUnit;
+    const double side = std::sqrt(2.5 * lightmap::surfaceArea(room.scene)) * texelsPerUnit;
     int atlasSize = 64;
     while (atlasSize < side)
         atlasSize *= 2;

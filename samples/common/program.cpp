@@ -93,6 +93,8 @@ constexpr std::uint32_t kLargestSide = 16384;
 // What is wrong with a size's text, or nothing.
 std::string sizeProblem(const std::string& text, std::uint32_t smallestSide, std::uint32_t& w,
                         std::uint32_t& h) {
+    const std::string outOfRange = "each side must be in [" + std::to_string(smallestSide) + ", " +
+                                   std::to_string(kLargestSide) + "], got " + text;
     const auto x = text.find('x');
     try {
         std::size_t usedW = 0, usedH = 0;
@@ -104,16 +106,14 @@ std::string sizeProblem(const std::string& text, std::uint32_t smallestSide, std
             if (usedW == x && usedH == text.size() - x - 1) {
                 if (width < smallestSide || height < smallestSide || width > kLargestSide ||
                     height > kLargestSide)
-                    return "each side must be in [" + std::to_string(smallestSide) + ", " +
-                           std::to_string(kLargestSide) + "], got " + text;
+                    return outOfRange;
                 w = static_cast<std::uint32_t>(width);
                 h = static_cast<std::uint32_t>(height);
                 return {};
             }
         }
     } catch (const std::exception&) { // a number past unsigned long long
-        return "each side must be in [" + std::to_string(smallestSide) + ", " + std::to_string(kLargestSide) +
-               "], got " + text;
+        return outOfRange;
     }
     return "expected WxH, e.g. 512x512, got \"" + text + "\"";
 }

@@ -36,6 +36,9 @@ struct Scene {
     LightSet lights;
 };
 
+// The area of the scene's triangles that have a surface (finite, not degenerate: the ones the bake charts).
+double surfaceArea(const Scene& scene);
+
 // Scenes defined in code, in metres with y up:
 //   plane-point  a 4 x 4 m floor at y = 0 under a point light 2 m above its centre
 //   room         a 8 x 8 m floor, three 3 m walls (open front, no ceiling) and a 1.5 m box near the

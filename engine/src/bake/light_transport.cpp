@@ -144,7 +144,7 @@ glm::dvec3 LightTransport::pathRadiance(const glm::dvec3& origin, const glm::dve
     if (!hitPoint(hit, origin, direction, point)) return glm::dvec3(0.0);
     const SceneMesh& mesh = scene_.meshes[static_cast<std::size_t>(hit.mesh)];
     glm::dvec3 radiance(0.0);
-    if (mesh.emission != glm::dvec3(0.0) && luminance(mesh.emission) > 0.0) {
+    if (luminance(mesh.emission) > 0.0) {
         const double lightDensity = emitterDensity(mesh, hit.distance, -glm::dot(point.normal, direction));
         radiance += mesh.emission * (cosineDensity / (cosineDensity + lightDensity));
     }

@@ -3,7 +3,6 @@
 #include "bake/sampling.hpp"
 #include "texgraph/lightmap_reference.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <glm/gtc/constants.hpp>
 
@@ -39,8 +38,7 @@ ReferenceEstimate ReferenceIrradiance::at(const glm::dvec3& position, const glm:
                     (stream * 0x9e3779b97f4a7c15ull)};
     random.next();
     const glm::dvec3 origin = position + transport.rayOffset() * geometricNormal;
-    glm::dvec3 sum(0.0);
-    double sumLuminance = 0.0, sumSquares = 0.0;
+    SampleMean paths;
     for (int i = 0; i < samples; ++i) {
         const double u1 = random.uniform(), u2 = random.uniform();
         const glm::dvec3 direction = cosineDirection(normal, u1, u2);
@@ -48,17 +46,10 @@ ReferenceEstimate ReferenceIrradiance::at(const glm::dvec3& position, const glm:
         if (glm::dot(direction, geometricNormal) > 0.0)
             value =
                 glm::pi<double>() * transport.referenceRadiance(origin, direction, bounces, random, counts);
-        sum += value;
-        const double y = luminance(value);
-        sumLuminance += y;
-        sumSquares += y * y;
+        paths.add(value);
     }
-    const double n = samples;
-    estimate.irradiance += sum / n;
-    if (samples > 1) {
-        const double mean = sumLuminance / n;
-        estimate.standardError = std::sqrt(std::max(0.0, (sumSquares - n * mean * mean) / (n - 1.0)) / n);
-    }
+    estimate.irradiance += paths.mean();
+    estimate.standardError = std::sqrt(paths.varianceOfMean());
     return estimate;
 }
 

@@ -4,6 +4,7 @@
 
 #include "texgraph/lightmap_lights.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <glm/glm.hpp>
@@ -50,5 +51,30 @@ inline glm::dvec3 pointOnTriangle(const glm::dvec3& a, const glm::dvec3& b, cons
     const double root = std::sqrt(u1);
     return (1.0 - root) * a + root * (1.0 - u2) * b + root * u2 * c;
 }
+
+// The mean of Monte Carlo samples and the variance of that mean (from the spread of their luminance),
+// for the bake's estimate of a texel and the reference's of a point.
+class SampleMean {
+public:
+    void add(const glm::dvec3& value) {
+        sum_ += value;
+        const double y = luminance(value);
+        sumLuminance_ += y;
+        sumSquares_ += y * y;
+        ++count_;
+    }
+    glm::dvec3 mean() const { return count_ > 0 ? sum_ / static_cast<double>(count_) : glm::dvec3(0.0); }
+    // The sample variance over the count; 0 for fewer than two samples.
+    double varianceOfMean() const {
+        if (count_ < 2) return 0.0;
+        const double n = static_cast<double>(count_), meanLuminance = sumLuminance_ / n;
+        return std::max(0.0, (sumSquares_ - n * meanLuminance * meanLuminance) / (n - 1.0)) / n;
+    }
+
+private:
+    glm::dvec3 sum_{0.0};
+    double sumLuminance_ = 0.0, sumSquares_ = 0.0;
+    std::uint64_t count_ = 0;
+};
 
 } // namespace texgraph::lightmap

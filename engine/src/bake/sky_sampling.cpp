@@ -17,6 +17,11 @@ double rowCos(int row, int height) {
     return std::cos(glm::pi<double>() * row / height);
 }
 
+// The solid angle of a cell of row `row`.
+double cellSolidAngle(int row, int width, int height) {
+    return glm::two_pi<double>() / width * (rowCos(row, height) - rowCos(row + 1, height));
+}
+
 } // namespace
 
 SkySampler::SkySampler(const SkyLight& sky, int width, int height) : width_(width), height_(height) {
@@ -27,7 +32,7 @@ SkySampler::SkySampler(const SkyLight& sky, int width, int height) : width_(widt
     std::vector<double> rowWeight(static_cast<std::size_t>(height), 0.0);
     double mean = 0.0;
     for (int y = 0; y < height; ++y) {
-        const double solidAngle = glm::two_pi<double>() / width * (rowCos(y, height) - rowCos(y + 1, height));
+        const double solidAngle = cellSolidAngle(y, width, height);
         for (int x = 0; x < width; ++x) {
             const double phi = glm::two_pi<double>() * (x + 0.5) / width;
             const double cosTheta = 0.5 * (rowCos(y, height) + rowCos(y + 1, height));
@@ -43,7 +48,7 @@ SkySampler::SkySampler(const SkyLight& sky, int width, int height) : width_(widt
     // than at them is still drawn now and then, and the estimate stays unbiased.
     const double floor = 0.01 * mean / (4.0 * glm::pi<double>());
     for (int y = 0; y < height; ++y) {
-        const double solidAngle = glm::two_pi<double>() / width * (rowCos(y, height) - rowCos(y + 1, height));
+        const double solidAngle = cellSolidAngle(y, width, height);
         double row = 0.0;
         for (int x = 0; x < width; ++x) {
             double& chance = cellChance_[static_cast<std::size_t>(y) * width + x];
@@ -78,7 +83,7 @@ SkySampler::Sample SkySampler::sample(double u1, double u2, double u3, double u4
     const double sinTheta = std::sqrt(std::max(0.0, 1.0 - cosTheta * cosTheta));
     const double phi = glm::two_pi<double>() * (x + u4) / width_;
     result.direction = {sinTheta * std::cos(phi), cosTheta, sinTheta * std::sin(phi)};
-    const double solidAngle = glm::two_pi<double>() / width_ * (top - bottom);
+    const double solidAngle = cellSolidAngle(y, width_, height_);
     result.density = cellChance_[static_cast<std::size_t>(y) * width_ + x] / solidAngle;
     return result;
 }
@@ -91,7 +96,7 @@ double SkySampler::density(const glm::dvec3& direction) const {
     double phi = std::atan2(direction.z, direction.x);
     if (phi < 0.0) phi += glm::two_pi<double>();
     const int x = std::clamp(static_cast<int>(phi / glm::two_pi<double>() * width_), 0, width_ - 1);
-    const double solidAngle = glm::two_pi<double>() / width_ * (rowCos(y, height_) - rowCos(y + 1, height_));
+    const double solidAngle = cellSolidAngle(y, width_, height_);
     return cellChance_[static_cast<std::size_t>(y) * width_ + x] / solidAngle;
 }
 

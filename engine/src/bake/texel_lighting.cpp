@@ -32,8 +32,7 @@ TexelEstimate TexelLighting::irradiance(const TexelSample& sample, RayCounts& co
     if (indirect_.samples <= 0) return estimate;
 
     SplitMix random = texelRandom(indirect_.seed, kIndirectStream, sample.atlas, sample.x, sample.y);
-    glm::dvec3 sum(0.0);
-    double sumLuminance = 0.0, sumSquares = 0.0;
+    SampleMean samples;
     for (int i = 0; i < indirect_.samples; ++i) {
         glm::dvec3 value =
             transport_.emitterSample(point, random, counts) + transport_.skySample(point, random, counts);
@@ -46,17 +45,10 @@ TexelEstimate TexelLighting::irradiance(const TexelSample& sample, RayCounts& co
                      transport_.pathRadiance(origin, direction,
                                              glm::dot(direction, sample.normal) * glm::one_over_pi<double>(),
                                              indirect_.bounces, random, counts);
-        sum += value;
-        const double y = luminance(value);
-        sumLuminance += y;
-        sumSquares += y * y;
+        samples.add(value);
     }
-    const double n = indirect_.samples;
-    estimate.irradiance += sum / n;
-    if (indirect_.samples > 1) {
-        const double mean = sumLuminance / n;
-        estimate.variance = std::max(0.0, (sumSquares - n * mean * mean) / (n - 1.0)) / n;
-    }
+    estimate.irradiance += samples.mean();
+    estimate.variance = samples.varianceOfMean();
     return estimate;
 }
 

@@ -1,5 +1,7 @@
 #include "bake/triangle_geometry.hpp"
 
+#include "texgraph/lightmap_scene.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -28,6 +30,14 @@ TriangleGeometry triangleGeometry(const MeshData& mesh, std::uint32_t triangle) 
     geometry.area = 0.5 * twiceArea;
     geometry.valid = true;
     return geometry;
+}
+
+double surfaceArea(const Scene& scene) {
+    double area = 0.0;
+    for (const SceneMesh& mesh : scene.meshes)
+        for (std::uint32_t t = 0; t < triangleCount(mesh.geometry); ++t)
+            if (const TriangleGeometry g = triangleGeometry(mesh.geometry, t); g.valid) area += g.area;
+    return area;
 }
 
 } // namespace texgraph::lightmap
